@@ -1,0 +1,34 @@
+// candide: the Candide Studio command line. Every subcommand lives in cli/; bad input of any
+// kind ends here as one sentence on stderr and a non-zero exit, never a crash.
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <iostream>
+#include <map>
+
+#include "cli/commands.h"
+#include "util/input_error.h"
+
+int main(int argc, char** argv) {
+  using namespace candide;
+  CLI::App app{"Candide Studio: fits the Candide-3 face model to images and video, frame by frame "
+               "(Dornaika & Ahlberg, Face Model Adaptation for Tracking and AAM Training)."};
+  app.set_version_flag("--version", std::string("candide ") + CANDIDE_VERSION);
+  app.require_subcommand(1);
+  std::map<std::string, cli::Runner> runners;
+  runners["model"] = cli::add_model_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  try {
+    for (CLI::App* sub : app.get_subcommands()) return runners.at(sub->get_name())();
+  } catch (const InputError& e) {
+    std::cerr << "candide: " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "candide: internal error: " << e.what() << "\n";
+    return 3;
+  }
+  return 0;
+}

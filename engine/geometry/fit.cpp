@@ -1,0 +1,65 @@
+#include "geometry/fit.h"
+
+#include "geometry/projection.h"
+#include "util/input_error.h"
+
+namespace candide {
+
+Pose pose_of(const Eigen::VectorXd& b) { return Pose{b[0], b[1], b[2], b[3], b[4], b[5]}; }
+
+void set_pose(Eigen::VectorXd& b, const Pose& p) {
+  b[0] = p.rx; b[1] = p.ry; b[2] = p.rz; b[3] = p.tx; b[4] = p.ty; b[5] = p.scale;
+}
+
+Eigen::VectorXd fit_to_parameters(const Fit& fit, const ShapeBasis& basis) {
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(kPoseParams + basis.free_count());
+  set_pose(b, fit.pose);
+  const Model& model = basis.model();
+  for (const auto& [key, value] : fit.au) {
+    auto idx = model.find_animation_unit(key);
+    if (!idx) throw InputError("The fit names an animation unit '" + key + "' that the model does not have.");
+    for (int j = 0; j < basis.free_count(); ++j)
+      if (basis.unit_indices()[j] == *idx) b[kPoseParams + j] = value;
+  }
+  return b;
+}
+
+Fit parameters_to_fit(const Eigen::VectorXd& b, const ShapeBasis& basis) {
+  Fit fit;
+  fit.pose = pose_of(b);
+  const Model& model = basis.model();
+  for (int j = 0; j < basis.free_count(); ++j)
+    fit.au[model.animation_units[basis.unit_indices()[j]].name] = b[kPoseParams + j];
+  const Eigen::VectorXd& sigma = basis.shape_parameters();
+  for (int j = 0; j < sigma.size(); ++j)
+    if (sigma[j] != 0) fit.su[model.shape_units[j].name] = sigma[j];
+  return fit;
+}
+
+Eigen::VectorXd shape_parameters_of(const Fit& fit, const Model& model) {
+  Eigen::VectorXd sigma = Eigen::VectorXd::Zero(static_cast<int>(model.shape_units.size()));
+  for (const auto& [key, value] : fit.su) {
+    auto idx = model.find_shape_unit(key);
+    if (!idx) throw InputError("The fit names a shape unit '" + key + "' that the model does not have.");
+    sigma[*idx] = value;
+  }
+  return sigma;
+}
+
+Eigen::Matrix2Xd project_parameters(const Eigen::VectorXd& b, const ShapeBasis& basis) {
+  return project(pose_of(b), basis.shape(b.tail(basis.free_count())));
+}
+
+Fit fit_from_box(const Model& model, double x, double y, double w, double h) {
+  Eigen::Map<const Eigen::Matrix3Xd> P(model.mean.data(), 3, model.vertex_count());
+  const double xmin = P.row(0).minCoeff(), xmax = P.row(0).maxCoeff();
+  const double ymin = P.row(1).minCoeff(), ymax = P.row(1).maxCoeff();
+  Fit fit;
+  fit.pose.scale = w / (xmax - xmin);
+  fit.pose.tx = x + 0.5 * w - fit.pose.scale * 0.5 * (xmin + xmax);
+  // Image y grows down: the model's vertical centre goes to the box centre.
+  fit.pose.ty = y + 0.5 * h + fit.pose.scale * 0.5 * (ymin + ymax);
+  return fit;
+}
+
+}  // namespace candide

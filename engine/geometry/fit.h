@@ -1,0 +1,40 @@
+#pragma once
+// A fit (DESIGN §5): the pose and the animation units of one frame, plus the sequence's
+// shape units. `FitParameters` is the paper's b = [θx θy θz tx ty s α₁…α_k] for the free
+// units of a ShapeBasis; adapters work on it.
+#include <Eigen/Core>
+#include <map>
+#include <string>
+
+#include "geometry/pose.h"
+#include "model/shape_basis.h"
+
+namespace candide {
+
+struct Fit {
+  Pose pose;
+  std::map<std::string, double> au;  // unit name → value (only the units that were set)
+  std::map<std::string, double> su;
+};
+
+// b from a fit: the free units' values (0 where the fit does not name them).
+Eigen::VectorXd fit_to_parameters(const Fit& fit, const ShapeBasis& basis);
+
+// A fit from b; `su` comes from the basis' σ. Units are keyed by their model names.
+Fit parameters_to_fit(const Eigen::VectorXd& b, const ShapeBasis& basis);
+
+// σ in model order from a fit's `su` map (units named by code, name or label).
+Eigen::VectorXd shape_parameters_of(const Fit& fit, const Model& model);
+
+// Pose part of b.
+Pose pose_of(const Eigen::VectorXd& b);
+void set_pose(Eigen::VectorXd& b, const Pose& p);
+
+// The deformed shape and its image points for b.
+Eigen::Matrix2Xd project_parameters(const Eigen::VectorXd& b, const ShapeBasis& basis);
+
+// A frontal fit that places the mean shape in the box (x, y, w, h): the model's vertex
+// extent maps to the box width, centred. Used from a face detection.
+Fit fit_from_box(const Model& model, double x, double y, double w, double h);
+
+}  // namespace candide

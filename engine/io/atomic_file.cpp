@@ -1,0 +1,71 @@
+#include "io/atomic_file.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "util/input_error.h"
+
+namespace candide {
+
+void write_file_atomically(const std::string& path, const std::string& content, bool keep_backup) {
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  fs::path dir = target.parent_path();
+  if (dir.empty()) dir = ".";
+  const std::string temp = (dir / ("." + target.filename().string() + ".tmp" + std::to_string(::getpid()))).string();
+  int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw InputError("Cannot write '" + path + "': " + std::strerror(errno) + ".");
+  size_t done = 0;
+  while (done < content.size()) {
+    ssize_t w = ::write(fd, content.data() + done, content.size() - done);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) {
+      int err = errno;
+      ::close(fd);
+      ::unlink(temp.c_str());
+      throw InputError("Cannot write '" + path + "': " + std::strerror(err) + ".");
+    }
+    done += static_cast<size_t>(w);
+  }
+  if (::fsync(fd) != 0 || ::close(fd) != 0) {
+    int err = errno;
+    ::unlink(temp.c_str());
+    throw InputError("Cannot write '" + path + "': " + std::strerror(err) + ".");
+  }
+  std::error_code ec;
+  if (keep_backup && fs::exists(target, ec)) {
+    // A hard link keeps the old version under .bak without a moment where `path` is missing.
+    const std::string bak = path + ".bak";
+    fs::remove(bak, ec);
+    fs::create_hard_link(target, bak, ec);
+    if (ec) fs::copy_file(target, bak, fs::copy_options::overwrite_existing, ec);
+  }
+  if (::rename(temp.c_str(), path.c_str()) != 0) {
+    int err = errno;
+    ::unlink(temp.c_str());
+    throw InputError("Cannot write '" + path + "': " + std::strerror(err) + ".");
+  }
+  int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dfd >= 0) {
+    ::fsync(dfd);  // make the rename itself durable
+    ::close(dfd);
+  }
+}
+
+std::string read_text_file(const std::string& path, const std::string& what) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError("The " + what + " '" + path + "' is a folder, not a file.");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("Cannot open the " + what + " '" + path + "'.");
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+}  // namespace candide

@@ -1,0 +1,24 @@
+# candide_render: the GL side. GL is loaded through glad only (generated here from Debian's
+# python3-glad); libGL/libOpenGL are never linked, and libOSMesa is opened with dlopen when
+# headless mode starts, so a window never sees OSMesa's gl* symbols (DESIGN §3).
+find_program(GLAD_EXECUTABLE glad REQUIRED)
+set(GLAD_OUT "${CMAKE_CURRENT_BINARY_DIR}/glad")
+add_custom_command(
+  OUTPUT "${GLAD_OUT}/src/gl.c" "${GLAD_OUT}/include/glad/gl.h"
+  COMMAND ${GLAD_EXECUTABLE} --api gl:core=3.3 --extensions "" --out-path "${GLAD_OUT}"
+          --quiet --reproducible c
+  COMMENT "Generating the GL 3.3 core loader with glad"
+  VERBATIM)
+add_library(candide_glad STATIC "${GLAD_OUT}/src/gl.c")
+target_include_directories(candide_glad SYSTEM PUBLIC "${GLAD_OUT}/include")
+set_target_properties(candide_glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+file(GLOB RENDER_SOURCES CONFIGURE_DEPENDS *.cpp)
+if(RENDER_SOURCES)
+  add_library(candide_render STATIC ${RENDER_SOURCES})
+  target_include_directories(candide_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+  target_compile_options(candide_render PRIVATE ${CANDIDE_WARNINGS})
+  target_compile_definitions(candide_render PUBLIC CANDIDE_SHADERS_DIR="${CANDIDE_SHADERS_DIR}")
+  target_include_directories(candide_render SYSTEM PRIVATE ${OSMESA_INCLUDE_DIRS})
+  target_link_libraries(candide_render PUBLIC candide_engine candide_glad glfw ${CMAKE_DL_LIBS})
+endif()

@@ -1,0 +1,37 @@
+# Unit and accuracy tests (GoogleTest under CTest). Tests read the real Candide model that
+# set-up copies into assets/, and the sample media in assets/media/.
+file(GLOB UNIT_SOURCES CONFIGURE_DEPENDS unit/*.cpp)
+add_executable(candide_tests ${UNIT_SOURCES})
+target_compile_options(candide_tests PRIVATE ${CANDIDE_WARNINGS})
+target_compile_definitions(candide_tests PRIVATE
+  CANDIDE_ASSETS_DIR="${CANDIDE_ASSETS_DIR}"
+  CANDIDE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  CANDIDE_BINARY="$<TARGET_FILE:candide>")
+target_include_directories(candide_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(candide_tests PRIVATE candide_engine GTest::gtest GTest::gtest_main)
+if(TARGET candide_render)
+  target_link_libraries(candide_tests PRIVATE candide_render)
+endif()
+add_dependencies(candide_tests candide)
+include(GoogleTest)
+gtest_discover_tests(candide_tests
+  PROPERTIES ENVIRONMENT "LP_NUM_THREADS=1;GALLIUM_DRIVER=llvmpipe"
+  DISCOVERY_TIMEOUT 60)
+
+# Command-line checks that need the real binary (exit codes, ldd).
+add_test(NAME cli.model_json COMMAND ${CMAKE_COMMAND}
+  -DCANDIDE=$<TARGET_FILE:candide> -DMODEL=${CANDIDE_ASSETS_DIR}/candide3.wfm
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/model_json.cmake)
+add_test(NAME cli.no_qt_no_gtk COMMAND ${CMAKE_COMMAND}
+  -DCANDIDE=$<TARGET_FILE:candide> -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/ldd_check.cmake)
+
+file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
+if(BENCH_SOURCES)
+  add_executable(candide_bench ${BENCH_SOURCES})
+  target_link_libraries(candide_bench PRIVATE candide_engine benchmark::benchmark)
+  target_compile_definitions(candide_bench PRIVATE CANDIDE_ASSETS_DIR="${CANDIDE_ASSETS_DIR}")
+  target_include_directories(candide_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  if(TARGET candide_render)
+    target_link_libraries(candide_bench PRIVATE candide_render)
+  endif()
+endif()

@@ -1,0 +1,10 @@
+# The binary must not pull in Qt or GTK (no highgui), nor libGL/libOpenGL (DESIGN §3).
+execute_process(COMMAND ldd ${CANDIDE} OUTPUT_VARIABLE out RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "ldd failed on ${CANDIDE}")
+endif()
+foreach(bad libQt libgtk libgdk "libGL\\." "libOpenGL\\." "libGLX" opencv_highgui)
+  if(out MATCHES "${bad}")
+    message(FATAL_ERROR "candide links ${bad}:\n${out}")
+  endif()
+endforeach()

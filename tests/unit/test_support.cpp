@@ -1,0 +1,58 @@
+#include "test_support.h"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "model/wfm_reader.h"
+
+namespace candide::test {
+
+std::string model_path() { return std::string(CANDIDE_ASSETS_DIR) + "/candide3.wfm"; }
+
+const Model& real_model() {
+  static const Model model = [] {
+    if (!std::filesystem::exists(model_path()))
+      throw std::runtime_error("The real model is missing at " + model_path() + ": run `bash .ci/setup test`.");
+    return read_model_file(model_path());
+  }();
+  return model;
+}
+
+std::string temp_dir(const std::string& name) {
+  auto dir = std::filesystem::temp_directory_path() / ("candide_test_" + std::to_string(::getpid())) / name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir.string();
+}
+
+void write_text(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+CommandResult run_candide(const std::string& args) {
+  static int counter = 0;
+  const std::string dir = temp_dir("run_" + std::to_string(counter++));
+  const std::string out = dir + "/out", err = dir + "/err";
+  const std::string cmd = std::string("'") + CANDIDE_BINARY + "' " + args + " >'" + out + "' 2>'" + err + "'";
+  int status = std::system(cmd.c_str());
+  CommandResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  r.out = read_text(out);
+  r.err = read_text(err);
+  return r;
+}
+
+}  // namespace candide::test

@@ -1,0 +1,29 @@
+#pragma once
+// Shared helpers for the tests: where the real model and media are, running the binary.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "model/model.h"
+
+namespace candide::test {
+
+// The real Candide-3 file that set-up copies into assets/ (tests never use a stand-in).
+std::string model_path();
+const Model& real_model();
+
+// A fresh temporary directory for one test (removed by the OS's tmp cleaning, not by us,
+// so a failing test leaves its files to look at).
+std::string temp_dir(const std::string& name);
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string out, err;
+};
+// Runs `candide` with the given arguments (already shell-quoted where needed).
+CommandResult run_candide(const std::string& args);
+
+void write_text(const std::string& path, const std::string& text);
+std::string read_text(const std::string& path);
+
+}  // namespace candide::test
