@@ -16,6 +16,11 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   std::map<std::string, cli::Runner> runners;
   runners["model"] = cli::add_model_command(app);
+  runners["fit"] = cli::add_fit_command(app);
+  runners["track"] = cli::add_track_command(app);
+  runners["train"] = cli::add_train_command(app);
+  runners["render"] = cli::add_render_command(app);
+  runners["compare"] = cli::add_compare_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

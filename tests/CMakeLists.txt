@@ -28,7 +28,7 @@ add_test(NAME cli.no_qt_no_gtk COMMAND ${CMAKE_COMMAND}
 file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
 if(BENCH_SOURCES)
   add_executable(candide_bench ${BENCH_SOURCES})
-  target_link_libraries(candide_bench PRIVATE candide_engine benchmark::benchmark)
+  target_link_libraries(candide_bench PRIVATE candide_engine benchmark::benchmark benchmark::benchmark_main)
   target_compile_definitions(candide_bench PRIVATE CANDIDE_ASSETS_DIR="${CANDIDE_ASSETS_DIR}")
   target_include_directories(candide_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   if(TARGET candide_render)

@@ -13,9 +13,21 @@ add_library(candide_glad STATIC "${GLAD_OUT}/src/gl.c")
 target_include_directories(candide_glad SYSTEM PUBLIC "${GLAD_OUT}/include")
 set_target_properties(candide_glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
+# The shaders are read from shaders/ at run time (so edits need no rebuild) and also embedded
+# into the library, so a binary moved away from the source tree still draws.
+file(GLOB SHADER_FILES CONFIGURE_DEPENDS ${CANDIDE_SHADERS_DIR}/*.vert ${CANDIDE_SHADERS_DIR}/*.frag)
+set(EMBEDDED_SHADERS "${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp")
+add_custom_command(
+  OUTPUT "${EMBEDDED_SHADERS}"
+  COMMAND ${CMAKE_COMMAND} -DSHADERS_DIR=${CANDIDE_SHADERS_DIR} -DOUT=${EMBEDDED_SHADERS}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
+  DEPENDS ${SHADER_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
+  COMMENT "Embedding shaders/ into the renderer"
+  VERBATIM)
+
 file(GLOB RENDER_SOURCES CONFIGURE_DEPENDS *.cpp)
 if(RENDER_SOURCES)
-  add_library(candide_render STATIC ${RENDER_SOURCES})
+  add_library(candide_render STATIC ${RENDER_SOURCES} "${EMBEDDED_SHADERS}")
   target_include_directories(candide_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
   target_compile_options(candide_render PRIVATE ${CANDIDE_WARNINGS})
   target_compile_definitions(candide_render PUBLIC CANDIDE_SHADERS_DIR="${CANDIDE_SHADERS_DIR}")

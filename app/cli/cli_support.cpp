@@ -1,0 +1,112 @@
+#include "cli/cli_support.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include "adapt/face_detector.h"
+#include "io/fit_json.h"
+#include "io/landmark_fit.h"
+#include "util/input_error.h"
+#include "util/text.h"
+
+namespace candide::cli {
+
+FrameRange parse_frame_range(const std::string& text) {
+  const size_t colon = text.find(':');
+  if (colon == std::string::npos) throw InputError("--frames wants A:B (frames A to B−1), got '" + text + "'.");
+  FrameRange r;
+  auto a = parse_int(trim(std::string_view(text).substr(0, colon)));
+  std::string_view rest = trim(std::string_view(text).substr(colon + 1));
+  if (!a || *a < 0) throw InputError("--frames wants A:B with A ≥ 0, got '" + text + "'.");
+  r.begin = int(*a);
+  if (!rest.empty()) {
+    auto b = parse_int(rest);
+    if (!b) throw InputError("--frames wants A:B, got '" + text + "'.");
+    if (*b <= *a) throw InputError("--frames " + text + " is empty: B must be greater than A.");
+    r.end = int(*b);
+  }
+  return r;
+}
+
+FrameRange clip(FrameRange r, int frame_count) {
+  if (frame_count >= 0) {
+    if (r.begin >= frame_count)
+      throw InputError("--frames starts at " + std::to_string(r.begin) + ", but the media has " +
+                       std::to_string(frame_count) + " frames.");
+    if (r.end < 0 || r.end > frame_count) r.end = frame_count;
+  }
+  return r;
+}
+
+void InitialFitOptions::add_to(CLI::App* cmd, bool detect_is_default) {
+  auto* init = cmd->add_option("--init", fit_json, "Initial fit (JSON: rotation_deg, translation_px, scale, au, su)");
+  auto* lm = cmd->add_option("--init-landmarks", landmarks, "Initial fit from a .pts of the 113 projected vertices");
+  auto* det = cmd->add_flag("--detect", detect,
+                            std::string("Initial fit from OpenCV's Haar face detector") + (detect_is_default ? " (default)" : ""));
+  init->excludes(lm)->excludes(det);
+  lm->excludes(det);
+  if (detect_is_default) detect = true;
+}
+
+Fit InitialFitOptions::make(const ShapeBasis& basis, const cv::Mat& bgr, std::string& source) const {
+  if (!fit_json.empty()) {
+    source = "person";
+    return read_fit_file(fit_json);
+  }
+  if (!landmarks.empty()) {
+    source = "landmarks";
+    return fit_from_landmark_file(basis, landmarks);
+  }
+  if (!detect) throw InputError("Say where the first fit comes from: --init FIT.json, --init-landmarks F.pts or --detect.");
+  source = "detect";
+  auto face = detect_face(bgr);
+  if (!face) throw InputError("No face was found in the first frame; give a fit with --init or --init-landmarks.");
+  return initial_fit_from_detection(basis.model(), *face);
+}
+
+void TrackerOptions::add_to(CLI::App* cmd) {
+  cmd->add_option("--model", model, "Candide-3 .wfm file (default: $CANDIDE_MODEL or assets/candide3.wfm)");
+  cmd->add_option("--method", method, "Adapter: aam (§4), exhaustive (§5.1) or decoupled (§5.2)")
+      ->check(CLI::IsMember(adapter_names()))
+      ->capture_default_str();
+  cmd->add_option("--error", error, "Error function: pca (Eq. 4) or previous (Eq. 7)")
+      ->check(CLI::IsMember({"pca", "previous"}))
+      ->capture_default_str();
+  cmd->add_option("--model-dir", model_dir, "Texture model and AAM trained by `candide train` (default: a template of the first frame)");
+  cmd->add_option("--au", units, "Free animation units, comma-separated codes or names (default: the paper's six)");
+}
+
+TrackerSettings TrackerOptions::settings() const {
+  TrackerSettings s;
+  s.method = method;
+  s.error = error == "pca" ? ErrorKind::pca : ErrorKind::previous;
+  if (!units.empty()) {
+    s.free_units.clear();
+    std::stringstream in(units);
+    std::string u;
+    while (std::getline(in, u, ','))
+      if (!trim(u).empty()) s.free_units.emplace_back(trim(u));
+  }
+  return s;
+}
+
+ProgressBar::ProgressBar(std::string label) : label_(std::move(label)), tty_(::isatty(STDERR_FILENO) == 1) {}
+
+ProgressBar::~ProgressBar() {
+  if (drawn_) std::cerr << "\n";
+}
+
+void ProgressBar::update(int done, int total, double rate) {
+  if (!tty_ || total <= 0) return;
+  const int width = 30, filled = std::min(width, done * width / total);
+  char line[160];
+  std::snprintf(line, sizeof line, "\r%s [%-*s] %d/%d  %.1f/s ", label_.c_str(), width,
+                std::string(filled, '#').c_str(), done, total, rate);
+  std::cerr << line << std::flush;
+  drawn_ = true;
+}
+
+}  // namespace candide::cli

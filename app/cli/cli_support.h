@@ -1,0 +1,50 @@
+#pragma once
+// Pieces several subcommands share: frame ranges, the initial fit options, a progress bar.
+#include <CLI/CLI.hpp>
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+
+#include "geometry/fit.h"
+#include "track/tracking_models.h"
+
+namespace candide::cli {
+
+// "A:B" → [A, B) clipped to the media's length; "A:" means to the end. Throws InputError
+// for text that is not a range or an empty range ("--frames 10:5 is empty").
+struct FrameRange {
+  int begin = 0, end = -1;  // end = -1: to the end
+};
+FrameRange parse_frame_range(const std::string& text);
+FrameRange clip(FrameRange r, int frame_count);
+
+// --init FIT.json | --init-landmarks F.pts | --detect
+struct InitialFitOptions {
+  std::string fit_json, landmarks;
+  bool detect = false;
+  void add_to(CLI::App* cmd, bool detect_is_default);
+  // The fit for a frame (BGR), and the word that says where it came from.
+  Fit make(const ShapeBasis& basis, const cv::Mat& bgr, std::string& source) const;
+};
+
+// Options shared by fit and track: the model, the method and its error, the model folder.
+struct TrackerOptions {
+  std::string model, model_dir, method = "exhaustive", error = "previous", units;
+  void add_to(CLI::App* cmd);
+  TrackerSettings settings() const;
+};
+
+// A one-line progress bar on stderr, drawn only when stderr is a terminal.
+class ProgressBar {
+ public:
+  explicit ProgressBar(std::string label);
+  ~ProgressBar();
+  void update(int done, int total, double rate_per_second);
+
+ private:
+  std::string label_;
+  bool tty_;
+  bool drawn_ = false;
+};
+
+}  // namespace candide::cli

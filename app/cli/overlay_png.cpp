@@ -1,0 +1,21 @@
+// The fitted wireframe over an image, drawn headless by the scene renderer on OSMesa.
+#include <opencv2/imgcodecs.hpp>
+
+#include "cli/commands.h"
+#include "render/osmesa_context.h"
+#include "render/scene_renderer.h"
+#include "util/input_error.h"
+
+namespace candide::cli {
+
+void write_overlay_png(const std::string& path, const cv::Mat& bgr, const Model& model, const Eigen::Matrix2Xd& points) {
+  OsmesaContext context(bgr.size());
+  context.make_current();
+  SceneRenderer renderer(model);
+  renderer.begin_frame(bgr.size());
+  renderer.draw_frame(bgr);
+  renderer.draw_wireframe(points, FrameStatus::adapted);
+  if (!cv::imwrite(path, renderer.read_back())) throw InputError("Cannot write the overlay '" + path + "'.");
+}
+
+}  // namespace candide::cli

@@ -1,0 +1,178 @@
+// `candide render`: the per-frame fits drawn over the media, headless (OSMesa, no display
+// needed), to a video or a folder of PNGs. Styles: the wireframe coloured by status, the
+// textured model (the face of a reference frame carried onto every fit, so a slipping track
+// shows as a face that no longer matches the video), or both.
+#include <chrono>
+#include <iostream>
+#include <map>
+#include <opencv2/imgproc.hpp>
+#include <regex>
+
+#include "cli/cli_support.h"
+#include "cli/commands.h"
+#include "geometry/fit.h"
+#include "geometry/projection.h"
+#include "io/frame_table.h"
+#include "model/shape_basis.h"
+#include "model/wfm_reader.h"
+#include "render/frame_writer.h"
+#include "render/mesh_depth.h"
+#include "render/osmesa_context.h"
+#include "render/scene_renderer.h"
+#include "track/frame_source.h"
+#include "util/input_error.h"
+
+namespace candide::cli {
+
+namespace {
+cv::Size parse_size(const std::string& text) {
+  std::smatch m;
+  static const std::regex pattern(R"(\s*(\d{1,5})\s*[xX×]\s*(\d{1,5})\s*)");
+  if (!std::regex_match(text, m, pattern) || std::stoi(m[1]) < 1 || std::stoi(m[2]) < 1 || std::stoi(m[1]) > 8192 ||
+      std::stoi(m[2]) > 8192)
+    throw InputError("--size '" + text + "' is not a size like 640x480 (1 to 8192 each way).");
+  return {std::stoi(m[1]), std::stoi(m[2])};
+}
+
+// Landmarks from media pixels to output pixels (both in pixel-centre coordinates).
+Eigen::Matrix2Xd scaled(const Eigen::Matrix2Xd& p, double sx, double sy) {
+  Eigen::Matrix2Xd q(2, p.cols());
+  q.row(0) = (p.row(0).array() + 0.5) * sx - 0.5;
+  q.row(1) = (p.row(1).array() + 0.5) * sy - 0.5;
+  return q;
+}
+
+bool has_fit(const FrameRecord* r) { return r && r->landmarks.cols() > 0; }
+
+// The face that the textured style carries: a frame's image and its landmarks.
+struct TextureSource {
+  cv::Mat image;
+  Eigen::Matrix2Xd points;
+};
+
+TextureSource texture_source(FrameSource& media, const FrameTable& table, int wanted, const std::string& fits) {
+  const FrameRecord* pick = nullptr;
+  for (const auto& r : table.rows) {
+    if (!has_fit(&r)) continue;
+    if (wanted >= 0 ? r.frame == wanted : r.status == FrameStatus::key) {
+      pick = &r;
+      break;
+    }
+  }
+  if (!pick && wanted < 0)  // no key frame: the first fitted one
+    for (const auto& r : table.rows)
+      if (has_fit(&r)) {
+        pick = &r;
+        break;
+      }
+  if (!pick)
+    throw InputError(wanted >= 0 ? "--texture-frame " + std::to_string(wanted) + " has no fit in " + fits + "."
+                                 : fits + " has no fitted frame to take the texture from.");
+  TextureSource s;
+  if (!media.read(pick->frame, s.image))
+    throw InputError("Frame " + std::to_string(pick->frame) + " of " + media.path() + " cannot be decoded.");
+  s.points = pick->landmarks;
+  return s;
+}
+}  // namespace
+
+Runner add_render_command(CLI::App& app) {
+  struct Options {
+    std::string media, fits, output, frames = "0:", style = "wireframe", size, model;
+    int texture_frame = -1;
+    bool onion = false;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("render", "Draw the per-frame fits over a video or image folder, headless.");
+  cmd->add_option("MEDIA", o->media, "Video file or folder of images")->required();
+  cmd->add_option("--fits", o->fits, "Per-frame CSV (from candide track)")->required();
+  cmd->add_option("--frames", o->frames, "Frames A:B to render (A included, B not; default all)")->capture_default_str();
+  cmd->add_option("--style", o->style, "wireframe, textured or both")
+      ->check(CLI::IsMember({"wireframe", "textured", "both"}))
+      ->capture_default_str();
+  cmd->add_option("--size", o->size, "Output size WxH (default: the media's)");
+  cmd->add_option("--texture-frame", o->texture_frame, "Frame whose face the textured style uses (default: first key)");
+  cmd->add_flag("--onion", o->onion, "Also draw the previous frame's fit, faint");
+  cmd->add_option("--model", o->model, "Candide-3 .wfm file (default: $CANDIDE_MODEL or assets/candide3.wfm)");
+  cmd->add_option("-o,--output", o->output, "Video to write (.mp4), or a folder ending in / for PNG frames")->required();
+  return [o]() {
+    auto media = open_frame_source(o->media);
+    const FrameTable table = read_frame_table(o->fits);
+    const Model model = read_model_file(resolve_model_path(o->model));
+    std::map<int, const FrameRecord*> by_frame;
+    for (const auto& r : table.rows) {
+      if (has_fit(&r) && r.landmarks.cols() != model.vertex_count())
+        throw InputError(o->fits + " has " + std::to_string(r.landmarks.cols()) + " landmarks per frame, but the model has " +
+                         std::to_string(model.vertex_count()) + " vertices.");
+      by_frame[r.frame] = &r;
+    }
+    const FrameRange range = clip(parse_frame_range(o->frames), media->frame_count());
+    const cv::Size media_size = media->size();
+    const cv::Size out_size = o->size.empty() ? media_size : parse_size(o->size);
+    const double sx = double(out_size.width) / media_size.width, sy = double(out_size.height) / media_size.height;
+    const bool wire = o->style != "textured", textured = o->style != "wireframe";
+    const ShapeBasis basis(model, table.au_codes);  // for the textured style's depth
+
+    try {
+      pin_deterministic_gl_driver();  // the same frames on every run
+      OsmesaContext context;
+      SceneRenderer renderer(model);
+      TextureSource face;
+      GlTexture face_texture;
+      if (textured) {
+        face = texture_source(*media, table, o->texture_frame, o->fits);
+        face_texture.upload(face.image);
+      }
+      FrameWriter writer(o->output, media->fps(), out_size);
+      const WireStyle style = wire_style_for(out_size);
+      ProgressBar progress("render");
+      const auto start = std::chrono::steady_clock::now();
+      cv::Mat frame, sized, picture;
+      int done = 0;
+      const int total = range.end >= 0 ? range.end - range.begin : -1;
+      for (int f = range.begin; range.end < 0 || f < range.end; ++f) {
+        if (!media->read(f, frame)) {
+          if (range.end < 0) break;  // unknown length: the end of the media
+          throw InputError("Frame " + std::to_string(f) + " of " + o->media + " cannot be decoded.");
+        }
+        if (frame.size() != out_size)
+          cv::resize(frame, sized, out_size, 0, 0, cv::INTER_AREA);
+        else
+          sized = frame;
+        renderer.begin_frame(out_size);
+        renderer.draw_frame(sized);
+        const auto it = by_frame.find(f);
+        const FrameRecord* rec = it == by_frame.end() ? nullptr : it->second;
+        if (has_fit(rec)) {
+          const Eigen::Matrix2Xd points = scaled(rec->landmarks, sx, sy);
+          if (textured) {
+            // Depth from the row's pose and AUs (σ is not in the table: the mean shape's depth).
+            Eigen::VectorXd depth = Eigen::VectorXd::Zero(model.vertex_count());
+            if (rec->b.size() == kPoseParams + basis.free_count())
+              depth = vertex_depth(pose_of(rec->b), basis.shape(rec->b.tail(basis.free_count())));
+            renderer.draw_textured_model(face_texture, face.points, points, depth);
+          }
+          if (wire) {
+            const auto prev = by_frame.find(f - 1);
+            if (o->onion && prev != by_frame.end() && has_fit(prev->second))
+              renderer.draw_onion_skin(scaled(prev->second->landmarks, sx, sy), prev->second->status, style);
+            renderer.draw_wireframe(points, rec->status, style);
+          }
+        }
+        renderer.read_back(picture);
+        writer.write(picture, f);
+        ++done;
+        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        progress.update(done, total > 0 ? total : done, done / std::max(seconds, 1e-9));
+      }
+      const double ms = 1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      std::cout << "rendered " << done << " frames to " << o->output << " (" << (done ? ms / done : 0.0)
+                << " ms per frame)\n";
+    } catch (const RenderError& e) {
+      throw InputError(std::string("Cannot render: ") + e.what());
+    }
+    return 0;
+  };
+}
+
+}  // namespace candide::cli

@@ -1,0 +1,62 @@
+// `candide train`: the texture model (PCA) and the AAM gradient from the accepted frames of
+// a per-frame table, written into a model folder for `track --model-dir`.
+#include <iostream>
+#include <set>
+#include <sstream>
+
+#include "cli/cli_support.h"
+#include "cli/commands.h"
+#include "io/frame_table.h"
+#include "model/wfm_reader.h"
+#include "track/propagation.h"
+#include "util/input_error.h"
+
+namespace candide::cli {
+
+Runner add_train_command(CLI::App& app) {
+  struct Options {
+    std::string media, fits, status = "key,adapted", output, model;
+    double variance = 0.95;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("train", "Train the texture model and the AAM gradient from fitted frames.");
+  cmd->add_option("--media", o->media, "Video file or folder of images")->required();
+  cmd->add_option("--fits", o->fits, "Per-frame CSV (from `candide track` or an export)")->required();
+  cmd->add_option("--status", o->status, "Which rows to train on (comma-separated statuses)")->capture_default_str();
+  cmd->add_option("--variance", o->variance, "Fraction of texture variance the PCA keeps")
+      ->check(CLI::Range(0.5, 1.0))->capture_default_str();
+  cmd->add_option("--model", o->model, "Candide-3 .wfm file");
+  cmd->add_option("-o,--output", o->output, "Model folder to write")->required();
+  return [o]() {
+    std::set<FrameStatus> wanted;
+    std::stringstream in(o->status);
+    for (std::string w; std::getline(in, w, ',');) wanted.insert(frame_status_from_string(w));
+    const FrameTable table = read_frame_table(o->fits);
+    const Model model = read_model_file(resolve_model_path(o->model));
+    TrackerSettings settings;
+    settings.free_units = table.au_codes;
+    settings.variance_fraction = o->variance;
+    TrackingModels models(model, settings);
+    auto source = open_frame_source(o->media);
+    std::vector<cv::Mat> frames;
+    std::vector<Eigen::VectorXd> fits;
+    for (const auto& row : table.rows) {
+      if (!wanted.count(row.status) || row.b.size() == 0) continue;
+      cv::Mat bgr;
+      if (!source->read(row.frame, bgr))
+        throw InputError("Frame " + std::to_string(row.frame) + " of '" + o->media + "' cannot be decoded.");
+      frames.push_back(to_gray(bgr));
+      fits.push_back(row.b);
+    }
+    if (frames.empty()) throw InputError("No row of '" + o->fits + "' has the status " + o->status + ".");
+    models.train(frames, fits);
+    models.save(o->output);
+    std::printf("trained on %zu frames: %d texture modes keep %.1f %% of the variance; AAM gradient %dx%d\n",
+                frames.size(), models.texture.mode_count(), 100 * models.texture.variance_kept(),
+                int(models.gradient.G().rows()), int(models.gradient.G().cols()));
+    std::cout << "wrote " << o->output << "/{texture.bin,aam.bin,models.json}\n";
+    return 0;
+  };
+}
+
+}  // namespace candide::cli

@@ -1,0 +1,72 @@
+#pragma once
+// The geometrically normalised image (paper §2.2, DESIGN §6). The destination geometry is the
+// standard shape ḡ projected frontally into a W×H image; every pixel inside the mesh gets its
+// triangle and barycentric weights once, at construction. A warp is then, per pixel,
+// q = w0·p_a + w1·p_b + w2·p_c on the current projected vertices plus a bilinear sample —
+// no per-triangle affine warps, no seams.
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+#include <vector>
+
+#include "model/model.h"
+
+namespace candide {
+
+struct TextureSettings {
+  int width = 40;   // the paper's 40×42
+  int height = 42;
+  // Zero mean and unit variance over the mask: makes e(b) robust to global lighting.
+  bool photometric_normalization = true;
+};
+
+class NormalizedImage {
+ public:
+  NormalizedImage(const Model& model, TextureSettings settings = {});
+
+  const TextureSettings& settings() const { return settings_; }
+  int pixel_count() const { return static_cast<int>(pixels_.size()); }  // pixels in the mask
+
+  // Samples the texture x (pixel_count floats) from an 8-bit grey image for the projected
+  // vertices `landmarks` (2×n). Applies photometric normalisation when the settings ask.
+  // Returns false when the sampled texture is flat (no variance: nothing to compare, e.g.
+  // a black frame); x is then all zeros.
+  bool warp(const cv::Mat& gray, const Eigen::Matrix2Xd& landmarks, float* x) const;
+  bool warp(const cv::Mat& gray, const Eigen::Matrix2Xd& landmarks, Eigen::VectorXf& x) const;
+
+  // Raw warp without normalisation (for display of the actual intensities).
+  void sample(const cv::Mat& gray, const Eigen::Matrix2Xd& landmarks, float* x) const;
+
+  // Zero mean, unit variance; false (and zeros) when the variance is ~0.
+  static bool normalize(float* x, int n);
+
+  // A W×H CV_32F image of a texture vector, 0 outside the mask (for panels and PNGs).
+  cv::Mat to_image(const Eigen::VectorXf& x) const;
+
+  // Destination coordinates (pixel centre) of mask pixel k, and of vertex i in the frontal
+  // standard shape.
+  cv::Point pixel(int k) const { return {pixels_[k].x, pixels_[k].y}; }
+  const Eigen::Matrix2Xd& frontal_vertices() const { return frontal_; }
+
+ private:
+  struct Pixel {
+    int x, y;
+    int a, b, c;           // vertex indices of the covering triangle
+    float wa, wb, wc;      // barycentric weights
+  };
+  // Pixels are stored grouped by triangle. Within a triangle the weights are an affine
+  // function of (x, y), so the warp composes, once per warp and triangle, the map
+  // (x, y) → weights (fixed, kept here) with the triangle's current vertices; each pixel
+  // then costs two multiply-adds per coordinate instead of three vertex gathers.
+  struct Run {
+    int begin, end;             // pixel range in pixels_
+    int a, b, c;                // the triangle's vertices
+    float wx[3], wy[3], w1[3];  // weight_k = wx[k]·x + wy[k]·y + w1[k]
+  };
+  TextureSettings settings_;
+  std::vector<Pixel> pixels_;
+  std::vector<Run> runs_;
+  std::vector<float> px_, py_;  // pixel coordinates, contiguous for the inner loop
+  Eigen::Matrix2Xd frontal_;
+};
+
+}  // namespace candide

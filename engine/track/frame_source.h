@@ -1,0 +1,26 @@
+#pragma once
+// FrameSource: frames of a video file (OpenCV VideoCapture) or of a folder of images (in
+// name order), decoded one at a time, never all held in memory.
+#include <memory>
+#include <opencv2/core.hpp>
+#include <string>
+
+namespace candide {
+
+class FrameSource {
+ public:
+  virtual ~FrameSource() = default;
+  virtual int frame_count() const = 0;  // -1 if unknown
+  virtual double fps() const = 0;
+  virtual cv::Size size() const = 0;
+  // Reads frame `index` as 8-bit BGR. Sequential reads are fast; seeking backwards in a
+  // video reopens or seeks. Returns false past the end or when the frame cannot be decoded.
+  virtual bool read(int index, cv::Mat& bgr) = 0;
+  virtual std::string path() const = 0;
+};
+
+// Opens a video file or an image folder; throws InputError with one sentence when the media
+// is missing, empty or cannot be decoded.
+std::unique_ptr<FrameSource> open_frame_source(const std::string& path);
+
+}  // namespace candide

@@ -1,0 +1,141 @@
+#include "track/propagation.h"
+
+#include <chrono>
+#include <deque>
+#include <opencv2/imgproc.hpp>
+
+#include "geometry/fit.h"
+#include "util/input_error.h"
+
+namespace candide {
+
+cv::Mat to_gray(const cv::Mat& bgr) {
+  if (bgr.type() == CV_8UC1) return bgr;
+  cv::Mat g;
+  cv::cvtColor(bgr, g, bgr.channels() == 4 ? cv::COLOR_BGRA2GRAY : cv::COLOR_BGR2GRAY);
+  return g;
+}
+
+namespace {
+
+// Supplies grey frames in the order propagation visits them. Forward is plain sequential
+// decoding; backward decodes blocks forward and hands them out in reverse, because seeking
+// a compressed video one frame back at a time decodes from the last key frame every time.
+class OrderedFrames {
+ public:
+  OrderedFrames(FrameSource& s, int step, int limit) : source_(s), step_(step), limit_(limit) {}
+  bool get(int f, cv::Mat& gray) {
+    if (step_ > 0) {
+      cv::Mat bgr;
+      if (!source_.read(f, bgr)) return false;
+      gray = to_gray(bgr);
+      return true;
+    }
+    if (block_.empty() || f < block_start_ || f >= block_start_ + int(block_.size())) {
+      block_.clear();
+      block_start_ = std::max(limit_, f - kBlock + 1);
+      for (int k = block_start_; k <= f; ++k) {
+        cv::Mat bgr;
+        if (!source_.read(k, bgr)) return false;
+        block_.push_back(to_gray(bgr));
+      }
+    }
+    gray = block_[f - block_start_];
+    return true;
+  }
+
+ private:
+  static constexpr int kBlock = 48;  // ~5 MB of 360×288 grey frames
+  FrameSource& source_;
+  int step_, limit_;
+  std::deque<cv::Mat> block_;
+  int block_start_ = 0;
+};
+
+}  // namespace
+
+PropagationSummary propagate(PropagationContext& ctx, std::vector<FrameRecord>& frames, int from, int to,
+                             const ProgressCallback& progress, const CancelToken* cancel) {
+  const int step = to >= from ? 1 : -1;
+  if (from < 0 || to < 0 || std::max(from, to) >= int(frames.size()))
+    throw InputError("The propagation range is outside the sequence.");
+  if (frames[from].b.size() == 0) throw InputError("Frame " + std::to_string(from) + " has no fit to propagate from.");
+  PropagationSummary summary;
+  summary.last_frame = from;
+  const ShapeBasis& basis = ctx.scorer.basis();
+  OrderedFrames reader(ctx.source, step, std::min(from, to));
+  cv::Mat prev_gray, gray;
+  if (!reader.get(from, prev_gray)) throw InputError("Frame " + std::to_string(from) + " cannot be decoded.");
+  // x̂ at the start frame: the reference of Eq. 7 for the first adapted frame.
+  Eigen::VectorXf x, xhat;
+  ctx.scorer.set_frame(prev_gray);
+  ctx.scorer.texture(frames[from].b, x);
+  ctx.scorer.model().reconstruct(x, xhat);
+
+  const auto t0 = std::chrono::steady_clock::now();
+  const int total = std::abs(to - from);
+  double ms_sum = 0, eval_sum = 0;
+  summary.stop_reason = "reached the end of the range";
+  for (int f = from + step; step > 0 ? f <= to : f >= to; f += step) {
+    if (cancelled(cancel)) {
+      summary.cancelled = true;
+      summary.stop_reason = "cancelled";
+      break;
+    }
+    if (frames[f].status == FrameStatus::key) {
+      summary.stop_reason = "reached key frame " + std::to_string(f);
+      break;
+    }
+    if (!reader.get(f, gray)) {
+      summary.stop_reason = "frame " + std::to_string(f) + " cannot be decoded (end of the media?)";
+      break;
+    }
+    AdaptInput in;
+    in.gray = &gray;
+    in.previous_gray = &prev_gray;
+    in.start = frames[f - step].b;
+    in.previous_reconstruction = &xhat;
+    AdaptResult r = ctx.adapter.adapt(in, cancel);
+    if (r.status == AdaptStatus::cancelled) {
+      summary.cancelled = true;
+      summary.stop_reason = "cancelled";
+      break;
+    }
+    FrameRecord& rec = frames[f];
+    rec.frame = f;
+    rec.b = r.b;
+    rec.source = ctx.adapter.name();
+    rec.evaluations = r.evaluations;
+    rec.ms = r.ms;
+    // Every frame is scored with Eq. 4, whatever the adapter minimised, so errors compare
+    // across adapters and the lost rule has one scale.
+    ctx.scorer.set_frame(gray);
+    const bool texture_ok = ctx.scorer.texture(r.b, x);
+    ctx.scorer.model().reconstruct(x, xhat);
+    rec.error = (x - xhat).squaredNorm();
+    rec.landmarks = project_parameters(r.b, basis);
+    ms_sum += r.ms;
+    eval_sum += double(r.evaluations);
+    ++summary.adapted;
+    summary.last_frame = f;
+    if (auto why = ctx.lost.why_lost(r.b, rec.landmarks, rec.error, texture_ok, gray.size())) {
+      rec.status = FrameStatus::lost;
+      summary.lost_frame = f;
+      summary.stop_reason = "frame " + std::to_string(f) + " is lost: " + *why;
+      break;
+    }
+    rec.status = FrameStatus::propagated;
+    if (progress) {
+      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      progress({summary.adapted, total, f, s > 0 ? summary.adapted / s : 0});
+    }
+    std::swap(prev_gray, gray);
+  }
+  if (summary.adapted > 0) {
+    summary.mean_ms = ms_sum / summary.adapted;
+    summary.mean_evaluations = eval_sum / summary.adapted;
+  }
+  return summary;
+}
+
+}  // namespace candide

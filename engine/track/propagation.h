@@ -1,0 +1,49 @@
+#pragma once
+// Propagation over a sequence (DESIGN §8): from a fitted frame, run an adapter on the next
+// frames (or the previous ones), each starting from its neighbour's fit. It stops at the end
+// of the range, at a frame the person fitted (never overwritten), when the track is lost,
+// or when cancelled. Frames are decoded as they are needed, never all held.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "adapt/adapter.h"
+#include "io/frame_table.h"
+#include "track/frame_source.h"
+#include "track/lost_rule.h"
+
+namespace candide {
+
+struct PropagationProgress {
+  int done = 0, total = 0;  // frames adapted so far, frames in the range
+  int frame = 0;            // the frame just finished
+  double frames_per_second = 0;
+};
+using ProgressCallback = std::function<void(const PropagationProgress&)>;
+
+struct PropagationSummary {
+  int adapted = 0;
+  int lost_frame = -1;  // the frame marked lost, or -1
+  bool cancelled = false;
+  int last_frame = -1;  // the last frame given a fit
+  std::string stop_reason;
+  double mean_ms = 0;
+  double mean_evaluations = 0;
+};
+
+struct PropagationContext {
+  FrameSource& source;
+  Adapter& adapter;
+  TextureError& scorer;  // Eq. 4 with the sequence's texture model: scores and x̂ per frame
+  const LostRule& lost;
+};
+
+// `frames` is indexed by frame number and must cover [min(from,to), max(from,to)];
+// frames[from] must hold a fit. Goes from `from` toward `to` (inclusive), by +1 or −1.
+PropagationSummary propagate(PropagationContext& ctx, std::vector<FrameRecord>& frames, int from, int to,
+                             const ProgressCallback& progress = {}, const CancelToken* cancel = nullptr);
+
+// Grey conversion shared by everything that feeds adapters.
+cv::Mat to_gray(const cv::Mat& bgr);
+
+}  // namespace candide

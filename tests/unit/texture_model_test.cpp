@@ -1,0 +1,94 @@
+// PCA texture model: recovers known modes, keeps the asked variance, saves and loads.
+#include <gtest/gtest.h>
+
+#include <Eigen/SVD>
+#include <random>
+
+#include "test_support.h"
+#include "texture/texture_model.h"
+#include "util/input_error.h"
+
+using namespace candide;
+
+namespace {
+// Data with three known orthonormal modes of variances 9, 4, 1 plus faint noise.
+struct KnownData {
+  Eigen::MatrixXf modes;
+  Eigen::VectorXf mean;
+  std::vector<Eigen::VectorXf> samples;
+  explicit KnownData(int n = 300, int m = 200) {
+    std::mt19937 rng(5);
+    std::normal_distribution<float> g(0, 1);
+    Eigen::MatrixXf R(n, 3);
+    for (int i = 0; i < R.size(); ++i) R.data()[i] = g(rng);
+    modes = Eigen::HouseholderQR<Eigen::MatrixXf>(R).householderQ() * Eigen::MatrixXf::Identity(n, 3);
+    mean = Eigen::VectorXf::NullaryExpr(n, [&]() { return g(rng); });
+    const float sd[3] = {3, 2, 1};
+    for (int s = 0; s < m; ++s) {
+      Eigen::VectorXf x = mean;
+      for (int k = 0; k < 3; ++k) x += sd[k] * g(rng) * modes.col(k);
+      for (int i = 0; i < n; ++i) x[i] += 0.01f * g(rng);
+      samples.push_back(x);
+    }
+  }
+};
+}  // namespace
+
+TEST(TextureModel, RecoversKnownModes) {
+  KnownData d;
+  TextureModel tm = TextureModel::train(d.samples, 0.99);
+  ASSERT_EQ(tm.mode_count(), 3);
+  // The learnt subspace is the true one: the cosines of the principal angles are ~1.
+  Eigen::JacobiSVD<Eigen::MatrixXf> svd(d.modes.transpose() * tm.modes());
+  EXPECT_GT(svd.singularValues().minCoeff(), 0.999);
+  // Eigenvalues near 9, 4, 1 (sampling error of 200 draws: ~10 %).
+  EXPECT_NEAR(tm.eigenvalues()[0], 9, 1.5);
+  EXPECT_NEAR(tm.eigenvalues()[1], 4, 0.8);
+  EXPECT_NEAR(tm.eigenvalues()[2], 1, 0.25);
+  EXPECT_TRUE((tm.modes().transpose() * tm.modes()).isApprox(Eigen::MatrixXf::Identity(3, 3), 1e-4f));
+  // A sample in the model's span reconstructs almost exactly (Eq. 4's residual is tiny)…
+  EXPECT_LT(tm.residual_error(d.samples[0]) / d.samples[0].size(), 1e-3);
+  // … one outside it does not.
+  Eigen::VectorXf off = d.samples[0];
+  off[10] += 5;
+  EXPECT_GT(tm.residual_error(off), 20);
+}
+
+TEST(TextureModel, VarianceFractionChoosesTheModeCount) {
+  KnownData d;
+  // 9/(9+4+1) = 64 %: one mode reaches half the variance, two modes 93 %.
+  EXPECT_EQ(TextureModel::train(d.samples, 0.50).mode_count(), 1);
+  EXPECT_EQ(TextureModel::train(d.samples, 0.85).mode_count(), 2);
+  EXPECT_GE(TextureModel::train(d.samples, 0.85).variance_kept(), 0.85);
+}
+
+TEST(TextureModel, OneSampleIsTheMeanAlone) {
+  Eigen::VectorXf x = Eigen::VectorXf::LinSpaced(50, -1, 1);
+  TextureModel tm = TextureModel::train({x});
+  EXPECT_EQ(tm.mode_count(), 0);
+  Eigen::VectorXf xhat;
+  tm.reconstruct(-x, xhat);
+  EXPECT_TRUE(xhat.isApprox(x));  // template matching: x̂ is always the template
+  EXPECT_NEAR(tm.residual_error(-x), (2 * x).squaredNorm(), 1e-3);
+}
+
+TEST(TextureModel, SaveLoadRoundTripAndBrokenFiles) {
+  KnownData d(120, 40);
+  TextureModel tm = TextureModel::train(d.samples, 0.95);
+  tm.settings.width = 12;
+  tm.settings.height = 10;
+  const std::string dir = test::temp_dir("texture_model");
+  tm.save(dir + "/m.bin");
+  TextureModel back = TextureModel::load(dir + "/m.bin");
+  EXPECT_EQ(back.mode_count(), tm.mode_count());
+  EXPECT_TRUE(back.mean().isApprox(tm.mean()));
+  EXPECT_TRUE(back.modes().isApprox(tm.modes()));
+  EXPECT_EQ(back.settings.width, 12);
+  EXPECT_EQ(back.training_size(), 40);
+  const std::string bytes = test::read_text(dir + "/m.bin");
+  test::write_text(dir + "/truncated.bin", bytes.substr(0, bytes.size() / 2));
+  test::write_text(dir + "/junk.bin", "hello");
+  EXPECT_THROW(TextureModel::load(dir + "/truncated.bin"), InputError);
+  EXPECT_THROW(TextureModel::load(dir + "/junk.bin"), InputError);
+  EXPECT_THROW(TextureModel::load(dir + "/missing.bin"), InputError);
+}
