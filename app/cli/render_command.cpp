@@ -5,6 +5,7 @@
 #include <chrono>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <opencv2/imgproc.hpp>
 #include <regex>
 
@@ -125,7 +126,7 @@ Runner add_render_command(CLI::App& app) {
       }
       FrameWriter writer(o->output, media->fps(), out_size);
       const WireStyle style = wire_style_for(out_size);
-      ProgressBar progress("render");
+      auto progress = std::make_unique<ProgressBar>("render");
       const auto start = std::chrono::steady_clock::now();
       cv::Mat frame, sized, picture;
       int done = 0;
@@ -163,8 +164,9 @@ Runner add_render_command(CLI::App& app) {
         writer.write(picture, f);
         ++done;
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        progress.update(done, total > 0 ? total : done, done / std::max(seconds, 1e-9));
+        progress->update(done, total > 0 ? total : done, done / std::max(seconds, 1e-9));
       }
+      progress.reset();  // ends the bar's line before the summary
       const double ms = 1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       std::cout << "rendered " << done << " frames to " << o->output << " (" << (done ? ms / done : 0.0)
                 << " ms per frame)\n";

@@ -74,7 +74,9 @@ GlContext::ProcLoader OsmesaContext::bind() {
   const OsmesaApi& api = osmesa_api();
   if (!api.make_current(context_, rgba_.data(), kGlUnsignedByte, size_.width, size_.height))
     throw RenderError("OSMesa could not make its context current.");
-  api.pixel_store(kOsmesaYUp, 0);  // row 0 of the buffer is the top row, as in cv::Mat
+  // OSMESA_Y_UP stays 1 (the default): buffer row 0 is GL row 0, which is the image's top
+  // row in the renderer's convention (it draws image rows top-down, see image.vert).
+  api.pixel_store(kOsmesaYUp, 1);
   g_api_for_loader = &api;
   return &load_proc;
 }

@@ -17,8 +17,9 @@ class OsmesaContext : public GlContext {
   ~OsmesaContext() override;
 
   cv::Size size() const override { return size_; }
-  // The default framebuffer as 8-bit BGR, top row first (the renderer normally draws into its
-  // own off-screen target instead; this is for callers drawing straight to the buffer).
+  // The default framebuffer as 8-bit BGR, GL row 0 first — the top row in the renderer's
+  // top-down convention. (The renderer normally draws into its own off-screen target; this
+  // is for callers drawing straight to the buffer.)
   // The context must be current.
   cv::Mat read_buffer() const;
 

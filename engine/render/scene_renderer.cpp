@@ -81,9 +81,15 @@ SceneRenderer::~SceneRenderer() = default;
 
 void SceneRenderer::begin_frame(cv::Size size, Rgba background) {
   target_.bind(size);
+  // State another drawer (the GUI's ImGui backend) may have left: reset what affects us.
   glDisable(GL_CULL_FACE);
   glDisable(GL_SCISSOR_TEST);
+  glDisable(GL_STENCIL_TEST);
+  glDisable(GL_BLEND);
   glDisable(GL_DITHER);  // dithering is allowed to differ between drivers; keep pixels exact
+  glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glDepthMask(GL_TRUE);  // else glClear would leave the depth buffer as it was
   glClearColor(background.r, background.g, background.b, background.a);
   glClearDepth(1.0);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);

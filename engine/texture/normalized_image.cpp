@@ -89,7 +89,9 @@ NormalizedImage::NormalizedImage(const Model& model, TextureSettings settings) :
   }
 }
 
-void NormalizedImage::sample(const cv::Mat& gray, const Eigen::Matrix2Xd& landmarks, float* x) const {
+template <typename PerSample>
+void NormalizedImage::for_each_sample(const cv::Mat& gray, const Eigen::Matrix2Xd& landmarks,
+                                      PerSample&& per_sample) const {
   CV_Assert(gray.type() == CV_8UC1 && gray.cols >= 2 && gray.rows >= 2);
   const float xmax = static_cast<float>(gray.cols - 1) - 1e-3f, ymax = static_cast<float>(gray.rows - 1) - 1e-3f;
   const size_t step = gray.step[0];
@@ -120,9 +122,26 @@ void NormalizedImage::sample(const cv::Mat& gray, const Eigen::Matrix2Xd& landma
       const uint8_t* r1 = r0 + step;
       const float top = r0[0] + fx * (r0[1] - r0[0]);
       const float bottom = r1[0] + fx * (r1[1] - r1[0]);
-      x[k] = top + fy * (bottom - top);
+      per_sample(k, top + fy * (bottom - top));
     }
   }
+}
+
+void NormalizedImage::sample(const cv::Mat& gray, const Eigen::Matrix2Xd& landmarks, float* x) const {
+  for_each_sample(gray, landmarks, [x](int k, float v) { x[k] = v; });
+}
+
+NormalizedImage::SampleSums NormalizedImage::sample_sums(const cv::Mat& gray, const Eigen::Matrix2Xd& landmarks,
+                                                         const float* reference) const {
+  // Float accumulators per triangle run would lose little, but the sums of ~1300 values up
+  // to 255² need more than float's 24 bits to stay exact enough for a difference of norms.
+  double sum = 0, sum_sq = 0, dot = 0;
+  for_each_sample(gray, landmarks, [&](int k, float v) {
+    sum += v;
+    sum_sq += double(v) * v;
+    dot += double(v) * reference[k];
+  });
+  return {sum, sum_sq, dot};
 }
 
 bool NormalizedImage::normalize(float* x, int n) {

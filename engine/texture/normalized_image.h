@@ -36,6 +36,13 @@ class NormalizedImage {
   // Raw warp without normalisation (for display of the actual intensities).
   void sample(const cv::Mat& gray, const Eigen::Matrix2Xd& landmarks, float* x) const;
 
+  // Σs, Σs² and Σs·ref over the raw samples s, without storing them: enough for the
+  // distance of the normalised texture to a reference (Eq. 7) in one pass.
+  struct SampleSums {
+    double sum = 0, sum_sq = 0, dot = 0;
+  };
+  SampleSums sample_sums(const cv::Mat& gray, const Eigen::Matrix2Xd& landmarks, const float* reference) const;
+
   // Zero mean, unit variance; false (and zeros) when the variance is ~0.
   static bool normalize(float* x, int n);
 
@@ -62,6 +69,9 @@ class NormalizedImage {
     int a, b, c;                // the triangle's vertices
     float wx[3], wy[3], w1[3];  // weight_k = wx[k]·x + wy[k]·y + w1[k]
   };
+  template <typename PerSample>
+  void for_each_sample(const cv::Mat& gray, const Eigen::Matrix2Xd& landmarks, PerSample&& per_sample) const;
+
   TextureSettings settings_;
   std::vector<Pixel> pixels_;
   std::vector<Run> runs_;

@@ -1,5 +1,8 @@
 #include "texture/texture_error.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "geometry/fit.h"
 #include "geometry/projection.h"
 #include "util/input_error.h"
@@ -13,19 +16,31 @@ TextureError::TextureError(const ShapeBasis& basis, const NormalizedImage& image
   if (model.size() != image.pixel_count())
     throw InputError("The texture model has " + std::to_string(model.size()) + " pixels but the normalised image " +
                      std::to_string(image.pixel_count()) + "; it was trained with other settings.");
-  reference_ = model.mean();
+  set_reference(model.mean());
 }
 
 void TextureError::set_frame(const cv::Mat& gray) { frame_ = &gray; }
 
 void TextureError::set_reference(const Eigen::VectorXf& previous_reconstruction) {
+  if (previous_reconstruction.size() != image_.pixel_count())
+    throw InputError("The reference texture does not match the normalised image.");
   reference_ = previous_reconstruction;
+  reference_sum_ = reference_.cast<double>().sum();
+  reference_sq_ = reference_.cast<double>().squaredNorm();
+}
+
+void TextureError::shape_and_project(const Eigen::VectorXd& b) const {
+  const int k = basis_.free_count();
+  if (last_alpha_.size() != k || last_alpha_ != b.tail(k)) {
+    last_alpha_ = b.tail(k);
+    basis_.shape_into(last_alpha_, g_);
+  }
+  project(pose_of(b), g_, points_);
 }
 
 bool TextureError::texture(const Eigen::VectorXd& b, Eigen::VectorXf& x) const {
   CV_Assert(frame_ != nullptr);
-  basis_.shape_into(b.tail(basis_.free_count()), g_);
-  project(pose_of(b), g_, points_);
+  shape_and_project(b);
   return image_.warp(*frame_, points_, x);
 }
 
@@ -38,10 +53,22 @@ double TextureError::residual(const Eigen::VectorXd& b, Eigen::VectorXf& r) cons
 
 double TextureError::operator()(const Eigen::VectorXd& b) {
   ++evaluations_;
+  if (kind_ == ErrorKind::previous) {
+    // Eq. 7 without storing x: with x = (s − m)/σ over N samples, ‖x − r‖² =
+    // Σx² − 2Σx·r + Σr², where Σx² = N and Σx·r = (Σs·r − m·Σr)/σ.
+    CV_Assert(frame_ != nullptr);
+    shape_and_project(b);
+    const auto sums = image_.sample_sums(*frame_, points_, reference_.data());
+    const double n = image_.pixel_count();
+    if (!image_.settings().photometric_normalization) return sums.sum_sq - 2 * sums.dot + reference_sq_;
+    const double mean = sums.sum / n, var = sums.sum_sq / n - mean * mean;
+    if (!(var > 1e-6)) return 4.0 * n;  // flat: as bad as an anti-correlated texture
+    const double xr = (sums.dot - mean * reference_sum_) / std::sqrt(var);
+    return std::max(0.0, n - 2 * xr + reference_sq_);
+  }
   const bool ok = texture(b, x_);
   // With unit-variance textures ‖x − y‖² = 2N(1 − ρ); 4N is the worst possible (ρ = −1).
   if (!ok && image_.settings().photometric_normalization) return 4.0 * x_.size();
-  if (kind_ == ErrorKind::previous) return (x_ - reference_).squaredNorm();  // Eq. 7
   model_.reconstruct(x_, xhat_);
   return (x_ - xhat_).squaredNorm();  // Eq. 4
 }

@@ -57,6 +57,11 @@ class TextureError {
   mutable Eigen::VectorXd g_;
   mutable Eigen::Matrix2Xd points_;
   mutable Eigen::VectorXf x_, xhat_;
+  // Eq. 7 in one pass: Σr and ‖r‖² of the reference, computed when it is set.
+  double reference_sum_ = 0, reference_sq_ = 0;
+  // The shape of the last evaluated α: pose-only candidates (half of a search's) reuse it.
+  mutable Eigen::VectorXd last_alpha_;
+  void shape_and_project(const Eigen::VectorXd& b) const;
 };
 
 }  // namespace candide

@@ -1,0 +1,91 @@
+// `candide track`, `train` and `fit` as a user runs them, on the real sample video.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "io/frame_table.h"
+#include "io/pts_file.h"
+#include "test_support.h"
+
+using namespace candide;
+
+namespace {
+std::string media(const std::string& name) { return std::string(CANDIDE_ASSETS_DIR) + "/media/" + name; }
+}  // namespace
+
+TEST(TrackCli, Franck500FramesFromDetection) {
+  const std::string dir = test::temp_dir("track_franck");
+  auto r = test::run_candide("track '" + media("franck.mp4") +
+                             "' --detect --method exhaustive --error previous --frames 0:500 -o " + dir + "/fits.csv");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("ms per frame"), std::string::npos) << r.out;
+  FrameTable t = read_frame_table(dir + "/fits.csv");
+  ASSERT_EQ(t.rows.size(), 500u);
+  EXPECT_EQ(t.rows[0].source, "detect");
+  int tracked = 0;
+  for (const auto& row : t.rows) tracked += row.status == FrameStatus::propagated;
+  EXPECT_EQ(tracked, 499) << r.out;
+  EXPECT_EQ(t.au_codes, (std::vector<std::string>{"AUV11", "AUV2", "AUV14", "AUV0", "AUV3", "AUV5"}));
+  // The face in franck stays near the image centre; a tracker that drifted off would not.
+  for (const auto& row : t.rows) {
+    const Eigen::Vector2d c = row.landmarks.rowwise().mean();
+    EXPECT_GT(c.x(), 100);
+    EXPECT_LT(c.x(), 260);
+  }
+}
+
+TEST(TrackCli, TrainThenTrackWithTheAam) {
+  const std::string dir = test::temp_dir("train_aam");
+  auto r = test::run_candide("track '" + media("franck.mp4") + "' --detect --frames 0:40 -o " + dir + "/fits.csv");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = test::run_candide("train --media '" + media("franck.mp4") + "' --fits " + dir + "/fits.csv --status adapted,propagated -o " +
+                        dir + "/models");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("trained on 40 frames"), std::string::npos) << r.out;
+  r = test::run_candide("track '" + media("franck.mp4") + "' --detect --method aam --model-dir " + dir +
+                        "/models --frames 0:40 -o " + dir + "/aam.csv --pts-dir " + dir + "/pts");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  FrameTable t = read_frame_table(dir + "/aam.csv");
+  EXPECT_EQ(t.rows.size(), 40u);
+  EXPECT_EQ(t.rows[5].source, "aam");
+  EXPECT_EQ(read_pts(dir + "/pts/frame_000005.pts").cols(), 113);
+}
+
+TEST(TrackCli, BadInputIsOneSentenceAndNonZero) {
+  const std::string dir = test::temp_dir("track_bad");
+  test::write_text(dir + "/junk.mp4", "this is not a video at all");
+  std::string pts67 = "version: 1\nn_points: 67\n{\n";
+  for (int i = 0; i < 67; ++i) pts67 += "10 20\n";
+  pts67 += "}\n";
+  test::write_text(dir + "/p67.pts", pts67);
+  const std::string franck = "'" + media("franck.mp4") + "'";
+  struct Case { std::string args, expect; };
+  const Case cases[] = {
+      {"track /no/such/video.mp4 --detect -o " + dir + "/a.csv", "/no/such/video.mp4"},
+      {"track " + dir + "/junk.mp4 --detect -o " + dir + "/a.csv", "junk.mp4"},
+      {"track " + franck + " --init-landmarks " + dir + "/p67.pts -o " + dir + "/a.csv", "67 points"},
+      {"track " + franck + " --detect --frames 10:5 -o " + dir + "/a.csv", "10:5"},
+      {"track " + franck + " --detect --frames 9000:9010 -o " + dir + "/a.csv", "4800 frames"},
+      {"track " + franck + " --init /no/fit.json -o " + dir + "/a.csv", "/no/fit.json"},
+      {"track " + franck + " --detect --method aam --model-dir /no/models -o " + dir + "/a.csv", "/no/models"},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.args);
+    auto r = test::run_candide(c.args);
+    EXPECT_NE(r.exit_code, 0);
+    EXPECT_LT(r.exit_code, 100) << "crashed: " << r.err;
+    ASSERT_FALSE(r.err.empty());
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line: " << r.err;
+    EXPECT_NE(r.err.find(c.expect), std::string::npos) << r.err;
+  }
+}
+
+TEST(TrackCli, FitOneStillWithOverlay) {
+  const std::string dir = test::temp_dir("fit_still");
+  auto r = test::run_candide("fit '" + media("franck_01829.jpg") + "' -o " + dir + "/fit.json --overlay " + dir + "/o.png");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string json = test::read_text(dir + "/fit.json");
+  EXPECT_NE(json.find("rotation_deg"), std::string::npos);
+  EXPECT_NE(json.find("Jaw drop"), std::string::npos);
+  EXPECT_GT(test::read_text(dir + "/o.png").size(), 1000u);
+}
