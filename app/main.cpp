@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   runners["train"] = cli::add_train_command(app);
   runners["render"] = cli::add_render_command(app);
   runners["compare"] = cli::add_compare_command(app);
+  runners["gui"] = cli::add_gui_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -19,6 +19,7 @@ Runner add_track_command(CLI::App& app);
 Runner add_train_command(CLI::App& app);
 Runner add_render_command(CLI::App& app);
 Runner add_compare_command(CLI::App& app);
+Runner add_gui_command(CLI::App& app);
 
 // The model path: --model if given, else $CANDIDE_MODEL, else the set-up's assets copy.
 std::string resolve_model_path(const std::string& option);

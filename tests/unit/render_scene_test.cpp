@@ -1,6 +1,7 @@
 // The renderer's conventions, each checked on a tiny scene where the answer is known: where a
 // point lands, that a frame is copied pixel for pixel, that UVs follow the landmarks, that the
 // z-buffer hides the far triangle, and that shader errors name file and line.
+#include <glad/gl.h>
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -154,8 +155,22 @@ TEST(RenderScene, OsmesaBufferOfAnySize) {
   OsmesaContext c(cv::Size(37, 23));
   EXPECT_EQ(c.size(), cv::Size(37, 23));
   EXPECT_NE(c.describe().find("OpenGL"), std::string::npos);
+  // GL rows 0…4 cleared white are the buffer's first rows: the renderer's convention (GL row
+  // 0 is the image's top row) holds for the OSMesa buffer too.
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glViewport(0, 0, 37, 23);
+  glClearColor(0, 0, 0, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(0, 0, 37, 5);
+  glClearColor(1, 1, 1, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glDisable(GL_SCISSOR_TEST);
   const cv::Mat buffer = c.read_buffer();
-  EXPECT_EQ(buffer.size(), cv::Size(37, 23));
+  ASSERT_EQ(buffer.size(), cv::Size(37, 23));
+  EXPECT_EQ(buffer.at<cv::Vec3b>(0, 0), cv::Vec3b(255, 255, 255));
+  EXPECT_EQ(buffer.at<cv::Vec3b>(4, 36), cv::Vec3b(255, 255, 255));
+  EXPECT_EQ(buffer.at<cv::Vec3b>(5, 0), cv::Vec3b(0, 0, 0));
   context();  // the shared context again, for the tests after this one
 }
 

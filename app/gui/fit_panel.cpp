@@ -1,0 +1,110 @@
+// The side panel: the current frame's record, a slider for every pose parameter and free
+// AU (Ctrl+click types a value), the view toggles and the adapter settings. A slider edit is
+// one undo step: its "before" is taken when the slider activates, the step pushed when
+// ImGui reports IsItemDeactivatedAfterEdit.
+#include <cmath>
+
+#include "geometry/projection.h"
+#include "gui/studio_app.h"
+#include "gui/widget_registry.h"
+#include "render/overlay_style.h"
+
+namespace candide::gui {
+
+namespace {
+ImVec4 status_vec(FrameStatus s) {
+  const Rgba c = status_colour(s);
+  return ImVec4(c.r, c.g, c.b, 1.0f);
+}
+}  // namespace
+
+void StudioApp::draw_fit_panel() {
+  const int f = session_->current;
+  const FrameRecord& r = session_->record(f);
+  const bool locked = job_ != nullptr;
+
+  ImGui::Text("Frame %d", f);
+  ImGui::SameLine(110);
+  ImGui::TextColored(status_vec(r.status), "%s", to_string(r.status));
+  if (!r.source.empty()) {
+    ImGui::SameLine();
+    ImGui::TextDisabled("by %s", r.source.c_str());
+  }
+  if (std::isfinite(r.error)) ImGui::TextDisabled("texture error (Eq. 4) %.2f", r.error);
+  else ImGui::TextDisabled("texture error: not scored");
+
+  Eigen::VectorXd b = session_->starting_fit(f);
+  const cv::Size size = session_->frame_size();
+  auto slider = [&](const char* label, int index, double lo, double hi, const char* format) {
+    double v = b[index];
+    const bool changed = ImGui::SliderScalar(label, ImGuiDataType_Double, &v, &lo, &hi, format);
+    widgets().note(label);
+    if (ImGui::IsItemActivated()) slider_before_ = session_->record(f);
+    if (changed && !locked) {
+      b[index] = v;
+      set_fit(b);
+    }
+    if (ImGui::IsItemDeactivatedAfterEdit() && !locked) push_step(std::string("edit ") + label, slider_before_);
+  };
+
+  ImGui::BeginDisabled(locked);
+  ImGui::PushItemWidth(-145);
+  if (ImGui::CollapsingHeader("Pose", ImGuiTreeNodeFlags_DefaultOpen)) {
+    slider("rotation x", 0, -60, 60, "%.1f°");
+    slider("rotation y", 1, -60, 60, "%.1f°");
+    slider("rotation z", 2, -60, 60, "%.1f°");
+    slider("translation x", 3, 0, size.width, "%.1f px");
+    slider("translation y", 4, 0, size.height, "%.1f px");
+    slider("scale", 5, 0.05 * size.height, 2.0 * size.height, "%.1f px/unit");
+  }
+  if (ImGui::CollapsingHeader("Animation units", ImGuiTreeNodeFlags_DefaultOpen)) {
+    const ShapeBasis& basis = session_->basis();
+    for (int j = 0; j < basis.free_count(); ++j) {
+      const auto& unit = session_->model().animation_units[basis.unit_indices()[j]];
+      // The unit's name shows; the code keeps labels unique for scripts and ImGui ids.
+      const std::string label = unit.name + "##" + basis.unit_codes()[j];
+      slider(label.c_str(), kPoseParams + j, basis.range(j).lo, basis.range(j).hi, "%.2f");
+    }
+    if (tracked_button("Reset AUs") && session_->has_fit(f)) {
+      const FrameRecord before = session_->record(f);
+      b.tail(basis.free_count()).setZero();
+      set_fit(b);
+      push_step("reset AUs", before);
+    }
+    ImGui::SameLine();
+    if (tracked_button("Clear pins")) session_->pins.erase(f);
+  }
+  ImGui::PopItemWidth();
+  ImGui::EndDisabled();
+
+  if (ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen)) {
+    ImGui::Checkbox("Mesh (L)", &show_mesh_);
+    widgets().note("Mesh (L)");
+    ImGui::SameLine(160);
+    ImGui::Checkbox("Vertices", &show_vertices_);
+    ImGui::Checkbox("Onion skin", &show_onion_);
+    ImGui::SameLine(160);
+    if (tracked_button("Reset zoom")) zoom_factor_ = 1, pan_ = ImVec2(0, 0);
+  }
+  if (ImGui::CollapsingHeader("Adapter", ImGuiTreeNodeFlags_DefaultOpen)) {
+    ImGui::BeginDisabled(locked);
+    static const char* methods[] = {"exhaustive", "aam", "decoupled"};
+    int m = 0;
+    for (int i = 0; i < 3; ++i)
+      if (session_->settings().method == methods[i]) m = i;
+    ImGui::PushItemWidth(-145);
+    if (ImGui::Combo("method", &m, methods, 3)) session_->settings().method = methods[m];
+    int e = session_->settings().error == ErrorKind::pca ? 0 : 1;
+    static const char* errors[] = {"Eq. 4 (texture model)", "Eq. 7 (previous frame)"};
+    if (ImGui::Combo("error", &e, errors, 2)) session_->settings().error = e == 0 ? ErrorKind::pca : ErrorKind::previous;
+    static const char* ranges[] = {"N frames", "to next key / end"};
+    ImGui::Combo("range", &range_mode_, ranges, 2);
+    if (range_mode_ == 0) ImGui::InputInt("frames", &propagate_frames_, 10, 100);
+    propagate_frames_ = std::max(1, propagate_frames_);
+    ImGui::PopItemWidth();
+    ImGui::Checkbox("View follows the run", &follow_);
+    ImGui::EndDisabled();
+  }
+}
+
+}  // namespace candide::gui

@@ -1,0 +1,39 @@
+#pragma once
+// Where the panels go: fixed regions computed from the display size each frame, so the
+// layout is the same in every run (scripts and goldens rely on it) and needs no ini file.
+#include <imgui.h>
+
+namespace candide::gui {
+
+struct Region {
+  ImVec2 pos, size;
+};
+
+struct Layout {
+  Region toolbar, viewport, side, timeline, status;
+};
+
+inline constexpr float kSideWidth = 350;
+inline constexpr float kToolbarHeight = 38;
+inline constexpr float kTimelineHeight = 150;
+inline constexpr float kStatusHeight = 26;
+
+inline Layout layout_for(ImVec2 display) {
+  const float menu = ImGui::GetFrameHeight();
+  const float top = menu + kToolbarHeight;
+  const float bottom = display.y - kTimelineHeight - kStatusHeight;
+  Layout l;
+  l.toolbar = {{0, menu}, {display.x, kToolbarHeight}};
+  l.viewport = {{0, top}, {display.x - kSideWidth, bottom - top}};
+  l.side = {{display.x - kSideWidth, top}, {kSideWidth, bottom - top}};
+  l.timeline = {{0, bottom}, {display.x, kTimelineHeight}};
+  l.status = {{0, display.y - kStatusHeight}, {display.x, kStatusHeight}};
+  return l;
+}
+
+inline void place(const Region& r) {
+  ImGui::SetNextWindowPos(r.pos);
+  ImGui::SetNextWindowSize(r.size);
+}
+
+}  // namespace candide::gui

@@ -1,0 +1,95 @@
+// Headless mode: the real GUI on OSMesa (llvmpipe, one thread, so pictures repeat run after
+// run), with input from a ScriptPlayer. Time is simulated (a fixed 1/60 s per frame) so
+// ImGui's behaviour does not depend on how fast the machine is; the frame times logged are
+// the real wall-clock cost of each UI frame.
+#include <glad/gl.h>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <imgui.h>
+#include <imgui_impl_opengl3.h>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "gui/gui_runners.h"
+#include "gui/gui_style.h"
+#include "gui/studio_app.h"
+#include "io/atomic_file.h"
+#include "render/osmesa_context.h"
+#include "util/input_error.h"
+
+namespace candide::gui {
+
+namespace fs = std::filesystem;
+
+int run_headless(std::unique_ptr<Session> session, const std::string& script_path, const std::string& out_dir,
+                 cv::Size size) {
+  const std::string script_text = read_text_file(script_path, "script");
+  nlohmann::json script;
+  try {
+    script = nlohmann::json::parse(script_text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError("The script '" + script_path + "' is not valid JSON (byte " + std::to_string(e.byte) + ").");
+  }
+  ScriptPlayer player(script, script_path);
+  fs::create_directories(out_dir);
+
+  pin_deterministic_gl_driver();
+  OsmesaContext gl(size);
+  ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;  // the layout is code; nothing to remember between runs
+  io.DisplaySize = ImVec2(float(size.width), float(size.height));
+  io.DeltaTime = 1.0f / 60.0f;
+  map_glfw_keys();
+  apply_studio_style();
+  ImGui_ImplOpenGL3_Init("#version 330 core");
+
+  struct Row {
+    int index;
+    double ms;
+    bool job;
+    int frame;
+  };
+  std::vector<Row> rows;
+  {
+    StudioApp app(std::move(session), StudioOptions{true, out_dir});
+    bool more = true;
+    // Two frames after the last step, so its effect is drawn and any last request served.
+    for (int index = 0, tail = 2; more || tail-- > 0; ++index) {
+      const auto t0 = std::chrono::steady_clock::now();
+      more = player.feed(io, app);
+      ImGui_ImplOpenGL3_NewFrame();
+      ImGui::NewFrame();
+      app.frame();
+      ImGui::Render();
+      glBindFramebuffer(GL_FRAMEBUFFER, 0);
+      glViewport(0, 0, size.width, size.height);
+      glClearColor(0.1f, 0.1f, 0.1f, 1.0f);
+      glClear(GL_COLOR_BUFFER_BIT);
+      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+      glFinish();
+      const bool job = app.job_running();
+      rows.push_back({index, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count(),
+                      job, app.session().current});
+      for (const std::string& name : app.take_screenshot_requests()) {
+        const std::string path = (fs::path(out_dir) / (name + ".png")).string();
+        // ImGui draws the GL way up (row 0 at the bottom); the PNG wants the top row first.
+        cv::Mat shot;
+        cv::flip(gl.read_buffer(), shot, 0);
+        if (!cv::imwrite(path, shot)) throw InputError("Cannot write the screenshot '" + path + "'.");
+      }
+      if (index > 2000000) throw InputError("The script '" + script_path + "' did not finish.");
+    }
+    app.shutdown();
+  }
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui::DestroyContext();
+
+  std::ofstream log(fs::path(out_dir) / "frame_times.csv");
+  log << "ui_frame,ms,job_running,current_frame\n";
+  for (const Row& r : rows) log << r.index << "," << r.ms << "," << (r.job ? 1 : 0) << "," << r.frame << "\n";
+  return 0;
+}
+
+}  // namespace candide::gui

@@ -1,0 +1,90 @@
+// The help overlay (F1 or ?): every key, in one place, over the tool. And the offer to
+// restore an autosave found beside a project that was not saved when the last session ended.
+#include <filesystem>
+
+#include "gui/studio_app.h"
+#include "gui/widget_registry.h"
+#include "util/input_error.h"
+
+namespace candide::gui {
+
+namespace {
+struct KeyHelp {
+  const char* keys;
+  const char* what;
+};
+const KeyHelp kKeys[] = {
+    {"← / →,  D / F", "previous / next frame"},
+    {"Home / End", "first / last frame"},
+    {"K", "mark the frame as key (accepted), or unmark it"},
+    {"Ctrl+B", "propagate forward from this frame"},
+    {"Ctrl+Shift+B", "propagate backward from this frame"},
+    {"Esc", "cancel the running propagation; close this help"},
+    {"Ctrl+Z / Ctrl+Y", "undo / redo (one drag, one edit, one run)"},
+    {"Ctrl+S", "save the project"},
+    {"L", "mesh on / off"},
+    {"F1 or ?", "this help"},
+    {"drag a vertex", "move it; the fit follows by least squares; it stays pinned"},
+    {"drag the mesh", "move it;  Shift+drag scales,  Ctrl+drag rolls"},
+    {"wheel / right-drag", "zoom / pan the frame;  wheel on the timeline zooms it"},
+    {"Ctrl+click a slider", "type a value"},
+};
+}  // namespace
+
+void StudioApp::draw_help_overlay() {
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.5f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+  ImGui::SetNextWindowSize(ImVec2(700, 0));
+  ImGui::SetNextWindowFocus();
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                                 ImGuiWindowFlags_NoSavedSettings;
+  if (!ImGui::Begin("Keys and mouse", &show_help_, flags)) return ImGui::End();
+  ImGui::TextDisabled("Correct a fit on any frame, then let the adapters carry it forward.");
+  ImGui::Spacing();
+  if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
+    ImGui::TableSetupColumn("key", ImGuiTableColumnFlags_WidthFixed, 190);
+    ImGui::TableSetupColumn("what", ImGuiTableColumnFlags_WidthStretch);
+    for (const auto& k : kKeys) {
+      ImGui::TableNextRow();
+      ImGui::TableSetColumnIndex(0);
+      ImGui::TextColored(ImVec4(0.55f, 0.8f, 1.0f, 1.0f), "%s", k.keys);
+      ImGui::TableSetColumnIndex(1);
+      ImGui::TextUnformatted(k.what);
+    }
+    ImGui::EndTable();
+  }
+  ImGui::Spacing();
+  ImGui::TextDisabled("Colours: key green, adapted blue, propagated yellow, lost red, none grey.");
+  if (tracked_button("Close")) show_help_ = false;
+  ImGui::End();
+}
+
+void StudioApp::draw_autosave_offer() {
+  ImGui::OpenPopup("Recover unsaved work?");
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.5f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+  if (!ImGui::BeginPopupModal("Recover unsaved work?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  const std::string autosave_path = Session::autosave_path_for(session_->project_path);
+  ImGui::Text("An autosave newer than the project was found:");
+  ImGui::TextDisabled("%s", autosave_path.c_str());
+  ImGui::Text("The last session probably ended without saving.");
+  if (tracked_button("Restore autosave")) {
+    try {
+      session_->apply_project(load_project(autosave_path));
+      session_->dirty = true;  // restored work is not in the project file yet
+      set_status("Restored the autosave; Ctrl+S keeps it.");
+    } catch (const InputError& e) {
+      set_status(e.what());
+    }
+    offer_autosave_ = false;
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::SameLine();
+  if (tracked_button("Keep the project")) {
+    offer_autosave_ = false;
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::EndPopup();
+}
+
+}  // namespace candide::gui

@@ -1,0 +1,193 @@
+#include "gui/script_player.h"
+
+#include <GLFW/glfw3.h>
+#include <algorithm>
+#include <map>
+
+#include "gui/widget_registry.h"
+#include "util/input_error.h"
+
+namespace candide::gui {
+
+namespace {
+// Frames a drag takes from press to release: enough intermediate positions that the GUI's
+// drag handling sees a motion, not a jump.
+constexpr int kDragMoves = 8;
+// A wait for a background job gives up after this many frames (minutes of headless time).
+constexpr int kMaxWaitFrames = 60000;
+
+int key_code(const std::string& name) {
+  static const std::map<std::string, int> named = {
+      {"Left", GLFW_KEY_LEFT},     {"Right", GLFW_KEY_RIGHT},   {"Up", GLFW_KEY_UP},
+      {"Down", GLFW_KEY_DOWN},     {"Home", GLFW_KEY_HOME},     {"End", GLFW_KEY_END},
+      {"Escape", GLFW_KEY_ESCAPE}, {"Esc", GLFW_KEY_ESCAPE},    {"Enter", GLFW_KEY_ENTER},
+      {"Space", GLFW_KEY_SPACE},   {"Tab", GLFW_KEY_TAB},       {"Delete", GLFW_KEY_DELETE},
+      {"Backspace", GLFW_KEY_BACKSPACE}, {"PageUp", GLFW_KEY_PAGE_UP}, {"PageDown", GLFW_KEY_PAGE_DOWN},
+      {"/", GLFW_KEY_SLASH},       {"?", GLFW_KEY_SLASH}};
+  if (auto it = named.find(name); it != named.end()) return it->second;
+  if (name.size() >= 2 && name[0] == 'F' && std::all_of(name.begin() + 1, name.end(), ::isdigit)) {
+    const int n = std::stoi(name.substr(1));
+    if (n >= 1 && n <= 12) return GLFW_KEY_F1 + n - 1;
+  }
+  if (name.size() == 1 && std::isalnum(static_cast<unsigned char>(name[0])))
+    return std::toupper(static_cast<unsigned char>(name[0]));  // GLFW letter and digit codes are ASCII
+  return -1;
+}
+
+ImVec2 point(const nlohmann::json& j) {
+  return ImVec2(j.at(0).get<float>(), j.at(1).get<float>());
+}
+}  // namespace
+
+ScriptPlayer::ScriptPlayer(const nlohmann::json& script, const std::string& where) : where_(where) {
+  if (!script.is_object() || !script.contains("steps") || !script.at("steps").is_array())
+    throw InputError("The script '" + where + "' must be a JSON object with a \"steps\" array.");
+  static const char* known[] = {"key", "click", "drag", "drag_vertex", "move", "scroll", "frames",
+                                "wait_job", "screenshot", "save", "export"};
+  for (const auto& s : script.at("steps")) {
+    const bool ok = s.is_object() && s.size() == 1 &&
+                    std::any_of(std::begin(known), std::end(known), [&](const char* k) { return s.contains(k); });
+    if (!ok)
+      throw InputError("The script '" + where + "' has a step " + s.dump() + " that is not one known step.");
+    steps_.push_back(s);
+  }
+}
+
+void ScriptPlayer::fail(const std::string& why) const {
+  throw InputError("Script '" + where_ + "' step " + std::to_string(step_ + 1) + " " + steps_[step_].dump() + ": " +
+                   why + ".");
+}
+
+void ScriptPlayer::next_step() {
+  ++step_;
+  phase_ = 0;
+  waited_ = 0;
+}
+
+bool ScriptPlayer::feed_key(ImGuiIO& io, const std::string& spec) {
+  // "Ctrl+Shift+B": modifiers, then the key.
+  std::vector<std::string> parts;
+  size_t start = 0;
+  while (true) {
+    const size_t plus = spec.find('+', start + 1);  // a lone "+" key would start at 0
+    parts.push_back(spec.substr(start, plus == std::string::npos ? std::string::npos : plus - start));
+    if (plus == std::string::npos) break;
+    start = plus + 1;
+  }
+  const std::string key = parts.back();
+  const int code = key_code(key);
+  if (code < 0) fail("'" + key + "' is not a key name this player knows");
+  bool ctrl = false, shift = key == "?", alt = false;
+  for (size_t i = 0; i + 1 < parts.size(); ++i) {
+    if (parts[i] == "Ctrl") ctrl = true;
+    else if (parts[i] == "Shift") shift = true;
+    else if (parts[i] == "Alt") alt = true;
+    else fail("'" + parts[i] + "' is not a modifier (Ctrl, Shift, Alt)");
+  }
+  if (phase_ == 0) {
+    io.KeyCtrl = ctrl, io.KeyShift = shift, io.KeyAlt = alt;
+    io.KeysDown[code] = true;
+    if (key == "?") io.AddInputCharacter('?');
+    return false;
+  }
+  io.KeysDown[code] = false;
+  io.KeyCtrl = io.KeyShift = io.KeyAlt = false;
+  return true;
+}
+
+bool ScriptPlayer::feed_drag(ImGuiIO& io, ImVec2 from, ImVec2 to, const std::string& mod) {
+  io.KeyShift = mod == "Shift";
+  io.KeyCtrl = mod == "Ctrl";
+  if (phase_ == 0) {
+    mouse_ = from;
+  } else if (phase_ == 1) {
+    io.MouseDown[0] = true;
+  } else if (phase_ <= 1 + kDragMoves) {
+    const float t = float(phase_ - 1) / kDragMoves;
+    mouse_ = ImVec2(from.x + t * (to.x - from.x), from.y + t * (to.y - from.y));
+  } else {
+    io.MouseDown[0] = false;
+    io.KeyShift = io.KeyCtrl = false;
+    return true;
+  }
+  return false;
+}
+
+bool ScriptPlayer::feed(ImGuiIO& io, ScriptHost& host) {
+  while (step_ < steps_.size()) {
+    const nlohmann::json& s = steps_[step_];
+    bool done = false;
+    try {
+      if (s.contains("key")) {
+        done = feed_key(io, s.at("key").get<std::string>());
+      } else if (s.contains("click")) {
+        const auto& c = s.at("click");
+        if (phase_ == 0) {
+          if (c.is_string()) {
+            // The label may appear a frame or two later (after a popup opens): wait a little.
+            auto at = widgets().centre(c.get<std::string>());
+            if (!at) {
+              if (++waited_ > 30) fail("no widget labelled '" + c.get<std::string>() + "' is on screen");
+              break;
+            }
+            mouse_ = *at;
+          } else {
+            mouse_ = point(c);
+          }
+        } else if (phase_ == 1) {
+          io.MouseDown[0] = true;
+        } else {
+          io.MouseDown[0] = false;
+          done = true;
+        }
+      } else if (s.contains("drag")) {
+        const auto& d = s.at("drag");
+        done = feed_drag(io, point(d.at("from")), point(d.at("to")), d.value("mod", ""));
+      } else if (s.contains("drag_vertex")) {
+        const auto& d = s.at("drag_vertex");
+        if (phase_ == 0) {
+          auto from = host.vertex_on_screen(d.at("vertex").get<int>());
+          const ImVec2 target = point(d.at("to"));
+          auto to = host.image_to_screen(target.x, target.y);
+          if (!from || !to) fail("the current frame shows no mesh to drag");
+          from_ = *from, to_ = *to;
+        }
+        done = feed_drag(io, from_, to_, "");
+      } else if (s.contains("move")) {
+        mouse_ = point(s.at("move"));
+        done = true;
+      } else if (s.contains("scroll")) {
+        io.MouseWheel = s.at("scroll").get<float>();
+        done = true;
+      } else if (s.contains("frames")) {
+        done = phase_ >= s.at("frames").get<int>();
+      } else if (s.contains("wait_job")) {
+        // One frame first, so a job started by the previous step has been seen to start.
+        if (phase_ > kMaxWaitFrames) fail("the background job did not end");
+        done = phase_ > 0 && !host.job_running();
+      } else if (s.contains("screenshot")) {
+        host.request_screenshot(s.at("screenshot").get<std::string>());
+        next_step();
+        continue;  // costs no frame: taken after the frame this input goes into
+      } else if (s.contains("export")) {
+        host.export_frame_table(s.at("export").get<std::string>());
+        next_step();
+        continue;
+      } else if (s.contains("save")) {
+        host.save_project_as(s.at("save").get<std::string>());
+        next_step();
+        continue;
+      }
+    } catch (const nlohmann::json::exception&) {
+      fail("its arguments have the wrong form");
+    }
+    // A finished step still ends this frame, so a release is seen before the next press.
+    if (done) next_step();
+    else ++phase_;
+    break;
+  }
+  io.MousePos = mouse_;
+  return step_ < steps_.size();
+}
+
+}  // namespace candide::gui

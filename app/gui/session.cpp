@@ -1,0 +1,143 @@
+#include "gui/session.h"
+
+#include <filesystem>
+
+#include "model/wfm_reader.h"
+#include "util/input_error.h"
+
+namespace candide::gui {
+
+namespace fs = std::filesystem;
+
+std::unique_ptr<Session> Session::open(const std::string& media_or_project, const std::string& model_path,
+                                       size_t cache_bytes) {
+  std::unique_ptr<Session> s(new Session());
+  std::optional<Project> project;
+  std::string media = media_or_project;
+  s->model_path_ = model_path;
+  if (is_project_path(media_or_project)) {
+    project = load_project(media_or_project);
+    s->project_path = media_or_project;
+    media = project->media_path;
+    // Paths in a project may be relative to the project file, so it can move with its media.
+    const fs::path base = fs::path(media_or_project).parent_path();
+    if (fs::path(media).is_relative() && !fs::exists(media)) media = (base / media).string();
+    if (!project->model_path.empty() && fs::exists(project->model_path)) s->model_path_ = project->model_path;
+  }
+  s->model_ = std::make_unique<Model>(read_model_file(s->model_path_));
+  s->media_path_ = fs::absolute(media).lexically_normal().string();
+  s->cache_ = std::make_unique<FrameCache>(open_frame_source(s->media_path_), cache_bytes);
+  const int n = s->cache_->source().frame_count();
+  if (n <= 0) throw InputError("The length of '" + media + "' is unknown, so it cannot be annotated.");
+  s->frame_size_ = s->cache_->source().size();
+  s->frames_.resize(n);
+  for (int f = 0; f < n; ++f) s->frames_[f].frame = f;
+  s->basis_ = std::make_unique<ShapeBasis>(*s->model_, s->settings_.free_units);
+  if (project) s->apply_project(*project);
+  return s;
+}
+
+FrameRecord Session::make_record(int f, const Eigen::VectorXd& b, FrameStatus status, const std::string& source,
+                                 double error) const {
+  FrameRecord r;
+  r.frame = f;
+  r.b = b;
+  r.status = status;
+  r.source = source;
+  r.error = error;
+  r.landmarks = project(b);
+  return r;
+}
+
+FrameChange Session::replace(int f, FrameRecord r) {
+  FrameChange c{frames_[f], std::move(r)};
+  c.after.frame = f;
+  frames_[f] = c.after;
+  dirty = true;
+  return c;
+}
+
+Eigen::VectorXd Session::starting_fit(int f) const {
+  if (has_fit(f)) return frames_[f].b;
+  for (int d = 1; d < frame_count(); ++d) {
+    if (has_fit(f - d)) return frames_[f - d].b;
+    if (has_fit(f + d)) return frames_[f + d].b;
+  }
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(6 + basis_->free_count());
+  Pose p;
+  p.tx = frame_size_.width / 2.0;
+  p.ty = frame_size_.height / 2.0;
+  p.scale = frame_size_.height / 3.0;  // the mean face (about 1.2 units tall) fills ~40 % of the height
+  set_pose(b, p);
+  return b;
+}
+
+Eigen::Matrix2Xd Session::project(const Eigen::VectorXd& b) const { return project_parameters(b, *basis_); }
+
+Project Session::to_project() const {
+  Project p;
+  p.media_path = media_path_;
+  p.media_frame_count = frame_count();
+  p.media_hash = media_content_hash(media_path_);
+  p.model_path = fs::absolute(model_path_).lexically_normal().string();
+  p.model_sha256 = sha256_of_file(model_path_);
+  const Eigen::VectorXd& sigma = basis_->shape_parameters();
+  for (int j = 0; j < sigma.size(); ++j)
+    if (sigma[j] != 0) p.sigma[model_->shape_units[j].name] = sigma[j];
+  p.adapter.method = settings_.method;
+  p.adapter.error = to_string(settings_.error);
+  p.adapter.free_units = settings_.free_units;
+  for (const auto& r : frames_) {
+    if (r.b.size() == 0) continue;
+    ProjectFrame pf;
+    pf.frame = r.frame;
+    pf.status = r.status;
+    pf.source = r.source;
+    pf.error = r.error;
+    pf.fit = parameters_to_fit(r.b, *basis_);
+    pf.fit.su.clear();
+    p.frames.push_back(std::move(pf));
+  }
+  return p;
+}
+
+void Session::apply_project(const Project& p) {
+  if (!p.model_sha256.empty() && p.model_sha256 != sha256_of_file(model_path_))
+    throw InputError("The project was made with a different model file than '" + model_path_ + "'.");
+  if (p.media_frame_count != frame_count())
+    throw InputError("The project expects " + std::to_string(p.media_frame_count) + " frames, but '" + media_path_ +
+                     "' has " + std::to_string(frame_count()) + ".");
+  if (!p.media_hash.empty() && p.media_hash != media_content_hash(media_path_))
+    notice = "The media file changed since the project was saved; check the fits.";
+  settings_.method = p.adapter.method;
+  settings_.error = p.adapter.error == "pca" ? ErrorKind::pca : ErrorKind::previous;
+  if (!p.adapter.free_units.empty()) settings_.free_units = p.adapter.free_units;
+  basis_ = std::make_unique<ShapeBasis>(*model_, settings_.free_units);
+  Fit sigma_fit;
+  sigma_fit.su = p.sigma;
+  basis_->set_shape_parameters(shape_parameters_of(sigma_fit, *model_));
+  for (auto& r : frames_) {
+    const int f = r.frame;
+    r = FrameRecord();
+    r.frame = f;
+  }
+  for (const auto& pf : p.frames) {
+    if (pf.frame >= frame_count()) continue;
+    frames_[pf.frame] = make_record(pf.frame, fit_to_parameters(pf.fit, *basis_), pf.status, pf.source, pf.error);
+  }
+  history = UndoHistory();
+  dirty = false;
+}
+
+void Session::save(const std::string& path) {
+  save_project(path, to_project());
+  project_path = path;
+  dirty = false;
+}
+
+std::string Session::autosave_path_for(const std::string& project_path) {
+  fs::path p(project_path);
+  return (p.parent_path() / (p.stem().string() + ".autosave.json")).string();
+}
+
+}  // namespace candide::gui

@@ -1,0 +1,78 @@
+#pragma once
+// The document the GUI edits: the media (behind a frame cache), the model and its free
+// units, the per-frame fits, the undo history and where the project is saved. Only the UI
+// thread touches it; the propagation worker gets copies (see PropagationJob).
+#include <Eigen/Core>
+#include <map>
+#include <memory>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "gui/frame_cache.h"
+#include "gui/undo_history.h"
+#include "io/frame_table.h"
+#include "io/project_file.h"
+#include "model/model.h"
+#include "model/shape_basis.h"
+#include "track/tracking_models.h"
+
+namespace candide::gui {
+
+class Session {
+ public:
+  // Opens media, or a project (which names its media). Throws InputError (one sentence).
+  static std::unique_ptr<Session> open(const std::string& media_or_project, const std::string& model_path,
+                                       size_t cache_bytes);
+
+  // ---- what is open
+  const Model& model() const { return *model_; }
+  const ShapeBasis& basis() const { return *basis_; }
+  const TrackerSettings& settings() const { return settings_; }
+  TrackerSettings& settings() { return settings_; }
+  const std::string& media_path() const { return media_path_; }
+  const std::string& model_path() const { return model_path_; }
+  std::string project_path;  // where Ctrl+S writes
+  FrameCache& cache() { return *cache_; }
+  int frame_count() const { return static_cast<int>(frames_.size()); }
+  cv::Size frame_size() const { return frame_size_; }
+
+  // ---- fits
+  const std::vector<FrameRecord>& frames() const { return frames_; }
+  std::vector<FrameRecord>& mutable_frames() { return frames_; }
+  const FrameRecord& record(int f) const { return frames_[f]; }
+  bool has_fit(int f) const { return f >= 0 && f < frame_count() && frames_[f].b.size() > 0; }
+  // A record for b with its projected vertices.
+  FrameRecord make_record(int f, const Eigen::VectorXd& b, FrameStatus status, const std::string& source,
+                          double error = std::numeric_limits<double>::quiet_NaN()) const;
+  // Replaces frame f's record and returns the change (for an undo step).
+  FrameChange replace(int f, FrameRecord r);
+  // The fit an edit of frame f starts from: its own, else the nearest fitted frame's, else
+  // a frontal mean face in the middle of the image.
+  Eigen::VectorXd starting_fit(int f) const;
+  Eigen::Matrix2Xd project(const Eigen::VectorXd& b) const;
+
+  int current = 0;
+  UndoHistory history;
+  std::map<int, std::set<int>> pins;  // per frame, vertices the person placed
+  bool dirty = false;                 // changed since the last save
+  std::string notice;                 // a warning from opening (e.g. the media changed)
+
+  // ---- the project file
+  Project to_project() const;
+  void apply_project(const Project& p);  // frames, σ, settings; throws on a model mismatch
+  void save(const std::string& path);    // atomic; clears dirty
+  static std::string autosave_path_for(const std::string& project_path);
+
+ private:
+  Session() = default;
+  std::unique_ptr<Model> model_;
+  std::unique_ptr<ShapeBasis> basis_;
+  TrackerSettings settings_;
+  std::string media_path_, model_path_;
+  std::unique_ptr<FrameCache> cache_;
+  cv::Size frame_size_;
+  std::vector<FrameRecord> frames_;
+};
+
+}  // namespace candide::gui

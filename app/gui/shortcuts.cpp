@@ -1,0 +1,40 @@
+// The keys people expect from annotation tools (the help overlay lists them). Keys are
+// GLFW key codes, which Dear ImGui 1.86 indexes io.KeysDown[] with in both the window and
+// the headless script player. Ignored while a text field has the keyboard.
+#include <GLFW/glfw3.h>
+
+#include "gui/studio_app.h"
+
+namespace candide::gui {
+
+void StudioApp::handle_shortcuts() {
+  ImGuiIO& io = ImGui::GetIO();
+  if (io.WantTextInput) return;
+  const bool ctrl = io.KeyCtrl, shift = io.KeyShift;
+  auto pressed = [](int key, bool repeat = false) { return ImGui::IsKeyPressed(key, repeat); };
+  const int f = session_->current;
+
+  if (pressed(GLFW_KEY_ESCAPE)) {
+    if (job_) job_->cancel(), set_status("Cancelling the propagation…");
+    else show_help_ = false;
+  }
+  bool question = false;
+  for (ImWchar c : io.InputQueueCharacters) question |= c == '?';
+  if (pressed(GLFW_KEY_F1) || question) show_help_ = !show_help_;
+
+  if (ctrl) {
+    if (pressed(GLFW_KEY_S)) save();
+    if (pressed(GLFW_KEY_Z)) shift ? redo() : undo();
+    if (pressed(GLFW_KEY_Y)) redo();
+    if (pressed(GLFW_KEY_B)) start_propagation(!shift);
+    return;
+  }
+  if (pressed(GLFW_KEY_LEFT, true) || pressed(GLFW_KEY_D, true)) go_to(f - 1);
+  if (pressed(GLFW_KEY_RIGHT, true) || pressed(GLFW_KEY_F, true)) go_to(f + 1);
+  if (pressed(GLFW_KEY_HOME)) go_to(0);
+  if (pressed(GLFW_KEY_END)) go_to(session_->frame_count() - 1);
+  if (pressed(GLFW_KEY_K)) toggle_key();
+  if (pressed(GLFW_KEY_L)) show_mesh_ = !show_mesh_;
+}
+
+}  // namespace candide::gui

@@ -1,0 +1,174 @@
+// What the buttons and keys do: navigation, auto-fit, key frames, propagation runs, undo,
+// saving. Every change to the fits goes through an undo step here.
+#include <cmath>
+#include <filesystem>
+#include <thread>
+
+#include "adapt/face_detector.h"
+#include "gui/studio_app.h"
+#include "util/input_error.h"
+
+namespace candide::gui {
+
+namespace fs = std::filesystem;
+
+void StudioApp::go_to(int frame) {
+  session_->current = std::clamp(frame, 0, session_->frame_count() - 1);
+}
+
+void StudioApp::set_fit(const Eigen::VectorXd& b) {
+  const int f = session_->current;
+  session_->replace(f, session_->make_record(f, b, FrameStatus::key, "person"));
+}
+
+void StudioApp::push_step(const std::string& label, const FrameRecord& before) {
+  const int f = before.frame;
+  const FrameRecord& after = session_->record(f);
+  const bool same = before.status == after.status && before.b.size() == after.b.size() &&
+                    (before.b.size() == 0 || before.b == after.b);
+  if (same) return;
+  session_->history.push(UndoStep{label, {FrameChange{before, after}}});
+}
+
+void StudioApp::auto_fit() {
+  if (job_) return;
+  const int f = session_->current;
+  const cv::Mat& bgr = session_->cache().get(f);
+  if (bgr.empty()) return set_status("Frame " + std::to_string(f) + " cannot be decoded.");
+  const auto face = detect_face(bgr);
+  if (!face) return set_status("No face found on frame " + std::to_string(f) + "; place the mesh by dragging it.");
+  const Fit fit = initial_fit_from_detection(session_->model(), *face);
+  const FrameRecord before = session_->record(f);
+  session_->replace(f, session_->make_record(f, fit_to_parameters(fit, session_->basis()), FrameStatus::adapted,
+                                             "detect"));
+  push_step("auto-fit frame " + std::to_string(f), before);
+  set_status("Auto-fit placed the mesh on the face found at " + std::to_string(face->x) + "," +
+             std::to_string(face->y) + " (" + std::to_string(face->width) + " px wide).");
+}
+
+void StudioApp::toggle_key() {
+  if (job_) return;
+  const int f = session_->current;
+  if (!session_->has_fit(f)) return set_status("Frame " + std::to_string(f) + " has no fit to accept.");
+  const FrameRecord before = session_->record(f);
+  FrameRecord r = before;
+  if (r.status == FrameStatus::key) {
+    r.status = FrameStatus::adapted;
+  } else {
+    r.status = FrameStatus::key;
+  }
+  session_->replace(f, r);
+  push_step(r.status == FrameStatus::key ? "mark key" : "unmark key", before);
+}
+
+void StudioApp::start_propagation(bool forward) {
+  if (job_) return;
+  const int f = session_->current, n = session_->frame_count();
+  if (!session_->has_fit(f))
+    return set_status("Frame " + std::to_string(f) + " has no fit to propagate: auto-fit it or drag the mesh on.");
+  int to = forward ? n - 1 : 0;
+  if (range_mode_ == 0) to = forward ? std::min(n - 1, f + propagate_frames_) : std::max(0, f - propagate_frames_);
+  if (to == f) return set_status("There are no frames to propagate to in that direction.");
+  PropagationRequest req;
+  req.media_path = session_->media_path();
+  req.model = &session_->model();
+  req.settings = session_->settings();
+  req.sigma = session_->basis().shape_parameters();
+  req.frames = session_->frames();
+  req.from = f;
+  req.to = to;
+  job_step_ = UndoStep{"propagate " + std::to_string(f) + "→" + std::to_string(to), {}};
+  job_change_of_frame_.clear();
+  job_ = std::make_unique<PropagationJob>(std::move(req));
+  set_status("Propagating from frame " + std::to_string(f) + " toward " + std::to_string(to) + " (Esc cancels).");
+}
+
+void StudioApp::poll_job() {
+  if (!job_) return;
+  const bool finished = job_->finished();  // read before taking, so no result is left behind
+  for (FrameRecord& r : job_->take_results()) {
+    const int f = r.frame;
+    FrameChange c = session_->replace(f, std::move(r));
+    // One step per run: a frame changed twice keeps its first "before".
+    auto it = job_change_of_frame_.find(f);
+    if (it == job_change_of_frame_.end()) {
+      job_change_of_frame_[f] = job_step_.changes.size();
+      job_step_.changes.push_back(std::move(c));
+    } else {
+      job_step_.changes[it->second].after = std::move(c.after);
+    }
+    if (follow_) session_->current = f;
+  }
+  if (!finished) return;
+  const std::string outcome = job_->outcome();
+  const int adapted = static_cast<int>(job_step_.changes.size());
+  session_->history.push(std::move(job_step_));
+  job_step_ = UndoStep{};
+  job_.reset();
+  set_status("Propagation " + std::string(adapted ? "fitted " + std::to_string(adapted) + " frames" : "fitted nothing") +
+             ": " + outcome + ".");
+  if (adapted) autosave();
+}
+
+void StudioApp::undo() {
+  if (job_) return set_status("Wait for the propagation to end (or Esc) before undoing.");
+  if (const UndoStep* s = session_->history.undo(session_->mutable_frames())) {
+    session_->dirty = true;
+    set_status("Undid " + s->label + ".");
+  }
+}
+
+void StudioApp::redo() {
+  if (job_) return;
+  if (const UndoStep* s = session_->history.redo(session_->mutable_frames())) {
+    session_->dirty = true;
+    set_status("Redid " + s->label + ".");
+  }
+}
+
+void StudioApp::save() {
+  try {
+    session_->save(session_->project_path);
+    std::error_code ec;
+    fs::remove(Session::autosave_path_for(session_->project_path), ec);  // superseded
+    set_status("Saved " + session_->project_path + ".");
+  } catch (const InputError& e) {
+    set_status(e.what());
+  }
+}
+
+void StudioApp::autosave() {
+  last_autosave_ = std::chrono::steady_clock::now();
+  const std::string path = Session::autosave_path_for(session_->project_path);
+  try {
+    save_project(path, session_->to_project());
+  } catch (const InputError& e) {
+    set_status(std::string("Autosave failed: ") + e.what());
+    return;
+  }
+}
+
+void StudioApp::maybe_autosave() {
+  // Every minute while there is unsaved work; a crash then loses at most a minute.
+  if (!session_->dirty) return;
+  if (std::chrono::steady_clock::now() - last_autosave_ >= std::chrono::minutes(1)) autosave();
+}
+
+int StudioApp::worst_frame() const {
+  int best = -1;
+  double worst = -1;
+  for (const auto& r : session_->frames())
+    if (r.status != FrameStatus::key && std::isfinite(r.error) && r.error > worst) worst = r.error, best = r.frame;
+  return best;
+}
+
+void StudioApp::shutdown() {
+  if (job_) {
+    job_->cancel();
+    while (!job_->finished()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    poll_job();
+  }
+  if (session_->dirty) autosave();
+}
+
+}  // namespace candide::gui

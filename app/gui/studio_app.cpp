@@ -1,0 +1,113 @@
+#include "gui/studio_app.h"
+
+#include <glad/gl.h>
+#include <filesystem>
+
+#include "gui/gui_layout.h"
+#include "gui/widget_registry.h"
+
+namespace candide::gui {
+
+namespace fs = std::filesystem;
+
+StudioApp::StudioApp(std::unique_ptr<Session> session, StudioOptions options)
+    : session_(std::move(session)), options_(std::move(options)) {
+  renderer_ = std::make_unique<SceneRenderer>(session_->model());
+  if (session_->project_path.empty()) {
+    // Headless sessions keep everything in the output folder; a window saves beside the
+    // working directory, named after the media.
+    session_->project_path = options_.headless
+                                 ? (fs::path(options_.out_dir) / "project.json").string()
+                                 : (fs::current_path() / (fs::path(session_->media_path()).stem().string() +
+                                                          ".candide.json")).string();
+  } else {
+    // A newer autosave beside the project means the last session ended without saving.
+    const std::string a = Session::autosave_path_for(session_->project_path);
+    std::error_code ec;
+    offer_autosave_ = fs::exists(a, ec) && fs::last_write_time(a, ec) >= fs::last_write_time(session_->project_path, ec);
+  }
+  std::snprintf(path_field_, sizeof path_field_, "%s", session_->media_path().c_str());
+  last_autosave_ = std::chrono::steady_clock::now();
+  status_ = session_->notice.empty() ? "Opened " + fs::path(session_->media_path()).filename().string() + " (" +
+                                           std::to_string(session_->frame_count()) + " frames). F1 lists the keys."
+                                     : session_->notice;
+}
+
+StudioApp::~StudioApp() = default;
+
+void StudioApp::frame() {
+  widgets().begin_frame();
+  poll_job();
+  handle_shortcuts();
+  const Layout l = layout_for(ImGui::GetIO().DisplaySize);
+  draw_menu_bar();
+
+  const ImGuiWindowFlags fixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                                 ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus;
+  place(l.toolbar);
+  ImGui::Begin("##toolbar", nullptr, fixed | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar);
+  draw_toolbar();
+  ImGui::End();
+
+  place(l.viewport);
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
+  ImGui::Begin("##viewport", nullptr,
+               fixed | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
+  draw_viewport();
+  ImGui::End();
+  ImGui::PopStyleVar();
+
+  place(l.side);
+  ImGui::Begin("Fit", nullptr, fixed);
+  draw_fit_panel();
+  ImGui::End();
+
+  place(l.timeline);
+  ImGui::Begin("Timeline", nullptr, fixed | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
+  draw_timeline();
+  ImGui::End();
+
+  place(l.status);
+  ImGui::Begin("##status", nullptr, fixed | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar);
+  draw_status_bar();
+  ImGui::End();
+
+  if (show_help_) draw_help_overlay();
+  if (offer_autosave_) draw_autosave_offer();
+  maybe_autosave();
+}
+
+std::optional<ImVec2> StudioApp::vertex_on_screen(int vertex) const {
+  const int f = session_->current;
+  if (!view_valid_ || !session_->has_fit(f) || vertex < 0 || vertex >= session_->record(f).landmarks.cols())
+    return std::nullopt;
+  const auto& p = session_->record(f).landmarks;
+  return view_.to_screen(p(0, vertex), p(1, vertex));
+}
+
+std::optional<ImVec2> StudioApp::image_to_screen(double x, double y) const {
+  if (!view_valid_) return std::nullopt;
+  return view_.to_screen(x, y);
+}
+
+void StudioApp::save_project_as(const std::string& name) {
+  const fs::path p = fs::path(name).is_absolute() ? fs::path(name) : fs::path(options_.out_dir) / name;
+  session_->save(p.string());
+  set_status("Saved " + p.filename().string() + ".");
+}
+
+void StudioApp::export_frame_table(const std::string& name) {
+  const fs::path p = fs::path(name).is_absolute() ? fs::path(name) : fs::path(options_.out_dir) / name;
+  FrameTable table;
+  table.au_codes = session_->basis().unit_codes();
+  table.rows = session_->frames();
+  write_frame_table(p.string(), table);
+}
+
+std::vector<std::string> StudioApp::take_screenshot_requests() {
+  std::vector<std::string> out;
+  out.swap(screenshots_);
+  return out;
+}
+
+}  // namespace candide::gui

@@ -1,0 +1,139 @@
+// The menu bar, the toolbar (the actions a person reaches for every few seconds) and the
+// status bar (what just happened, and a running propagation's progress with Cancel).
+#include <filesystem>
+
+#include "gui/studio_app.h"
+#include "gui/widget_registry.h"
+#include "util/input_error.h"
+
+namespace candide::gui {
+
+namespace fs = std::filesystem;
+
+void StudioApp::draw_menu_bar() {
+  if (!ImGui::BeginMainMenuBar()) return;
+  if (ImGui::BeginMenu("File")) {
+    ImGui::TextDisabled("Open a project (.json), video or image folder:");
+    ImGui::SetNextItemWidth(420);
+    ImGui::InputText("##open_path", path_field_, sizeof path_field_);
+    ImGui::SameLine();
+    if (ImGui::Button("Open")) {
+      if (job_) {
+        set_status("Cancel the propagation before opening something else.");
+      } else {
+        try {
+          auto s = Session::open(path_field_, session_->model_path(), session_->cache().max_bytes());
+          if (session_->dirty) autosave();
+          session_ = std::move(s);
+          if (session_->project_path.empty())
+            session_->project_path =
+                (fs::current_path() / (fs::path(session_->media_path()).stem().string() + ".candide.json")).string();
+          set_status("Opened " + std::string(path_field_) + ".");
+        } catch (const std::exception& e) {
+          set_status(e.what());
+        }
+      }
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::Separator();
+    if (ImGui::MenuItem("Save project", "Ctrl+S")) save();
+    ImGui::TextDisabled("  %s", session_->project_path.c_str());
+    ImGui::Separator();
+    if (ImGui::MenuItem("Export per-frame CSV")) {
+      FrameTable table;
+      table.au_codes = session_->basis().unit_codes();
+      table.rows = session_->frames();
+      const std::string path = fs::path(session_->project_path).replace_extension(".csv").string();
+      try {
+        write_frame_table(path, table);
+        set_status("Wrote " + path + ".");
+      } catch (const InputError& e) {
+        set_status(e.what());
+      }
+    }
+    if (!options_.headless && ImGui::MenuItem("Quit")) quit_ = true;
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Edit")) {
+    if (ImGui::MenuItem("Undo", "Ctrl+Z", false, session_->history.can_undo())) undo();
+    if (ImGui::MenuItem("Redo", "Ctrl+Y", false, session_->history.can_redo())) redo();
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("View")) {
+    ImGui::MenuItem("Mesh", "L", &show_mesh_);
+    ImGui::MenuItem("Vertices", nullptr, &show_vertices_);
+    ImGui::MenuItem("Onion skin", nullptr, &show_onion_);
+    if (ImGui::MenuItem("Reset zoom")) zoom_factor_ = 1, pan_ = ImVec2(0, 0);
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Help")) {
+    ImGui::MenuItem("Keys", "F1", &show_help_);
+    ImGui::EndMenu();
+  }
+  const std::string title = fs::path(session_->project_path).filename().string() + (session_->dirty ? " •" : "");
+  ImGui::SameLine(ImGui::GetWindowWidth() - ImGui::CalcTextSize(title.c_str()).x - 16);
+  ImGui::TextDisabled("%s", title.c_str());
+  ImGui::EndMainMenuBar();
+}
+
+void StudioApp::draw_toolbar() {
+  const bool busy = job_ != nullptr;
+  ImGui::BeginDisabled(busy);
+  if (tracked_button("Auto-fit")) auto_fit();
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Detect the face on this frame and place the mean mesh on it");
+  ImGui::SameLine();
+  if (tracked_button("Key (K)")) toggle_key();
+  ImGui::SameLine(0, 18);
+  if (tracked_button("← Propagate")) start_propagation(false);
+  ImGui::SameLine();
+  if (tracked_button("Propagate →")) start_propagation(true);
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  ImGui::BeginDisabled(!busy);
+  if (tracked_button("Cancel (Esc)") && job_) job_->cancel();
+  ImGui::EndDisabled();
+  ImGui::SameLine(0, 18);
+  ImGui::BeginDisabled(busy || !session_->history.can_undo());
+  if (tracked_button("Undo")) undo();
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  ImGui::BeginDisabled(busy || !session_->history.can_redo());
+  if (tracked_button("Redo")) redo();
+  ImGui::EndDisabled();
+  ImGui::SameLine(0, 18);
+  if (tracked_button("Save")) save();
+  ImGui::SameLine(0, 18);
+  if (tracked_button("|<")) go_to(0);
+  ImGui::SameLine();
+  if (tracked_button("<")) go_to(session_->current - 1);
+  ImGui::SameLine();
+  if (tracked_button(">")) go_to(session_->current + 1);
+  ImGui::SameLine();
+  if (tracked_button(">|")) go_to(session_->frame_count() - 1);
+  ImGui::SameLine(0, 18);
+  int frame = session_->current;
+  ImGui::SetNextItemWidth(90);
+  if (ImGui::InputInt("##frame", &frame, 0, 0, ImGuiInputTextFlags_EnterReturnsTrue)) go_to(frame);
+  widgets().note("frame number");
+  ImGui::SameLine(ImGui::GetWindowWidth() - 60);
+  if (tracked_button("Help")) show_help_ = !show_help_;
+}
+
+void StudioApp::draw_status_bar() {
+  if (job_) {
+    const float fraction = job_->total() > 0 ? float(job_->done()) / float(job_->total()) : 0.0f;
+    char text[96];
+    std::snprintf(text, sizeof text, "propagating %d / %d  ·  %.1f frames/s", job_->done(), job_->total(),
+                  job_->frames_per_second());
+    ImGui::ProgressBar(fraction, ImVec2(360, 0), text);
+    ImGui::SameLine();
+  }
+  ImGui::TextUnformatted(status_.c_str());
+  char right[96];
+  std::snprintf(right, sizeof right, "cache %d frames, %.0f MB", session_->cache().cached_count(),
+                session_->cache().bytes() / 1048576.0);
+  ImGui::SameLine(ImGui::GetWindowWidth() - ImGui::CalcTextSize(right).x - 12);
+  ImGui::TextDisabled("%s", right);
+}
+
+}  // namespace candide::gui

@@ -1,0 +1,29 @@
+#pragma once
+// Where each labelled widget was drawn this frame, so a script can click "Auto-fit" by name
+// instead of by coordinates that break whenever the layout changes.
+#include <imgui.h>
+#include <map>
+#include <optional>
+#include <string>
+
+namespace candide::gui {
+
+class WidgetRegistry {
+ public:
+  // Records the last item's rectangle under `label` (the text before any "##").
+  void note(const char* label);
+  // Forgets the previous frame's widgets; widgets not drawn this frame cannot be clicked.
+  void begin_frame() { rects_.clear(); }
+  std::optional<ImVec2> centre(const std::string& label) const;
+
+ private:
+  std::map<std::string, std::pair<ImVec2, ImVec2>> rects_;
+};
+
+// The registry of the running GUI (one GUI per process).
+WidgetRegistry& widgets();
+
+// A labelled button that is also recorded for scripts.
+bool tracked_button(const char* label, const ImVec2& size = ImVec2(0, 0));
+
+}  // namespace candide::gui

@@ -1,0 +1,279 @@
+#include "io/project_file.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "io/atomic_file.h"
+#include "io/fit_json.h"
+#include "util/input_error.h"
+
+namespace candide {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+// ---- SHA-256 (FIPS 180-4). Small and local: the project needs only file identities, and
+// no crypto library is among the project's dependencies.
+namespace {
+class Sha256 {
+ public:
+  void update(const unsigned char* p, size_t n) {
+    for (size_t i = 0; i < n; ++i) {
+      block_[fill_++] = p[i];
+      if (fill_ == 64) compress(), fill_ = 0;
+    }
+    bits_ += 8ull * n;
+  }
+  std::string hex() {
+    const uint64_t bits = bits_;
+    unsigned char pad = 0x80;
+    update(&pad, 1);
+    pad = 0;
+    while (fill_ != 56) update(&pad, 1);
+    unsigned char len[8];
+    for (int i = 0; i < 8; ++i) len[i] = static_cast<unsigned char>(bits >> (56 - 8 * i));
+    update(len, 8);
+    static const char* digits = "0123456789abcdef";
+    std::string out;
+    for (uint32_t w : h_)
+      for (int s = 28; s >= 0; s -= 4) out += digits[(w >> s) & 15];
+    return out;
+  }
+
+ private:
+  static uint32_t rotr(uint32_t x, int n) { return (x >> n) | (x << (32 - n)); }
+  void compress() {
+    static const uint32_t k[64] = {
+        0x428a2f98, 0x71374491, 0xb5c0fbcf, 0xe9b5dba5, 0x3956c25b, 0x59f111f1, 0x923f82a4, 0xab1c5ed5,
+        0xd807aa98, 0x12835b01, 0x243185be, 0x550c7dc3, 0x72be5d74, 0x80deb1fe, 0x9bdc06a7, 0xc19bf174,
+        0xe49b69c1, 0xefbe4786, 0x0fc19dc6, 0x240ca1cc, 0x2de92c6f, 0x4a7484aa, 0x5cb0a9dc, 0x76f988da,
+        0x983e5152, 0xa831c66d, 0xb00327c8, 0xbf597fc7, 0xc6e00bf3, 0xd5a79147, 0x06ca6351, 0x14292967,
+        0x27b70a85, 0x2e1b2138, 0x4d2c6dfc, 0x53380d13, 0x650a7354, 0x766a0abb, 0x81c2c92e, 0x92722c85,
+        0xa2bfe8a1, 0xa81a664b, 0xc24b8b70, 0xc76c51a3, 0xd192e819, 0xd6990624, 0xf40e3585, 0x106aa070,
+        0x19a4c116, 0x1e376c08, 0x2748774c, 0x34b0bcb5, 0x391c0cb3, 0x4ed8aa4a, 0x5b9cca4f, 0x682e6ff3,
+        0x748f82ee, 0x78a5636f, 0x84c87814, 0x8cc70208, 0x90befffa, 0xa4506ceb, 0xbef9a3f7, 0xc67178f2};
+    uint32_t w[64];
+    for (int i = 0; i < 16; ++i)
+      w[i] = uint32_t(block_[4 * i]) << 24 | uint32_t(block_[4 * i + 1]) << 16 | uint32_t(block_[4 * i + 2]) << 8 |
+             uint32_t(block_[4 * i + 3]);
+    for (int i = 16; i < 64; ++i) {
+      const uint32_t s0 = rotr(w[i - 15], 7) ^ rotr(w[i - 15], 18) ^ (w[i - 15] >> 3);
+      const uint32_t s1 = rotr(w[i - 2], 17) ^ rotr(w[i - 2], 19) ^ (w[i - 2] >> 10);
+      w[i] = w[i - 16] + s0 + w[i - 7] + s1;
+    }
+    std::array<uint32_t, 8> v = h_;
+    for (int i = 0; i < 64; ++i) {
+      const uint32_t S1 = rotr(v[4], 6) ^ rotr(v[4], 11) ^ rotr(v[4], 25);
+      const uint32_t ch = (v[4] & v[5]) ^ (~v[4] & v[6]);
+      const uint32_t t1 = v[7] + S1 + ch + k[i] + w[i];
+      const uint32_t S0 = rotr(v[0], 2) ^ rotr(v[0], 13) ^ rotr(v[0], 22);
+      const uint32_t maj = (v[0] & v[1]) ^ (v[0] & v[2]) ^ (v[1] & v[2]);
+      const uint32_t t2 = S0 + maj;
+      v = {t1 + t2, v[0], v[1], v[2], v[3] + t1, v[4], v[5], v[6]};
+    }
+    for (int i = 0; i < 8; ++i) h_[i] += v[i];
+  }
+  std::array<uint32_t, 8> h_{0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a,
+                             0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19};
+  unsigned char block_[64] = {};
+  size_t fill_ = 0;
+  uint64_t bits_ = 0;
+};
+
+// Hashes at most `limit` bytes of a file (all when limit is 0).
+std::string hash_file(const std::string& path, size_t limit) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("Cannot read '" + path + "' to hash it.");
+  Sha256 h;
+  std::vector<char> buf(1 << 16);
+  size_t total = 0;
+  while (in && (limit == 0 || total < limit)) {
+    const size_t want = limit == 0 ? buf.size() : std::min(buf.size(), limit - total);
+    in.read(buf.data(), static_cast<std::streamsize>(want));
+    const auto got = static_cast<size_t>(in.gcount());
+    if (got == 0) break;
+    h.update(reinterpret_cast<const unsigned char*>(buf.data()), got);
+    total += got;
+  }
+  return h.hex();
+}
+}  // namespace
+
+std::string sha256_hex(const std::string& bytes) {
+  Sha256 h;
+  h.update(reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size());
+  return h.hex();
+}
+
+std::string sha256_of_file(const std::string& path) { return hash_file(path, 0); }
+
+std::string media_content_hash(const std::string& path) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) {
+    std::vector<std::string> lines;
+    for (const auto& e : fs::directory_iterator(path, ec))
+      if (e.is_regular_file(ec)) lines.push_back(e.path().filename().string() + ":" + std::to_string(e.file_size(ec)));
+    std::sort(lines.begin(), lines.end());
+    std::string all;
+    for (const auto& l : lines) all += l + "\n";
+    return "sha256-names:" + sha256_hex(all);
+  }
+  const auto size = fs::file_size(path, ec);
+  if (ec) throw InputError("Cannot read '" + path + "' to hash it.");
+  return "sha256-1mib:" + hash_file(path, 1 << 20) + ":" + std::to_string(size);
+}
+
+bool is_project_path(const std::string& path) {
+  const std::string ext = fs::path(path).extension().string();
+  return ext == ".json" || ext == ".JSON";
+}
+
+// ---- writing
+
+std::string project_to_json_text(const Project& p) {
+  json j;
+  j["format_version"] = Project::kFormatVersion;
+  j["media"] = {{"path", p.media_path}, {"frame_count", p.media_frame_count}, {"hash", p.media_hash}};
+  j["model"] = {{"path", p.model_path}, {"sha256", p.model_sha256}};
+  j["sigma"] = json::object();
+  for (const auto& [k, v] : p.sigma) j["sigma"][k] = v;
+  j["adapter"] = {{"method", p.adapter.method}, {"error", p.adapter.error}, {"free_units", p.adapter.free_units}};
+  j["trained_models_dir"] = p.trained_models_dir;
+  j["frames"] = json::array();
+  for (const auto& f : p.frames) {
+    json fit = fit_to_json(f.fit);
+    fit.erase("su");  // σ is project-wide
+    j["frames"].push_back({{"frame", f.frame},
+                           {"status", to_string(f.status)},
+                           {"source", f.source},
+                           {"error", std::isfinite(f.error) ? json(f.error) : json(nullptr)},
+                           {"fit", fit}});
+  }
+  return j.dump(1) + "\n";
+}
+
+void save_project(const std::string& path, const Project& project) {
+  write_file_atomically(path, project_to_json_text(project), /*keep_backup=*/true);
+}
+
+// ---- reading, every field checked
+
+namespace {
+struct Reader {
+  std::string where;
+  [[noreturn]] void fail(const std::string& what) const {
+    throw InputError("The project '" + where + "' " + what + ".");
+  }
+  const json& field(const json& o, const char* name, const std::string& in) const {
+    if (!o.is_object() || !o.contains(name)) fail("has no '" + in + name + "'");
+    return o.at(name);
+  }
+  std::string text(const json& o, const char* name, const std::string& in) const {
+    const json& v = field(o, name, in);
+    if (!v.is_string()) fail("has a '" + in + name + "' that is not a string");
+    return v.get<std::string>();
+  }
+  double number(const json& v, const std::string& name) const {
+    if (!v.is_number()) fail("has a '" + name + "' that is not a number");
+    const double d = v.get<double>();
+    if (!std::isfinite(d)) fail("has a '" + name + "' that is not finite");
+    return d;
+  }
+  int integer(const json& o, const char* name, const std::string& in) const {
+    const json& v = field(o, name, in);
+    if (!v.is_number_integer()) fail("has a '" + in + name + "' that is not an integer");
+    return v.get<int>();
+  }
+};
+}  // namespace
+
+Project project_from_json_text(const std::string& text, const std::string& where) {
+  const Reader r{where};
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    r.fail("is not valid JSON (byte " + std::to_string(e.byte) + ")");
+  }
+  if (!j.is_object()) r.fail("is not a JSON object");
+  Project p;
+  const int version = r.integer(j, "format_version", "");
+  if (version != Project::kFormatVersion)
+    r.fail("has format version " + std::to_string(version) + ", but this build reads version " +
+           std::to_string(Project::kFormatVersion));
+
+  const json& media = r.field(j, "media", "");
+  p.media_path = r.text(media, "path", "media.");
+  p.media_frame_count = r.integer(media, "frame_count", "media.");
+  if (p.media_frame_count < 0) r.fail("has a negative media.frame_count");
+  p.media_hash = r.text(media, "hash", "media.");
+
+  const json& model = r.field(j, "model", "");
+  p.model_path = r.text(model, "path", "model.");
+  p.model_sha256 = r.text(model, "sha256", "model.");
+  const bool hex64 = p.model_sha256.size() == 64 &&
+                     std::all_of(p.model_sha256.begin(), p.model_sha256.end(),
+                                 [](char c) { return std::isxdigit(static_cast<unsigned char>(c)) != 0; });
+  if (!p.model_sha256.empty() && !hex64) r.fail("has a model.sha256 that is not 64 hex digits");
+
+  if (j.contains("sigma")) {
+    const json& s = j.at("sigma");
+    if (!s.is_object()) r.fail("has a 'sigma' that is not an object of unit: value");
+    for (auto it = s.begin(); it != s.end(); ++it) p.sigma[it.key()] = r.number(it.value(), "sigma." + it.key());
+  }
+
+  const json& adapter = r.field(j, "adapter", "");
+  p.adapter.method = r.text(adapter, "method", "adapter.");
+  if (p.adapter.method != "aam" && p.adapter.method != "exhaustive" && p.adapter.method != "decoupled")
+    r.fail("names an unknown adapter '" + p.adapter.method + "' (aam, exhaustive or decoupled)");
+  p.adapter.error = r.text(adapter, "error", "adapter.");
+  if (p.adapter.error != "pca" && p.adapter.error != "previous")
+    r.fail("names an unknown error '" + p.adapter.error + "' (pca or previous)");
+  if (adapter.contains("free_units")) {
+    const json& u = adapter.at("free_units");
+    if (!u.is_array()) r.fail("has an adapter.free_units that is not an array of unit names");
+    for (const auto& name : u) {
+      if (!name.is_string()) r.fail("has an adapter.free_units entry that is not a string");
+      p.adapter.free_units.push_back(name.get<std::string>());
+    }
+  }
+  if (j.contains("trained_models_dir")) p.trained_models_dir = r.text(j, "trained_models_dir", "");
+
+  const json& frames = r.field(j, "frames", "");
+  if (!frames.is_array()) r.fail("has a 'frames' that is not an array");
+  std::set<int> seen;
+  for (const auto& f : frames) {
+    ProjectFrame pf;
+    pf.frame = r.integer(f, "frame", "frames[].");
+    const std::string at = "frame " + std::to_string(pf.frame);
+    if (pf.frame < 0 || (p.media_frame_count > 0 && pf.frame >= p.media_frame_count))
+      r.fail("has " + at + ", outside the media's " + std::to_string(p.media_frame_count) + " frames");
+    if (!seen.insert(pf.frame).second) r.fail("lists " + at + " twice");
+    const std::string status = r.text(f, "status", at + ".");
+    try {
+      pf.status = frame_status_from_string(status);
+    } catch (const InputError&) {
+      r.fail("gives " + at + " an unknown status '" + status + "'");
+    }
+    pf.source = r.text(f, "source", at + ".");
+    const json& e = r.field(f, "error", at + ".");
+    if (!e.is_null()) pf.error = r.number(e, at + ".error");
+    // fit_from_json's own sentence, naming the project and the frame.
+    pf.fit = fit_from_json(r.field(f, "fit", at + "."), where + " " + at);
+    p.frames.push_back(std::move(pf));
+  }
+  std::sort(p.frames.begin(), p.frames.end(), [](const auto& a, const auto& b) { return a.frame < b.frame; });
+  return p;
+}
+
+Project load_project(const std::string& path) {
+  return project_from_json_text(read_text_file(path, "project"), path);
+}
+
+}  // namespace candide
