@@ -38,7 +38,7 @@ endif()
 
 # Scripted GUI sessions, run headless on OSMesa; each checks the saved project or compares a
 # screenshot with its golden (tests/gui/run_gui_script.cmake).
-foreach(s autofit drag_vertex propagate50 undo_redo cancel)
+foreach(s autofit drag_vertex propagate50 undo_redo cancel adapt_frame)
   add_test(NAME gui.${s} COMMAND ${CMAKE_COMMAND} -DCANDIDE=$<TARGET_FILE:candide>
     -DSCRIPT=${CANDIDE_ASSETS_DIR}/gui/${s}.json -DOUT=${CMAKE_CURRENT_BINARY_DIR}/gui/${s}
     -DMEDIA=${CANDIDE_ASSETS_DIR}/media/franck.mp4 -DCHECK=${s}
@@ -49,5 +49,6 @@ add_test(NAME gui.help_overlay COMMAND ${CMAKE_COMMAND} -DCANDIDE=$<TARGET_FILE:
   -DMEDIA=${CANDIDE_ASSETS_DIR}/media/franck.mp4 -DCHECK=golden
   -DGOLDEN=${CANDIDE_ASSETS_DIR}/golden/gui_help_overlay.png
   -P ${CMAKE_CURRENT_SOURCE_DIR}/gui/run_gui_script.cmake)
-set_tests_properties(gui.autofit gui.drag_vertex gui.propagate50 gui.undo_redo gui.cancel gui.help_overlay
+set_tests_properties(gui.autofit gui.drag_vertex gui.propagate50 gui.undo_redo gui.cancel gui.adapt_frame
+  gui.help_overlay
   PROPERTIES ENVIRONMENT "LP_NUM_THREADS=1;GALLIUM_DRIVER=llvmpipe")

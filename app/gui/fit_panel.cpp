@@ -32,6 +32,7 @@ void StudioApp::draw_fit_panel() {
   }
   if (std::isfinite(r.error)) ImGui::TextDisabled("texture error (Eq. 4) %.2f", r.error);
   else ImGui::TextDisabled("texture error: not scored");
+  if (ImGui::CollapsingHeader("Texture", ImGuiTreeNodeFlags_DefaultOpen)) draw_texture_panel();
 
   Eigen::VectorXd b = session_->starting_fit(f);
   const cv::Size size = session_->frame_size();

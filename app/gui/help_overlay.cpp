@@ -17,6 +17,7 @@ const KeyHelp kKeys[] = {
     {"← / →,  D / F", "previous / next frame"},
     {"Home / End", "first / last frame"},
     {"K", "mark the frame as key (accepted), or unmark it"},
+    {"A", "adapt this frame with the selected adapter"},
     {"Ctrl+B", "propagate forward from this frame"},
     {"Ctrl+Shift+B", "propagate backward from this frame"},
     {"Esc", "cancel the running propagation; close this help"},

@@ -1,11 +1,13 @@
 // What the buttons and keys do: navigation, auto-fit, key frames, propagation runs, undo,
 // saving. Every change to the fits goes through an undo step here.
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <thread>
 
 #include "adapt/face_detector.h"
 #include "gui/studio_app.h"
+#include "io/pts_file.h"
 #include "util/input_error.h"
 
 namespace candide::gui {
@@ -69,18 +71,76 @@ void StudioApp::start_propagation(bool forward) {
   int to = forward ? n - 1 : 0;
   if (range_mode_ == 0) to = forward ? std::min(n - 1, f + propagate_frames_) : std::max(0, f - propagate_frames_);
   if (to == f) return set_status("There are no frames to propagate to in that direction.");
-  PropagationRequest req;
-  req.media_path = session_->media_path();
-  req.model = &session_->model();
-  req.settings = session_->settings();
-  req.sigma = session_->basis().shape_parameters();
-  req.frames = session_->frames();
+  PropagationRequest req = job_request(JobKind::propagate);
   req.from = f;
   req.to = to;
   job_step_ = UndoStep{"propagate " + std::to_string(f) + "→" + std::to_string(to), {}};
   job_change_of_frame_.clear();
   job_ = std::make_unique<PropagationJob>(std::move(req));
   set_status("Propagating from frame " + std::to_string(f) + " toward " + std::to_string(to) + " (Esc cancels).");
+}
+
+PropagationRequest StudioApp::job_request(JobKind kind) const {
+  PropagationRequest req;
+  req.kind = kind;
+  req.media_path = session_->media_path();
+  req.model = &session_->model();
+  req.settings = session_->settings();
+  req.sigma = session_->basis().shape_parameters();
+  req.frames = session_->frames();
+  req.trained = trained_;
+  return req;
+}
+
+void StudioApp::adapt_frame() {
+  if (job_) return;
+  const int f = session_->current, n = session_->frame_count();
+  // From the frame's own fit, else from the nearest fitted neighbour's.
+  int from = -1;
+  for (int d = 0; d < n && from < 0; ++d)
+    for (int g : {f - d, f + d})
+      if (from < 0 && session_->has_fit(g)) from = g;
+  if (from < 0) return set_status("No frame has a fit to adapt from: auto-fit this frame or drag the mesh on.");
+  PropagationRequest req = job_request(JobKind::adapt);
+  req.from = from;
+  req.to = f;
+  job_step_ = UndoStep{"adapt frame " + std::to_string(f), {}};
+  job_change_of_frame_.clear();
+  job_ = std::make_unique<PropagationJob>(std::move(req));
+  set_status("Adapting frame " + std::to_string(f) + " with " + session_->settings().method + " from frame " +
+             std::to_string(from) + "'s fit…");
+}
+
+void StudioApp::train_from_keys() {
+  if (job_) return;
+  int keys = 0;
+  for (const auto& r : session_->frames()) keys += r.status == FrameStatus::key && r.b.size() > 0;
+  if (keys == 0) return set_status("No accepted frames to train from: mark good fits as key (K) first.");
+  PropagationRequest req = job_request(JobKind::train);
+  req.from = req.to = session_->current;
+  job_step_ = UndoStep{};
+  job_change_of_frame_.clear();
+  job_ = std::make_unique<PropagationJob>(std::move(req));
+  set_status("Training the texture model and AAM on " + std::to_string(keys) + " key frames…");
+}
+
+void StudioApp::export_pts() {
+  const fs::path dir = pts_dir_;
+  if (dir.empty()) return set_status("Type the folder to export the .pts files into.");
+  int written = 0;
+  try {
+    fs::create_directories(dir);
+    for (const auto& r : session_->frames())
+      if (r.b.size() > 0 && r.landmarks.cols() > 0) {
+        char name[32];
+        std::snprintf(name, sizeof name, "frame_%06d.pts", r.frame);
+        write_pts((dir / name).string(), r.landmarks);
+        ++written;
+      }
+  } catch (const std::exception& e) {
+    return set_status(std::string("Export .pts failed: ") + e.what());
+  }
+  set_status("Wrote " + std::to_string(written) + " .pts files into " + dir.string() + ".");
 }
 
 void StudioApp::poll_job() {
@@ -101,10 +161,35 @@ void StudioApp::poll_job() {
   }
   if (!finished) return;
   const std::string outcome = job_->outcome();
+  const JobKind kind = job_->kind();
   const int adapted = static_cast<int>(job_step_.changes.size());
+  if (kind == JobKind::train) {
+    if (auto t = job_->take_trained()) {
+      trained_ = std::move(t);
+      set_status("Texture model " + outcome + "; adapts and propagations use it now.");
+    } else {
+      set_status("Training " + outcome + ".");
+    }
+    job_.reset();
+    return;
+  }
+  const int to = job_->to();
   session_->history.push(std::move(job_step_));
   job_step_ = UndoStep{};
   job_.reset();
+  if (kind == JobKind::adapt) {
+    if (adapted) {
+      const FrameRecord& r = session_->record(to);
+      char text[200];
+      std::snprintf(text, sizeof text, "Adapted frame %d with %s: error (Eq. 4) %.2f, %s.", to, r.source.c_str(), r.error,
+                    outcome.c_str());
+      set_status(text);
+      autosave();
+    } else {
+      set_status("Adapting frame " + std::to_string(to) + " " + outcome + ".");
+    }
+    return;
+  }
   set_status("Propagation " + std::string(adapted ? "fitted " + std::to_string(adapted) + " frames" : "fitted nothing") +
              ": " + outcome + ".");
   if (adapted) autosave();

@@ -13,6 +13,7 @@
 #include "gui/script_player.h"
 #include "gui/session.h"
 #include "gui/view_transform.h"
+#include "render/gl_texture.h"
 #include "render/scene_renderer.h"
 
 namespace candide::gui {
@@ -53,6 +54,7 @@ class StudioApp : public ScriptHost {
   void draw_toolbar();
   void draw_viewport();
   void draw_fit_panel();
+  void draw_texture_panel();
   void draw_timeline();
   void draw_status_bar();
   void draw_help_overlay();
@@ -66,6 +68,10 @@ class StudioApp : public ScriptHost {
   void auto_fit();
   void toggle_key();
   void start_propagation(bool forward);
+  void adapt_frame();        // "Adapt this frame": the selected adapter on the current frame
+  void train_from_keys();    // "Train from accepted frames"
+  void export_pts();         // one .pts per fitted frame into pts_dir_
+  PropagationRequest job_request(JobKind kind) const;
   void poll_job();
   void undo();
   void redo();
@@ -108,9 +114,22 @@ class StudioApp : public ScriptHost {
   int propagate_frames_ = 50;
   int range_mode_ = 0;  // 0: N frames, 1: to the next key frame (or the end)
   bool follow_ = true;
+  // Trained from accepted frames (null until then); jobs get their own copy.
+  std::shared_ptr<const TrackingModels> trained_;
+
+  // the Texture panel: x(b), x̂ and the residual of the current fit, redrawn when it changes
+  std::unique_ptr<NormalizedImage> panel_image_;
+  GlTexture panel_texture_[3];
+  int panel_frame_ = -1;
+  Eigen::VectorXd panel_b_;
+  const TrackingModels* panel_models_ = nullptr;
+  TextureModel panel_texture_model_;
+  double panel_error_ = 0;
+  bool panel_ok_ = false;
 
   // files
   char path_field_[1024] = {};
+  char pts_dir_[1024] = {};
   std::chrono::steady_clock::time_point last_autosave_;
   bool offer_autosave_ = false;
 

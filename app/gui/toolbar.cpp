@@ -25,6 +25,11 @@ void StudioApp::draw_menu_bar() {
           auto s = Session::open(path_field_, session_->model_path(), session_->cache().max_bytes());
           if (session_->dirty) autosave();
           session_ = std::move(s);
+          // Models trained on the other media do not carry over.
+          trained_.reset();
+          panel_image_.reset();
+          panel_frame_ = -1;
+          pts_dir_[0] = 0;
           if (session_->project_path.empty())
             session_->project_path =
                 (fs::current_path() / (fs::path(session_->media_path()).stem().string() + ".candide.json")).string();
@@ -51,6 +56,18 @@ void StudioApp::draw_menu_bar() {
         set_status(e.what());
       }
     }
+    ImGui::Separator();
+    ImGui::TextDisabled("Folder for one .pts per fitted frame:");
+    if (pts_dir_[0] == 0)
+      std::snprintf(pts_dir_, sizeof pts_dir_, "%s",
+                    (fs::path(session_->project_path).parent_path() / (fs::path(session_->project_path).stem().string() +
+                                                                       "_pts")).string().c_str());
+    ImGui::SetNextItemWidth(420);
+    ImGui::InputText("##pts_dir", pts_dir_, sizeof pts_dir_);
+    const bool export_clicked = ImGui::MenuItem("Export .pts…");
+    widgets().note("Export .pts…");
+    if (export_clicked) export_pts();
+    ImGui::Separator();
     if (!options_.headless && ImGui::MenuItem("Quit")) quit_ = true;
     ImGui::EndMenu();
   }
@@ -82,7 +99,14 @@ void StudioApp::draw_toolbar() {
   if (tracked_button("Auto-fit")) auto_fit();
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Detect the face on this frame and place the mean mesh on it");
   ImGui::SameLine();
+  if (tracked_button("Adapt (A)")) adapt_frame();
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("Adapt this frame: run the selected adapter from this frame's fit (or the nearest fitted one's)");
+  ImGui::SameLine();
   if (tracked_button("Key (K)")) toggle_key();
+  ImGui::SameLine();
+  if (tracked_button("Train")) train_from_keys();
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Train the texture model and the AAM from the accepted (key) frames");
   ImGui::SameLine(0, 18);
   if (tracked_button("← Propagate")) start_propagation(false);
   ImGui::SameLine();
@@ -123,14 +147,23 @@ void StudioApp::draw_status_bar() {
   if (job_) {
     const float fraction = job_->total() > 0 ? float(job_->done()) / float(job_->total()) : 0.0f;
     char text[96];
-    std::snprintf(text, sizeof text, "propagating %d / %d  ·  %.1f frames/s", job_->done(), job_->total(),
-                  job_->frames_per_second());
+    if (job_->kind() == JobKind::propagate)
+      std::snprintf(text, sizeof text, "propagating %d / %d  ·  %.1f frames/s", job_->done(), job_->total(),
+                    job_->frames_per_second());
+    else if (job_->kind() == JobKind::adapt)
+      std::snprintf(text, sizeof text, "adapting frame %d", job_->to());
+    else
+      std::snprintf(text, sizeof text, "training: %d / %d key frames decoded", job_->done(), job_->total());
     ImGui::ProgressBar(fraction, ImVec2(360, 0), text);
     ImGui::SameLine();
   }
   ImGui::TextUnformatted(status_.c_str());
-  char right[96];
-  std::snprintf(right, sizeof right, "cache %d frames, %.0f MB", session_->cache().cached_count(),
+  char right[160];
+  char model[80] = "texture model: template";
+  if (trained_)
+    std::snprintf(model, sizeof model, "texture model: %d modes, %.1f%% variance", trained_->texture.mode_count(),
+                  100.0 * trained_->texture.variance_kept());
+  std::snprintf(right, sizeof right, "%s  ·  cache %d frames, %.0f MB", model, session_->cache().cached_count(),
                 session_->cache().bytes() / 1048576.0);
   ImGui::SameLine(ImGui::GetWindowWidth() - ImGui::CalcTextSize(right).x - 12);
   ImGui::TextDisabled("%s", right);

@@ -122,6 +122,19 @@ elseif(CHECK STREQUAL "cancel")
     expect("fitted frames should be 0…${last} without gaps, found frame ${f_${i}_frame} at ${i}" f_${i}_frame EQUAL ${i})
   endforeach()
 
+elseif(CHECK STREQUAL "adapt_frame")
+  # Auto-fit and accept frame 0, train from it, step to frame 1 and "Adapt this frame": frame
+  # 1 is adapted by the selected adapter (exhaustive by default) and scored with Eq. 4.
+  read_project("${OUT}/project.json" p)
+  project_frames("${p}" f)
+  expect("auto-fit, accept and adapt should leave frames 0 and 1 fitted, got ${f_count} frames" f_count EQUAL 2)
+  expect("frame 0 should stay the accepted key frame, is ${f_0_status}" f_0_frame EQUAL 0 AND f_0_status STREQUAL "key")
+  expect("frame 1 should be adapted by exhaustive, is ${f_1_status} by ${f_1_source}"
+         f_1_frame EQUAL 1 AND f_1_status STREQUAL "adapted" AND f_1_source STREQUAL "exhaustive")
+  string(JSON e ERROR_VARIABLE no_error GET "${p}" frames 1 error)
+  expect("the adapted frame should carry its Eq. 4 error" NOT no_error AND NOT e STREQUAL "null")
+  expect("no screenshot" EXISTS "${OUT}/adapt_frame.png")
+
 elseif(CHECK STREQUAL "golden")
   get_filename_component(name "${GOLDEN}" NAME_WE)
   string(REGEX REPLACE "^gui_" "" shot "${name}")

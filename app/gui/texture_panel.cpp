@@ -1,0 +1,91 @@
+// The side panel's "Texture" section: the current fit's geometrically normalised texture
+// x(b), its reconstruction x̂ by the texture model trained from accepted frames and the
+// residual x − x̂ (Eq. 4 is its squared norm), scaled up with square pixels. Recomputed only
+// when the frame, its fit or the model changes.
+#include <cmath>
+#include <cstdint>
+#include <opencv2/imgproc.hpp>
+
+#include "gui/studio_app.h"
+#include "track/propagation.h"
+
+namespace candide::gui {
+
+namespace {
+constexpr float kSpacing = 8.0f;
+// Normalised textures have zero mean and unit variance: ±3.2σ spans black to white; the
+// residual is shown twice as strong. Outside the face mask is the panel's dark grey.
+cv::Mat to_grey8(const cv::Mat& values, const cv::Mat& mask, double gain) {
+  cv::Mat out(values.size(), CV_8UC1);
+  for (int y = 0; y < values.rows; ++y)
+    for (int x = 0; x < values.cols; ++x) {
+      const double v = 128.0 + gain * 40.0 * values.at<float>(y, x);
+      out.at<uint8_t>(y, x) =
+          mask.at<float>(y, x) > 0.5f ? static_cast<uint8_t>(std::lround(std::clamp(v, 0.0, 255.0))) : uint8_t(30);
+    }
+  // Three channels: a one-channel texture would show in ImGui as red.
+  cv::Mat bgr;
+  cv::cvtColor(out, bgr, cv::COLOR_GRAY2BGR);
+  return bgr;
+}
+}  // namespace
+
+void StudioApp::draw_texture_panel() {
+  const int f = session_->current;
+  if (!session_->has_fit(f)) return ImGui::TextDisabled("No fit on this frame.");
+  const FrameRecord& rec = session_->record(f);
+  const TrackingModels* models = trained_.get();
+  const bool changed = f != panel_frame_ || models != panel_models_ || panel_b_.size() != rec.b.size() ||
+                       panel_b_ != rec.b;
+  if (changed) {
+    panel_frame_ = f;
+    panel_b_ = rec.b;
+    panel_models_ = models;
+    panel_ok_ = false;
+    if (!panel_image_) panel_image_ = std::make_unique<NormalizedImage>(session_->model(), session_->settings().texture);
+    // The UI's own copy of the texture model: reconstruct() keeps scratch, and workers copy
+    // trained_ while this thread draws.
+    if (models) panel_texture_model_ = models->texture;
+    const NormalizedImage& image = models ? models->image : *panel_image_;
+    const cv::Mat& bgr = session_->cache().get(f);
+    Eigen::VectorXf x;
+    if (!bgr.empty() && image.warp(to_gray(bgr), rec.landmarks, x)) {
+      const cv::Mat mask = image.to_image(Eigen::VectorXf::Ones(x.size()));
+      panel_texture_[0].upload(to_grey8(image.to_image(x), mask, 1.0));
+      if (models) {
+        Eigen::VectorXf xhat;
+        panel_texture_model_.reconstruct(x, xhat);
+        const Eigen::VectorXf r = x - xhat;
+        panel_error_ = r.squaredNorm();
+        panel_texture_[1].upload(to_grey8(image.to_image(xhat), mask, 1.0));
+        panel_texture_[2].upload(to_grey8(image.to_image(r), mask, 2.0));
+      }
+      for (auto& t : panel_texture_) t.set_smooth(false);
+      panel_ok_ = true;
+    }
+  }
+  if (!panel_ok_) return ImGui::TextDisabled("The fit samples no texture (off the image, or flat).");
+
+  const cv::Size size = panel_texture_[0].size();
+  const float avail = ImGui::GetContentRegionAvail().x;
+  const float scale = std::max(1.0f, std::floor((avail - 2 * kSpacing) / (3.0f * float(size.width))));
+  const ImVec2 shown(float(size.width) * scale, float(size.height) * scale);
+  const char* labels[] = {"x(b)", "recon.", "residual \xc3\x97" "2"};
+  const int panels = models ? 3 : 1;
+  for (int i = 0; i < panels; ++i) {
+    if (i > 0) ImGui::SameLine(0, kSpacing);
+    ImGui::BeginGroup();
+    ImGui::TextDisabled("%s", labels[i]);
+    ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(panel_texture_[i].id())), shown);
+    ImGui::EndGroup();
+  }
+  if (models) {
+    ImGui::TextDisabled("Eq. 4 here %.2f  ·  %d modes, %.1f%% variance", panel_error_,
+                        panel_texture_model_.mode_count(), 100.0 * panel_texture_model_.variance_kept());
+  } else {
+    ImGui::SameLine(0, kSpacing);
+    ImGui::TextWrapped("The reconstruction and the residual need a texture model: mark good fits as key (K), then Train.");
+  }
+}
+
+}  // namespace candide::gui
