@@ -76,6 +76,13 @@ void TrackerOptions::add_to(CLI::App* cmd) {
       ->check(CLI::IsMember({"pca", "previous"}))
       ->capture_default_str();
   cmd->add_option("--model-dir", model_dir, "Texture model and AAM trained by `candide train` (default: a template of the first frame)");
+  cmd->add_option("--features", decoupled.features, "decoupled: Shi–Tomasi corners tracked per frame")
+      ->check(CLI::Range(4, 2000))->capture_default_str();
+  cmd->add_option("--ransac-iterations", decoupled.ransac_iterations, "decoupled: RANSAC samples per frame")
+      ->check(CLI::Range(1, 100000))->capture_default_str();
+  cmd->add_option("--ransac-threshold", decoupled.threshold_px, "decoupled: RANSAC inlier distance in pixels")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_flag("--no-texture-term", no_texture_term, "decoupled: pose from RANSAC alone, without the Eq. 4 check (drifts)");
   cmd->add_option("--au", units, "Free animation units, comma-separated codes or names (default: the paper's six)");
 }
 
@@ -83,6 +90,8 @@ TrackerSettings TrackerOptions::settings() const {
   TrackerSettings s;
   s.method = method;
   s.error = error == "pca" ? ErrorKind::pca : ErrorKind::previous;
+  s.decoupled = decoupled;
+  s.decoupled.texture_term = !no_texture_term;
   if (!units.empty()) {
     s.free_units.clear();
     std::stringstream in(units);

@@ -30,6 +30,8 @@ struct InitialFitOptions {
 // Options shared by fit and track: the model, the method and its error, the model folder.
 struct TrackerOptions {
   std::string model, model_dir, method = "exhaustive", error = "previous", units;
+  DecoupledSettings decoupled;  // --features, --ransac-iterations, --ransac-threshold, --no-texture-term
+  bool no_texture_term = false;
   void add_to(CLI::App* cmd);
   TrackerSettings settings() const;
 };

@@ -2,6 +2,7 @@
 // AU (Ctrl+click types a value), the view toggles and the adapter settings. A slider edit is
 // one undo step: its "before" is taken when the slider activates, the step pushed when
 // ImGui reports IsItemDeactivatedAfterEdit.
+#include <algorithm>
 #include <cmath>
 
 #include "geometry/projection.h"
@@ -99,6 +100,16 @@ void StudioApp::draw_fit_panel() {
     static const char* errors[] = {"Eq. 4 (texture model)", "Eq. 7 (previous frame)"};
     if (ImGui::Combo("error", &e, errors, 2)) session_->settings().error = e == 0 ? ErrorKind::pca : ErrorKind::previous;
     static const char* ranges[] = {"N frames", "to next key / end"};
+    if (session_->settings().method == "decoupled") {
+      DecoupledSettings& d = session_->settings().decoupled;
+      ImGui::InputInt("features", &d.features, 10, 50);
+      ImGui::InputInt("RANSAC iterations", &d.ransac_iterations, 50, 200);
+      ImGui::InputDouble("RANSAC threshold px", &d.threshold_px, 0.5, 1.0, "%.1f");
+      ImGui::Checkbox("texture term (Eq. 4)", &d.texture_term);
+      d.features = std::clamp(d.features, 4, 2000);
+      d.ransac_iterations = std::clamp(d.ransac_iterations, 1, 100000);
+      d.threshold_px = std::max(0.1, d.threshold_px);
+    }
     ImGui::Combo("range", &range_mode_, ranges, 2);
     if (range_mode_ == 0) ImGui::InputInt("frames", &propagate_frames_, 10, 100);
     propagate_frames_ = std::max(1, propagate_frames_);

@@ -1,12 +1,11 @@
-// The decoupled adapter behind TrackingModels::make_adapter (kept apart so the factory's
-// header does not pull in the feature tracker).
+// The decoupled adapter behind TrackingModels::make_adapter.
 #include "adapt/decoupled_adapter.h"
 #include "track/tracking_models.h"
 
 namespace candide {
 
-std::unique_ptr<Adapter> make_decoupled_adapter(TextureError& error, const TrackerSettings&) {
-  return std::make_unique<DecoupledAdapter>(error, DecoupledSettings{});
+std::unique_ptr<Adapter> make_decoupled_adapter(TextureError& error, const TrackerSettings& settings) {
+  return std::make_unique<DecoupledAdapter>(error, settings.decoupled);
 }
 
 }  // namespace candide

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "adapt/decoupled_adapter.h"
 #include "adapt/directed_search.h"
 #include "adapt/exhaustive_search.h"
 
@@ -16,6 +17,7 @@ struct TrackerSettings {
   ErrorKind error = ErrorKind::previous;
   ExhaustiveSettings exhaustive;
   DirectedSettings directed;
+  DecoupledSettings decoupled;
   std::vector<std::string> free_units = default_animation_units();
   TextureSettings texture;
   double variance_fraction = 0.95;  // texture modes kept when training

@@ -89,3 +89,18 @@ TEST(TrackCli, FitOneStillWithOverlay) {
   EXPECT_NE(json.find("Jaw drop"), std::string::npos);
   EXPECT_GT(test::read_text(dir + "/o.png").size(), 1000u);
 }
+
+TEST(TrackCli, DecoupledWithItsSettings) {
+  const std::string dir = test::temp_dir("track_decoupled");
+  auto r = test::run_candide("track '" + media("franck.mp4") + "' --detect --method decoupled --features 60 " +
+                             "--ransac-iterations 100 --ransac-threshold 1.5 --frames 0:30 -o " + dir + "/d.csv");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  FrameTable t = read_frame_table(dir + "/d.csv");
+  ASSERT_EQ(t.rows.size(), 30u);
+  EXPECT_EQ(t.rows[10].source, "decoupled");
+  EXPECT_EQ(t.rows[29].status, FrameStatus::propagated);
+  // A setting out of range is refused before any work.
+  r = test::run_candide("track '" + media("franck.mp4") + "' --detect --method decoupled --features 1 -o " + dir + "/x.csv");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("--features"), std::string::npos) << r.err;
+}
