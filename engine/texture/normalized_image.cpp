@@ -74,11 +74,11 @@ NormalizedImage::NormalizedImage(const Model& model, TextureSettings settings) :
     const Eigen::Vector2d A = frontal_.col(run.a), B = frontal_.col(run.b), C = frontal_.col(run.c);
     Eigen::Matrix3d T;  // columns: the vertices in homogeneous pixel coordinates
     T << A.x(), B.x(), C.x(), A.y(), B.y(), C.y(), 1, 1, 1;
-    const Eigen::Matrix3d W = T.inverse();  // weights = W · (x, y, 1)
+    const Eigen::Matrix3d to_weights = T.inverse();  // weights = to_weights · (x, y, 1)
     for (int i = 0; i < 3; ++i) {
-      run.wx[i] = float(W(i, 0));
-      run.wy[i] = float(W(i, 1));
-      run.w1[i] = float(W(i, 2));
+      run.wx[i] = float(to_weights(i, 0));
+      run.wy[i] = float(to_weights(i, 1));
+      run.w1[i] = float(to_weights(i, 2));
     }
     runs_.push_back(run);
     k = run.end;
