@@ -218,16 +218,7 @@ TEST(FrameTable, BrokenFilesGiveOneSentenceWithFileAndLine) {
     SCOPED_TRACE(b.name);
     const std::string path = dir + "/" + b.name + ".csv";
     test::write_text(path, b.text);
-    try {
-      read_frame_table(path);
-      ADD_FAILURE() << "no error for " << b.name;
-    } catch (const InputError& e) {
-      const std::string msg = e.what();
-      EXPECT_NE(msg.find(path), std::string::npos) << msg;
-      EXPECT_NE(msg.find(b.expected), std::string::npos) << msg;
-      EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
-      EXPECT_EQ(msg.back(), '.') << msg;
-    }
+    test::expect_input_error([&] { read_frame_table(path); }, path, b.expected);
   }
 }
 

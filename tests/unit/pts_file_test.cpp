@@ -83,15 +83,7 @@ TEST(PtsFile, BrokenFilesGiveOneSentence) {
     SCOPED_TRACE(b.name);
     const std::string path = dir + "/" + b.name + ".pts";
     test::write_text(path, b.text);
-    try {
-      read_pts(path);
-      ADD_FAILURE() << "no error for " << b.name;
-    } catch (const InputError& e) {
-      const std::string msg = e.what();
-      EXPECT_NE(msg.find(path), std::string::npos) << msg;
-      EXPECT_NE(msg.find(b.expected), std::string::npos) << msg;
-      EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
-    }
+    test::expect_input_error([&] { read_pts(path); }, path, b.expected);
   }
   EXPECT_THROW(read_pts(dir + "/missing.pts"), InputError);
   EXPECT_THROW(read_pts(dir), InputError);  // a folder

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "model/wfm_reader.h"
+#include "util/input_error.h"
 
 namespace candide::test {
 
@@ -40,6 +41,19 @@ std::string read_text(const std::string& path) {
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+void expect_input_error(const std::function<void()>& read, const std::string& path, const std::string& expected) {
+  try {
+    read();
+    ADD_FAILURE() << "no error for " << path;
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find(path), std::string::npos) << msg;
+    EXPECT_NE(msg.find(expected), std::string::npos) << msg;
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+    EXPECT_EQ(msg.back(), '.') << msg;
+  }
 }
 
 CommandResult run_candide(const std::string& args) {

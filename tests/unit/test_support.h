@@ -2,6 +2,7 @@
 // Shared helpers for the tests: where the real model and media are, running the binary.
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <string>
 
 #include "model/model.h"
@@ -24,6 +25,10 @@ struct CommandResult {
 CommandResult run_candide(const std::string& args);
 
 void write_text(const std::string& path, const std::string& text);
+
+// Expects `read` to throw an InputError that is one sentence (one line, ending in a full
+// stop), names `path` and contains `expected`: what every reader must answer bad input with.
+void expect_input_error(const std::function<void()>& read, const std::string& path, const std::string& expected);
 std::string read_text(const std::string& path);
 
 }  // namespace candide::test
