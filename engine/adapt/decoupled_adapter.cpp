@@ -1,10 +1,10 @@
 #include "adapt/decoupled_adapter.h"
 
-#include <chrono>
 
 #include "adapt/mesh_backprojection.h"
 #include "geometry/fit.h"
 #include "geometry/projection.h"
+#include "util/stopwatch.h"
 
 namespace candide {
 
@@ -69,12 +69,12 @@ double DecoupledAdapter::refine_pose_on_texture(Eigen::VectorXd& b, double e, co
 }
 
 AdaptResult DecoupledAdapter::adapt(const AdaptInput& input, const CancelToken* cancel) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const Stopwatch clock;
   const ShapeBasis& basis = error_.basis();
   AdaptResult result;
   result.b = input.start;
   auto finish = [&](AdaptResult& r) -> AdaptResult& {
-    r.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    r.ms = clock.ms();
     return r;
   };
   if (!usable(input.gray) || input.start.size() != kPoseParams + basis.free_count()) {

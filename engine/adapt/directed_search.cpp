@@ -1,7 +1,6 @@
 #include "adapt/directed_search.h"
 
 #include <Eigen/Dense>
-#include <chrono>
 #include <cmath>
 #include <cstring>
 
@@ -9,6 +8,7 @@
 #include "geometry/projection.h"
 #include "io/atomic_file.h"
 #include "util/input_error.h"
+#include "util/stopwatch.h"
 
 namespace candide {
 
@@ -96,7 +96,7 @@ DirectedSearch::DirectedSearch(TextureError& error, const GradientMatrix& gradie
 }
 
 AdaptResult DirectedSearch::adapt(const AdaptInput& input, const CancelToken* cancel) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const Stopwatch clock;
   // The AAM works on the residual of Eq. 4: r = x − x̂.
   prepare_error(error_, input, ErrorKind::pca);
   const long count0 = error_.evaluations();
@@ -130,7 +130,7 @@ AdaptResult DirectedSearch::adapt(const AdaptInput& input, const CancelToken* ca
   result.b = b;
   result.error = e;
   result.evaluations = error_.evaluations() - count0;
-  result.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  result.ms = clock.ms();
   return result;
 }
 

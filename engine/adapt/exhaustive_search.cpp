@@ -1,11 +1,11 @@
 #include "adapt/exhaustive_search.h"
 
 #include <algorithm>
-#include <chrono>
 #include <limits>
 
 #include "geometry/projection.h"
 #include "util/input_error.h"
+#include "util/stopwatch.h"
 
 namespace candide {
 
@@ -43,7 +43,7 @@ double ExhaustiveSearch::range_of(int i, const Eigen::VectorXd& b) const {
 }
 
 AdaptResult ExhaustiveSearch::adapt(const AdaptInput& input, const CancelToken* cancel) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const Stopwatch clock;
   prepare_error(error_, input, settings_.error);
   const long count0 = error_.evaluations();
   const ShapeBasis& basis = error_.basis();
@@ -107,7 +107,7 @@ AdaptResult ExhaustiveSearch::adapt(const AdaptInput& input, const CancelToken* 
   result.b = b;
   result.error = e;
   result.evaluations = error_.evaluations() - count0;
-  result.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  result.ms = clock.ms();
   return result;
 }
 

@@ -34,6 +34,13 @@ struct Scene {
     for (int j = 0; j < basis.free_count(); ++j) b[kPoseParams + j] += (j % 2 ? -0.1 : 0.1);
     return b;
   }
+  // The frame to fit, started from offset_start().
+  AdaptInput offset_input() const {
+    AdaptInput in;
+    in.gray = &frame;
+    in.start = offset_start();
+    return in;
+  }
   double vertex_error(const Eigen::VectorXd& b) const {
     return (project_parameters(b, basis) - project_parameters(truth, basis)).colwise().norm().mean();
   }
@@ -64,9 +71,7 @@ TEST(ExhaustiveSearch, RecoversTheKnownFitWithEq4) {
   ExhaustiveSettings settings;
   settings.error = ErrorKind::pca;
   ExhaustiveSearch search(error, settings);
-  AdaptInput in;
-  in.gray = &s.frame;
-  in.start = s.offset_start();
+  AdaptInput in = s.offset_input();
   const double start_error = s.vertex_error(in.start);
   AdaptResult r = search.adapt(in);
   std::cout << "exhaustive: vertex error " << start_error << " px -> " << s.vertex_error(r.b) << " px, "
@@ -81,9 +86,7 @@ TEST(ExhaustiveSearch, EvaluationCountIsDimTimesNTimesTPlusNRefi) {
   ExhaustiveSettings settings;
   settings.error = ErrorKind::pca;
   ExhaustiveSearch search(error, settings);
-  AdaptInput in;
-  in.gray = &s.frame;
-  in.start = s.offset_start();
+  AdaptInput in = s.offset_input();
   AdaptResult r = search.adapt(in);
   const int dim = kPoseParams + s.basis.free_count();
   ASSERT_GT(search.last_steps(), 1);
@@ -114,9 +117,7 @@ TEST(ExhaustiveSearch, StopsWhenCancelled) {
   ExhaustiveSearch search(error);
   CancelToken cancel;
   cancel.request();
-  AdaptInput in;
-  in.gray = &s.frame;
-  in.start = s.offset_start();
+  AdaptInput in = s.offset_input();
   AdaptResult r = search.adapt(in, &cancel);
   EXPECT_EQ(r.status, AdaptStatus::cancelled);
   EXPECT_LE(r.evaluations, 1);
@@ -127,9 +128,7 @@ TEST(DirectedSearch, RecoversTheKnownFit) {
   TextureError error(s.basis, s.image, s.texture);
   GradientMatrix G = GradientMatrix::train(error, {s.frame}, {s.truth});
   DirectedSearch aam(error, G);
-  AdaptInput in;
-  in.gray = &s.frame;
-  in.start = s.offset_start();
+  AdaptInput in = s.offset_input();
   const double start_error = s.vertex_error(in.start);
   AdaptResult r = aam.adapt(in);
   std::cout << "aam: vertex error " << start_error << " px -> " << s.vertex_error(r.b) << " px, " << r.evaluations

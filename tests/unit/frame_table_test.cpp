@@ -16,13 +16,6 @@ using namespace candide;
 
 namespace {
 
-// What a value becomes after printing with 9 significant digits and reading back.
-double printed(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return std::strtod(buf, nullptr);
-}
-
 FrameTable sample_table() {
   const ShapeBasis basis(test::real_model(), default_animation_units());
   FrameTable t;
@@ -100,17 +93,17 @@ TEST(FrameTable, RoundTripIsExactToPrintedPrecision) {
     EXPECT_EQ(b.status, a.status);
     EXPECT_EQ(b.source, a.source);
     EXPECT_EQ(b.evaluations, a.evaluations);
-    EXPECT_EQ(b.ms, printed(a.ms));
+    EXPECT_EQ(b.ms, test::printed(a.ms));
     if (std::isnan(a.error))
       EXPECT_TRUE(std::isnan(b.error));
     else
-      EXPECT_EQ(b.error, printed(a.error));
+      EXPECT_EQ(b.error, test::printed(a.error));
     ASSERT_EQ(b.b.size(), a.b.size());
-    for (int j = 0; j < a.b.size(); ++j) EXPECT_EQ(b.b[j], printed(a.b[j])) << j;
+    for (int j = 0; j < a.b.size(); ++j) EXPECT_EQ(b.b[j], test::printed(a.b[j])) << j;
     ASSERT_EQ(b.landmarks.cols(), a.landmarks.cols());
     for (int i = 0; i < a.landmarks.cols(); ++i) {
-      EXPECT_EQ(b.landmarks(0, i), printed(a.landmarks(0, i)));
-      EXPECT_EQ(b.landmarks(1, i), printed(a.landmarks(1, i)));
+      EXPECT_EQ(b.landmarks(0, i), test::printed(a.landmarks(0, i)));
+      EXPECT_EQ(b.landmarks(1, i), test::printed(a.landmarks(1, i)));
     }
   }
   // Nine digits: sub-micropixel on any image, so the landmarks are kept to < 1e-6 px.

@@ -13,12 +13,6 @@ using namespace candide;
 
 namespace {
 
-double printed(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return std::strtod(buf, nullptr);
-}
-
 Eigen::Matrix2Xd sample_points(int n) {
   Eigen::Matrix2Xd p(2, n);
   for (int i = 0; i < n; ++i) p.col(i) << 100.0 + i * 1.2345678901234, 50.0 + std::sin(i) * 33.3333333333;
@@ -34,7 +28,7 @@ TEST(PtsFile, RoundTripIsExactToPrintedPrecision) {
   const Eigen::Matrix2Xd back = read_pts(path);
   ASSERT_EQ(back.cols(), 113);
   for (int i = 0; i < 113; ++i)
-    for (int k = 0; k < 2; ++k) EXPECT_EQ(back(k, i), printed(p(k, i) + 1.0) - 1.0) << i;
+    for (int k = 0; k < 2; ++k) EXPECT_EQ(back(k, i), test::printed(p(k, i) + 1.0) - 1.0) << i;
   EXPECT_LT((back - p).cwiseAbs().maxCoeff(), 1e-6);
 }
 

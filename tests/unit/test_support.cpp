@@ -43,6 +43,12 @@ std::string read_text(const std::string& path) {
   return s.str();
 }
 
+double printed(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return std::strtod(buf, nullptr);
+}
+
 void expect_input_error(const std::function<void()>& read, const std::string& path, const std::string& expected) {
   try {
     read();

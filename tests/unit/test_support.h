@@ -26,6 +26,9 @@ CommandResult run_candide(const std::string& args);
 
 void write_text(const std::string& path, const std::string& text);
 
+// What a value becomes after the readers' 9-significant-digit printing and reading back.
+double printed(double v);
+
 // Expects `read` to throw an InputError that is one sentence (one line, ending in a full
 // stop), names `path` and contains `expected`: what every reader must answer bad input with.
 void expect_input_error(const std::function<void()>& read, const std::string& path, const std::string& expected);
