@@ -1,11 +1,12 @@
-// The side panel: the current frame's record, a slider for every pose parameter and free
-// AU (Ctrl+click types a value), the view toggles and the adapter settings. A slider edit is
+// The side panel: the current frame's record, a slider for every pose parameter, free AU
+// and shape unit (Ctrl+click types a value), the view toggles and the adapter settings. A slider edit is
 // one undo step: its "before" is taken when the slider activates, the step pushed when
 // ImGui reports IsItemDeactivatedAfterEdit.
 #include <algorithm>
 #include <cmath>
 
 #include "geometry/projection.h"
+#include "gui/shape_drag_fit.h"
 #include "gui/studio_app.h"
 #include "gui/widget_registry.h"
 #include "render/overlay_style.h"
@@ -33,7 +34,8 @@ void StudioApp::draw_fit_panel() {
   }
   if (std::isfinite(r.error)) ImGui::TextDisabled("texture error (Eq. 4) %.2f", r.error);
   else ImGui::TextDisabled("texture error: not scored");
-  if (ImGui::CollapsingHeader("Texture", ImGuiTreeNodeFlags_DefaultOpen)) draw_texture_panel();
+  update_texture_panel();  // also feeds the synthesised face, with the header closed
+  if (tracked_header("Texture", ImGuiTreeNodeFlags_DefaultOpen)) draw_texture_panel();
 
   Eigen::VectorXd b = session_->starting_fit(f);
   const cv::Size size = session_->frame_size();
@@ -51,7 +53,7 @@ void StudioApp::draw_fit_panel() {
 
   ImGui::BeginDisabled(locked);
   ImGui::PushItemWidth(-145);
-  if (ImGui::CollapsingHeader("Pose", ImGuiTreeNodeFlags_DefaultOpen)) {
+  if (tracked_header("Pose", ImGuiTreeNodeFlags_DefaultOpen)) {
     slider("rotation x", 0, -60, 60, "%.1f°");
     slider("rotation y", 1, -60, 60, "%.1f°");
     slider("rotation z", 2, -60, 60, "%.1f°");
@@ -59,7 +61,7 @@ void StudioApp::draw_fit_panel() {
     slider("translation y", 4, 0, size.height, "%.1f px");
     slider("scale", 5, 0.05 * size.height, 2.0 * size.height, "%.1f px/unit");
   }
-  if (ImGui::CollapsingHeader("Animation units", ImGuiTreeNodeFlags_DefaultOpen)) {
+  if (tracked_header("Animation units", ImGuiTreeNodeFlags_DefaultOpen)) {
     const ShapeBasis& basis = session_->basis();
     for (int j = 0; j < basis.free_count(); ++j) {
       const auto& unit = session_->model().animation_units[basis.unit_indices()[j]];
@@ -76,19 +78,56 @@ void StudioApp::draw_fit_panel() {
     ImGui::SameLine();
     if (tracked_button("Clear pins")) session_->pins.erase(f);
   }
+  if (tracked_header("Shape units (whole video)")) {
+    // σ belongs to the person, not the frame: an edit here moves every frame's mesh.
+    ImGui::Checkbox("Shape: vertex drags solve the SUs too", &shape_unlocked_);
+    widgets().note("Shape: vertex drags solve the SUs too");
+    Eigen::VectorXd sigma = session_->basis().shape_parameters();
+    const double lo = kShapeUnitLo, hi = kShapeUnitHi;
+    for (int j = 0; j < sigma.size(); ++j) {
+      const std::string label = session_->model().shape_units[j].name + "##su" + std::to_string(j);
+      double v = sigma[j];
+      const bool changed = ImGui::SliderScalar(label.c_str(), ImGuiDataType_Double, &v, &lo, &hi, "%.3f");
+      widgets().note(label.c_str());
+      if (ImGui::IsItemActivated()) sigma_before_ = sigma;
+      if (changed && !locked) {
+        sigma[j] = std::clamp(v, lo, hi);
+        session_->set_sigma(sigma);
+      }
+      if (ImGui::IsItemDeactivatedAfterEdit() && !locked) {
+        UndoStep step{"edit shape unit " + session_->model().shape_units[j].name, {}};
+        step.sigma_before = sigma_before_;
+        step.sigma_after = session_->basis().shape_parameters();
+        if (step.sigma_before != step.sigma_after) session_->history.push(std::move(step));
+      }
+    }
+    if (tracked_button("Reset SUs")) {
+      UndoStep step{"reset shape units", {}};
+      step.sigma_before = sigma;
+      step.sigma_after = Eigen::VectorXd::Zero(sigma.size());
+      session_->set_sigma(step.sigma_after);
+      if (step.sigma_before != step.sigma_after) session_->history.push(std::move(step));
+    }
+  }
   ImGui::PopItemWidth();
   ImGui::EndDisabled();
 
-  if (ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen)) {
+  if (tracked_header("View", ImGuiTreeNodeFlags_DefaultOpen)) {
     ImGui::Checkbox("Mesh (L)", &show_mesh_);
     widgets().note("Mesh (L)");
     ImGui::SameLine(160);
     ImGui::Checkbox("Vertices", &show_vertices_);
     ImGui::Checkbox("Onion skin", &show_onion_);
+    widgets().note("Onion skin");
     ImGui::SameLine(160);
+    ImGui::Checkbox("Synthesised face", &show_synth_);
+    widgets().note("Synthesised face");
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("The face the texture model makes for this fit (its reconstruction x̂, or x(b) before training), "
+                        "drawn on the mesh");
     if (tracked_button("Reset zoom")) zoom_factor_ = 1, pan_ = ImVec2(0, 0);
   }
-  if (ImGui::CollapsingHeader("Adapter", ImGuiTreeNodeFlags_DefaultOpen)) {
+  if (tracked_header("Adapter", ImGuiTreeNodeFlags_DefaultOpen)) {
     ImGui::BeginDisabled(locked);
     static const char* methods[] = {"exhaustive", "aam", "decoupled"};
     int m = 0;
@@ -99,7 +138,7 @@ void StudioApp::draw_fit_panel() {
     int e = session_->settings().error == ErrorKind::pca ? 0 : 1;
     static const char* errors[] = {"Eq. 4 (texture model)", "Eq. 7 (previous frame)"};
     if (ImGui::Combo("error", &e, errors, 2)) session_->settings().error = e == 0 ? ErrorKind::pca : ErrorKind::previous;
-    static const char* ranges[] = {"N frames", "to next key / end"};
+    static const char* ranges[] = {"N frames", "to the next key frame", "to the end"};
     if (session_->settings().method == "decoupled") {
       DecoupledSettings& d = session_->settings().decoupled;
       ImGui::InputInt("features", &d.features, 10, 50);
@@ -110,7 +149,16 @@ void StudioApp::draw_fit_panel() {
       d.ransac_iterations = std::clamp(d.ransac_iterations, 1, 100000);
       d.threshold_px = std::max(0.1, d.threshold_px);
     }
-    ImGui::Combo("range", &range_mode_, ranges, 2);
+    // A combo of tracked items, so a script can pick a range by its name.
+    const bool range_open = ImGui::BeginCombo("range", ranges[range_mode_]);
+    widgets().note("range");
+    if (range_open) {
+      for (int i = 0; i < 3; ++i) {
+        if (ImGui::Selectable(ranges[i], range_mode_ == i)) range_mode_ = i;
+        widgets().note(ranges[i]);
+      }
+      ImGui::EndCombo();
+    }
     if (range_mode_ == 0) ImGui::InputInt("frames", &propagate_frames_, 10, 100);
     propagate_frames_ = std::max(1, propagate_frames_);
     ImGui::PopItemWidth();

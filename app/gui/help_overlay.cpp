@@ -26,7 +26,9 @@ const KeyHelp kKeys[] = {
     {"L", "mesh on / off"},
     {"F1 or ?", "this help"},
     {"drag a vertex", "move it; the fit follows by least squares; it stays pinned"},
-    {"drag the mesh", "move it;  Shift+drag scales,  Ctrl+drag rolls"},
+    {"drag the mesh", "move it;  Shift+drag, Ctrl+wheel or the ring's square scales it"},
+    {"Ctrl+drag, the ring", "roll the mesh about its centre, by the angle swept"},
+    {"\"Shape\" unlocked", "vertex drags also fit the shape units (whole video)"},
     {"wheel / right-drag", "zoom / pan the frame;  wheel on the timeline zooms it"},
     {"Ctrl+click a slider", "type a value"},
 };

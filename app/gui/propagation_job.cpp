@@ -2,7 +2,9 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 
+#include "adapt/face_detector.h"
 #include "geometry/fit.h"
 #include "track/propagation.h"
 
@@ -10,7 +12,7 @@ namespace candide::gui {
 
 namespace {
 int total_of(const PropagationRequest& r) {
-  if (r.kind == JobKind::adapt) return 1;
+  if (r.kind == JobKind::adapt || r.kind == JobKind::detect) return 1;
   if (r.kind == JobKind::train) {
     int keys = 0;
     for (const auto& f : r.frames) keys += f.status == FrameStatus::key && f.b.size() > 0;
@@ -123,8 +125,33 @@ std::string PropagationJob::adapt_one(const PropagationRequest& req, FrameSource
   return std::to_string(r.evaluations) + " evaluations";
 }
 
+// The detector's box made a mean-shape fit; off the UI thread, as a Haar cascade over a
+// whole frame takes long enough to be seen.
+std::string PropagationJob::detect_one(const PropagationRequest& req, FrameSource& source) {
+  cv::Mat bgr;
+  if (!source.read(req.to, bgr) || bgr.empty())
+    throw std::runtime_error("frame " + std::to_string(req.to) + " cannot be decoded");
+  const auto face = detect_face(bgr);
+  if (!face) return "found no face";
+  ShapeBasis basis(*req.model, req.settings.free_units);
+  basis.set_shape_parameters(req.sigma);
+  FrameRecord rec;
+  rec.frame = req.to;
+  rec.b = fit_to_parameters(initial_fit_from_detection(*req.model, *face), basis);
+  rec.status = FrameStatus::adapted;
+  rec.source = "detect";
+  rec.error = std::numeric_limits<double>::quiet_NaN();
+  rec.landmarks = project_parameters(rec.b, basis);
+  std::lock_guard<std::mutex> lock(mutex_);
+  results_.push_back(std::move(rec));
+  done_ = 1;
+  return "found the face at " + std::to_string(face->x) + "," + std::to_string(face->y) + " (" +
+         std::to_string(face->width) + " px wide)";
+}
+
 std::string PropagationJob::work(PropagationRequest& req) {
   auto source = open_frame_source(req.media_path);
+  if (req.kind == JobKind::detect) return detect_one(req, *source);
   TrackingModels models(*req.model, req.settings);
   models.basis.set_shape_parameters(req.sigma);
   if (req.kind == JobKind::train) return run_train(req, *source, models);

@@ -1,6 +1,7 @@
 #pragma once
 // A background job on a worker thread: a propagation run, the adaptation of one frame
-// ("Adapt this frame") or training the tracking models from the key frames. A propagation run on a worker thread, so the UI keeps drawing while adapters work. The
+// ("Adapt this frame"), training the tracking models from the key frames, or the face
+// detection of "Auto-fit" — each on a worker thread, so the UI keeps drawing. The
 // worker owns everything it touches — its own frame source, tracking models and a copy of
 // the frame records — and hands each finished frame to the UI thread through a mutex-guarded
 // queue; the UI applies them (and so the view can follow). Esc sets the cancel token; the
@@ -24,6 +25,7 @@ enum class JobKind {
   propagate,  // from `from` toward `to`
   adapt,      // frame `to` only, starting from frames[from]'s fit (from == to: its own fit)
   train,      // TrackingModels::train on every key frame; take_trained() afterwards
+  detect,     // "Auto-fit": the face detector on frame `to`, the mean mesh placed on the face
 };
 
 struct PropagationRequest {
@@ -70,6 +72,7 @@ class PropagationJob {
   std::string run_train(const PropagationRequest& req, FrameSource& source, TrackingModels& models);
   std::string adapt_one(const PropagationRequest& req, FrameSource& source, TrackingModels& models,
                         TextureError& scorer, Adapter& adapter, const cv::Mat& start_gray);
+  std::string detect_one(const PropagationRequest& req, FrameSource& source);
 
   const JobKind kind_;
   const int from_, to_, total_;

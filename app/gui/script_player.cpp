@@ -15,6 +15,8 @@ namespace {
 constexpr int kDragMoves = 8;
 // A wait for a background job gives up after this many frames (minutes of headless time).
 constexpr int kMaxWaitFrames = 60000;
+// A screenshot waits at most this many frames for the current frame to be decoded.
+constexpr int kMaxDecodeWaitFrames = 600;
 
 int key_code(const std::string& name) {
   static const std::map<std::string, int> named = {
@@ -42,8 +44,9 @@ ImVec2 point(const nlohmann::json& j) {
 ScriptPlayer::ScriptPlayer(const nlohmann::json& script, const std::string& where) : where_(where) {
   if (!script.is_object() || !script.contains("steps") || !script.at("steps").is_array())
     throw InputError("The script '" + where + "' must be a JSON object with a \"steps\" array.");
-  static const char* known[] = {"key", "click", "drag", "drag_vertex", "move", "scroll", "frames",
-                                "wait_job", "screenshot", "save", "export"};
+  static const char* known[] = {"key",    "click",     "ctrl_click", "drag",       "drag_vertex", "drag_mesh",
+                                "type",   "move",      "scroll",     "frames",     "wait_job",    "wait_done",
+                                "screenshot", "save",  "export"};
   for (const auto& s : script.at("steps")) {
     const bool ok = s.is_object() && s.size() == 1 &&
                     std::any_of(std::begin(known), std::end(known), [&](const char* k) { return s.contains(k); });
@@ -113,6 +116,31 @@ bool ScriptPlayer::feed_drag(ImGuiIO& io, ImVec2 from, ImVec2 to, const std::str
   return false;
 }
 
+bool ScriptPlayer::feed_click(ImGuiIO& io, const nlohmann::json& c, bool ctrl) {
+  if (phase_ == 0) {
+    if (c.is_string()) {
+      // The label may appear a frame or two later (after a popup opens): wait a little.
+      auto at = widgets().centre(c.get<std::string>());
+      if (!at) {
+        if (++waited_ > 30) fail("no widget labelled '" + c.get<std::string>() + "' is on screen");
+        return false;
+      }
+      mouse_ = *at;
+    } else {
+      mouse_ = point(c);
+    }
+    io.KeyCtrl = ctrl;
+  } else if (phase_ == 1) {
+    io.MouseDown[0] = true;
+  } else {
+    io.MouseDown[0] = false;
+    io.KeyCtrl = false;
+    return true;
+  }
+  ++phase_;
+  return false;
+}
+
 bool ScriptPlayer::feed(ImGuiIO& io, ScriptHost& host) {
   while (step_ < steps_.size()) {
     const nlohmann::json& s = steps_[step_];
@@ -120,29 +148,47 @@ bool ScriptPlayer::feed(ImGuiIO& io, ScriptHost& host) {
     try {
       if (s.contains("key")) {
         done = feed_key(io, s.at("key").get<std::string>());
-      } else if (s.contains("click")) {
-        const auto& c = s.at("click");
+      } else if (s.contains("click") || s.contains("ctrl_click")) {
+        // feed_click counts its own phases: a click waiting for its widget stays in phase 0.
+        const bool ctrl = s.contains("ctrl_click");
+        if (feed_click(io, s.at(ctrl ? "ctrl_click" : "click"), ctrl)) next_step();
+        break;
+      } else if (s.contains("type")) {
+        for (char c : s.at("type").get<std::string>()) io.AddInputCharacter(static_cast<unsigned char>(c));
+        done = true;
+      } else if (s.contains("drag_mesh")) {
+        const auto& d = s.at("drag_mesh");
         if (phase_ == 0) {
-          if (c.is_string()) {
-            // The label may appear a frame or two later (after a popup opens): wait a little.
-            auto at = widgets().centre(c.get<std::string>());
-            if (!at) {
-              if (++waited_ > 30) fail("no widget labelled '" + c.get<std::string>() + "' is on screen");
-              break;
-            }
-            mouse_ = *at;
-          } else {
-            mouse_ = point(c);
-          }
-        } else if (phase_ == 1) {
-          io.MouseDown[0] = true;
-        } else {
-          io.MouseDown[0] = false;
-          done = true;
+          auto centre = host.mesh_centre_on_screen();
+          if (!centre) fail("the current frame shows no mesh to drag");
+          const ImVec2 a = point(d.at("from")), b = point(d.at("to"));
+          from_ = ImVec2(centre->x + a.x, centre->y + a.y);
+          to_ = ImVec2(centre->x + b.x, centre->y + b.y);
         }
+        done = feed_drag(io, from_, to_, d.value("mod", ""));
+      } else if (s.contains("wait_done")) {
+        const int n = s.at("wait_done").get<int>();
+        if (phase_ > kMaxWaitFrames) fail("the background job did not reach " + std::to_string(n) + " frames");
+        const int done_frames = host.job_frames_done();
+        if (phase_ > 0 && done_frames < 0) fail("the background job ended before " + std::to_string(n) + " frames");
+        done = done_frames >= n;
       } else if (s.contains("drag")) {
         const auto& d = s.at("drag");
-        done = feed_drag(io, point(d.at("from")), point(d.at("to")), d.value("mod", ""));
+        if (phase_ == 0) {
+          if (d.at("from").is_string()) {
+            // From a named widget (the rotate ring, the scale handle), by an offset.
+            const std::string label = d.at("from").get<std::string>();
+            auto at = widgets().centre(label);
+            if (!at) fail("no widget labelled '" + label + "' is on screen");
+            const ImVec2 by = point(d.at("by"));
+            from_ = *at;
+            to_ = ImVec2(at->x + by.x, at->y + by.y);
+          } else {
+            from_ = point(d.at("from"));
+            to_ = point(d.at("to"));
+          }
+        }
+        done = feed_drag(io, from_, to_, d.value("mod", ""));
       } else if (s.contains("drag_vertex")) {
         const auto& d = s.at("drag_vertex");
         if (phase_ == 0) {
@@ -166,6 +212,10 @@ bool ScriptPlayer::feed(ImGuiIO& io, ScriptHost& host) {
         if (phase_ > kMaxWaitFrames) fail("the background job did not end");
         done = phase_ > 0 && !host.job_running();
       } else if (s.contains("screenshot")) {
+        if (!host.view_settled()) {
+          if (++waited_ > kMaxDecodeWaitFrames) fail("the current frame was not decoded in time");
+          break;
+        }
         host.request_screenshot(s.at("screenshot").get<std::string>());
         next_step();
         continue;  // costs no frame: taken after the frame this input goes into

@@ -5,9 +5,16 @@
 //   {"key":"Right"} {"key":"Ctrl+S"}      press and release a key (modifiers with '+')
 //   {"click":"Auto-fit"} {"click":[x,y]}  a widget by its label, or a screen point
 //   {"drag":{"from":[x,y],"to":[x,y],"mod":"Shift"}}   screen coordinates
+//   {"drag":{"from":"scale handle","by":[dx,dy]}}      from a named widget, by an offset
 //   {"drag_vertex":{"vertex":7,"to":[x,y]}}            the target in image coordinates
+//   {"drag_mesh":{"from":[dx,dy],"to":[dx,dy],"mod":"Ctrl"}}  screen offsets from the mesh centre
+//   {"ctrl_click":"rotation z"}          a click with Ctrl held (a slider then takes typing)
+//   {"type":"0.35"}                      characters into the focused text field
 //   {"move":[x,y]} {"scroll":1} {"frames":N} {"wait_job":true}
+//   {"wait_done":N}                      until the running job has finished N frames
 //   {"screenshot":"name"} {"save":"project.json"} {"export":"frames.csv"}
+// A screenshot waits (a few frames at most) until the view shows the current frame's
+// picture, since frames are decoded in the background.
 #include <imgui.h>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -23,6 +30,9 @@ class ScriptHost {
   virtual bool job_running() const = 0;
   virtual std::optional<ImVec2> vertex_on_screen(int vertex) const = 0;
   virtual std::optional<ImVec2> image_to_screen(double x, double y) const = 0;
+  virtual std::optional<ImVec2> mesh_centre_on_screen() const = 0;
+  virtual bool view_settled() const = 0;     // the view shows the current frame's picture
+  virtual int job_frames_done() const = 0;   // the running job's finished frames, -1 without one
   virtual void request_screenshot(const std::string& name) = 0;  // taken after this frame
   virtual void save_project_as(const std::string& name) = 0;
   virtual void export_frame_table(const std::string& name) = 0;  // the per-frame CSV
@@ -42,6 +52,7 @@ class ScriptPlayer {
   void next_step();
   bool feed_key(ImGuiIO& io, const std::string& spec);
   bool feed_drag(ImGuiIO& io, ImVec2 from, ImVec2 to, const std::string& mod);
+  bool feed_click(ImGuiIO& io, const nlohmann::json& target, bool ctrl);
 
   std::vector<nlohmann::json> steps_;
   std::string where_;

@@ -27,9 +27,9 @@ std::unique_ptr<Session> Session::open(const std::string& media_or_project, cons
   s->model_ = std::make_unique<Model>(read_model_file(s->model_path_));
   s->media_path_ = fs::absolute(media).lexically_normal().string();
   s->cache_ = std::make_unique<FrameCache>(open_frame_source(s->media_path_), cache_bytes);
-  const int n = s->cache_->source().frame_count();
+  const int n = s->cache_->frame_count();
   if (n <= 0) throw InputError("The length of '" + media + "' is unknown, so it cannot be annotated.");
-  s->frame_size_ = s->cache_->source().size();
+  s->frame_size_ = s->cache_->frame_size();
   s->frames_.resize(n);
   for (int f = 0; f < n; ++f) s->frames_[f].frame = f;
   s->basis_ = std::make_unique<ShapeBasis>(*s->model_, s->settings_.free_units);
@@ -73,6 +73,13 @@ Eigen::VectorXd Session::starting_fit(int f) const {
 }
 
 Eigen::Matrix2Xd Session::project(const Eigen::VectorXd& b) const { return project_parameters(b, *basis_); }
+
+void Session::set_sigma(const Eigen::VectorXd& sigma) {
+  basis_->set_shape_parameters(sigma);
+  for (auto& r : frames_)
+    if (r.b.size() > 0) r.landmarks = project(r.b);
+  dirty = true;
+}
 
 Project Session::to_project() const {
   Project p;

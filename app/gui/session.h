@@ -51,6 +51,9 @@ class Session {
   // a frontal mean face in the middle of the image.
   Eigen::VectorXd starting_fit(int f) const;
   Eigen::Matrix2Xd project(const Eigen::VectorXd& b) const;
+  // Sets the project-wide shape units σ (one per model shape unit) and re-projects every
+  // fitted frame's vertices with them.
+  void set_sigma(const Eigen::VectorXd& sigma);
 
   int current = 0;
   UndoHistory history;

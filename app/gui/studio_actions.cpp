@@ -5,7 +5,6 @@
 #include <filesystem>
 #include <thread>
 
-#include "adapt/face_detector.h"
 #include "gui/studio_app.h"
 #include "io/pts_file.h"
 #include "util/input_error.h"
@@ -23,29 +22,30 @@ void StudioApp::set_fit(const Eigen::VectorXd& b) {
   session_->replace(f, session_->make_record(f, b, FrameStatus::key, "person"));
 }
 
-void StudioApp::push_step(const std::string& label, const FrameRecord& before) {
+void StudioApp::push_step(const std::string& label, const FrameRecord& before, const Eigen::VectorXd* sigma_before) {
   const int f = before.frame;
   const FrameRecord& after = session_->record(f);
   const bool same = before.status == after.status && before.b.size() == after.b.size() &&
                     (before.b.size() == 0 || before.b == after.b);
-  if (same) return;
-  session_->history.push(UndoStep{label, {FrameChange{before, after}}});
+  const Eigen::VectorXd& sigma = session_->basis().shape_parameters();
+  const bool same_sigma = !sigma_before || *sigma_before == sigma;
+  if (same && same_sigma) return;
+  UndoStep step{label, {}};
+  if (!same) step.changes.push_back(FrameChange{before, after});
+  if (!same_sigma) step.sigma_before = *sigma_before, step.sigma_after = sigma;
+  session_->history.push(std::move(step));
 }
 
 void StudioApp::auto_fit() {
   if (job_) return;
+  // The detector runs on the worker: a cascade over a whole frame would stall the UI.
   const int f = session_->current;
-  const cv::Mat& bgr = session_->cache().get(f);
-  if (bgr.empty()) return set_status("Frame " + std::to_string(f) + " cannot be decoded.");
-  const auto face = detect_face(bgr);
-  if (!face) return set_status("No face found on frame " + std::to_string(f) + "; place the mesh by dragging it.");
-  const Fit fit = initial_fit_from_detection(session_->model(), *face);
-  const FrameRecord before = session_->record(f);
-  session_->replace(f, session_->make_record(f, fit_to_parameters(fit, session_->basis()), FrameStatus::adapted,
-                                             "detect"));
-  push_step("auto-fit frame " + std::to_string(f), before);
-  set_status("Auto-fit placed the mesh on the face found at " + std::to_string(face->x) + "," +
-             std::to_string(face->y) + " (" + std::to_string(face->width) + " px wide).");
+  PropagationRequest req = job_request(JobKind::detect);
+  req.from = req.to = f;
+  job_step_ = UndoStep{"auto-fit frame " + std::to_string(f), {}};
+  job_change_of_frame_.clear();
+  job_ = std::make_unique<PropagationJob>(std::move(req));
+  set_status("Looking for a face on frame " + std::to_string(f) + "…");
 }
 
 void StudioApp::toggle_key() {
@@ -68,8 +68,17 @@ void StudioApp::start_propagation(bool forward) {
   const int f = session_->current, n = session_->frame_count();
   if (!session_->has_fit(f))
     return set_status("Frame " + std::to_string(f) + " has no fit to propagate: auto-fit it or drag the mesh on.");
-  int to = forward ? n - 1 : 0;
+  int to = forward ? n - 1 : 0;  // range 2: to the end
   if (range_mode_ == 0) to = forward ? std::min(n - 1, f + propagate_frames_) : std::max(0, f - propagate_frames_);
+  if (range_mode_ == 1) {
+    // Up to, not onto, the next key frame in that direction (the person's fit stays).
+    const int step = forward ? 1 : -1;
+    for (int g = f + step; g >= 0 && g < n; g += step)
+      if (session_->record(g).status == FrameStatus::key && session_->has_fit(g)) {
+        to = g - step;
+        break;
+      }
+  }
   if (to == f) return set_status("There are no frames to propagate to in that direction.");
   PropagationRequest req = job_request(JobKind::propagate);
   req.from = f;
@@ -177,6 +186,13 @@ void StudioApp::poll_job() {
   session_->history.push(std::move(job_step_));
   job_step_ = UndoStep{};
   job_.reset();
+  if (kind == JobKind::detect) {
+    if (adapted) set_status("Auto-fit " + outcome + " on frame " + std::to_string(to) + " and placed the mesh there.");
+    else if (outcome == "found no face")
+      set_status("No face found on frame " + std::to_string(to) + "; place the mesh by dragging it.");
+    else set_status("Auto-fit " + outcome + ".");
+    return;
+  }
   if (kind == JobKind::adapt) {
     if (adapted) {
       const FrameRecord& r = session_->record(to);
@@ -198,6 +214,7 @@ void StudioApp::poll_job() {
 void StudioApp::undo() {
   if (job_) return set_status("Wait for the propagation to end (or Esc) before undoing.");
   if (const UndoStep* s = session_->history.undo(session_->mutable_frames())) {
+    if (s->sigma_before.size()) session_->set_sigma(s->sigma_before);
     session_->dirty = true;
     set_status("Undid " + s->label + ".");
   }
@@ -206,6 +223,7 @@ void StudioApp::undo() {
 void StudioApp::redo() {
   if (job_) return;
   if (const UndoStep* s = session_->history.redo(session_->mutable_frames())) {
+    if (s->sigma_after.size()) session_->set_sigma(s->sigma_after);
     session_->dirty = true;
     set_status("Redid " + s->label + ".");
   }

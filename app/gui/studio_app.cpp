@@ -13,7 +13,8 @@ namespace fs = std::filesystem;
 StudioApp::StudioApp(std::unique_ptr<Session> session, StudioOptions options)
     : session_(std::move(session)), options_(std::move(options)) {
   renderer_ = std::make_unique<SceneRenderer>(session_->model());
-  if (session_->project_path.empty()) {
+  const bool opened_project = !session_->project_path.empty();
+  if (!opened_project) {
     // Headless sessions keep everything in the output folder; a window saves beside the
     // working directory, named after the media.
     session_->project_path = options_.headless
@@ -27,6 +28,8 @@ StudioApp::StudioApp(std::unique_ptr<Session> session, StudioOptions options)
     offer_autosave_ = fs::exists(a, ec) && fs::last_write_time(a, ec) >= fs::last_write_time(session_->project_path, ec);
   }
   std::snprintf(path_field_, sizeof path_field_, "%s", session_->media_path().c_str());
+  // What the person opened (the project, else the media) heads the recent files.
+  recent_.add(opened_project ? session_->project_path : session_->media_path());
   last_autosave_ = std::chrono::steady_clock::now();
   status_ = session_->notice.empty() ? "Opened " + fs::path(session_->media_path()).filename().string() + " (" +
                                            std::to_string(session_->frame_count()) + " frames). F1 lists the keys."
@@ -38,6 +41,7 @@ StudioApp::~StudioApp() = default;
 void StudioApp::frame() {
   widgets().begin_frame();
   poll_job();
+  poll_file_picker();
   handle_shortcuts();
   const Layout l = layout_for(ImGui::GetIO().DisplaySize);
   draw_menu_bar();
@@ -83,6 +87,11 @@ std::optional<ImVec2> StudioApp::vertex_on_screen(int vertex) const {
     return std::nullopt;
   const auto& p = session_->record(f).landmarks;
   return view_.to_screen(p(0, vertex), p(1, vertex));
+}
+
+bool StudioApp::view_settled() const {
+  // Shown, and the decoder quiet, so what a screenshot holds does not depend on timing.
+  return shown_frame_ == session_->current && session_->cache().idle();
 }
 
 std::optional<ImVec2> StudioApp::image_to_screen(double x, double y) const {

@@ -9,7 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "gui/file_picker.h"
 #include "gui/propagation_job.h"
+#include "gui/recent_files.h"
 #include "gui/script_player.h"
 #include "gui/session.h"
 #include "gui/view_transform.h"
@@ -40,13 +42,18 @@ class StudioApp : public ScriptHost {
   bool job_running() const override { return job_ != nullptr; }
   std::optional<ImVec2> vertex_on_screen(int vertex) const override;
   std::optional<ImVec2> image_to_screen(double x, double y) const override;
+  std::optional<ImVec2> mesh_centre_on_screen() const override;
   void request_screenshot(const std::string& name) override { screenshots_.push_back(name); }
+  bool view_settled() const override;
+  int job_frames_done() const override { return job_ ? job_->done() : -1; }
   void save_project_as(const std::string& name) override;
   void export_frame_table(const std::string& name) override;
   // Screenshot names requested for the frame just drawn (the runner writes them).
   std::vector<std::string> take_screenshot_requests();
 
   Session& session() { return *session_; }
+  // The frame whose picture the view drew last (it lags the current frame while decoding).
+  int shown_frame() const { return shown_frame_; }
 
  private:
   // panels
@@ -79,7 +86,9 @@ class StudioApp : public ScriptHost {
   void autosave();  // to PROJECT.autosave.json, never over the project itself
   void maybe_autosave();
   void set_fit(const Eigen::VectorXd& b);  // the person's fit on the current frame, no undo step
-  void push_step(const std::string& label, const FrameRecord& before);
+  // An undo step for the current frame's change since `before`, and for σ's since
+  // *sigma_before when given; nothing when nothing changed.
+  void push_step(const std::string& label, const FrameRecord& before, const Eigen::VectorXd* sigma_before = nullptr);
   void set_status(const std::string& text) { status_ = text; }
   int worst_frame() const;
 
@@ -91,14 +100,26 @@ class StudioApp : public ScriptHost {
   // view
   ViewTransform view_;
   bool view_valid_ = false;
+  cv::Mat shown_image_;  // the picture in the view: the current frame's once decoded
+  int shown_frame_ = -1;
   cv::Size view_size_;
   float zoom_factor_ = 1.0f;
   ImVec2 pan_{0, 0};
-  bool show_mesh_ = true, show_vertices_ = true, show_onion_ = false, show_help_ = false;
+  bool show_mesh_ = true, show_vertices_ = true, show_onion_ = false, show_help_ = false, show_synth_ = false;
 
   // mouse editing: one drag is one undo step
   enum class Drag { none, vertex, move, scale, rotate, pan };
   Drag drag_ = Drag::none;
+  Drag hovered_handle_ = Drag::none;  // rotate: the ring; scale: its square handle
+  Eigen::Vector2d drag_centre_;       // image point a rotate/scale drag turns about
+  // The rotate/scale ring around the current fit, in screen coordinates.
+  struct MeshRing {
+    bool valid = false;
+    Eigen::Vector2d centre_image;
+    ImVec2 centre, handle;
+    float radius = 0;
+  };
+  MeshRing mesh_ring() const;
   int drag_vertex_ = -1, hovered_vertex_ = -1;
   ImVec2 drag_start_mouse_, last_mouse_;
   Eigen::Vector2d grab_offset_;
@@ -106,13 +127,15 @@ class StudioApp : public ScriptHost {
   Eigen::VectorXd drag_start_b_;
   Eigen::Matrix2Xd drag_targets_;
   FrameRecord slider_before_;
+  Eigen::VectorXd sigma_before_;  // σ when a drag or shape-unit slider began
+  bool shape_unlocked_ = false;   // vertex drags also solve the shape units
 
   // propagation
   std::unique_ptr<PropagationJob> job_;
   UndoStep job_step_;
   std::map<int, size_t> job_change_of_frame_;
   int propagate_frames_ = 50;
-  int range_mode_ = 0;  // 0: N frames, 1: to the next key frame (or the end)
+  int range_mode_ = 0;  // 0: N frames, 1: to the next key frame (or the end), 2: to the end
   bool follow_ = true;
   // Trained from accepted frames (null until then); jobs get their own copy.
   std::shared_ptr<const TrackingModels> trained_;
@@ -126,8 +149,17 @@ class StudioApp : public ScriptHost {
   TextureModel panel_texture_model_;
   double panel_error_ = 0;
   bool panel_ok_ = false;
+  // The synthesised face: the panel's x̂ (or x(b) untrained) as a picture in the normalised
+  // frame, drawn onto the mesh at the frontal vertices' places. Valid for panel_frame_.
+  cv::Mat synth_source_;
+  Eigen::VectorXf xhat_;  // the panel's reconstruction
+  void update_texture_panel();  // recomputes the panel's pictures when the fit changed
 
   // files
+  void open_path(const std::string& path);  // a media or project, replacing this session
+  void poll_file_picker();
+  RecentFiles recent_{RecentFiles::default_path()};
+  FilePicker picker_;
   char path_field_[1024] = {};
   char pts_dir_[1024] = {};
   std::chrono::steady_clock::time_point last_autosave_;

@@ -30,9 +30,9 @@ cv::Mat to_grey8(const cv::Mat& values, const cv::Mat& mask, double gain) {
 }
 }  // namespace
 
-void StudioApp::draw_texture_panel() {
+void StudioApp::update_texture_panel() {
   const int f = session_->current;
-  if (!session_->has_fit(f)) return ImGui::TextDisabled("No fit on this frame.");
+  if (!session_->has_fit(f)) return;
   const FrameRecord& rec = session_->record(f);
   const TrackingModels* models = trained_.get();
   const bool changed = f != panel_frame_ || models != panel_models_ || panel_b_.size() != rec.b.size() ||
@@ -47,13 +47,14 @@ void StudioApp::draw_texture_panel() {
     // trained_ while this thread draws.
     if (models) panel_texture_model_ = models->texture;
     const NormalizedImage& image = models ? models->image : *panel_image_;
-    const cv::Mat& bgr = session_->cache().get(f);
+    const cv::Mat bgr = session_->cache().peek(f);
+    if (bgr.empty() && session_->cache().pending(f)) panel_frame_ = -1;  // not decoded yet: try next frame
     Eigen::VectorXf x;
     if (!bgr.empty() && image.warp(to_gray(bgr), rec.landmarks, x)) {
       const cv::Mat mask = image.to_image(Eigen::VectorXf::Ones(x.size()));
       panel_texture_[0].upload(to_grey8(image.to_image(x), mask, 1.0));
       if (models) {
-        Eigen::VectorXf xhat;
+        Eigen::VectorXf& xhat = xhat_;
         panel_texture_model_.reconstruct(x, xhat);
         const Eigen::VectorXf r = x - xhat;
         panel_error_ = r.squaredNorm();
@@ -61,9 +62,16 @@ void StudioApp::draw_texture_panel() {
         panel_texture_[2].upload(to_grey8(image.to_image(r), mask, 2.0));
       }
       for (auto& t : panel_texture_) t.set_smooth(false);
+      synth_source_ = to_grey8(image.to_image(models ? xhat_ : x), mask, 1.0);
       panel_ok_ = true;
     }
   }
+}
+
+void StudioApp::draw_texture_panel() {
+  const int f = session_->current;
+  if (!session_->has_fit(f)) return ImGui::TextDisabled("No fit on this frame.");
+  const TrackingModels* models = trained_.get();
   if (!panel_ok_) return ImGui::TextDisabled("The fit samples no texture (off the image, or flat).");
 
   const cv::Size size = panel_texture_[0].size();

@@ -2,6 +2,7 @@
 // status bar (what just happened, and a running propagation's progress with Cancel).
 #include <filesystem>
 
+#include "gui/file_picker.h"
 #include "gui/studio_app.h"
 #include "gui/widget_registry.h"
 #include "util/input_error.h"
@@ -12,34 +13,45 @@ namespace fs = std::filesystem;
 
 void StudioApp::draw_menu_bar() {
   if (!ImGui::BeginMainMenuBar()) return;
-  if (ImGui::BeginMenu("File")) {
+  const ImVec2 file_at = ImGui::GetCursorScreenPos();
+  const bool file_open = ImGui::BeginMenu("File");
+  // The menu title for scripts: where BeginMenu drew it (its own item data is the popup's).
+  const ImVec2 file_size = ImGui::CalcTextSize("File");
+  widgets().note_rect("File", file_at, ImVec2(file_at.x + file_size.x + 8, file_at.y + ImGui::GetFrameHeight()));
+  if (file_open) {
     ImGui::TextDisabled("Open a project (.json), video or image folder:");
-    ImGui::SetNextItemWidth(420);
+    ImGui::SetNextItemWidth(FilePicker::available() && !options_.headless ? 340 : 420);
     ImGui::InputText("##open_path", path_field_, sizeof path_field_);
+    widgets().note("open path");
     ImGui::SameLine();
-    if (ImGui::Button("Open")) {
-      if (job_) {
-        set_status("Cancel the propagation before opening something else.");
-      } else {
-        try {
-          auto s = Session::open(path_field_, session_->model_path(), session_->cache().max_bytes());
-          if (session_->dirty) autosave();
-          session_ = std::move(s);
-          // Models trained on the other media do not carry over.
-          trained_.reset();
-          panel_image_.reset();
-          panel_frame_ = -1;
-          pts_dir_[0] = 0;
-          if (session_->project_path.empty())
-            session_->project_path =
-                (fs::current_path() / (fs::path(session_->media_path()).stem().string() + ".candide.json")).string();
-          set_status("Opened " + std::string(path_field_) + ".");
-        } catch (const std::exception& e) {
-          set_status(e.what());
-        }
-      }
+    if (tracked_button("Open")) {
+      open_path(path_field_);
       ImGui::CloseCurrentPopup();
     }
+    if (FilePicker::available() && !options_.headless) {
+      ImGui::SameLine();
+      ImGui::BeginDisabled(picker_.is_open());
+      if (tracked_button("Browse…")) picker_.open(fs::path(session_->media_path()).parent_path().string());
+      ImGui::EndDisabled();
+    }
+    if (!recent_.items().empty()) {
+      ImGui::TextDisabled("Recent:");
+      for (size_t i = 0; i < recent_.items().size(); ++i) {
+        const std::string& item = recent_.items()[i];
+        // The file name shows; the whole path is the tooltip; the index keeps ids unique.
+        const std::string label = "  " + fs::path(item).filename().string() + "##recent" + std::to_string(i);
+        const bool chosen = ImGui::MenuItem(label.c_str());
+        widgets().note_rect("recent: " + fs::path(item).filename().string(), ImGui::GetItemRectMin(),
+                            ImGui::GetItemRectMax());
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", item.c_str());
+        if (chosen) {
+          const std::string path = item;  // open_path() reorders the list
+          open_path(path);
+          break;
+        }
+      }
+    }
+    if (!recent_.problem().empty()) ImGui::TextDisabled("%s", recent_.problem().c_str());
     ImGui::Separator();
     if (ImGui::MenuItem("Save project", "Ctrl+S")) save();
     ImGui::TextDisabled("  %s", session_->project_path.c_str());
@@ -91,6 +103,39 @@ void StudioApp::draw_menu_bar() {
   ImGui::SameLine(ImGui::GetWindowWidth() - ImGui::CalcTextSize(title.c_str()).x - 16);
   ImGui::TextDisabled("%s", title.c_str());
   ImGui::EndMainMenuBar();
+}
+
+void StudioApp::open_path(const std::string& path) {
+  if (job_) return set_status("Cancel the propagation before opening something else.");
+  try {
+    auto s = Session::open(path, session_->model_path(), session_->cache().max_bytes());
+    if (session_->dirty) autosave();
+    session_ = std::move(s);
+    // Models trained on the other media do not carry over; neither do the view's pictures.
+    trained_.reset();
+    panel_image_.reset();
+    panel_frame_ = -1;
+    shown_image_.release();
+    shown_frame_ = -1;
+    pts_dir_[0] = 0;
+    if (session_->project_path.empty())
+      session_->project_path = options_.headless
+                                   ? (fs::path(options_.out_dir) / "project.json").string()
+                                   : (fs::current_path() / (fs::path(session_->media_path()).stem().string() +
+                                                            ".candide.json")).string();
+    std::snprintf(path_field_, sizeof path_field_, "%s", path.c_str());
+    recent_.add(path);
+    set_status("Opened " + path + " (" + std::to_string(session_->frame_count()) + " frames).");
+  } catch (const std::exception& e) {
+    set_status(e.what());
+  }
+}
+
+void StudioApp::poll_file_picker() {
+  if (auto chosen = picker_.take_result(); chosen && !chosen->empty()) {
+    std::snprintf(path_field_, sizeof path_field_, "%s", chosen->c_str());
+    open_path(*chosen);
+  }
 }
 
 void StudioApp::draw_toolbar() {

@@ -3,7 +3,7 @@
 namespace candide::gui {
 
 void UndoHistory::push(UndoStep step) {
-  if (step.changes.empty()) return;
+  if (step.changes.empty() && step.sigma_before.size() == 0) return;
   steps_.resize(next_);
   steps_.push_back(std::move(step));
   if (steps_.size() > kMaxSteps) steps_.erase(steps_.begin());

@@ -14,8 +14,16 @@ struct FrameChange {
 };
 
 struct UndoStep {
+  UndoStep() = default;
+  explicit UndoStep(std::string label_, std::vector<FrameChange> changes_ = {})
+      : label(std::move(label_)), changes(std::move(changes_)) {}
+
   std::string label;  // "drag vertex 7", "propagate 12→61"
   std::vector<FrameChange> changes;
+  // The project-wide shape units before and after, when the step changed them (a shape
+  // unit slider, a vertex drag with "shape" unlocked); empty otherwise. The caller applies
+  // them (Session::set_sigma), since σ moves every frame's vertices.
+  Eigen::VectorXd sigma_before, sigma_after;
 };
 
 class UndoHistory {

@@ -1,14 +1,19 @@
 // The frame view: the video frame with the wireframe, drawn by the scene renderer into its
 // off-screen target at the view's size and shown with ImGui::Image; and the mouse editing on
 // it — drag a vertex (least squares on the pinned vertices keeps it a Candide face), drag
-// the mesh (move; Shift scales, Ctrl rolls), wheel zooms, right/middle drag pans.
+// the mesh (move), turn it by its ring or Ctrl+drag (roll in the image plane, about the
+// mesh centre, by the angle the cursor sweeps), scale it by the ring's square handle,
+// Shift+drag or Ctrl+wheel (about the centre, by the ratio of the cursor's distances from
+// it); the wheel zooms, right/middle drag pans.
 #include <glad/gl.h>
 #include <cmath>
 #include <cstdint>
 
 #include "gui/studio_app.h"
 #include "gui/widget_registry.h"
+#include "gui/shape_drag_fit.h"
 #include "io/landmark_fit.h"
+#include "render/mesh_depth.h"
 
 namespace candide::gui {
 
@@ -20,16 +25,72 @@ constexpr float kGrabRadius = 8.0f;  // screen pixels within which a press takes
 // mesh where it was, not on an arbitrary least-norm step.
 constexpr double kDraggedWeight = 4.0, kPinnedWeight = 1.0, kOtherWeight = 1e-4;
 const Rgba kViewBackground{0.09f, 0.09f, 0.10f, 1.0f};
+constexpr float kRingReach = 6.0f;     // screen pixels either side of the ring that grab it
+constexpr float kHandleHalf = 6.0f;    // half the scale handle's side
+constexpr float kMinLever = 10.0f;     // a rotate/scale lever shorter than this is too twitchy
+constexpr double kWheelScaleStep = 1.05;
+
+// Rotates (angle in radians, image axes: x right, y down) and scales the pose about the
+// image point c. Image-plane roll is θz (R = Rz·Ry·Rx, Rz outermost); a turn by `angle` in
+// image axes is −angle in θz, because the projection flips y (model y up, image y down).
+void turn_about(Pose& p, const Eigen::Vector2d& c, double angle, double factor) {
+  const double cs = std::cos(angle), sn = std::sin(angle);
+  const Eigen::Vector2d t(p.tx - c.x(), p.ty - c.y());
+  p.tx = c.x() + factor * (cs * t.x() - sn * t.y());
+  p.ty = c.y() + factor * (sn * t.x() + cs * t.y());
+  p.rz -= angle / kDegToRad;
+  p.scale *= factor;
+}
 }  // namespace
+
+StudioApp::MeshRing StudioApp::mesh_ring() const {
+  MeshRing ring;
+  const int f = session_->current;
+  if (!view_valid_ || !session_->has_fit(f) || !show_mesh_) return ring;
+  const Eigen::Matrix2Xd& p = session_->record(f).landmarks;
+  const Eigen::Vector2d lo = p.rowwise().minCoeff(), hi = p.rowwise().maxCoeff();
+  ring.centre_image = 0.5 * (lo + hi);
+  ring.centre = view_.to_screen(ring.centre_image.x(), ring.centre_image.y());
+  // Around the mesh's extent, a little out, so it never sits on the outline's vertices.
+  ring.radius = float(0.5 * (hi - lo).maxCoeff() * view_.zoom * 1.15 + 14.0);
+  const float d = ring.radius * 0.70710678f;
+  ring.handle = ImVec2(ring.centre.x + d, ring.centre.y - d);  // top right
+  ring.valid = true;
+  return ring;
+}
+
+std::optional<ImVec2> StudioApp::mesh_centre_on_screen() const {
+  const MeshRing ring = mesh_ring();
+  if (!ring.valid) return std::nullopt;
+  return ring.centre;
+}
 
 void StudioApp::render_scene(cv::Size size) {
   const int f = session_->current;
   renderer_->begin_frame(size, kViewBackground);
-  const cv::Mat& bgr = session_->cache().get(f);
+  // Never wait for the decoder: until frame f arrives, the last frame shown stands in
+  // (the caption says so), and the mesh drawn is already f's.
+  cv::Mat bgr = session_->cache().peek(f);
   if (!bgr.empty()) {
+    shown_image_ = bgr;
+    shown_frame_ = f;
+  } else if (session_->cache().failed(f)) {
+    shown_image_.release();
+    shown_frame_ = f;
+  }
+  if (!shown_image_.empty()) {
     ImageStyle style;
     style.smooth = view_.zoom < 3.0f;  // past 3× show pixels as blocks, for precise placement
-    renderer_->draw_image(bgr, view_.image_rect(bgr.size()), style);
+    renderer_->draw_image(shown_image_, view_.image_rect(shown_image_.size()), style);
+  }
+  const FrameRecord& rec = session_->record(f);
+  if (show_synth_ && session_->has_fit(f) && panel_ok_ && panel_frame_ == f && panel_b_ == rec.b &&
+      !synth_source_.empty()) {
+    // The texture model's face for this fit, mapped from the normalised frame onto the mesh.
+    const NormalizedImage& image = trained_ ? trained_->image : *panel_image_;
+    const Eigen::VectorXd g = session_->basis().shape(rec.b.tail(session_->basis().free_count()));
+    renderer_->draw_textured_model(synth_source_, image.frontal_vertices(), view_.to_view_pixels(rec.landmarks),
+                                   vertex_depth(pose_of(rec.b), g));
   }
   WireStyle wire;
   wire.line_width = 1.25f;
@@ -80,7 +141,26 @@ void StudioApp::draw_viewport() {
       if (d < best) best = d, hovered_vertex_ = i;
     }
   }
-  if (hovered && ImGui::GetIO().MouseWheel != 0 && !active) {
+  const MeshRing ring = mesh_ring();
+  hovered_handle_ = Drag::none;
+  if (hovered && (!active || activated) && hovered_vertex_ < 0 && ring.valid && !job_) {
+    const ImVec2 m = ImGui::GetIO().MousePos;
+    const float r = std::hypot(m.x - ring.centre.x, m.y - ring.centre.y);
+    if (std::abs(m.x - ring.handle.x) <= kHandleHalf + 2 && std::abs(m.y - ring.handle.y) <= kHandleHalf + 2)
+      hovered_handle_ = Drag::scale;
+    else if (std::abs(r - ring.radius) <= kRingReach)
+      hovered_handle_ = Drag::rotate;
+  }
+  if (hovered && ImGui::GetIO().MouseWheel != 0 && !active && ImGui::GetIO().KeyCtrl && ring.valid && !job_) {
+    // Ctrl+wheel scales the mesh about its centre; each notch is one undo step.
+    const FrameRecord before = session_->record(f);
+    Eigen::VectorXd b = session_->starting_fit(f);
+    Pose p = pose_of(b);
+    turn_about(p, ring.centre_image, 0.0, std::pow(kWheelScaleStep, ImGui::GetIO().MouseWheel));
+    set_pose(b, p);
+    set_fit(b);
+    push_step("scale mesh", before);
+  } else if (hovered && ImGui::GetIO().MouseWheel != 0 && !active) {
     // Zoom about the mouse: the image point under it stays put.
     const ImVec2 m = ImGui::GetIO().MousePos;
     const Eigen::Vector2d before = view_.to_image(m);
@@ -97,19 +177,43 @@ void StudioApp::draw_viewport() {
   ImDrawList* dl = ImGui::GetWindowDrawList();
   const auto tex = reinterpret_cast<ImTextureID>(static_cast<intptr_t>(renderer_->target().color_texture()));
   dl->AddImage(tex, origin, ImVec2(origin.x + size.width, origin.y + size.height));
+  // The ring and the scale handle: faint until the cursor is on them (or they are in use).
+  const MeshRing shown_ring = mesh_ring();
+  if (shown_ring.valid && !job_) {
+    dl->PushClipRect(origin, ImVec2(origin.x + size.width, origin.y + size.height), true);
+    const bool turning = drag_ == Drag::rotate || hovered_handle_ == Drag::rotate;
+    const bool scaling = drag_ == Drag::scale || hovered_handle_ == Drag::scale;
+    dl->AddCircle(shown_ring.centre, shown_ring.radius, turning ? IM_COL32(140, 210, 255, 230) : IM_COL32(140, 210, 255, 70),
+                  96, turning ? 2.0f : 1.0f);
+    const ImVec2 h = shown_ring.handle;
+    dl->AddRectFilled(ImVec2(h.x - kHandleHalf, h.y - kHandleHalf), ImVec2(h.x + kHandleHalf, h.y + kHandleHalf),
+                      scaling ? IM_COL32(140, 210, 255, 240) : IM_COL32(140, 210, 255, 110), 2);
+    dl->AddLine(ImVec2(shown_ring.centre.x - 4, shown_ring.centre.y), ImVec2(shown_ring.centre.x + 4, shown_ring.centre.y),
+                IM_COL32(140, 210, 255, 110));
+    dl->AddLine(ImVec2(shown_ring.centre.x, shown_ring.centre.y - 4), ImVec2(shown_ring.centre.x, shown_ring.centre.y + 4),
+                IM_COL32(140, 210, 255, 110));
+    dl->PopClipRect();
+    // For scripts: the ring's rightmost point and the handle, by name.
+    widgets().note_rect("rotate ring", ImVec2(shown_ring.centre.x + shown_ring.radius - 1, shown_ring.centre.y - 1),
+                        ImVec2(shown_ring.centre.x + shown_ring.radius + 1, shown_ring.centre.y + 1));
+    widgets().note_rect("scale handle", ImVec2(h.x - kHandleHalf, h.y - kHandleHalf),
+                        ImVec2(h.x + kHandleHalf, h.y + kHandleHalf));
+  }
 
   // A caption in the corner: frame, status, zoom. Drawn by ImGui so it stays crisp.
   const FrameRecord& r = session_->record(f);
   char caption[160];
-  std::snprintf(caption, sizeof caption, "frame %d / %d   %s%s%s   %.0f%%", f, session_->frame_count() - 1,
-                to_string(r.status), r.source.empty() ? "" : " · ", r.source.c_str(), 100.0 * view_.zoom);
+  const char* picture = shown_frame_ == f ? (shown_image_.empty() ? "   (cannot be decoded)" : "") : "   (decoding…)";
+  std::snprintf(caption, sizeof caption, "frame %d / %d   %s%s%s   %.0f%%%s", f, session_->frame_count() - 1,
+                to_string(r.status), r.source.empty() ? "" : " · ", r.source.c_str(), 100.0 * view_.zoom, picture);
   const ImVec2 at(origin.x + 10, origin.y + 8);
   const ImVec2 ts = ImGui::CalcTextSize(caption);
   dl->AddRectFilled(ImVec2(at.x - 6, at.y - 3), ImVec2(at.x + ts.x + 6, at.y + ts.y + 3), IM_COL32(0, 0, 0, 160), 4);
   dl->AddText(at, IM_COL32(235, 235, 235, 255), caption);
-  if (hovered_vertex_ >= 0) {
+  if (hovered_vertex_ >= 0 || hovered_handle_ != Drag::none) {
     char tip[32];
-    std::snprintf(tip, sizeof tip, "vertex %d", hovered_vertex_);
+    if (hovered_vertex_ >= 0) std::snprintf(tip, sizeof tip, "vertex %d", hovered_vertex_);
+    else std::snprintf(tip, sizeof tip, "%s", hovered_handle_ == Drag::rotate ? "turn (roll)" : "scale");
     const ImVec2 m = ImGui::GetIO().MousePos;
     dl->AddText(ImVec2(m.x + 12, m.y - 18), IM_COL32(255, 120, 255, 255), tip);
   }
@@ -121,6 +225,7 @@ void StudioApp::handle_view_mouse(bool active, bool activated, bool deactivated)
   if (activated) {
     drag_start_mouse_ = last_mouse_ = io.MousePos;
     drag_before_ = session_->record(f);
+    sigma_before_ = session_->basis().shape_parameters();
     drag_start_b_ = session_->starting_fit(f);
     if (!io.MouseDown[0]) {
       drag_ = Drag::pan;
@@ -134,7 +239,10 @@ void StudioApp::handle_view_mouse(bool active, bool activated, bool deactivated)
       // Keep the grab offset, so the vertex does not jump to the cursor's hot spot.
       grab_offset_ = drag_targets_.col(drag_vertex_) - view_.to_image(io.MousePos);
     } else {
-      drag_ = io.KeyShift ? Drag::scale : io.KeyCtrl ? Drag::rotate : Drag::move;
+      // A modifier chooses first; without one the ring and its handle turn and scale.
+      drag_ = io.KeyShift ? Drag::scale : io.KeyCtrl ? Drag::rotate : hovered_handle_ != Drag::none ? hovered_handle_ : Drag::move;
+      const MeshRing ring = mesh_ring();
+      drag_centre_ = ring.valid ? ring.centre_image : Eigen::Vector2d(pose_of(drag_start_b_).tx, pose_of(drag_start_b_).ty);
     }
   }
   if (active && drag_ != Drag::none && (io.MousePos.x != last_mouse_.x || io.MousePos.y != last_mouse_.y)) {
@@ -153,15 +261,24 @@ void StudioApp::handle_view_mouse(bool active, bool activated, bool deactivated)
         set_fit(b);
         break;
       case Drag::scale:
-        p.scale *= std::exp(-0.005 * d.y);  // up grows, like a zoom handle
+      case Drag::rotate: {
+        // The lever from the mesh centre to the cursor, at the press and now (screen pixels).
+        const ImVec2 c = view_.to_screen(drag_centre_.x(), drag_centre_.y());
+        const Eigen::Vector2d a(drag_start_mouse_.x - c.x, drag_start_mouse_.y - c.y);
+        const Eigen::Vector2d e(io.MousePos.x - c.x, io.MousePos.y - c.y);
+        if (a.norm() < kMinLever || e.norm() < kMinLever) {
+          // Pressed on the centre: no lever to read, so the motion itself sets the amount.
+          if (drag_ == Drag::scale) turn_about(p, drag_centre_, 0.0, std::exp(-0.005 * d.y));
+          else turn_about(p, drag_centre_, 0.005 * d.x, 1.0);
+        } else if (drag_ == Drag::scale) {
+          turn_about(p, drag_centre_, 0.0, e.norm() / a.norm());
+        } else {
+          turn_about(p, drag_centre_, std::atan2(e.y(), e.x()) - std::atan2(a.y(), a.x()), 1.0);
+        }
         set_pose(b, p);
         set_fit(b);
         break;
-      case Drag::rotate:
-        p.rz -= 0.25 * d.x;  // rolls with the cursor, as if turning a dial
-        set_pose(b, p);
-        set_fit(b);
-        break;
+      }
       case Drag::vertex: {
         const int n = static_cast<int>(drag_targets_.cols());
         std::vector<double> w(n, kOtherWeight);
@@ -171,7 +288,13 @@ void StudioApp::handle_view_mouse(bool active, bool activated, bool deactivated)
         Eigen::Matrix2Xd target = drag_targets_;
         target.col(drag_vertex_) = view_.to_image(io.MousePos) + grab_offset_;
         // Starting from the last solution keeps each frame's solve to a few iterations.
-        set_fit(fit_landmarks(session_->basis(), target, &w, session_->record(f).b).b);
+        if (shape_unlocked_) {
+          const ShapeDragFit fit = fit_landmarks_with_shape(session_->basis(), target, w, session_->record(f).b);
+          session_->set_sigma(fit.sigma);  // first, so the record is projected with the new σ
+          set_fit(fit.b);
+        } else {
+          set_fit(fit_landmarks(session_->basis(), target, &w, session_->record(f).b).b);
+        }
         break;
       }
       case Drag::none:
@@ -182,7 +305,7 @@ void StudioApp::handle_view_mouse(bool active, bool activated, bool deactivated)
   if (deactivated) {
     if (drag_ == Drag::vertex && session_->record(f).b.size()) {
       session_->pins[f].insert(drag_vertex_);
-      push_step("drag vertex " + std::to_string(drag_vertex_), drag_before_);
+      push_step("drag vertex " + std::to_string(drag_vertex_), drag_before_, &sigma_before_);
     } else if (drag_ == Drag::move || drag_ == Drag::scale || drag_ == Drag::rotate) {
       push_step(drag_ == Drag::move ? "move mesh" : drag_ == Drag::scale ? "scale mesh" : "roll mesh", drag_before_);
     }

@@ -28,4 +28,10 @@ bool tracked_button(const char* label, const ImVec2& size) {
   return pressed;
 }
 
+bool tracked_header(const char* label, int flags) {
+  const bool open = ImGui::CollapsingHeader(label, flags);
+  widgets().note(label);
+  return open;
+}
+
 }  // namespace candide::gui
