@@ -1,0 +1,113 @@
+// `candide eval DIR`: the paper's synthetic-sequence experiment (its Figure 6) for our
+// adapters. Trains the texture model and the AAM on the sequence's first K frames at their
+// true fits, tracks the whole sequence with each method from the true fit of frame 0, and
+// writes the per-frame errors, the summary tables and the figures into REPORT/.
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <set>
+#include <sstream>
+
+#include "cli/cli_support.h"
+#include "cli/commands.h"
+#include "eval/error_plot.h"
+#include "eval/evaluation_report.h"
+#include "eval/sequence_evaluation.h"
+#include "model/wfm_reader.h"
+#include "util/input_error.h"
+#include "util/text.h"
+
+namespace candide::cli {
+
+namespace {
+
+std::vector<std::string> parse_methods(const std::string& text) {
+  std::vector<std::string> methods;
+  std::stringstream in(text);
+  for (std::string m; std::getline(in, m, ',');) {
+    const std::string name(trim(m));
+    if (name.empty()) continue;
+    if (std::find(adapter_names().begin(), adapter_names().end(), name) == adapter_names().end())
+      throw InputError("Unknown method '" + name + "' in --methods: use aam, exhaustive or decoupled.");
+    if (std::find(methods.begin(), methods.end(), name) != methods.end())
+      throw InputError("--methods names '" + name + "' twice.");
+    methods.push_back(name);
+  }
+  if (methods.empty()) throw InputError("--methods is empty: give some of aam, exhaustive, decoupled.");
+  return methods;
+}
+
+}  // namespace
+
+Runner add_eval_command(CLI::App& app) {
+  struct Options {
+    std::string dir, output, methods = "aam,exhaustive,decoupled", error = "previous", model, gnuplot = "gnuplot";
+    int train_frames = EvaluationSettings{}.train_frames;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand(
+      "eval", "Track a synthetic sequence (from `candide synth`) with each adapter and measure the errors against its truth.");
+  cmd->add_option("DIR", o->dir, "Sequence folder: frames/, truth.csv, synth.json")->required();
+  cmd->add_option("--methods", o->methods, "Adapters to evaluate, comma-separated")->capture_default_str();
+  cmd->add_option("--error", o->error, "What the exhaustive search minimises: pca (Eq. 4) or previous (Eq. 7)")
+      ->check(CLI::IsMember({"pca", "previous"}))
+      ->capture_default_str();
+  cmd->add_option("--train-frames", o->train_frames,
+                  "K: train the texture model and the AAM on frames 0 … K−1 at their true fits")
+      ->capture_default_str();
+  cmd->add_option("--model", o->model, "Candide-3 .wfm file (default: $CANDIDE_MODEL or assets/candide3.wfm)");
+  cmd->add_option("--gnuplot", o->gnuplot, "The gnuplot program that draws the figures")->capture_default_str();
+  cmd->add_option("-o,--output", o->output, "Report folder to write")->required();
+  return [o]() {
+    EvaluationSettings settings;
+    settings.methods = parse_methods(o->methods);
+    settings.tracker.error = o->error == "pca" ? ErrorKind::pca : ErrorKind::previous;
+    settings.train_frames = o->train_frames;
+    const Model model = read_model_file(resolve_model_path(o->model));
+    const GroundTruthSequence sequence = read_ground_truth_sequence(o->dir, model);
+    const int n = sequence.frame_count();
+    if (o->train_frames < 1 || o->train_frames > n)
+      throw InputError("--train-frames " + std::to_string(o->train_frames) + " is not within 1 and the " +
+                       std::to_string(n) + " frames of '" + o->dir + "'.");
+    if (n < 2) throw InputError("The sequence '" + o->dir + "' has one frame only: there is nothing to track.");
+
+    std::cerr << "eval: " << n << " frames in " << o->dir << "; training on frames 0-" << o->train_frames - 1 << "\n";
+    SequenceEvaluation evaluation(model, sequence, settings);
+    std::cerr << "eval: " << evaluation.training().text() << "\n";
+
+    EvaluationReport report;
+    report.sequence = &sequence;
+    report.settings = &evaluation.settings();
+    report.training = &evaluation.training();
+    for (const std::string& method : settings.methods) {
+      MethodRun run;
+      {
+        ProgressBar bar("eval " + method);
+        run = evaluation.run(method, [&](const PropagationProgress& p) { bar.update(p.done, p.total, p.frames_per_second); });
+      }
+      const MethodSummary& m = run.summary;
+      std::fprintf(stderr,
+                   "eval: %-10s %d frames, %zu lost, %.0f evaluations and %.2f ms per frame; mean error rx %.2f ry %.2f rz "
+                   "%.2f deg, vertices %.2f px\n",
+                   method.c_str(), m.frames, m.lost_frames.size(), m.evaluations_per_frame, m.ms_per_frame,
+                   m.parameters[0].mean, m.parameters[1].mean, m.parameters[2].mean, m.vertex_px.mean);
+      report.runs.push_back(std::move(run));
+    }
+
+    std::error_code ec;
+    std::filesystem::create_directories(o->output, ec);
+    if (ec) throw InputError("Cannot create the report folder '" + o->output + "': " + ec.message() + ".");
+    const std::string title = std::filesystem::path(o->dir).filename().string() + " (" + std::to_string(n) + " frames)";
+    PlotOutcome plots = plot_error_curves(o->output, report.runs, model, sequence.truth.au_codes, title, o->gnuplot);
+    report.figures = plots.figures;
+    report.figure_note = plots.note;
+    if (!plots.note.empty()) std::cerr << "eval: " << plots.note << "\n";
+    write_report_tables(o->output, report);
+    std::cout << "wrote " << o->output << "/{errors.csv,summary.json,summary.md";
+    for (const auto& f : report.figures) std::cout << "," << f;
+    std::cout << "}\n";
+    return 0;
+  };
+}
+
+}  // namespace candide::cli

@@ -1,0 +1,202 @@
+// `candide eval` end to end on a tiny synthetic sequence (made here by the synth engine
+// from the test scene's skin texture): the report's files exist, errors.csv has a row per
+// frame and method and a column per parameter, summary.json parses and agrees with
+// errors.csv, the figures are real PNGs; and bad input is one sentence with exit code 1.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <sstream>
+
+#include "eval/tracking_errors.h"
+#include "synth/synthetic_sequence.h"
+#include "synthetic_scene.h"
+#include "test_support.h"
+
+using namespace candide;
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr int kFrames = 12;
+
+// A 12-frame smooth sequence of the test scene, written as `candide synth` writes one.
+std::string make_tiny_sequence(const std::string& name) {
+  const Model& model = test::real_model();
+  const std::string dir = test::temp_dir(name);
+  test::SyntheticFace face(model);
+  ShapeBasis basis(model, default_animation_units());
+  cv::Mat skin, background;
+  cv::cvtColor(face.skin, skin, cv::COLOR_GRAY2BGR);
+  cv::cvtColor(face.background, background, cv::COLOR_GRAY2BGR);
+  CpuFaceRenderer renderer(model, skin, face.skin_points);
+  SynthSettings s;
+  s.frames = kFrames;
+  write_synthetic_sequence(dir, s, basis, test::typical_parameters(basis), background, renderer, nlohmann::json::object());
+  return dir;
+}
+
+std::vector<std::vector<std::string>> read_csv(const std::string& path) {
+  std::vector<std::vector<std::string>> rows;
+  std::stringstream in(test::read_text(path));
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> cells;
+    std::stringstream l(line);
+    for (std::string c; std::getline(l, c, ',');) cells.push_back(c);
+    if (!line.empty() && line.back() == ',') cells.push_back("");
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+void expect_one_sentence_exit_1(const std::string& args, const std::string& expected) {
+  SCOPED_TRACE(args);
+  const auto r = test::run_candide(args);
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  ASSERT_FALSE(r.err.empty());
+  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line: " << r.err;
+  EXPECT_NE(r.err.find(expected), std::string::npos) << r.err;
+}
+
+}  // namespace
+
+TEST(EvalCli, WritesAReportThatAgreesWithItself) {
+  const std::string seq = make_tiny_sequence("eval_cli_seq");
+  const std::string out = test::temp_dir("eval_cli_report");
+  const auto r = test::run_candide("eval " + seq + " --methods aam,exhaustive,decoupled --train-frames 4 -o " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("eval: exhaustive"), std::string::npos) << "progress on stderr: " << r.err;
+  EXPECT_NE(r.out.find("wrote " + out), std::string::npos) << r.out;
+  for (const char* f : {"errors.csv", "summary.json", "summary.md", "figure6.png", "vertex_error.png", "figures.gp"})
+    EXPECT_TRUE(fs::exists(out + "/" + f)) << f;
+
+  // errors.csv: a header, then one row per frame and method.
+  const auto rows = read_csv(out + "/errors.csv");
+  const std::vector<std::string> names = parameter_names(default_animation_units());
+  std::vector<std::string> header = {"frame", "method", "status", "evaluations", "ms", "vertex_px"};
+  header.insert(header.end(), names.begin(), names.end());
+  ASSERT_EQ(rows.size(), 1u + 3 * kFrames);
+  EXPECT_EQ(rows[0], header);
+  const std::vector<std::string> methods = {"aam", "exhaustive", "decoupled"};
+  std::map<std::string, std::vector<std::vector<double>>> values;  // method → rows of numbers (frames 1…)
+  std::map<std::string, int> lost;
+  std::map<std::string, double> evaluations;
+  for (size_t k = 1; k < rows.size(); ++k) {
+    const auto& row = rows[k];
+    ASSERT_EQ(row.size(), header.size()) << "row " << k;
+    const int frame = std::stoi(row[0]);
+    EXPECT_EQ(frame, int(k - 1) / 3);
+    EXPECT_EQ(row[1], methods[(k - 1) % 3]);
+    if (frame == 0) {
+      EXPECT_EQ(row[2], "key");
+      // The start is the truth: its parameters exactly, its vertices up to truth.csv's printing.
+      EXPECT_NEAR(std::stod(row[5]), 0.0, 1e-4);
+      for (size_t c = 6; c < row.size(); ++c) EXPECT_EQ(std::stod(row[c]), 0.0) << header[c];
+      continue;
+    }
+    EXPECT_TRUE(row[2] == "propagated" || row[2] == "lost") << row[2];
+    lost[row[1]] += row[2] == "lost";
+    evaluations[row[1]] += std::stod(row[3]);
+    std::vector<double> v;
+    for (size_t c = 5; c < row.size(); ++c) {
+      v.push_back(std::stod(row[c]));
+      EXPECT_TRUE(std::isfinite(v.back()));
+      EXPECT_GE(v.back(), 0.0);
+    }
+    values[row[1]].push_back(v);
+  }
+
+  // summary.json: the statistics of those rows.
+  const nlohmann::json j = nlohmann::json::parse(test::read_text(out + "/summary.json"));
+  EXPECT_EQ(j["frames"], kFrames);
+  EXPECT_EQ(j["training"]["frame_count"], 4);
+  EXPECT_EQ(j["method_order"], nlohmann::json(methods));
+  for (const auto& m : methods) {
+    SCOPED_TRACE(m);
+    const auto& jm = j["methods"][m];
+    EXPECT_EQ(jm["frames"], kFrames - 1);
+    EXPECT_EQ(jm["lost_count"], lost[m]);
+    EXPECT_NEAR(jm["evaluations_per_frame"].get<double>(), evaluations[m] / (kFrames - 1), 1e-9);
+    EXPECT_GT(jm["evaluations_per_frame"].get<double>(), 0);
+    for (size_t c = 0; c < names.size() + 1; ++c) {
+      const std::string name = c == 0 ? "vertex_px" : names[c - 1];
+      std::vector<double> column;
+      for (const auto& v : values[m]) column.push_back(v[c]);
+      const Statistics s = statistics(column);
+      const auto& js = jm["errors"][name];
+      // errors.csv holds six significant digits.
+      EXPECT_NEAR(js["mean"].get<double>(), s.mean, 1e-5 * (1 + s.mean)) << name;
+      EXPECT_NEAR(js["median"].get<double>(), s.median, 1e-5 * (1 + s.median)) << name;
+      EXPECT_NEAR(js["max"].get<double>(), s.max, 1e-5 * (1 + s.max)) << name;
+    }
+  }
+  const std::string md = test::read_text(out + "/summary.md");
+  EXPECT_NE(md.find("frames 0–3"), std::string::npos) << md;
+  EXPECT_NE(md.find("| exhaustive |"), std::string::npos) << md;
+  EXPECT_NE(md.find("![figure6.png](figure6.png)"), std::string::npos) << md;
+
+  // The figures are images of the size the script asks for.
+  const cv::Mat fig = cv::imread(out + "/figure6.png", cv::IMREAD_COLOR);
+  ASSERT_FALSE(fig.empty());
+  EXPECT_EQ(fig.size(), cv::Size(1200, 860));
+  cv::Scalar mean, stddev;
+  cv::meanStdDev(fig, mean, stddev);
+  EXPECT_GT(stddev[0], 10) << "a blank image";
+  const cv::Mat vertex = cv::imread(out + "/vertex_error.png", cv::IMREAD_COLOR);
+  ASSERT_FALSE(vertex.empty());
+  EXPECT_EQ(vertex.size(), cv::Size(1000, 420));
+}
+
+TEST(EvalCli, WithoutGnuplotItSaysSoAndWritesTheRest) {
+  const std::string seq = make_tiny_sequence("eval_cli_nognuplot");
+  const std::string out = test::temp_dir("eval_cli_nognuplot_report");
+  const auto r = test::run_candide("eval " + seq + " --methods aam --train-frames 2 --gnuplot /no/such/gnuplot -o " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("/no/such/gnuplot') is not installed"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::exists(out + "/errors.csv"));
+  EXPECT_FALSE(fs::exists(out + "/figure6.png"));
+  const nlohmann::json j = nlohmann::json::parse(test::read_text(out + "/summary.json"));
+  EXPECT_TRUE(j["figures"].empty());
+  EXPECT_NE(j["figure_note"].get<std::string>().find("not installed"), std::string::npos);
+}
+
+TEST(EvalCli, BadInputIsOneSentenceAndExitOne) {
+  const std::string seq = make_tiny_sequence("eval_cli_bad");
+  const std::string out = test::temp_dir("eval_cli_bad_report");
+  expect_one_sentence_exit_1("eval /no/such/sequence -o " + out, "/no/such/sequence");
+  expect_one_sentence_exit_1("eval " + seq + " --methods aam,kalman -o " + out, "'kalman'");
+  expect_one_sentence_exit_1("eval " + seq + " --train-frames 13 -o " + out, "--train-frames 13");
+  expect_one_sentence_exit_1("eval " + seq + " --train-frames 0 -o " + out, "--train-frames 0");
+
+  // A truth.csv cut in the middle of a row.
+  const std::string cut = test::temp_dir("eval_cli_cut");
+  fs::copy(seq, cut, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+  std::string truth = test::read_text(cut + "/truth.csv");
+  test::write_text(cut + "/truth.csv", truth.substr(0, truth.size() * 2 / 3));
+  expect_one_sentence_exit_1("eval " + cut + " -o " + out, "truth.csv");
+
+  // Vertices that are not the projection of the parameters: the truth is inconsistent.
+  const std::string moved = test::temp_dir("eval_cli_moved");
+  fs::copy(seq, moved, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+  FrameTable t = read_frame_table(moved + "/truth.csv");
+  t.rows[5].b[3] += 3;
+  write_frame_table(moved + "/truth.csv", t);
+  expect_one_sentence_exit_1("eval " + moved + " -o " + out, "frame 5");
+
+  // One image fewer than the truth describes.
+  const std::string short_seq = test::temp_dir("eval_cli_short");
+  fs::copy(seq, short_seq, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+  fs::remove(short_seq + "/frames/" + synthetic_frame_name(kFrames - 1));
+  expect_one_sentence_exit_1("eval " + short_seq + " -o " + out, "11 images");
+
+  // No synth.json: an unfinished sequence.
+  const std::string unfinished = test::temp_dir("eval_cli_unfinished");
+  fs::copy(seq, unfinished, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+  fs::remove(unfinished + "/synth.json");
+  expect_one_sentence_exit_1("eval " + unfinished + " -o " + out, "synth.json");
+  EXPECT_FALSE(fs::exists(out + "/errors.csv")) << "nothing written for bad input";
+}
