@@ -69,8 +69,12 @@ class NormalizedImage {
     int a, b, c;                // the triangle's vertices
     float wx[3], wy[3], w1[3];  // weight_k = wx[k]·x + wy[k]·y + w1[k]
   };
-  template <typename PerSample>
-  void for_each_sample(const cv::Mat& gray, const Eigen::Matrix2Xd& landmarks, PerSample&& per_sample) const;
+  // With SSE2, calls per_block(k, count, v) with samples k…k+count−1 of a run (count ≤ 4)
+  // in the first lanes of one vector; without, per_sample(k, v) for each sample. Both paths
+  // compute the same floats.
+  template <typename Block, typename Single>
+  void for_each_sample(const cv::Mat& gray, const Eigen::Matrix2Xd& landmarks, Block&& per_block,
+                       Single&& per_sample) const;
 
   TextureSettings settings_;
   std::vector<Pixel> pixels_;

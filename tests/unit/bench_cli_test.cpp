@@ -1,0 +1,140 @@
+// `candide bench --json`: every case is there with a positive, ordered spread of times, and
+// the evaluation counts agree with the adapters' settings (no timing thresholds: speed is
+// the benchmark's business, not a test's).
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "adapt/decoupled_adapter.h"
+#include "adapt/directed_search.h"
+#include "adapt/exhaustive_search.h"
+#include "geometry/projection.h"
+#include "test_support.h"
+
+namespace candide {
+namespace {
+
+using nlohmann::json;
+
+const json& bench_output() {
+  static const json j = [] {
+    const test::CommandResult r = test::run_candide("bench --json --repetitions 3");
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return json::parse(r.out, nullptr, false);
+  }();
+  return j;
+}
+
+const json& find_case(const std::string& name) {
+  static const json none;
+  for (const auto& c : bench_output()["cases"])
+    if (c["name"] == name) return c;
+  ADD_FAILURE() << "no case " << name;
+  return none;
+}
+
+TEST(BenchCli, EveryCaseHasAPositiveOrderedSpread) {
+  ASSERT_TRUE(bench_output().is_object());
+  for (const char* name : {"warp", "warp_sample_only", "warp_per_triangle", "eval_eq4", "eval_eq7", "frame_aam",
+                           "frame_exhaustive_eq7", "frame_exhaustive_eq4", "frame_decoupled"}) {
+    SCOPED_TRACE(name);
+    const json& c = find_case(name);
+    ASSERT_TRUE(c.is_object());
+    EXPECT_EQ(c["repetitions"], 3);
+    EXPECT_GT(c["iterations_per_repetition"].get<long>(), 0);
+    EXPECT_GT(c["median_us"].get<double>(), 0);
+    EXPECT_LE(c["min_us"].get<double>(), c["p25_us"].get<double>());
+    EXPECT_LE(c["p25_us"].get<double>(), c["median_us"].get<double>());
+    EXPECT_LE(c["median_us"].get<double>(), c["p75_us"].get<double>());
+    EXPECT_LE(c["p75_us"].get<double>(), c["max_us"].get<double>());
+    EXPECT_GE(c["mad_us"].get<double>(), 0);
+    EXPECT_GT(c["wall_median_us"].get<double>(), 0);
+  }
+}
+
+TEST(BenchCli, BaselinesAndPaperFiguresSitBesideOurs) {
+  // Which figure of the paper goes with which case (§2.2 and §5.1–5.2).
+  const std::map<std::string, double> paper = {{"warp", 0.3},
+                                               {"eval_eq4", 0.6},
+                                               {"eval_eq7", 0.3},
+                                               {"frame_exhaustive_eq4", 322},
+                                               {"frame_exhaustive_eq7", 161},
+                                               {"frame_decoupled", 100}};
+  for (const auto& [name, ms] : paper) {
+    const json& c = find_case(name);
+    EXPECT_DOUBLE_EQ(c["paper_ms"].get<double>(), ms) << name;
+    EXPECT_NEAR(c["speedup_over_paper"].get<double>(), ms * 1000 / c["median_us"].get<double>(), 1e-9) << name;
+  }
+  const std::map<std::string, std::string> baseline = {{"warp", "warp_per_triangle"},
+                                                       {"eval_eq7", "eval_eq4"},
+                                                       {"frame_exhaustive_eq7", "frame_exhaustive_eq4"},
+                                                       {"frame_decoupled", "frame_exhaustive_eq4"},
+                                                       {"frame_aam", "frame_exhaustive_eq4"}};
+  for (const auto& [name, base] : baseline) {
+    const json& c = find_case(name);
+    EXPECT_EQ(c["baseline"], base) << name;
+    EXPECT_DOUBLE_EQ(c["baseline_median_us"].get<double>(), find_case(base)["median_us"].get<double>()) << name;
+    EXPECT_GT(c["speedup_over_baseline"].get<double>(), 0) << name;
+  }
+  EXPECT_EQ(find_case("frame_exhaustive_eq4")["paper_evaluations_per_frame"], 538);
+}
+
+TEST(BenchCli, AnEvaluationCaseCountsOneEvaluationPerCall) {
+  for (const char* name : {"eval_eq4", "eval_eq7"}) {
+    const json& counts = find_case(name)["counts"];
+    EXPECT_GT(counts["calls"].get<long>(), 0) << name;
+    EXPECT_EQ(counts["evaluations"], counts["calls"]) << name;
+  }
+}
+
+TEST(BenchCli, ExhaustiveCountsFollowThePapersFormula) {
+  // n = dim(b)·N·T + n_refi per frame, summed over the scene's frames; the refinement runs
+  // on the frames where the exploration moved (T > 1).
+  const ExhaustiveSettings defaults;
+  const int dim = kPoseParams + static_cast<int>(default_animation_units().size());
+  for (const char* name : {"frame_exhaustive_eq7", "frame_exhaustive_eq4"}) {
+    SCOPED_TRACE(name);
+    const json& c = find_case(name)["counts"];
+    const long frames = c["frames"], steps = c["steps"], refined = c["refined_frames"];
+    EXPECT_EQ(c["parameters"], dim);
+    EXPECT_EQ(c["values"], defaults.values);
+    EXPECT_GT(frames, 0);
+    EXPECT_GE(steps, frames);  // T ≥ 1 on every frame
+    EXPECT_LE(refined, frames);
+    EXPECT_EQ(c["evaluations"].get<long>(), dim * defaults.values * steps + defaults.refinement_values * refined);
+    EXPECT_DOUBLE_EQ(find_case(name)["evaluations_per_frame"].get<double>(), double(c["evaluations"]) / double(frames));
+  }
+}
+
+TEST(BenchCli, AamAndDecoupledCountsFitTheirSettings) {
+  const DirectedSettings directed;
+  const json& aam = find_case("frame_aam")["counts"];
+  const long frames = aam["frames"], iterations = aam["iterations"], evaluations = aam["evaluations"];
+  // One evaluation at the start of each frame, then per iteration between 1 (a full step
+  // accepted) and step_halvings (none accepted) evaluations.
+  EXPECT_GE(evaluations, frames + iterations);
+  EXPECT_LE(evaluations, frames + iterations * directed.step_halvings);
+
+  const DecoupledSettings decoupled;
+  const json& d = find_case("frame_decoupled")["counts"];
+  // At least: the previous pose scored on Eq. 4, then one sweep of the AU search.
+  const long per_frame = 1 + long(default_animation_units().size()) * decoupled.animation.values;
+  EXPECT_GE(d["evaluations"].get<long>(), d["frames"].get<long>() * per_frame);
+  EXPECT_GT(d["matches"].get<long>(), 0);
+  EXPECT_LE(d["inliers"].get<long>(), d["matches"].get<long>());
+}
+
+TEST(BenchCli, AFilterMatchingNoCaseIsOneSentence) {
+  const test::CommandResult r = test::run_candide("bench --filter no_such_case");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("--filter 'no_such_case' matches none of the benchmark cases."), std::string::npos) << r.err;
+}
+
+TEST(BenchCli, AMissingMediaFileIsNamed) {
+  const test::CommandResult r = test::run_candide("bench --media /nonexistent/clip.mp4");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("/nonexistent/clip.mp4"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace candide
