@@ -43,7 +43,8 @@ FrameRange clip(FrameRange r, int frame_count) {
 
 void InitialFitOptions::add_to(CLI::App* cmd, bool detect_is_default) {
   auto* init = cmd->add_option("--init", fit_json, "Initial fit (JSON: rotation_deg, translation_px, scale, au, su)");
-  auto* lm = cmd->add_option("--init-landmarks", landmarks, "Initial fit from a .pts of the 113 projected vertices");
+  auto* lm = cmd->add_option("--init-landmarks", landmarks,
+                             "Initial fit from landmarks: a .pts or menpo .ljson of the 113 Candide vertices or of the 68 iBUG points");
   auto* det = cmd->add_flag("--detect", detect,
                             std::string("Initial fit from OpenCV's Haar face detector") + (detect_is_default ? " (default)" : ""));
   init->excludes(lm)->excludes(det);
@@ -54,7 +55,16 @@ void InitialFitOptions::add_to(CLI::App* cmd, bool detect_is_default) {
 Fit InitialFitOptions::make(const ShapeBasis& basis, const cv::Mat& bgr, std::string& source) const {
   if (!fit_json.empty()) {
     source = "person";
-    return read_fit_file(fit_json);
+    Fit fit = read_fit_file(fit_json);
+    try {  // a unit the model lacks: say which file names it
+      fit_to_parameters(fit, basis);
+      shape_parameters_of(fit, basis.model());
+    } catch (const InputError& e) {
+      std::string why = e.what();
+      why[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(why[0])));
+      throw InputError("In '" + fit_json + "', " + why);
+    }
+    return fit;
   }
   if (!landmarks.empty()) {
     source = "landmarks";

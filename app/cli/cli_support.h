@@ -18,7 +18,7 @@ struct FrameRange {
 FrameRange parse_frame_range(const std::string& text);
 FrameRange clip(FrameRange r, int frame_count);
 
-// --init FIT.json | --init-landmarks F.pts | --detect
+// --init FIT.json | --init-landmarks F.pts|F.ljson (113 Candide vertices or 68 iBUG points) | --detect
 struct InitialFitOptions {
   std::string fit_json, landmarks;
   bool detect = false;

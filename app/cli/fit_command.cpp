@@ -8,6 +8,7 @@
 #include "cli/commands.h"
 #include "io/fit_json.h"
 #include "model/wfm_reader.h"
+#include "track/frame_source.h"
 #include "track/propagation.h"
 #include "util/input_error.h"
 
@@ -27,8 +28,7 @@ Runner add_fit_command(CLI::App& app) {
   cmd->add_option("-o,--output", o->output, "Fit JSON to write")->required();
   cmd->add_option("--overlay", o->overlay, "Also write the image with the fitted wireframe (PNG)");
   return [o]() {
-    const cv::Mat bgr = cv::imread(o->image, cv::IMREAD_COLOR);
-    if (bgr.empty()) throw InputError("Cannot read the image '" + o->image + "'.");
+    const cv::Mat bgr = read_image(o->image);  // one sentence for a missing, truncated or foreign file
     const Model model = read_model_file(resolve_model_path(o->tracker.model));
     TrackerSettings settings = o->tracker.settings();
     settings.error = ErrorKind::pca;  // one image: no previous frame for Eq. 7

@@ -6,6 +6,8 @@
 #include <cmath>
 
 #include "geometry/projection.h"
+#include "io/ibug68_mapping.h"
+#include "io/ljson_file.h"
 #include "io/pts_file.h"
 #include "util/input_error.h"
 
@@ -16,14 +18,35 @@ constexpr int kMaxIterations = 200;
 
 struct Problem {
   const ShapeBasis& basis;
+  const Eigen::MatrixXd* blend;  // m×n: landmark k is Σ_i blend(k, i)·p_i; null: landmark i is vertex i
   Eigen::Matrix2Xd target;  // a copy: points of weight 0 may be NaN and are zeroed here
-  Eigen::VectorXd w;  // per vertex
+  Eigen::VectorXd w;  // per landmark
   double weight_sum = 0;
 
-  // Σ w_i ‖p_i(b) − target_i‖².
+  // The landmarks of projected vertices p (2×n).
+  Eigen::Matrix2Xd landmarks(const Eigen::Matrix2Xd& p) const {
+    if (!blend) return p;
+    return p * blend->transpose();
+  }
+
+  // Σ_k w_k ‖q_k(b) − target_k‖².
   double cost(const Eigen::VectorXd& b) const {
-    const Eigen::Matrix2Xd p = project_parameters(b, basis);
-    return ((p - target).colwise().squaredNorm().transpose().array() * w.array()).sum();
+    const Eigen::Matrix2Xd q = landmarks(project_parameters(b, basis));
+    return ((q - target).colwise().squaredNorm().transpose().array() * w.array()).sum();
+  }
+
+  // The Jacobian of the stacked landmarks [u0 v0 u1 v1 …] from that of the stacked vertices:
+  // since the projection is affine, a blend of vertices moves as the same blend of their rows.
+  Eigen::MatrixXd landmark_jacobian(const Eigen::MatrixXd& J) const {
+    if (!blend) return J;
+    const Eigen::Index n = blend->cols(), m = blend->rows();
+    Eigen::MatrixXd out(2 * m, J.cols()), rows(n, J.cols());
+    for (int c = 0; c < 2; ++c) {  // c = 0: the u rows, 1: the v rows
+      for (Eigen::Index i = 0; i < n; ++i) rows.row(i) = J.row(2 * i + c);
+      const Eigen::MatrixXd blended = (*blend) * rows;
+      for (Eigen::Index k = 0; k < m; ++k) out.row(2 * k + c) = blended.row(k);
+    }
+    return out;
   }
 };
 
@@ -31,8 +54,9 @@ struct Problem {
 // 4-unknown linear least-squares problem per image row.
 Eigen::VectorXd linear_start(const Problem& pr) {
   const ShapeBasis& basis = pr.basis;
-  const int n = basis.vertex_count();
-  Eigen::Map<const Eigen::Matrix3Xd> P(basis.base().data(), 3, n);
+  Eigen::Matrix3Xd P = Eigen::Map<const Eigen::Matrix3Xd>(basis.base().data(), 3, basis.vertex_count());
+  if (pr.blend) P = P * pr.blend->transpose();
+  const int n = static_cast<int>(P.cols());
   Eigen::MatrixXd A(n, 4);
   Eigen::MatrixXd rhs(n, 2);
   for (int i = 0; i < n; ++i) {
@@ -43,7 +67,7 @@ Eigen::VectorXd linear_start(const Problem& pr) {
   Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(A);
   qr.setThreshold(1e-9);
   if (qr.rank() < 4)
-    throw InputError("A fit to landmarks needs at least four weighted vertices that do not lie in one plane.");
+    throw InputError("A fit to landmarks needs at least four weighted points that do not lie in one plane.");
   const Eigen::MatrixXd m = qr.solve(rhs);  // 4×2
   Eigen::Matrix<double, 2, 4> M = m.transpose();
   Eigen::VectorXd b = Eigen::VectorXd::Zero(kPoseParams + basis.free_count());
@@ -62,20 +86,16 @@ double wrap_degrees(double a) {
   return a - 180.0;
 }
 
-}  // namespace
-
-LandmarkFitResult fit_landmarks(const ShapeBasis& basis, const Eigen::Matrix2Xd& target,
-                                const std::vector<double>* weights, std::optional<Eigen::VectorXd> start) {
-  const int n = basis.vertex_count();
+// Levenberg–Marquardt over b for landmarks that are vertices (blend null) or blends of them.
+LandmarkFitResult solve(const ShapeBasis& basis, const Eigen::MatrixXd* blend, const Eigen::Matrix2Xd& target,
+                        const std::vector<double>* weights, std::optional<Eigen::VectorXd> start) {
+  const int n = static_cast<int>(target.cols());  // landmarks
   const int np = kPoseParams + basis.free_count();
-  if (target.cols() != n)
-    throw InputError("The landmarks have " + std::to_string(target.cols()) + " points, but the Candide model has " +
-                     std::to_string(n) + " vertices.");
-  Problem pr{basis, target, Eigen::VectorXd::Ones(n)};
+  Problem pr{basis, blend, target, Eigen::VectorXd::Ones(n)};
   if (weights) {
     if (static_cast<int>(weights->size()) != n)
-      throw InputError("The landmark weights have " + std::to_string(weights->size()) + " values, but the model has " +
-                       std::to_string(n) + " vertices.");
+      throw InputError("The landmark weights have " + std::to_string(weights->size()) + " values, but there are " +
+                       std::to_string(n) + " landmarks.");
     for (int i = 0; i < n; ++i) {
       const double wi = (*weights)[i];
       if (!std::isfinite(wi) || wi < 0) throw InputError("Landmark weight " + std::to_string(i) + " is not a finite number ≥ 0.");
@@ -114,10 +134,10 @@ LandmarkFitResult fit_landmarks(const ShapeBasis& basis, const Eigen::Matrix2Xd&
     result.iterations = it + 1;
     basis.shape_into(b.tail(basis.free_count()), g);
     const Pose pose = pose_of(b);
-    Eigen::MatrixXd J = projection_jacobian(pose, g, basis.animation_basis());
+    Eigen::MatrixXd J = pr.landmark_jacobian(projection_jacobian(pose, g, basis.animation_basis()));
     J = sqrt_w2.asDiagonal() * J;
-    const Eigen::Matrix2Xd p = project(pose, g);
-    const Eigen::VectorXd r = sqrt_w2.cwiseProduct((p - pr.target).reshaped());
+    const Eigen::Matrix2Xd q = pr.landmarks(project(pose, g));
+    const Eigen::VectorXd r = sqrt_w2.cwiseProduct((q - pr.target).reshaped());
     const Eigen::MatrixXd H = J.transpose() * J;
     const Eigen::VectorXd grad = J.transpose() * r;
 
@@ -171,17 +191,51 @@ LandmarkFitResult fit_landmarks(const ShapeBasis& basis, const Eigen::Matrix2Xd&
   return result;
 }
 
+}  // namespace
+
+LandmarkFitResult fit_landmarks(const ShapeBasis& basis, const Eigen::Matrix2Xd& target,
+                                const std::vector<double>* weights, std::optional<Eigen::VectorXd> start) {
+  if (target.cols() != basis.vertex_count())
+    throw InputError("The landmarks have " + std::to_string(target.cols()) + " points, but the Candide model has " +
+                     std::to_string(basis.vertex_count()) + " vertices.");
+  return solve(basis, nullptr, target, weights, std::move(start));
+}
+
+LandmarkFitResult fit_blended_landmarks(const ShapeBasis& basis, const Eigen::MatrixXd& blend,
+                                        const Eigen::Matrix2Xd& target, const std::vector<double>* weights,
+                                        std::optional<Eigen::VectorXd> start) {
+  if (blend.cols() != basis.vertex_count())
+    throw InputError("The landmark blend has " + std::to_string(blend.cols()) + " columns, but the Candide model has " +
+                     std::to_string(basis.vertex_count()) + " vertices.");
+  if (target.cols() != blend.rows())
+    throw InputError("There are " + std::to_string(target.cols()) + " landmarks for a blend of " +
+                     std::to_string(blend.rows()) + " points.");
+  return solve(basis, &blend, target, weights, std::move(start));
+}
+
 Eigen::VectorXd fit_parameters_to_landmarks(const ShapeBasis& basis, const Eigen::Matrix2Xd& target,
                                             const std::vector<double>* weights, std::optional<Eigen::VectorXd> start) {
   return fit_landmarks(basis, target, weights, std::move(start)).b;
 }
 
-Fit fit_from_landmark_file(const ShapeBasis& basis, const std::string& pts_path) {
-  const Eigen::Matrix2Xd points = read_pts(pts_path);
-  if (points.cols() != basis.vertex_count())
-    throw InputError("The landmark file '" + pts_path + "' has " + std::to_string(points.cols()) +
-                     " points, but the Candide model has " + std::to_string(basis.vertex_count()) + " vertices.");
-  return parameters_to_fit(fit_parameters_to_landmarks(basis, points), basis);
+Eigen::Matrix2Xd read_face_landmarks(const std::string& path, int vertex_count) {
+  const Eigen::Matrix2Xd points = is_ljson_path(path) ? read_ljson(path).points : read_pts(path);
+  if (points.cols() != vertex_count && points.cols() != kIbug68Count)
+    throw InputError("The landmark file '" + path + "' has " + std::to_string(points.cols()) + " points; expected " +
+                     std::to_string(vertex_count) + " (Candide-3) or " + std::to_string(kIbug68Count) + " (iBUG).");
+  return points;
+}
+
+Fit fit_from_landmark_file(const ShapeBasis& basis, const std::string& path) {
+  const Eigen::Matrix2Xd points = read_face_landmarks(path, basis.vertex_count());
+  // Points all at one place fit no face: least squares would return a scale of about 0 and
+  // a rotation that means nothing, written out as if it were a fit.
+  const Eigen::Vector2d extent = points.rowwise().maxCoeff() - points.rowwise().minCoeff();
+  if (extent.minCoeff() < 1.0)
+    throw InputError("The landmark file '" + path + "' has its points all at one place (within a pixel across or down).");
+  if (points.cols() == basis.vertex_count()) return parameters_to_fit(fit_parameters_to_landmarks(basis, points), basis);
+  const Eigen::MatrixXd blend = ibug68_blend_matrix(basis.vertex_count());
+  return parameters_to_fit(fit_blended_landmarks(basis, blend, points).b, basis);
 }
 
 }  // namespace candide

@@ -1,8 +1,8 @@
 #pragma once
 // An initial fit from landmarks: the pose and animation units whose projected vertices come
-// closest, in the least-squares sense, to given image points (the 113 Candide vertices, e.g.
-// from a .pts file). The GUI reuses it for dragging vertices: pinned vertices get weight,
-// the others 0.
+// closest, in the least-squares sense, to given image points — the 113 Candide vertices, or
+// the 68 iBUG points through the blends of io/ibug68_mapping.h, from a .pts or an LJSON file.
+// The GUI reuses it for dragging vertices: pinned vertices get weight, the others 0.
 #include <Eigen/Core>
 #include <optional>
 #include <string>
@@ -32,13 +32,24 @@ LandmarkFitResult fit_landmarks(const ShapeBasis& basis, const Eigen::Matrix2Xd&
                                 const std::vector<double>* weights = nullptr,
                                 std::optional<Eigen::VectorXd> start = {});
 
+// The same for landmarks that are blends of vertices: target column k is matched by
+// Σ_i blend(k, i)·p_i(b) (blend: m×n, n the model's vertices; weights one per landmark).
+// Exact for any blend, since the projection is affine. Throws InputError like fit_landmarks.
+LandmarkFitResult fit_blended_landmarks(const ShapeBasis& basis, const Eigen::MatrixXd& blend,
+                                        const Eigen::Matrix2Xd& target, const std::vector<double>* weights = nullptr,
+                                        std::optional<Eigen::VectorXd> start = {});
+
 // fit_landmarks(…).b.
 Eigen::VectorXd fit_parameters_to_landmarks(const ShapeBasis& basis, const Eigen::Matrix2Xd& target,
                                             const std::vector<double>* weights = nullptr,
                                             std::optional<Eigen::VectorXd> start = {});
 
-// Reads a .pts with one point per model vertex and fits it; the message of a wrong count
-// names the file ("… has 67 points, but the Candide model has 113 vertices").
-Fit fit_from_landmark_file(const ShapeBasis& basis, const std::string& pts_path);
+// The points of a landmark file — LJSON when the name ends in .ljson, else .pts — checked to
+// be either one per model vertex or the 68 iBUG points; any other count is one sentence
+// naming the file ("… has 67 points; expected 113 (Candide-3) or 68 (iBUG).").
+Eigen::Matrix2Xd read_face_landmarks(const std::string& path, int vertex_count);
+
+// Reads such a file and fits it: 113 points as the vertices, 68 as the iBUG points.
+Fit fit_from_landmark_file(const ShapeBasis& basis, const std::string& path);
 
 }  // namespace candide

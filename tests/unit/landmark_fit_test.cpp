@@ -162,6 +162,7 @@ TEST(LandmarkFit, FromAPtsFile) {
     fit_from_landmark_file(basis(), dir + "/ibug68.pts");
     ADD_FAILURE() << "no error";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), "The landmark file '" + dir + "/ibug68.pts' has 67 points, but the Candide model has 113 vertices.");
+    EXPECT_EQ(std::string(e.what()),
+              "The landmark file '" + dir + "/ibug68.pts' has 67 points; expected 113 (Candide-3) or 68 (iBUG).");
   }
 }

@@ -1,0 +1,195 @@
+// `candide export`: a project's fitted frames as a training set another tool can read — the
+// per-frame CSV, one iBUG .pts or menpo LJSON per frame, or the geometrically normalised
+// textures (paper §2.2) as PNG beside their fit JSON. Every file is written atomically, and
+// DIR/index.csv, written last, lists what was exported.
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <opencv2/imgcodecs.hpp>
+#include <set>
+#include <sstream>
+
+#include "cli/cli_support.h"
+#include "cli/commands.h"
+#include "io/atomic_file.h"
+#include "io/fit_json.h"
+#include "io/frame_table.h"
+#include "io/ljson_file.h"
+#include "io/project_file.h"
+#include "io/pts_file.h"
+#include "model/wfm_reader.h"
+#include "texture/normalized_image.h"
+#include "track/frame_source.h"
+#include "track/propagation.h"
+#include "util/input_error.h"
+#include "util/text.h"
+
+namespace candide::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Default: every frame that has a fit and is not lost.
+std::set<FrameStatus> wanted_statuses(const std::string& text) {
+  std::set<FrameStatus> wanted;
+  if (text.empty()) return {FrameStatus::none, FrameStatus::key, FrameStatus::adapted, FrameStatus::propagated};
+  std::stringstream in(text);
+  for (std::string w; std::getline(in, w, ',');)
+    if (!trim(w).empty()) wanted.insert(frame_status_from_string(std::string(trim(w))));
+  if (wanted.empty()) throw InputError("--status wants a comma-separated list of key, adapted, propagated, lost, none.");
+  return wanted;
+}
+
+// A path stored in the project may be relative to the project file, so the pair can move.
+std::string beside_project(const std::string& project_path, const std::string& stored) {
+  if (stored.empty() || fs::path(stored).is_absolute() || fs::exists(stored)) return stored;
+  return (fs::path(project_path).parent_path() / stored).string();
+}
+
+std::string frame_file(int frame, const char* extension) {
+  char name[40];
+  std::snprintf(name, sizeof name, "frame_%06d%s", frame, extension);
+  return name;
+}
+
+// One row of index.csv; `error` empty when the frame was not scored.
+std::string index_row(const ProjectFrame& f, const std::string& files) {
+  std::string error;
+  if (std::isfinite(f.error)) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.9g", f.error);
+    error = buf;
+  }
+  return std::to_string(f.frame) + "," + to_string(f.status) + "," + f.source + "," + error + "," + files + "\n";
+}
+
+// The 8-bit picture of a raw (unnormalised) texture, 0 outside the mask.
+cv::Mat texture_png(const NormalizedImage& image, const Eigen::VectorXf& raw) {
+  cv::Mat grey;
+  image.to_image(raw).convertTo(grey, CV_8U);  // rounds and saturates to 0…255
+  return grey;
+}
+
+void write_png(const std::string& path, const cv::Mat& image) {
+  std::vector<uchar> bytes;
+  if (!cv::imencode(".png", image, bytes)) throw InputError("Cannot encode the PNG '" + path + "'.");
+  write_file_atomically(path, std::string(bytes.begin(), bytes.end()));
+}
+
+}  // namespace
+
+Runner add_export_command(CLI::App& app) {
+  struct Options {
+    std::string project, format, status, frames, output, model, media;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("export", "Export a project's fitted frames: per-frame CSV, .pts, LJSON or normalised textures.");
+  cmd->add_option("PROJECT", o->project, "Project file (.json, from the GUI)")->required();
+  cmd->add_option("--format", o->format, "csv | pts (1-based, as menpo and eos read them) | ljson (menpo v2) | textures (PNG + fit JSON)")
+      ->required()
+      ->check(CLI::IsMember({"csv", "pts", "ljson", "textures"}));
+  cmd->add_option("--status", o->status, "Frames to export by status, comma-separated (default: every fitted frame not lost)");
+  cmd->add_option("--frames", o->frames, "Only frames A:B (A included, B not)");
+  cmd->add_option("--model", o->model, "Candide-3 .wfm file (default: the project's, else $CANDIDE_MODEL or assets/)");
+  cmd->add_option("--media", o->media, "textures: the video or image folder, when it moved since the project was saved");
+  cmd->add_option("-o,--output", o->output, "Folder to write")->required();
+  return [o]() {
+    const Project project = load_project(o->project);
+    const std::string project_model = beside_project(o->project, project.model_path);
+    const std::string model_path =
+        o->model.empty() && !project_model.empty() && fs::exists(project_model) ? project_model : resolve_model_path(o->model);
+    if (!project.model_sha256.empty() && project.model_sha256 != sha256_of_file(model_path))
+      throw InputError("The project '" + o->project + "' was made with a different model file than '" + model_path + "'.");
+    const Model model = read_model_file(model_path);
+    ShapeBasis basis(model, project.adapter.free_units.empty() ? default_animation_units() : project.adapter.free_units);
+    Fit sigma_fit;
+    sigma_fit.su = project.sigma;
+    basis.set_shape_parameters(shape_parameters_of(sigma_fit, model));
+
+    const std::set<FrameStatus> wanted = wanted_statuses(o->status);
+    FrameRange range;
+    if (!o->frames.empty()) range = clip(parse_frame_range(o->frames), project.media_frame_count > 0 ? project.media_frame_count : -1);
+    std::vector<const ProjectFrame*> chosen;
+    for (const auto& f : project.frames)
+      if (wanted.count(f.status) && f.frame >= range.begin && (range.end < 0 || f.frame < range.end)) chosen.push_back(&f);
+    if (chosen.empty())
+      throw InputError("No frame of the project '" + o->project + "' has " +
+                       (o->status.empty() ? std::string("a fit that is not lost") : "the status " + o->status) +
+                       (o->frames.empty() ? "" : " in --frames " + o->frames) + ".");
+
+    std::error_code ec;
+    fs::create_directories(o->output, ec);
+    if (ec || !fs::is_directory(o->output)) throw InputError("Cannot create the output folder '" + o->output + "'.");
+    const std::string dir = o->output + "/";
+
+    std::string index = "frame,status,source,error,file";
+    index += o->format == "textures" ? ",fit\n" : "\n";
+    const auto started = std::chrono::steady_clock::now();
+    auto rate = [&](int done) {
+      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      return s > 0 ? done / s : 0.0;
+    };
+
+    if (o->format == "csv") {
+      FrameTable table;
+      table.au_codes = basis.unit_codes();
+      for (const ProjectFrame* f : chosen) {
+        FrameRecord r;
+        r.frame = f->frame;
+        r.status = f->status;
+        r.source = f->source;
+        r.error = f->error;
+        r.b = fit_to_parameters(f->fit, basis);
+        r.landmarks = project_parameters(r.b, basis);
+        table.rows.push_back(std::move(r));
+        index += index_row(*f, "fits.csv");
+      }
+      write_frame_table(dir + "fits.csv", table);
+    } else if (o->format == "pts" || o->format == "ljson") {
+      const bool pts = o->format == "pts";
+      ProgressBar bar("exporting");
+      for (size_t k = 0; k < chosen.size(); ++k) {
+        const ProjectFrame& f = *chosen[k];
+        const Eigen::Matrix2Xd vertices = project_parameters(fit_to_parameters(f.fit, basis), basis);
+        const std::string name = frame_file(f.frame, pts ? ".pts" : ".ljson");
+        if (pts)
+          write_pts(dir + name, vertices);
+        else
+          write_ljson(dir + name, candide_ljson(model, vertices));
+        index += index_row(f, name);
+        bar.update(int(k + 1), int(chosen.size()), rate(int(k + 1)));
+      }
+    } else {  // textures
+      const std::string media = o->media.empty() ? beside_project(o->project, project.media_path) : o->media;
+      auto source = open_frame_source(media);
+      if (o->media.empty() && !project.media_hash.empty() && project.media_hash != media_content_hash(media))
+        std::cerr << "candide: '" << media << "' changed since the project was saved; the textures may not match the fits.\n";
+      const NormalizedImage image(model);
+      // The mask once, so a reader knows which pixels of every texture carry the face.
+      Eigen::VectorXf ones = Eigen::VectorXf::Constant(image.pixel_count(), 255.0f);
+      write_png(dir + "mask.png", texture_png(image, ones));
+      Eigen::VectorXf raw(image.pixel_count());
+      cv::Mat bgr;
+      ProgressBar bar("exporting textures");
+      for (size_t k = 0; k < chosen.size(); ++k) {
+        const ProjectFrame& f = *chosen[k];
+        if (!source->read(f.frame, bgr))
+          throw InputError("Frame " + std::to_string(f.frame) + " of '" + media + "' cannot be decoded.");
+        const Eigen::VectorXd b = fit_to_parameters(f.fit, basis);
+        image.sample(to_gray(bgr), project_parameters(b, basis), raw.data());
+        const std::string png = frame_file(f.frame, ".png"), json = frame_file(f.frame, ".json");
+        write_png(dir + png, texture_png(image, raw));
+        write_fit_file(dir + json, parameters_to_fit(b, basis));
+        index += index_row(f, png + "," + json);
+        bar.update(int(k + 1), int(chosen.size()), rate(int(k + 1)));
+      }
+    }
+    write_file_atomically(dir + "index.csv", index);
+    std::cout << "exported " << chosen.size() << (chosen.size() == 1 ? " frame" : " frames") << " as " << o->format
+              << " to " << o->output << " (index.csv lists them)\n";
+    return 0;
+  };
+}
+
+}  // namespace candide::cli

@@ -1,0 +1,39 @@
+#pragma once
+// The 68 iBUG (300-W / Multi-PIE) face landmarks in terms of Candide-3 vertices, so a .pts of
+// 68 points — what dlib, menpo and most face-alignment tools write — can start a fit.
+//
+// Each iBUG point is a fixed blend (1 − t)·v_a + t·v_b of two model vertices (t = 0: the vertex
+// v_a itself). A blend of vertices projects to the same blend of their image points, since
+// the weak-perspective projection is affine (DESIGN §5), so a landmark fit to the 68 points is
+// the vertex fit with each residual taken on a blend. Where iBUG marks more points than
+// Candide has vertices (the jaw contour, the brows, the lower lip, the nose ridge) the extra
+// points are placed on the mesh edge between the two neighbouring vertices, at the fraction
+// of the way iBUG spaces them; no point is left out. The table is documented point by point
+// in ibug68_mapping.cpp.
+#include <Eigen/Core>
+#include <array>
+
+namespace candide {
+
+struct Ibug68Point {
+  int a = 0, b = 0;   // Candide-3 vertices (b == a when the point is a vertex)
+  double t = 0;       // weight of b
+  const char* what;   // the iBUG point, in words
+};
+
+constexpr int kIbug68Count = 68;
+
+// Index k is iBUG point k in the usual 0-based order (0–16 jaw from the subject's right ear,
+// 17–21 right brow, 22–26 left brow, 27–35 nose, 36–41 right eye, 42–47 left eye, 48–59
+// outer lips, 60–67 inner lips). "Right" is the subject's right: the image's left in a
+// frontal view, the model's −x side.
+const std::array<Ibug68Point, kIbug68Count>& ibug68_points();
+
+// The 68×n matrix B of blend weights (each row sums to 1), so that the iBUG points are
+// vertices · Bᵀ. `vertex_count` must be the Candide-3 count (113); throws InputError else.
+Eigen::MatrixXd ibug68_blend_matrix(int vertex_count);
+
+// The 68 iBUG image points (2×68) of projected Candide vertices (2×113).
+Eigen::Matrix2Xd ibug68_from_vertices(const Eigen::Matrix2Xd& vertices);
+
+}  // namespace candide

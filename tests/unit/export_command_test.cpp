@@ -1,0 +1,255 @@
+// `candide export` on a project made here: synthetic frames with known fits on disk, a
+// project file written by the project writer, every format exported and read back.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <set>
+#include <sstream>
+
+#include "geometry/fit.h"
+#include "io/fit_json.h"
+#include "io/frame_table.h"
+#include "io/ljson_file.h"
+#include "io/project_file.h"
+#include "io/pts_file.h"
+#include "synthetic_scene.h"
+#include "test_support.h"
+#include "texture/normalized_image.h"
+#include "track/propagation.h"
+#include "util/text.h"
+
+using namespace candide;
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr int kMediaFrames = 7;
+constexpr double kHeadHeight = 0.1;  // a σ the export must apply
+
+struct Scene {
+  std::string dir, media, project;
+  ShapeBasis basis{test::real_model(), default_animation_units()};
+  std::vector<Eigen::VectorXd> b;  // per frame
+  std::map<int, FrameStatus> status;
+};
+
+// Frames 0–6 of a synthetic face turning slowly; fits on 0–5 with statuses key, adapted,
+// propagated, lost, propagated, key; frame 6 has none.
+const Scene& scene() {
+  static const Scene s = [] {
+    Scene sc;
+    sc.dir = test::temp_dir("export_scene");
+    sc.media = sc.dir + "/media";
+    fs::create_directories(sc.media);
+    const Model& model = test::real_model();
+    Eigen::VectorXd sigma = Eigen::VectorXd::Zero(int(model.shape_units.size()));
+    sigma[*model.find_shape_unit("Head height")] = kHeadHeight;
+    sc.basis.set_shape_parameters(sigma);
+    const test::SyntheticFace face(model);
+    for (int f = 0; f < kMediaFrames; ++f) {
+      Eigen::VectorXd b = test::typical_parameters(sc.basis);
+      b[1] += 2.0 * f;   // ry
+      b[3] += 3.0 * f;   // tx
+      b[6] += 0.05 * f;  // jaw drop
+      sc.b.push_back(b);
+      char name[32];
+      std::snprintf(name, sizeof name, "/f%03d.png", f);
+      cv::imwrite(sc.media + name, face.render(sc.basis, b));
+    }
+    Project p;
+    p.media_path = sc.media;
+    p.media_frame_count = kMediaFrames;
+    p.media_hash = media_content_hash(sc.media);
+    p.model_path = test::model_path();
+    p.model_sha256 = sha256_of_file(test::model_path());
+    p.sigma["Head height"] = kHeadHeight;
+    const FrameStatus statuses[] = {FrameStatus::key, FrameStatus::adapted, FrameStatus::propagated,
+                                    FrameStatus::lost, FrameStatus::propagated, FrameStatus::key};
+    const char* sources[] = {"person", "detect", "exhaustive", "exhaustive", "exhaustive", "person"};
+    for (int f = 0; f < 6; ++f) {
+      ProjectFrame pf;
+      pf.frame = f;
+      pf.status = statuses[f];
+      pf.source = sources[f];
+      if (f != 0 && f != 5) pf.error = 100.0 + f;
+      pf.fit = parameters_to_fit(sc.b[f], sc.basis);
+      pf.fit.su.clear();  // the project keeps σ once, as the GUI saves it
+      p.frames.push_back(pf);
+      sc.status[f] = statuses[f];
+    }
+    sc.project = sc.dir + "/scene.candide.json";
+    save_project(sc.project, p);
+    return sc;
+  }();
+  return s;
+}
+
+// Runs the export and returns the frame numbers index.csv lists.
+std::vector<int> run_export(const std::string& args, const std::string& out) {
+  auto r = test::run_candide("export " + scene().project + " " + args + " -o " + out);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("exported"), std::string::npos) << r.out;
+  std::vector<int> frames;
+  std::istringstream in(test::read_text(out + "/index.csv"));
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line.rfind("frame,status,source,error,file", 0), 0u) << line;
+  while (std::getline(in, line)) frames.push_back(std::stoi(line.substr(0, line.find(','))));
+  return frames;
+}
+
+Eigen::Matrix2Xd projected(int f) { return project_parameters(scene().b[f], scene().basis); }
+
+std::set<std::string> files_in(const std::string& dir) {
+  std::set<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.insert(e.path().filename().string());
+  return names;
+}
+
+}  // namespace
+
+TEST(ExportCommand, PtsAreOneBasedProjectedVerticesOfTheDefaultFrames) {
+  const std::string out = test::temp_dir("export_pts");
+  const std::vector<int> frames = run_export("--format pts", out);
+  EXPECT_EQ(frames, (std::vector<int>{0, 1, 2, 4, 5}));  // every fitted frame but the lost one
+  EXPECT_EQ(files_in(out), (std::set<std::string>{"index.csv", "frame_000000.pts", "frame_000001.pts", "frame_000002.pts",
+                                                   "frame_000004.pts", "frame_000005.pts"}));
+  for (int f : frames) {
+    SCOPED_TRACE(f);
+    char name[40];
+    std::snprintf(name, sizeof name, "/frame_%06d.pts", f);
+    const Eigen::Matrix2Xd v = projected(f);
+    const Eigen::Matrix2Xd back = read_pts(out + name);
+    ASSERT_EQ(back.cols(), 113);
+    EXPECT_LT((back - v).cwiseAbs().maxCoeff(), 1e-5);
+    // The file itself is 1-based: its first point is vertex 0 plus one pixel in x and y.
+    std::istringstream text(test::read_text(out + name));
+    std::string line;
+    for (int k = 0; k < 4; ++k) std::getline(text, line);
+    auto tokens = split_tokens(line);
+    ASSERT_EQ(tokens.size(), 2u);
+    EXPECT_NEAR(*parse_double(tokens[0]), v(0, 0) + 1.0, 1e-5);
+    EXPECT_NEAR(*parse_double(tokens[1]), v(1, 0) + 1.0, 1e-5);
+  }
+}
+
+TEST(ExportCommand, StatusAndFramesSelectExactlyThoseFrames) {
+  const std::string out = test::temp_dir("export_filters");
+  EXPECT_EQ(run_export("--format pts --status key,adapted", out + "/a"), (std::vector<int>{0, 1, 5}));
+  EXPECT_EQ(run_export("--format pts --status lost", out + "/b"), (std::vector<int>{3}));
+  EXPECT_EQ(run_export("--format pts --frames 1:3", out + "/c"), (std::vector<int>{1, 2}));
+  EXPECT_EQ(run_export("--format pts --status propagated,lost --frames 3:", out + "/d"), (std::vector<int>{3, 4}));
+  EXPECT_EQ(files_in(out + "/a"), (std::set<std::string>{"index.csv", "frame_000000.pts", "frame_000001.pts", "frame_000005.pts"}));
+}
+
+TEST(ExportCommand, CsvHoldsTheChosenFramesFits) {
+  const std::string out = test::temp_dir("export_csv");
+  EXPECT_EQ(run_export("--format csv --status key,propagated", out), (std::vector<int>{0, 2, 4, 5}));
+  const FrameTable t = read_frame_table(out + "/fits.csv");
+  EXPECT_EQ(t.au_codes, scene().basis.unit_codes());
+  ASSERT_EQ(t.rows.size(), 4u);
+  const int want[] = {0, 2, 4, 5};
+  for (size_t k = 0; k < 4; ++k) {
+    const FrameRecord& r = t.rows[k];
+    SCOPED_TRACE(r.frame);
+    EXPECT_EQ(r.frame, want[k]);
+    EXPECT_EQ(r.status, scene().status.at(r.frame));
+    EXPECT_LT((r.b - scene().b[r.frame]).cwiseAbs().maxCoeff(), 1e-6);
+    EXPECT_LT((r.landmarks - projected(r.frame)).cwiseAbs().maxCoeff(), 1e-5);
+  }
+  EXPECT_EQ(t.rows[0].source, "person");
+  EXPECT_TRUE(std::isnan(t.rows[0].error));
+  EXPECT_NEAR(t.rows[1].error, 102.0, 1e-9);
+}
+
+TEST(ExportCommand, LjsonFilesAreTheMeshInMenposOrder) {
+  const std::string out = test::temp_dir("export_ljson");
+  const std::vector<int> frames = run_export("--format ljson --status adapted,propagated", out);
+  EXPECT_EQ(frames, (std::vector<int>{1, 2, 4}));
+  for (int f : frames) {
+    SCOPED_TRACE(f);
+    char name[40];
+    std::snprintf(name, sizeof name, "/frame_%06d.ljson", f);
+    const LjsonLandmarks l = read_ljson(out + name);  // checks version 2 and every index
+    EXPECT_LT((l.points - projected(f)).cwiseAbs().maxCoeff(), 1e-9);
+    EXPECT_EQ(l.connectivity, mesh_edges(test::real_model()));
+    const nlohmann::json j = nlohmann::json::parse(test::read_text(out + name));
+    EXPECT_EQ(j.at("version"), 2);
+    EXPECT_DOUBLE_EQ(j["landmarks"]["points"][0][0].get<double>(), projected(f)(1, 0));  // y first
+  }
+}
+
+TEST(ExportCommand, TexturesAreTheNormalisedImagesWithTheirFits) {
+  const std::string out = test::temp_dir("export_textures");
+  const std::vector<int> frames = run_export("--format textures", out);
+  EXPECT_EQ(frames, (std::vector<int>{0, 1, 2, 4, 5}));
+  const Model& model = test::real_model();
+  const NormalizedImage image(model);
+  const cv::Mat mask = cv::imread(out + "/mask.png", cv::IMREAD_UNCHANGED);
+  ASSERT_EQ(mask.type(), CV_8UC1);
+  ASSERT_EQ(mask.cols, image.settings().width);
+  ASSERT_EQ(mask.rows, image.settings().height);
+  EXPECT_EQ(cv::countNonZero(mask), image.pixel_count());
+  auto media = open_frame_source(scene().media);
+  std::vector<Eigen::VectorXf> textures;
+  for (int f : frames) {
+    SCOPED_TRACE(f);
+    char png[40], json[40];
+    std::snprintf(png, sizeof png, "/frame_%06d.png", f);
+    std::snprintf(json, sizeof json, "/frame_%06d.json", f);
+    const cv::Mat t = cv::imread(out + png, cv::IMREAD_UNCHANGED);
+    ASSERT_EQ(t.type(), CV_8UC1);
+    ASSERT_EQ(t.cols, 40);
+    ASSERT_EQ(t.rows, 42);
+    // The frame's raw texture under its fit, pixel by pixel.
+    cv::Mat bgr;
+    ASSERT_TRUE(media->read(f, bgr));
+    Eigen::VectorXf raw(image.pixel_count());
+    image.sample(to_gray(bgr), projected(f), raw.data());
+    Eigen::VectorXf mine(image.pixel_count());
+    for (int k = 0; k < image.pixel_count(); ++k) {
+      const cv::Point p = image.pixel(k);
+      mine[k] = t.at<uchar>(p.y, p.x);
+      EXPECT_LE(std::abs(mine[k] - raw[k]), 0.5f + 1e-3f) << k;
+    }
+    EXPECT_EQ(cv::countNonZero(t & ~mask), 0) << "texture outside the mask";
+    textures.push_back(mine);
+    // The fit beside it reads back, shape units included.
+    const Fit fit = read_fit_file(out + json);
+    EXPECT_LT((fit_to_parameters(fit, scene().basis) - scene().b[f]).cwiseAbs().maxCoeff(), 1e-6);
+    EXPECT_NEAR(fit.su.at("Head height"), kHeadHeight, 1e-12);
+  }
+  // Geometric normalisation: the same skin under the right fits gives nearly the same
+  // texture in every frame, though the head turns and moves.
+  for (size_t k = 1; k < textures.size(); ++k) {
+    Eigen::VectorXf a = textures[0].array() - textures[0].mean(), c = textures[k].array() - textures[k].mean();
+    EXPECT_GT(a.dot(c) / (a.norm() * c.norm()), 0.9f) << "frame " << frames[k];
+  }
+}
+
+TEST(ExportCommand, BadRequestsAreOneSentence) {
+  const std::string out = test::temp_dir("export_bad");
+  auto one_line = [](const test::CommandResult& r) {
+    EXPECT_NE(r.exit_code, 0);
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  };
+  auto r = test::run_candide("export " + scene().project + " --format pts --status keyframe -o " + out);
+  one_line(r);
+  EXPECT_NE(r.err.find("keyframe"), std::string::npos) << r.err;
+  r = test::run_candide("export " + scene().project + " --format pts --status lost --frames 4:6 -o " + out);
+  one_line(r);
+  EXPECT_NE(r.err.find("No frame of the project '" + scene().project + "' has the status lost in --frames 4:6."),
+            std::string::npos) << r.err;
+  r = test::run_candide("export " + out + "/missing.json --format csv -o " + out);
+  one_line(r);
+  EXPECT_NE(r.err.find(out + "/missing.json"), std::string::npos) << r.err;
+  r = test::run_candide("export " + scene().project + " --format textures --media " + out + "/nowhere -o " + out);
+  one_line(r);
+  EXPECT_NE(r.err.find(out + "/nowhere"), std::string::npos) << r.err;
+  r = test::run_candide("export " + scene().project + " --format obj -o " + out);
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_FALSE(fs::exists(out + "/index.csv"));  // nothing half-done is announced as an export
+}

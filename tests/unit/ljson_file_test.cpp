@@ -1,0 +1,147 @@
+// menpo's LJSON v2: what we write has the structure menpo's importer reads ([y, x] points,
+// in-range connectivity, every point labelled), reads back exactly, works as an initial fit,
+// and broken files are refused with one sentence naming the file.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "geometry/fit.h"
+#include "io/landmark_fit.h"
+#include "io/ljson_file.h"
+#include "test_support.h"
+#include "util/input_error.h"
+
+using namespace candide;
+
+namespace {
+
+const ShapeBasis& basis() {
+  static const ShapeBasis b(test::real_model(), default_animation_units());
+  return b;
+}
+
+Eigen::VectorXd known_b() {
+  Eigen::VectorXd b(12);
+  b << 7, -14, 3, 181.25, 143.5, 104, 0.35, -0.15, 0.2, 0.1, -0.2, 0.3;
+  return b;
+}
+
+}  // namespace
+
+TEST(LjsonFile, HasTheStructureMenpoReads) {
+  const Model& model = test::real_model();
+  const Eigen::Matrix2Xd v = project_parameters(known_b(), basis());
+  const std::string path = test::temp_dir("ljson_structure") + "/face.ljson";
+  write_ljson(path, candide_ljson(model, v));
+  const nlohmann::json j = nlohmann::json::parse(test::read_text(path));
+  EXPECT_EQ(j.at("version"), 2);
+  const auto& points = j.at("landmarks").at("points");
+  ASSERT_EQ(points.size(), 113u);
+  for (int k = 0; k < 113; ++k) {
+    // menpo's image axis order: row (y) first, 0-based.
+    EXPECT_DOUBLE_EQ(points[k][0].get<double>(), v(1, k)) << k;
+    EXPECT_DOUBLE_EQ(points[k][1].get<double>(), v(0, k)) << k;
+  }
+  const auto& edges = j.at("landmarks").at("connectivity");
+  std::set<std::pair<int, int>> seen;
+  for (const auto& e : edges) {
+    ASSERT_EQ(e.size(), 2u);
+    const int a = e[0], b = e[1];
+    EXPECT_GE(a, 0);
+    EXPECT_LT(b, 113);
+    EXPECT_LT(a, b);
+    EXPECT_TRUE(seen.insert({a, b}).second) << "edge listed twice";
+  }
+  // Every triangle side is an edge; nothing else is.
+  std::set<std::pair<int, int>> sides;
+  for (const auto& t : model.triangles)
+    for (int k = 0; k < 3; ++k) sides.insert({std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])});
+  EXPECT_EQ(seen, sides);
+  // menpo builds a mask per label and wants every point labelled.
+  ASSERT_EQ(j.at("labels").size(), 1u);
+  EXPECT_EQ(j["labels"][0].at("label"), "candide3");
+  std::set<int> labelled;
+  for (const auto& i : j["labels"][0].at("mask")) labelled.insert(i.get<int>());
+  EXPECT_EQ(labelled.size(), 113u);
+  EXPECT_EQ(*labelled.rbegin(), 112);
+}
+
+TEST(LjsonFile, RoundTripIsExact) {
+  const Model& model = test::real_model();
+  const LjsonLandmarks written = candide_ljson(model, project_parameters(known_b(), basis()));
+  const std::string path = test::temp_dir("ljson_round_trip") + "/face.ljson";
+  write_ljson(path, written);
+  const LjsonLandmarks back = read_ljson(path);
+  EXPECT_EQ(back.points, written.points);  // JSON numbers are written with 17 digits
+  EXPECT_EQ(back.connectivity, written.connectivity);
+  ASSERT_EQ(back.labels.size(), 1u);
+  EXPECT_EQ(back.labels[0].label, "candide3");
+  EXPECT_EQ(back.labels[0].mask, written.labels[0].mask);
+}
+
+TEST(LjsonFile, IsAnInitialFit) {
+  const std::string path = test::temp_dir("ljson_init") + "/face.ljson";
+  write_ljson(path, candide_ljson(test::real_model(), project_parameters(known_b(), basis())));
+  const Eigen::VectorXd b = fit_to_parameters(fit_from_landmark_file(basis(), path), basis());
+  EXPECT_LT((b - known_b()).cwiseAbs().maxCoeff(), 1e-5);
+}
+
+TEST(LjsonFile, WritingRefusesNonFinitePoints) {
+  LjsonLandmarks l = candide_ljson(test::real_model(), project_parameters(known_b(), basis()));
+  l.points(1, 40) = std::nan("");
+  const std::string path = test::temp_dir("ljson_nan") + "/x.ljson";
+  test::expect_input_error([&] { write_ljson(path, l); }, path, "not finite");
+  EXPECT_FALSE(std::ifstream(path).good());
+}
+
+TEST(LjsonFile, BrokenFilesGiveOneSentence) {
+  struct Broken {
+    const char* name;
+    std::string text;
+    const char* expected;
+  };
+  const std::string ok_points = R"("points": [[1, 2], [3, 4], [5, 6]])";
+  const std::vector<Broken> cases = {
+      {"empty", "", "is empty"},
+      {"truncated", R"({"version": 2, "landmarks": {"points": [[1, 2], [3,)", "is not valid JSON (it breaks off or is malformed at byte"},
+      {"nan_literal", R"({"version": 2, "landmarks": {"points": [[NaN, 2]]}, "labels": []})", "is not valid JSON"},
+      {"array", "[1, 2]", "is not a JSON object"},
+      {"no_version", R"({"landmarks": {)" + ok_points + "}}", "has no 'version'"},
+      {"version_1", R"({"version": 1, "groups": []})", "has version 1; expected 2 (menpo's LJSON version 2)"},
+      {"version_3", R"({"version": 3, "groups": {}})", "has version 3; expected 2"},
+      {"version_text", R"({"version": "2", "landmarks": {)" + ok_points + "}}", "has version \"2\"; expected 2"},
+      {"no_landmarks", R"({"version": 2, "labels": []})", "has no 'landmarks' object"},
+      {"no_points", R"({"version": 2, "landmarks": {"connectivity": []}})", "has no 'landmarks.points' array"},
+      {"null_point", R"({"version": 2, "landmarks": {"points": [[1, 2], [null, null]]}})", "has a missing (null) point 1"},
+      {"three_values", R"({"version": 2, "landmarks": {"points": [[1, 2, 3]]}})", "has point 0 that is not a pair of numbers [y, x]"},
+      {"text_value", R"({"version": 2, "landmarks": {"points": [[1, 2], ["a", 2]]}})", "has point 1 that is not a pair"},
+      {"huge", R"({"version": 2, "landmarks": {"points": [[1e999, 2]]}})", "is not valid JSON (a number is too large)"},
+      {"edge_out_of_range", R"({"version": 2, "landmarks": {)" + ok_points + R"(, "connectivity": [[0, 1], [2, 3]]}})",
+       "has connectivity entry 1 with point index 3, outside 0…2"},
+      {"edge_negative", R"({"version": 2, "landmarks": {)" + ok_points + R"(, "connectivity": [[-1, 1]]}})",
+       "with point index -1"},
+      {"edge_triple", R"({"version": 2, "landmarks": {)" + ok_points + R"(, "connectivity": [[0, 1, 2]]}})",
+       "has connectivity entry 0 that is not a pair [i, j]"},
+      {"mask_out_of_range", R"({"version": 2, "landmarks": {)" + ok_points + R"(}, "labels": [{"label": "a", "mask": [0, 7]}]})",
+       "has label 0's mask with point index 7"},
+      {"label_without_mask", R"({"version": 2, "landmarks": {)" + ok_points + R"(}, "labels": [{"label": "a"}]})",
+       "has label 0 without a 'label' name and a 'mask' index list"},
+  };
+  const std::string dir = test::temp_dir("ljson_broken");
+  for (const auto& b : cases) {
+    SCOPED_TRACE(b.name);
+    const std::string path = dir + "/" + b.name + ".ljson";
+    test::write_text(path, b.text);
+    test::expect_input_error([&] { read_ljson(path); }, path, b.expected);
+  }
+  // A well-formed file of the wrong size is refused where it is used as a fit.
+  const std::string three = dir + "/three.ljson";
+  test::write_text(three, R"({"version": 2, "landmarks": {)" + ok_points + "}}");
+  EXPECT_EQ(read_ljson(three).points.cols(), 3);
+  test::expect_input_error([&] { fit_from_landmark_file(basis(), three); }, three,
+                           "has 3 points; expected 113 (Candide-3) or 68 (iBUG)");
+  test::expect_input_error([&] { read_ljson(dir + "/missing.ljson"); }, dir + "/missing.ljson", "Cannot open");
+}
