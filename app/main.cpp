@@ -21,7 +21,11 @@ int main(int argc, char** argv) {
   runners["train"] = cli::add_train_command(app);
   runners["render"] = cli::add_render_command(app);
   runners["compare"] = cli::add_compare_command(app);
+  runners["export"] = cli::add_export_command(app);
   runners["gui"] = cli::add_gui_command(app);
+  runners["eval"] = cli::add_eval_command(app);
+  runners["synth"] = cli::add_synth_command(app);
+  runners["bench"] = cli::add_bench_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -30,7 +34,10 @@ int main(int argc, char** argv) {
   try {
     for (CLI::App* sub : app.get_subcommands()) return runners.at(sub->get_name())();
   } catch (const InputError& e) {
-    std::cerr << "candide: " << e.what() << "\n";
+    // One line even when the sentence quotes text from the file (a JSON key with a newline).
+    std::string line = e.what();
+    for (char& c : line) c = static_cast<unsigned char>(c) < 0x20 ? ' ' : c;
+    std::cerr << "candide: " << line << "\n";
     return 1;
   } catch (const std::exception& e) {
     std::cerr << "candide: internal error: " << e.what() << "\n";

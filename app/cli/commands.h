@@ -19,7 +19,11 @@ Runner add_track_command(CLI::App& app);
 Runner add_train_command(CLI::App& app);
 Runner add_render_command(CLI::App& app);
 Runner add_compare_command(CLI::App& app);
+Runner add_export_command(CLI::App& app);
 Runner add_gui_command(CLI::App& app);
+Runner add_eval_command(CLI::App& app);
+Runner add_synth_command(CLI::App& app);
+Runner add_bench_command(CLI::App& app);
 
 // The model path: --model if given, else $CANDIDE_MODEL, else the set-up's assets copy.
 std::string resolve_model_path(const std::string& option);

@@ -1,130 +1,166 @@
 // `candide track`: fit the first frame of a range, then propagate frame by frame (DESIGN §8)
-// and write the per-frame table. Ctrl+C stops cleanly and still writes what was tracked.
+// and write the per-frame table and/or a GUI project. Several media files are tracked by up
+// to --jobs workers at once, one file each, each writing its own outputs; a file that fails
+// is reported in one sentence and never stops the others. Ctrl+C stops cleanly and still
+// writes what was tracked.
+#include <atomic>
 #include <csignal>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <mutex>
+#include <set>
+#include <thread>
 
-#include "adapt/exhaustive_search.h"
 #include "cli/cli_support.h"
 #include "cli/commands.h"
-#include "io/frame_table.h"
-#include "io/pts_file.h"
-#include "model/wfm_reader.h"
-#include "track/propagation.h"
+#include "cli/track_job.h"
 #include "util/input_error.h"
 
 namespace candide::cli {
 
 namespace {
+
+namespace fs = std::filesystem;
+
 CancelToken g_interrupt;
 extern "C" void on_interrupt(int) { g_interrupt.request(); }
-}  // namespace
 
-// The start frame's fit, refined by the exhaustive search with Eq. 4 when a trained texture
-// model exists (a detection or landmark fit is only a placement); a person's fit is kept.
-static Eigen::VectorXd refine_start(TrackingModels& models, const cv::Mat& gray, const Eigen::VectorXd& b,
-                                    const std::string& source, bool have_trained_model, long& evaluations) {
-  evaluations = 0;
-  if (!have_trained_model || source == "person") return b;
-  TextureError error(models.basis, models.image, models.texture);
-  ExhaustiveSettings s = models.settings.exhaustive;
-  s.error = ErrorKind::pca;
-  ExhaustiveSearch search(error, s);
-  AdaptInput in;
-  in.gray = &gray;
-  in.start = b;
-  AdaptResult r = search.adapt(in);
-  evaluations = r.evaluations;
-  return r.b;
+// What names a media's outputs: its file name without the extension (a folder's own name).
+std::string media_stem(const std::string& media) {
+  fs::path p = fs::path(media).lexically_normal();
+  if (p.filename().empty()) p = p.parent_path();
+  return p.stem().string();
 }
+
+// One media's output path: "{stem}" in the value is replaced by the media's stem; otherwise,
+// with several media the value names a folder that gets STEM + ext, and with one media the
+// value is the path itself (the single-file form, unchanged).
+std::string output_for(const std::string& value, const std::string& media, bool several, const std::string& ext) {
+  if (value.empty()) return value;
+  const std::string stem = media_stem(media);
+  const size_t at = value.find("{stem}");
+  if (at != std::string::npos) return std::string(value).replace(at, 6, stem);
+  if (!several) return value;
+  return (fs::path(value) / (stem + ext)).string();
+}
+
+// The message of a failed file, as one sentence that names the file.
+std::string failure_sentence(const std::string& media, const std::string& what) {
+  std::string one_line = what;
+  for (char& c : one_line)
+    if (c == '\n' || c == '\r') c = ' ';
+  if (one_line.find(media) != std::string::npos) return one_line;
+  if (!one_line.empty()) one_line[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(one_line[0])));
+  if (!one_line.empty() && one_line.back() != '.') one_line += '.';
+  return "Tracking '" + media + "' failed: " + one_line;
+}
+
+void print_report(std::ostream& out, const TrackReport& r, const TrackJob& job, const std::string& prefix) {
+  char mean[96];
+  std::snprintf(mean, sizeof mean, "mean %.2f ms per frame, %.0f evaluations per frame", r.mean_ms, r.mean_evaluations);
+  out << prefix << "tracked " << r.tracked << " of " << r.range << " frames with " << r.adapter << ": " << r.stop_reason
+      << "\n";
+  out << prefix << mean << "\n";
+  if (!job.csv.empty()) out << prefix << "wrote " << job.csv << "\n";
+  if (!job.project.empty()) out << prefix << "wrote " << job.project << " (saved " << r.project_saves << " times)\n";
+}
+
+}  // namespace
 
 Runner add_track_command(CLI::App& app) {
   struct Options {
-    std::string media, output, frames = "0:", pts_dir;
-    bool backward = false;
-    InitialFitOptions init;
-    TrackerOptions tracker;
+    std::vector<std::string> media;
+    std::string output, project, pts_dir;
+    int jobs = 1;
+    TrackSettings settings;
   };
   auto o = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand("track", "Fit a video (or image folder) frame by frame and write the per-frame CSV.");
-  cmd->add_option("MEDIA", o->media, "Video file or folder of images")->required();
-  o->init.add_to(cmd, false);
-  o->tracker.add_to(cmd);
-  cmd->add_option("--frames", o->frames, "Frames A:B to track (A included, B not; default all)")->capture_default_str();
-  cmd->add_flag("--backward", o->backward, "Start at frame B−1 and propagate toward A");
-  cmd->add_option("-o,--output", o->output, "Per-frame CSV to write")->required();
-  cmd->add_option("--pts-dir", o->pts_dir, "Also write one .pts per fitted frame into this folder");
+  CLI::App* cmd = app.add_subcommand(
+      "track", "Fit videos (or image folders) frame by frame and write the per-frame CSV and/or a project.");
+  cmd->add_option("MEDIA", o->media, "Video files or folders of images (several: see -o)")->required();
+  o->settings.init.add_to(cmd, false);
+  o->settings.tracker.add_to(cmd);
+  cmd->add_option("--frames", o->settings.frames, "Frames A:B to track (A included, B not; default all)")
+      ->capture_default_str();
+  cmd->add_flag("--backward", o->settings.backward, "Start at frame B−1 and propagate toward A");
+  cmd->add_option("-o,--output", o->output,
+                  "Per-frame CSV to write; with several media a folder (FOLDER/STEM.csv) or a path with {stem}");
+  cmd->add_option("--project", o->project,
+                  "Also write (or update) this GUI project; with several media a folder or a path with {stem}");
+  cmd->add_option("--save-every", o->settings.save_every, "Save the project every N tracked frames (and at the end)")
+      ->check(CLI::Range(1, 100000000))
+      ->capture_default_str();
+  cmd->add_option("--pts-dir", o->pts_dir,
+                  "Also write one .pts per fitted frame into this folder (several media: FOLDER/STEM/)");
+  cmd->add_option("-j,--jobs", o->jobs, "Files tracked at once, one worker each")->check(CLI::Range(1, 64))->capture_default_str();
   return [o]() {
-    auto source = open_frame_source(o->media);
-    FrameRange range = clip(parse_frame_range(o->frames), source->frame_count());
-    if (range.end < 0) throw InputError("The length of '" + o->media + "' is unknown; give --frames A:B.");
-    const Model model = read_model_file(resolve_model_path(o->tracker.model));
-    TrackingModels models(model, o->tracker.settings());
-    const int start = o->backward ? range.end - 1 : range.begin;
-    const int stop = o->backward ? range.begin : range.end - 1;
-    cv::Mat bgr;
-    if (!source->read(start, bgr)) throw InputError("Frame " + std::to_string(start) + " of '" + o->media + "' cannot be decoded.");
-    const cv::Mat gray = to_gray(bgr);
+    if (o->output.empty() && o->project.empty())
+      throw InputError("Say where the fits go: -o FITS.csv, --project PROJECT.json, or both.");
+    const bool several = o->media.size() > 1;
+    std::vector<TrackJob> jobs;
+    std::set<std::string> outputs;
+    for (const auto& m : o->media) {
+      TrackJob j{m, output_for(o->output, m, several, ".csv"), output_for(o->project, m, several, ".json"),
+                 output_for(o->pts_dir, m, several, "")};
+      for (const std::string* out : {&j.csv, &j.project, &j.pts_dir})
+        if (!out->empty() && !outputs.insert(fs::absolute(*out).lexically_normal().string()).second)
+          throw InputError("Two media would write the same output '" + *out +
+                           "'; give each its own name (or put {stem} in the output path).");
+      jobs.push_back(std::move(j));
+    }
 
-    std::string origin;
-    Fit fit = o->init.make(models.basis, bgr, origin);
-    models.basis.set_shape_parameters(shape_parameters_of(fit, model));
-    Eigen::VectorXd b = fit_to_parameters(fit, models.basis);
-    const bool trained = !o->tracker.model_dir.empty();
-    if (trained) models.load(o->tracker.model_dir);
-    long start_evaluations = 0;
-    b = refine_start(models, gray, b, origin, trained, start_evaluations);
-    // Without trained models the start frame's texture is the template (the paper's
-    // starting point for a new sequence), and the AAM gradient is learnt there.
-    if (!trained) models.train({gray}, {b});
-
-    TextureError scorer(models.basis, models.image, models.texture);
-    TextureError adapter_error(models.basis, models.image, models.texture);
-    auto adapter = models.make_adapter(adapter_error);
-    const LostRule lost = LostRule::from_accepted(scorer, {gray}, {b});
-
-    std::vector<FrameRecord> frames(range.end);
-    for (int f = range.begin; f < range.end; ++f) frames[f].frame = f;
-    FrameRecord& first = frames[start];
-    first.b = b;
-    first.status = origin == "person" ? FrameStatus::key : FrameStatus::adapted;
-    first.source = origin;
-    first.evaluations = start_evaluations;
-    Eigen::VectorXf r;
-    scorer.set_frame(gray);
-    first.error = scorer.residual(b, r);
-    first.landmarks = project_parameters(b, models.basis);
-
+    g_interrupt.reset();
     std::signal(SIGINT, on_interrupt);
-    PropagationSummary summary;
-    {
-      ProgressBar bar("tracking");
-      PropagationContext ctx{*source, *adapter, scorer, lost};
-      summary = propagate(ctx, frames, start, stop,
-                          [&](const PropagationProgress& p) { bar.update(p.done, p.total, p.frames_per_second); },
-                          &g_interrupt);
-    }
-    std::signal(SIGINT, SIG_DFL);
+    struct SignalRestore {
+      ~SignalRestore() { std::signal(SIGINT, SIG_DFL); }
+    } restore;
 
-    FrameTable table;
-    table.au_codes = models.basis.unit_codes();
-    table.rows.assign(frames.begin() + range.begin, frames.end());
-    write_frame_table(o->output, table);
-    if (!o->pts_dir.empty()) {
-      std::filesystem::create_directories(o->pts_dir);
-      for (const auto& row : table.rows)
-        if (row.landmarks.cols() > 0) {
-          char name[32];
-          std::snprintf(name, sizeof name, "/frame_%06d.pts", row.frame);
-          write_pts(o->pts_dir + name, row.landmarks);
-        }
+    if (!several) {  // the single-file form: errors end the command as one sentence (main.cpp)
+      const TrackReport r = run_track_job(jobs[0], o->settings, /*show_progress=*/true, &g_interrupt);
+      print_report(std::cout, r, jobs[0], "");
+      return r.cancelled ? 130 : 0;
     }
-    std::cout << "tracked " << summary.adapted + 1 << " of " << range.end - range.begin << " frames with "
-              << adapter->name() << " (error " << to_string(models.settings.error) << "): " << summary.stop_reason
-              << "\n";
-    std::printf("mean %.2f ms per frame, %.0f evaluations per frame\n", summary.mean_ms, summary.mean_evaluations);
-    std::cout << "wrote " << o->output << "\n";
-    return summary.cancelled ? 130 : 0;
+
+    for (const auto& j : jobs) {
+      if (!j.csv.empty()) fs::create_directories(fs::path(j.csv).parent_path().empty() ? "." : fs::path(j.csv).parent_path());
+      if (!j.project.empty())
+        fs::create_directories(fs::path(j.project).parent_path().empty() ? "." : fs::path(j.project).parent_path());
+    }
+    std::atomic<size_t> next{0};
+    std::mutex print;
+    std::vector<std::string> failed;
+    bool any_cancelled = false;
+    auto worker = [&]() {
+      for (size_t i = next++; i < jobs.size(); i = next++) {
+        const TrackJob& j = jobs[i];
+        const std::string prefix = fs::path(j.media).filename().string() + ": ";
+        try {
+          const TrackReport r = run_track_job(j, o->settings, /*show_progress=*/false, &g_interrupt);
+          std::lock_guard<std::mutex> lock(print);
+          print_report(std::cout, r, j, prefix);
+          any_cancelled = any_cancelled || r.cancelled;
+        } catch (const std::exception& e) {  // InputError, or a decoder's exception on a damaged file
+          std::lock_guard<std::mutex> lock(print);
+          std::cerr << "candide: " << failure_sentence(j.media, e.what()) << "\n";
+          failed.push_back(j.media);
+        }
+      }
+    };
+    const int workers = std::min<int>(o->jobs, static_cast<int>(jobs.size()));
+    std::vector<std::thread> pool;
+    for (int w = 0; w < workers; ++w) pool.emplace_back(worker);
+    for (auto& t : pool) t.join();
+
+    const size_t ok = jobs.size() - failed.size();
+    std::cout << "tracked " << ok << " of " << jobs.size() << " files";
+    if (!failed.empty()) {
+      std::cout << "; failed:";
+      for (const auto& f : failed) std::cout << " " << f;
+    }
+    std::cout << "\n";
+    if (any_cancelled) return 130;
+    return failed.empty() ? 0 : 1;
   };
 }
 

@@ -134,32 +134,18 @@ bool is_project_path(const std::string& path) {
   return ext == ".json" || ext == ".JSON";
 }
 
-// ---- writing
-
-std::string project_to_json_text(const Project& p) {
-  json j;
-  j["format_version"] = Project::kFormatVersion;
-  j["media"] = {{"path", p.media_path}, {"frame_count", p.media_frame_count}, {"hash", p.media_hash}};
-  j["model"] = {{"path", p.model_path}, {"sha256", p.model_sha256}};
-  j["sigma"] = json::object();
-  for (const auto& [k, v] : p.sigma) j["sigma"][k] = v;
-  j["adapter"] = {{"method", p.adapter.method}, {"error", p.adapter.error}, {"free_units", p.adapter.free_units}};
-  j["trained_models_dir"] = p.trained_models_dir;
-  j["frames"] = json::array();
-  for (const auto& f : p.frames) {
-    json fit = fit_to_json(f.fit);
-    fit.erase("su");  // σ is project-wide
-    j["frames"].push_back({{"frame", f.frame},
-                           {"status", to_string(f.status)},
-                           {"source", f.source},
-                           {"error", std::isfinite(f.error) ? json(f.error) : json(nullptr)},
-                           {"fit", fit}});
-  }
-  return j.dump(1) + "\n";
-}
+// ---- writing (project_to_json_text is in project_writer.cpp)
 
 void save_project(const std::string& path, const Project& project) {
-  write_file_atomically(path, project_to_json_text(project), /*keep_backup=*/true);
+  std::string text;
+  try {
+    text = project_to_json_text(project);
+  } catch (const InputError& e) {
+    std::string why = e.what();
+    if (!why.empty()) why[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(why[0])));
+    throw InputError("The project '" + path + "' was not saved: " + why);
+  }
+  write_file_atomically(path, text, /*keep_backup=*/true);
 }
 
 // ---- reading, every field checked
@@ -170,9 +156,12 @@ struct Reader {
   [[noreturn]] void fail(const std::string& what) const {
     throw InputError("The project '" + where + "' " + what + ".");
   }
+  // One lookup per field (find, not contains + at): a 100 000-frame project has millions.
   const json& field(const json& o, const char* name, const std::string& in) const {
-    if (!o.is_object() || !o.contains(name)) fail("has no '" + in + name + "'");
-    return o.at(name);
+    if (!o.is_object()) fail("has no '" + in + name + "'");
+    const auto it = o.find(name);
+    if (it == o.end()) fail("has no '" + in + name + "'");
+    return *it;
   }
   std::string text(const json& o, const char* name, const std::string& in) const {
     const json& v = field(o, name, in);
@@ -187,7 +176,11 @@ struct Reader {
   }
   int integer(const json& o, const char* name, const std::string& in) const {
     const json& v = field(o, name, in);
-    if (!v.is_number_integer()) fail("has a '" + in + name + "' that is not an integer");
+    // get<int> of 4294967296 would wrap to 0: anything outside int is not an integer here.
+    const bool fits = v.is_number_unsigned() ? v.get<uint64_t>() <= uint64_t(INT32_MAX)
+                                             : v.is_number_integer() && v.get<int64_t>() >= INT32_MIN &&
+                                                   v.get<int64_t>() <= INT32_MAX;
+    if (!fits) fail("has a '" + in + name + "' that is not an integer");
     return v.get<int>();
   }
 };
@@ -200,6 +193,8 @@ Project project_from_json_text(const std::string& text, const std::string& where
     j = json::parse(text);
   } catch (const json::parse_error& e) {
     r.fail("is not valid JSON (byte " + std::to_string(e.byte) + ")");
+  } catch (const json::exception&) {  // out_of_range: a number too large for a double (1e999)
+    r.fail("is not valid JSON (a number is too large)");
   }
   if (!j.is_object()) r.fail("is not a JSON object");
   Project p;
@@ -248,6 +243,7 @@ Project project_from_json_text(const std::string& text, const std::string& where
   const json& frames = r.field(j, "frames", "");
   if (!frames.is_array()) r.fail("has a 'frames' that is not an array");
   std::set<int> seen;
+  p.frames.reserve(frames.size());
   for (const auto& f : frames) {
     ProjectFrame pf;
     pf.frame = r.integer(f, "frame", "frames[].");
@@ -255,17 +251,18 @@ Project project_from_json_text(const std::string& text, const std::string& where
     if (pf.frame < 0 || (p.media_frame_count > 0 && pf.frame >= p.media_frame_count))
       r.fail("has " + at + ", outside the media's " + std::to_string(p.media_frame_count) + " frames");
     if (!seen.insert(pf.frame).second) r.fail("lists " + at + " twice");
-    const std::string status = r.text(f, "status", at + ".");
+    const std::string at_dot = at + ".";
+    const std::string status = r.text(f, "status", at_dot);
     try {
       pf.status = frame_status_from_string(status);
     } catch (const InputError&) {
       r.fail("gives " + at + " an unknown status '" + status + "'");
     }
-    pf.source = r.text(f, "source", at + ".");
-    const json& e = r.field(f, "error", at + ".");
+    pf.source = r.text(f, "source", at_dot);
+    const json& e = r.field(f, "error", at_dot);
     if (!e.is_null()) pf.error = r.number(e, at + ".error");
     // fit_from_json's own sentence, naming the project and the frame.
-    pf.fit = fit_from_json(r.field(f, "fit", at + "."), where + " " + at);
+    pf.fit = fit_from_json(r.field(f, "fit", at_dot), where + " " + at);
     p.frames.push_back(std::move(pf));
   }
   std::sort(p.frames.begin(), p.frames.end(), [](const auto& a, const auto& b) { return a.frame < b.frame; });

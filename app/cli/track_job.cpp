@@ -1,0 +1,153 @@
+#include "cli/track_job.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <iterator>
+#include <optional>
+
+#include "adapt/exhaustive_search.h"
+#include "cli/commands.h"
+#include "cli/track_project.h"
+#include "io/frame_table.h"
+#include "io/pts_file.h"
+#include "model/wfm_reader.h"
+#include "track/propagation.h"
+#include "util/input_error.h"
+
+namespace candide::cli {
+
+namespace {
+
+// The start frame's fit, refined by the exhaustive search with Eq. 4 when a trained texture
+// model exists (a detection or landmark fit is only a placement); a person's fit is kept.
+Eigen::VectorXd refine_start(TrackingModels& models, const cv::Mat& gray, const Eigen::VectorXd& b,
+                             const std::string& source, bool have_trained_model, long& evaluations) {
+  evaluations = 0;
+  if (!have_trained_model || source == "person") return b;
+  TextureError error(models.basis, models.image, models.texture);
+  ExhaustiveSettings s = models.settings.exhaustive;
+  s.error = ErrorKind::pca;
+  ExhaustiveSearch search(error, s);
+  AdaptInput in;
+  in.gray = &gray;
+  in.start = b;
+  AdaptResult r = search.adapt(in);
+  evaluations = r.evaluations;
+  return r.b;
+}
+
+void write_pts_files(const std::string& dir, const std::vector<FrameRecord>& rows) {
+  std::filesystem::create_directories(dir);
+  for (const auto& row : rows)
+    if (row.landmarks.cols() > 0) {
+      char name[32];
+      std::snprintf(name, sizeof name, "/frame_%06d.pts", row.frame);
+      write_pts(dir + name, row.landmarks);
+    }
+}
+
+}  // namespace
+
+TrackReport run_track_job(const TrackJob& job, const TrackSettings& o, bool show_progress, const CancelToken* cancel) {
+  auto source = open_frame_source(job.media);
+  FrameRange range = clip(parse_frame_range(o.frames), source->frame_count());
+  if (range.end < 0) throw InputError("The length of '" + job.media + "' is unknown; give --frames A:B.");
+  const std::string model_path = resolve_model_path(o.tracker.model);
+  const Model model = read_model_file(model_path);
+  TrackingModels models(model, o.tracker.settings());
+  const int start = o.backward ? range.end - 1 : range.begin;
+  const int stop = o.backward ? range.begin : range.end - 1;
+  cv::Mat bgr;
+  if (!source->read(start, bgr)) throw InputError("Frame " + std::to_string(start) + " of '" + job.media + "' cannot be decoded.");
+  const cv::Mat gray = to_gray(bgr);
+
+  std::optional<TrackProject> project;
+  if (!job.project.empty()) {
+    project.emplace(job.project, job.media, source->frame_count(), model_path, models.settings, o.tracker.model_dir);
+    project->save_every = o.save_every;
+  }
+
+  // A key frame of the project at the start is a person's fit: the track starts from it.
+  std::string origin;
+  Fit fit;
+  if (const ProjectFrame* key = project ? project->key_frame(start) : nullptr) {
+    fit = key->fit;
+    fit.su = project->existing_sigma();
+    origin = "person";
+  } else {
+    fit = o.init.make(models.basis, bgr, origin);
+  }
+  models.basis.set_shape_parameters(shape_parameters_of(fit, model));
+  Eigen::VectorXd b = fit_to_parameters(fit, models.basis);
+  const bool trained = !o.tracker.model_dir.empty();
+  if (trained) models.load(o.tracker.model_dir);
+  long start_evaluations = 0;
+  b = refine_start(models, gray, b, origin, trained, start_evaluations);
+  // Without trained models the start frame's texture is the template (the paper's
+  // starting point for a new sequence), and the AAM gradient is learnt there.
+  if (!trained) models.train({gray}, {b});
+
+  TextureError scorer(models.basis, models.image, models.texture);
+  TextureError adapter_error(models.basis, models.image, models.texture);
+  auto adapter = models.make_adapter(adapter_error);
+  const LostRule lost = LostRule::from_accepted(scorer, {gray}, {b});
+
+  std::vector<FrameRecord> frames(range.end);
+  for (int f = range.begin; f < range.end; ++f) frames[f].frame = f;
+  if (project) project->seed_key_frames(frames, models.basis);
+  FrameRecord& first = frames[start];
+  first.b = b;
+  first.status = origin == "person" ? FrameStatus::key : FrameStatus::adapted;
+  first.source = origin;
+  first.evaluations = start_evaluations;
+  Eigen::VectorXf r;
+  scorer.set_frame(gray);
+  first.error = scorer.residual(b, r);
+  first.landmarks = project_parameters(b, models.basis);
+  if (project) {
+    project->record(first, models.basis);
+    project->save();  // at once, so the GUI can open the project while the track runs
+  }
+
+  PropagationSummary summary;
+  {
+    ProgressBar bar(show_progress ? "tracking" : "");
+    PropagationContext ctx{*source, *adapter, scorer, lost};
+    summary = propagate(
+        ctx, frames, start, stop,
+        [&](const PropagationProgress& p) {
+          if (show_progress) bar.update(p.done, p.total, p.frames_per_second);
+          if (project) project->record(frames[p.frame], models.basis);
+        },
+        cancel);
+  }
+  if (project) {
+    if (summary.lost_frame >= 0) project->record(frames[summary.lost_frame], models.basis);
+    project->save();
+  }
+
+  if (!job.csv.empty()) {
+    FrameTable table;
+    table.au_codes = models.basis.unit_codes();
+    // Moved, not copied: a long video's records need not be held twice.
+    table.rows.assign(std::make_move_iterator(frames.begin() + range.begin), std::make_move_iterator(frames.end()));
+    frames = {};
+    write_frame_table(job.csv, table);
+    if (!job.pts_dir.empty()) write_pts_files(job.pts_dir, table.rows);
+  } else if (!job.pts_dir.empty()) {
+    write_pts_files(job.pts_dir, {frames.begin() + range.begin, frames.end()});
+  }
+
+  TrackReport report;
+  report.tracked = summary.adapted + 1;
+  report.range = range.end - range.begin;
+  report.adapter = adapter->name() + std::string(" (error ") + to_string(models.settings.error) + ")";
+  report.stop_reason = summary.stop_reason;
+  report.mean_ms = summary.mean_ms;
+  report.mean_evaluations = summary.mean_evaluations;
+  report.project_saves = project ? project->saves() : 0;
+  report.cancelled = summary.cancelled;
+  return report;
+}
+
+}  // namespace candide::cli

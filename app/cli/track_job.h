@@ -1,0 +1,39 @@
+#pragma once
+// One `candide track` run on one media file: fit the first frame of the range, propagate
+// frame by frame (DESIGN §8), write the per-frame CSV, the .pts files and the project. The
+// batch form runs several of these at once, one per file, each writing its own outputs.
+#include <string>
+
+#include "cli/cli_support.h"
+#include "util/cancel.h"
+
+namespace candide::cli {
+
+// What every file of a run shares.
+struct TrackSettings {
+  std::string frames = "0:";
+  bool backward = false;
+  InitialFitOptions init;
+  TrackerOptions tracker;
+  int save_every = 100;  // frames between project saves
+};
+
+// Where one file's outputs go (empty: not written).
+struct TrackJob {
+  std::string media, csv, project, pts_dir;
+};
+
+struct TrackReport {
+  int tracked = 0, range = 0;
+  std::string adapter, stop_reason;
+  double mean_ms = 0, mean_evaluations = 0;
+  int project_saves = 0;
+  bool cancelled = false;
+};
+
+// Throws InputError (one sentence) for bad input. `show_progress` draws the progress bar;
+// `cancel` stops the propagation, after which what was tracked is still written.
+TrackReport run_track_job(const TrackJob& job, const TrackSettings& settings, bool show_progress,
+                          const CancelToken* cancel);
+
+}  // namespace candide::cli

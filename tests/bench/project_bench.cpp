@@ -1,0 +1,132 @@
+// Saving and loading a 100 000-frame project (issue 8: under two seconds each), with the
+// naive nlohmann::json way beside it in the same run: build the whole document as a DOM and
+// dump it; parse the whole text into a DOM and walk it.
+// Run: build/tests/candide_bench --benchmark_filter=Project
+#include <benchmark/benchmark.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "io/atomic_file.h"
+#include "io/fit_json.h"
+#include "io/project_file.h"
+
+using namespace candide;
+
+namespace {
+
+constexpr int kFrames = 100000;
+
+// A project like one the tracker leaves: every frame fitted, six AUs, values with all their
+// digits (a tracked fit is never round).
+const Project& big_project() {
+  static const Project p = [] {
+    Project q;
+    q.media_path = "/data/long_video.mp4";
+    q.media_frame_count = kFrames;
+    q.media_hash = "sha256-1mib:" + std::string(64, 'c') + ":123456789";
+    q.model_path = "/data/candide3.wfm";
+    q.model_sha256 = std::string(64, 'a');
+    q.sigma["Head height"] = 0.0125;
+    const char* units[] = {"Jaw drop", "Lip stretcher", "Lip corner depressor", "Upper lip raiser", "Brow lowerer",
+                           "Outer brow raiser"};
+    q.frames.resize(kFrames);
+    for (int f = 0; f < kFrames; ++f) {
+      ProjectFrame& pf = q.frames[f];
+      pf.frame = f;
+      pf.status = f % 500 == 0 ? FrameStatus::key : FrameStatus::propagated;
+      pf.source = f % 500 == 0 ? "person" : "exhaustive";
+      pf.error = 100 + 25 * std::sin(f * 0.01);
+      pf.fit.pose = Pose{3 * std::sin(f * 0.003), 5 * std::cos(f * 0.002), 0.7 * std::sin(f * 0.011),
+                         180 + 20 * std::sin(f * 0.001), 144 + 9 * std::cos(f * 0.0017), 95 + 4 * std::sin(f * 0.0007)};
+      for (int u = 0; u < 6; ++u) pf.fit.au[units[u]] = 0.3 * std::sin(f * 0.01 + u);
+    }
+    return q;
+  }();
+  return p;
+}
+
+std::string bench_path(const char* name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("candide_project_bench_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  return (dir / name).string();
+}
+
+// ---- the naive baseline: a DOM of the whole project
+std::string naive_project_text(const Project& p) {
+  nlohmann::json j;
+  j["format_version"] = Project::kFormatVersion;
+  j["media"] = {{"path", p.media_path}, {"frame_count", p.media_frame_count}, {"hash", p.media_hash}};
+  j["model"] = {{"path", p.model_path}, {"sha256", p.model_sha256}};
+  j["sigma"] = p.sigma;
+  j["adapter"] = {{"method", p.adapter.method}, {"error", p.adapter.error}, {"free_units", p.adapter.free_units}};
+  j["trained_models_dir"] = p.trained_models_dir;
+  j["frames"] = nlohmann::json::array();
+  for (const auto& f : p.frames) {
+    nlohmann::json fit = fit_to_json(f.fit);
+    fit.erase("su");
+    j["frames"].push_back({{"frame", f.frame},
+                           {"status", to_string(f.status)},
+                           {"source", f.source},
+                           {"error", std::isfinite(f.error) ? nlohmann::json(f.error) : nlohmann::json(nullptr)},
+                           {"fit", fit}});
+  }
+  return j.dump(1) + "\n";
+}
+
+Project naive_project_from_text(const std::string& text) {
+  const nlohmann::json j = nlohmann::json::parse(text);
+  Project p;
+  p.media_path = j.at("media").at("path").get<std::string>();
+  p.media_frame_count = j.at("media").at("frame_count").get<int>();
+  for (const auto& f : j.at("frames")) {
+    ProjectFrame pf;
+    pf.frame = f.at("frame").get<int>();
+    pf.status = frame_status_from_string(f.at("status").get<std::string>());
+    pf.source = f.at("source").get<std::string>();
+    if (!f.at("error").is_null()) pf.error = f.at("error").get<double>();
+    pf.fit = fit_from_json(f.at("fit"), "bench");
+    p.frames.push_back(std::move(pf));
+  }
+  return p;
+}
+
+}  // namespace
+
+static void BM_ProjectSave100k(benchmark::State& state) {
+  const Project& p = big_project();
+  const std::string path = bench_path("save.json");
+  for (auto _ : state) save_project(path, p);
+  state.counters["MB"] = double(std::filesystem::file_size(path)) / 1e6;
+}
+BENCHMARK(BM_ProjectSave100k)->Unit(benchmark::kMillisecond);
+
+static void BM_ProjectSave100kNaiveDomBaseline(benchmark::State& state) {
+  const Project& p = big_project();
+  const std::string path = bench_path("save_naive.json");
+  for (auto _ : state) write_file_atomically(path, naive_project_text(p), true);
+  state.counters["MB"] = double(std::filesystem::file_size(path)) / 1e6;
+}
+BENCHMARK(BM_ProjectSave100kNaiveDomBaseline)->Unit(benchmark::kMillisecond);
+
+static void BM_ProjectLoad100k(benchmark::State& state) {
+  const std::string path = bench_path("load.json");
+  save_project(path, big_project());
+  for (auto _ : state) {
+    Project q = load_project(path);
+    benchmark::DoNotOptimize(q.frames.data());
+  }
+}
+BENCHMARK(BM_ProjectLoad100k)->Unit(benchmark::kMillisecond);
+
+static void BM_ProjectLoad100kNaiveDomBaseline(benchmark::State& state) {
+  const std::string path = bench_path("load_naive.json");
+  save_project(path, big_project());
+  for (auto _ : state) {
+    Project q = naive_project_from_text(read_text_file(path, "project"));
+    benchmark::DoNotOptimize(q.frames.data());
+  }
+}
+BENCHMARK(BM_ProjectLoad100kNaiveDomBaseline)->Unit(benchmark::kMillisecond);

@@ -1,0 +1,211 @@
+// Saving survives SIGKILL (issue 8): `candide track --project P.json --save-every 1` and a
+// headless GUI session that propagates and saves are killed at random moments, many times,
+// and every time the project on disk opens intact, holds a prefix of fitted frames, and
+// holds no fewer frames than the last complete save seen before the kill.
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <filesystem>
+#include <random>
+#include <thread>
+
+#include "io/project_file.h"
+#include "test_support.h"
+#include "util/input_error.h"
+
+extern char** environ;
+
+namespace candide {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+std::string media(const std::string& name) { return std::string(CANDIDE_ASSETS_DIR) + "/media/" + name; }
+
+// A child `candide` with its output thrown away.
+pid_t spawn_candide(const std::vector<std::string>& args) {
+  std::vector<std::string> all = {CANDIDE_BINARY};
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : all) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0);
+  pid_t pid = -1;
+  const int rc = posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  return rc == 0 ? pid : -1;
+}
+
+// Watches project files while a child runs: the largest frame count of any complete save
+// it could open, per file. A save is complete once its rename has happened, so whatever the
+// watcher opens is a save the kill must not lose.
+class SaveWatcher {
+ public:
+  explicit SaveWatcher(std::vector<std::string> paths) : paths_(std::move(paths)), best_(paths_.size()) {
+    thread_ = std::thread([this] {
+      while (!stop_) {
+        for (size_t i = 0; i < paths_.size(); ++i) {
+          std::error_code ec;
+          if (!fs::exists(paths_[i], ec)) continue;
+          try {
+            const int n = static_cast<int>(load_project(paths_[i]).frames.size());
+            best_[i] = std::max(best_[i].load(), n);
+          } catch (const InputError& e) {
+            torn_ = e.what();  // a half-written project seen under its real name
+          }
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      }
+    });
+  }
+  ~SaveWatcher() { finish(); }
+  void finish() {
+    stop_ = true;
+    if (thread_.joinable()) thread_.join();
+  }
+  int best(size_t i) const { return best_[i]; }
+  const std::string& torn() const { return torn_; }
+
+ private:
+  std::vector<std::string> paths_;
+  std::vector<std::atomic<int>> best_;
+  std::atomic<bool> stop_{false};
+  std::string torn_;
+  std::thread thread_;
+};
+
+// Runs the child to completion and returns its wall time in seconds (and its exit status).
+double run_to_end(const std::vector<std::string>& args, int& exit_code) {
+  const auto t0 = Clock::now();
+  const pid_t pid = spawn_candide(args);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// Starts the child, kills it with SIGKILL after `delay` seconds (unless it ended first);
+// returns whether the kill landed while it ran.
+bool run_and_kill(const std::vector<std::string>& args, double delay) {
+  const pid_t pid = spawn_candide(args);
+  EXPECT_GT(pid, 0);
+  const auto deadline = Clock::now() + std::chrono::duration<double>(delay);
+  int status = 0;
+  while (Clock::now() < deadline) {
+    if (waitpid(pid, &status, WNOHANG) == pid) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  kill(pid, SIGKILL);
+  waitpid(pid, &status, 0);
+  return WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL;
+}
+
+// The project's frames are 0, 1, …, n−1, each with a finite fit.
+void expect_prefix_of_fits(const Project& p, const std::string& what) {
+  for (size_t i = 0; i < p.frames.size(); ++i) {
+    const ProjectFrame& f = p.frames[i];
+    ASSERT_EQ(f.frame, static_cast<int>(i)) << what << ": not a prefix";
+    ASSERT_NE(f.status, FrameStatus::none) << what;
+    ASSERT_GT(f.fit.pose.scale, 0) << what;
+    ASSERT_TRUE(std::isfinite(f.fit.pose.tx) && std::isfinite(f.fit.pose.ty)) << what;
+  }
+}
+
+TEST(KillDuringSave, TrackProjectSurvivesSigkill) {
+  const std::string dir = test::temp_dir("kill_track");
+  const std::string ref = dir + "/reference.json", path = dir + "/p.json";
+  auto args = [&](const std::string& project) {
+    return std::vector<std::string>{"track", media("franck.mp4"), "--detect", "--method", "aam", "--frames", "0:150",
+                                    "--project", project, "--save-every", "1"};
+  };
+  int code = -1;
+  const double full = run_to_end(args(ref), code);
+  ASSERT_EQ(code, 0);
+  const Project reference = load_project(ref);
+  ASSERT_EQ(reference.frames.size(), 150u);
+
+  std::mt19937 rng(20261213);
+  // Kill anywhere from the start-up to past the end of a whole run.
+  std::uniform_real_distribution<double> delay(0.02 * full, 1.05 * full);
+  int kills = 0, floor_frames = 0;
+  for (int trial = 0; trial < 14; ++trial) {
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    SaveWatcher watcher({path});
+    const double d = delay(rng);
+    kills += run_and_kill(args(path), d);
+    watcher.finish();
+    EXPECT_EQ(watcher.torn(), "") << "a reader saw a torn project";
+    const int seen = std::max(floor_frames, watcher.best(0));
+    if (seen == 0 && !fs::exists(path)) continue;  // killed before the first save ever
+    // The project itself must open: a rename is atomic, so there is never a moment without it.
+    Project p;
+    ASSERT_NO_THROW(p = load_project(path)) << "after a kill at " << d << " s";
+    expect_prefix_of_fits(p, "p.json");
+    EXPECT_GE(static_cast<int>(p.frames.size()), seen) << "lost a complete save (kill at " << d << " s)";
+    // The track is deterministic, so every saved fit is the reference's.
+    for (size_t i = 0; i < p.frames.size(); ++i) {
+      ASSERT_EQ(p.frames[i].source, reference.frames[i].source) << i;
+      ASSERT_NEAR(p.frames[i].fit.pose.tx, reference.frames[i].fit.pose.tx, 1e-9) << i;
+      ASSERT_NEAR(p.frames[i].fit.pose.scale, reference.frames[i].fit.pose.scale, 1e-9) << i;
+    }
+    if (fs::exists(path + ".bak")) {
+      Project bak;
+      ASSERT_NO_THROW(bak = load_project(path + ".bak"));
+      expect_prefix_of_fits(bak, "p.json.bak");
+    }
+    // Each run updates the same project, whose earlier frames it keeps: never fewer.
+    floor_frames = static_cast<int>(p.frames.size());
+  }
+  EXPECT_GE(kills, 9) << "most runs should have been killed mid-way";
+  EXPECT_GT(floor_frames, 0);
+}
+
+TEST(KillDuringSave, GuiPropagationSurvivesSigkill) {
+  const std::string script = std::string(CANDIDE_ASSETS_DIR) + "/gui/kill_propagate.json";
+  auto args = [&](const std::string& out) {
+    return std::vector<std::string>{"gui", "--headless", "--script", script, "--out", out, media("franck.mp4")};
+  };
+  const std::string ref_dir = test::temp_dir("kill_gui_reference");
+  int code = -1;
+  const double full = run_to_end(args(ref_dir), code);
+  ASSERT_EQ(code, 0);
+  const size_t final_frames = load_project(ref_dir + "/project.json").frames.size();
+  ASSERT_GE(final_frames, 100u) << "the script propagates and saves several times";
+
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> delay(0.1 * full, 1.0 * full);
+  int kills = 0;
+  for (int trial = 0; trial < 5; ++trial) {
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    const std::string out = test::temp_dir("kill_gui_" + std::to_string(trial));
+    const std::vector<std::string> files = {out + "/project.json", out + "/project.autosave.json"};
+    SaveWatcher watcher(files);
+    const double d = delay(rng);
+    kills += run_and_kill(args(out), d);
+    watcher.finish();
+    EXPECT_EQ(watcher.torn(), "") << "a reader saw a torn project";
+    for (size_t i = 0; i < files.size(); ++i) {
+      if (!fs::exists(files[i])) {
+        EXPECT_EQ(watcher.best(i), 0) << files[i] << " was seen, then vanished";
+        continue;
+      }
+      Project p;
+      ASSERT_NO_THROW(p = load_project(files[i])) << files[i] << " after a kill at " << d << " s";
+      expect_prefix_of_fits(p, files[i]);
+      EXPECT_GE(static_cast<int>(p.frames.size()), watcher.best(i)) << files[i] << ": lost a complete save";
+    }
+  }
+  EXPECT_GE(kills, 3);
+}
+
+}  // namespace
+}  // namespace candide
