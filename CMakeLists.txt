@@ -11,12 +11,29 @@ endif()
 
 option(CANDIDE_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 if(CANDIDE_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  # -fno-sanitize-recover: a UBSan finding stops the program, so the test that hit it fails
+  # (by default UBSan prints and carries on, and the test would pass).
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined)
+endif()
+# libFuzzer targets for the readers (tests/fuzz): clang only. Everything is compiled with
+# the fuzzer's coverage instrumentation and ASan+UBSan; only the fuzz_* targets are meant to
+# be built in such a tree (cmake --build B --target fuzz_all).
+option(CANDIDE_FUZZ "Build the libFuzzer targets of the readers (clang)" OFF)
+if(CANDIDE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "CANDIDE_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++.")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
 # Warnings apply to our code only (targets below), not to generated glad or imgui backends.
-set(CANDIDE_WARNINGS -Wall -Wextra -Wpedantic -Wshadow=local)
+set(CANDIDE_WARNINGS -Wall -Wextra -Wpedantic)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  list(APPEND CANDIDE_WARNINGS -Wshadow=local)  # GCC's spelling; clang has no "=local" form
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio video objdetect calib3d features2d)

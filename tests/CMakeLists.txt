@@ -26,7 +26,8 @@ add_test(NAME cli.no_qt_no_gtk COMMAND ${CMAKE_COMMAND}
   -DCANDIDE=$<TARGET_FILE:candide> -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/ldd_check.cmake)
 
 file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
-if(BENCH_SOURCES)
+# Benchmarks measure speed, which a sanitizer build does not have: not built there.
+if(BENCH_SOURCES AND NOT CANDIDE_SANITIZE AND NOT CANDIDE_FUZZ)
   add_executable(candide_bench ${BENCH_SOURCES})
   target_link_libraries(candide_bench PRIVATE candide_engine benchmark::benchmark benchmark::benchmark_main)
   target_compile_definitions(candide_bench PRIVATE CANDIDE_ASSETS_DIR="${CANDIDE_ASSETS_DIR}")
@@ -38,7 +39,8 @@ endif()
 
 # Scripted GUI sessions, run headless on OSMesa; each checks the saved project or compares a
 # screenshot with its golden (tests/gui/run_gui_script.cmake).
-foreach(s autofit drag_vertex propagate50 undo_redo cancel adapt_frame)
+foreach(s autofit drag_vertex propagate50 undo_redo cancel adapt_frame rotate_scale shape_units shape_drag
+    recent_files scrub propagate_key)
   add_test(NAME gui.${s} COMMAND ${CMAKE_COMMAND} -DCANDIDE=$<TARGET_FILE:candide>
     -DSCRIPT=${CANDIDE_ASSETS_DIR}/gui/${s}.json -DOUT=${CMAKE_CURRENT_BINARY_DIR}/gui/${s}
     -DMEDIA=${CANDIDE_ASSETS_DIR}/media/franck.mp4 -DCHECK=${s}
@@ -52,3 +54,8 @@ add_test(NAME gui.help_overlay COMMAND ${CMAKE_COMMAND} -DCANDIDE=$<TARGET_FILE:
 set_tests_properties(gui.autofit gui.drag_vertex gui.propagate50 gui.undo_redo gui.cancel gui.adapt_frame
   gui.help_overlay
   PROPERTIES ENVIRONMENT "LP_NUM_THREADS=1;GALLIUM_DRIVER=llvmpipe")
+
+# libFuzzer targets of the readers (clang, -DCANDIDE_FUZZ=ON); see fuzz/CMakeLists.txt.
+if(CANDIDE_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -1,6 +1,7 @@
 #include "io/fit_json.h"
 
 #include <cmath>
+#include <cstdio>
 
 #include "io/atomic_file.h"
 #include "util/input_error.h"
@@ -19,10 +20,19 @@ nlohmann::json fit_to_json(const Fit& fit) {
   return j;
 }
 
+// No fit value is anywhere near this (pixels, degrees, unit amounts); a larger one is damage,
+// and would overflow to inf or NaN once projected (a scale of 1e300 times a vertex).
+constexpr double kMaxMagnitude = 1e6;
+
 static double number_at(const nlohmann::json& j, const std::string& where, const std::string& field) {
   if (!j.is_number()) throw InputError("In '" + where + "', '" + field + "' must be a number.");
   double v = j.get<double>();
   if (!std::isfinite(v)) throw InputError("In '" + where + "', '" + field + "' is not finite.");
+  if (std::abs(v) > kMaxMagnitude) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", v);
+    throw InputError("In '" + where + "', '" + field + "' is " + text + ", beyond any fit (at most 1e6 in size).");
+  }
   return v;
 }
 
@@ -65,6 +75,19 @@ Fit read_fit_file(const std::string& path) {
 }
 
 void write_fit_file(const std::string& path, const Fit& fit) {
+  // nlohmann writes NaN and inf as null, which no reader takes back: refuse them here.
+  auto refuse = [&](const std::string& what) {
+    throw InputError("Cannot write the fit '" + path + "': " + what + " is not finite.");
+  };
+  const Pose& p = fit.pose;
+  for (double v : {p.rx, p.ry, p.rz})
+    if (!std::isfinite(v)) refuse("the rotation");
+  for (double v : {p.tx, p.ty})
+    if (!std::isfinite(v)) refuse("the translation");
+  if (!std::isfinite(p.scale)) refuse("the scale");
+  for (const auto* units : {&fit.au, &fit.su})
+    for (const auto& [name, v] : *units)
+      if (!std::isfinite(v)) refuse("the value of '" + name + "'");
   write_file_atomically(path, fit_to_json(fit).dump(2) + "\n");
 }
 

@@ -49,7 +49,7 @@ std::string quoted(std::string_view s) { return "'" + to_utf8(s.substr(0, 40)) +
 
 class TableReader {
  public:
-  TableReader(std::string path) : path_(std::move(path)), content_(read_text_file(path_, "frame table")) {}
+  TableReader(std::string path, std::string content) : path_(std::move(path)), content_(std::move(content)) {}
 
   FrameTable read() {
     if (content_.find('\0') != std::string::npos) fail_file("is not a CSV frame table (it contains binary data)");
@@ -123,9 +123,13 @@ class TableReader {
     points_ = static_cast<int>(landmark_columns / 2);
   }
 
+  // No table value is anywhere near 1e6 (pixels, degrees, unit amounts, a frame's
+  // milliseconds aside); a larger one is damage and would overflow once projected or drawn.
   double number(std::string_view field, int line, const std::string& column) const {
     auto v = parse_double(trim(field));
     if (!v) fail(line, "column '" + column + "' holds " + quoted(field) + ", which is not a finite number");
+    if (std::abs(*v) > 1e6 && column != "ms" && column != "error")
+      fail(line, "column '" + column + "' holds " + quoted(field) + ", beyond any fit (at most 1e6 in size)");
     return *v;
   }
 
@@ -263,6 +267,10 @@ void write_frame_table(const std::string& path, const FrameTable& table) {
   write_file_atomically(path, out);
 }
 
-FrameTable read_frame_table(const std::string& path) { return TableReader(path).read(); }
+FrameTable read_frame_table(const std::string& path) {
+  return TableReader(path, read_text_file(path, "frame table")).read();
+}
+
+FrameTable parse_frame_table(const std::string& text, const std::string& name) { return TableReader(name, text).read(); }
 
 }  // namespace candide

@@ -36,5 +36,7 @@ struct FrameTable {
 void write_frame_table(const std::string& path, const FrameTable& table);
 // Checks the header, column counts, numbers; rows with status none may have empty values.
 FrameTable read_frame_table(const std::string& path);
+// The same from text in memory; `name` stands for the file in messages (the fuzz target).
+FrameTable parse_frame_table(const std::string& text, const std::string& name);
 
 }  // namespace candide

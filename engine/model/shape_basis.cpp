@@ -24,7 +24,9 @@ ShapeBasis::ShapeBasis(const Model& model, const std::vector<std::string>& free_
   A_.resize(n3, static_cast<int>(free_units.size()));
   for (size_t j = 0; j < free_units.size(); ++j) {
     auto idx = model.find_animation_unit(free_units[j]);
-    if (!idx) throw InputError("The model has no animation unit named '" + free_units[j] + "'.");
+    if (!idx)
+      throw InputError("The model " + (model.source.empty() ? "" : "'" + model.source + "' ") +
+                       "has no animation unit named '" + free_units[j] + "'.");
     for (int k : indices_)
       if (k == *idx) throw InputError("The animation unit '" + free_units[j] + "' is listed twice.");
     const DeformationUnit& u = model.animation_units[*idx];

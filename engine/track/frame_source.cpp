@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <mutex>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
@@ -26,14 +27,52 @@ bool has_image_extension(const fs::path& p) {
   return false;
 }
 
+// What is wrong with an image file, found without decoding it, or "" when nothing is. libpng
+// and libjpeg print their own complaints on stderr about a damaged file (and libjpeg then
+// returns a half-grey picture as if all were well), so the commonest damage, a file cut
+// short, is caught here first: a PNG must end with its IEND chunk, a JPEG with its
+// end-of-image marker (trailing padding allowed).
+std::string image_problem(const std::string& path) {
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  if (!in) return "cannot be opened";
+  const std::streamoff size = in.tellg();
+  if (size <= 0) return "is empty (0 bytes)";
+  auto bytes = [&](std::streamoff from, std::streamoff n) {
+    std::string b(static_cast<size_t>(n), '\0');
+    in.seekg(from);
+    in.read(b.data(), n);
+    return b;
+  };
+  const std::string head = bytes(0, std::min<std::streamoff>(size, 8));
+  std::string tail = bytes(size - std::min<std::streamoff>(size, 64), std::min<std::streamoff>(size, 64));
+  if (head == "\x89PNG\r\n\x1a\n") {
+    if (tail.size() < 12 || tail.compare(tail.size() - 8, 4, "IEND") != 0)
+      return "is truncated (a PNG that does not end with its IEND chunk)";
+  } else if (head.compare(0, 3, "\xff\xd8\xff") == 0) {
+    while (!tail.empty() && (tail.back() == '\0' || tail.back() == '\n' || tail.back() == '\r' || tail.back() == ' '))
+      tail.pop_back();
+    if (tail.size() < 2 || tail.compare(tail.size() - 2, 2, "\xff\xd9") != 0)
+      return "is truncated (a JPEG that does not end with its end-of-image marker)";
+  }
+  return "";
+}
+
+// The image decoded as BGR, or empty when it is damaged (OpenCV's exceptions included).
+cv::Mat decode_image(const std::string& path) {
+  if (!image_problem(path).empty()) return {};
+  try {
+    return cv::imread(path, cv::IMREAD_COLOR);
+  } catch (const cv::Exception&) {
+    return {};
+  }
+}
+
 // Frames of a folder of images (or a single image), in byte order of their names: zero-padded
 // numbering sorts right, and the order does not depend on the locale.
 class ImageSequence final : public FrameSource {
  public:
   ImageSequence(std::string path, std::vector<std::string> files) : path_(std::move(path)), files_(std::move(files)) {
-    cv::Mat first = cv::imread(files_[0], cv::IMREAD_COLOR);
-    if (first.empty())
-      throw InputError("The image '" + files_[0] + "' cannot be decoded (is it a damaged or unsupported file?).");
+    cv::Mat first = read_image(files_[0]);
     size_ = first.size();
     cached_index_ = 0;
     cached_ = first;
@@ -50,7 +89,7 @@ class ImageSequence final : public FrameSource {
     if (index < 0 || index >= frame_count()) return false;
     if (index != cached_index_) {
       cached_index_ = -1;
-      cached_ = cv::imread(files_[index], cv::IMREAD_COLOR);
+      cached_ = decode_image(files_[index]);
       if (cached_.empty() || cached_.size() != size_) return false;
       cached_index_ = index;
     }
@@ -213,10 +252,24 @@ class VideoFile final : public FrameSource {
 
 }  // namespace
 
+cv::Mat read_image(const std::string& path) {
+  std::error_code ec;
+  if (path.empty() || !fs::exists(path, ec)) throw InputError("The image '" + path + "' does not exist.");
+  if (fs::is_directory(path, ec)) throw InputError("The image '" + path + "' is a folder, not a file.");
+  const std::string problem = image_problem(path);
+  if (!problem.empty()) throw InputError("The image '" + path + "' " + problem + ".");
+  cv::Mat bgr = decode_image(path);
+  if (bgr.empty())
+    throw InputError("The image '" + path + "' cannot be decoded (it is not a PNG, JPEG, BMP or TIFF file).");
+  return bgr;
+}
+
 std::unique_ptr<FrameSource> open_frame_source(const std::string& path) {
   std::error_code ec;
   const fs::path p(path);
   if (path.empty() || !fs::exists(p, ec)) throw InputError("The media '" + path + "' does not exist.");
+  if (fs::is_regular_file(p, ec) && fs::file_size(p, ec) == 0 && !ec)
+    throw InputError("The media '" + path + "' is empty (0 bytes).");
   if (fs::is_directory(p, ec)) {
     std::vector<std::string> files;
     for (const auto& entry : fs::directory_iterator(p, ec))

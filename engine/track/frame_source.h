@@ -23,4 +23,9 @@ class FrameSource {
 // is missing, empty or cannot be decoded.
 std::unique_ptr<FrameSource> open_frame_source(const std::string& path);
 
+// Reads one image as 8-bit BGR; throws InputError with one sentence naming it when it is
+// missing, empty, truncated (a PNG or JPEG without its end marker) or cannot be decoded.
+// The checks come before decoding, so libpng and libjpeg print nothing of their own.
+cv::Mat read_image(const std::string& path);
+
 }  // namespace candide

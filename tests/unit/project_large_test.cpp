@@ -35,7 +35,7 @@ Project long_project(int n) {
     pf.error = f % 13 == 0 ? std::numeric_limits<double>::quiet_NaN() : 1e-3 * f + std::sqrt(2.0);
     // Doubles with all their digits, tiny, huge and integral ones.
     pf.fit.pose = Pose{std::sin(f * 0.37) * 30, std::cos(f) * 1e-12, f % 5 == 0 ? 0.0 : -std::exp(f % 13),
-                       180 + std::sin(f * 1e-3) * 0.1, 1e5 / (f + 1), 90 + f % 7};
+                       180 + std::sin(f * 1e-3) * 0.1, 1e5 / (f + 1), 90.0 + f % 7};
     pf.fit.au["Jaw drop"] = std::sin(f * 1.7) / 3;
     pf.fit.au["Lip stretcher"] = -0.0;
   }
