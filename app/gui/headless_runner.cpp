@@ -30,6 +30,8 @@ int run_headless(std::unique_ptr<Session> session, const std::string& script_pat
     script = nlohmann::json::parse(script_text);
   } catch (const nlohmann::json::parse_error& e) {
     throw InputError("The script '" + script_path + "' is not valid JSON (byte " + std::to_string(e.byte) + ").");
+  } catch (const nlohmann::json::exception&) {  // e.g. a number beyond a double (1e999)
+    throw InputError("The script '" + script_path + "' holds a value JSON cannot represent.");
   }
   ScriptPlayer player(script, script_path);
   fs::create_directories(out_dir);

@@ -2,6 +2,7 @@
 
 #include <Eigen/SVD>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <sstream>
 
@@ -124,7 +125,9 @@ TextureModel TextureModel::load(const std::string& path) {
   const int n = r.get<int32_t>(), k = r.get<int32_t>();
   tm.training_size_ = r.get<int32_t>();
   tm.variance_kept_ = r.get<double>();
-  if (n <= 0 || k < 0 || k > n || n > tm.settings.width * tm.settings.height || tm.settings.width <= 0)
+  // The product in 64 bits: two int32 sizes from a damaged file must not overflow.
+  if (n <= 0 || k < 0 || k > n || tm.settings.width <= 0 || tm.settings.height <= 0 ||
+      int64_t(n) > int64_t(tm.settings.width) * tm.settings.height)
     throw InputError("The texture model '" + path + "' has inconsistent sizes.");
   tm.mean_.resize(n);
   r.floats(tm.mean_.data(), n);

@@ -278,6 +278,9 @@ std::vector<BrokenInput> cases() {
       {"ljson_number_overflows_a_double", "l.ljson",  // was an internal error (json out_of_range)
        [] { return replaced(ljson_text(113), "120.5", "1e999"); }, "fit {still} --init-landmarks {in} -o {out}",
        "out.json", "is not valid JSON"},
+      // GUI script (app/gui/headless_runner): a number beyond a double was an internal error
+      {"gui_script_number_overflows_a_double", "s.json", text("[{\"frames\": 1e999}]\n"),
+       "gui --headless --script {in} --out {dir}/gui {video}", "", "holds a value JSON cannot represent"},
       {"ljson_edge_to_no_point", "l.ljson", [] { return replaced(ljson_text(113), "[0, 1]", "[0, 113]"); },
        "fit {still} --init-landmarks {in} -o {out}", "out.json", "point index 113"},
   };
