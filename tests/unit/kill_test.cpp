@@ -4,6 +4,7 @@
 // holds no fewer frames than the last complete save seen before the kill.
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/stat.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -47,15 +48,26 @@ pid_t spawn_candide(const std::vector<std::string>& args) {
 
 // Watches project files while a child runs: the largest frame count of any complete save
 // it could open, per file. A save is complete once its rename has happened, so whatever the
-// watcher opens is a save the kill must not lose.
+// watcher opens is a save the kill must not lose. It also counts the saves it noticed (each
+// rename puts a new inode under the name; a fast run of saves may be counted as fewer).
 class SaveWatcher {
  public:
-  explicit SaveWatcher(std::vector<std::string> paths) : paths_(std::move(paths)), best_(paths_.size()) {
-    thread_ = std::thread([this] {
+  explicit SaveWatcher(std::vector<std::string> paths)
+      : paths_(std::move(paths)), best_(paths_.size()), saves_(paths_.size()) {
+    std::vector<ino_t> inode(paths_.size(), 0);  // 0: absent before the run
+    for (size_t i = 0; i < paths_.size(); ++i) {
+      struct stat st {};
+      if (stat(paths_[i].c_str(), &st) == 0) inode[i] = st.st_ino;
+    }
+    thread_ = std::thread([this, inode]() mutable {
       while (!stop_) {
         for (size_t i = 0; i < paths_.size(); ++i) {
-          std::error_code ec;
-          if (!fs::exists(paths_[i], ec)) continue;
+          struct stat st {};
+          if (stat(paths_[i].c_str(), &st) != 0) continue;
+          if (st.st_ino != inode[i]) {
+            ++saves_[i];
+            inode[i] = st.st_ino;
+          }
           try {
             const int n = static_cast<int>(load_project(paths_[i]).frames.size());
             best_[i] = std::max(best_[i].load(), n);
@@ -73,11 +85,13 @@ class SaveWatcher {
     if (thread_.joinable()) thread_.join();
   }
   int best(size_t i) const { return best_[i]; }
+  int saves_seen(size_t i) const { return saves_[i]; }
   const std::string& torn() const { return torn_; }
 
  private:
   std::vector<std::string> paths_;
   std::vector<std::atomic<int>> best_;
+  std::vector<std::atomic<int>> saves_;
   std::atomic<bool> stop_{false};
   std::string torn_;
   std::thread thread_;
@@ -109,6 +123,27 @@ bool run_and_kill(const std::vector<std::string>& args, double delay) {
   return WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL;
 }
 
+// Starts the child and kills it with SIGKILL `jitter` seconds after `watcher` has noticed
+// `saves` saves of its file 0 (or gives up when the child ends first, or after `timeout`
+// seconds); returns whether the kill landed while it ran. Waiting on progress rather than
+// on the clock keeps the kills mid-run however slow the machine is (ASan, a loaded CI).
+bool run_and_kill_after_saves(const std::vector<std::string>& args, const SaveWatcher& watcher, int saves,
+                              double jitter, double timeout) {
+  const pid_t pid = spawn_candide(args);
+  EXPECT_GT(pid, 0);
+  const auto give_up = Clock::now() + std::chrono::duration<double>(timeout);
+  int status = 0;
+  while (watcher.saves_seen(0) < saves) {
+    if (waitpid(pid, &status, WNOHANG) == pid) return false;
+    if (Clock::now() > give_up) break;
+    std::this_thread::sleep_for(std::chrono::microseconds(500));
+  }
+  std::this_thread::sleep_for(std::chrono::duration<double>(jitter));
+  kill(pid, SIGKILL);
+  waitpid(pid, &status, 0);
+  return WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL;
+}
+
 // The project's frames are 0, 1, …, n−1, each with a finite fit.
 void expect_prefix_of_fits(const Project& p, const std::string& what) {
   for (size_t i = 0; i < p.frames.size(); ++i) {
@@ -128,29 +163,48 @@ TEST(KillDuringSave, TrackProjectSurvivesSigkill) {
                                     "--project", project, "--save-every", "1"};
   };
   int code = -1;
-  const double full = run_to_end(args(ref), code);
+  double full = 0;
+  int reference_saves = 0;
+  {
+    SaveWatcher watcher({ref});
+    full = run_to_end(args(ref), code);
+    watcher.finish();
+    reference_saves = watcher.saves_seen(0);
+  }
   ASSERT_EQ(code, 0);
   const Project reference = load_project(ref);
   ASSERT_EQ(reference.frames.size(), 150u);
+  ASSERT_GE(reference_saves, 5) << "a run with --save-every 1 saves many times";
 
   std::mt19937 rng(20261213);
-  // Kill anywhere from the start-up to past the end of a whole run.
-  std::uniform_real_distribution<double> delay(0.02 * full, 1.05 * full);
+  // Two kills at random moments early in the run (start-up, the first saves); the others
+  // after a random number of the saves a watcher notices, plus up to 10 ms, so that they
+  // land anywhere in the run, inside saves and between them.
+  std::uniform_real_distribution<double> early(0.02 * full, 0.3 * full);
+  std::uniform_int_distribution<int> after_saves(1, std::max(1, reference_saves * 2 / 3));
+  std::uniform_real_distribution<double> jitter(0.0, 0.010);
   int kills = 0, floor_frames = 0;
   for (int trial = 0; trial < 14; ++trial) {
     SCOPED_TRACE("trial " + std::to_string(trial));
     SaveWatcher watcher({path});
-    const double d = delay(rng);
-    kills += run_and_kill(args(path), d);
+    double d = 0;
+    if (trial < 2) {
+      d = early(rng);
+      kills += run_and_kill(args(path), d);
+    } else {
+      const int saves = after_saves(rng);
+      d = jitter(rng);
+      kills += run_and_kill_after_saves(args(path), watcher, saves, d, 5 * full + 30);
+    }
     watcher.finish();
     EXPECT_EQ(watcher.torn(), "") << "a reader saw a torn project";
     const int seen = std::max(floor_frames, watcher.best(0));
     if (seen == 0 && !fs::exists(path)) continue;  // killed before the first save ever
     // The project itself must open: a rename is atomic, so there is never a moment without it.
     Project p;
-    ASSERT_NO_THROW(p = load_project(path)) << "after a kill at " << d << " s";
+    ASSERT_NO_THROW(p = load_project(path)) << "after a kill (trial " << trial << ", " << d << " s)";
     expect_prefix_of_fits(p, "p.json");
-    EXPECT_GE(static_cast<int>(p.frames.size()), seen) << "lost a complete save (kill at " << d << " s)";
+    EXPECT_GE(static_cast<int>(p.frames.size()), seen) << "lost a complete save (trial " << trial << ", " << d << " s)";
     // The track is deterministic, so every saved fit is the reference's.
     for (size_t i = 0; i < p.frames.size(); ++i) {
       ASSERT_EQ(p.frames[i].source, reference.frames[i].source) << i;
@@ -165,7 +219,7 @@ TEST(KillDuringSave, TrackProjectSurvivesSigkill) {
     // Each run updates the same project, whose earlier frames it keeps: never fewer.
     floor_frames = static_cast<int>(p.frames.size());
   }
-  EXPECT_GE(kills, 9) << "most runs should have been killed mid-way";
+  EXPECT_GE(kills, 11) << "the runs killed after saves should have been killed mid-way";
   EXPECT_GT(floor_frames, 0);
 }
 
