@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "model/model.h"
+#include "texture/warp_kernels.h"
 
 namespace candide {
 
@@ -54,32 +55,24 @@ class NormalizedImage {
   cv::Point pixel(int k) const { return {pixels_[k].x, pixels_[k].y}; }
   const Eigen::Matrix2Xd& frontal_vertices() const { return frontal_; }
 
+  // The instruction set the warp runs with: by default the fastest this CPU has (AVX2, else
+  // SSE2). Every choice gives the same floats bit for bit; tests and benchmarks pin one
+  // to compare them. Throws std::invalid_argument when `isa` is not available here.
+  void use_isa(WarpIsa isa);
+  WarpIsa isa() const { return isa_; }
+
  private:
   struct Pixel {
     int x, y;
     int a, b, c;           // vertex indices of the covering triangle
     float wa, wb, wc;      // barycentric weights
   };
-  // Pixels are stored grouped by triangle. Within a triangle the weights are an affine
-  // function of (x, y), so the warp composes, once per warp and triangle, the map
-  // (x, y) → weights (fixed, kept here) with the triangle's current vertices; each pixel
-  // then costs two multiply-adds per coordinate instead of three vertex gathers.
-  struct Run {
-    int begin, end;             // pixel range in pixels_
-    int a, b, c;                // the triangle's vertices
-    float wx[3], wy[3], w1[3];  // weight_k = wx[k]·x + wy[k]·y + w1[k]
-  };
-  // With SSE2, calls per_block(k, count, v) with samples k…k+count−1 of a run (count ≤ 4)
-  // in the first lanes of one vector; without, per_sample(k, v) for each sample. Both paths
-  // compute the same floats.
-  template <typename Block, typename Single>
-  void for_each_sample(const cv::Mat& gray, const Eigen::Matrix2Xd& landmarks, Block&& per_block,
-                       Single&& per_sample) const;
+  WarpSource source_of(const cv::Mat& gray, const Eigen::Matrix2Xd& landmarks) const;
 
   TextureSettings settings_;
-  std::vector<Pixel> pixels_;
-  std::vector<Run> runs_;
-  std::vector<float> px_, py_;  // pixel coordinates, contiguous for the inner loop
+  std::vector<Pixel> pixels_;  // grouped by triangle, in raster order within each
+  WarpTable table_;            // the same pixels as runs, for the kernels (warp_kernels.h)
+  WarpIsa isa_ = best_warp_isa();
   Eigen::Matrix2Xd frontal_;
 };
 

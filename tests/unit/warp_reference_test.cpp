@@ -1,13 +1,17 @@
-// The optimised warp (table of triangle runs, four pixels per SSE vector, sums fused into
-// the sampling) against the straightforward definition: for every mask pixel, find its
+// The optimised warp (table of triangle runs, four or eight pixels per vector, sums fused
+// into the sampling) against the straightforward definition: for every mask pixel, find its
 // covering triangle in the frontal geometry, map the pixel centre through the barycentric
 // weights onto the current vertices in double precision, clamp to the frame, and sample
 // bilinearly. Any lane, tail or accumulator mistake would show up as a wrong pixel or sum.
+// Every kernel this machine can run (scalar, SSE2, AVX2) is checked, on a whole frame and on
+// a view into a larger one (rows further apart than they are wide), and the kernels must
+// agree with one another bit for bit.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 #include <opencv2/imgproc.hpp>
 
 #include "geometry/fit.h"
@@ -16,6 +20,7 @@
 #include "synthetic_scene.h"
 #include "test_support.h"
 #include "texture/normalized_image.h"
+#include "texture/warp_kernels.h"
 
 using namespace candide;
 
@@ -67,52 +72,121 @@ struct Case {
   Eigen::VectorXd b;
 };
 
+std::vector<WarpIsa> available_isas() {
+  std::vector<WarpIsa> isas;
+  for (WarpIsa isa : {WarpIsa::scalar, WarpIsa::sse2, WarpIsa::avx2})
+    if (warp_isa_available(isa)) isas.push_back(isa);
+  return isas;
+}
+
+// The same smooth pattern as a 320×240 view 7 columns and 5 rows into a wider, taller frame.
+cv::Mat smooth_view(const cv::Mat& whole) {
+  cv::Mat big(whole.rows + 11, whole.cols + 45, CV_8UC1, cv::Scalar(255));
+  whole.copyTo(big(cv::Rect(7, 5, whole.cols, whole.rows)));
+  return big(cv::Rect(7, 5, whole.cols, whole.rows));
+}
+
+std::vector<Case> cases(const ShapeBasis& basis) {
+  Eigen::VectorXd typical = test::typical_parameters(basis), turned = typical, left = typical, right = typical;
+  turned.head<3>() << -14, 25, -11;
+  turned[kPoseParams] = 0.6;
+  left[3] = 20;  // the face half out of the frame on the left: clamped samples
+  left[4] = 230;
+  right[3] = 305;  // and over the right and bottom edges: the last column and row are read
+  right[4] = 235;
+  return {{"typical", typical}, {"turned", turned}, {"off the left edge", left}, {"off the bottom right", right}};
+}
+
 }  // namespace
 
 TEST(WarpReference, OptimisedWarpEqualsThePerPixelDefinition) {
   const Model& model = test::real_model();
   const ShapeBasis basis(model, default_animation_units());
-  const NormalizedImage ni(model);
+  NormalizedImage ni(model);
   TextureSettings raw_settings;
   raw_settings.photometric_normalization = false;
-  const NormalizedImage raw(model, raw_settings);
-  const cv::Mat img = smooth_image({320, 240});
-  Eigen::VectorXd typical = test::typical_parameters(basis), turned = typical, edge = typical;
-  turned.head<3>() << -14, 25, -11;
-  turned[kPoseParams] = 0.6;
-  edge[3] = 20;  // the face half out of the frame on the left: clamped samples
-  edge[4] = 230;
-  for (const Case& c : {Case{"typical", typical}, Case{"turned", turned}, Case{"off the edge", edge}}) {
-    SCOPED_TRACE(c.what);
+  NormalizedImage raw(model, raw_settings);
+  const cv::Mat whole = smooth_image({320, 240}), view = smooth_view(whole);
+  ASSERT_FALSE(view.isContinuous());
+  const std::vector<WarpIsa> isas = available_isas();
+  ASSERT_GE(isas.size(), 1u);
+  for (const Case& c : cases(basis)) {
     const Eigen::Matrix2Xd landmarks = project_parameters(c.b, basis);
     const int n = ni.pixel_count();
     Eigen::VectorXd ref(n);
-    for (int k = 0; k < n; ++k) ref[k] = reference_sample(model, ni, img, landmarks, k);
-
-    // sample(): raw intensities.
-    Eigen::VectorXf s(n);
-    raw.sample(img, landmarks, s.data());
-    double worst = 0;
-    for (int k = 0; k < n; ++k) worst = std::max(worst, std::abs(double(s[k]) - ref[k]));
-    // The table keeps its affine coefficients in float (as the warp always has), so a
-    // position ~300 px from the origin is off by ~1e-4 px, i.e. ~3e-3 grey levels where the
-    // image changes by 13 levels a pixel; a wrong lane or pixel is off by whole levels.
-    EXPECT_LT(worst, 1e-2) << "on a 0–255 scale";
-
-    // warp(): the normalised texture, mean and variance in double.
+    for (int k = 0; k < n; ++k) ref[k] = reference_sample(model, ni, whole, landmarks, k);
     const double mean = ref.mean(), sd = std::sqrt((ref.array() - mean).square().mean());
-    Eigen::VectorXf x;
-    ASSERT_TRUE(ni.warp(img, landmarks, x));
-    worst = 0;
-    for (int k = 0; k < n; ++k) worst = std::max(worst, std::abs(double(x[k]) - (ref[k] - mean) / sd));
-    EXPECT_LT(worst, 2e-4);  // the same position round-off over σ ≈ 40 levels
-
-    // sample_sums(): Σs, Σs², Σs·r against the reference samples, r a texture of its own.
-    Eigen::VectorXf r(n);
+    Eigen::VectorXf r(n);  // a reference texture of its own for Σs·r
     for (int k = 0; k < n; ++k) r[k] = float(std::sin(0.37 * k));
-    const auto sums = ni.sample_sums(img, landmarks, r.data());
-    EXPECT_NEAR(sums.sum, ref.sum(), 1e-6 * ref.sum());
-    EXPECT_NEAR(sums.sum_sq, ref.squaredNorm(), 1e-6 * ref.squaredNorm());
-    EXPECT_NEAR(sums.dot, ref.dot(r.cast<double>()), 1e-6 * ref.squaredNorm());
+    for (const cv::Mat* img : {&whole, &view}) {
+      for (WarpIsa isa : isas) {
+        SCOPED_TRACE(std::string(c.what) + (img == &view ? ", view into a larger frame, " : ", whole frame, ") +
+                     warp_isa_name(isa));
+        ni.use_isa(isa);
+        raw.use_isa(isa);
+
+        // sample(): raw intensities.
+        Eigen::VectorXf s(n);
+        raw.sample(*img, landmarks, s.data());
+        double worst = 0;
+        for (int k = 0; k < n; ++k) worst = std::max(worst, std::abs(double(s[k]) - ref[k]));
+        // The table keeps its affine coefficients in float (as the warp always has), so a
+        // position ~300 px from the origin is off by ~1e-4 px, i.e. ~3e-3 grey levels where
+        // the image changes by 13 levels a pixel; a wrong lane or pixel is off by whole levels.
+        EXPECT_LT(worst, 1e-2) << "on a 0–255 scale";
+
+        // warp(): the normalised texture, mean and variance in double.
+        Eigen::VectorXf x;
+        ASSERT_TRUE(ni.warp(*img, landmarks, x));
+        worst = 0;
+        for (int k = 0; k < n; ++k) worst = std::max(worst, std::abs(double(x[k]) - (ref[k] - mean) / sd));
+        EXPECT_LT(worst, 2e-4);  // the same position round-off over σ ≈ 40 levels
+
+        // sample_sums(): Σs, Σs², Σs·r against the reference samples.
+        const auto sums = ni.sample_sums(*img, landmarks, r.data());
+        EXPECT_NEAR(sums.sum, ref.sum(), 1e-6 * ref.sum());
+        EXPECT_NEAR(sums.sum_sq, ref.squaredNorm(), 1e-6 * ref.squaredNorm());
+        EXPECT_NEAR(sums.dot, ref.dot(r.cast<double>()), 1e-6 * ref.squaredNorm());
+      }
+    }
+  }
+}
+
+// The kernels do the same float operations in the same order (no fused multiply-add) and
+// add the sums lane by lane in the same order, so a fit does not depend on the CPU it ran
+// on. On random bytes, where any difference in position or rounding changes a sample, every
+// available kernel must give the first one's floats and sums exactly.
+TEST(WarpReference, EveryInstructionSetGivesTheSameFloats) {
+  const Model& model = test::real_model();
+  const ShapeBasis basis(model, default_animation_units());
+  NormalizedImage ni(model);
+  cv::Mat noise(240, 320, CV_8UC1);
+  cv::RNG rng(6);
+  rng.fill(noise, cv::RNG::UNIFORM, 0, 256);
+  const std::vector<WarpIsa> isas = available_isas();
+  const int n = ni.pixel_count();
+  Eigen::VectorXf r(n);
+  for (int k = 0; k < n; ++k) r[k] = float(std::cos(0.11 * k));
+  for (const Case& c : cases(basis)) {
+    const Eigen::Matrix2Xd landmarks = project_parameters(c.b, basis);
+    Eigen::VectorXf s0(n), x0;
+    ni.use_isa(isas.front());
+    ni.sample(noise, landmarks, s0.data());
+    ASSERT_TRUE(ni.warp(noise, landmarks, x0));
+    const auto sums0 = ni.sample_sums(noise, landmarks, r.data());
+    for (WarpIsa isa : isas) {
+      SCOPED_TRACE(std::string(c.what) + ", " + warp_isa_name(isa) + " against " + warp_isa_name(isas.front()));
+      ni.use_isa(isa);
+      Eigen::VectorXf s(n), x;
+      ni.sample(noise, landmarks, s.data());
+      ASSERT_TRUE(ni.warp(noise, landmarks, x));
+      const auto sums = ni.sample_sums(noise, landmarks, r.data());
+      int differing = 0;
+      for (int k = 0; k < n; ++k) differing += (s[k] != s0[k]) + (x[k] != x0[k]);
+      EXPECT_EQ(differing, 0);
+      EXPECT_EQ(sums.sum, sums0.sum);
+      EXPECT_EQ(sums.sum_sq, sums0.sum_sq);
+      EXPECT_EQ(sums.dot, sums0.dot);
+    }
   }
 }
