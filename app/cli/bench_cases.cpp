@@ -23,8 +23,8 @@ namespace {
 volatile double g_sink = 0;
 
 const std::vector<std::string> kNames = {"warp",     "warp_sample_only",  "warp_per_triangle",    "eval_eq4",
-                                         "eval_eq7", "frame_aam",         "frame_exhaustive_eq7", "frame_exhaustive_eq4",
-                                         "frame_decoupled"};
+                                         "eval_eq7", "frame_aam",         "frame_exhaustive_eq7", "frame_exhaustive_eq7_paper",
+                                         "frame_exhaustive_eq4", "frame_decoupled"};
 
 bool selected(const std::string& name, const std::string& filter) {
   if (filter.empty()) return true;
@@ -159,26 +159,40 @@ std::vector<BenchCase> run_bench_cases(const BenchmarkScene& s, const TimingPlan
         .measure_into(c, frames);
     out.push_back(c);
   }
-  for (ErrorKind kind : {ErrorKind::previous, ErrorKind::pca}) {
-    const bool eq4 = kind == ErrorKind::pca;
-    const std::string name = eq4 ? "frame_exhaustive_eq4" : "frame_exhaustive_eq7";
-    if (!selected(name, filter)) continue;
-    BenchCase c = make_case(name,
-                eq4 ? "baseline: one frame of the exhaustive and directed search (§5.1) with Eq. 4"
-                    : "one frame of the exhaustive and directed search (§5.1) with Eq. 7",
-                eq4 ? "" : "frame_exhaustive_eq4", eq4 ? 322.0 : 161.0, 538);
+  // Our default search (§5.1 plus the finer levels, exhaustive_search.h), and §5.1 as the
+  // paper wrote it with Eq. 7 and, the baseline, with Eq. 4 (the paper's 161 and 322 ms).
+  struct ExhaustiveVariant {
+    const char* name;
+    ErrorKind kind;
+    bool paper;
+    const char* what;
+  };
+  const ExhaustiveVariant variants[] = {
+      {"frame_exhaustive_eq7", ErrorKind::previous, false,
+       "one frame of the exhaustive and directed search (§5.1, then the finer levels; our default) with Eq. 7"},
+      {"frame_exhaustive_eq7_paper", ErrorKind::previous, true,
+       "one frame of the exhaustive and directed search, §5.1 as written, with Eq. 7"},
+      {"frame_exhaustive_eq4", ErrorKind::pca, true,
+       "baseline: one frame of the exhaustive and directed search, §5.1 as written, with Eq. 4"}};
+  for (const ExhaustiveVariant& v : variants) {
+    if (!selected(v.name, filter)) continue;
+    const bool eq4 = v.kind == ErrorKind::pca;
+    BenchCase c = make_case(v.name, v.what, eq4 ? "" : "frame_exhaustive_eq4", eq4 ? 322.0 : 161.0, 538);
     TextureError e(m.basis, m.image, m.texture);
-    ExhaustiveSettings es = m.settings.exhaustive;
-    es.error = kind;
+    ExhaustiveSettings es = v.paper ? paper_exhaustive_settings() : m.settings.exhaustive;
+    es.error = v.kind;
     ExhaustiveSearch a(e, es);
     FrameCase{s, a, [&a](const AdaptResult&, nlohmann::json& j) {
                 add(j, "steps", a.last_steps());
                 add(j, "refined_frames", a.last_steps() > 1 ? 1 : 0);  // the exploration moved b
+                add(j, "fine_steps", a.last_fine_steps());
               }}
         .measure_into(c, frames);
     c.counts["parameters"] = m.basis.free_count() + kPoseParams;
     c.counts["values"] = es.values;
     c.counts["refinement_values"] = es.refinement_values;
+    c.counts["fine_values"] = es.fine_levels > 0 ? es.fine_values : 0;
+    c.counts["paper_settings"] = v.paper;
     out.push_back(c);
   }
   if (selected("frame_decoupled", filter)) {

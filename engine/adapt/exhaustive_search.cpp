@@ -30,9 +30,20 @@ void prepare_error(TextureError& error, const AdaptInput& input, ErrorKind kind)
   error.set_frame(*input.gray);
 }
 
+ExhaustiveSettings paper_exhaustive_settings() {
+  ExhaustiveSettings s;
+  s.values = 11;
+  s.fine_levels = 0;
+  s.fine_cyclic = false;
+  s.basis = ExplorationBasis::parameters;
+  return s;
+}
+
 ExhaustiveSearch::ExhaustiveSearch(TextureError& error, ExhaustiveSettings settings)
     : error_(error), settings_(settings) {
   if (settings_.values < 2) throw InputError("The exhaustive search needs at least 2 values per parameter.");
+  if (settings_.fine_levels > 0 && settings_.fine_values < 2)
+    throw InputError("The exhaustive search's fine levels need at least 2 values per parameter.");
 }
 
 double ExhaustiveSearch::range_of(int i, const Eigen::VectorXd& b) const {
@@ -40,6 +51,54 @@ double ExhaustiveSearch::range_of(int i, const Eigen::VectorXd& b) const {
   if (i < 5) return settings_.translation_range_px;
   if (i == 5) return settings_.scale_range_fraction * b[5];
   return settings_.au_range;
+}
+
+int ExhaustiveSearch::explore(Eigen::VectorXd& b, double& e, bool first_stage, double window_scale, int N,
+                              const CancelToken* cancel, AdaptResult& result) {
+  const ShapeBasis& basis = error_.basis();
+  const int dim = static_cast<int>(b.size());
+  const int first = settings_.pose_free ? 0 : kPoseParams;
+  // With the pose held, only identity columns are swept: no directions to work out.
+  const ExplorationBasis kind = settings_.pose_free ? settings_.basis : ExplorationBasis::parameters;
+  const bool centred = N % 2 == 1;
+  const bool cyclic = !first_stage && settings_.fine_cyclic;
+  int steps = 0;
+  Eigen::VectorXd trial = b, best_b = b;
+  for (; steps < settings_.max_steps; ++steps) {
+    if (cancelled(cancel)) { result.status = AdaptStatus::cancelled; break; }
+    const Eigen::MatrixXd D = exploration_directions(kind, b, basis);
+    double best_e = std::numeric_limits<double>::infinity();
+    bool moved = false;
+    for (int i = first; i < dim; ++i) {
+      if (cyclic) best_e = e;  // this parameter's best, against the current b
+      const double delta = window_scale * range_of(i, b);
+      for (int k = 0; k < N; ++k) {
+        const bool centre = centred && 2 * k == N - 1;
+        if (centre && !first_stage) continue;  // b itself: its error e is known
+        const double t = centre ? 0.0 : -0.5 * delta + delta * k / (N - 1);
+        trial = b + t * D.col(i);
+        if (i >= kPoseParams) {  // an AU past its range folds the mesh: stay at the limit
+          const UnitRange& r = basis.range(i - kPoseParams);
+          trial[i] = std::clamp(trial[i], r.lo, r.hi);
+        }
+        const double ek = error_(trial);
+        if (centre) e = ek;  // every centre is b: the current error
+        if (ek < best_e) { best_e = ek; best_b = trial; }
+      }
+      if (cyclic && best_e < e) { b = best_b; e = best_e; moved = true; }
+    }
+    if (steps == 0 && first_stage && centred) result.error_history.push_back(e);  // e(b⁰)
+    if (cyclic) {
+      if (!moved) { ++steps; break; }
+      result.error_history.push_back(e);
+      continue;
+    }
+    if (!(best_e < e)) { ++steps; break; }  // no decrease this step: T counts it, then stop
+    b = best_b;
+    e = best_e;
+    result.error_history.push_back(e);
+  }
+  return steps;
 }
 
 AdaptResult ExhaustiveSearch::adapt(const AdaptInput& input, const CancelToken* cancel) {
@@ -59,40 +118,17 @@ AdaptResult ExhaustiveSearch::adapt(const AdaptInput& input, const CancelToken* 
   // current error costs one evaluation more.
   const bool centred = N % 2 == 1 && first < dim;
   double e = centred ? 0.0 : error_(b);
+  if (!centred) result.error_history.push_back(e);
 
   // Exploration stage.
-  int steps = 0;
-  Eigen::VectorXd trial = b;
-  for (; steps < settings_.max_steps; ++steps) {
-    if (cancelled(cancel)) { result.status = AdaptStatus::cancelled; break; }
-    int best_i = -1;
-    double best_v = 0, best_e = std::numeric_limits<double>::infinity();
-    for (int i = first; i < dim; ++i) {
-      const double delta = range_of(i, b);
-      trial = b;
-      for (int k = 0; k < N; ++k) {
-        trial[i] = (centred && 2 * k == N - 1) ? b[i] : b[i] - 0.5 * delta + delta * k / (N - 1);
-        if (i >= kPoseParams) {  // an AU past its range folds the mesh: stay at the limit
-          const UnitRange& r = basis.range(i - kPoseParams);
-          trial[i] = std::clamp(trial[i], r.lo, r.hi);
-        }
-        const double ek = error_(trial);
-        if (centred && 2 * k == N - 1) e = ek;  // every centre is b: the current error
-        if (ek < best_e) { best_e = ek; best_i = i; best_v = trial[i]; }
-      }
-    }
-    if (steps == 0) result.error_history.push_back(e);
-    if (!(best_e < e)) { ++steps; break; }  // no decrease this step: T counts it, then stop
-    b[best_i] = best_v;
-    e = best_e;
-    result.error_history.push_back(e);
-  }
-  last_steps_ = steps;
+  last_steps_ = explore(b, e, true, 1.0, N, cancel, result);
+  last_fine_steps_ = 0;
 
   // Search stage along the direction the exploration took.
   const Eigen::VectorXd dir = b - b0;
   if (result.status != AdaptStatus::cancelled && dir.squaredNorm() > 0) {
     const Eigen::VectorXd bT = b;
+    Eigen::VectorXd trial;
     for (int k = 1; k <= settings_.refinement_values; ++k) {
       // μ in (0, 1]: continue the move by up to its own length (motion between frames tends
       // to persist beyond the exploration's coarse last step).
@@ -103,6 +139,20 @@ AdaptResult ExhaustiveSearch::adapt(const AdaptInput& input, const CancelToken* 
       if (ek < e) { e = ek; b = trial; }
     }
     result.error_history.push_back(e);
+  }
+
+  // Coarse to fine (not in the paper): level ℓ spaces its values Δ_i/(N−1)/2^ℓ apart and
+  // sweeps fine_values of them about b, so its window is (fine_values − 1) spacings wide.
+  const int Nf = settings_.fine_values;
+  double spacing = 1.0 / (N - 1);  // as a fraction of Δ_i
+  // With the pose held (the decoupled adapter's AU step) the levels do not run: with them
+  // that adapter got worse (smooth 250-frame profile: rx 0.81° → 1.03°, vertices 1.54 →
+  // 1.81 px, 217 → 343 evaluations), presumably because a finer α fitted to a pose that is a
+  // little off bends the mesh toward that pose, and its next frame starts from the mesh.
+  const int levels = settings_.pose_free ? settings_.fine_levels : 0;
+  for (int level = 0; level < levels && result.status != AdaptStatus::cancelled; ++level) {
+    spacing *= 0.5;
+    last_fine_steps_ += explore(b, e, false, spacing * (Nf - 1), Nf, cancel, result);
   }
   result.b = b;
   result.error = e;

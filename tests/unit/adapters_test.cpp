@@ -5,26 +5,13 @@
 #include "adapt/exhaustive_search.h"
 #include "geometry/fit.h"
 #include "geometry/projection.h"
-#include "synthetic_scene.h"
-#include "test_support.h"
+#include "template_scene.h"
 
 using namespace candide;
 
 namespace {
 
-struct Scene {
-  const Model& model = test::real_model();
-  ShapeBasis basis{model, default_animation_units()};
-  test::SyntheticFace face{model};
-  NormalizedImage image{model};
-  Eigen::VectorXd truth = test::typical_parameters(basis);
-  cv::Mat frame = face.render(basis, truth);
-  TextureModel texture;
-  Scene() {
-    Eigen::VectorXf x;
-    image.warp(frame, project_parameters(truth, basis), x);
-    texture = TextureModel::train({x});  // template of the true fit: as a sequence starts
-  }
+struct Scene : test::TemplateScene {
   // 5° on every rotation, 8 px on each translation, 10 % on the scale, 0.1 on the AUs.
   Eigen::VectorXd offset_start() const {
     Eigen::VectorXd b = truth;
@@ -40,9 +27,6 @@ struct Scene {
     in.gray = &frame;
     in.start = offset_start();
     return in;
-  }
-  double vertex_error(const Eigen::VectorXd& b) const {
-    return (project_parameters(b, basis) - project_parameters(truth, basis)).colwise().norm().mean();
   }
 };
 
@@ -78,20 +62,6 @@ TEST(ExhaustiveSearch, RecoversTheKnownFitWithEq4) {
             << r.evaluations << " evaluations, T = " << search.last_steps() << "\n";
   expect_close(s.basis, r.b, s.truth, 1.0, 0.5, 0.01, 1.0);
   EXPECT_LT(s.vertex_error(r.b), 0.5);
-}
-
-TEST(ExhaustiveSearch, EvaluationCountIsDimTimesNTimesTPlusNRefi) {
-  Scene s;
-  TextureError error(s.basis, s.image, s.texture);
-  ExhaustiveSettings settings;
-  settings.error = ErrorKind::pca;
-  ExhaustiveSearch search(error, settings);
-  AdaptInput in = s.offset_input();
-  AdaptResult r = search.adapt(in);
-  const int dim = kPoseParams + s.basis.free_count();
-  ASSERT_GT(search.last_steps(), 1);
-  EXPECT_EQ(r.evaluations, long(dim) * settings.values * search.last_steps() + settings.refinement_values);
-  EXPECT_EQ(error.evaluations(), r.evaluations);
 }
 
 TEST(ExhaustiveSearch, RecoversTheKnownFitWithEq7) {

@@ -36,7 +36,8 @@ const json& find_case(const std::string& name) {
 TEST(BenchCli, EveryCaseHasAPositiveOrderedSpread) {
   ASSERT_TRUE(bench_output().is_object());
   for (const char* name : {"warp", "warp_sample_only", "warp_per_triangle", "eval_eq4", "eval_eq7", "frame_aam",
-                           "frame_exhaustive_eq7", "frame_exhaustive_eq4", "frame_decoupled"}) {
+                           "frame_exhaustive_eq7", "frame_exhaustive_eq7_paper", "frame_exhaustive_eq4",
+                           "frame_decoupled"}) {
     SCOPED_TRACE(name);
     const json& c = find_case(name);
     ASSERT_TRUE(c.is_object());
@@ -59,6 +60,7 @@ TEST(BenchCli, BaselinesAndPaperFiguresSitBesideOurs) {
                                                {"eval_eq7", 0.3},
                                                {"frame_exhaustive_eq4", 322},
                                                {"frame_exhaustive_eq7", 161},
+                                               {"frame_exhaustive_eq7_paper", 161},
                                                {"frame_decoupled", 100}};
   for (const auto& [name, ms] : paper) {
     const json& c = find_case(name);
@@ -68,6 +70,7 @@ TEST(BenchCli, BaselinesAndPaperFiguresSitBesideOurs) {
   const std::map<std::string, std::string> baseline = {{"warp", "warp_per_triangle"},
                                                        {"eval_eq7", "eval_eq4"},
                                                        {"frame_exhaustive_eq7", "frame_exhaustive_eq4"},
+                                                       {"frame_exhaustive_eq7_paper", "frame_exhaustive_eq4"},
                                                        {"frame_decoupled", "frame_exhaustive_eq4"},
                                                        {"frame_aam", "frame_exhaustive_eq4"}};
   for (const auto& [name, base] : baseline) {
@@ -89,19 +92,27 @@ TEST(BenchCli, AnEvaluationCaseCountsOneEvaluationPerCall) {
 
 TEST(BenchCli, ExhaustiveCountsFollowThePapersFormula) {
   // n = dim(b)·N·T + n_refi per frame, summed over the scene's frames; the refinement runs
-  // on the frames where the exploration moved (T > 1).
-  const ExhaustiveSettings defaults;
+  // on the frames where the exploration moved (T > 1). Our default adds its fine levels'
+  // sweeps, each scoring Nf values of every parameter but the centre, already known.
+  const ExhaustiveSettings paper = paper_exhaustive_settings(), ours;
   const int dim = kPoseParams + static_cast<int>(default_animation_units().size());
-  for (const char* name : {"frame_exhaustive_eq7", "frame_exhaustive_eq4"}) {
+  for (const char* name : {"frame_exhaustive_eq7", "frame_exhaustive_eq7_paper", "frame_exhaustive_eq4"}) {
     SCOPED_TRACE(name);
+    const bool is_paper = std::string(name) != "frame_exhaustive_eq7";
+    const ExhaustiveSettings& es = is_paper ? paper : ours;
     const json& c = find_case(name)["counts"];
-    const long frames = c["frames"], steps = c["steps"], refined = c["refined_frames"];
+    const long frames = c["frames"], steps = c["steps"], refined = c["refined_frames"], fine = c["fine_steps"];
+    EXPECT_EQ(c["paper_settings"].get<bool>(), is_paper);
     EXPECT_EQ(c["parameters"], dim);
-    EXPECT_EQ(c["values"], defaults.values);
+    EXPECT_EQ(c["values"], es.values);
     EXPECT_GT(frames, 0);
     EXPECT_GE(steps, frames);  // T ≥ 1 on every frame
     EXPECT_LE(refined, frames);
-    EXPECT_EQ(c["evaluations"].get<long>(), dim * defaults.values * steps + defaults.refinement_values * refined);
+    const long per_fine_sweep = es.fine_levels > 0 ? dim * (es.fine_values - es.fine_values % 2) : 0;
+    if (is_paper) EXPECT_EQ(fine, 0);
+    else EXPECT_GE(fine, frames * es.fine_levels);  // every level sweeps at least once
+    EXPECT_EQ(c["evaluations"].get<long>(),
+              dim * es.values * steps + es.refinement_values * refined + per_fine_sweep * fine);
     EXPECT_DOUBLE_EQ(find_case(name)["evaluations_per_frame"].get<double>(), double(c["evaluations"]) / double(frames));
   }
 }

@@ -74,13 +74,13 @@ MethodSummary evaluate(const std::string& method, const TrackerSettings& tracker
 
 // The bounds, per rotation (mean absolute error over frames 1-59). Issue 6's targets on
 // the 250-frame smooth profile are 1° for the exhaustive search and 1.5° for the decoupled
-// one. The decoupled adapter and the AAM search are held to them here (measured on this
-// sequence: decoupled 0.35 / 0.43 / 0.23°, AAM 0.26 / 0.24 / 0.22°). The exhaustive search
-// does not meet its target yet (measured 1.33 / 1.14 / 0.81°, AUs up to 0.11: it stops where
-// no single-parameter step lowers the error, though the truth scores lower), so its bound is
-// 2°, which still fails a search that does not move (15° here, see below) by far.
-constexpr double kExhaustiveRotationDeg = 2.0;
-constexpr double kExhaustiveAu = 0.15;
+// one, and 0.05 per AU for the exhaustive search; each adapter is held to them here
+// (measured on this sequence: exhaustive 0.39 / 0.51 / 0.28°, AUs up to 0.022, with its
+// coarse-to-fine default; the paper's variant alone measured 1.33 / 1.14 / 0.81°, AUs up to
+// 0.11; decoupled 0.35 / 0.43 / 0.23°; AAM 0.26 / 0.24 / 0.22°). A search that does not
+// move fails them by far (15° here, see below).
+constexpr double kExhaustiveRotationDeg = 1.0;
+constexpr double kExhaustiveAu = 0.05;
 constexpr double kDecoupledRotationDeg = 1.5;
 constexpr double kAamRotationDeg = 1.0;
 constexpr double kVertexPx = 1.5;
@@ -100,7 +100,7 @@ TEST(EvalAccuracy, TheSequenceMovesEnoughForTheBoundsToMean) {
   const MethodSummary m = summarize("frozen", errors);
   std::printf("frozen: mean |error| rx %.3f ry %.3f rz %.3f deg, vertices %.3f px\n", m.parameters[0].mean,
               m.parameters[1].mean, m.parameters[2].mean, m.vertex_px.mean);
-  for (int i = 0; i < 3; ++i) EXPECT_GT(m.parameters[i].mean, 2 * kExhaustiveRotationDeg) << "rotation " << i;
+  for (int i = 0; i < 3; ++i) EXPECT_GT(m.parameters[i].mean, 4 * kExhaustiveRotationDeg) << "rotation " << i;
   EXPECT_GT(m.vertex_px.mean, 3 * kVertexPx);
 }
 

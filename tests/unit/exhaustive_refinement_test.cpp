@@ -1,0 +1,152 @@
+// The exhaustive search (§5.1) as the paper describes it, and what the default adds to it:
+// the coarse-to-fine levels and the decorrelated exploration directions. Each test starts
+// off a frame rendered at a known fit and checks where the search ends.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+
+#include "adapt/exhaustive_search.h"
+#include "adapt/exploration_directions.h"
+#include "geometry/fit.h"
+#include "geometry/projection.h"
+#include "template_scene.h"
+
+using namespace candide;
+
+namespace {
+
+struct Scene : test::TemplateScene {
+  AdaptResult adapt(const ExhaustiveSettings& settings, const Eigen::VectorXd& start, int* steps = nullptr) {
+    TextureError error(basis, image, texture);
+    ExhaustiveSettings s = settings;
+    s.error = ErrorKind::pca;
+    ExhaustiveSearch search(error, s);
+    AdaptInput in;
+    in.gray = &frame;
+    in.start = start;
+    AdaptResult r = search.adapt(in);
+    if (steps) *steps = search.last_steps();
+    EXPECT_EQ(error.evaluations(), r.evaluations);
+    return r;
+  }
+  // The largest parameter error over the rotations (degrees) and translations (pixels).
+  double pose_error(const Eigen::VectorXd& b) const { return (b - truth).head(5).cwiseAbs().maxCoeff(); }
+};
+
+// Off by less than half of the paper's spacing (1.2°, 1.3 px at N = 11) on every rotation
+// and translation: no value of its grid is closer to the truth than the start.
+Eigen::VectorXd sub_grid_start(const Eigen::VectorXd& truth) {
+  Eigen::VectorXd b = truth;
+  b[0] += 0.5; b[1] -= 0.5; b[2] += 0.5;
+  b[3] += 0.55; b[4] -= 0.55;
+  return b;
+}
+
+}  // namespace
+
+TEST(ExhaustiveSearchPaper, EvaluationCountIsDimTimesNTimesTPlusNRefi) {
+  Scene s;
+  const ExhaustiveSettings paper = paper_exhaustive_settings();
+  ASSERT_EQ(paper.values, 11);
+  Eigen::VectorXd start = s.truth;
+  start[0] += 5; start[3] += 8; start[5] *= 1.05;
+  int T = 0;
+  const AdaptResult r = s.adapt(paper, start, &T);
+  const int dim = kPoseParams + s.basis.free_count();
+  ASSERT_GT(T, 1);
+  EXPECT_EQ(r.evaluations, long(dim) * paper.values * T + paper.refinement_values);
+}
+
+TEST(ExhaustiveSearchPaper, CannotResolveBelowItsGridSpacing) {
+  // What the fine levels are for: from a start nearer the truth than one spacing, the
+  // paper's search has no better value to move to and stays where it started.
+  Scene s;
+  const Eigen::VectorXd start = sub_grid_start(s.truth);
+  const AdaptResult r = s.adapt(paper_exhaustive_settings(), start);
+  EXPECT_GT(s.pose_error(r.b), 0.4);
+}
+
+TEST(ExhaustiveSearchCoarseToFine, ResolvesBelowThePapersGridSpacing) {
+  Scene s;
+  const Eigen::VectorXd start = sub_grid_start(s.truth);
+  const AdaptResult r = s.adapt(ExhaustiveSettings{}, start);
+  std::printf("sub-grid start: pose error %.3f -> %.3f, vertices %.3f -> %.3f px, %ld evaluations\n",
+              s.pose_error(start), s.pose_error(r.b), s.vertex_error(start), s.vertex_error(r.b), r.evaluations);
+  EXPECT_LT(s.pose_error(r.b), 0.25);
+  EXPECT_LT(s.vertex_error(r.b), 0.5 * s.vertex_error(start));
+}
+
+TEST(ExhaustiveSearchCoarseToFine, EndsCloserThanThePaperFromAFarStart) {
+  // 5° on every rotation, 8 px on each translation, 10 % on the scale, 0.1 on the AUs.
+  Scene s;
+  Eigen::VectorXd start = s.truth;
+  start[0] += 5; start[1] -= 5; start[2] += 5;
+  start[3] += 8; start[4] -= 8;
+  start[5] *= 1.10;
+  for (int j = 0; j < s.basis.free_count(); ++j) start[kPoseParams + j] += (j % 2 ? -0.1 : 0.1);
+  const AdaptResult paper = s.adapt(paper_exhaustive_settings(), start);
+  const AdaptResult fine = s.adapt(ExhaustiveSettings{}, start);
+  std::printf("far start: vertices %.3f px -> paper %.3f px (%ld evaluations), default %.3f px (%ld evaluations)\n",
+              s.vertex_error(start), s.vertex_error(paper.b), paper.evaluations, s.vertex_error(fine.b),
+              fine.evaluations);
+  EXPECT_LT(s.vertex_error(fine.b), 0.3);
+  EXPECT_LT(s.vertex_error(fine.b), s.vertex_error(paper.b));
+  EXPECT_LE(fine.error, paper.error);
+}
+
+TEST(ExhaustiveSearchCoarseToFine, NoStepAllowedMeansNoMove) {
+  // max_steps bounds every level: 0 keeps the start (the accuracy test's broken adapter).
+  Scene s;
+  ExhaustiveSettings settings;
+  settings.max_steps = 0;
+  const Eigen::VectorXd start = sub_grid_start(s.truth);
+  const AdaptResult r = s.adapt(settings, start);
+  EXPECT_EQ(r.b, start);
+}
+
+TEST(ExhaustiveSearchCoarseToFine, AnimationOnlyKeepsThePoseAndSkipsTheFineLevels) {
+  // The decoupled adapter's second step: the pose is decided and α alone moves, by the
+  // paper's exploration only (dim(b) − 6 parameters, N values, T steps, n_refi).
+  Scene s;
+  ExhaustiveSettings settings;
+  settings.pose_free = false;
+  Eigen::VectorXd start = sub_grid_start(s.truth);
+  for (int j = 0; j < s.basis.free_count(); ++j) start[kPoseParams + j] += 0.15;
+  int T = 0;
+  const AdaptResult r = s.adapt(settings, start, &T);
+  EXPECT_EQ(r.b.head(kPoseParams), start.head(kPoseParams));
+  EXPECT_NE(r.b.tail(s.basis.free_count()), start.tail(s.basis.free_count()));
+  EXPECT_EQ(r.evaluations, long(s.basis.free_count()) * settings.values * T + settings.refinement_values);
+}
+
+TEST(ExplorationDirections, ParametersAreTheIdentity) {
+  Scene s;
+  const Eigen::MatrixXd D = exploration_directions(ExplorationBasis::parameters, s.truth, s.basis);
+  EXPECT_TRUE(D.isIdentity());
+}
+
+TEST(ExplorationDirections, ADecorrelatedRotationTurnsTheMeshInPlace) {
+  // Each rotation column is 1° of its angle plus the tx, ty, s change that removes what its
+  // image motion shares with theirs: the remaining motion is orthogonal to a translation and
+  // a zoom, and smaller than the bare rotation's.
+  Scene s;
+  Eigen::VectorXd b = s.truth;
+  b[0] = 12; b[1] = -20; b[2] = 8;  // a turned head, where pitch and yaw move the mesh most
+  const int dim = static_cast<int>(b.size());
+  const Eigen::MatrixXd D = exploration_directions(ExplorationBasis::decorrelated, b, s.basis);
+  ASSERT_EQ(D.rows(), dim);
+  ASSERT_EQ(D.cols(), dim);
+  EXPECT_EQ(D.rightCols(dim - 3), Eigen::MatrixXd::Identity(dim, dim).rightCols(dim - 3));
+  const Eigen::MatrixXd J = projection_jacobian(pose_of(b), s.basis.shape(b.tail(dim - kPoseParams)),
+                                                s.basis.animation_basis());
+  const Eigen::MatrixXd similarity = J.middleCols(3, 3);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_DOUBLE_EQ(D(i, i), 1.0) << "rotation " << i;
+    EXPECT_EQ(D.col(i).segment(0, 3).cwiseAbs().sum(), 1.0) << "rotation " << i << " moves another angle";
+    const Eigen::VectorXd motion = J * D.col(i);
+    const Eigen::VectorXd shared = similarity.transpose() * motion;
+    EXPECT_LT(shared.norm(), 1e-9 * similarity.norm() * motion.norm()) << "rotation " << i;
+    EXPECT_LT(motion.norm(), J.col(i).norm()) << "rotation " << i;
+  }
+  for (int i = 0; i < 3; ++i) EXPECT_GT(D.col(i).segment(3, 3).norm(), 0.0) << "rotation " << i << " not compensated";
+}
