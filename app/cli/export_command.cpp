@@ -103,9 +103,7 @@ Runner add_export_command(CLI::App& app) {
       throw InputError("The project '" + o->project + "' was made with a different model file than '" + model_path + "'.");
     const Model model = read_model_file(model_path);
     ShapeBasis basis(model, project.adapter.free_units.empty() ? default_animation_units() : project.adapter.free_units);
-    Fit sigma_fit;
-    sigma_fit.su = project.sigma;
-    basis.set_shape_parameters(shape_parameters_of(sigma_fit, model));
+    basis.set_shape_parameters(shape_parameters_of(project.sigma, model, o->project));
 
     const std::set<FrameStatus> wanted = wanted_statuses(o->status);
     FrameRange range;

@@ -12,6 +12,7 @@
 #include "io/pts_file.h"
 #include "model/wfm_reader.h"
 #include "track/propagation.h"
+#include "track/tracking_setup.h"
 #include "util/input_error.h"
 
 namespace candide::cli {
@@ -72,12 +73,12 @@ TrackReport run_track_job(const TrackJob& job, const TrackSettings& o, bool show
   Fit fit;
   if (const ProjectFrame* key = project ? project->key_frame(start) : nullptr) {
     fit = key->fit;
-    fit.su = project->existing_sigma();
     origin = "person";
+    models.basis.set_shape_parameters(shape_parameters_of(project->existing_sigma(), model, project->path()));
   } else {
     fit = o.init.make(models.basis, bgr, origin);
+    models.basis.set_shape_parameters(shape_parameters_of(fit, model));
   }
-  models.basis.set_shape_parameters(shape_parameters_of(fit, model));
   Eigen::VectorXd b = fit_to_parameters(fit, models.basis);
   const bool trained = !o.tracker.model_dir.empty();
   if (trained) models.load(o.tracker.model_dir);
@@ -87,23 +88,16 @@ TrackReport run_track_job(const TrackJob& job, const TrackSettings& o, bool show
   // starting point for a new sequence), and the AAM gradient is learnt there.
   if (!trained) models.train({gray}, {b});
 
-  TextureError scorer(models.basis, models.image, models.texture);
-  TextureError adapter_error(models.basis, models.image, models.texture);
-  auto adapter = models.make_adapter(adapter_error);
-  const LostRule lost = LostRule::from_accepted(scorer, {gray}, {b});
+  TrackingSetup setup(models, gray, b);
 
   std::vector<FrameRecord> frames(range.end);
   for (int f = range.begin; f < range.end; ++f) frames[f].frame = f;
   if (project) project->seed_key_frames(frames, models.basis);
   FrameRecord& first = frames[start];
-  first.b = b;
+  setup.record_start(first);
   first.status = origin == "person" ? FrameStatus::key : FrameStatus::adapted;
   first.source = origin;
   first.evaluations = start_evaluations;
-  Eigen::VectorXf r;
-  scorer.set_frame(gray);
-  first.error = scorer.residual(b, r);
-  first.landmarks = project_parameters(b, models.basis);
   if (project) {
     project->record(first, models.basis);
     project->save();  // at once, so the GUI can open the project while the track runs
@@ -112,7 +106,7 @@ TrackReport run_track_job(const TrackJob& job, const TrackSettings& o, bool show
   PropagationSummary summary;
   {
     ProgressBar bar(show_progress ? "tracking" : "");
-    PropagationContext ctx{*source, *adapter, scorer, lost};
+    PropagationContext ctx = setup.context(*source);
     summary = propagate(
         ctx, frames, start, stop,
         [&](const PropagationProgress& p) {
@@ -141,7 +135,7 @@ TrackReport run_track_job(const TrackJob& job, const TrackSettings& o, bool show
   TrackReport report;
   report.tracked = summary.adapted + 1;
   report.range = range.end - range.begin;
-  report.adapter = adapter->name() + std::string(" (error ") + to_string(models.settings.error) + ")";
+  report.adapter = setup.adapter->name() + std::string(" (error ") + to_string(models.settings.error) + ")";
   report.stop_reason = summary.stop_reason;
   report.mean_ms = summary.mean_ms;
   report.mean_evaluations = summary.mean_evaluations;

@@ -38,13 +38,20 @@ Runner add_train_command(CLI::App& app) {
     settings.variance_fraction = o->variance;
     TrackingModels models(model, settings);
     auto source = open_frame_source(o->media);
+    // Checked before any frame is decoded, so a table made for other media fails at once.
+    const int frame_count = source->frame_count();
+    for (const auto& row : table.rows)
+      if (frame_count >= 0 && row.frame >= frame_count && wanted.count(row.status) && row.b.size() > 0)
+        throw InputError("The fits '" + o->fits + "' have a row for frame " + std::to_string(row.frame) +
+                         ", beyond the end of '" + o->media + "' (" + std::to_string(frame_count) + " frames).");
     std::vector<cv::Mat> frames;
     std::vector<Eigen::VectorXd> fits;
     for (const auto& row : table.rows) {
       if (!wanted.count(row.status) || row.b.size() == 0) continue;
       cv::Mat bgr;
       if (!source->read(row.frame, bgr))
-        throw InputError("Frame " + std::to_string(row.frame) + " of '" + o->media + "' cannot be decoded.");
+        throw InputError("Frame " + std::to_string(row.frame) + " of '" + o->media + "', named in '" + o->fits +
+                         "', cannot be decoded.");
       frames.push_back(to_gray(bgr));
       fits.push_back(row.b);
     }

@@ -73,7 +73,7 @@ void StudioApp::draw_autosave_offer() {
   ImGui::Text("The last session probably ended without saving.");
   if (tracked_button("Restore autosave")) {
     try {
-      session_->apply_project(load_project(autosave_path));
+      session_->apply_project(load_project(autosave_path), autosave_path);
       session_->dirty = true;  // restored work is not in the project file yet
       set_status("Restored the autosave; Ctrl+S keeps it.");
     } catch (const InputError& e) {

@@ -33,7 +33,7 @@ std::unique_ptr<Session> Session::open(const std::string& media_or_project, cons
   s->frames_.resize(n);
   for (int f = 0; f < n; ++f) s->frames_[f].frame = f;
   s->basis_ = std::make_unique<ShapeBasis>(*s->model_, s->settings_.free_units);
-  if (project) s->apply_project(*project);
+  if (project) s->apply_project(*project, media_or_project);
   return s;
 }
 
@@ -108,11 +108,11 @@ Project Session::to_project() const {
   return p;
 }
 
-void Session::apply_project(const Project& p) {
+void Session::apply_project(const Project& p, const std::string& path) {
   if (!p.model_sha256.empty() && p.model_sha256 != sha256_of_file(model_path_))
-    throw InputError("The project was made with a different model file than '" + model_path_ + "'.");
+    throw InputError("The project '" + path + "' was made with a different model file than '" + model_path_ + "'.");
   if (p.media_frame_count != frame_count())
-    throw InputError("The project expects " + std::to_string(p.media_frame_count) + " frames, but '" + media_path_ +
+    throw InputError("The project '" + path + "' expects " + std::to_string(p.media_frame_count) + " frames, but '" + media_path_ +
                      "' has " + std::to_string(frame_count()) + ".");
   if (!p.media_hash.empty() && p.media_hash != media_content_hash(media_path_))
     notice = "The media file changed since the project was saved; check the fits.";
@@ -120,9 +120,7 @@ void Session::apply_project(const Project& p) {
   settings_.error = p.adapter.error == "pca" ? ErrorKind::pca : ErrorKind::previous;
   if (!p.adapter.free_units.empty()) settings_.free_units = p.adapter.free_units;
   basis_ = std::make_unique<ShapeBasis>(*model_, settings_.free_units);
-  Fit sigma_fit;
-  sigma_fit.su = p.sigma;
-  basis_->set_shape_parameters(shape_parameters_of(sigma_fit, *model_));
+  basis_->set_shape_parameters(shape_parameters_of(p.sigma, *model_, path));
   for (auto& r : frames_) {
     const int f = r.frame;
     r = FrameRecord();

@@ -63,7 +63,7 @@ class Session {
 
   // ---- the project file
   Project to_project() const;
-  void apply_project(const Project& p);  // frames, σ, settings; throws on a model mismatch
+  void apply_project(const Project& p, const std::string& path);  // frames, σ, settings; throws on a model mismatch
   void save(const std::string& path);    // atomic; clears dirty
   static std::string autosave_path_for(const std::string& project_path);
 

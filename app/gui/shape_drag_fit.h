@@ -2,7 +2,8 @@
 // Dragging a vertex with "shape" unlocked: the least squares over the pinned vertices then
 // also moves the shape units σ (Eq. 1's S σ), not only the pose and the free animation
 // units, so a person can fit a face whose proportions the mean Candide shape lacks. σ is
-// project-wide (one person per video), so the caller applies it to every frame.
+// project-wide (one person per video), so the caller applies it to every frame. The solver
+// is the landmark fit's (engine/io/landmark_fit.h); this file holds the GUI's settings for it.
 #include <Eigen/Core>
 #include <vector>
 
@@ -20,10 +21,8 @@ struct ShapeDragFit {
 inline constexpr double kShapeUnitLo = -1.0, kShapeUnitHi = 1.0;
 
 // Minimises Σ_i w_i ‖p_i(b, σ) − target_i‖² + μ‖σ − σ_start‖² (μ small, see the .cpp) over
-// b and σ together by Levenberg–Marquardt
-// on the analytic Jacobian (projection_jacobian with the deformation [A | S]), from
-// `start_b` and the basis' own σ; units held at a bound that the gradient pushes further
-// out stay put. `weights` has one value ≥ 0 per vertex.
+// b and σ together: fit_landmarks with a ShapeUnitSolve, from `start_b` and the basis' own
+// σ. `weights` has one value ≥ 0 per vertex.
 ShapeDragFit fit_landmarks_with_shape(const ShapeBasis& basis, const Eigen::Matrix2Xd& target,
                                       const std::vector<double>& weights, const Eigen::VectorXd& start_b);
 

@@ -4,7 +4,7 @@
 #include <cstdio>
 
 #include "geometry/fit.h"
-#include "track/lost_rule.h"
+#include "track/tracking_setup.h"
 #include "util/input_error.h"
 
 namespace candide {
@@ -86,27 +86,19 @@ SequenceEvaluation::SequenceEvaluation(const Model& model, const GroundTruthSequ
 MethodRun SequenceEvaluation::run(const std::string& method, const ProgressCallback& progress) {
   const int n = sequence_.frame_count();
   models_.settings.method = method;
-  // As `candide track`: one scorer for Eq. 4 and the lost rule, another error for the adapter.
-  TextureError scorer(models_.basis, models_.image, models_.texture);
-  TextureError adapter_error(models_.basis, models_.image, models_.texture);
-  auto adapter = models_.make_adapter(adapter_error);
-  const Eigen::VectorXd& b0 = sequence_.truth.rows[0].b;
-  const LostRule lost = LostRule::from_accepted(scorer, {start_gray_}, {b0});
+  // Set up as `candide track` does, from the true start fit.
+  TrackingSetup setup(models_, start_gray_, sequence_.truth.rows[0].b);
 
   MethodRun run;
   run.method = method;
   run.frames.resize(n);
   for (int f = 0; f < n; ++f) run.frames[f].frame = f;
   FrameRecord& first = run.frames[0];
-  first.b = b0;
+  setup.record_start(first);
   first.status = FrameStatus::key;
   first.source = "truth";
-  first.landmarks = project_parameters(b0, models_.basis);
-  Eigen::VectorXf r;
-  scorer.set_frame(start_gray_);
-  first.error = scorer.residual(b0, r);
 
-  PropagationContext ctx{*source_, *adapter, scorer, lost};
+  PropagationContext ctx = setup.context(*source_);
   int from = 0;
   while (from < n - 1) {
     const PropagationSummary s = propagate(ctx, run.frames, from, n - 1, [&](const PropagationProgress& p) {

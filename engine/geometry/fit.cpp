@@ -36,14 +36,31 @@ Fit parameters_to_fit(const Eigen::VectorXd& b, const ShapeBasis& basis) {
   return fit;
 }
 
-Eigen::VectorXd shape_parameters_of(const Fit& fit, const Model& model) {
+namespace {
+// σ from unit names; `unknown` is the sentence for a name the model lacks.
+template <class UnknownUnit>
+Eigen::VectorXd sigma_from_names(const std::map<std::string, double>& su, const Model& model, UnknownUnit unknown) {
   Eigen::VectorXd sigma = Eigen::VectorXd::Zero(static_cast<int>(model.shape_units.size()));
-  for (const auto& [key, value] : fit.su) {
+  for (const auto& [key, value] : su) {
     auto idx = model.find_shape_unit(key);
-    if (!idx) throw InputError("The fit names a shape unit '" + key + "' that the model does not have.");
+    if (!idx) throw InputError(unknown(key));
     sigma[*idx] = value;
   }
   return sigma;
+}
+}  // namespace
+
+Eigen::VectorXd shape_parameters_of(const Fit& fit, const Model& model) {
+  return sigma_from_names(fit.su, model, [](const std::string& key) {
+    return "The fit names a shape unit '" + key + "' that the model does not have.";
+  });
+}
+
+Eigen::VectorXd shape_parameters_of(const std::map<std::string, double>& su, const Model& model, const std::string& path) {
+  return sigma_from_names(su, model, [&](const std::string& key) {
+    return "In '" + path + "', σ names a shape unit '" + key + "' that is not one of the model's " +
+           std::to_string(model.shape_units.size()) + " shape units.";
+  });
 }
 
 Eigen::Matrix2Xd project_parameters(const Eigen::VectorXd& b, const ShapeBasis& basis) {

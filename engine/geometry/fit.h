@@ -25,6 +25,9 @@ Fit parameters_to_fit(const Eigen::VectorXd& b, const ShapeBasis& basis);
 
 // σ in model order from a fit's `su` map (units named by code, name or label).
 Eigen::VectorXd shape_parameters_of(const Fit& fit, const Model& model);
+// The same for σ read from the file `path` (a project's): a unit the model lacks is one
+// sentence naming that file.
+Eigen::VectorXd shape_parameters_of(const std::map<std::string, double>& su, const Model& model, const std::string& path);
 
 // Pose part of b.
 Pose pose_of(const Eigen::VectorXd& b);

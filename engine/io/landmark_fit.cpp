@@ -22,6 +22,10 @@ struct Problem {
   Eigen::Matrix2Xd target;  // a copy: points of weight 0 may be NaN and are zeroed here
   Eigen::VectorXd w;  // per landmark
   double weight_sum = 0;
+  // The parameters are q = [b | σ]; σ only when the shape units are solved.
+  const ShapeUnitSolve* shape = nullptr;  // null: σ stays the basis'
+  Eigen::VectorXd sigma0 = {};            // the σ folded into basis.base()
+  int k = 0, m = 0;                       // free AUs, shape units solved (0 without `shape`)
 
   // The landmarks of projected vertices p (2×n).
   Eigen::Matrix2Xd landmarks(const Eigen::Matrix2Xd& p) const {
@@ -29,10 +33,25 @@ struct Problem {
     return p * blend->transpose();
   }
 
-  // Σ_k w_k ‖q_k(b) − target_k‖².
-  double cost(const Eigen::VectorXd& b) const {
-    const Eigen::Matrix2Xd q = landmarks(project_parameters(b, basis));
-    return ((q - target).colwise().squaredNorm().transpose().array() * w.array()).sum();
+  // Eq. 1 for q: ḡ + Sσ₀ + Aα (the basis' own shape), plus S(σ − σ₀) when σ is solved.
+  void shape_into(const Eigen::VectorXd& q, Eigen::VectorXd& g) const {
+    basis.shape_into(q.segment(kPoseParams, k), g);
+    if (m) g.noalias() += basis.shape_basis() * (q.tail(m) - sigma0);
+  }
+
+  double lo(int j) const { return j < kPoseParams + k ? basis.range(j - kPoseParams).lo : shape->lo; }
+  double hi(int j) const { return j < kPoseParams + k ? basis.range(j - kPoseParams).hi : shape->hi; }
+  void clamp_units(Eigen::VectorXd& q) const {
+    for (int j = kPoseParams; j < q.size(); ++j) q[j] = std::clamp(q[j], lo(j), hi(j));
+  }
+
+  // Σ_k w_k ‖l_k(q) − target_k‖², plus μ‖σ − σ₀‖² when σ is solved.
+  double cost(const Eigen::VectorXd& q) const {
+    Eigen::VectorXd g;
+    shape_into(q, g);
+    const Eigen::Matrix2Xd l = landmarks(project(pose_of(q), g));
+    const double c = ((l - target).colwise().squaredNorm().transpose().array() * w.array()).sum();
+    return m ? c + shape->pull * (q.tail(m) - sigma0).squaredNorm() : c;
   }
 
   // The Jacobian of the stacked landmarks [u0 v0 u1 v1 …] from that of the stacked vertices:
@@ -75,23 +94,28 @@ Eigen::VectorXd linear_start(const Problem& pr) {
   return b;
 }
 
-void clamp_units(const ShapeBasis& basis, Eigen::VectorXd& b) {
-  for (int j = 0; j < basis.free_count(); ++j)
-    b[kPoseParams + j] = std::clamp(b[kPoseParams + j], basis.range(j).lo, basis.range(j).hi);
-}
-
 double wrap_degrees(double a) {
   a = std::fmod(a + 180.0, 360.0);
   if (a < 0) a += 360.0;
   return a - 180.0;
 }
 
-// Levenberg–Marquardt over b for landmarks that are vertices (blend null) or blends of them.
+// Levenberg–Marquardt over q = [b | σ] (σ only with `shape`) for landmarks that are
+// vertices (blend null) or blends of them.
 LandmarkFitResult solve(const ShapeBasis& basis, const Eigen::MatrixXd* blend, const Eigen::Matrix2Xd& target,
-                        const std::vector<double>* weights, std::optional<Eigen::VectorXd> start) {
+                        const std::vector<double>* weights, std::optional<Eigen::VectorXd> start,
+                        const std::optional<ShapeUnitSolve>& shape) {
   const int n = static_cast<int>(target.cols());  // landmarks
-  const int np = kPoseParams + basis.free_count();
   Problem pr{basis, blend, target, Eigen::VectorXd::Ones(n)};
+  pr.k = basis.free_count();
+  if (shape) {
+    if (!(shape->lo <= shape->hi) || !std::isfinite(shape->pull) || shape->pull < 0)
+      throw InputError("The shape-unit range of a landmark fit is empty or its pull is not a finite number ≥ 0.");
+    pr.shape = &*shape;
+    pr.sigma0 = basis.shape_parameters();
+    pr.m = static_cast<int>(pr.sigma0.size());
+  }
+  const int nb = kPoseParams + pr.k, np = nb + pr.m;
   if (weights) {
     if (static_cast<int>(weights->size()) != n)
       throw InputError("The landmark weights have " + std::to_string(weights->size()) + " values, but there are " +
@@ -111,17 +135,26 @@ LandmarkFitResult solve(const ShapeBasis& basis, const Eigen::MatrixXd* blend, c
   pr.weight_sum = pr.w.sum();
   if (!(pr.weight_sum > 0)) throw InputError("A fit to landmarks needs at least one vertex with weight.");
 
-  Eigen::VectorXd b;
+  Eigen::VectorXd b(np);
   if (start) {
-    if (start->size() != np)
+    if (start->size() != nb)
       throw InputError("The start of a landmark fit has " + std::to_string(start->size()) + " parameters, expected " +
-                       std::to_string(np) + ".");
-    b = *start;
-    if (!b.allFinite() || b[5] <= 0) throw InputError("The start of a landmark fit is not a valid pose.");
+                       std::to_string(nb) + ".");
+    b.head(nb) = *start;
+    if (!start->allFinite() || b[5] <= 0) throw InputError("The start of a landmark fit is not a valid pose.");
   } else {
-    b = linear_start(pr);
+    b.head(nb) = linear_start(pr);
   }
-  clamp_units(basis, b);
+  if (pr.m) b.tail(pr.m) = pr.sigma0;
+  pr.clamp_units(b);
+
+  // The deformation columns of the Jacobian: the free AUs, then the shape units when solved.
+  Eigen::MatrixXd deformation;
+  if (pr.m) {
+    deformation.resize(basis.animation_basis().rows(), pr.k + pr.m);
+    deformation << basis.animation_basis(), basis.shape_basis();
+  }
+  const Eigen::MatrixXd& columns = pr.m ? deformation : basis.animation_basis();
 
   LandmarkFitResult result;
   double cost = pr.cost(b);
@@ -132,22 +165,23 @@ LandmarkFitResult solve(const ShapeBasis& basis, const Eigen::MatrixXd* blend, c
   bool converged = false;
   for (int it = 0; it < kMaxIterations && cost > 0 && !converged; ++it) {
     result.iterations = it + 1;
-    basis.shape_into(b.tail(basis.free_count()), g);
+    pr.shape_into(b, g);
     const Pose pose = pose_of(b);
-    Eigen::MatrixXd J = pr.landmark_jacobian(projection_jacobian(pose, g, basis.animation_basis()));
+    Eigen::MatrixXd J = pr.landmark_jacobian(projection_jacobian(pose, g, columns));
     J = sqrt_w2.asDiagonal() * J;
     const Eigen::Matrix2Xd q = pr.landmarks(project(pose, g));
     const Eigen::VectorXd r = sqrt_w2.cwiseProduct((q - pr.target).reshaped());
-    const Eigen::MatrixXd H = J.transpose() * J;
-    const Eigen::VectorXd grad = J.transpose() * r;
+    Eigen::MatrixXd H = J.transpose() * J;
+    Eigen::VectorXd grad = J.transpose() * r;
+    if (pr.m) {  // the pull μ‖σ − σ₀‖²: μ on H's σ diagonal, μ(σ − σ₀) in the gradient
+      H.bottomRightCorner(pr.m, pr.m).diagonal().array() += shape->pull;
+      grad.tail(pr.m) += shape->pull * (b.tail(pr.m) - pr.sigma0);
+    }
 
     // A unit held at a bound that the gradient pushes further out stays put this step.
     std::vector<int> free;
     for (int j = 0; j < np; ++j) {
-      if (j >= kPoseParams) {
-        const UnitRange& range = basis.range(j - kPoseParams);
-        if ((b[j] <= range.lo && grad[j] > 0) || (b[j] >= range.hi && grad[j] < 0)) continue;
-      }
+      if (j >= kPoseParams && ((b[j] <= pr.lo(j) && grad[j] > 0) || (b[j] >= pr.hi(j) && grad[j] < 0))) continue;
       free.push_back(j);
     }
     const int nf = static_cast<int>(free.size());
@@ -168,7 +202,7 @@ LandmarkFitResult solve(const ShapeBasis& basis, const Eigen::MatrixXd* blend, c
       const Eigen::VectorXd delta = Ha.ldlt().solve(-gf);
       Eigen::VectorXd candidate = b;
       for (int a = 0; a < nf; ++a) candidate[free[a]] += delta[a];
-      clamp_units(basis, candidate);
+      pr.clamp_units(candidate);
       const double c = candidate[5] > 0 && candidate.allFinite() ? pr.cost(candidate) : HUGE_VAL;
       if (c < cost) {
         const double step = (candidate - b).cwiseAbs().maxCoeff();
@@ -186,7 +220,8 @@ LandmarkFitResult solve(const ShapeBasis& basis, const Eigen::MatrixXd* blend, c
     if (!improved) break;  // no step lowers the cost: at a (constrained) minimum
   }
   for (int k = 0; k < 3; ++k) b[k] = wrap_degrees(b[k]);
-  result.b = b;
+  result.b = b.head(nb);
+  if (pr.m) result.sigma = b.tail(pr.m);
   result.rms = std::sqrt(cost / pr.weight_sum);
   return result;
 }
@@ -194,23 +229,24 @@ LandmarkFitResult solve(const ShapeBasis& basis, const Eigen::MatrixXd* blend, c
 }  // namespace
 
 LandmarkFitResult fit_landmarks(const ShapeBasis& basis, const Eigen::Matrix2Xd& target,
-                                const std::vector<double>* weights, std::optional<Eigen::VectorXd> start) {
+                                const std::vector<double>* weights, std::optional<Eigen::VectorXd> start,
+                                std::optional<ShapeUnitSolve> shape) {
   if (target.cols() != basis.vertex_count())
     throw InputError("The landmarks have " + std::to_string(target.cols()) + " points, but the Candide model has " +
                      std::to_string(basis.vertex_count()) + " vertices.");
-  return solve(basis, nullptr, target, weights, std::move(start));
+  return solve(basis, nullptr, target, weights, std::move(start), shape);
 }
 
 LandmarkFitResult fit_blended_landmarks(const ShapeBasis& basis, const Eigen::MatrixXd& blend,
                                         const Eigen::Matrix2Xd& target, const std::vector<double>* weights,
-                                        std::optional<Eigen::VectorXd> start) {
+                                        std::optional<Eigen::VectorXd> start, std::optional<ShapeUnitSolve> shape) {
   if (blend.cols() != basis.vertex_count())
     throw InputError("The landmark blend has " + std::to_string(blend.cols()) + " columns, but the Candide model has " +
                      std::to_string(basis.vertex_count()) + " vertices.");
   if (target.cols() != blend.rows())
     throw InputError("There are " + std::to_string(target.cols()) + " landmarks for a blend of " +
                      std::to_string(blend.rows()) + " points.");
-  return solve(basis, &blend, target, weights, std::move(start));
+  return solve(basis, &blend, target, weights, std::move(start), shape);
 }
 
 Eigen::VectorXd fit_parameters_to_landmarks(const ShapeBasis& basis, const Eigen::Matrix2Xd& target,

@@ -187,6 +187,15 @@ std::vector<BrokenInput> cases() {
        "gui --headless --script {dir}/none.json --out {dir}/gui {in}", "", "unknown adapter 'exhaustive search'"},
       {"project_not_overwritten_by_track", "p.json", text("{\"format_version\": 1, \"media\": "),
        "track {video} --detect --frames 0:2 --project {in} -o {out}", "out.csv", "is not valid JSON"},
+      {"project_sigma_names_an_unknown_unit", "p.json",  // was said without the project's path
+       [] { return replaced(project_text(), R"("sigma": {})", R"("sigma": {"Ear size": 0.2})"); },
+       "export {in} --format csv -o {dir}/export", "", "σ names a shape unit 'Ear size'"},
+      {"project_sigma_names_an_unknown_unit_through_track", "p.json",  // frame 0 is a key frame: its σ is used
+       [] { return replaced(project_text(), R"("sigma": {})", R"("sigma": {"Ear size": 0.2})"); },
+       "track {video} --detect --frames 0:2 --project {in} -o {out}", "out.csv", "σ names a shape unit 'Ear size'"},
+      {"project_sigma_names_an_unknown_unit_in_the_gui", "p.json",  // the GUI said it without the path
+       [] { return replaced(project_text(), R"("sigma": {})", R"("sigma": {"Ear size": 0.2})"); },
+       "gui --headless --script {dir}/none.json --out {dir}/gui {in}", "", "σ names a shape unit 'Ear size'"},
 
       // fit JSON (engine/io/fit_json)
       {"fit_empty", "f.json", text(""), "fit {still} --init {in} -o {out}", "out.json", "is not valid JSON"},
@@ -227,6 +236,9 @@ std::vector<BrokenInput> cases() {
        "render {video} --fits {in} --frames 0:2 -o {out}", "out.mp4", "column 'x0' holds '1e300'"},
       {"csv_unknown_status", "t.csv", [] { return csv_header() + replaced(csv_row(0), "key", "approved"); },
        "train --media {video} --fits {in} -o {dir}/models", "", "the status 'approved' is not one of"},
+      {"csv_frame_beyond_the_media", "t.csv",  // was said without the CSV's path
+       [] { return csv_header() + csv_row(0) + csv_row(4800); },
+       "train --media {video} --fits {in} -o {dir}/models", "", "a row for frame 4800, beyond the end of"},
       {"csv_fewer_landmarks_than_the_model", "t.csv",
        [] {
          std::string h = "frame,status,source,error,evaluations,ms,rx,ry,rz,tx,ty,scale,x0,y0\n";
