@@ -155,7 +155,9 @@ void StudioApp::export_pts() {
 void StudioApp::poll_job() {
   if (!job_) return;
   const bool finished = job_->finished();  // read before taking, so no result is left behind
-  for (FrameRecord& r : job_->take_results()) {
+  std::vector<FrameRecord> results = job_->take_results();
+  if (job_->kind() == JobKind::propagate) run_frames_unsaved_ += static_cast<int>(results.size());
+  for (FrameRecord& r : results) {
     const int f = r.frame;
     FrameChange c = session_->replace(f, std::move(r));
     // One step per run: a frame changed twice keeps its first "before".
@@ -168,7 +170,7 @@ void StudioApp::poll_job() {
     }
     if (follow_) session_->current = f;
   }
-  if (!finished) return;
+  if (!finished) return maybe_autosave_during_run();
   const std::string outcome = job_->outcome();
   const JobKind kind = job_->kind();
   const int adapted = static_cast<int>(job_step_.changes.size());
@@ -241,7 +243,9 @@ void StudioApp::save() {
 }
 
 void StudioApp::autosave() {
-  last_autosave_ = std::chrono::steady_clock::now();
+  const auto start = std::chrono::steady_clock::now();
+  last_autosave_ = start;
+  run_frames_unsaved_ = 0;
   const std::string path = Session::autosave_path_for(session_->project_path);
   try {
     save_project(path, session_->to_project());
@@ -249,6 +253,16 @@ void StudioApp::autosave() {
     set_status(std::string("Autosave failed: ") + e.what());
     return;
   }
+  last_autosave_took_ = std::chrono::steady_clock::now() - start;
+}
+
+void StudioApp::maybe_autosave_during_run() {
+  // The session holds exactly the frames poll_job has applied (the worker only ever writes to
+  // its own copy and the results queue), so saving it here, on the UI thread between two
+  // polls, writes a consistent prefix of the run without stopping or waiting for the worker.
+  if (run_frames_unsaved_ < kRunAutosaveFrames) return;
+  if (std::chrono::steady_clock::now() - last_autosave_ < kRunAutosaveSpacing * last_autosave_took_) return;
+  autosave();
 }
 
 void StudioApp::maybe_autosave() {

@@ -85,6 +85,7 @@ class StudioApp : public ScriptHost {
   void save();
   void autosave();  // to PROJECT.autosave.json, never over the project itself
   void maybe_autosave();
+  void maybe_autosave_during_run();  // poll_job, while a propagation runs
   void set_fit(const Eigen::VectorXd& b);  // the person's fit on the current frame, no undo step
   // An undo step for the current frame's change since `before`, and for σ's since
   // *sigma_before when given; nothing when nothing changed.
@@ -163,7 +164,16 @@ class StudioApp : public ScriptHost {
   char path_field_[1024] = {};
   char pts_dir_[1024] = {};
   std::chrono::steady_clock::time_point last_autosave_;
+  std::chrono::steady_clock::duration last_autosave_took_{};
   bool offer_autosave_ = false;
+  // A running propagation is autosaved every kRunAutosaveFrames frames it hands back, so a kill
+  // loses at most that many; but never sooner than kRunAutosaveSpacing times the last autosave
+  // took, so that a big project (a 1082-frame one took 0.15–0.2 s at load 10, fsync included)
+  // costs the UI thread at most 1/kRunAutosaveSpacing of its time. The minute rule of
+  // maybe_autosave() holds besides.
+  static constexpr int kRunAutosaveFrames = 25;
+  static constexpr int kRunAutosaveSpacing = 20;
+  int run_frames_unsaved_ = 0;  // frames the running propagation handed back since the last autosave
 
   // timeline
   int timeline_span_ = 0;   // frames shown; 0 until first drawn

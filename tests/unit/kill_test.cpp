@@ -223,6 +223,10 @@ TEST(KillDuringSave, TrackProjectSurvivesSigkill) {
   EXPECT_GT(floor_frames, 0);
 }
 
+// kill_propagate.json: auto-fit frame 0, save, then three runs of "Propagate →" over the GUI's
+// default range of 50 frames, each followed by a save of project.json.
+constexpr int kGuiFramesPerRun = 50;
+
 TEST(KillDuringSave, GuiPropagationSurvivesSigkill) {
   const std::string script = std::string(CANDIDE_ASSETS_DIR) + "/gui/kill_propagate.json";
   auto args = [&](const std::string& out) {
@@ -232,19 +236,28 @@ TEST(KillDuringSave, GuiPropagationSurvivesSigkill) {
   int code = -1;
   const double full = run_to_end(args(ref_dir), code);
   ASSERT_EQ(code, 0);
-  const size_t final_frames = load_project(ref_dir + "/project.json").frames.size();
-  ASSERT_GE(final_frames, 100u) << "the script propagates and saves several times";
+  const Project reference = load_project(ref_dir + "/project.json");
+  const size_t final_frames = reference.frames.size();
+  ASSERT_EQ(final_frames, 1u + 3 * kGuiFramesPerRun) << "the script auto-fits and propagates three runs";
 
+  // Trials 0 and 1: killed at a random moment. Trials 2–4: killed just after the first
+  // autosave a watcher notices, which the GUI writes while the first run is still going (every
+  // 25 frames handed back); so the autosave left on disk must hold that run's frames so far.
   std::mt19937 rng(8);
   std::uniform_real_distribution<double> delay(0.1 * full, 1.0 * full);
-  int kills = 0;
+  std::uniform_real_distribution<double> jitter(0.0, 0.010);
+  int kills = 0, mid_run_kills = 0;
   for (int trial = 0; trial < 5; ++trial) {
     SCOPED_TRACE("trial " + std::to_string(trial));
     const std::string out = test::temp_dir("kill_gui_" + std::to_string(trial));
-    const std::vector<std::string> files = {out + "/project.json", out + "/project.autosave.json"};
+    // The autosave first: run_and_kill_after_saves counts the saves of file 0.
+    const std::vector<std::string> files = {out + "/project.autosave.json", out + "/project.json"};
     SaveWatcher watcher(files);
-    const double d = delay(rng);
-    kills += run_and_kill(args(out), d);
+    const bool after_autosave = trial >= 2;
+    const double d = after_autosave ? jitter(rng) : delay(rng);
+    const bool killed =
+        after_autosave ? run_and_kill_after_saves(args(out), watcher, 1, d, 5 * full + 30) : run_and_kill(args(out), d);
+    kills += killed;
     watcher.finish();
     EXPECT_EQ(watcher.torn(), "") << "a reader saw a torn project";
     for (size_t i = 0; i < files.size(); ++i) {
@@ -257,8 +270,23 @@ TEST(KillDuringSave, GuiPropagationSurvivesSigkill) {
       expect_prefix_of_fits(p, files[i]);
       EXPECT_GE(static_cast<int>(p.frames.size()), watcher.best(i)) << files[i] << ": lost a complete save";
     }
+    if (!after_autosave) continue;
+    ASSERT_TRUE(killed) << "the run ended before its first autosave was seen";
+    ++mid_run_kills;
+    ASSERT_TRUE(fs::exists(files[0])) << "killed after an autosave, yet there is none";
+    const Project saved = load_project(files[0]);
+    const int n = static_cast<int>(saved.frames.size());
+    EXPECT_GT(n, 1) << "the autosave holds no propagated frame";
+    EXPECT_LT(n, 1 + kGuiFramesPerRun) << "the first autosave came only when the first run had ended, not during it";
+    // Propagation is deterministic: every autosaved fit is the reference run's.
+    for (int f = 1; f < n && f < static_cast<int>(final_frames); ++f) {
+      EXPECT_EQ(saved.frames[f].status, FrameStatus::propagated) << "frame " << f;
+      ASSERT_NEAR(saved.frames[f].fit.pose.tx, reference.frames[f].fit.pose.tx, 1e-9) << "frame " << f;
+      ASSERT_NEAR(saved.frames[f].fit.pose.scale, reference.frames[f].fit.pose.scale, 1e-9) << "frame " << f;
+    }
   }
-  EXPECT_GE(kills, 3);
+  EXPECT_EQ(mid_run_kills, 3);
+  EXPECT_GE(kills, 4);
 }
 
 }  // namespace
