@@ -82,7 +82,7 @@ void print_bench_table(std::ostream& out, const std::vector<BenchCase>& cases, c
       << "Time: " << context["clock"].get<std::string>() << "; load average " << context["load_average"].get<std::string>()
       << " at start\n\n";
   char line[256];
-  std::snprintf(line, sizeof line, "%-22s %11s %23s %11s %9s   %-22s %11s %9s %9s %9s\n", "case", "median", "p25 .. p75",
+  std::snprintf(line, sizeof line, "%-26s %11s %23s %11s %9s   %-22s %11s %9s %9s %9s\n", "case", "median", "p25 .. p75",
                 "min", "evals", "baseline", "its median", "speed-up", "paper", "vs paper");
   out << line;
   for (const auto& c : cases) {
@@ -103,7 +103,7 @@ void print_bench_table(std::ostream& out, const std::vector<BenchCase>& cases, c
       paper = time_text(c.paper_ms * 1000);
       paper_r = ratio_text(c.paper_ms * 1000 / t.median);
     }
-    std::snprintf(line, sizeof line, "%-22s %11s %23s %11s %9s   %-22s %11s %9s %9s %9s\n", c.name.c_str(),
+    std::snprintf(line, sizeof line, "%-26s %11s %23s %11s %9s   %-22s %11s %9s %9s %9s\n", c.name.c_str(),
                   time_text(t.median).c_str(), spread.c_str(), time_text(t.min).c_str(), evals.c_str(), base.c_str(),
                   base_t.c_str(), base_r.c_str(), paper.c_str(), paper_r.c_str());
     out << line;
