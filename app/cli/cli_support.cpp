@@ -85,6 +85,7 @@ void TrackerOptions::add_to(CLI::App* cmd) {
   cmd->add_option("--error", error, "Error function: pca (Eq. 4) or previous (Eq. 7)")
       ->check(CLI::IsMember({"pca", "previous"}))
       ->capture_default_str();
+  add_search_option(cmd, search);
   cmd->add_option("--model-dir", model_dir, "Texture model and AAM trained by `candide train` (default: a template of the first frame)");
   cmd->add_option("--features", decoupled.features, "decoupled: Shi–Tomasi corners tracked per frame")
       ->check(CLI::Range(4, 2000))->capture_default_str();
@@ -96,10 +97,22 @@ void TrackerOptions::add_to(CLI::App* cmd) {
   cmd->add_option("--au", units, "Free animation units, comma-separated codes or names (default: the paper's six)");
 }
 
+void add_search_option(CLI::App* cmd, std::string& search) {
+  cmd->add_option("--search", search,
+                  "exhaustive: default (§5.1, then four coarse-to-fine levels) or paper (§5.1 as written)")
+      ->check(CLI::IsMember({"default", "paper"}))
+      ->capture_default_str();
+}
+
+ExhaustiveSettings exhaustive_settings_named(const std::string& search) {
+  return search == "paper" ? paper_exhaustive_settings() : ExhaustiveSettings();
+}
+
 TrackerSettings TrackerOptions::settings() const {
   TrackerSettings s;
   s.method = method;
   s.error = error == "pca" ? ErrorKind::pca : ErrorKind::previous;
+  s.exhaustive = exhaustive_settings_named(search);
   s.decoupled = decoupled;
   s.decoupled.texture_term = !no_texture_term;
   if (!units.empty()) {

@@ -30,11 +30,16 @@ struct InitialFitOptions {
 // Options shared by fit and track: the model, the method and its error, the model folder.
 struct TrackerOptions {
   std::string model, model_dir, method = "exhaustive", error = "previous", units;
+  std::string search = "default";  // the exhaustive search: default | paper (§5.1 as written)
   DecoupledSettings decoupled;  // --features, --ransac-iterations, --ransac-threshold, --no-texture-term
   bool no_texture_term = false;
   void add_to(CLI::App* cmd);
   TrackerSettings settings() const;
 };
+
+// --search default|paper: the exhaustive search's settings it names (track and eval).
+void add_search_option(CLI::App* cmd, std::string& search);
+ExhaustiveSettings exhaustive_settings_named(const std::string& search);
 
 // A one-line progress bar on stderr, drawn only when stderr is a terminal.
 class ProgressBar {

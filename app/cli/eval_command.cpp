@@ -42,6 +42,7 @@ std::vector<std::string> parse_methods(const std::string& text) {
 Runner add_eval_command(CLI::App& app) {
   struct Options {
     std::string dir, output, methods = "aam,exhaustive,decoupled", error = "previous", model, gnuplot = "gnuplot";
+    std::string search = "default";
     int train_frames = EvaluationSettings{}.train_frames;
   };
   auto o = std::make_shared<Options>();
@@ -52,6 +53,7 @@ Runner add_eval_command(CLI::App& app) {
   cmd->add_option("--error", o->error, "What the exhaustive search minimises: pca (Eq. 4) or previous (Eq. 7)")
       ->check(CLI::IsMember({"pca", "previous"}))
       ->capture_default_str();
+  add_search_option(cmd, o->search);
   cmd->add_option("--train-frames", o->train_frames,
                   "K: train the texture model and the AAM on frames 0 … K−1 at their true fits")
       ->capture_default_str();
@@ -62,6 +64,7 @@ Runner add_eval_command(CLI::App& app) {
     EvaluationSettings settings;
     settings.methods = parse_methods(o->methods);
     settings.tracker.error = o->error == "pca" ? ErrorKind::pca : ErrorKind::previous;
+    settings.tracker.exhaustive = exhaustive_settings_named(o->search);
     settings.train_frames = o->train_frames;
     const Model model = read_model_file(resolve_model_path(o->model));
     const GroundTruthSequence sequence = read_ground_truth_sequence(o->dir, model);

@@ -46,6 +46,13 @@ void write_errors_csv(const std::string& path, const EvaluationReport& report) {
   write_file_atomically(path, out);
 }
 
+// Which exhaustive search ran: §5.1 as the paper wrote it, or followed by our finer levels.
+std::string search_text(const ExhaustiveSettings& s) {
+  if (s.fine_levels <= 0) return "§5.1 as written, N = " + std::to_string(s.values);
+  return "§5.1 with N = " + std::to_string(s.values) + ", then " + std::to_string(s.fine_levels) +
+         " coarse-to-fine levels";
+}
+
 std::string summary_json(const EvaluationReport& report) {
   const std::vector<std::string> names = names_of(report);
   const TrainingStatement& t = *report.training;
@@ -59,6 +66,7 @@ std::string summary_json(const EvaluationReport& report) {
       {"sequence", report.sequence->dir},
       {"frames", report.sequence->frame_count()},
       {"error_function", to_string(report.settings->tracker.error)},
+      {"exhaustive_search", search_text(report.settings->tracker.exhaustive)},
       {"statistics_over", "the frames each method fitted: 1 to " + std::to_string(report.sequence->frame_count() - 1) +
                               " (frame 0 is the start, given its true fit)"},
       {"parameters", names},
@@ -100,8 +108,8 @@ std::string summary_markdown(const EvaluationReport& report) {
   std::string md = "# Evaluation of `" + report.sequence->dir + "`\n\n";
   md += std::to_string(n) + " frames. Every method starts from the true fit of frame 0 and tracks frames 1–" +
         std::to_string(n - 1) + "; the statistics are over those frames. The exhaustive search minimises " +
-        (report.settings->tracker.error == ErrorKind::pca ? std::string("Eq. 4") : std::string("Eq. 7")) +
-        "; a lost frame is counted and the track goes on from its fit.\n\n";
+        (report.settings->tracker.error == ErrorKind::pca ? std::string("Eq. 4") : std::string("Eq. 7")) + " (" +
+        search_text(report.settings->tracker.exhaustive) + "); a lost frame is counted and the track goes on from its fit.\n\n";
   md += "## Training\n\n" + report.training->text() + "\n\n";
   md += "## Per method\n\n| method | frames fitted | lost frames | evaluations per frame | ms per frame | mean vertex error (px) |\n"
         "| --- | --- | --- | --- | --- | --- |\n";

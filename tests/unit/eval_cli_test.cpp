@@ -12,7 +12,9 @@
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
+#include "adapt/exhaustive_search.h"
 #include "eval/tracking_errors.h"
+#include "geometry/projection.h"
 #include "synth/synthetic_sequence.h"
 #include "synthetic_scene.h"
 #include "test_support.h"
@@ -149,6 +151,39 @@ TEST(EvalCli, WritesAReportThatAgreesWithItself) {
   const cv::Mat vertex = cv::imread(out + "/vertex_error.png", cv::IMREAD_COLOR);
   ASSERT_FALSE(vertex.empty());
   EXPECT_EQ(vertex.size(), cv::Size(1000, 420));
+}
+
+TEST(EvalCli, SearchPaperRunsSection51AsWritten) {
+  // §5.1 as written costs n = dim·N·T (+ n_refi when the exploration moved) per frame, with
+  // N = 11 and dim = 12 here; the default's first sweep has N = 7 and its finer levels add
+  // sweeps, so its counts do not fit that form. The report says which search ran.
+  const std::string seq = make_tiny_sequence("eval_cli_search_seq");
+  const ExhaustiveSettings paper = paper_exhaustive_settings();
+  const long per_step = long(kPoseParams + default_animation_units().size()) * paper.values;
+  std::map<std::string, int> fits;  // search → frames whose count has the form dim·N·T (+ n_refi)
+  for (const std::string search : {"paper", "default"}) {
+    SCOPED_TRACE(search);
+    const std::string out = test::temp_dir("eval_cli_search_" + search);
+    const auto r = test::run_candide("eval " + seq + " --methods exhaustive --search " + search +
+                                     " --train-frames 4 --gnuplot /nonexistent -o " + out);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto rows = read_csv(out + "/errors.csv");
+    ASSERT_EQ(rows.size(), 1u + kFrames);
+    for (size_t k = 2; k < rows.size(); ++k) {  // frames 1…
+      const long n = std::stol(rows[k][3]);
+      const long rest = n % per_step;
+      fits[search] += n >= per_step && (rest == 0 || rest == paper.refinement_values);
+    }
+    const std::string stated = nlohmann::json::parse(test::read_text(out + "/summary.json"))["exhaustive_search"];
+    EXPECT_EQ(stated.find("as written") != std::string::npos, search == "paper") << stated;
+    EXPECT_NE(test::read_text(out + "/summary.md").find(stated), std::string::npos);
+  }
+  EXPECT_EQ(fits["paper"], kFrames - 1);
+  EXPECT_LT(fits["default"], kFrames - 1);
+  // A value it does not know is refused by the option parser, before any work.
+  const auto bad = test::run_candide("eval " + seq + " --search fastest -o " + test::temp_dir("eval_cli_search_bad"));
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.err.find("--search"), std::string::npos) << bad.err;
 }
 
 TEST(EvalCli, WithoutGnuplotItSaysSoAndWritesTheRest) {

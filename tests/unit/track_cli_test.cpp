@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <map>
 
 #include "io/frame_table.h"
 #include "io/pts_file.h"
@@ -103,4 +104,28 @@ TEST(TrackCli, DecoupledWithItsSettings) {
   r = test::run_candide("track '" + media("franck.mp4") + "' --detect --method decoupled --features 1 -o " + dir + "/x.csv");
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.err.find("--features"), std::string::npos) << r.err;
+}
+
+TEST(TrackCli, SearchPaperIsSection51AsWritten) {
+  // §5.1 as written: n = dim·N·T (+ n_refi) per frame, N = 11, dim = 12. The default's
+  // counts (N = 7 and the finer levels) do not have that form on franck's frames.
+  const std::string dir = test::temp_dir("track_search");
+  const long per_step = 12 * 11, refinement = 10;
+  std::map<std::string, int> fits;
+  for (const std::string search : {"paper", "default"}) {
+    auto r = test::run_candide("track '" + media("franck.mp4") + "' --detect --method exhaustive --search " + search +
+                               " --frames 0:8 -o " + dir + "/" + search + ".csv");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const FrameTable t = read_frame_table(dir + "/" + search + ".csv");
+    ASSERT_EQ(t.rows.size(), 8u);
+    for (size_t i = 1; i < t.rows.size(); ++i) {
+      const long rest = t.rows[i].evaluations % per_step;
+      fits[search] += t.rows[i].evaluations >= per_step && (rest == 0 || rest == refinement);
+    }
+  }
+  EXPECT_EQ(fits["paper"], 7);
+  EXPECT_LT(fits["default"], 7);
+  auto r = test::run_candide("track '" + media("franck.mp4") + "' --detect --search fastest -o " + dir + "/x.csv");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("--search"), std::string::npos) << r.err;
 }
