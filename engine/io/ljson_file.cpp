@@ -4,9 +4,9 @@
 #include <cctype>
 #include <cmath>
 #include <nlohmann/json.hpp>
-#include <set>
 
 #include "io/atomic_file.h"
+#include "model/mesh_edges.h"
 #include "util/input_error.h"
 
 namespace candide {
@@ -142,20 +142,10 @@ bool is_ljson_path(const std::string& path) {
   return tail == ".ljson";
 }
 
-std::vector<std::array<int, 2>> mesh_edges(const Model& model) {
-  std::set<std::array<int, 2>> edges;
-  for (const auto& t : model.triangles)
-    for (int k = 0; k < 3; ++k) {
-      const int a = t[k], b = t[(k + 1) % 3];
-      edges.insert({std::min(a, b), std::max(a, b)});
-    }
-  return {edges.begin(), edges.end()};
-}
-
 LjsonLandmarks candide_ljson(const Model& model, const Eigen::Matrix2Xd& vertices) {
   LjsonLandmarks l;
   l.points = vertices;
-  l.connectivity = mesh_edges(model);
+  l.connectivity = mesh_edges(model.triangles);
   LjsonLabel all{"candide3", {}};
   for (int i = 0; i < vertices.cols(); ++i) all.mask.push_back(i);
   l.labels.push_back(std::move(all));

@@ -46,7 +46,4 @@ bool is_ljson_path(const std::string& path);
 // and one label "candide3" covering every vertex (menpo wants every point labelled).
 LjsonLandmarks candide_ljson(const Model& model, const Eigen::Matrix2Xd& vertices);
 
-// The mesh's undirected edges, each once, in increasing (i, j) order with i < j.
-std::vector<std::array<int, 2>> mesh_edges(const Model& model);
-
 }  // namespace candide

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "render/gl_context.h"
-#include "render/mesh_edges.h"
+#include "model/mesh_edges.h"
 
 namespace candide {
 

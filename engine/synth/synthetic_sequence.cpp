@@ -1,3 +1,4 @@
+#include "eval/tracking_errors.h"
 #include "synth/synthetic_sequence.h"
 
 #include <chrono>
@@ -45,15 +46,9 @@ void remove_earlier_run(const fs::path& dir, const fs::path& frames) {
   if (ec) throw InputError("Cannot clear the earlier frames in '" + frames.string() + "': " + ec.message() + ".");
 }
 
-std::vector<std::string> parameter_names(const ShapeBasis& basis) {
-  std::vector<std::string> names = {"rx", "ry", "rz", "tx", "ty", "scale"};
-  for (const auto& code : basis.unit_codes()) names.push_back(code);
-  return names;
-}
-
 nlohmann::json ranges_json(const MotionRanges& r, const ShapeBasis& basis) {
   nlohmann::json out = nlohmann::json::object();
-  const auto names = parameter_names(basis);
+  const auto names = parameter_names(basis.unit_codes());
   for (size_t j = 0; j < names.size(); ++j) {
     nlohmann::json e = {{"lo", r.lo[j]}, {"hi", r.hi[j]}};
     e["max_step"] = std::isfinite(r.max_step[j]) ? nlohmann::json(r.max_step[j]) : nlohmann::json(nullptr);

@@ -116,28 +116,13 @@ NormalizedImage::SampleSums NormalizedImage::sample_sums(const cv::Mat& gray, co
   return {s.sum, s.sum_sq, s.dot};
 }
 
-bool NormalizedImage::normalize(float* x, int n) {
-  double sum = 0, sum2 = 0;
-  for (int k = 0; k < n; ++k) sum += x[k];
-  const double mean = sum / n;
-  for (int k = 0; k < n; ++k) sum2 += (x[k] - mean) * (x[k] - mean);
-  const double var = sum2 / n;
-  if (!(var > 1e-6)) {  // flat (or NaN): no texture to compare
-    std::fill(x, x + n, 0.0f);
-    return false;
-  }
-  const float inv = static_cast<float>(1.0 / std::sqrt(var)), m = static_cast<float>(mean);
-  for (int k = 0; k < n; ++k) x[k] = (x[k] - m) * inv;
-  return true;
-}
-
 bool NormalizedImage::warp(const cv::Mat& gray, const Eigen::Matrix2Xd& landmarks, float* x) const {
   if (!settings_.photometric_normalization) {
     sample(gray, landmarks, x);
     return true;  // without normalisation a flat texture is still a texture
   }
-  // The mean and variance are summed while sampling (in double, as normalize() does), so
-  // the normalisation costs one pass over x instead of three.
+  // Zero mean, unit variance (Eq. 2's photometric normalisation). The mean and variance are
+  // summed in double while sampling, so the normalisation costs one pass over x.
   const int n = pixel_count();
   const WarpSums s =
       run_warp(isa_, table_, source_of(gray, landmarks), landmarks.data(), WarpOutput::samples_and_sums, x, nullptr);

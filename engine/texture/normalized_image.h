@@ -44,9 +44,6 @@ class NormalizedImage {
   };
   SampleSums sample_sums(const cv::Mat& gray, const Eigen::Matrix2Xd& landmarks, const float* reference) const;
 
-  // Zero mean, unit variance; false (and zeros) when the variance is ~0.
-  static bool normalize(float* x, int n);
-
   // A W×H CV_32F image of a texture vector, 0 outside the mask (for panels and PNGs).
   cv::Mat to_image(const Eigen::VectorXf& x) const;
 

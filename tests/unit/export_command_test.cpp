@@ -13,6 +13,7 @@
 #include "io/fit_json.h"
 #include "io/frame_table.h"
 #include "io/ljson_file.h"
+#include "model/mesh_edges.h"
 #include "io/project_file.h"
 #include "io/pts_file.h"
 #include "synthetic_scene.h"
@@ -175,7 +176,7 @@ TEST(ExportCommand, LjsonFilesAreTheMeshInMenposOrder) {
     std::snprintf(name, sizeof name, "/frame_%06d.ljson", f);
     const LjsonLandmarks l = read_ljson(out + name);  // checks version 2 and every index
     EXPECT_LT((l.points - projected(f)).cwiseAbs().maxCoeff(), 1e-9);
-    EXPECT_EQ(l.connectivity, mesh_edges(test::real_model()));
+    EXPECT_EQ(l.connectivity, mesh_edges(test::real_model().triangles));
     const nlohmann::json j = nlohmann::json::parse(test::read_text(out + name));
     EXPECT_EQ(j.at("version"), 2);
     EXPECT_DOUBLE_EQ(j["landmarks"]["points"][0][0].get<double>(), projected(f)(1, 0));  // y first

@@ -13,6 +13,7 @@
 #include "io/ibug68_mapping.h"
 #include "io/landmark_fit.h"
 #include "io/ljson_file.h"
+#include "model/mesh_edges.h"
 #include "io/pts_file.h"
 #include "test_support.h"
 #include "util/input_error.h"
@@ -62,7 +63,7 @@ Eigen::VectorXd known_b(int variant) {
 TEST(Ibug68Mapping, EveryPointIsAFaceVertexOrOnAMeshEdge) {
   const Model& model = test::real_model();
   const std::vector<int> unused = model.unused_vertices();
-  const auto edges = mesh_edges(model);
+  const auto edges = mesh_edges(model.triangles);
   const std::set<std::array<int, 2>> edge_set(edges.begin(), edges.end());
   for (int k = 0; k < kIbug68Count; ++k) {
     SCOPED_TRACE(ibug68_points()[k].what);

@@ -9,7 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "render/image_compare.h"
-#include "render/mesh_edges.h"
+#include "model/mesh_edges.h"
 #include "render/osmesa_context.h"
 #include "render/scene_renderer.h"
 #include "render/shader_program.h"

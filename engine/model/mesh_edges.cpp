@@ -1,4 +1,4 @@
-#include "render/mesh_edges.h"
+#include "model/mesh_edges.h"
 
 #include <algorithm>
 
