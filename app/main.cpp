@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   std::map<std::string, cli::Runner> runners;
   runners["model"] = cli::add_model_command(app);
   runners["fit"] = cli::add_fit_command(app);
+  runners["fit-shape"] = cli::add_fit_shape_command(app);
   runners["track"] = cli::add_track_command(app);
   runners["train"] = cli::add_train_command(app);
   runners["render"] = cli::add_render_command(app);

@@ -8,7 +8,7 @@
 
 #include "adapt/face_detector.h"
 #include "io/fit_json.h"
-#include "io/landmark_fit.h"
+#include "fit/landmark_start.h"
 #include "util/input_error.h"
 #include "util/text.h"
 
@@ -47,6 +47,13 @@ void InitialFitOptions::add_to(CLI::App* cmd, bool detect_is_default) {
                              "Initial fit from landmarks: a .pts or menpo .ljson of the 113 Candide vertices or of the 68 iBUG points");
   auto* det = cmd->add_flag("--detect", detect,
                             std::string("Initial fit from OpenCV's Haar face detector") + (detect_is_default ? " (default)" : ""));
+  cmd->add_option("--shape", shape,
+                  "With --init-landmarks: fit the person's shape units with the pose and AUs (fit), or keep the "
+                  "current ones (fixed: --init's, the project's, else the mean shape). 113 vertices fit all 14 units; "
+                  "68 iBUG points fit all but 'Cheeks z' (its vertices 27/60 are none of the 68), which keeps its "
+                  "value, and see the depth unit 'Nose z-extension' only when the head is turned")
+      ->check(CLI::IsMember({"fit", "fixed"}))
+      ->capture_default_str();
   init->excludes(lm)->excludes(det);
   lm->excludes(det);
   if (detect_is_default) detect = true;
@@ -68,7 +75,9 @@ Fit InitialFitOptions::make(const ShapeBasis& basis, const cv::Mat& bgr, std::st
   }
   if (!landmarks.empty()) {
     source = "landmarks";
-    return fit_from_landmark_file(basis, landmarks);
+    const LandmarkStart start = start_from_landmark_files(basis, {landmarks}, shape_mode_from_string(shape));
+    for (const std::string& w : start.warnings) std::cerr << "candide: warning: " << w << "\n";
+    return start.fits.front();
   }
   if (!detect) throw InputError("Say where the first fit comes from: --init FIT.json, --init-landmarks F.pts or --detect.");
   source = "detect";

@@ -19,8 +19,10 @@ FrameRange parse_frame_range(const std::string& text);
 FrameRange clip(FrameRange r, int frame_count);
 
 // --init FIT.json | --init-landmarks F.pts|F.ljson (113 Candide vertices or 68 iBUG points) | --detect
+// --shape fit|fixed: whether a landmark start fits the person's shape units σ (the default)
+// or keeps the σ of --init / the project.
 struct InitialFitOptions {
-  std::string fit_json, landmarks;
+  std::string fit_json, landmarks, shape = "fit";
   bool detect = false;
   void add_to(CLI::App* cmd, bool detect_is_default);
   // The fit for a frame (BGR), and the word that says where it came from.

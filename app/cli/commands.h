@@ -15,6 +15,7 @@ using Runner = std::function<int()>;
 // Registration functions, one per subcommand file.
 Runner add_model_command(CLI::App& app);
 Runner add_fit_command(CLI::App& app);
+Runner add_fit_shape_command(CLI::App& app);
 Runner add_track_command(CLI::App& app);
 Runner add_train_command(CLI::App& app);
 Runner add_render_command(CLI::App& app);

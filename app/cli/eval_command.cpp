@@ -42,7 +42,7 @@ std::vector<std::string> parse_methods(const std::string& text) {
 Runner add_eval_command(CLI::App& app) {
   struct Options {
     std::string dir, output, methods = "aam,exhaustive,decoupled", error = "previous", model, gnuplot = "gnuplot";
-    std::string search = "default";
+    std::string search = "default", start = "truth";
     int train_frames = EvaluationSettings{}.train_frames;
   };
   auto o = std::make_shared<Options>();
@@ -54,6 +54,11 @@ Runner add_eval_command(CLI::App& app) {
       ->check(CLI::IsMember({"pca", "previous"}))
       ->capture_default_str();
   add_search_option(cmd, o->search);
+  cmd->add_option("--start", o->start,
+                  "Where the tracks start: truth (frame 0's true fit and shape), landmarks (frame 0's true vertices "
+                  "as a .pts through --init-landmarks, which fits the shape units) or detect (the face detector)")
+      ->check(CLI::IsMember({"truth", "landmarks", "detect"}))
+      ->capture_default_str();
   cmd->add_option("--train-frames", o->train_frames,
                   "K: train the texture model and the AAM on frames 0 … K−1 at their true fits")
       ->capture_default_str();
@@ -74,9 +79,15 @@ Runner add_eval_command(CLI::App& app) {
                        std::to_string(n) + " frames of '" + o->dir + "'.");
     if (n < 2) throw InputError("The sequence '" + o->dir + "' has one frame only: there is nothing to track.");
 
+    settings.start = make_evaluation_start(start_kind_from_string(o->start), sequence, model, o->output);
     std::cerr << "eval: " << n << " frames in " << o->dir << "; training on frames 0-" << o->train_frames - 1 << "\n";
     SequenceEvaluation evaluation(model, sequence, settings);
     std::cerr << "eval: " << evaluation.training().text() << "\n";
+    if (settings.start.kind != StartKind::truth) {
+      const Eigen::VectorXd sigma_error = evaluation.start_sigma() - sequence.sigma;
+      std::fprintf(stderr, "eval: start %s: mean |shape unit error| %.4f (max %.4f)\n", o->start.c_str(),
+                   sigma_error.cwiseAbs().mean(), sigma_error.cwiseAbs().maxCoeff());
+    }
 
     EvaluationReport report;
     report.sequence = &sequence;
@@ -91,9 +102,12 @@ Runner add_eval_command(CLI::App& app) {
       const MethodSummary& m = run.summary;
       std::fprintf(stderr,
                    "eval: %-10s %d frames, %zu lost, %.0f evaluations and %.2f ms per frame; mean error rx %.2f ry %.2f rz "
-                   "%.2f deg, vertices %.2f px\n",
+                   "%.2f deg, vertices %.2f px; start %s: frame 0 %.3f px (%.4f d), track %.4f d mean, %.1f %% of frames "
+                   "above 0.1 d (d: eye-centre distance)\n",
                    method.c_str(), m.frames, m.lost_frames.size(), m.evaluations_per_frame, m.ms_per_frame,
-                   m.parameters[0].mean, m.parameters[1].mean, m.parameters[2].mean, m.vertex_px.mean);
+                   m.parameters[0].mean, m.parameters[1].mean, m.parameters[2].mean, m.vertex_px.mean, o->start.c_str(),
+                   run.relative.frame0_px, run.relative.frame0_fraction, run.relative.fraction.mean,
+                   100 * run.relative.share_above);
       report.runs.push_back(std::move(run));
     }
 

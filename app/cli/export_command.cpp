@@ -15,6 +15,7 @@
 #include "io/atomic_file.h"
 #include "io/fit_json.h"
 #include "io/frame_table.h"
+#include "io/shape_sidecar.h"
 #include "io/ljson_file.h"
 #include "io/project_file.h"
 #include "io/pts_file.h"
@@ -144,6 +145,7 @@ Runner add_export_command(CLI::App& app) {
         index += index_row(*f, "fits.csv");
       }
       write_frame_table(dir + "fits.csv", table);
+      write_shape_sidecar(dir + "fits.csv", basis.shape_parameters(), model);
     } else if (o->format == "pts" || o->format == "ljson") {
       const bool pts = o->format == "pts";
       ProgressBar bar("exporting");

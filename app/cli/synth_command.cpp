@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <random>
 #include <memory>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -66,6 +67,20 @@ cv::Mat read_colour_image(const std::string& path, const char* what) {
   return image;
 }
 
+// A person's σ for a synthetic sequence: every unit non-zero, |σ_j| in [0.05, 0.3], the sign
+// random too; the range of faces the Candide units describe without folding the mesh.
+Eigen::VectorXd random_shape(const Model& model, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> size(0.05, 0.3);
+  std::bernoulli_distribution sign(0.5);
+  Eigen::VectorXd sigma(static_cast<Eigen::Index>(model.shape_units.size()));
+  for (Eigen::Index j = 0; j < sigma.size(); ++j) {
+    const double v = size(rng);
+    sigma[j] = sign(rng) ? v : -v;
+  }
+  return sigma;
+}
+
 // One sentence for a fit that reads as JSON but does not suit the model or the photo.
 [[noreturn]] void unusable_fit(const std::string& path, const std::string& why) {
   std::string reason = why;
@@ -86,6 +101,7 @@ Runner add_synth_command(CLI::App& app) {
     std::string image, fit, background, output, model, motion = "smooth", renderer = "gl", units;
     int frames = 250;
     uint64_t seed = 1;
+    unsigned shape_seed = 0;
     double noise = 0, blur = 0, lighting = 0;
   };
   auto o = std::make_shared<Options>();
@@ -104,6 +120,10 @@ Runner add_synth_command(CLI::App& app) {
   cmd->add_option("--lighting", o->lighting, "Amplitude A of the lighting gain 1 + A·sin(2πf/120), below 1")
       ->capture_default_str();
   cmd->add_option("--renderer", o->renderer, "gl (the scene renderer, OSMesa) or cpu")->capture_default_str();
+  cmd->add_option("--random-shape", o->shape_seed,
+                  "Give the person shape units of their own: each of the 14 drawn uniformly from ±[0.05, 0.3] with "
+                  "this seed, replacing the fit's (0: keep the fit's)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--au", o->units, "Free animation units, comma-separated (default: the paper's six)");
   cmd->add_option("--model", o->model, "Candide-3 .wfm file (default: $CANDIDE_MODEL or assets/candide3.wfm)");
   cmd->add_option("-o,--output", o->output, "Folder to write")->required();
@@ -133,7 +153,7 @@ Runner add_synth_command(CLI::App& app) {
     ShapeBasis basis(model, units.settings().free_units);
     Eigen::VectorXd start;
     try {
-      basis.set_shape_parameters(shape_parameters_of(fit, model));
+      basis.set_shape_parameters(o->shape_seed ? random_shape(model, o->shape_seed) : shape_parameters_of(fit, model));
       start = fit_to_parameters(fit, basis);
       (void)motion_ranges(s.motion, start, basis, photo.size());  // the AUs must lie in their ranges
     } catch (const InputError& e) {

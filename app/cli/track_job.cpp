@@ -10,6 +10,7 @@
 #include "cli/track_project.h"
 #include "io/frame_table.h"
 #include "io/pts_file.h"
+#include "io/shape_sidecar.h"
 #include "model/wfm_reader.h"
 #include "track/propagation.h"
 #include "track/tracking_setup.h"
@@ -76,6 +77,10 @@ TrackReport run_track_job(const TrackJob& job, const TrackSettings& o, bool show
     origin = "person";
     models.basis.set_shape_parameters(shape_parameters_of(project->existing_sigma(), model, project->path()));
   } else {
+    // A project's σ is the person's: a landmark start refits it from there (--shape fit) or
+    // keeps it (--shape fixed).
+    if (project && !project->existing_sigma().empty())
+      models.basis.set_shape_parameters(shape_parameters_of(project->existing_sigma(), model, project->path()));
     fit = o.init.make(models.basis, bgr, origin);
     models.basis.set_shape_parameters(shape_parameters_of(fit, model));
   }
@@ -127,6 +132,7 @@ TrackReport run_track_job(const TrackJob& job, const TrackSettings& o, bool show
     table.rows.assign(std::make_move_iterator(frames.begin() + range.begin), std::make_move_iterator(frames.end()));
     frames = {};
     write_frame_table(job.csv, table);
+    write_shape_sidecar(job.csv, models.basis.shape_parameters(), model);
     if (!job.pts_dir.empty()) write_pts_files(job.pts_dir, table.rows);
   } else if (!job.pts_dir.empty()) {
     write_pts_files(job.pts_dir, {frames.begin() + range.begin, frames.end()});

@@ -7,6 +7,7 @@
 #include "cli/cli_support.h"
 #include "cli/commands.h"
 #include "io/frame_table.h"
+#include "io/shape_sidecar.h"
 #include "model/wfm_reader.h"
 #include "track/propagation.h"
 #include "util/input_error.h"
@@ -37,6 +38,8 @@ Runner add_train_command(CLI::App& app) {
     settings.free_units = table.au_codes;
     settings.variance_fraction = o->variance;
     TrackingModels models(model, settings);
+    // The CSV's vertices were made under the person's σ (FITS.shape.json); train under it too.
+    if (auto sigma = read_shape_sidecar(o->fits, model)) models.basis.set_shape_parameters(*sigma);
     auto source = open_frame_source(o->media);
     // Checked before any frame is decoded, so a table made for other media fails at once.
     const int frame_count = source->frame_count();

@@ -78,6 +78,8 @@ class StudioApp : public ScriptHost {
   void adapt_frame();        // "Adapt this frame": the selected adapter on the current frame
   void train_from_keys();    // "Train from accepted frames"
   void export_pts();         // one .pts per fitted frame into pts_dir_
+  void import_landmarks(const std::string& path);  // the current frame and σ from a .pts/.ljson (landmark_import.cpp)
+  void fit_shape_from_key_frames();                // σ from every key frame at once (landmark_import.cpp)
   PropagationRequest job_request(JobKind kind) const;
   void poll_job();
   void undo();
@@ -163,6 +165,7 @@ class StudioApp : public ScriptHost {
   FilePicker picker_;
   char path_field_[1024] = {};
   char pts_dir_[1024] = {};
+  char landmarks_path_[1024] = {};
   std::chrono::steady_clock::time_point last_autosave_;
   std::chrono::steady_clock::duration last_autosave_took_{};
   bool offer_autosave_ = false;

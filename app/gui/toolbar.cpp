@@ -80,6 +80,17 @@ void StudioApp::draw_menu_bar() {
     widgets().note("Export .pts…");
     if (export_clicked) export_pts();
     ImGui::Separator();
+    ImGui::TextDisabled("Landmarks of this frame (.pts/.ljson, 113 vertices or 68 iBUG points):");
+    ImGui::SetNextItemWidth(420);
+    ImGui::InputText("##landmarks_path", landmarks_path_, sizeof landmarks_path_);
+    widgets().note("landmarks path");
+    const bool import_clicked = ImGui::MenuItem("Import landmarks (fits the shape units)");
+    widgets().note("Import landmarks");
+    if (import_clicked) import_landmarks(landmarks_path_);
+    const bool shape_clicked = ImGui::MenuItem("Fit shape from key frames");
+    widgets().note("Fit shape from key frames");
+    if (shape_clicked) fit_shape_from_key_frames();
+    ImGui::Separator();
     if (!options_.headless && ImGui::MenuItem("Quit")) quit_ = true;
     ImGui::EndMenu();
   }

@@ -53,6 +53,20 @@ std::string search_text(const ExhaustiveSettings& s) {
          " coarse-to-fine levels";
 }
 
+// The start, in one sentence for summary.md and summary.json.
+std::string start_text(const EvaluationStart& s) {
+  switch (s.kind) {
+    case StartKind::truth: return "truth: every method starts from the true fit of frame 0, under the true shape units";
+    case StartKind::landmarks:
+      return "landmarks: frame 0's true 113 vertices written as '" + s.landmark_file +
+             "' and read back through --init-landmarks, which fits the shape units with the pose and the AUs";
+    case StartKind::detect:
+      return "detect: OpenCV's face detector on frame 0 places the mean shape (shape units 0), refined by the "
+             "exhaustive search with Eq. 4 against the trained texture model";
+  }
+  return "";
+}
+
 std::string summary_json(const EvaluationReport& report) {
   const std::vector<std::string> names = names_of(report);
   const TrainingStatement& t = *report.training;
@@ -67,8 +81,10 @@ std::string summary_json(const EvaluationReport& report) {
       {"frames", report.sequence->frame_count()},
       {"error_function", to_string(report.settings->tracker.error)},
       {"exhaustive_search", search_text(report.settings->tracker.exhaustive)},
+      {"start", to_string(report.settings->start.kind)},
+      {"start_statement", start_text(report.settings->start)},
       {"statistics_over", "the frames each method fitted: 1 to " + std::to_string(report.sequence->frame_count() - 1) +
-                              " (frame 0 is the start, given its true fit)"},
+                              " (frame 0 is the start)"},
       {"parameters", names},
       {"units", units},
       {"training",
@@ -83,6 +99,11 @@ std::string summary_json(const EvaluationReport& report) {
       {"figures", report.figures},
   };
   if (!report.figure_note.empty()) j["figure_note"] = report.figure_note;
+  const Eigen::VectorXd& start_sigma = report.settings->start.sigma;
+  if (start_sigma.size() == report.sequence->sigma.size() && start_sigma.size() > 0) {
+    const Eigen::VectorXd e = (start_sigma - report.sequence->sigma).cwiseAbs();
+    j["start_shape_unit_error"] = {{"mean", e.mean()}, {"max", e.maxCoeff()}};
+  }
   j["method_order"] = nlohmann::json::array();
   j["methods"] = nlohmann::json::object();
   for (const MethodRun& run : report.runs) {
@@ -97,7 +118,12 @@ std::string summary_json(const EvaluationReport& report) {
                                 {"evaluations_per_frame", m.evaluations_per_frame},
                                 {"ms_per_frame", m.ms_per_frame},
                                 {"stops", run.stops},
-                                {"errors", errors}};
+                                {"errors", errors},
+                                {"frame0_vertex_px", run.relative.frame0_px},
+                                {"frame0_vertex_fraction_of_eye_distance", run.relative.frame0_fraction},
+                                {"vertex_fraction_of_eye_distance", stats_json(run.relative.fraction)},
+                                {"share_of_frames_above_threshold", run.relative.share_above},
+                                {"threshold_fraction_of_eye_distance", run.relative.threshold}};
   }
   return j.dump(2) + "\n";
 }
@@ -106,8 +132,8 @@ std::string summary_markdown(const EvaluationReport& report) {
   const std::vector<std::string> names = names_of(report);
   const int n = report.sequence->frame_count();
   std::string md = "# Evaluation of `" + report.sequence->dir + "`\n\n";
-  md += std::to_string(n) + " frames. Every method starts from the true fit of frame 0 and tracks frames 1–" +
-        std::to_string(n - 1) + "; the statistics are over those frames. The exhaustive search minimises " +
+  md += std::to_string(n) + " frames. Start: " + start_text(report.settings->start) + "; every method tracks frames 1–" +
+        std::to_string(n - 1) + " and the statistics are over those frames. The exhaustive search minimises " +
         (report.settings->tracker.error == ErrorKind::pca ? std::string("Eq. 4") : std::string("Eq. 7")) + " (" +
         search_text(report.settings->tracker.exhaustive) + "); a lost frame is counted and the track goes on from its fit.\n\n";
   md += "## Training\n\n" + report.training->text() + "\n\n";
@@ -118,6 +144,15 @@ std::string summary_markdown(const EvaluationReport& report) {
     md += "| " + run.method + " | " + std::to_string(m.frames) + " | " + std::to_string(m.lost_frames.size()) + " | " +
           number(m.evaluations_per_frame, "%.0f") + " | " + number(m.ms_per_frame, "%.2f") + " | " +
           number(m.vertex_px.mean, "%.3f") + " |\n";
+  }
+  md += "\n## Vertex errors from the start, against the eye-centre distance d (the mean of each eye's vertices)\n\n"
+        "| method | frame 0 (px) | frame 0 (d) | mean (px) | mean (d) | median (d) | max (d) | frames above 0.1 d |\n"
+        "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  for (const MethodRun& run : report.runs) {
+    const RelativeErrors& r = run.relative;
+    md += "| " + run.method + " | " + number(r.frame0_px, "%.3f") + " | " + number(r.frame0_fraction, "%.4f") + " | " +
+          number(r.px.mean, "%.3f") + " | " + number(r.fraction.mean, "%.4f") + " | " + number(r.fraction.median, "%.4f") +
+          " | " + number(r.fraction.max, "%.4f") + " | " + number(100 * r.share_above, "%.1f") + " % |\n";
   }
   md += "\n## Absolute error per parameter: mean / median / max\n\n| parameter | unit |";
   for (const MethodRun& run : report.runs) md += " " + run.method + " |";

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "adapt/exhaustive_search.h"
 #include "geometry/fit.h"
 #include "track/tracking_setup.h"
 #include "util/input_error.h"
@@ -58,7 +59,11 @@ SequenceEvaluation::SequenceEvaluation(const Model& model, const GroundTruthSequ
   for (const auto& m : settings_.methods)
     if (std::find(adapter_names().begin(), adapter_names().end(), m) == adapter_names().end())
       throw InputError("Unknown method '" + m + "': use aam, exhaustive or decoupled.");
-  models_.basis.set_shape_parameters(sequence.sigma);
+  // The track runs under the start's σ (a landmark start fits its own; detection has none);
+  // the models are trained at the true fits of frames 0 … K−1 under that σ, as a user's
+  // models would be trained on fits made with it.
+  const EvaluationStart& start = settings_.start;
+  models_.basis.set_shape_parameters(start.sigma.size() ? start.sigma : sequence.sigma);
   source_ = open_frame_source(sequence.frames_dir);
 
   std::vector<cv::Mat> grays;
@@ -69,6 +74,17 @@ SequenceEvaluation::SequenceEvaluation(const Model& model, const GroundTruthSequ
   }
   start_gray_ = grays.front();
   models_.train(grays, fits, kMaxGradientFrames);
+  start_b_ = start.b.size() ? start.b : sequence.truth.rows[0].b;
+  if (start.refine) {  // as `candide track --detect --model-dir` refines a detection
+    TextureError error(models_.basis, models_.image, models_.texture);
+    ExhaustiveSettings es = models_.settings.exhaustive;
+    es.error = ErrorKind::pca;
+    ExhaustiveSearch search(error, es);
+    AdaptInput in;
+    in.gray = &start_gray_;
+    in.start = start_b_;
+    start_b_ = search.adapt(in).b;
+  }
 
   training_.frame_count = k;
   training_.texture_modes = models_.texture.mode_count();
@@ -77,7 +93,7 @@ SequenceEvaluation::SequenceEvaluation(const Model& model, const GroundTruthSequ
   const int m = std::min(k, kMaxGradientFrames);
   for (int j = 0; j < m; ++j) training_.gradient_frames.push_back(j * k / m);  // as TrackingModels::train picks them
   for (int i = 0; i < sequence.sigma.size(); ++i)
-    if (sequence.sigma[i] != 0) {
+    if (sequence.sigma[i] != 0) {  // the person's true σ
       training_.shape_unit_names.push_back(model.shape_units[i].name);
       training_.shape_unit_values.push_back(sequence.sigma[i]);
     }
@@ -87,7 +103,7 @@ MethodRun SequenceEvaluation::run(const std::string& method, const ProgressCallb
   const int n = sequence_.frame_count();
   models_.settings.method = method;
   // Set up as `candide track` does, from the true start fit.
-  TrackingSetup setup(models_, start_gray_, sequence_.truth.rows[0].b);
+  TrackingSetup setup(models_, start_gray_, start_b_);
 
   MethodRun run;
   run.method = method;
@@ -96,7 +112,7 @@ MethodRun SequenceEvaluation::run(const std::string& method, const ProgressCallb
   FrameRecord& first = run.frames[0];
   setup.record_start(first);
   first.status = FrameStatus::key;
-  first.source = "truth";
+  first.source = to_string(settings_.start.kind);
 
   PropagationContext ctx = setup.context(*source_);
   int from = 0;
@@ -119,6 +135,7 @@ MethodRun SequenceEvaluation::run(const std::string& method, const ProgressCallb
   if (progress) progress({n - 1, n - 1, n - 1, 0});
   for (int f = 0; f < n; ++f) run.errors.push_back(frame_errors(sequence_.truth.rows[f], run.frames[f]));
   run.summary = summarize(method, run.errors);
+  run.relative = relative_errors(sequence_.truth.rows, run.errors);
   return run;
 }
 

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "eval/evaluation_start.h"
+#include "eval/face_relative_errors.h"
 #include "eval/ground_truth_sequence.h"
 #include "eval/tracking_errors.h"
 #include "track/propagation.h"
@@ -26,6 +28,8 @@ struct EvaluationSettings {
   // a little of each AU: the kind of key-frame set a person would fit by hand before
   // training, and well below the sequence, so most tracked frames were never trained on.
   int train_frames = 20;
+  // Where every method's track starts (--start): by default frame 0's true fit and σ.
+  EvaluationStart start;
 };
 
 // What the models were trained on, stated in the report.
@@ -46,6 +50,7 @@ struct MethodRun {
   std::vector<FrameRecord> frames;   // one per frame; frame 0 is the given start
   std::vector<FrameErrors> errors;   // one per frame, against the truth
   MethodSummary summary;
+  RelativeErrors relative;           // the vertex errors as fractions of the eye-centre distance, frame 0's apart
   std::vector<std::string> stops;    // why each propagation stopped (more than one after a loss)
 };
 
@@ -57,7 +62,11 @@ class SequenceEvaluation {
   const TrainingStatement& training() const { return training_; }
   const EvaluationSettings& settings() const { return settings_; }
 
-  // Tracks frames 1 … n−1 with `method` from the true fit of frame 0. A frame the lost rule
+  // The fit every run starts from (the start's, refined when it asks to be) and its σ.
+  const Eigen::VectorXd& start_b() const { return start_b_; }
+  const Eigen::VectorXd& start_sigma() const { return models_.basis.shape_parameters(); }
+
+  // Tracks frames 1 … n−1 with `method` from the start (by default the true fit of frame 0). A frame the lost rule
   // marks keeps its status, and the track goes on from its fit (as a person pressing
   // Propagate again would), so every frame has an error and a lost track shows as a curve
   // that stays high. `progress` receives frames done of n−1.
@@ -69,6 +78,7 @@ class SequenceEvaluation {
   TrackingModels models_;
   std::unique_ptr<FrameSource> source_;
   cv::Mat start_gray_;
+  Eigen::VectorXd start_b_;
   TrainingStatement training_;
 };
 

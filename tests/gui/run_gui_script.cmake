@@ -9,12 +9,13 @@ file(MAKE_DIRECTORY "${OUT}")
 # The GUI's own settings (the recent files list) go into the output folder, never into the
 # home of whoever runs the tests.
 set(ENV{XDG_CONFIG_HOME} "${OUT}/config")
-# A script naming @MEDIA_DIR@ (to type a path into the GUI) is filled in first.
+# A script naming @MEDIA_DIR@ or @DATA_DIR@ (to type a path into the GUI) is filled in first.
 get_filename_component(MEDIA_DIR "${MEDIA}" DIRECTORY)
+get_filename_component(DATA_DIR "${CMAKE_CURRENT_LIST_DIR}/../data" ABSOLUTE)
 get_filename_component(SCRIPT_DIR "${SCRIPT}" DIRECTORY)
 function(run_script script)
   file(READ "${script}" text)
-  if(text MATCHES "@MEDIA_DIR@")
+  if(text MATCHES "@(MEDIA|DATA)_DIR@")
     get_filename_component(name "${script}" NAME)
     configure_file("${script}" "${OUT}/filled_${name}" @ONLY)
     set(script "${OUT}/filled_${name}")
@@ -290,6 +291,24 @@ elseif(CHECK STREQUAL "recent_files")
   string(JSON n LENGTH "${recent}" recent)
   expect("the list should hold the two files once each, holds ${n}: ${recent}" n EQUAL 2)
   expect("no screenshot of the menu" EXISTS "${OUT}/recent_menu.png")
+
+elseif(CHECK STREQUAL "landmark_import")
+  # File → Import landmarks with the 68 iBUG points of tests/data/franck_half_ibug68.pts (the hand-placed
+  # points of franck_02045.jpg halved, to suit the 360×288 video):
+  # frame 0 becomes a key frame from "landmarks" and the project's σ is fitted (the units
+  # the points see are no longer 0); one Ctrl+Z takes both back, Ctrl+Y redoes them.
+  read_project("${OUT}/lm_imported.json" ij)
+  string(JSON n_set LENGTH "${ij}" sigma)
+  expect("importing landmarks should fit the shape units, the project holds ${n_set} non-zero" n_set GREATER_EQUAL 8)
+  string(JSON source GET "${ij}" frames 0 source)
+  expect("frame 0 should come from the landmarks, is ${source}" source STREQUAL "landmarks")
+  read_project("${OUT}/lm_undone.json" uj)
+  string(JSON n_undone LENGTH "${uj}" sigma)
+  expect("one undo should take σ back to the mean shape, holds ${n_undone} units" n_undone EQUAL 0)
+  read_project("${OUT}/lm_redone.json" rj)
+  string(JSON set_sigma GET "${ij}" sigma)
+  string(JSON redo_sigma GET "${rj}" sigma)
+  expect("redo should bring the fitted σ back" set_sigma STREQUAL redo_sigma)
 
 elseif(CHECK STREQUAL "shape_units")
   # Ctrl+click on the "Mouth width" shape unit slider, type 0.35, Enter: the project's σ

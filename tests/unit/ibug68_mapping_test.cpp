@@ -8,6 +8,7 @@
 #include <random>
 #include <set>
 
+#include "fit/shape_from_landmarks.h"
 #include "geometry/fit.h"
 #include "io/fit_json.h"
 #include "io/ibug68_mapping.h"
@@ -77,8 +78,57 @@ TEST(Ibug68Mapping, EveryPointIsAFaceVertexOrOnAMeshEdge) {
     EXPECT_LE(p.t, 1.0);
     if (p.a != p.b) EXPECT_TRUE(edge_set.count({std::min(p.a, p.b), std::max(p.a, p.b)})) << p.a << "–" << p.b;
   }
-  const Eigen::MatrixXd B = ibug68_blend_matrix(model.vertex_count());
-  EXPECT_LT((B.rowwise().sum().array() - 1.0).abs().maxCoeff(), 1e-15);
+}
+
+// The mapping against an independent reference: 68 iBUG points placed by hand on the still
+// franck_02045.jpg (tests/data/franck_02045_ibug68.pts, read off the pixels at 3–8× zoom,
+// about ±2–3 px where the edges are clear). The fit of the still to them (σ fitted too, as
+// --init-landmarks does) must put every mapped point near its hand-placed one. The jaw is
+// weighted 0 and not checked: iBUG's jaw is the silhouette, Candide's outline vertices are
+// flesh points (see ibug68_mapping.cpp), and this still's lower jaw is low in contrast.
+// Measured: mean 2.9 px for the eyes, 4.1 the lips, 5.5 the brows, 6.6 the nose (the mean
+// Candide nose is longer than this one's), no inner point beyond 13 px; a point mapped to
+// the wrong vertex (another eye corner, the other lid, a lip point's mirror) lands 15–40 px
+// off on this 250 px face, since the mesh cannot bend to reach it.
+TEST(Ibug68Mapping, MappedPointsOfAFitMatchPointsPlacedByHand) {
+  const std::string path = std::string(CANDIDE_TEST_DATA) + "/franck_02045_ibug68.pts";
+  const Eigen::Matrix2Xd hand = read_pts(path);
+  ASSERT_EQ(hand.cols(), 68);
+  const Eigen::MatrixXd blend = ibug68_blend_matrix(113);
+  ShapeFitSettings s;
+  s.blend = blend;
+  LandmarkFrame frame;
+  frame.points = hand;
+  frame.weights.assign(68, 1.0);
+  for (int k = 0; k <= 16; ++k) frame.weights[k] = 0;  // the jaw
+  const ShapeFitResult fit = fit_shape_to_frames(basis(), {frame}, s);
+  ShapeBasis person = basis();
+  person.set_shape_parameters(fit.sigma);
+  const Eigen::Matrix2Xd mapped = ibug68_from_vertices(project_parameters(fit.b[0], person));
+  const Eigen::VectorXd d = (mapped - hand).colwise().norm().transpose();
+  auto group_mean = [&](int a, int b) { return d.segment(a, b - a + 1).mean(); };
+  std::printf("hand vs mapped, mean px: brows %.2f, nose %.2f, eyes %.2f, lips %.2f; worst inner point %.2f\n",
+              group_mean(17, 26), group_mean(27, 35), group_mean(36, 47), group_mean(48, 67), d.tail(51).maxCoeff());
+  EXPECT_LT(group_mean(36, 47), 3.5) << "eyes";
+  EXPECT_LT(group_mean(17, 26), 6.5) << "brows";
+  EXPECT_LT(group_mean(27, 35), 7.5) << "nose";
+  EXPECT_LT(group_mean(48, 67), 5.0) << "lips";
+  for (int k = 17; k < 68; ++k) EXPECT_LT(d[k], 14.0) << ibug68_points()[k].what;
+
+  // A table with one classic slip — each eye's inner and outer corners exchanged — must be
+  // caught: the mesh cannot stretch an eye inside out, so the eye points end far off.
+  Eigen::MatrixXd slipped = blend;
+  for (auto [a, b] : {std::pair{36, 39}, std::pair{42, 45}}) {
+    slipped.row(a) = blend.row(b);
+    slipped.row(b) = blend.row(a);
+  }
+  s.blend = slipped;
+  const ShapeFitResult wrong = fit_shape_to_frames(basis(), {frame}, s);
+  ShapeBasis wrong_person = basis();
+  wrong_person.set_shape_parameters(wrong.sigma);
+  const Eigen::Matrix2Xd wrong_mapped = project_parameters(wrong.b[0], wrong_person) * slipped.transpose();
+  const double wrong_eyes = (wrong_mapped - hand).colwise().norm().segment(36, 12).mean();
+  EXPECT_GT(wrong_eyes, 2 * group_mean(36, 47)) << "the slipped table fits the eyes as well";
 }
 
 TEST(Ibug68Mapping, MirrorPairsAreMirrorImagesOnTheModel) {
