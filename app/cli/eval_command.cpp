@@ -84,15 +84,16 @@ Runner add_eval_command(CLI::App& app) {
     SequenceEvaluation evaluation(model, sequence, settings);
     std::cerr << "eval: " << evaluation.training().text() << "\n";
     if (settings.start.kind != StartKind::truth) {
-      const Eigen::VectorXd sigma_error = evaluation.start_sigma() - sequence.sigma;
-      std::fprintf(stderr, "eval: start %s: mean |shape unit error| %.4f (max %.4f)\n", o->start.c_str(),
-                   sigma_error.cwiseAbs().mean(), sigma_error.cwiseAbs().maxCoeff());
+      const Eigen::VectorXd sigma_error = (evaluation.start_sigma() - sequence.sigma).cwiseAbs();
+      std::fprintf(stderr, "eval: start %s: shape units off by %.4f on average (max %.4f; depth-only units included)\n",
+                   o->start.c_str(), sigma_error.mean(), sigma_error.maxCoeff());
     }
 
     EvaluationReport report;
     report.sequence = &sequence;
     report.settings = &evaluation.settings();
     report.training = &evaluation.training();
+    report.model = &model;
     for (const std::string& method : settings.methods) {
       MethodRun run;
       {

@@ -1,10 +1,12 @@
 #include "eval/evaluation_report.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "fit/shape_from_landmarks.h"
 #include "io/atomic_file.h"
 #include "util/input_error.h"
 
@@ -100,9 +102,25 @@ std::string summary_json(const EvaluationReport& report) {
   };
   if (!report.figure_note.empty()) j["figure_note"] = report.figure_note;
   const Eigen::VectorXd& start_sigma = report.settings->start.sigma;
-  if (start_sigma.size() == report.sequence->sigma.size() && start_sigma.size() > 0) {
+  if (report.model && start_sigma.size() == report.sequence->sigma.size() && start_sigma.size() > 0) {
+    // The units a frontal start cannot see (depth only) are stated apart from the others.
     const Eigen::VectorXd e = (start_sigma - report.sequence->sigma).cwiseAbs();
-    j["start_shape_unit_error"] = {{"mean", e.mean()}, {"max", e.maxCoeff()}};
+    const Model& model = *report.model;
+    const std::vector<int> depth = depth_only_shape_units(model);
+    double sum = 0, max = 0;
+    int count = 0;
+    nlohmann::json depth_errors = nlohmann::json::object();
+    for (int u = 0; u < e.size(); ++u) {
+      if (std::find(depth.begin(), depth.end(), u) != depth.end()) {
+        depth_errors[model.shape_units[u].name] = e[u];
+        continue;
+      }
+      sum += e[u];
+      max = std::max(max, e[u]);
+      ++count;
+    }
+    j["start_shape_unit_error"] = {{"mean", count ? sum / count : 0.0}, {"max", max}, {"over", "the units that move points in the image plane"},
+                                   {"depth_only_units", depth_errors}};
   }
   j["method_order"] = nlohmann::json::array();
   j["methods"] = nlohmann::json::object();

@@ -14,6 +14,7 @@ struct EvaluationReport {
   const GroundTruthSequence* sequence = nullptr;
   const EvaluationSettings* settings = nullptr;
   const TrainingStatement* training = nullptr;
+  const Model* model = nullptr;  // names the shape units of a start's σ error (may be null)
   std::vector<MethodRun> runs;
   std::vector<std::string> figures;  // PNG file names written beside the tables (may be empty)
   std::string figure_note;           // why there are none, when there are none

@@ -197,6 +197,20 @@ std::vector<int> shape_units_seen(const ShapeBasis& basis, const Eigen::MatrixXd
   return seen;
 }
 
+std::vector<int> depth_only_shape_units(const Model& model) {
+  std::vector<int> depth;
+  for (size_t j = 0; j < model.shape_units.size(); ++j) {
+    const Eigen::VectorXd& d = model.shape_units[j].delta;  // 3n, interleaved x y z
+    double in_plane = 0, along_z = 0;
+    for (Eigen::Index i = 0; i + 2 < d.size(); i += 3) {
+      in_plane = std::max({in_plane, std::abs(d[i]), std::abs(d[i + 1])});
+      along_z = std::max(along_z, std::abs(d[i + 2]));
+    }
+    if (in_plane < 1e-12 && along_z > 0) depth.push_back(static_cast<int>(j));
+  }
+  return depth;
+}
+
 ShapeFitResult fit_shape_to_frames(const ShapeBasis& basis, const std::vector<LandmarkFrame>& frames,
                                    const ShapeFitSettings& s) {
   if (frames.empty()) throw InputError("A shape fit needs the landmarks of at least one frame.");

@@ -66,4 +66,8 @@ ShapeFitResult fit_shape_to_frames(const ShapeBasis& basis, const std::vector<La
 // with the head turned. `blend` null: the landmarks are the vertices (every unit is seen).
 std::vector<int> shape_units_seen(const ShapeBasis& basis, const Eigen::MatrixXd* blend);
 
+// The shape units that move vertices in depth only ("Cheeks z", "Nose z-extension" in
+// Candide-3): a frontal view cannot see them, so from one such view they keep their prior.
+std::vector<int> depth_only_shape_units(const Model& model);
+
 }  // namespace candide

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
+#include "fit/shape_from_landmarks.h"
 #include "geometry/fit.h"
 #include "io/fit_json.h"
 #include "io/ibug68_mapping.h"
@@ -51,7 +52,15 @@ Eigen::Matrix2Xd vertices_of(const Eigen::VectorXd& b, const Eigen::VectorXd& si
 std::string still() { return std::string(CANDIDE_ASSETS_DIR) + "/media/franck_02045.jpg"; }
 std::string video() { return std::string(CANDIDE_ASSETS_DIR) + "/media/franck.mp4"; }
 
-double max_sigma_error(const Eigen::VectorXd& got, const Eigen::VectorXd& want) { return (got - want).cwiseAbs().maxCoeff(); }
+// The largest |σ error| over the units a view of this yaw sees well: all of them once the
+// head is turned; the depth-only units ("Cheeks z", "Nose z-extension") are left out, since
+// a near-frontal view shows them only as a pixel or two (they are checked from many views
+// in shape_from_frames_test).
+double max_sigma_error(const Eigen::VectorXd& got, const Eigen::VectorXd& want) {
+  Eigen::VectorXd e = (got - want).cwiseAbs();
+  for (int j : depth_only_shape_units(test::real_model())) e[j] = 0;
+  return e.maxCoeff();
+}
 
 }  // namespace
 
@@ -63,7 +72,8 @@ TEST(ShapeCli, FitFromExactLandmarksReproducesSigmaAndFixedKeepsTheMeanShape) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const Fit fit = read_fit_file(dir + "/fit.json");
   const Eigen::VectorXd sigma = shape_parameters_of(fit, test::real_model());
-  EXPECT_LE(max_sigma_error(sigma, person_sigma()), 0.01) << sigma.transpose();
+  // Turned 15°, so every unit, the depth-only ones too, shows.
+  EXPECT_LE((sigma - person_sigma()).cwiseAbs().maxCoeff(), 0.01) << sigma.transpose();
   EXPECT_EQ(fit.su.size(), person_sigma().size());
 
   r = test::run_candide("fit " + still() + " --init-landmarks " + dir + "/face.pts --shape fixed -o " + dir + "/fixed.json");

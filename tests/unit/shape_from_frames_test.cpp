@@ -137,7 +137,9 @@ TEST(ShapeFromFrames, TheUnitsNotSolvedKeepThePrior) {
   s.prior = Eigen::VectorXd::Constant(true_sigma().size(), 0.125);
   const ShapeFitResult r = fit_shape_to_frames(basis(), {frame}, s);
   for (int j = 0; j < r.sigma.size(); ++j)
-    if (j != s.units[0]) EXPECT_EQ(r.sigma[j], 0.125) << test::real_model().shape_units[j].name;
+    if (j != s.units[0]) {
+      EXPECT_EQ(r.sigma[j], 0.125) << test::real_model().shape_units[j].name;
+    }
   EXPECT_NE(r.sigma[s.units[0]], 0.125);
 }
 
