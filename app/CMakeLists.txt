@@ -1,3 +1,10 @@
+# The real scene `candide bench` and the Google Benchmark programs (tests/bench) time on:
+# tooling around the engine, not part of it.
+add_library(candide_bench_scene STATIC bench/benchmark_scene.cpp)
+target_include_directories(candide_bench_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(candide_bench_scene PRIVATE ${CANDIDE_WARNINGS})
+target_link_libraries(candide_bench_scene PUBLIC candide_engine)
+
 # The `candide` executable: one subcommand per file in cli/, the GUI in gui/.
 file(GLOB APP_SOURCES CONFIGURE_DEPENDS *.cpp cli/*.cpp gui/*.cpp)
 add_executable(candide ${APP_SOURCES})
@@ -5,7 +12,7 @@ target_include_directories(candide PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(candide PRIVATE ${CANDIDE_WARNINGS})
 target_compile_definitions(candide PRIVATE CANDIDE_ASSETS_DIR="${CANDIDE_ASSETS_DIR}"
                                            CANDIDE_VERSION="${PROJECT_VERSION}")
-target_link_libraries(candide PRIVATE candide_engine)
+target_link_libraries(candide PRIVATE candide_engine candide_bench_scene)
 if(TARGET candide_render)
   target_link_libraries(candide PRIVATE candide_render)
 endif()

@@ -29,7 +29,7 @@ file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
 # Benchmarks measure speed, which a sanitizer build does not have: not built there.
 if(BENCH_SOURCES AND NOT CANDIDE_SANITIZE AND NOT CANDIDE_FUZZ)
   add_executable(candide_bench ${BENCH_SOURCES})
-  target_link_libraries(candide_bench PRIVATE candide_engine benchmark::benchmark benchmark::benchmark_main)
+  target_link_libraries(candide_bench PRIVATE candide_engine candide_bench_scene benchmark::benchmark benchmark::benchmark_main)
   target_compile_definitions(candide_bench PRIVATE CANDIDE_ASSETS_DIR="${CANDIDE_ASSETS_DIR}")
   target_include_directories(candide_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   if(TARGET candide_render)

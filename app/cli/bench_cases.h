@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "cli/bench_timing.h"
-#include "track/benchmark_scene.h"
+#include "bench/benchmark_scene.h"
 
 namespace candide::cli {
 

@@ -8,7 +8,7 @@
 
 #include "adapt/face_detector.h"
 #include "io/fit_json.h"
-#include "io/landmark_fit.h"
+#include "fit/landmark_fit.h"
 #include "util/input_error.h"
 #include "util/text.h"
 
@@ -111,7 +111,7 @@ ExhaustiveSettings exhaustive_settings_named(const std::string& search) {
 TrackerSettings TrackerOptions::settings() const {
   TrackerSettings s;
   s.method = method;
-  s.error = error == "pca" ? ErrorKind::pca : ErrorKind::previous;
+  s.error = error_kind_from_string(error);
   s.exhaustive = exhaustive_settings_named(search);
   s.decoupled = decoupled;
   s.decoupled.texture_term = !no_texture_term;

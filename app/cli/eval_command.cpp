@@ -13,7 +13,7 @@
 #include "eval/error_plot.h"
 #include "eval/evaluation_report.h"
 #include "eval/sequence_evaluation.h"
-#include "model/wfm_reader.h"
+#include "io/wfm_reader.h"
 #include "util/input_error.h"
 #include "util/text.h"
 
@@ -63,7 +63,7 @@ Runner add_eval_command(CLI::App& app) {
   return [o]() {
     EvaluationSettings settings;
     settings.methods = parse_methods(o->methods);
-    settings.tracker.error = o->error == "pca" ? ErrorKind::pca : ErrorKind::previous;
+    settings.tracker.error = error_kind_from_string(o->error);
     settings.tracker.exhaustive = exhaustive_settings_named(o->search);
     settings.train_frames = o->train_frames;
     const Model model = read_model_file(resolve_model_path(o->model));

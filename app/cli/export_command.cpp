@@ -18,10 +18,12 @@
 #include "io/ljson_file.h"
 #include "io/project_file.h"
 #include "io/pts_file.h"
-#include "model/wfm_reader.h"
+#include "io/wfm_reader.h"
+#include "project/project_checks.h"
+#include "project/project_frames.h"
 #include "texture/normalized_image.h"
 #include "track/frame_source.h"
-#include "track/propagation.h"
+#include "texture/gray_image.h"
 #include "util/input_error.h"
 #include "util/text.h"
 
@@ -39,18 +41,6 @@ std::set<FrameStatus> wanted_statuses(const std::string& text) {
     if (!trim(w).empty()) wanted.insert(frame_status_from_string(std::string(trim(w))));
   if (wanted.empty()) throw InputError("--status wants a comma-separated list of key, adapted, propagated, lost, none.");
   return wanted;
-}
-
-// A path stored in the project may be relative to the project file, so the pair can move.
-std::string beside_project(const std::string& project_path, const std::string& stored) {
-  if (stored.empty() || fs::path(stored).is_absolute() || fs::exists(stored)) return stored;
-  return (fs::path(project_path).parent_path() / stored).string();
-}
-
-std::string frame_file(int frame, const char* extension) {
-  char name[40];
-  std::snprintf(name, sizeof name, "frame_%06d%s", frame, extension);
-  return name;
 }
 
 // One row of index.csv; `error` empty when the frame was not scored.
@@ -96,13 +86,13 @@ Runner add_export_command(CLI::App& app) {
   cmd->add_option("-o,--output", o->output, "Folder to write")->required();
   return [o]() {
     const Project project = load_project(o->project);
-    const std::string project_model = beside_project(o->project, project.model_path);
-    const std::string model_path =
-        o->model.empty() && !project_model.empty() && fs::exists(project_model) ? project_model : resolve_model_path(o->model);
-    if (!project.model_sha256.empty() && project.model_sha256 != sha256_of_file(model_path))
-      throw InputError("The project '" + o->project + "' was made with a different model file than '" + model_path + "'.");
+    std::string model_path = project_model_path(o->project, project, o->model, "");
+    if (model_path.empty()) model_path = resolve_model_path("");
+    check_project_model(project, o->project, model_path);
     const Model model = read_model_file(model_path);
-    ShapeBasis basis(model, project.adapter.free_units.empty() ? default_animation_units() : project.adapter.free_units);
+    TrackerSettings settings;
+    apply_project_adapter(project.adapter, settings);
+    ShapeBasis basis(model, settings.free_units);
     basis.set_shape_parameters(shape_parameters_of(project.sigma, model, o->project));
 
     const std::set<FrameStatus> wanted = wanted_statuses(o->status);
@@ -133,13 +123,7 @@ Runner add_export_command(CLI::App& app) {
       FrameTable table;
       table.au_codes = basis.unit_codes();
       for (const ProjectFrame* f : chosen) {
-        FrameRecord r;
-        r.frame = f->frame;
-        r.status = f->status;
-        r.source = f->source;
-        r.error = f->error;
-        r.b = fit_to_parameters(f->fit, basis);
-        r.landmarks = project_parameters(r.b, basis);
+        FrameRecord r = record_from_project_frame(*f, basis);
         table.rows.push_back(std::move(r));
         index += index_row(*f, "fits.csv");
       }
@@ -150,7 +134,7 @@ Runner add_export_command(CLI::App& app) {
       for (size_t k = 0; k < chosen.size(); ++k) {
         const ProjectFrame& f = *chosen[k];
         const Eigen::Matrix2Xd vertices = project_parameters(fit_to_parameters(f.fit, basis), basis);
-        const std::string name = frame_file(f.frame, pts ? ".pts" : ".ljson");
+        const std::string name = frame_file_name(f.frame, pts ? ".pts" : ".ljson");
         if (pts)
           write_pts(dir + name, vertices);
         else
@@ -159,10 +143,9 @@ Runner add_export_command(CLI::App& app) {
         bar.update(int(k + 1), int(chosen.size()), rate(int(k + 1)));
       }
     } else {  // textures
-      const std::string media = o->media.empty() ? beside_project(o->project, project.media_path) : o->media;
+      const std::string media = o->media.empty() ? path_beside_project(o->project, project.media_path) : o->media;
       auto source = open_frame_source(media);
-      if (o->media.empty() && !project.media_hash.empty() && project.media_hash != media_content_hash(media))
-        std::cerr << "candide: '" << media << "' changed since the project was saved; the textures may not match the fits.\n";
+      check_project_media(project, o->project, media, source->frame_count(), media_content_hash(media));
       const NormalizedImage image(model);
       // The mask once, so a reader knows which pixels of every texture carry the face.
       Eigen::VectorXf ones = Eigen::VectorXf::Constant(image.pixel_count(), 255.0f);
@@ -176,7 +159,7 @@ Runner add_export_command(CLI::App& app) {
           throw InputError("Frame " + std::to_string(f.frame) + " of '" + media + "' cannot be decoded.");
         const Eigen::VectorXd b = fit_to_parameters(f.fit, basis);
         image.sample(to_gray(bgr), project_parameters(b, basis), raw.data());
-        const std::string png = frame_file(f.frame, ".png"), json = frame_file(f.frame, ".json");
+        const std::string png = frame_file_name(f.frame, ".png"), json = frame_file_name(f.frame, ".json");
         write_png(dir + png, texture_png(image, raw));
         write_fit_file(dir + json, parameters_to_fit(b, basis));
         index += index_row(f, png + "," + json);

@@ -7,9 +7,9 @@
 #include "cli/cli_support.h"
 #include "cli/commands.h"
 #include "io/fit_json.h"
-#include "model/wfm_reader.h"
+#include "io/wfm_reader.h"
 #include "track/frame_source.h"
-#include "track/propagation.h"
+#include "texture/gray_image.h"
 #include "util/input_error.h"
 
 namespace candide::cli {

@@ -15,7 +15,7 @@
 #include "geometry/projection.h"
 #include "io/frame_table.h"
 #include "model/shape_basis.h"
-#include "model/wfm_reader.h"
+#include "io/wfm_reader.h"
 #include "render/frame_writer.h"
 #include "render/mesh_depth.h"
 #include "render/osmesa_context.h"

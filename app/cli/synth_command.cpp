@@ -16,7 +16,7 @@
 #include "cli/commands.h"
 #include "geometry/fit.h"
 #include "io/fit_json.h"
-#include "model/wfm_reader.h"
+#include "io/wfm_reader.h"
 #include "render/osmesa_context.h"
 #include "render/scene_renderer.h"
 #include "synth/synthetic_sequence.h"

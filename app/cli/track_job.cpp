@@ -10,7 +10,9 @@
 #include "cli/track_project.h"
 #include "io/frame_table.h"
 #include "io/pts_file.h"
-#include "model/wfm_reader.h"
+#include "project/project_frames.h"
+#include "io/wfm_reader.h"
+#include "texture/gray_image.h"
 #include "track/propagation.h"
 #include "track/tracking_setup.h"
 #include "util/input_error.h"
@@ -41,9 +43,7 @@ void write_pts_files(const std::string& dir, const std::vector<FrameRecord>& row
   std::filesystem::create_directories(dir);
   for (const auto& row : rows)
     if (row.landmarks.cols() > 0) {
-      char name[32];
-      std::snprintf(name, sizeof name, "/frame_%06d.pts", row.frame);
-      write_pts(dir + name, row.landmarks);
+      write_pts(dir + "/" + frame_file_name(row.frame, ".pts"), row.landmarks);
     }
 }
 

@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "geometry/fit.h"
+#include "project/project_checks.h"
+#include "project/project_frames.h"
 #include "util/input_error.h"
 
 namespace candide::cli {
@@ -20,23 +21,15 @@ TrackProject::TrackProject(std::string path, const std::string& media_path, int 
   std::error_code ec;
   if (fs::exists(path_, ec)) {
     project_ = load_project(path_);
-    if (!project_.media_hash.empty() && project_.media_hash != hash)
-      throw InputError("The project '" + path_ + "' belongs to other media ('" + project_.media_path + "'), not to '" +
-                       media_path + "'.");
-    if (project_.media_frame_count != frame_count)
-      throw InputError("The project '" + path_ + "' expects " + std::to_string(project_.media_frame_count) +
-                       " frames, but '" + media_path + "' has " + std::to_string(frame_count) + ".");
-    if (!project_.model_sha256.empty() && project_.model_sha256 != model_sha)
-      throw InputError("The project '" + path_ + "' was made with a different model file than '" + model_path + "'.");
+    check_project_media(project_, path_, media_path, frame_count, hash);
+    check_project_model(project_, path_, model_path);
   }
   project_.media_path = media;
   project_.media_frame_count = frame_count;
   project_.media_hash = hash;
   project_.model_path = fs::absolute(model_path).lexically_normal().string();
   project_.model_sha256 = model_sha;
-  project_.adapter.method = settings.method;
-  project_.adapter.error = to_string(settings.error);
-  project_.adapter.free_units = settings.free_units;
+  project_.adapter = project_adapter(settings);
   if (!trained_models_dir.empty()) project_.trained_models_dir = fs::absolute(trained_models_dir).lexically_normal().string();
   is_tracked_.assign(std::max(frame_count, 0), 0);
 }
@@ -44,13 +37,7 @@ TrackProject::TrackProject(std::string path, const std::string& media_path, int 
 void TrackProject::seed_key_frames(std::vector<FrameRecord>& frames, const ShapeBasis& basis) const {
   for (const ProjectFrame& pf : project_.frames) {
     if (pf.status != FrameStatus::key || pf.frame >= static_cast<int>(frames.size())) continue;
-    FrameRecord& r = frames[pf.frame];
-    r.frame = pf.frame;
-    r.status = FrameStatus::key;
-    r.source = pf.source;
-    r.error = pf.error;
-    r.b = fit_to_parameters(pf.fit, basis);
-    r.landmarks = project_parameters(r.b, basis);
+    frames[pf.frame] = record_from_project_frame(pf, basis);
   }
 }
 
@@ -63,20 +50,12 @@ const ProjectFrame* TrackProject::key_frame(int f) const {
 void TrackProject::record(const FrameRecord& r, const ShapeBasis& basis) {
   if (r.b.size() == 0 || r.status == FrameStatus::key) return;  // a person's fit stays as it was
   if (!sigma_set_) {
-    // σ is the sequence's (DESIGN §5): the track's start fit sets it for the whole project.
-    project_.sigma.clear();
-    const Eigen::VectorXd& sigma = basis.shape_parameters();
-    for (int j = 0; j < sigma.size(); ++j)
-      if (sigma[j] != 0) project_.sigma[basis.model().shape_units[j].name] = sigma[j];
+    // σ is the sequence's (paper Eq. 1's S σ, one per person): the track's start fit sets it
+    // for the whole project.
+    project_.sigma = project_sigma(basis);
     sigma_set_ = true;
   }
-  ProjectFrame pf;
-  pf.frame = r.frame;
-  pf.status = r.status;
-  pf.source = r.source;
-  pf.error = r.error;
-  pf.fit = parameters_to_fit(r.b, basis);
-  pf.fit.su.clear();  // project-wide
+  ProjectFrame pf = project_frame_from_record(r, basis);
   if (r.frame >= 0 && r.frame < static_cast<int>(is_tracked_.size())) is_tracked_[r.frame] = 1;
   tracked_.push_back(std::move(pf));
   if (save_every > 0 && ++since_save_ >= save_every) save();

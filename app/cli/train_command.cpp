@@ -7,8 +7,9 @@
 #include "cli/cli_support.h"
 #include "cli/commands.h"
 #include "io/frame_table.h"
-#include "model/wfm_reader.h"
-#include "track/propagation.h"
+#include "io/wfm_reader.h"
+#include "texture/gray_image.h"
+#include "track/frame_source.h"
 #include "util/input_error.h"
 
 namespace candide::cli {

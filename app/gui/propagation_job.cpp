@@ -6,6 +6,7 @@
 
 #include "adapt/face_detector.h"
 #include "geometry/fit.h"
+#include "texture/gray_image.h"
 #include "track/propagation.h"
 
 namespace candide::gui {

@@ -2,7 +2,9 @@
 
 #include <filesystem>
 
-#include "model/wfm_reader.h"
+#include "io/wfm_reader.h"
+#include "project/project_checks.h"
+#include "project/project_frames.h"
 #include "util/input_error.h"
 
 namespace candide::gui {
@@ -18,11 +20,9 @@ std::unique_ptr<Session> Session::open(const std::string& media_or_project, cons
   if (is_project_path(media_or_project)) {
     project = load_project(media_or_project);
     s->project_path = media_or_project;
-    media = project->media_path;
     // Paths in a project may be relative to the project file, so it can move with its media.
-    const fs::path base = fs::path(media_or_project).parent_path();
-    if (fs::path(media).is_relative() && !fs::exists(media)) media = (base / media).string();
-    if (!project->model_path.empty() && fs::exists(project->model_path)) s->model_path_ = project->model_path;
+    media = path_beside_project(media_or_project, project->media_path);
+    s->model_path_ = project_model_path(media_or_project, *project, "", model_path);
   }
   s->model_ = std::make_unique<Model>(read_model_file(s->model_path_));
   s->media_path_ = fs::absolute(media).lexically_normal().string();
@@ -88,37 +88,17 @@ Project Session::to_project() const {
   p.media_hash = media_content_hash(media_path_);
   p.model_path = fs::absolute(model_path_).lexically_normal().string();
   p.model_sha256 = sha256_of_file(model_path_);
-  const Eigen::VectorXd& sigma = basis_->shape_parameters();
-  for (int j = 0; j < sigma.size(); ++j)
-    if (sigma[j] != 0) p.sigma[model_->shape_units[j].name] = sigma[j];
-  p.adapter.method = settings_.method;
-  p.adapter.error = to_string(settings_.error);
-  p.adapter.free_units = settings_.free_units;
-  for (const auto& r : frames_) {
-    if (r.b.size() == 0) continue;
-    ProjectFrame pf;
-    pf.frame = r.frame;
-    pf.status = r.status;
-    pf.source = r.source;
-    pf.error = r.error;
-    pf.fit = parameters_to_fit(r.b, *basis_);
-    pf.fit.su.clear();
-    p.frames.push_back(std::move(pf));
-  }
+  p.sigma = project_sigma(*basis_);
+  p.adapter = project_adapter(settings_);
+  for (const auto& r : frames_)
+    if (r.b.size() > 0) p.frames.push_back(project_frame_from_record(r, *basis_));
   return p;
 }
 
 void Session::apply_project(const Project& p, const std::string& path) {
-  if (!p.model_sha256.empty() && p.model_sha256 != sha256_of_file(model_path_))
-    throw InputError("The project '" + path + "' was made with a different model file than '" + model_path_ + "'.");
-  if (p.media_frame_count != frame_count())
-    throw InputError("The project '" + path + "' expects " + std::to_string(p.media_frame_count) + " frames, but '" + media_path_ +
-                     "' has " + std::to_string(frame_count()) + ".");
-  if (!p.media_hash.empty() && p.media_hash != media_content_hash(media_path_))
-    notice = "The media file changed since the project was saved; check the fits.";
-  settings_.method = p.adapter.method;
-  settings_.error = p.adapter.error == "pca" ? ErrorKind::pca : ErrorKind::previous;
-  if (!p.adapter.free_units.empty()) settings_.free_units = p.adapter.free_units;
+  check_project_model(p, path, model_path_);
+  check_project_media(p, path, media_path_, frame_count(), media_content_hash(media_path_));
+  apply_project_adapter(p.adapter, settings_);
   basis_ = std::make_unique<ShapeBasis>(*model_, settings_.free_units);
   basis_->set_shape_parameters(shape_parameters_of(p.sigma, *model_, path));
   for (auto& r : frames_) {
@@ -126,10 +106,8 @@ void Session::apply_project(const Project& p, const std::string& path) {
     r = FrameRecord();
     r.frame = f;
   }
-  for (const auto& pf : p.frames) {
-    if (pf.frame >= frame_count()) continue;
-    frames_[pf.frame] = make_record(pf.frame, fit_to_parameters(pf.fit, *basis_), pf.status, pf.source, pf.error);
-  }
+  for (const auto& pf : p.frames)
+    if (pf.frame < frame_count()) frames_[pf.frame] = record_from_project_frame(pf, *basis_);
   history = UndoHistory();
   dirty = false;
 }

@@ -11,7 +11,7 @@
 
 #include "gui/frame_cache.h"
 #include "gui/undo_history.h"
-#include "io/frame_table.h"
+#include "core/frame_record.h"
 #include "io/project_file.h"
 #include "model/model.h"
 #include "model/shape_basis.h"

@@ -1,6 +1,6 @@
 #include "gui/shape_drag_fit.h"
 
-#include "io/landmark_fit.h"
+#include "fit/landmark_fit.h"
 
 namespace candide::gui {
 

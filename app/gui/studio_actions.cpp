@@ -7,6 +7,7 @@
 
 #include "gui/studio_app.h"
 #include "io/pts_file.h"
+#include "project/project_frames.h"
 #include "util/input_error.h"
 
 namespace candide::gui {
@@ -141,9 +142,7 @@ void StudioApp::export_pts() {
     fs::create_directories(dir);
     for (const auto& r : session_->frames())
       if (r.b.size() > 0 && r.landmarks.cols() > 0) {
-        char name[32];
-        std::snprintf(name, sizeof name, "frame_%06d.pts", r.frame);
-        write_pts((dir / name).string(), r.landmarks);
+        write_pts((dir / frame_file_name(r.frame, ".pts")).string(), r.landmarks);
         ++written;
       }
   } catch (const std::exception& e) {

@@ -12,7 +12,7 @@
 #include "gui/studio_app.h"
 #include "gui/widget_registry.h"
 #include "gui/shape_drag_fit.h"
-#include "io/landmark_fit.h"
+#include "fit/landmark_fit.h"
 #include "render/mesh_depth.h"
 
 namespace candide::gui {

@@ -2,11 +2,9 @@
 
 #include <Eigen/Dense>
 #include <cmath>
-#include <cstring>
 
 #include "adapt/exhaustive_search.h"
 #include "geometry/projection.h"
-#include "io/atomic_file.h"
 #include "util/input_error.h"
 #include "util/stopwatch.h"
 
@@ -51,37 +49,6 @@ GradientMatrix GradientMatrix::train(TextureError& error, const std::vector<cv::
       }
     }
   }
-  GradientMatrix gm;
-  gm.set(G);
-  return gm;
-}
-
-namespace {
-const char kMagic[8] = {'C', 'N', 'D', 'A', 'A', 'M', '0', '1'};
-}
-
-void GradientMatrix::save(const std::string& path) const {
-  std::string out(kMagic, 8);
-  const int32_t rows = static_cast<int32_t>(G_.rows()), cols = static_cast<int32_t>(G_.cols());
-  out.append(reinterpret_cast<const char*>(&rows), 4);
-  out.append(reinterpret_cast<const char*>(&cols), 4);
-  out.append(reinterpret_cast<const char*>(G_.data()), sizeof(float) * G_.size());
-  write_file_atomically(path, out);
-}
-
-GradientMatrix GradientMatrix::load(const std::string& path) {
-  const std::string data = read_text_file(path, "AAM gradient file");
-  if (data.size() < 16 || std::memcmp(data.data(), kMagic, 8) != 0)
-    throw InputError("The file '" + path + "' is not a Candide AAM gradient file.");
-  int32_t rows, cols;
-  std::memcpy(&rows, data.data() + 8, 4);
-  std::memcpy(&cols, data.data() + 12, 4);
-  if (rows <= 0 || cols <= 0 || rows > 1 << 24 || cols > 1024 ||
-      data.size() != 16 + sizeof(float) * size_t(rows) * size_t(cols))
-    throw InputError("The AAM gradient file '" + path + "' has inconsistent sizes.");
-  Eigen::MatrixXf G(rows, cols);
-  std::memcpy(G.data(), data.data() + 16, sizeof(float) * G.size());
-  if (!G.allFinite()) throw InputError("The AAM gradient file '" + path + "' holds a non-finite value.");
   GradientMatrix gm;
   gm.set(G);
   return gm;

@@ -24,9 +24,7 @@ class GradientMatrix {
   // scale as a fraction of s, AUs in unit values).
   static std::vector<double> displacements(int parameter);
 
-  void save(const std::string& path) const;
-  static GradientMatrix load(const std::string& path);
-
+  // (Its file is io/gradient_file.h's.)
   void set(const Eigen::MatrixXf& G);
 
  private:

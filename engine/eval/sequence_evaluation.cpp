@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "geometry/fit.h"
+#include "texture/gray_image.h"
 #include "track/tracking_setup.h"
 #include "util/input_error.h"
 

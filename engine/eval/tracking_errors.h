@@ -7,14 +7,10 @@
 #include <string>
 #include <vector>
 
+#include "core/parameter_names.h"
 #include "io/frame_table.h"
 
 namespace candide {
-
-// Column names of b: rx ry rz tx ty scale, then the AU codes.
-std::vector<std::string> parameter_names(const std::vector<std::string>& au_codes);
-// Their units, for tables and plots: "deg", "px", "px/unit" (the scale), "" (an AU).
-std::string parameter_unit(int parameter);
 
 struct FrameErrors {
   int frame = 0;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "io/atomic_file.h"
+#include "model/model.h"
 #include "util/input_error.h"
 #include "util/text.h"
 
@@ -194,24 +195,6 @@ class TableReader {
 };
 
 }  // namespace
-
-const char* to_string(FrameStatus s) {
-  switch (s) {
-    case FrameStatus::none: return "none";
-    case FrameStatus::key: return "key";
-    case FrameStatus::adapted: return "adapted";
-    case FrameStatus::propagated: return "propagated";
-    case FrameStatus::lost: return "lost";
-  }
-  return "none";
-}
-
-FrameStatus frame_status_from_string(const std::string& s) {
-  for (FrameStatus v : {FrameStatus::none, FrameStatus::key, FrameStatus::adapted, FrameStatus::propagated,
-                        FrameStatus::lost})
-    if (s == to_string(v)) return v;
-  throw InputError("'" + to_utf8(s.substr(0, 40)) + "' is not a frame status (key, adapted, propagated, lost, none).");
-}
 
 void write_frame_table(const std::string& path, const FrameTable& table) {
   const int nb = kFixedCount - kPoseColumn + static_cast<int>(table.au_codes.size());

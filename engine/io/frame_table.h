@@ -3,30 +3,12 @@
 //   frame, status, source, error, evaluations, ms, rx, ry, rz, tx, ty, scale,
 //   one column per free AU (headed by the unit's code, e.g. AUV11), then x0, y0 … x112, y112
 // (projected vertices in pixels).
-#include <Eigen/Core>
-#include <limits>
 #include <string>
 #include <vector>
 
-#include "model/model.h"
+#include "core/frame_record.h"
 
 namespace candide {
-
-enum class FrameStatus { none, key, adapted, propagated, lost };
-const char* to_string(FrameStatus s);
-// Throws InputError for an unknown word.
-FrameStatus frame_status_from_string(const std::string& s);
-
-struct FrameRecord {
-  int frame = 0;
-  FrameStatus status = FrameStatus::none;
-  std::string source;  // "person", "detect", "exhaustive", "aam", "decoupled", "landmarks"
-  double error = std::numeric_limits<double>::quiet_NaN();
-  long evaluations = 0;
-  double ms = 0;
-  Eigen::VectorXd b;           // [θx θy θz tx ty s α…] for FrameTable::au_codes
-  Eigen::Matrix2Xd landmarks;  // 2×n projected vertices
-};
 
 struct FrameTable {
   std::vector<std::string> au_codes;  // the free AUs, in column order

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "core/adapter_names.h"
 #include "io/atomic_file.h"
 #include "io/fit_json.h"
 #include "util/input_error.h"
@@ -225,7 +226,7 @@ Project project_from_json_text(const std::string& text, const std::string& where
 
   const json& adapter = r.field(j, "adapter", "");
   p.adapter.method = r.text(adapter, "method", "adapter.");
-  if (p.adapter.method != "aam" && p.adapter.method != "exhaustive" && p.adapter.method != "decoupled")
+  if (!is_adapter_name(p.adapter.method))
     r.fail("names an unknown adapter '" + p.adapter.method + "' (aam, exhaustive or decoupled)");
   p.adapter.error = r.text(adapter, "error", "adapter.");
   if (p.adapter.error != "pca" && p.adapter.error != "previous")

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "geometry/fit.h"
-#include "io/frame_table.h"
+#include "core/frame_record.h"
 
 namespace candide {
 

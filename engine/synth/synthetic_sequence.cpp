@@ -1,4 +1,3 @@
-#include "eval/tracking_errors.h"
 #include "synth/synthetic_sequence.h"
 
 #include <chrono>
@@ -8,6 +7,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "core/parameter_names.h"
 #include "geometry/fit.h"
 #include "geometry/projection.h"
 #include "io/atomic_file.h"

@@ -11,6 +11,12 @@ namespace candide {
 
 const char* to_string(ErrorKind k) { return k == ErrorKind::pca ? "pca" : "previous"; }
 
+ErrorKind error_kind_from_string(const std::string& s) {
+  for (ErrorKind k : {ErrorKind::pca, ErrorKind::previous})
+    if (s == to_string(k)) return k;
+  throw InputError("'" + s.substr(0, 40) + "' is not an error function (pca or previous).");
+}
+
 TextureError::TextureError(const ShapeBasis& basis, const NormalizedImage& image, const TextureModel& model)
     : basis_(basis), image_(image), model_(model) {
   if (model.size() != image.pixel_count())

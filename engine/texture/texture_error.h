@@ -4,6 +4,7 @@
 //   Eq. 7  e(b) = ‖x(b) − x̂_{f−1}‖²   (distance to the previous frame's reconstruction)
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
+#include <string>
 
 #include "model/shape_basis.h"
 #include "texture/normalized_image.h"
@@ -13,6 +14,8 @@ namespace candide {
 
 enum class ErrorKind { pca /* Eq. 4 */, previous /* Eq. 7 */ };
 const char* to_string(ErrorKind k);
+// "pca" or "previous"; throws InputError for any other word.
+ErrorKind error_kind_from_string(const std::string& s);
 
 class TextureError {
  public:

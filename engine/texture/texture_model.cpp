@@ -2,11 +2,7 @@
 
 #include <Eigen/SVD>
 #include <cmath>
-#include <cstdint>
-#include <cstring>
-#include <sstream>
 
-#include "io/atomic_file.h"
 #include "util/input_error.h"
 
 namespace candide {
@@ -68,74 +64,17 @@ double TextureModel::residual_error(const Eigen::VectorXf& x, Eigen::VectorXf* r
   return (x - xhat).squaredNorm();
 }
 
-namespace {
-const char kMagic[8] = {'C', 'N', 'D', 'T', 'X', 'M', '0', '1'};
-
-template <typename T>
-void put(std::string& out, const T& v) {
-  out.append(reinterpret_cast<const char*>(&v), sizeof(T));
-}
-
-struct Reader {
-  const std::string& data;
-  const std::string& path;
-  size_t pos = 0;
-  template <typename T>
-  T get() {
-    if (pos + sizeof(T) > data.size()) throw InputError("The texture model '" + path + "' is truncated.");
-    T v;
-    std::memcpy(&v, data.data() + pos, sizeof(T));
-    pos += sizeof(T);
-    return v;
-  }
-  void floats(float* out, size_t count) {
-    if (count > (data.size() - pos) / sizeof(float)) throw InputError("The texture model '" + path + "' is truncated.");
-    std::memcpy(out, data.data() + pos, count * sizeof(float));
-    pos += count * sizeof(float);
-    for (size_t i = 0; i < count; ++i)
-      if (!std::isfinite(out[i])) throw InputError("The texture model '" + path + "' holds a non-finite value.");
-  }
-};
-}  // namespace
-
-void TextureModel::save(const std::string& path) const {
-  std::string out(kMagic, 8);
-  put<int32_t>(out, settings.width);
-  put<int32_t>(out, settings.height);
-  put<int32_t>(out, settings.photometric_normalization ? 1 : 0);
-  put<int32_t>(out, size());
-  put<int32_t>(out, mode_count());
-  put<int32_t>(out, training_size_);
-  put<double>(out, variance_kept_);
-  out.append(reinterpret_cast<const char*>(mean_.data()), sizeof(float) * mean_.size());
-  out.append(reinterpret_cast<const char*>(eigenvalues_.data()), sizeof(float) * eigenvalues_.size());
-  out.append(reinterpret_cast<const char*>(modes_.data()), sizeof(float) * modes_.size());
-  write_file_atomically(path, out);
-}
-
-TextureModel TextureModel::load(const std::string& path) {
-  const std::string data = read_text_file(path, "texture model");
-  if (data.size() < 8 || std::memcmp(data.data(), kMagic, 8) != 0)
-    throw InputError("The file '" + path + "' is not a Candide texture model.");
-  Reader r{data, path, 8};
+TextureModel TextureModel::from_parts(const TextureSettings& settings, Eigen::VectorXf mean, Eigen::MatrixXf modes,
+                                      Eigen::VectorXf eigenvalues, double variance_kept, int training_size) {
+  if (mean.size() == 0 || modes.rows() != mean.size() || eigenvalues.size() != modes.cols())
+    throw InputError("A texture model's mean, modes and eigenvalues disagree in size.");
   TextureModel tm;
-  tm.settings.width = r.get<int32_t>();
-  tm.settings.height = r.get<int32_t>();
-  tm.settings.photometric_normalization = r.get<int32_t>() != 0;
-  const int n = r.get<int32_t>(), k = r.get<int32_t>();
-  tm.training_size_ = r.get<int32_t>();
-  tm.variance_kept_ = r.get<double>();
-  // The product in 64 bits: two int32 sizes from a damaged file must not overflow.
-  if (n <= 0 || k < 0 || k > n || tm.settings.width <= 0 || tm.settings.height <= 0 ||
-      int64_t(n) > int64_t(tm.settings.width) * tm.settings.height)
-    throw InputError("The texture model '" + path + "' has inconsistent sizes.");
-  tm.mean_.resize(n);
-  r.floats(tm.mean_.data(), n);
-  tm.eigenvalues_.resize(k);
-  r.floats(tm.eigenvalues_.data(), k);
-  tm.modes_.resize(n, k);
-  r.floats(tm.modes_.data(), size_t(n) * k);
-  if (r.pos != data.size()) throw InputError("The texture model '" + path + "' has trailing data.");
+  tm.settings = settings;
+  tm.mean_ = std::move(mean);
+  tm.modes_ = std::move(modes);
+  tm.eigenvalues_ = std::move(eigenvalues);
+  tm.variance_kept_ = variance_kept;
+  tm.training_size_ = training_size;
   return tm;
 }
 

@@ -3,7 +3,6 @@
 // from normalised textures of correct fits; with one training texture it is the mean alone
 // (template matching), which is how a new sequence starts.
 #include <Eigen/Core>
-#include <string>
 #include <vector>
 
 #include "texture/normalized_image.h"
@@ -35,9 +34,10 @@ class TextureModel {
   // The settings of the normalised image it was trained on travel with it.
   TextureSettings settings;
 
-  // Binary file with a magic header; load throws InputError naming the file on any defect.
-  void save(const std::string& path) const;
-  static TextureModel load(const std::string& path);
+  // A model from its parts (the file reader's way in; io/texture_model_file.h): `modes` is
+  // mean.size()×k, `eigenvalues` k long. Throws InputError when the sizes disagree.
+  static TextureModel from_parts(const TextureSettings& settings, Eigen::VectorXf mean, Eigen::MatrixXf modes,
+                                 Eigen::VectorXf eigenvalues, double variance_kept, int training_size);
 
  private:
   Eigen::VectorXf mean_;

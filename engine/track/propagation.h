@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "adapt/adapter.h"
-#include "io/frame_table.h"
+#include "core/frame_record.h"
 #include "track/frame_source.h"
 #include "track/lost_rule.h"
 
@@ -42,8 +42,5 @@ struct PropagationContext {
 // frames[from] must hold a fit. Goes from `from` toward `to` (inclusive), by +1 or −1.
 PropagationSummary propagate(PropagationContext& ctx, std::vector<FrameRecord>& frames, int from, int to,
                              const ProgressCallback& progress = {}, const CancelToken* cancel = nullptr);
-
-// Grey conversion shared by everything that feeds adapters.
-cv::Mat to_gray(const cv::Mat& bgr);
 
 }  // namespace candide

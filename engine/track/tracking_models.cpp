@@ -6,14 +6,11 @@
 #include "geometry/fit.h"
 #include "geometry/projection.h"
 #include "io/atomic_file.h"
+#include "io/gradient_file.h"
+#include "io/texture_model_file.h"
 #include "util/input_error.h"
 
 namespace candide {
-
-const std::vector<std::string>& adapter_names() {
-  static const std::vector<std::string> names = {"aam", "exhaustive", "decoupled"};
-  return names;
-}
 
 // Defined with the decoupled adapter; returns null when it is not built in.
 std::unique_ptr<Adapter> make_decoupled_adapter(TextureError& error, const TrackerSettings& settings);
@@ -51,8 +48,8 @@ void TrackingModels::save(const std::string& dir) const {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw InputError("Cannot create the model folder '" + dir + "': " + ec.message() + ".");
-  texture.save(dir + "/texture.bin");
-  gradient.save(dir + "/aam.bin");
+  save_texture_model(dir + "/texture.bin", texture);
+  save_gradient_matrix(dir + "/aam.bin", gradient);
   nlohmann::json j = {{"format", "candide-tracking-models"},
                       {"version", 1},
                       {"free_units", basis.unit_codes()},
@@ -76,11 +73,11 @@ void TrackingModels::load(const std::string& dir) {
       if (u.is_string()) units.push_back(u.get<std::string>());
   if (units != basis.unit_codes())
     throw InputError("The models in '" + dir + "' were trained for other free units than this run's.");
-  TextureModel t = TextureModel::load(dir + "/texture.bin");
+  TextureModel t = load_texture_model(dir + "/texture.bin");
   if (t.size() != image.pixel_count() || t.settings.width != image.settings().width ||
       t.settings.height != image.settings().height)
     throw InputError("The texture model in '" + dir + "' was trained for another normalised-image size.");
-  GradientMatrix g = GradientMatrix::load(dir + "/aam.bin");
+  GradientMatrix g = load_gradient_matrix(dir + "/aam.bin");
   if (g.G().rows() != t.size() || g.G().cols() != kPoseParams + basis.free_count())
     throw InputError("The AAM gradient in '" + dir + "' does not match its texture model.");
   texture = std::move(t);

@@ -9,6 +9,7 @@
 #include "adapt/decoupled_adapter.h"
 #include "adapt/directed_search.h"
 #include "adapt/exhaustive_search.h"
+#include "core/adapter_names.h"
 
 namespace candide {
 
@@ -22,9 +23,6 @@ struct TrackerSettings {
   TextureSettings texture;
   double variance_fraction = 0.95;  // texture modes kept when training
 };
-
-// The names of the adapters, for help texts and validation.
-const std::vector<std::string>& adapter_names();
 
 class TrackingModels {
  public:

@@ -6,7 +6,7 @@
 // adapter of the models' method, and the lost rule learnt from the accepted start fit.
 #include <memory>
 
-#include "io/frame_table.h"
+#include "core/frame_record.h"
 #include "track/lost_rule.h"
 #include "track/propagation.h"
 #include "track/tracking_models.h"

@@ -1,8 +1,8 @@
 #pragma once
 // The scene the Google Benchmark programs time on: the same real scene as `candide bench`
-// (engine/track/benchmark_scene.h: the real model, franck.mp4 frames 0–24, their tracked
+// (app/bench/benchmark_scene.h: the real model, franck.mp4 frames 0–24, their tracked
 // fits and the models trained on them), built once per process.
-#include "track/benchmark_scene.h"
+#include "bench/benchmark_scene.h"
 
 namespace candide::bench {
 

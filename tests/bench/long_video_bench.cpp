@@ -15,7 +15,8 @@
 #include "adapt/face_detector.h"
 #include "geometry/fit.h"
 #include "io/frame_table.h"
-#include "model/wfm_reader.h"
+#include "io/wfm_reader.h"
+#include "texture/gray_image.h"
 #include "track/propagation.h"
 #include "track/tracking_models.h"
 

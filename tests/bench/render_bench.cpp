@@ -10,7 +10,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "geometry/projection.h"
-#include "model/wfm_reader.h"
+#include "io/wfm_reader.h"
 #include "render/osmesa_context.h"
 #include "render/reference_scene.h"
 

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "model/shape_basis.h"
-#include "model/wfm_reader.h"
+#include "io/wfm_reader.h"
 #include "util/input_error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

@@ -3,6 +3,7 @@
 
 #include "adapt/directed_search.h"
 #include "adapt/exhaustive_search.h"
+#include "io/gradient_file.h"
 #include "geometry/fit.h"
 #include "geometry/projection.h"
 #include "template_scene.h"
@@ -111,8 +112,8 @@ TEST(DirectedSearch, GradientSavesAndLoads) {
   TextureError error(s.basis, s.image, s.texture);
   GradientMatrix G = GradientMatrix::train(error, {s.frame}, {s.truth});
   const std::string path = test::temp_dir("gradient") + "/aam.bin";
-  G.save(path);
-  GradientMatrix back = GradientMatrix::load(path);
+  save_gradient_matrix(path, G);
+  GradientMatrix back = load_gradient_matrix(path);
   EXPECT_TRUE(back.G().isApprox(G.G()));
   EXPECT_TRUE(back.pseudo_inverse().isApprox(G.pseudo_inverse(), 1e-4f));
 }

@@ -19,7 +19,8 @@
 #include "synthetic_scene.h"
 #include "test_support.h"
 #include "texture/normalized_image.h"
-#include "track/propagation.h"
+#include "texture/gray_image.h"
+#include "track/frame_source.h"
 #include "util/text.h"
 
 using namespace candide;

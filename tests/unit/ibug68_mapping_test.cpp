@@ -10,8 +10,8 @@
 
 #include "geometry/fit.h"
 #include "io/fit_json.h"
-#include "io/ibug68_mapping.h"
-#include "io/landmark_fit.h"
+#include "fit/ibug68_mapping.h"
+#include "fit/landmark_fit.h"
 #include "io/ljson_file.h"
 #include "model/mesh_edges.h"
 #include "io/pts_file.h"

@@ -7,8 +7,8 @@
 #include <cmath>
 
 #include "geometry/fit.h"
-#include "io/ibug68_mapping.h"
-#include "io/landmark_fit.h"
+#include "fit/ibug68_mapping.h"
+#include "fit/landmark_fit.h"
 #include "test_support.h"
 #include "util/input_error.h"
 

@@ -6,7 +6,7 @@
 #include <random>
 
 #include "geometry/fit.h"
-#include "io/landmark_fit.h"
+#include "fit/landmark_fit.h"
 #include "io/pts_file.h"
 #include "test_support.h"
 #include "util/input_error.h"

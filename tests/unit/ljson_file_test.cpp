@@ -9,7 +9,7 @@
 #include <set>
 
 #include "geometry/fit.h"
-#include "io/landmark_fit.h"
+#include "fit/landmark_fit.h"
 #include "io/ljson_file.h"
 #include "test_support.h"
 #include "util/input_error.h"

@@ -4,7 +4,7 @@
 
 #include <sstream>
 
-#include "model/wfm_reader.h"
+#include "io/wfm_reader.h"
 #include "test_support.h"
 #include "util/input_error.h"
 

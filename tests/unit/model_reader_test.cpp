@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "model/shape_basis.h"
-#include "model/wfm_reader.h"
+#include "io/wfm_reader.h"
 #include "test_support.h"
 
 using namespace candide;

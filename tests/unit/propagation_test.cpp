@@ -8,6 +8,7 @@
 #include "geometry/projection.h"
 #include "synthetic_scene.h"
 #include "test_support.h"
+#include "texture/gray_image.h"
 #include "track/propagation.h"
 #include "track/tracking_models.h"
 

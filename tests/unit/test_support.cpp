@@ -8,7 +8,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "model/wfm_reader.h"
+#include "io/wfm_reader.h"
 #include "util/input_error.h"
 
 namespace candide::test {

@@ -5,6 +5,7 @@
 #include <random>
 
 #include "test_support.h"
+#include "io/texture_model_file.h"
 #include "texture/texture_model.h"
 #include "util/input_error.h"
 
@@ -78,8 +79,8 @@ TEST(TextureModel, SaveLoadRoundTripAndBrokenFiles) {
   tm.settings.width = 12;
   tm.settings.height = 10;
   const std::string dir = test::temp_dir("texture_model");
-  tm.save(dir + "/m.bin");
-  TextureModel back = TextureModel::load(dir + "/m.bin");
+  save_texture_model(dir + "/m.bin", tm);
+  TextureModel back = load_texture_model(dir + "/m.bin");
   EXPECT_EQ(back.mode_count(), tm.mode_count());
   EXPECT_TRUE(back.mean().isApprox(tm.mean()));
   EXPECT_TRUE(back.modes().isApprox(tm.modes()));
@@ -88,7 +89,7 @@ TEST(TextureModel, SaveLoadRoundTripAndBrokenFiles) {
   const std::string bytes = test::read_text(dir + "/m.bin");
   test::write_text(dir + "/truncated.bin", bytes.substr(0, bytes.size() / 2));
   test::write_text(dir + "/junk.bin", "hello");
-  EXPECT_THROW(TextureModel::load(dir + "/truncated.bin"), InputError);
-  EXPECT_THROW(TextureModel::load(dir + "/junk.bin"), InputError);
-  EXPECT_THROW(TextureModel::load(dir + "/missing.bin"), InputError);
+  EXPECT_THROW(load_texture_model(dir + "/truncated.bin"), InputError);
+  EXPECT_THROW(load_texture_model(dir + "/junk.bin"), InputError);
+  EXPECT_THROW(load_texture_model(dir + "/missing.bin"), InputError);
 }

@@ -1,4 +1,4 @@
-#include "model/wfm_reader.h"
+#include "io/wfm_reader.h"
 
 #include <Eigen/Geometry>
 #include <cctype>

@@ -1,9 +1,10 @@
-#include "track/benchmark_scene.h"
+#include "bench/benchmark_scene.h"
 
 #include "adapt/face_detector.h"
 #include "geometry/fit.h"
-#include "model/wfm_reader.h"
+#include "io/wfm_reader.h"
 #include "track/frame_source.h"
+#include "texture/gray_image.h"
 #include "track/propagation.h"
 #include "util/input_error.h"
 

@@ -1,7 +1,7 @@
 #pragma once
 // An initial fit from landmarks: the pose and animation units whose projected vertices come
 // closest, in the least-squares sense, to given image points — the 113 Candide vertices, or
-// the 68 iBUG points through the blends of io/ibug68_mapping.h, from a .pts or an LJSON file.
+// the 68 iBUG points through the blends of fit/ibug68_mapping.h, from a .pts or an LJSON file.
 // The GUI reuses it for dragging vertices: pinned vertices get weight, the others 0, and with
 // "shape" unlocked the same solver also fits the shape units.
 #include <Eigen/Core>
@@ -60,12 +60,7 @@ Eigen::VectorXd fit_parameters_to_landmarks(const ShapeBasis& basis, const Eigen
                                             const std::vector<double>* weights = nullptr,
                                             std::optional<Eigen::VectorXd> start = {});
 
-// The points of a landmark file — LJSON when the name ends in .ljson, else .pts — checked to
-// be either one per model vertex or the 68 iBUG points; any other count is one sentence
-// naming the file ("… has 67 points; expected 113 (Candide-3) or 68 (iBUG).").
-Eigen::Matrix2Xd read_face_landmarks(const std::string& path, int vertex_count);
-
-// Reads such a file and fits it: 113 points as the vertices, 68 as the iBUG points.
+// Reads a landmark file (io/landmark_file.h: read_face_landmarks) and fits it: 113 points as the vertices, 68 as the iBUG points.
 Fit fit_from_landmark_file(const ShapeBasis& basis, const std::string& path);
 
 }  // namespace candide

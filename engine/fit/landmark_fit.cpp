@@ -1,4 +1,4 @@
-#include "io/landmark_fit.h"
+#include "fit/landmark_fit.h"
 
 #include <Eigen/Cholesky>
 #include <Eigen/QR>
@@ -6,9 +6,8 @@
 #include <cmath>
 
 #include "geometry/projection.h"
-#include "io/ibug68_mapping.h"
-#include "io/ljson_file.h"
-#include "io/pts_file.h"
+#include "fit/ibug68_mapping.h"
+#include "io/landmark_file.h"
 #include "util/input_error.h"
 
 namespace candide {
@@ -252,14 +251,6 @@ LandmarkFitResult fit_blended_landmarks(const ShapeBasis& basis, const Eigen::Ma
 Eigen::VectorXd fit_parameters_to_landmarks(const ShapeBasis& basis, const Eigen::Matrix2Xd& target,
                                             const std::vector<double>* weights, std::optional<Eigen::VectorXd> start) {
   return fit_landmarks(basis, target, weights, std::move(start)).b;
-}
-
-Eigen::Matrix2Xd read_face_landmarks(const std::string& path, int vertex_count) {
-  const Eigen::Matrix2Xd points = is_ljson_path(path) ? read_ljson(path).points : read_pts(path);
-  if (points.cols() != vertex_count && points.cols() != kIbug68Count)
-    throw InputError("The landmark file '" + path + "' has " + std::to_string(points.cols()) + " points; expected " +
-                     std::to_string(vertex_count) + " (Candide-3) or " + std::to_string(kIbug68Count) + " (iBUG).");
-  return points;
 }
 
 Fit fit_from_landmark_file(const ShapeBasis& basis, const std::string& path) {

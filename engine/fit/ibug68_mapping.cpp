@@ -1,4 +1,4 @@
-#include "io/ibug68_mapping.h"
+#include "fit/ibug68_mapping.h"
 
 #include <string>
 

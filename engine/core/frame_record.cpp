@@ -1,0 +1,26 @@
+#include "core/frame_record.h"
+
+#include "util/input_error.h"
+#include "util/text.h"
+
+namespace candide {
+
+const char* to_string(FrameStatus s) {
+  switch (s) {
+    case FrameStatus::none: return "none";
+    case FrameStatus::key: return "key";
+    case FrameStatus::adapted: return "adapted";
+    case FrameStatus::propagated: return "propagated";
+    case FrameStatus::lost: return "lost";
+  }
+  return "none";
+}
+
+FrameStatus frame_status_from_string(const std::string& s) {
+  for (FrameStatus v : {FrameStatus::none, FrameStatus::key, FrameStatus::adapted, FrameStatus::propagated,
+                        FrameStatus::lost})
+    if (s == to_string(v)) return v;
+  throw InputError("'" + to_utf8(s.substr(0, 40)) + "' is not a frame status (key, adapted, propagated, lost, none).");
+}
+
+}  // namespace candide

@@ -1,0 +1,59 @@
+#include "project/project_frames.h"
+
+#include <cstdio>
+
+#include "geometry/fit.h"
+
+namespace candide {
+
+FrameRecord record_from_project_frame(const ProjectFrame& pf, const ShapeBasis& basis) {
+  FrameRecord r;
+  r.frame = pf.frame;
+  r.status = pf.status;
+  r.source = pf.source;
+  r.error = pf.error;
+  r.b = fit_to_parameters(pf.fit, basis);
+  r.landmarks = project_parameters(r.b, basis);
+  return r;
+}
+
+ProjectFrame project_frame_from_record(const FrameRecord& r, const ShapeBasis& basis) {
+  ProjectFrame pf;
+  pf.frame = r.frame;
+  pf.status = r.status;
+  pf.source = r.source;
+  pf.error = r.error;
+  pf.fit = parameters_to_fit(r.b, basis);
+  pf.fit.su.clear();  // project-wide (Project::sigma)
+  return pf;
+}
+
+std::map<std::string, double> project_sigma(const ShapeBasis& basis) {
+  std::map<std::string, double> out;
+  const Eigen::VectorXd& sigma = basis.shape_parameters();
+  for (int j = 0; j < sigma.size(); ++j)
+    if (sigma[j] != 0) out[basis.model().shape_units[j].name] = sigma[j];
+  return out;
+}
+
+ProjectAdapter project_adapter(const TrackerSettings& settings) {
+  ProjectAdapter a;
+  a.method = settings.method;
+  a.error = to_string(settings.error);
+  a.free_units = settings.free_units;
+  return a;
+}
+
+void apply_project_adapter(const ProjectAdapter& adapter, TrackerSettings& settings) {
+  settings.method = adapter.method;
+  settings.error = error_kind_from_string(adapter.error);
+  if (!adapter.free_units.empty()) settings.free_units = adapter.free_units;
+}
+
+std::string frame_file_name(int frame, const std::string& extension) {
+  char name[32];
+  std::snprintf(name, sizeof name, "frame_%06d", frame);
+  return name + extension;
+}
+
+}  // namespace candide
