@@ -15,7 +15,7 @@
 #include "fit/landmark_start.h"
 #include "io/fit_json.h"
 #include "io/ljson_file.h"
-#include "model/wfm_reader.h"
+#include "io/wfm_reader.h"
 #include "track/frame_source.h"
 #include "util/input_error.h"
 #include "util/text.h"

@@ -5,6 +5,7 @@
 
 #include "adapt/exhaustive_search.h"
 #include "geometry/fit.h"
+#include "texture/gray_image.h"
 #include "track/tracking_setup.h"
 #include "util/input_error.h"
 

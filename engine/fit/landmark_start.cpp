@@ -4,8 +4,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include "io/ibug68_mapping.h"
-#include "io/landmark_fit.h"
+#include "fit/ibug68_mapping.h"
+#include "fit/landmark_fit.h"
+#include "io/landmark_file.h"
 #include "util/input_error.h"
 
 namespace candide {

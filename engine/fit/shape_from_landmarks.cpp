@@ -6,7 +6,7 @@
 
 #include "geometry/fit.h"
 #include "geometry/projection.h"
-#include "io/landmark_fit.h"
+#include "fit/landmark_fit.h"
 #include "util/input_error.h"
 
 namespace candide {

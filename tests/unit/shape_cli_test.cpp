@@ -12,7 +12,7 @@
 #include "fit/shape_from_landmarks.h"
 #include "geometry/fit.h"
 #include "io/fit_json.h"
-#include "io/ibug68_mapping.h"
+#include "fit/ibug68_mapping.h"
 #include "io/project_file.h"
 #include "io/pts_file.h"
 #include "io/shape_sidecar.h"

@@ -11,7 +11,7 @@
 #include "fit/shape_from_landmarks.h"
 #include "geometry/fit.h"
 #include "geometry/projection.h"
-#include "io/ibug68_mapping.h"
+#include "fit/ibug68_mapping.h"
 #include "test_support.h"
 #include "util/input_error.h"
 
