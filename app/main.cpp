@@ -7,9 +7,11 @@
 
 #include "cli/commands.h"
 #include "util/input_error.h"
+#include "util/quiet_libraries.h"
 
 int main(int argc, char** argv) {
   using namespace candide;
+  quiet_libraries();  // before any library runs: their warnings would precede our one sentence
   CLI::App app{"Candide Studio: fits the Candide-3 face model to images and video, frame by frame "
                "(Dornaika & Ahlberg, Face Model Adaptation for Tracking and AAM Training)."};
   app.set_version_flag("--version", std::string("candide ") + CANDIDE_VERSION);

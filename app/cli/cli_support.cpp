@@ -4,29 +4,45 @@
 
 #include <cstdio>
 #include <iostream>
+#include <limits>
+#include <optional>
 #include <sstream>
 
 #include "adapt/face_detector.h"
 #include "io/fit_json.h"
+#include "io/frame_table.h"
 #include "io/landmark_fit.h"
 #include "util/input_error.h"
 #include "util/text.h"
 
 namespace candide::cli {
 
+namespace {
+// A frame number of --frames, read into 64 bits and refused when it does not fit the int
+// every frame index is (4294967296 must not become frame 0, nor 2147483648 frame −2147483648).
+std::optional<int> frame_number(std::string_view token, const std::string& text) {
+  const auto v = parse_int(trim(token));
+  if (!v) return std::nullopt;
+  if (*v > std::numeric_limits<int>::max())
+    throw InputError("--frames " + text + " names a frame beyond the largest frame number (" +
+                     std::to_string(std::numeric_limits<int>::max()) + ").");
+  return static_cast<int>(*v);
+}
+}  // namespace
+
 FrameRange parse_frame_range(const std::string& text) {
   const size_t colon = text.find(':');
   if (colon == std::string::npos) throw InputError("--frames wants A:B (frames A to B−1), got '" + text + "'.");
   FrameRange r;
-  auto a = parse_int(trim(std::string_view(text).substr(0, colon)));
+  const auto a = frame_number(std::string_view(text).substr(0, colon), text);
   std::string_view rest = trim(std::string_view(text).substr(colon + 1));
   if (!a || *a < 0) throw InputError("--frames wants A:B with A ≥ 0, got '" + text + "'.");
-  r.begin = int(*a);
+  r.begin = *a;
   if (!rest.empty()) {
-    auto b = parse_int(rest);
+    const auto b = frame_number(rest, text);
     if (!b) throw InputError("--frames wants A:B, got '" + text + "'.");
     if (*b <= *a) throw InputError("--frames " + text + " is empty: B must be greater than A.");
-    r.end = int(*b);
+    r.end = *b;
   }
   return r;
 }
@@ -39,6 +55,14 @@ FrameRange clip(FrameRange r, int frame_count) {
     if (r.end < 0 || r.end > frame_count) r.end = frame_count;
   }
   return r;
+}
+
+void check_fits_match_media(const FrameTable& table, const std::string& fits, int frame_count, const std::string& media) {
+  if (frame_count < 0) return;  // unknown length: a row past the end shows when it is read
+  for (const auto& row : table.rows)
+    if (row.frame >= frame_count && (row.b.size() > 0 || row.landmarks.cols() > 0))
+      throw InputError("The fits '" + fits + "' have a row for frame " + std::to_string(row.frame) +
+                       ", beyond the end of '" + media + "' (" + std::to_string(frame_count) + " frames).");
 }
 
 void InitialFitOptions::add_to(CLI::App* cmd, bool detect_is_default) {
@@ -57,6 +81,7 @@ Fit InitialFitOptions::make(const ShapeBasis& basis, const cv::Mat& bgr, std::st
     source = "person";
     Fit fit = read_fit_file(fit_json);
     try {  // a unit the model lacks: say which file names it
+      check_given_units(fit, basis);
       fit_to_parameters(fit, basis);
       shape_parameters_of(fit, basis.model());
     } catch (const InputError& e) {
@@ -121,6 +146,8 @@ TrackerSettings TrackerOptions::settings() const {
     std::string u;
     while (std::getline(in, u, ','))
       if (!trim(u).empty()) s.free_units.emplace_back(trim(u));
+    if (s.free_units.empty())
+      throw InputError("--au '" + units + "' names no animation unit; give codes or names separated by commas (e.g. AUV11,AUV2).");
   }
   return s;
 }

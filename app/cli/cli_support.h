@@ -6,6 +6,7 @@
 #include <string>
 
 #include "geometry/fit.h"
+#include "io/frame_table.h"
 #include "track/tracking_models.h"
 
 namespace candide::cli {
@@ -17,6 +18,10 @@ struct FrameRange {
 };
 FrameRange parse_frame_range(const std::string& text);
 FrameRange clip(FrameRange r, int frame_count);
+
+// The rule render and train share for a table of fits against its media: a fitted row for a
+// frame past the media's end means the fits belong to other media (InputError, one sentence).
+void check_fits_match_media(const FrameTable& table, const std::string& fits, int frame_count, const std::string& media);
 
 // --init FIT.json | --init-landmarks F.pts|F.ljson (113 Candide vertices or 68 iBUG points) | --detect
 struct InitialFitOptions {

@@ -9,6 +9,8 @@
 #include <opencv2/imgproc.hpp>
 
 #include "cli/commands.h"
+#include "io/image_file.h"
+#include "io/output_guard.h"
 #include "render/image_compare.h"
 #include "util/input_error.h"
 
@@ -58,6 +60,10 @@ Runner add_compare_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--diff", o->diff, "Write where they differ (black: equal; white: the largest difference)");
   return [o]() {
+    if (!o->diff.empty()) {
+      check_output(o->diff, {o->a, o->b}, "--diff");
+      check_image_extension(o->diff, "the difference image");
+    }
     cv::Mat a = read_picture(o->a), b = read_picture(o->b);
     if (a.size() != b.size())
       throw InputError("'" + o->a + "' is " + std::to_string(a.cols) + "×" + std::to_string(a.rows) + " but '" + o->b +
@@ -66,8 +72,7 @@ Runner add_compare_command(CLI::App& app) {
       throw InputError("'" + o->a + "' and '" + o->b + "' differ in bit depth (8 and 16 bits).");
     match_channels(a, b, o->a, o->b);
     const ImageDifference d = compare_images(a, b);
-    if (!o->diff.empty() && !cv::imwrite(o->diff, difference_image(a, b)))
-      throw InputError("Cannot write the difference image '" + o->diff + "'.");
+    if (!o->diff.empty()) write_image_file(o->diff, difference_image(a, b), "the difference image");
     char psnr[32];
     if (std::isinf(d.psnr))
       std::snprintf(psnr, sizeof psnr, "inf");

@@ -7,6 +7,8 @@
 #include "cli/cli_support.h"
 #include "cli/commands.h"
 #include "io/fit_json.h"
+#include "io/image_file.h"
+#include "io/output_guard.h"
 #include "model/wfm_reader.h"
 #include "track/frame_source.h"
 #include "track/propagation.h"
@@ -29,7 +31,14 @@ Runner add_fit_command(CLI::App& app) {
   cmd->add_option("--overlay", o->overlay, "Also write the image with the fitted wireframe (PNG)");
   return [o]() {
     const cv::Mat bgr = read_image(o->image);  // one sentence for a missing, truncated or foreign file
-    const Model model = read_model_file(resolve_model_path(o->tracker.model));
+    const std::string model_path = resolve_model_path(o->tracker.model);
+    const Model model = read_model_file(model_path);
+    const std::vector<std::string> inputs = {o->image, o->init.fit_json, o->init.landmarks, model_path};
+    check_output(o->output, inputs, "-o", OutputKind::file, /*allow_device=*/true);
+    if (!o->overlay.empty()) {
+      check_output(o->overlay, inputs, "--overlay");
+      check_image_extension(o->overlay, "the overlay");
+    }
     TrackerSettings settings = o->tracker.settings();
     settings.error = ErrorKind::pca;  // one image: no previous frame for Eq. 7
     TrackingModels models(model, settings);
@@ -51,8 +60,9 @@ Runner add_fit_command(CLI::App& app) {
     } else {
       std::cerr << "candide: no --model-dir, so the " << origin << " fit is written unrefined.\n";
     }
-    write_fit_file(o->output, parameters_to_fit(b, models.basis));
+    // The overlay first: if it cannot be written, neither is the fit (all or nothing).
     if (!o->overlay.empty()) write_overlay_png(o->overlay, bgr, model, project_parameters(b, models.basis));
+    write_fit_file(o->output, parameters_to_fit(b, models.basis));
     std::cout << "wrote " << o->output << "\n";
     return 0;
   };

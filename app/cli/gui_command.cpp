@@ -25,8 +25,10 @@ Runner add_gui_command(CLI::App& app) {
   cmd->add_option("--cache-mb", o->cache_mb, "Memory bound of the decoded-frame cache, in MB")->capture_default_str();
   return [o]() {
     int w = 0, h = 0;
-    if (std::sscanf(o->size.c_str(), "%dx%d", &w, &h) != 2 || w < 640 || h < 480)
-      throw InputError("--size must be WxH of at least 640x480, like 1280x800.");
+    // Bounded above too: the headless frame buffer is w×h×4 bytes (8192×8192 is 256 MB).
+    char rest = 0;
+    if (std::sscanf(o->size.c_str(), "%dx%d%c", &w, &h, &rest) != 2 || w < 640 || h < 480 || w > 8192 || h > 8192)
+      throw InputError("--size must be WxH from 640x480 to 8192x8192, like 1280x800; got '" + o->size + "'.");
     if (o->headless && (o->script.empty() || o->out.empty()))
       throw InputError("--headless needs --script SCRIPT.json and --out DIR.");
     if (o->cache_mb < 16) throw InputError("--cache-mb must be at least 16.");

@@ -2,6 +2,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "cli/commands.h"
+#include "io/image_file.h"
 #include "render/osmesa_context.h"
 #include "render/scene_renderer.h"
 #include "util/input_error.h"
@@ -15,7 +16,7 @@ void write_overlay_png(const std::string& path, const cv::Mat& bgr, const Model&
   renderer.begin_frame(bgr.size());
   renderer.draw_frame(bgr);
   renderer.draw_wireframe(points, FrameStatus::adapted);
-  if (!cv::imwrite(path, renderer.read_back())) throw InputError("Cannot write the overlay '" + path + "'.");
+  write_image_file(path, renderer.read_back(), "the overlay");
 }
 
 }  // namespace candide::cli

@@ -14,6 +14,7 @@
 #include "geometry/fit.h"
 #include "geometry/projection.h"
 #include "io/frame_table.h"
+#include "io/output_guard.h"
 #include "model/shape_basis.h"
 #include "model/wfm_reader.h"
 #include "render/frame_writer.h"
@@ -99,7 +100,11 @@ Runner add_render_command(CLI::App& app) {
   return [o]() {
     auto media = open_frame_source(o->media);
     const FrameTable table = read_frame_table(o->fits);
-    const Model model = read_model_file(resolve_model_path(o->model));
+    const std::string model_path = resolve_model_path(o->model);
+    const Model model = read_model_file(model_path);
+    const bool to_folder = !o->output.empty() && o->output.back() == '/';
+    check_output(o->output, {o->media, o->fits, model_path}, "-o", to_folder ? OutputKind::folder : OutputKind::file);
+    check_fits_match_media(table, o->fits, media->frame_count(), o->media);
     std::map<int, const FrameRecord*> by_frame;
     for (const auto& r : table.rows) {
       if (has_fit(&r) && r.landmarks.cols() != model.vertex_count())
@@ -134,7 +139,7 @@ Runner add_render_command(CLI::App& app) {
       for (int f = range.begin; range.end < 0 || f < range.end; ++f) {
         if (!media->read(f, frame)) {
           if (range.end < 0) break;  // unknown length: the end of the media
-          throw InputError("Frame " + std::to_string(f) + " of " + o->media + " cannot be decoded.");
+          throw InputError(frame_read_failure(*media, f));
         }
         if (frame.size() != out_size)
           cv::resize(frame, sized, out_size, 0, 0, cv::INTER_AREA);
@@ -166,6 +171,7 @@ Runner add_render_command(CLI::App& app) {
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         progress->update(done, total > 0 ? total : done, done / std::max(seconds, 1e-9));
       }
+      writer.finish();  // the output appears only now, complete
       progress.reset();  // ends the bar's line before the summary
       const double ms = 1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       std::cout << "rendered " << done << " frames to " << o->output << " (" << (done ? ms / done : 0.0)

@@ -14,6 +14,7 @@
 
 #include "cli/cli_support.h"
 #include "cli/commands.h"
+#include "io/output_guard.h"
 #include "geometry/fit.h"
 #include "io/fit_json.h"
 #include "model/wfm_reader.h"
@@ -55,6 +56,8 @@ class GlFaceRenderer final : public FaceRenderer {
 cv::Mat read_colour_image(const std::string& path, const char* what) {
   std::error_code ec;
   // Checked first, so OpenCV does not print its own warning about a missing file.
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(std::string("The ") + what + " '" + path + "' is a folder, not an image file.");
   if (!std::filesystem::is_regular_file(path, ec))
     throw InputError(std::string("The ") + what + " '" + path + "' does not exist.");
   cv::Mat image;
@@ -121,13 +124,17 @@ Runner add_synth_command(CLI::App& app) {
       throw InputError("--renderer '" + o->renderer + "' is not a renderer (gl, cpu).");
     s.degradation.noise_sigma = non_negative(o->noise, "--noise");
     s.degradation.blur_sigma = non_negative(o->blur, "--blur");
+    // OpenCV sizes the kernel from σ; past a few hundred pixels it no longer fits an int.
+    if (s.degradation.blur_sigma > 100) throw InputError("--blur must be a sigma from 0 to 100 pixels.");
     s.degradation.lighting_amplitude = non_negative(o->lighting, "--lighting");
     if (s.degradation.lighting_amplitude >= 1)
       throw InputError("--lighting must be below 1, or the gain 1 + A·sin would turn the frame black.");
 
     const cv::Mat photo = read_colour_image(o->image, "image");
     const Fit fit = read_fit_file(o->fit);
-    const Model model = read_model_file(resolve_model_path(o->model));
+    const std::string model_path = resolve_model_path(o->model);
+    const Model model = read_model_file(model_path);
+    check_output(o->output, {o->image, o->fit, o->background, model_path}, "-o", OutputKind::folder);
     TrackerOptions units;  // only for its parsing of --au
     units.units = o->units;
     ShapeBasis basis(model, units.settings().free_units);

@@ -15,6 +15,7 @@
 #include "cli/cli_support.h"
 #include "cli/commands.h"
 #include "cli/track_job.h"
+#include "io/output_guard.h"
 #include "util/input_error.h"
 
 namespace candide::cli {
@@ -107,6 +108,10 @@ Runner add_track_command(CLI::App& app) {
         if (!out->empty() && !outputs.insert(fs::absolute(*out).lexically_normal().string()).second)
           throw InputError("Two media would write the same output '" + *out +
                            "'; give each its own name (or put {stem} in the output path).");
+      // Outputs that cannot be written end the command at once, in one sentence, rather
+      // than each file failing the same way (e.g. -o FILE/x names a folder below a file).
+      check_outputs({{j.csv, "-o"}, {j.project, "--project"}}, {});
+      if (!j.pts_dir.empty()) check_output(j.pts_dir, {}, "--pts-dir", OutputKind::folder);
       jobs.push_back(std::move(j));
     }
 
@@ -122,11 +127,11 @@ Runner add_track_command(CLI::App& app) {
       return r.cancelled ? 130 : 0;
     }
 
-    for (const auto& j : jobs) {
-      if (!j.csv.empty()) fs::create_directories(fs::path(j.csv).parent_path().empty() ? "." : fs::path(j.csv).parent_path());
-      if (!j.project.empty())
-        fs::create_directories(fs::path(j.project).parent_path().empty() ? "." : fs::path(j.project).parent_path());
-    }
+    for (const auto& j : jobs)  // a folder that cannot be made fails that file's job, in its own sentence
+      for (const std::string* out : {&j.csv, &j.project}) {
+        std::error_code ec;
+        if (!out->empty() && !fs::path(*out).parent_path().empty()) fs::create_directories(fs::path(*out).parent_path(), ec);
+      }
     std::atomic<size_t> next{0};
     std::mutex print;
     std::vector<std::string> failed;

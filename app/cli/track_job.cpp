@@ -9,6 +9,7 @@
 #include "cli/commands.h"
 #include "cli/track_project.h"
 #include "io/frame_table.h"
+#include "io/output_guard.h"
 #include "io/pts_file.h"
 #include "model/wfm_reader.h"
 #include "track/propagation.h"
@@ -38,7 +39,9 @@ Eigen::VectorXd refine_start(TrackingModels& models, const cv::Mat& gray, const 
 }
 
 void write_pts_files(const std::string& dir, const std::vector<FrameRecord>& rows) {
-  std::filesystem::create_directories(dir);
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw InputError("Cannot create the folder '" + dir + "' (--pts-dir): " + ec.message() + ".");
   for (const auto& row : rows)
     if (row.landmarks.cols() > 0) {
       char name[32];
@@ -54,6 +57,9 @@ TrackReport run_track_job(const TrackJob& job, const TrackSettings& o, bool show
   FrameRange range = clip(parse_frame_range(o.frames), source->frame_count());
   if (range.end < 0) throw InputError("The length of '" + job.media + "' is unknown; give --frames A:B.");
   const std::string model_path = resolve_model_path(o.tracker.model);
+  const std::vector<std::string> inputs = {job.media, o.init.fit_json, o.init.landmarks, model_path};
+  check_outputs({{job.csv, "-o"}, {job.project, "--project"}}, inputs);
+  if (!job.pts_dir.empty()) check_output(job.pts_dir, inputs, "--pts-dir", OutputKind::folder);
   const Model model = read_model_file(model_path);
   TrackingModels models(model, o.tracker.settings());
   const int start = o.backward ? range.end - 1 : range.begin;

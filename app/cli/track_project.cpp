@@ -13,7 +13,7 @@ namespace fs = std::filesystem;
 TrackProject::TrackProject(std::string path, const std::string& media_path, int frame_count,
                            const std::string& model_path, const TrackerSettings& settings,
                            const std::string& trained_models_dir)
-    : path_(std::move(path)) {
+    : path_(std::move(path)), lock_(path_) {
   const std::string media = fs::absolute(media_path).lexically_normal().string();
   const std::string hash = media_content_hash(media_path);
   const std::string model_sha = sha256_of_file(model_path);
@@ -61,7 +61,8 @@ const ProjectFrame* TrackProject::key_frame(int f) const {
 }
 
 void TrackProject::record(const FrameRecord& r, const ShapeBasis& basis) {
-  if (r.b.size() == 0 || r.status == FrameStatus::key) return;  // a person's fit stays as it was
+  if (r.b.size() == 0) return;
+  if (r.status == FrameStatus::key && key_frame(r.frame)) return;  // the project's own key frame stays as it was
   if (!sigma_set_) {
     // σ is the sequence's (DESIGN §5): the track's start fit sets it for the whole project.
     project_.sigma.clear();

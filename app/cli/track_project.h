@@ -10,6 +10,7 @@
 
 #include "io/frame_table.h"
 #include "io/project_file.h"
+#include "io/project_lock.h"
 #include "model/shape_basis.h"
 #include "track/tracking_models.h"
 
@@ -31,7 +32,8 @@ class TrackProject {
   const std::map<std::string, double>& existing_sigma() const { return project_.sigma; }
 
   // Records frame `r` as tracked (its fit replaces the old project's), then saves when
-  // `save_every` frames were recorded since the last save.
+  // `save_every` frames were recorded since the last save. A key frame is recorded too
+  // (the person's start fit of --init), unless it is one of the project's own key frames.
   void record(const FrameRecord& r, const ShapeBasis& basis);
   void save();  // atomic, keeping the previous version as PATH.bak
 
@@ -41,6 +43,7 @@ class TrackProject {
 
  private:
   std::string path_;
+  ProjectLock lock_;                   // one writer per project, held from the read to the last save
   Project project_;                   // the header, and the frames the track did not touch
   std::vector<ProjectFrame> tracked_;  // in the order tracked
   std::vector<char> is_tracked_;       // by frame number

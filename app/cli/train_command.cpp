@@ -7,6 +7,7 @@
 #include "cli/cli_support.h"
 #include "cli/commands.h"
 #include "io/frame_table.h"
+#include "io/output_guard.h"
 #include "model/wfm_reader.h"
 #include "track/propagation.h"
 #include "util/input_error.h"
@@ -40,10 +41,8 @@ Runner add_train_command(CLI::App& app) {
     auto source = open_frame_source(o->media);
     // Checked before any frame is decoded, so a table made for other media fails at once.
     const int frame_count = source->frame_count();
-    for (const auto& row : table.rows)
-      if (frame_count >= 0 && row.frame >= frame_count && wanted.count(row.status) && row.b.size() > 0)
-        throw InputError("The fits '" + o->fits + "' have a row for frame " + std::to_string(row.frame) +
-                         ", beyond the end of '" + o->media + "' (" + std::to_string(frame_count) + " frames).");
+    check_fits_match_media(table, o->fits, frame_count, o->media);
+    check_output(o->output, {o->media, o->fits}, "-o", OutputKind::folder);
     std::vector<cv::Mat> frames;
     std::vector<Eigen::VectorXd> fits;
     for (const auto& row : table.rows) {

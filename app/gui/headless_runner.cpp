@@ -15,6 +15,8 @@
 #include "gui/gui_style.h"
 #include "gui/studio_app.h"
 #include "io/atomic_file.h"
+#include "io/image_file.h"
+#include "io/output_guard.h"
 #include "render/osmesa_context.h"
 #include "util/input_error.h"
 
@@ -33,8 +35,11 @@ int run_headless(std::unique_ptr<Session> session, const std::string& script_pat
   } catch (const nlohmann::json::exception&) {  // e.g. a number beyond a double (1e999)
     throw InputError("The script '" + script_path + "' holds a value JSON cannot represent.");
   }
-  ScriptPlayer player(script, script_path);
-  fs::create_directories(out_dir);
+  ScriptPlayer player(script, script_path, session->model().vertex_count());
+  check_output(out_dir, {}, "--out", OutputKind::folder);
+  std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  if (ec) throw InputError("Cannot create the folder '" + out_dir + "' (--out): " + ec.message() + ".");
 
   pin_deterministic_gl_driver();
   OsmesaContext gl(size);
@@ -80,7 +85,7 @@ int run_headless(std::unique_ptr<Session> session, const std::string& script_pat
         // ImGui draws the GL way up (row 0 at the bottom); the PNG wants the top row first.
         cv::Mat shot;
         cv::flip(gl.read_buffer(), shot, 0);
-        if (!cv::imwrite(path, shot)) throw InputError("Cannot write the screenshot '" + path + "'.");
+        write_image_file(path, shot, "the screenshot");
       }
       if (index > 2000000) throw InputError("The script '" + script_path + "' did not finish.");
     }

@@ -27,7 +27,7 @@ int key_code(const std::string& name) {
       {"Backspace", GLFW_KEY_BACKSPACE}, {"PageUp", GLFW_KEY_PAGE_UP}, {"PageDown", GLFW_KEY_PAGE_DOWN},
       {"/", GLFW_KEY_SLASH},       {"?", GLFW_KEY_SLASH}};
   if (auto it = named.find(name); it != named.end()) return it->second;
-  if (name.size() >= 2 && name[0] == 'F' && std::all_of(name.begin() + 1, name.end(), ::isdigit)) {
+  if (name.size() >= 2 && name.size() <= 3 && name[0] == 'F' && std::all_of(name.begin() + 1, name.end(), ::isdigit)) {
     const int n = std::stoi(name.substr(1));
     if (n >= 1 && n <= 12) return GLFW_KEY_F1 + n - 1;
   }
@@ -41,7 +41,7 @@ ImVec2 point(const nlohmann::json& j) {
 }
 }  // namespace
 
-ScriptPlayer::ScriptPlayer(const nlohmann::json& script, const std::string& where) : where_(where) {
+ScriptPlayer::ScriptPlayer(const nlohmann::json& script, const std::string& where, int vertex_count) : where_(where) {
   if (!script.is_object() || !script.contains("steps") || !script.at("steps").is_array())
     throw InputError("The script '" + where + "' must be a JSON object with a \"steps\" array.");
   static const char* known[] = {"key",    "click",     "ctrl_click", "drag",       "drag_vertex", "drag_mesh",
@@ -52,6 +52,17 @@ ScriptPlayer::ScriptPlayer(const nlohmann::json& script, const std::string& wher
                     std::any_of(std::begin(known), std::end(known), [&](const char* k) { return s.contains(k); });
     if (!ok)
       throw InputError("The script '" + where + "' has a step " + s.dump() + " that is not one known step.");
+    // Counts are checked here, not when the step is reached minutes into the run.
+    auto bounded = [&](const nlohmann::json& v, long lo, long hi, const std::string& what) {
+      if (!v.is_number_integer() || v.get<long long>() < lo || v.get<long long>() > hi)
+        throw InputError("The script '" + where + "' has a step " + s.dump() + " whose " + what + " is not a whole number from " +
+                         std::to_string(lo) + " to " + std::to_string(hi) + ".");
+    };
+    if (s.contains("frames")) bounded(s.at("frames"), 0, kMaxWaitFrames, "frame count");
+    if (s.contains("wait_done")) bounded(s.at("wait_done"), 0, kMaxWaitFrames, "frame count");
+    if (s.contains("drag_vertex") && s.at("drag_vertex").is_object() && s.at("drag_vertex").contains("vertex"))
+      bounded(s.at("drag_vertex").at("vertex"), 0, vertex_count > 0 ? vertex_count - 1 : 1L << 30,
+              "vertex (the model has " + std::to_string(vertex_count) + " vertices)");
     steps_.push_back(s);
   }
 }

@@ -40,8 +40,10 @@ class ScriptHost {
 
 class ScriptPlayer {
  public:
-  // Throws InputError for a script that is not {"steps":[…]} of known steps.
-  ScriptPlayer(const nlohmann::json& script, const std::string& where);
+  // Throws InputError for a script that is not {"steps":[…]} of known steps, or whose
+  // counts are out of bounds (a wait past the longest allowed, a vertex the model lacks:
+  // `vertex_count` is the model's, -1 when unknown), before any step is played.
+  ScriptPlayer(const nlohmann::json& script, const std::string& where, int vertex_count = -1);
 
   // Sets this frame's input; returns false once every step has been played.
   bool feed(ImGuiIO& io, ScriptHost& host);

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "io/project_lock.h"
 #include "model/wfm_reader.h"
 #include "util/input_error.h"
 
@@ -135,6 +136,7 @@ void Session::apply_project(const Project& p, const std::string& path) {
 }
 
 void Session::save(const std::string& path) {
+  const ProjectLock lock(path);  // refused, in one sentence, while a track is writing the project
   save_project(path, to_project());
   project_path = path;
   dirty = false;

@@ -1,5 +1,9 @@
 #include "geometry/fit.h"
 
+#include <algorithm>
+#include <cstdio>
+#include <map>
+
 #include "geometry/projection.h"
 #include "util/input_error.h"
 
@@ -22,6 +26,32 @@ Eigen::VectorXd fit_to_parameters(const Fit& fit, const ShapeBasis& basis) {
       if (basis.unit_indices()[j] == *idx) b[kPoseParams + j] = value;
   }
   return b;
+}
+
+void check_given_units(const Fit& fit, const ShapeBasis& basis) {
+  const Model& model = basis.model();
+  std::map<int, std::string> named;  // model unit index → the key that named it
+  for (const auto& [key, value] : fit.au) {
+    const auto idx = model.find_animation_unit(key);
+    if (!idx) throw InputError("The fit names an animation unit '" + key + "' that the model does not have.");
+    if (auto [at, fresh] = named.emplace(*idx, key); !fresh)
+      throw InputError("The fit gives the animation unit '" + model.animation_units[*idx].name + "' twice, as '" +
+                       at->second + "' and as '" + key + "'; keep one.");
+    const auto& free = basis.unit_indices();
+    const auto j = std::find(free.begin(), free.end(), *idx);
+    if (j == free.end()) {
+      if (value == 0) continue;  // a unit at rest changes nothing
+      throw InputError("The fit gives the animation unit '" + key +
+                       "', which is not free in this run; free it with --au or leave it out.");
+    }
+    const UnitRange r = default_unit_range(model.animation_units[*idx]);
+    if (value < r.lo || value > r.hi) {
+      char text[160];
+      std::snprintf(text, sizeof text, "The fit gives the animation unit '%s' the value %g, outside its range [%g, %g].",
+                    key.c_str(), value, r.lo, r.hi);
+      throw InputError(text);
+    }
+  }
 }
 
 Fit parameters_to_fit(const Eigen::VectorXd& b, const ShapeBasis& basis) {

@@ -20,6 +20,12 @@ struct Fit {
 // b from a fit: the free units' values (0 where the fit does not name them).
 Eigen::VectorXd fit_to_parameters(const Fit& fit, const ShapeBasis& basis);
 
+// A fit a person gave (--init): every animation unit it names must be a free unit of this
+// run (a value for another would be dropped without a word), named once (not by its name
+// and by its code with two values), and inside the range the model keeps it in
+// (default_unit_range). Throws InputError with the sentence, without the file's name.
+void check_given_units(const Fit& fit, const ShapeBasis& basis);
+
 // A fit from b; `su` comes from the basis' σ. Units are keyed by their model names.
 Fit parameters_to_fit(const Eigen::VectorXd& b, const ShapeBasis& basis);
 

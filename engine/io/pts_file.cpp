@@ -25,7 +25,7 @@ std::string quoted(std::string_view s) { return "'" + to_utf8(s.substr(0, 40)) +
 class PtsReader {
  public:
   explicit PtsReader(std::string path) : path_(std::move(path)), content_(read_text_file(path_, "landmark file")) {
-    std::string_view all(content_);
+    const std::string_view all = without_bom(content_);  // a mark from a Windows editor is not text
     int number = 1;
     for (size_t start = 0; start < all.size(); ++number) {
       size_t end = all.find('\n', start);

@@ -40,7 +40,7 @@ bool is_section_header(std::string_view t) {
 class Parser {
  public:
   Parser(std::string content, std::string name) : content_(std::move(content)), name_(std::move(name)) {
-    std::string_view all(content_);
+    const std::string_view all = without_bom(content_);  // a mark from a Windows editor is not text
     size_t start = 0;
     int number = 1;
     while (start <= all.size()) {

@@ -11,6 +11,8 @@
 #include "geometry/fit.h"
 #include "geometry/projection.h"
 #include "io/atomic_file.h"
+#include "io/image_file.h"
+#include "io/staged_output.h"
 #include "synth/cpu_face_renderer.h"
 #include "util/input_error.h"
 
@@ -22,28 +24,6 @@ namespace {
 
 double since_ms(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
-
-// Six digits then ".png": what synthetic_frame_name writes, and all this writer removes.
-bool is_frame_file_name(const std::string& name) {
-  if (name.size() != 10 || name.compare(6, 4, ".png") != 0) return false;
-  for (int i = 0; i < 6; ++i)
-    if (name[i] < '0' || name[i] > '9') return false;
-  return true;
-}
-
-void make_directory(const fs::path& p) {
-  std::error_code ec;
-  fs::create_directories(p, ec);
-  if (ec || !fs::is_directory(p)) throw InputError("Cannot create the folder '" + p.string() + "'.");
-}
-
-void remove_earlier_run(const fs::path& dir, const fs::path& frames) {
-  std::error_code ec;
-  fs::remove(dir / "synth.json", ec);  // the mark of a finished sequence goes first
-  for (const auto& entry : fs::directory_iterator(frames, ec))
-    if (entry.is_regular_file(ec) && is_frame_file_name(entry.path().filename().string())) fs::remove(entry.path(), ec);
-  if (ec) throw InputError("Cannot clear the earlier frames in '" + frames.string() + "': " + ec.message() + ".");
 }
 
 nlohmann::json ranges_json(const MotionRanges& r, const ShapeBasis& basis) {
@@ -107,9 +87,13 @@ SequenceTimes write_synthetic_sequence(const std::string& dir, const SynthSettin
       make_trajectory(settings.motion, start, ranges, settings.frames, settings.seed);
   const FrameTable truth = truth_table(trajectory, basis);
 
-  const fs::path root(dir), frames_dir = root / "frames";
-  make_directory(frames_dir);
-  remove_earlier_run(root, frames_dir);
+  // Written whole beside `dir` and moved into place at the end: an earlier sequence there
+  // stays as it was until this one is complete, and a failure leaves it untouched.
+  StagedOutput stage(dir, OutputKind::folder);
+  const fs::path root(stage.path()), frames_dir = root / "frames";
+  std::error_code ec;
+  fs::create_directories(frames_dir, ec);
+  if (ec) throw InputError("Cannot create the folder '" + (fs::path(dir) / "frames").string() + "': " + ec.message() + ".");
 
   SequenceTimes times;
   const std::vector<int> png_options = {cv::IMWRITE_PNG_COMPRESSION, 1};  // fast; the files are scratch data
@@ -123,13 +107,7 @@ SequenceTimes write_synthetic_sequence(const std::string& dir, const SynthSettin
     times.degrade_ms += since_ms(t0);
     t0 = std::chrono::steady_clock::now();
     const std::string path = (frames_dir / synthetic_frame_name(f)).string();
-    bool ok = false;
-    try {
-      ok = cv::imwrite(path, frame, png_options);
-    } catch (const cv::Exception&) {
-      ok = false;
-    }
-    if (!ok) throw InputError("Cannot write the frame '" + path + "'.");
+    write_image_file(path, frame, "the frame", png_options, /*durable=*/false);  // the commit syncs them
     times.write_ms += since_ms(t0);
     if (progress) progress(f + 1, settings.frames);
   }
@@ -169,7 +147,8 @@ SequenceTimes write_synthetic_sequence(const std::string& dir, const SynthSettin
                           "in colour; hidden surfaces removed by a z-buffer"}};
   j["frame_files"] = "frames/%06d.png";
   j["truth"] = "truth.csv";
-  write_file_atomically((root / "synth.json").string(), j.dump(2) + "\n");
+  write_file_checked((root / "synth.json").string(), j.dump(2) + "\n");
+  stage.commit();
   return times;
 }
 

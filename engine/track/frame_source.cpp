@@ -86,16 +86,29 @@ class ImageSequence final : public FrameSource {
   // A frame whose size differs from the first image's counts as undecodable: everything
   // downstream (the fits, the warps) assumes one image size per sequence.
   bool read(int index, cv::Mat& bgr) override {
+    problem_.clear();
     if (index < 0 || index >= frame_count()) return false;
     if (index != cached_index_) {
       cached_index_ = -1;
       cached_ = decode_image(files_[index]);
-      if (cached_.empty() || cached_.size() != size_) return false;
+      const std::string where = "Frame " + std::to_string(index) + " of '" + path_ + "', the image '" + files_[index] + "',";
+      if (cached_.empty()) {
+        const std::string why = image_problem(files_[index]);
+        problem_ = where + " " + (why.empty() ? "cannot be decoded (it is not a PNG, JPEG, BMP or TIFF file)" : why) + ".";
+        return false;
+      }
+      if (cached_.size() != size_) {
+        problem_ = where + " is " + std::to_string(cached_.cols) + "×" + std::to_string(cached_.rows) +
+                   ", but the folder's first image is " + std::to_string(size_.width) + "×" +
+                   std::to_string(size_.height) + ".";
+        return false;
+      }
       cached_index_ = index;
     }
     cached_.copyTo(bgr);
     return true;
   }
+  std::string read_problem() const override { return problem_; }
 
  private:
   std::string path_;
@@ -103,6 +116,7 @@ class ImageSequence final : public FrameSource {
   cv::Size size_;
   int cached_index_ = -1;
   cv::Mat cached_;  // the last frame read, so asking twice does not decode twice
+  std::string problem_;
 };
 
 // A forward jump up to this many frames decodes through (grab) instead of seeking: measured
@@ -252,6 +266,11 @@ class VideoFile final : public FrameSource {
 
 }  // namespace
 
+std::string frame_read_failure(const FrameSource& source, int index) {
+  const std::string why = source.read_problem();
+  return why.empty() ? "Frame " + std::to_string(index) + " of '" + source.path() + "' cannot be decoded." : why;
+}
+
 cv::Mat read_image(const std::string& path) {
   std::error_code ec;
   if (path.empty() || !fs::exists(path, ec)) throw InputError("The image '" + path + "' does not exist.");
@@ -261,6 +280,10 @@ cv::Mat read_image(const std::string& path) {
   cv::Mat bgr = decode_image(path);
   if (bgr.empty())
     throw InputError("The image '" + path + "' cannot be decoded (it is not a PNG, JPEG, BMP or TIFF file).");
+  // The texture warp interpolates between pixel neighbours (engine/texture/normalized_image).
+  if (bgr.cols < 2 || bgr.rows < 2)
+    throw InputError("The image '" + path + "' is " + std::to_string(bgr.cols) + "×" + std::to_string(bgr.rows) +
+                     " pixels; a face needs at least 2×2.");
   return bgr;
 }
 

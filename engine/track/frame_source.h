@@ -17,7 +17,16 @@ class FrameSource {
   // video reopens or seeks. Returns false past the end or when the frame cannot be decoded.
   virtual bool read(int index, cv::Mat& bgr) = 0;
   virtual std::string path() const = 0;
+  // Why the last read that returned false failed, as one sentence naming the file, when the
+  // frame is inside the media (an image of a folder that is damaged or of another size);
+  // "" when it was the media's end. A reader that gets false checks this before taking it
+  // for the end, so a bad frame in the middle is an error, never an early end.
+  virtual std::string read_problem() const { return ""; }
 };
+
+// The sentence for a frame `index` that `source.read` refused: its read_problem(), or that
+// the frame cannot be decoded.
+std::string frame_read_failure(const FrameSource& source, int index);
 
 // Opens a video file or an image folder; throws InputError with one sentence when the media
 // is missing, empty or cannot be decoded.

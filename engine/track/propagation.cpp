@@ -87,7 +87,9 @@ PropagationSummary propagate(PropagationContext& ctx, std::vector<FrameRecord>& 
       break;
     }
     if (!reader.get(f, gray)) {
-      summary.stop_reason = "frame " + std::to_string(f) + " cannot be decoded (end of the media?)";
+      const std::string why = ctx.source.read_problem();
+      if (!why.empty()) throw InputError(why);  // a bad frame inside the media, not its end
+      summary.stop_reason = "reached the end of the media at frame " + std::to_string(f);
       break;
     }
     AdaptInput in;

@@ -1,5 +1,7 @@
 #include "track/tracking_models.h"
 
+#include <algorithm>
+
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
@@ -74,7 +76,16 @@ void TrackingModels::load(const std::string& dir) {
   if (j.contains("free_units") && j["free_units"].is_array())
     for (const auto& u : j["free_units"])
       if (u.is_string()) units.push_back(u.get<std::string>());
-  if (units != basis.unit_codes())
+  // Units are matched by name, not by position: a table whose AU columns came in another
+  // order trains the same units, and its gradient's columns are put in this run's order.
+  const std::vector<std::string>& ours = basis.unit_codes();
+  std::vector<int> column_of(ours.size(), -1);
+  for (size_t i = 0; i < ours.size(); ++i)
+    for (size_t k = 0; k < units.size(); ++k)
+      if (same_unit_name(ours[i], units[k])) column_of[i] = static_cast<int>(k);
+  const bool same_set = units.size() == ours.size() &&
+                        std::find(column_of.begin(), column_of.end(), -1) == column_of.end();
+  if (!same_set)
     throw InputError("The models in '" + dir + "' were trained for other free units than this run's.");
   TextureModel t = TextureModel::load(dir + "/texture.bin");
   if (t.size() != image.pixel_count() || t.settings.width != image.settings().width ||
@@ -83,6 +94,10 @@ void TrackingModels::load(const std::string& dir) {
   GradientMatrix g = GradientMatrix::load(dir + "/aam.bin");
   if (g.G().rows() != t.size() || g.G().cols() != kPoseParams + basis.free_count())
     throw InputError("The AAM gradient in '" + dir + "' does not match its texture model.");
+  Eigen::MatrixXf reordered = g.G();
+  for (size_t i = 0; i < column_of.size(); ++i)
+    reordered.col(kPoseParams + static_cast<int>(i)) = g.G().col(kPoseParams + column_of[i]);
+  if (reordered != g.G()) g.set(reordered);
   texture = std::move(t);
   gradient = std::move(g);
 }

@@ -19,6 +19,10 @@ std::vector<std::string_view> split_tokens(std::string_view line) {
   return out;
 }
 
+std::string_view without_bom(std::string_view text) {
+  return text.substr(0, 3) == "\xEF\xBB\xBF" ? text.substr(3) : text;
+}
+
 std::optional<long> parse_int(std::string_view token) {
   long value = 0;
   const char* end = token.data() + token.size();

@@ -18,6 +18,9 @@ std::optional<double> parse_double(std::string_view token);
 // Latin-1 (the Candide file's comments were written in Latin-1 by some versions).
 std::string to_utf8(std::string_view bytes);
 
+// `text` without a UTF-8 byte-order mark at its start (Windows editors write one).
+std::string_view without_bom(std::string_view text);
+
 // Trim spaces, tabs and carriage returns at both ends.
 std::string_view trim(std::string_view s);
 

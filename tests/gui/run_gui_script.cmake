@@ -25,6 +25,12 @@ function(run_script script)
     message(FATAL_ERROR "candide gui --headless exited ${rc}: ${out}${err}")
   endif()
 endfunction()
+# The help-overlay golden was drawn with DejaVu Sans (app/gui/gui_style.cpp); without it ImGui
+# falls back to its built-in font and the picture differs for a reason unrelated to the code.
+if(CHECK STREQUAL "golden" AND NOT EXISTS "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf")
+  message(FATAL_ERROR "the golden ${GOLDEN} needs /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf "
+                      "(Debian package fonts-dejavu-core), which is missing")
+endif()
 run_script("${SCRIPT}")
 if(NOT EXISTS "${OUT}/frame_times.csv")
   message(FATAL_ERROR "no frame_times.csv in ${OUT}")

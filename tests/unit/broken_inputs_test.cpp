@@ -12,7 +12,10 @@
 #include <opencv2/core.hpp>
 #include <cmath>
 #include <filesystem>
+#include <algorithm>
 #include <functional>
+#include <map>
+#include <opencv2/imgcodecs.hpp>
 #include <limits>
 #include <set>
 #include <string>
@@ -360,6 +363,214 @@ TEST(BrokenInputs, AtLeastFortyCasesCoverEveryReader) {
     EXPECT_GE(n, 1) << prefix;
   }
 }
+
+// ---- misuse: outputs that would destroy inputs, options that wrap, wrong-looking wordings
+//
+// Each case starts from files it makes in its folder, runs one command and checks the same
+// promises, more strictly: exit status 1, one sentence on stderr holding `expected`, and
+// every file of the folder byte-identical afterwards (no file added, none removed, none
+// changed, a symbolic link still a link) — an output never overwrites an input, and a
+// failed command leaves nothing behind.
+
+using Setup = std::function<void(const std::string& dir)>;
+
+struct Misuse {
+  const char* name;
+  Setup setup;
+  const char* command;   // {dir} is the case's folder, {video} and {still} the sample media
+  const char* expected;  // a fragment of the one sentence
+};
+
+void copy_to(const std::string& from, const std::string& to) {
+  fs::create_directories(fs::path(to).parent_path());
+  fs::copy_file(from, to, fs::copy_options::overwrite_existing);
+}
+
+void write_png(const std::string& path, int w, int h, int seed = 0) {
+  fs::create_directories(fs::path(path).parent_path());
+  cv::Mat m(h, w, CV_8UC3);
+  cv::randu(m, cv::Scalar::all(seed), cv::Scalar::all(seed + 100));
+  ASSERT_TRUE(cv::imwrite(path, m)) << path;
+}
+
+// Fits of the still (rows for the given frames), the 113 vertices around its face.
+std::string fits_for(std::initializer_list<int> frames) {
+  std::string s = csv_header();
+  for (int f : frames) s += csv_row(f);
+  return s;
+}
+
+// Three frames of the still, then a frame that breaks the sequence (written by `bad`).
+Setup folder_then(const std::function<void(const std::string& path)>& bad, const char* bad_name) {
+  return [bad, bad_name](const std::string& dir) {
+    for (int i = 0; i < 3; ++i) copy_to(kStill, dir + "/frames/frame_000" + std::to_string(i) + ".jpg");
+    bad(dir + "/frames/" + bad_name);
+    test::write_text(dir + "/f.csv", fits_for({0, 1, 2, 3}));
+    write_png(dir + "/out/000000.png", 8, 8);  // a previous render, which must survive
+  };
+}
+
+Setup files(std::vector<std::pair<std::string, std::string>> named_texts, bool with_video = false,
+            bool with_still = false) {
+  return [named_texts, with_video, with_still](const std::string& dir) {
+    for (const auto& [name, text] : named_texts) {
+      fs::create_directories(fs::path(dir + "/" + name).parent_path());
+      test::write_text(dir + "/" + name, text);
+    }
+    if (with_video) copy_to(kVideo, dir + "/v.mp4");
+    if (with_still) copy_to(kStill, dir + "/p.jpg");
+  };
+}
+
+std::string fit_with_units(const std::string& au) {
+  return R"({"rotation_deg": [0, 0, 0], "translation_px": [198, 139], "scale": 115.6, "au": {)" + au + "}}";
+}
+
+std::vector<Misuse> misuses() {
+  const auto two_pngs = [](const std::string& dir) {
+    write_png(dir + "/a.png", 16, 16, 0);
+    write_png(dir + "/b.png", 16, 16, 50);
+  };
+  const std::string fits = fits_for({0});
+  const std::string empty_script = R"({"steps": []})";
+  return {
+      // Data loss: an output that resolves to an input (by device and inode)
+      {"render_onto_its_own_video", files({{"f.csv", fits}}, true),
+       "render {dir}/v.mp4 --fits {dir}/f.csv --frames 0:2 -o {dir}/v.mp4", "is the input"},
+      {"track_onto_its_own_video", files({}, true), "track {dir}/v.mp4 --detect --frames 0:2 -o {dir}/v.mp4",
+       "is the input"},
+      {"track_project_onto_its_own_video", files({}, true),
+       "track {dir}/v.mp4 --detect --frames 0:2 --project {dir}/v.mp4", "is the input"},
+      {"fit_onto_its_own_image", files({}, false, true), "fit {dir}/p.jpg --detect -o {dir}/p.jpg", "is the input"},
+      {"fit_overlay_onto_its_own_image", files({}, false, true),
+       "fit {dir}/p.jpg --detect -o {dir}/o.json --overlay {dir}/p.jpg", "is the input"},
+      {"compare_diff_onto_an_input", two_pngs, "compare {dir}/a.png {dir}/b.png --diff {dir}/a.png", "is the input"},
+      {"fit_onto_a_hard_link_of_its_image",
+       [](const std::string& dir) {
+         copy_to(kStill, dir + "/p.jpg");
+         fs::create_hard_link(dir + "/p.jpg", dir + "/h.jpg");
+       },
+       "fit {dir}/p.jpg --detect -o {dir}/h.jpg", "is the input"},
+      {"render_onto_a_symlink_to_its_video",
+       [fits](const std::string& dir) {
+         copy_to(kVideo, dir + "/v.mp4");
+         test::write_text(dir + "/f.csv", fits);
+         fs::create_symlink("v.mp4", dir + "/l.mp4");
+       },
+       "render {dir}/v.mp4 --fits {dir}/f.csv --frames 0:2 -o {dir}/l.mp4", "is the input"},
+      {"train_into_its_image_folder", folder_then([](const std::string& p) { copy_to(kStill, p); }, "frame_0003.jpg"),
+       "train --media {dir}/frames --fits {dir}/f.csv --status key -o {dir}/frames", "is the input"},
+      {"synth_onto_its_photo", files({{"f.json", kFit}}, false, true),
+       "synth --image {dir}/p.jpg --fit {dir}/f.json --frames 2 -o {dir}/p.jpg", "is the input"},
+      // Outputs that are not regular files
+      {"render_video_onto_a_device", files({{"f.csv", fits}}), "render {video} --fits {dir}/f.csv --frames 0:2 -o /dev/null",
+       "is a device"},
+      // Writers that are not atomic: a render that fails mid-way leaves the previous output
+      {"render_failing_mid_way_keeps_the_previous_frames",
+       folder_then([](const std::string& p) { write_png(p, 100, 80); }, "frame_0003.png"),
+       "render {dir}/frames --fits {dir}/f.csv -o {dir}/out/", "is 100×80, but the folder's first image is"},
+      // Integer options that wrap
+      {"frames_beyond_2_to_the_32", files({}), "track {video} --detect --frames 4294967296:4294967298 -o {dir}/o.csv",
+       "beyond the largest frame number"},
+      {"frames_beyond_2_to_the_31", files({{"f.csv", fits}}),
+       "render {video} --fits {dir}/f.csv --frames 2147483648: -o {dir}/o.mp4", "beyond the largest frame number"},
+      // A bad frame inside the media is an error naming it, not an early end
+      {"folder_with_an_image_of_another_size",
+       folder_then([](const std::string& p) { write_png(p, 100, 80); }, "frame_0003.png"),
+       "track {dir}/frames --detect -o {dir}/o.csv", "frame_0003.png', is 100×80"},
+      {"folder_with_a_non_image_named_jpg",
+       folder_then([](const std::string& p) { test::write_text(p, garbage(5000)); }, "frame_0003.jpg"),
+       "track {dir}/frames --detect -o {dir}/o.csv", "frame_0003.jpg', cannot be decoded"},
+      // --init values checked against the model
+      {"init_unit_far_outside_its_range", files({{"f.json", fit_with_units(R"("Jaw drop": 1e6)")}}),
+       "fit {still} --init {dir}/f.json -o {dir}/o.json", "the value 1e+06, outside its range [-0.2, 1]"},
+      {"init_unit_that_is_not_free", files({{"f.json", fit_with_units(R"("Eyes closed": 0.5)")}}),
+       "track {video} --init {dir}/f.json --frames 0:2 -o {dir}/o.csv", "which is not free in this run"},
+      {"init_unit_by_name_and_by_code", files({{"f.json", fit_with_units(R"("Jaw drop": 0.1, "AUV11": 0.3)")}}),
+       "fit {still} --init {dir}/f.json -o {dir}/o.json", "twice"},
+      // render and train share one rule for fits of other media
+      {"render_with_the_fits_of_a_longer_video", files({{"f.csv", fits_for({0, 5000})}}),
+       "render {video} --fits {dir}/f.csv --frames 0:2 -o {dir}/o.mp4", "a row for frame 5000, beyond the end of"},
+      // One sentence, not OpenCV's assertion text
+      {"au_option_of_commas_only", files({}), "track {video} --detect --au , --frames 0:2 -o {dir}/o.csv",
+       "names no animation unit"},
+      {"synth_blur_beyond_any_kernel", files({{"f.json", kFit}}),
+       "synth --image {still} --fit {dir}/f.json --frames 2 --blur 1e9 -o {dir}/s", "--blur must be"},
+      {"overlay_of_an_unknown_image_format", files({}),
+       "fit {still} --detect -o {dir}/o.json --overlay {dir}/o.xyz", "'.xyz' is not an image format"},
+      {"diff_of_an_unknown_image_format", two_pngs, "compare {dir}/a.png {dir}/b.png --diff {dir}/d.xyz",
+       "'.xyz' is not an image format"},
+      {"video_of_an_unknown_container", files({{"f.csv", fits}}),
+       "render {video} --fits {dir}/f.csv --frames 0:2 -o {dir}/o.xyz", "Cannot write the video"},
+      // One sentence, not "filesystem error": an output below a regular file
+      {"pts_dir_below_a_file", files({{"plain", "a file"}}),
+       "track {video} --detect --frames 0:2 -o {dir}/o.csv --pts-dir {dir}/plain/x", "plain' is a file, not a folder"},
+      {"several_media_below_a_file", files({{"plain", "a file"}}),
+       "track {video} {still} --detect --frames 0:1 -o {dir}/plain/x", "is a file, not a folder"},
+      {"render_below_a_file", files({{"plain", "a file"}, {"f.csv", fits}}),
+       "render {video} --fits {dir}/f.csv --frames 0:2 -o {dir}/plain/o.mp4", "is a file, not a folder"},
+      {"gui_out_below_a_file", files({{"plain", "a file"}, {"s.json", empty_script}}),
+       "gui --headless --script {dir}/s.json --out {dir}/plain/x {video}", "is a file, not a folder"},
+      // Not std::bad_alloc
+      {"gui_size_beyond_any_screen", files({{"s.json", empty_script}}),
+       "gui --headless --size 100000x100000 --script {dir}/s.json --out {dir}/g {video}", "--size must be"},
+      // Wordings that misled
+      {"synth_background_is_a_folder", files({{"f.json", kFit}, {"bg/readme", "not an image"}}),
+       "synth --image {still} --fit {dir}/f.json --frames 2 --background {dir}/bg -o {dir}/s", "is a folder"},
+      {"gui_script_drags_a_vertex_the_model_lacks",
+       files({{"s.json", R"({"steps": [{"drag_vertex": {"vertex": 500, "to": [10, 10]}}]})"}}),
+       "gui --headless --script {dir}/s.json --out {dir}/g {video}", "(the model has 113 vertices)"},
+      {"gui_script_waits_two_billion_frames", files({{"s.json", R"({"steps": [{"frames": 2000000000}]})"}}),
+       "gui --headless --script {dir}/s.json --out {dir}/g {video}", "not a whole number from 0 to 60000"},
+  };
+}
+
+void PrintTo(const Misuse& c, std::ostream* os) { *os << c.name; }
+
+// Every entry below `dir`: a file's bytes, a link's target, a folder's mark.
+std::map<std::string, std::string> snapshot(const std::string& dir) {
+  std::map<std::string, std::string> s;
+  for (auto it = fs::recursive_directory_iterator(dir); it != fs::recursive_directory_iterator(); ++it) {
+    const std::string p = it->path().string();
+    if (it->is_symlink())
+      s[p] = "link to " + fs::read_symlink(it->path()).string();
+    else if (it->is_directory())
+      s[p] = "folder";
+    else
+      s[p] = test::read_text(p);
+  }
+  return s;
+}
+
+class Misuses : public testing::TestWithParam<Misuse> {};
+
+TEST_P(Misuses, OneSentenceExitOneEveryFileUnchanged) {
+  const Misuse& c = GetParam();
+  const std::string dir = test::temp_dir(std::string("misuse_") + c.name);
+  c.setup(dir);
+  const auto before = snapshot(dir);
+  std::string command = c.command;
+  for (const auto& [key, value] : {std::pair<std::string, std::string>{"{dir}", dir}, {"{video}", kVideo}, {"{still}", kStill}})
+    for (size_t at; (at = command.find(key)) != std::string::npos;) command.replace(at, key.size(), value);
+
+  const auto r = test::run_candide(command);
+
+  EXPECT_EQ(r.exit_code, 1) << "stderr: " << r.err;
+  EXPECT_EQ(r.err.rfind("candide: ", 0), 0u) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "exactly one line on stderr: " << r.err;
+  EXPECT_NE(r.err.find(c.expected), std::string::npos) << r.err;
+  EXPECT_TRUE(r.err.size() >= 2 && r.err[r.err.size() - 2] == '.') << "a sentence ends with a full stop: " << r.err;
+  const auto after = snapshot(dir);
+  EXPECT_EQ(after.size(), before.size()) << "files were added or removed";
+  for (const auto& [path, content] : before) {
+    const auto it = after.find(path);
+    ASSERT_NE(it, after.end()) << path << " is gone";
+    EXPECT_TRUE(it->second == content) << path << " changed";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(OutputsOptionsWordings, Misuses, testing::ValuesIn(misuses()),
+                         [](const testing::TestParamInfo<Misuse>& p) { return std::string(p.param.name); });
 
 // ---- what a reader lets through must not crash what comes next
 

@@ -1,5 +1,6 @@
-// Saving survives SIGKILL (issue 8): `candide track --project P.json --save-every 1` and a
-// headless GUI session that propagates and saves are killed at random moments, many times,
+// Saving survives SIGKILL: `candide track --project P.json --save-every 1` and a headless GUI
+// session that propagates and saves are killed many times, each kill tied to an event of the
+// run (a save half-written, the N-th save seen, N drawn from a seeded generator),
 // and every time the project on disk opens intact, holds a prefix of fitted frames, and
 // holds no fewer frames than the last complete save seen before the kill.
 #include <fcntl.h>
@@ -12,6 +13,7 @@
 #include <atomic>
 #include <chrono>
 #include <filesystem>
+#include <functional>
 #include <random>
 #include <thread>
 
@@ -107,41 +109,43 @@ double run_to_end(const std::vector<std::string>& args, int& exit_code) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-// Starts the child, kills it with SIGKILL after `delay` seconds (unless it ended first);
-// returns whether the kill landed while it ran.
-bool run_and_kill(const std::vector<std::string>& args, double delay) {
-  const pid_t pid = spawn_candide(args);
-  EXPECT_GT(pid, 0);
-  const auto deadline = Clock::now() + std::chrono::duration<double>(delay);
-  int status = 0;
-  while (Clock::now() < deadline) {
-    if (waitpid(pid, &status, WNOHANG) == pid) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
-  kill(pid, SIGKILL);
-  waitpid(pid, &status, 0);
-  return WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL;
-}
-
-// Starts the child and kills it with SIGKILL `jitter` seconds after `watcher` has noticed
-// `saves` saves of its file 0 (or gives up when the child ends first, or after `timeout`
-// seconds); returns whether the kill landed while it ran. Waiting on progress rather than
-// on the clock keeps the kills mid-run however slow the machine is (ASan, a loaded CI).
-bool run_and_kill_after_saves(const std::vector<std::string>& args, const SaveWatcher& watcher, int saves,
-                              double jitter, double timeout) {
+// Starts the child and kills it with SIGKILL `jitter` seconds after `event()` first holds
+// (or gives up when the child ends first, or after `timeout` seconds); returns whether the
+// kill landed while it ran. The kills are tied to what the child did (a save seen, a save
+// half-written), never to the clock, so they land mid-run however slow the machine is
+// (ASan, a loaded CI); the jitter, up to 10 ms, only spreads them around that event.
+bool run_and_kill_when(const std::vector<std::string>& args, const std::function<bool()>& event, double jitter,
+                       double timeout) {
   const pid_t pid = spawn_candide(args);
   EXPECT_GT(pid, 0);
   const auto give_up = Clock::now() + std::chrono::duration<double>(timeout);
   int status = 0;
-  while (watcher.saves_seen(0) < saves) {
+  while (!event()) {
     if (waitpid(pid, &status, WNOHANG) == pid) return false;
     if (Clock::now() > give_up) break;
-    std::this_thread::sleep_for(std::chrono::microseconds(500));
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
   }
   std::this_thread::sleep_for(std::chrono::duration<double>(jitter));
   kill(pid, SIGKILL);
   waitpid(pid, &status, 0);
   return WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL;
+}
+
+// After `watcher` has noticed `saves` saves of its file `i`.
+std::function<bool()> after_saves(const SaveWatcher& watcher, int saves, size_t i = 0) {
+  return [&watcher, saves, i] { return watcher.saves_seen(i) >= saves; };
+}
+
+// While a save of `path` is half-written: its temporary file (io/atomic_file) is in the folder.
+std::function<bool()> during_a_save_of(const std::string& path) {
+  const fs::path p(path);
+  const std::string prefix = "." + p.filename().string() + ".tmp";
+  return [dir = p.parent_path(), prefix] {
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(dir, ec))
+      if (e.path().filename().string().rfind(prefix, 0) == 0) return true;
+    return false;
+  };
 }
 
 // The project's frames are 0, 1, …, n−1, each with a finite fit.
@@ -177,25 +181,20 @@ TEST(KillDuringSave, TrackProjectSurvivesSigkill) {
   ASSERT_GE(reference_saves, 5) << "a run with --save-every 1 saves many times";
 
   std::mt19937 rng(20261213);
-  // Two kills at random moments early in the run (start-up, the first saves); the others
-  // after a random number of the saves a watcher notices, plus up to 10 ms, so that they
-  // land anywhere in the run, inside saves and between them.
-  std::uniform_real_distribution<double> early(0.02 * full, 0.3 * full);
-  std::uniform_int_distribution<int> after_saves(1, std::max(1, reference_saves * 2 / 3));
+  // Two kills while a save is half-written (its temporary file seen: the first saves); the
+  // others after a random number of the saves a watcher notices, plus up to 10 ms, so that
+  // they land anywhere in the run, inside saves and between them.
+  std::uniform_int_distribution<int> saves_before_kill(1, std::max(1, reference_saves * 2 / 3));
   std::uniform_real_distribution<double> jitter(0.0, 0.010);
   int kills = 0, floor_frames = 0;
   for (int trial = 0; trial < 14; ++trial) {
     SCOPED_TRACE("trial " + std::to_string(trial));
     SaveWatcher watcher({path});
-    double d = 0;
-    if (trial < 2) {
-      d = early(rng);
-      kills += run_and_kill(args(path), d);
-    } else {
-      const int saves = after_saves(rng);
-      d = jitter(rng);
-      kills += run_and_kill_after_saves(args(path), watcher, saves, d, 5 * full + 30);
-    }
+    const double d = jitter(rng);
+    if (trial < 2)
+      kills += run_and_kill_when(args(path), during_a_save_of(path), 0, 5 * full + 30);
+    else
+      kills += run_and_kill_when(args(path), after_saves(watcher, saves_before_kill(rng)), d, 5 * full + 30);
     watcher.finish();
     EXPECT_EQ(watcher.torn(), "") << "a reader saw a torn project";
     const int seen = std::max(floor_frames, watcher.best(0));
@@ -240,23 +239,25 @@ TEST(KillDuringSave, GuiPropagationSurvivesSigkill) {
   const size_t final_frames = reference.frames.size();
   ASSERT_EQ(final_frames, 1u + 3 * kGuiFramesPerRun) << "the script auto-fits and propagates three runs";
 
-  // Trials 0 and 1: killed at a random moment. Trials 2–4: killed just after the first
-  // autosave a watcher notices, which the GUI writes while the first run is still going (every
-  // 25 frames handed back); so the autosave left on disk must hold that run's frames so far.
+  // Trial 0: killed while the GUI's first save of project.json is half-written; trial 1: after
+  // its second (the first propagation's). Trials 2–4: killed just after the first autosave a
+  // watcher notices, which the GUI writes while the first run is still going (every 25 frames
+  // handed back); so the autosave left on disk must hold that run's frames so far.
   std::mt19937 rng(8);
-  std::uniform_real_distribution<double> delay(0.1 * full, 1.0 * full);
   std::uniform_real_distribution<double> jitter(0.0, 0.010);
   int kills = 0, mid_run_kills = 0;
   for (int trial = 0; trial < 5; ++trial) {
     SCOPED_TRACE("trial " + std::to_string(trial));
     const std::string out = test::temp_dir("kill_gui_" + std::to_string(trial));
-    // The autosave first: run_and_kill_after_saves counts the saves of file 0.
+    // The autosave first: after_saves(watcher, 1, 0) counts the saves of file 0.
     const std::vector<std::string> files = {out + "/project.autosave.json", out + "/project.json"};
     SaveWatcher watcher(files);
     const bool after_autosave = trial >= 2;
-    const double d = after_autosave ? jitter(rng) : delay(rng);
-    const bool killed =
-        after_autosave ? run_and_kill_after_saves(args(out), watcher, 1, d, 5 * full + 30) : run_and_kill(args(out), d);
+    const double d = jitter(rng);
+    const std::function<bool()> event = trial == 0   ? during_a_save_of(files[1])
+                                        : trial == 1 ? after_saves(watcher, 2, 1)
+                                                     : after_saves(watcher, 1, 0);
+    const bool killed = run_and_kill_when(args(out), event, d, 5 * full + 30);
     kills += killed;
     watcher.finish();
     EXPECT_EQ(watcher.torn(), "") << "a reader saw a torn project";

@@ -3,12 +3,15 @@
 // GALLIUM_DRIVER=llvmpipe; pin_deterministic_gl_driver sets them when run by hand), so the
 // comparison is exact: any changed pixel fails.
 //
-// To regenerate the goldens after an intended change of look, run
+// After an intended change of look, run
 //   CANDIDE_UPDATE_GOLDEN=1 build/tests/candide_tests --gtest_filter='RenderGolden.*'
-// then look at the PNGs in assets/golden/ before committing them.
+// which writes each new picture into the build folder (never into assets/: a golden must
+// never be compared with the picture it was just made from) and fails with "review these",
+// naming them; look at them, then copy them into assets/golden/ and commit.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 
 #include "render/image_compare.h"
@@ -39,7 +42,10 @@ std::string golden_path(const std::string& name) { return std::string(CANDIDE_AS
 void expect_matches_golden(const cv::Mat& image, const std::string& name) {
   const std::string path = golden_path(name);
   if (const char* update = std::getenv("CANDIDE_UPDATE_GOLDEN"); update && *update && std::string(update) != "0") {
-    ASSERT_TRUE(cv::imwrite(path, image)) << path;
+    const std::string out = std::string(CANDIDE_BUILD_DIR) + "/golden_update/" + name;
+    std::filesystem::create_directories(std::filesystem::path(out).parent_path());
+    ASSERT_TRUE(cv::imwrite(out, image)) << out;
+    FAIL() << "review these: " << out << " is the new " << name << "; if it looks right, copy it to " << path;
   }
   const cv::Mat golden = cv::imread(path, cv::IMREAD_COLOR);
   ASSERT_FALSE(golden.empty()) << path << " is missing: run with CANDIDE_UPDATE_GOLDEN=1 to make it.";

@@ -1,9 +1,14 @@
 // `candide track`, `train` and `fit` as a user runs them, on the real sample video.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <map>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/objdetect.hpp>
+#include <opencv2/videoio.hpp>
 
+#include "adapt/face_detector.h"
 #include "io/frame_table.h"
 #include "io/pts_file.h"
 #include "test_support.h"
@@ -27,12 +32,32 @@ TEST(TrackCli, Franck500FramesFromDetection) {
   for (const auto& row : t.rows) tracked += row.status == FrameStatus::propagated;
   EXPECT_EQ(tracked, 499) << r.out;
   EXPECT_EQ(t.au_codes, (std::vector<std::string>{"AUV11", "AUV2", "AUV14", "AUV0", "AUV3", "AUV5"}));
-  // The face in franck stays near the image centre; a tracker that drifted off would not.
-  for (const auto& row : t.rows) {
-    const Eigen::Vector2d c = row.landmarks.rowwise().mean();
-    EXPECT_GT(c.x(), 100);
-    EXPECT_LT(c.x(), 260);
+  // The reference: OpenCV's own Haar cascade, run here on every 25th frame decoded here,
+  // independent of the track (which detects only at frame 0). The mesh centre must stay on
+  // the detected face: within a fifth of the box width across, inside the box down.
+  cv::CascadeClassifier cascade(std::string(kCascadeDir) + "/haarcascade_frontalface_default.xml");
+  ASSERT_FALSE(cascade.empty());
+  cv::VideoCapture video(media("franck.mp4"), cv::CAP_FFMPEG);
+  ASSERT_TRUE(video.isOpened());
+  cv::Mat frame, gray;
+  int checked = 0;
+  for (int f = 0; f < 500 && video.read(frame); ++f) {
+    if (f % 25 != 0) continue;
+    cv::cvtColor(frame, gray, cv::COLOR_BGR2GRAY);
+    std::vector<cv::Rect> faces;
+    cascade.detectMultiScale(gray, faces, 1.1, 5, 0, cv::Size(60, 60));
+    if (faces.size() != 1) continue;  // no face or an ambiguous one: no reference here
+    const cv::Rect box = faces[0];
+    const Eigen::Vector2d c = t.rows[f].landmarks.rowwise().mean();
+    const double width = t.rows[f].landmarks.row(0).maxCoeff() - t.rows[f].landmarks.row(0).minCoeff();
+    EXPECT_LT(std::abs(c.x() - (box.x + box.width / 2.0)), 0.2 * box.width) << "frame " << f;
+    EXPECT_GT(c.y(), box.y) << "frame " << f;
+    EXPECT_LT(c.y(), box.y + box.height) << "frame " << f;
+    EXPECT_GT(width, 0.6 * box.width) << "frame " << f;
+    EXPECT_LT(width, 1.6 * box.width) << "frame " << f;
+    ++checked;
   }
+  EXPECT_GE(checked, 15) << "the reference found a single face on too few of the 20 frames checked";
 }
 
 TEST(TrackCli, TrainThenTrackWithTheAam) {
