@@ -176,12 +176,13 @@ TEST_F(FullDisk, RenderFailsInOneSentenceAndKeepsThePreviousVideo) {
 }
 
 TEST_F(FullDisk, CompareDiffOntoAFullDiskSaysSo) {
-  cv::Mat a(400, 400, CV_8UC3), b(400, 400, CV_8UC3);
+  cv::Mat a(800, 800, CV_8UC3), b(800, 800, CV_8UC3);
   cv::randu(a, cv::Scalar::all(0), cv::Scalar::all(255));
   cv::randu(b, cv::Scalar::all(0), cv::Scalar::all(255));
   ASSERT_TRUE(cv::imwrite(dir_ + "/a.png", a));
   ASSERT_TRUE(cv::imwrite(dir_ + "/b.png", b));
-  // Noise does not compress: the difference PNG is about 400 kB, past the disk's 256 kB.
+  // Noise does not compress: the difference PNG (800×800, grey or colour) is 640 kB or more,
+  // past the disk's 256 kB.
   const auto r = test::run_candide("compare " + q(dir_ + "/a.png") + " " + q(dir_ + "/b.png") + " --tolerance 255 --diff " +
                                    q(disk_ + "/d.png"));
   expect_one_sentence(r, "d.png");
