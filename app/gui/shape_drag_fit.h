@@ -3,7 +3,7 @@
 // also moves the shape units σ (Eq. 1's S σ), not only the pose and the free animation
 // units, so a person can fit a face whose proportions the mean Candide shape lacks. σ is
 // project-wide (one person per video), so the caller applies it to every frame. The solver
-// is the landmark fit's (engine/io/landmark_fit.h); this file holds the GUI's settings for it.
+// is the landmark fit's (engine/fit/landmark_fit.h); this file holds the GUI's settings for it.
 #include <Eigen/Core>
 #include <vector>
 
