@@ -15,6 +15,7 @@
 #include "cli/cli_support.h"
 #include "cli/commands.h"
 #include "cli/track_job.h"
+#include "cli/work_list.h"
 #include "util/input_error.h"
 
 namespace candide::cli {
@@ -25,13 +26,6 @@ namespace fs = std::filesystem;
 
 CancelToken g_interrupt;
 extern "C" void on_interrupt(int) { g_interrupt.request(); }
-
-// What names a media's outputs: its file name without the extension (a folder's own name).
-std::string media_stem(const std::string& media) {
-  fs::path p = fs::path(media).lexically_normal();
-  if (p.filename().empty()) p = p.parent_path();
-  return p.stem().string();
-}
 
 // One media's output path: "{stem}" in the value is replaced by the media's stem; otherwise,
 // with several media the value names a folder that gets STEM + ext, and with one media the
@@ -57,6 +51,11 @@ std::string failure_sentence(const std::string& media, const std::string& what) 
 }
 
 void print_report(std::ostream& out, const TrackReport& r, const TrackJob& job, const std::string& prefix) {
+  if (r.skipped) {
+    out << prefix << "skipped: already tracked (" << (job.project.empty() ? job.csv : job.project) << ")\n";
+    return;
+  }
+  if (r.resumed_from >= 0) out << prefix << "resumed from saved frame " << r.resumed_from << "\n";
   char mean[96];
   std::snprintf(mean, sizeof mean, "mean %.2f ms per frame, %.0f evaluations per frame", r.mean_ms, r.mean_evaluations);
   out << prefix << "tracked " << r.tracked << " of " << r.range << " frames with " << r.adapter << ": " << r.stop_reason
@@ -71,14 +70,21 @@ void print_report(std::ostream& out, const TrackReport& r, const TrackJob& job, 
 Runner add_track_command(CLI::App& app) {
   struct Options {
     std::vector<std::string> media;
-    std::string output, project, pts_dir;
-    int jobs = 1;
+    std::string output, project, pts_dir, list;
+    int jobs = 1, task = -1, tasks = -1;
     TrackSettings settings;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
       "track", "Fit videos (or image folders) frame by frame and write the per-frame CSV and/or a project.");
-  cmd->add_option("MEDIA", o->media, "Video files or folders of images (several: see -o)")->required();
+  cmd->add_option("MEDIA", o->media, "Video files or folders of images (several: see -o)");
+  cmd->add_option("--list", o->list,
+                  "A work list (one media path a line) instead of MEDIA; outputs are folders; implies --resume");
+  cmd->add_option("--task", o->task, "With --list: take entries I, I+N, I+2N, … (0-based; default: Slurm's array task)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--tasks", o->tasks, "With --list: the number of tasks N sharing the list")->check(CLI::PositiveNumber);
+  cmd->add_flag("--resume", o->settings.resume,
+                "Skip a media whose track had finished; go on from the last save of a part-saved project");
   o->settings.init.add_to(cmd, false);
   o->settings.tracker.add_to(cmd);
   cmd->add_option("--frames", o->settings.frames, "Frames A:B to track (A included, B not; default all)")
@@ -97,7 +103,26 @@ Runner add_track_command(CLI::App& app) {
   return [o]() {
     if (o->output.empty() && o->project.empty())
       throw InputError("Say where the fits go: -o FITS.csv, --project PROJECT.json, or both.");
-    const bool several = o->media.size() > 1;
+    if (!o->list.empty() && !o->media.empty())
+      throw InputError("Give media on the command line or --list, not both.");
+    if (o->list.empty() && (o->task >= 0 || o->tasks >= 0)) throw InputError("--task and --tasks need --list.");
+    if (o->list.empty() && o->media.empty()) throw InputError("Give the media to track (or --list VIDEOS.txt).");
+    std::string task_label;
+    if (!o->list.empty()) {
+      const std::vector<std::string> all = read_work_list(o->list);
+      // Over the whole list, so every task refuses alike before any does work.
+      refuse_repeated_stems(all, "'" + o->list + "'");
+      const TaskSlice t = task_slice(o->task, o->tasks);
+      o->media = task_entries(all, t);
+      o->settings.resume = true;
+      task_label = "task " + std::to_string(t.index) + " of " + std::to_string(t.count) + ": ";
+      if (o->media.empty()) {
+        std::cout << task_label << "no entries of the " << all.size() << " in '" << o->list << "'\n";
+        return 0;
+      }
+    }
+    // A list's outputs are folders even when the task's share is one entry.
+    const bool several = o->media.size() > 1 || !o->list.empty();
     std::vector<TrackJob> jobs;
     std::set<std::string> outputs;
     for (const auto& m : o->media) {
@@ -116,7 +141,7 @@ Runner add_track_command(CLI::App& app) {
       ~SignalRestore() { std::signal(SIGINT, SIG_DFL); }
     } restore;
 
-    if (!several) {  // the single-file form: errors end the command as one sentence (main.cpp)
+    if (!several && !o->settings.resume) {  // the single-file form: errors end the command as one sentence (main.cpp)
       const TrackReport r = run_track_job(jobs[0], o->settings, /*show_progress=*/true, &g_interrupt);
       print_report(std::cout, r, jobs[0], "");
       return r.cancelled ? 130 : 0;
@@ -131,6 +156,7 @@ Runner add_track_command(CLI::App& app) {
     std::mutex print;
     std::vector<std::string> failed;
     bool any_cancelled = false;
+    int skipped = 0, resumed = 0;
     auto worker = [&]() {
       for (size_t i = next++; i < jobs.size(); i = next++) {
         const TrackJob& j = jobs[i];
@@ -140,6 +166,8 @@ Runner add_track_command(CLI::App& app) {
           std::lock_guard<std::mutex> lock(print);
           print_report(std::cout, r, j, prefix);
           any_cancelled = any_cancelled || r.cancelled;
+          skipped += r.skipped ? 1 : 0;
+          resumed += r.resumed_from >= 0 ? 1 : 0;
         } catch (const std::exception& e) {  // InputError, or a decoder's exception on a damaged file
           std::lock_guard<std::mutex> lock(print);
           std::cerr << "candide: " << failure_sentence(j.media, e.what()) << "\n";
@@ -153,7 +181,9 @@ Runner add_track_command(CLI::App& app) {
     for (auto& t : pool) t.join();
 
     const size_t ok = jobs.size() - failed.size();
-    std::cout << "tracked " << ok << " of " << jobs.size() << " files";
+    std::cout << task_label << "tracked " << ok << " of " << jobs.size() << " files";
+    if (skipped > 0 || resumed > 0)
+      std::cout << " (" << skipped << " already done, " << resumed << " resumed)";
     if (!failed.empty()) {
       std::cout << "; failed:";
       for (const auto& f : failed) std::cout << " " << f;

@@ -8,6 +8,7 @@
 #include "adapt/exhaustive_search.h"
 #include "cli/commands.h"
 #include "cli/track_project.h"
+#include "cli/track_resume.h"
 #include "io/frame_table.h"
 #include "io/pts_file.h"
 #include "model/wfm_reader.h"
@@ -47,6 +48,37 @@ void write_pts_files(const std::string& dir, const std::vector<FrameRecord>& row
     }
 }
 
+// Puts the saved frames [first, last] (either order) of an earlier run into `frames`, as
+// records over `basis`: the part of a resumed track that is not tracked again.
+void seed_saved_frames(std::vector<FrameRecord>& frames, const std::vector<ProjectFrame>& saved, int first, int last,
+                       const ShapeBasis& basis) {
+  const int lo = std::min(first, last), hi = std::max(first, last);
+  for (const ProjectFrame& pf : saved) {
+    if (pf.frame < lo || pf.frame > hi || pf.frame >= static_cast<int>(frames.size())) continue;
+    FrameRecord& r = frames[pf.frame];
+    r.frame = pf.frame;
+    r.status = pf.status;
+    r.source = pf.source;
+    r.error = pf.error;
+    r.b = fit_to_parameters(pf.fit, basis);
+    r.landmarks = project_parameters(r.b, basis);  // derived from the fit, never stored
+  }
+}
+
+void write_outputs(const TrackJob& job, std::vector<FrameRecord>& frames, int begin, const ShapeBasis& basis) {
+  if (!job.csv.empty()) {
+    FrameTable table;
+    table.au_codes = basis.unit_codes();
+    // Moved, not copied: a long video's records need not be held twice.
+    table.rows.assign(std::make_move_iterator(frames.begin() + begin), std::make_move_iterator(frames.end()));
+    frames = {};
+    write_frame_table(job.csv, table);
+    if (!job.pts_dir.empty()) write_pts_files(job.pts_dir, table.rows);
+  } else if (!job.pts_dir.empty()) {
+    write_pts_files(job.pts_dir, {frames.begin() + begin, frames.end()});
+  }
+}
+
 }  // namespace
 
 TrackReport run_track_job(const TrackJob& job, const TrackSettings& o, bool show_progress, const CancelToken* cancel) {
@@ -54,6 +86,13 @@ TrackReport run_track_job(const TrackJob& job, const TrackSettings& o, bool show
   FrameRange range = clip(parse_frame_range(o.frames), source->frame_count());
   if (range.end < 0) throw InputError("The length of '" + job.media + "' is unknown; give --frames A:B.");
   const std::string model_path = resolve_model_path(o.tracker.model);
+  // Resuming without a project: the CSV, written once at the end (atomically), says done.
+  if (o.resume && job.project.empty() && !job.csv.empty() && std::filesystem::exists(job.csv)) {
+    TrackReport skipped;
+    skipped.skipped = true;
+    skipped.range = range.end - range.begin;
+    return skipped;
+  }
   const Model model = read_model_file(model_path);
   TrackingModels models(model, o.tracker.settings());
   const int start = o.backward ? range.end - 1 : range.begin;
@@ -66,6 +105,57 @@ TrackReport run_track_job(const TrackJob& job, const TrackSettings& o, bool show
   if (!job.project.empty()) {
     project.emplace(job.project, job.media, source->frame_count(), model_path, models.settings, o.tracker.model_dir);
     project->save_every = o.save_every;
+  }
+  ResumePoint saved;
+  if (o.resume && project) saved = resume_point(project->existing().frames, start, stop);
+  if (saved.kind == ResumePoint::complete && (job.csv.empty() || std::filesystem::exists(job.csv))) {
+    TrackReport skipped;
+    skipped.skipped = true;
+    skipped.range = range.end - range.begin;
+    return skipped;
+  }
+  if (saved.kind != ResumePoint::fresh) {
+    // The earlier run's start fit, σ and template, as it had them (its start frame's fit was
+    // already refined when saved); then its saved frames, and on from the last one.
+    models.basis.set_shape_parameters(shape_parameters_of(project->existing_sigma(), model, project->path()));
+    Eigen::VectorXd b;
+    for (const ProjectFrame& pf : project->existing().frames)
+      if (pf.frame == start) b = fit_to_parameters(pf.fit, models.basis);
+    const bool trained = !o.tracker.model_dir.empty();
+    if (trained) models.load(o.tracker.model_dir);
+    else models.train({gray}, {b});
+    TrackingSetup setup(models, gray, b);
+    std::vector<FrameRecord> frames(range.end);
+    for (int f = range.begin; f < range.end; ++f) frames[f].frame = f;
+    project->seed_key_frames(frames, models.basis);
+    seed_saved_frames(frames, project->existing().frames, start, saved.frame, models.basis);
+    PropagationSummary summary;
+    summary.stop_reason = "the saved track was complete; its CSV was written from the project";
+    if (saved.kind == ResumePoint::resume && saved.frame != stop) {
+      ProgressBar bar(show_progress ? "tracking" : "");
+      PropagationContext ctx = setup.context(*source);
+      summary = propagate(
+          ctx, frames, saved.frame, stop,
+          [&](const PropagationProgress& p) {
+            if (show_progress) bar.update(p.done, p.total, p.frames_per_second);
+            project->record(frames[p.frame], models.basis);
+          },
+          cancel);
+      if (summary.lost_frame >= 0) project->record(frames[summary.lost_frame], models.basis);
+      project->save();
+    }
+    write_outputs(job, frames, range.begin, models.basis);
+    TrackReport report;
+    report.tracked = summary.adapted + std::abs(saved.frame - start) + 1;
+    report.range = range.end - range.begin;
+    report.adapter = setup.adapter->name() + std::string(" (error ") + to_string(models.settings.error) + ")";
+    report.stop_reason = summary.stop_reason;
+    report.mean_ms = summary.mean_ms;
+    report.mean_evaluations = summary.mean_evaluations;
+    report.project_saves = project->saves();
+    report.cancelled = summary.cancelled;
+    report.resumed_from = saved.kind == ResumePoint::resume ? saved.frame : -1;
+    return report;
   }
 
   // A key frame of the project at the start is a person's fit: the track starts from it.
@@ -120,17 +210,7 @@ TrackReport run_track_job(const TrackJob& job, const TrackSettings& o, bool show
     project->save();
   }
 
-  if (!job.csv.empty()) {
-    FrameTable table;
-    table.au_codes = models.basis.unit_codes();
-    // Moved, not copied: a long video's records need not be held twice.
-    table.rows.assign(std::make_move_iterator(frames.begin() + range.begin), std::make_move_iterator(frames.end()));
-    frames = {};
-    write_frame_table(job.csv, table);
-    if (!job.pts_dir.empty()) write_pts_files(job.pts_dir, table.rows);
-  } else if (!job.pts_dir.empty()) {
-    write_pts_files(job.pts_dir, {frames.begin() + range.begin, frames.end()});
-  }
+  write_outputs(job, frames, range.begin, models.basis);
 
   TrackReport report;
   report.tracked = summary.adapted + 1;

@@ -16,6 +16,9 @@ struct TrackSettings {
   InitialFitOptions init;
   TrackerOptions tracker;
   int save_every = 100;  // frames between project saves
+  // Resume (track_resume.h): a finished video is skipped, a part-saved project goes on from
+  // its last save. Set by --list and --resume.
+  bool resume = false;
 };
 
 // Where one file's outputs go (empty: not written).
@@ -29,6 +32,8 @@ struct TrackReport {
   double mean_ms = 0, mean_evaluations = 0;
   int project_saves = 0;
   bool cancelled = false;
+  bool skipped = false;   // resume: the earlier run had finished, nothing was done
+  int resumed_from = -1;  // resume: the saved frame the track went on from, or -1
 };
 
 // Throws InputError (one sentence) for bad input. `show_progress` draws the progress bar;

@@ -29,6 +29,8 @@ class TrackProject {
   // The existing project's key frame at f (a person's fit), or null.
   const ProjectFrame* key_frame(int f) const;
   const std::map<std::string, double>& existing_sigma() const { return project_.sigma; }
+  // The project as it was read (its frames: what an earlier run saved, for resuming).
+  const Project& existing() const { return project_; }
 
   // Records frame `r` as tracked (its fit replaces the old project's), then saves when
   // `save_every` frames were recorded since the last save.
