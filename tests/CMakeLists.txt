@@ -25,6 +25,18 @@ add_test(NAME cli.model_json COMMAND ${CMAKE_COMMAND}
 add_test(NAME cli.no_qt_no_gtk COMMAND ${CMAKE_COMMAND}
   -DCANDIDE=$<TARGET_FILE:candide> -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/ldd_check.cmake)
 
+# A real one-node Slurm (munge, slurmctld, slurmd, no systemd) running the job array of
+# assets/cluster/track_array.sbatch: array == local run, a cancelled task resumes
+# (tests/cluster/slurm_array_test.sh). Skipped, with the reason, when not root or when Slurm
+# cannot start. Not in the sanitizer build: it tests the orchestration between processes,
+# and the resume code it runs is covered there by the TrackResume unit tests.
+if(NOT CANDIDE_SANITIZE AND NOT CANDIDE_FUZZ)
+  add_test(NAME cluster.slurm_array COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/slurm_array_test.sh
+    $<TARGET_FILE:candide> ${CANDIDE_ASSETS_DIR} ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cluster)
+  set_tests_properties(cluster.slurm_array PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 400 PROCESSORS 2
+    ENVIRONMENT "LP_NUM_THREADS=1;GALLIUM_DRIVER=llvmpipe")
+endif()
+
 file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
 # Benchmarks measure speed, which a sanitizer build does not have: not built there.
 if(BENCH_SOURCES AND NOT CANDIDE_SANITIZE AND NOT CANDIDE_FUZZ)

@@ -15,7 +15,7 @@
 #include "cli/cli_support.h"
 #include "cli/commands.h"
 #include "cli/track_job.h"
-#include "cli/work_list.h"
+#include "batch/work_list.h"
 #include "util/input_error.h"
 
 namespace candide::cli {

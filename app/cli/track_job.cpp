@@ -8,10 +8,11 @@
 #include "adapt/exhaustive_search.h"
 #include "cli/commands.h"
 #include "cli/track_project.h"
-#include "cli/track_resume.h"
+#include "batch/resume_point.h"
 #include "io/frame_table.h"
 #include "io/pts_file.h"
 #include "model/wfm_reader.h"
+#include "track/prefetching_frame_source.h"
 #include "track/propagation.h"
 #include "track/tracking_setup.h"
 #include "util/input_error.h"
@@ -82,7 +83,10 @@ void write_outputs(const TrackJob& job, std::vector<FrameRecord>& frames, int be
 }  // namespace
 
 TrackReport run_track_job(const TrackJob& job, const TrackSettings& o, bool show_progress, const CancelToken* cancel) {
-  auto source = open_frame_source(job.media);
+  std::unique_ptr<FrameSource> source = open_frame_source(job.media);
+  // Forward, the next frames are decoded on their own thread while the tracker works
+  // (backward, propagate() already decodes blocks ahead and hands them out in reverse).
+  if (!o.backward) source = std::make_unique<PrefetchingFrameSource>(std::move(source));
   FrameRange range = clip(parse_frame_range(o.frames), source->frame_count());
   if (range.end < 0) throw InputError("The length of '" + job.media + "' is unknown; give --frames A:B.");
   const std::string model_path = resolve_model_path(o.tracker.model);

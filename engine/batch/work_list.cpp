@@ -1,4 +1,4 @@
-#include "cli/work_list.h"
+#include "batch/work_list.h"
 
 #include <cstdlib>
 #include <filesystem>
@@ -7,7 +7,7 @@
 
 #include "util/input_error.h"
 
-namespace candide::cli {
+namespace candide {
 
 namespace fs = std::filesystem;
 
@@ -89,4 +89,4 @@ std::vector<std::string> task_entries(const std::vector<std::string>& all, TaskS
   return mine;
 }
 
-}  // namespace candide::cli
+}  // namespace candide

@@ -1,8 +1,8 @@
-#include "cli/track_resume.h"
+#include "batch/resume_point.h"
 
 #include <unordered_map>
 
-namespace candide::cli {
+namespace candide {
 
 ResumePoint resume_point(const std::vector<ProjectFrame>& frames, int start, int stop) {
   std::unordered_map<int, FrameStatus> saved;
@@ -28,4 +28,4 @@ ResumePoint resume_point(const std::vector<ProjectFrame>& frames, int start, int
   }
 }
 
-}  // namespace candide::cli
+}  // namespace candide

@@ -1,5 +1,5 @@
 #pragma once
-// Resuming `candide track` (--list, or --resume): where a video's earlier run got to, read
+// Resuming a track (`candide track --list`, or --resume): where a video's earlier run got to, read
 // from what it saved. A task killed or pre-empted part-way leaves its project saved every
 // --save-every frames; the next run starts from the last saved frame instead of the start,
 // and a video whose track had finished is left alone, so re-running a whole job array only
@@ -8,7 +8,7 @@
 
 #include "io/project_file.h"
 
-namespace candide::cli {
+namespace candide {
 
 struct ResumePoint {
   enum Kind {
@@ -26,4 +26,4 @@ struct ResumePoint {
 // frame without a fit first. `frames` need not be sorted.
 ResumePoint resume_point(const std::vector<ProjectFrame>& frames, int start, int stop);
 
-}  // namespace candide::cli
+}  // namespace candide

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace candide::cli {
+namespace candide {
 
 // What names a media's outputs: its file name without the extension (a folder's own name).
 std::string media_stem(const std::string& media);
@@ -37,4 +37,4 @@ TaskSlice task_slice(int task, int tasks);
 // The entries task `t` takes: every t.count-th from t.index.
 std::vector<std::string> task_entries(const std::vector<std::string>& all, TaskSlice t);
 
-}  // namespace candide::cli
+}  // namespace candide
