@@ -63,9 +63,22 @@ std::string read_text_file(const std::string& path, const std::string& what) {
   if (std::filesystem::is_directory(path, ec)) throw InputError("The " + what + " '" + path + "' is a folder, not a file.");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError("Cannot open the " + what + " '" + path + "'.");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
+  // One read into a string of the file's size: a stringstream copy of a 50 MB project
+  // took more time than parsing it (tests/bench/project_bench.cpp). Reads on to the end
+  // whatever the size said, for files that grow or report no size.
+  std::string text;
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  in.seekg(0, std::ios::beg);
+  if (size > 0) {
+    text.resize(static_cast<size_t>(size));
+    in.read(text.data(), size);
+    text.resize(static_cast<size_t>(in.gcount()));
+  }
+  in.clear();
+  char chunk[65536];
+  while (in.read(chunk, sizeof chunk) || in.gcount() > 0) text.append(chunk, static_cast<size_t>(in.gcount()));
+  return text;
 }
 
 }  // namespace candide

@@ -4,13 +4,22 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <string_view>
+
 #include "io/atomic_file.h"
 #include "io/fit_json.h"
+#include "io/project_fast_scan.h"
 #include "util/input_error.h"
 
 namespace candide {
@@ -186,16 +195,47 @@ struct Reader {
 };
 }  // namespace
 
-Project project_from_json_text(const std::string& text, const std::string& where) {
-  const Reader r{where};
-  json j;
+namespace {
+
+// One element of "frames", checked field by field; its number's range and repetition are
+// checked later, once the media's frame count is known (it comes after "frames" in the file).
+struct FrameResult {
+  ProjectFrame frame;
+  bool has_number = false;  // "frame" was read (so its range and repetition can be checked)
+  std::exception_ptr error;  // the element's first problem, or null
+};
+
+FrameResult read_frame(const Reader& r, const json& f) {
+  FrameResult out;
+  ProjectFrame& pf = out.frame;
   try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    r.fail("is not valid JSON (byte " + std::to_string(e.byte) + ")");
-  } catch (const json::exception&) {  // out_of_range: a number too large for a double (1e999)
-    r.fail("is not valid JSON (a number is too large)");
+    pf.frame = r.integer(f, "frame", "frames[].");
+    out.has_number = true;
+    const std::string at = "frame " + std::to_string(pf.frame);
+    const std::string at_dot = at + ".";
+    const std::string status = r.text(f, "status", at_dot);
+    try {
+      pf.status = frame_status_from_string(status);
+    } catch (const InputError&) {
+      r.fail("gives " + at + " an unknown status '" + status + "'");
+    }
+    pf.source = r.text(f, "source", at_dot);
+    const json& e = r.field(f, "error", at_dot);
+    if (!e.is_null()) pf.error = r.number(e, at + ".error");
+    // fit_from_json's own sentence, naming the project and the frame.
+    pf.fit = fit_from_json(r.field(f, "fit", at_dot), r.where + " " + at);
+  } catch (...) {  // rethrown when its turn comes, after the header's checks
+    out.error = std::current_exception();
   }
+  return out;
+}
+
+}  // namespace
+
+// The checks of a parsed project: `j` is the document without the elements of "frames"
+// (which must still be an array), `read` those elements in file order. Messages and their
+// order are those of checking a whole DOM: the header's problems first, then the frames'.
+static Project checked_project(const Reader& r, const json& j, std::vector<FrameResult>& read) {
   if (!j.is_object()) r.fail("is not a JSON object");
   Project p;
   const int version = r.integer(j, "format_version", "");
@@ -240,37 +280,110 @@ Project project_from_json_text(const std::string& text, const std::string& where
   }
   if (j.contains("trained_models_dir")) p.trained_models_dir = r.text(j, "trained_models_dir", "");
 
+  // "frames" is still in the DOM, emptied of the elements taken above.
   const json& frames = r.field(j, "frames", "");
   if (!frames.is_array()) r.fail("has a 'frames' that is not an array");
-  std::set<int> seen;
-  p.frames.reserve(frames.size());
-  for (const auto& f : frames) {
-    ProjectFrame pf;
-    pf.frame = r.integer(f, "frame", "frames[].");
-    const std::string at = "frame " + std::to_string(pf.frame);
-    if (pf.frame < 0 || (p.media_frame_count > 0 && pf.frame >= p.media_frame_count))
-      r.fail("has " + at + ", outside the media's " + std::to_string(p.media_frame_count) + " frames");
-    if (!seen.insert(pf.frame).second) r.fail("lists " + at + " twice");
-    const std::string at_dot = at + ".";
-    const std::string status = r.text(f, "status", at_dot);
-    try {
-      pf.status = frame_status_from_string(status);
-    } catch (const InputError&) {
-      r.fail("gives " + at + " an unknown status '" + status + "'");
+  std::vector<char> seen(static_cast<size_t>(p.media_frame_count), 0);
+  std::set<int> seen_unbounded;  // a project of unknown length (frame_count 0)
+  p.frames.reserve(read.size());
+  for (FrameResult& fr : read) {
+    if (fr.has_number) {
+      const int f = fr.frame.frame;
+      const std::string at = "frame " + std::to_string(f);
+      if (f < 0 || (p.media_frame_count > 0 && f >= p.media_frame_count))
+        r.fail("has " + at + ", outside the media's " + std::to_string(p.media_frame_count) + " frames");
+      const bool repeated = p.media_frame_count > 0 ? seen[f]++ != 0 : !seen_unbounded.insert(f).second;
+      if (repeated) r.fail("lists " + at + " twice");
     }
-    pf.source = r.text(f, "source", at_dot);
-    const json& e = r.field(f, "error", at_dot);
-    if (!e.is_null()) pf.error = r.number(e, at + ".error");
-    // fit_from_json's own sentence, naming the project and the frame.
-    pf.fit = fit_from_json(r.field(f, "fit", at_dot), where + " " + at);
-    p.frames.push_back(std::move(pf));
+    if (fr.error) std::rethrow_exception(fr.error);
+    p.frames.push_back(std::move(fr.frame));
   }
-  std::sort(p.frames.begin(), p.frames.end(), [](const auto& a, const auto& b) { return a.frame < b.frame; });
+  if (!std::is_sorted(p.frames.begin(), p.frames.end(), [](const auto& a, const auto& b) { return a.frame < b.frame; }))
+    std::sort(p.frames.begin(), p.frames.end(), [](const auto& a, const auto& b) { return a.frame < b.frame; });
   return p;
 }
 
+// Two ways in, one set of checks. A project as our writer (or any tidy JSON writer) leaves
+// it takes the one-pass scan (io/project_fast_scan.h): no DOM, about 3× faster on a
+// 100 000-frame project. Anything else is parsed by nlohmann with a callback that hands over
+// each element of "frames" as soon as it is complete and drops its DOM, so even then the
+// whole document is never held as a DOM.
+Project project_from_json_view(std::string_view text, const std::string& where) {
+  const Reader r{where};
+  {
+    json header;
+    std::vector<ProjectFrame> frames;
+    if (scan_project_text(text, header, frames)) {
+      std::vector<FrameResult> read(frames.size());
+      for (size_t i = 0; i < frames.size(); ++i) {
+        read[i].frame = std::move(frames[i]);
+        read[i].has_number = true;
+      }
+      frames = {};
+      return checked_project(r, header, read);
+    }
+  }
+  std::vector<FrameResult> read;
+  std::string top_key;
+  bool in_frames = false;
+  const json::parser_callback_t take_frames = [&](int depth, json::parse_event_t event, json& parsed) {
+    if (depth == 1) {
+      if (event == json::parse_event_t::key) {
+        top_key = parsed.get<std::string>();
+      } else if (event == json::parse_event_t::array_start && top_key == "frames") {
+        in_frames = true;
+        read.clear();  // a repeated "frames": the last one counts, as in a DOM
+      } else if (event == json::parse_event_t::array_end) {
+        in_frames = false;
+      }
+      return true;
+    }
+    if (depth == 2 && in_frames &&
+        (event == json::parse_event_t::object_end || event == json::parse_event_t::array_end ||
+         event == json::parse_event_t::value)) {
+      read.push_back(read_frame(r, parsed));
+      return false;  // not kept in the DOM
+    }
+    return true;
+  };
+  json j;
+  try {
+    j = json::parse(text.begin(), text.end(), take_frames);
+  } catch (const json::parse_error& e) {
+    r.fail("is not valid JSON (byte " + std::to_string(e.byte) + ")");
+  } catch (const json::exception&) {  // out_of_range: a number too large for a double (1e999)
+    r.fail("is not valid JSON (a number is too large)");
+  }
+  return checked_project(r, j, read);
+}
+
+Project project_from_json_text(const std::string& text, const std::string& where) {
+  return project_from_json_view(text, where);
+}
+
+// The file is mapped rather than copied into a string: copying a 50 MB project cost about
+// as much as scanning it. Saves replace the file by a rename (io/atomic_file.h), so the
+// mapped file is never changed under the reader. Anything unusual (a folder, no access, an
+// empty or special file) goes through read_text_file, whose sentences name the problem.
 Project load_project(const std::string& path) {
-  return project_from_json_text(read_text_file(path, "project"), path);
+  std::error_code ec;
+  const int fd = fs::is_regular_file(path, ec) ? ::open(path.c_str(), O_RDONLY | O_CLOEXEC) : -1;
+  struct stat st {};
+  if (fd < 0 || ::fstat(fd, &st) != 0 || st.st_size <= 0) {
+    if (fd >= 0) ::close(fd);
+    return project_from_json_text(read_text_file(path, "project"), path);
+  }
+  const auto size = static_cast<size_t>(st.st_size);
+  void* map = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE, fd, 0);
+  ::close(fd);
+  if (map == MAP_FAILED) return project_from_json_text(read_text_file(path, "project"), path);
+  struct Unmap {
+    void* at;
+    size_t n;
+    ~Unmap() { ::munmap(at, n); }
+  } unmap{map, size};
+  ::madvise(map, size, MADV_SEQUENTIAL);
+  return project_from_json_view(std::string_view(static_cast<const char*>(map), size), path);
 }
 
 }  // namespace candide

@@ -14,7 +14,7 @@ namespace {
 
 class ProjectWriter {
  public:
-  explicit ProjectWriter(size_t frames) { out_.reserve(1024 + frames * 320); }
+  explicit ProjectWriter(size_t frames) { out_.reserve(1024 + frames * 560); }
 
   std::string take() { return std::move(out_); }
 
