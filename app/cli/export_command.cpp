@@ -2,6 +2,7 @@
 // per-frame CSV, one iBUG .pts or menpo LJSON per frame, or the geometrically normalised
 // textures (paper §2.2) as PNG beside their fit JSON. Every file is written atomically, and
 // DIR/index.csv, written last, lists what was exported.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -12,6 +13,7 @@
 
 #include "cli/cli_support.h"
 #include "cli/commands.h"
+#include "batch/work_list.h"
 #include "io/atomic_file.h"
 #include "io/fit_json.h"
 #include "io/frame_table.h"
@@ -53,15 +55,17 @@ std::string frame_file(int frame, const char* extension) {
   return name;
 }
 
-// One row of index.csv; `error` empty when the frame was not scored.
-std::string index_row(const ProjectFrame& f, const std::string& files) {
+// One row of index.csv; `error` empty when the frame was not scored. `video` (a set made of
+// several projects) leads the row when not empty.
+std::string index_row(const std::string& video, const ProjectFrame& f, const std::string& files) {
   std::string error;
   if (std::isfinite(f.error)) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.9g", f.error);
     error = buf;
   }
-  return std::to_string(f.frame) + "," + to_string(f.status) + "," + f.source + "," + error + "," + files + "\n";
+  return (video.empty() ? "" : video + ",") + std::to_string(f.frame) + "," + to_string(f.status) + "," + f.source +
+         "," + error + "," + files + "\n";
 }
 
 // The 8-bit picture of a raw (unnormalised) texture, 0 outside the mask.
@@ -77,15 +81,130 @@ void write_png(const std::string& path, const cv::Mat& image) {
   write_file_atomically(path, std::string(bytes.begin(), bytes.end()));
 }
 
+struct ExportOptions {
+  std::string project, format, status, frames, output, model, media;
+};
+
+// The projects a PROJECT argument names: itself; every *.json in it when it is a folder
+// (the --project folder of a batch track); or, for a .txt file, one project path a line.
+std::vector<std::string> projects_named(const std::string& arg) {
+  std::error_code ec;
+  std::vector<std::string> paths;
+  if (fs::is_directory(arg, ec)) {
+    for (const auto& e : fs::directory_iterator(arg, ec))
+      if (e.is_regular_file(ec) && e.path().extension() == ".json" && e.path().filename().string()[0] != '.')
+        paths.push_back(e.path().string());
+    std::sort(paths.begin(), paths.end());
+    if (paths.empty()) throw InputError("The folder '" + arg + "' holds no project (.json).");
+  } else if (fs::path(arg).extension() == ".txt") {
+    paths = read_work_list(arg);
+  } else {
+    paths.push_back(arg);
+  }
+  return paths;
+}
+
+// Exports one project's chosen frames into `folder` (made when missing),
+// naming files in index rows with `prefix` before them and `video` as the first column
+// (both empty for a single project). Returns the frames written; `index` gets their rows.
+size_t export_project(const ExportOptions& opt, const std::string& project_path, const std::string& folder,
+                      const std::string& video, const std::string& prefix, std::string& index, bool allow_empty) {
+  const ExportOptions* o = &opt;
+  const Project project = load_project(project_path);
+  const std::string project_model = beside_project(project_path, project.model_path);
+  const std::string model_path =
+      o->model.empty() && !project_model.empty() && fs::exists(project_model) ? project_model : resolve_model_path(o->model);
+  if (!project.model_sha256.empty() && project.model_sha256 != sha256_of_file(model_path))
+    throw InputError("The project '" + project_path + "' was made with a different model file than '" + model_path + "'.");
+  const Model model = read_model_file(model_path);
+  ShapeBasis basis(model, project.adapter.free_units.empty() ? default_animation_units() : project.adapter.free_units);
+  basis.set_shape_parameters(shape_parameters_of(project.sigma, model, project_path));
+
+  const std::set<FrameStatus> wanted = wanted_statuses(o->status);
+  FrameRange range;
+  if (!o->frames.empty()) range = clip(parse_frame_range(o->frames), project.media_frame_count > 0 ? project.media_frame_count : -1);
+  std::vector<const ProjectFrame*> chosen;
+  for (const auto& f : project.frames)
+    if (wanted.count(f.status) && f.frame >= range.begin && (range.end < 0 || f.frame < range.end)) chosen.push_back(&f);
+  if (chosen.empty() && allow_empty) return 0;
+  if (chosen.empty())
+    throw InputError("No frame of the project '" + project_path + "' has " +
+                     (o->status.empty() ? std::string("a fit that is not lost") : "the status " + o->status) +
+                     (o->frames.empty() ? "" : " in --frames " + o->frames) + ".");
+
+  std::error_code ec;
+  fs::create_directories(folder, ec);
+  if (ec || !fs::is_directory(folder)) throw InputError("Cannot create the output folder '" + folder + "'.");
+  const std::string dir = folder + "/";
+  const auto started = std::chrono::steady_clock::now();
+  auto rate = [&](int done) {
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    return s > 0 ? done / s : 0.0;
+  };
+
+  if (o->format == "csv") {
+    FrameTable table;
+    table.au_codes = basis.unit_codes();
+    for (const ProjectFrame* f : chosen) {
+      FrameRecord r;
+      r.frame = f->frame;
+      r.status = f->status;
+      r.source = f->source;
+      r.error = f->error;
+      r.b = fit_to_parameters(f->fit, basis);
+      r.landmarks = project_parameters(r.b, basis);
+      table.rows.push_back(std::move(r));
+      index += index_row(video, *f, prefix + "fits.csv");
+    }
+    write_frame_table(dir + "fits.csv", table);
+  } else if (o->format == "pts" || o->format == "ljson") {
+    const bool pts = o->format == "pts";
+    ProgressBar bar("exporting");
+    for (size_t k = 0; k < chosen.size(); ++k) {
+      const ProjectFrame& f = *chosen[k];
+      const Eigen::Matrix2Xd vertices = project_parameters(fit_to_parameters(f.fit, basis), basis);
+      const std::string name = frame_file(f.frame, pts ? ".pts" : ".ljson");
+      if (pts)
+        write_pts(dir + name, vertices);
+      else
+        write_ljson(dir + name, candide_ljson(model, vertices));
+      index += index_row(video, f, prefix + name);
+      bar.update(int(k + 1), int(chosen.size()), rate(int(k + 1)));
+    }
+  } else {  // textures
+    const std::string media = o->media.empty() ? beside_project(project_path, project.media_path) : o->media;
+    auto source = open_frame_source(media);
+    if (o->media.empty() && !project.media_hash.empty() && project.media_hash != media_content_hash(media))
+      std::cerr << "candide: '" << media << "' changed since the project was saved; the textures may not match the fits.\n";
+    const NormalizedImage image(model);
+    // The mask once, so a reader knows which pixels of every texture carry the face.
+    Eigen::VectorXf ones = Eigen::VectorXf::Constant(image.pixel_count(), 255.0f);
+    write_png(dir + "mask.png", texture_png(image, ones));
+    Eigen::VectorXf raw(image.pixel_count());
+    cv::Mat bgr;
+    ProgressBar bar("exporting textures");
+    for (size_t k = 0; k < chosen.size(); ++k) {
+      const ProjectFrame& f = *chosen[k];
+      if (!source->read(f.frame, bgr))
+        throw InputError("Frame " + std::to_string(f.frame) + " of '" + media + "' cannot be decoded.");
+      const Eigen::VectorXd b = fit_to_parameters(f.fit, basis);
+      image.sample(to_gray(bgr), project_parameters(b, basis), raw.data());
+      const std::string png = frame_file(f.frame, ".png"), json = frame_file(f.frame, ".json");
+      write_png(dir + png, texture_png(image, raw));
+      write_fit_file(dir + json, parameters_to_fit(b, basis));
+      index += index_row(video, f, prefix + png + "," + prefix + json);
+      bar.update(int(k + 1), int(chosen.size()), rate(int(k + 1)));
+    }
+  }
+  return chosen.size();
+}
+
 }  // namespace
 
 Runner add_export_command(CLI::App& app) {
-  struct Options {
-    std::string project, format, status, frames, output, model, media;
-  };
-  auto o = std::make_shared<Options>();
+  auto o = std::make_shared<ExportOptions>();
   CLI::App* cmd = app.add_subcommand("export", "Export a project's fitted frames: per-frame CSV, .pts, LJSON or normalised textures.");
-  cmd->add_option("PROJECT", o->project, "Project file (.json, from the GUI)")->required();
+  cmd->add_option("PROJECT", o->project, "Project file (.json), a folder of projects (PROJ/ of a batch track) or a .txt list of them")->required();
   cmd->add_option("--format", o->format, "csv | pts (1-based, as menpo and eos read them) | ljson (menpo v2) | textures (PNG + fit JSON)")
       ->required()
       ->check(CLI::IsMember({"csv", "pts", "ljson", "textures"}));
@@ -95,97 +214,33 @@ Runner add_export_command(CLI::App& app) {
   cmd->add_option("--media", o->media, "textures: the video or image folder, when it moved since the project was saved");
   cmd->add_option("-o,--output", o->output, "Folder to write")->required();
   return [o]() {
-    const Project project = load_project(o->project);
-    const std::string project_model = beside_project(o->project, project.model_path);
-    const std::string model_path =
-        o->model.empty() && !project_model.empty() && fs::exists(project_model) ? project_model : resolve_model_path(o->model);
-    if (!project.model_sha256.empty() && project.model_sha256 != sha256_of_file(model_path))
-      throw InputError("The project '" + o->project + "' was made with a different model file than '" + model_path + "'.");
-    const Model model = read_model_file(model_path);
-    ShapeBasis basis(model, project.adapter.free_units.empty() ? default_animation_units() : project.adapter.free_units);
-    basis.set_shape_parameters(shape_parameters_of(project.sigma, model, o->project));
-
-    const std::set<FrameStatus> wanted = wanted_statuses(o->status);
-    FrameRange range;
-    if (!o->frames.empty()) range = clip(parse_frame_range(o->frames), project.media_frame_count > 0 ? project.media_frame_count : -1);
-    std::vector<const ProjectFrame*> chosen;
-    for (const auto& f : project.frames)
-      if (wanted.count(f.status) && f.frame >= range.begin && (range.end < 0 || f.frame < range.end)) chosen.push_back(&f);
-    if (chosen.empty())
-      throw InputError("No frame of the project '" + o->project + "' has " +
-                       (o->status.empty() ? std::string("a fit that is not lost") : "the status " + o->status) +
-                       (o->frames.empty() ? "" : " in --frames " + o->frames) + ".");
-
-    std::error_code ec;
-    fs::create_directories(o->output, ec);
-    if (ec || !fs::is_directory(o->output)) throw InputError("Cannot create the output folder '" + o->output + "'.");
-    const std::string dir = o->output + "/";
-
-    std::string index = "frame,status,source,error,file";
+    const std::vector<std::string> projects = projects_named(o->project);
+    const bool set_of_many = projects.size() > 1 || fs::is_directory(o->project) || fs::path(o->project).extension() == ".txt";
+    std::string index = set_of_many ? "video,frame,status,source,error,file" : "frame,status,source,error,file";
     index += o->format == "textures" ? ",fit\n" : "\n";
-    const auto started = std::chrono::steady_clock::now();
-    auto rate = [&](int done) {
-      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-      return s > 0 ? done / s : 0.0;
-    };
-
-    if (o->format == "csv") {
-      FrameTable table;
-      table.au_codes = basis.unit_codes();
-      for (const ProjectFrame* f : chosen) {
-        FrameRecord r;
-        r.frame = f->frame;
-        r.status = f->status;
-        r.source = f->source;
-        r.error = f->error;
-        r.b = fit_to_parameters(f->fit, basis);
-        r.landmarks = project_parameters(r.b, basis);
-        table.rows.push_back(std::move(r));
-        index += index_row(*f, "fits.csv");
+    size_t written = 0;
+    if (!set_of_many) {
+      written = export_project(*o, projects[0], o->output, "", "", index, false);
+    } else {
+      // One training set: each video's files in SET/STEM/, one index.csv over all.
+      if (!o->media.empty()) throw InputError("--media names one video; it cannot go with a folder or list of projects.");
+      refuse_repeated_stems(projects, "'" + o->project + "'");
+      for (const std::string& p : projects) {
+        const std::string stem = media_stem(p);
+        const size_t n = export_project(*o, p, (fs::path(o->output) / stem).string(), stem, stem + "/", index, true);
+        std::cout << stem << ": " << n << (n == 1 ? " frame" : " frames") << "\n";
+        written += n;
       }
-      write_frame_table(dir + "fits.csv", table);
-    } else if (o->format == "pts" || o->format == "ljson") {
-      const bool pts = o->format == "pts";
-      ProgressBar bar("exporting");
-      for (size_t k = 0; k < chosen.size(); ++k) {
-        const ProjectFrame& f = *chosen[k];
-        const Eigen::Matrix2Xd vertices = project_parameters(fit_to_parameters(f.fit, basis), basis);
-        const std::string name = frame_file(f.frame, pts ? ".pts" : ".ljson");
-        if (pts)
-          write_pts(dir + name, vertices);
-        else
-          write_ljson(dir + name, candide_ljson(model, vertices));
-        index += index_row(f, name);
-        bar.update(int(k + 1), int(chosen.size()), rate(int(k + 1)));
-      }
-    } else {  // textures
-      const std::string media = o->media.empty() ? beside_project(o->project, project.media_path) : o->media;
-      auto source = open_frame_source(media);
-      if (o->media.empty() && !project.media_hash.empty() && project.media_hash != media_content_hash(media))
-        std::cerr << "candide: '" << media << "' changed since the project was saved; the textures may not match the fits.\n";
-      const NormalizedImage image(model);
-      // The mask once, so a reader knows which pixels of every texture carry the face.
-      Eigen::VectorXf ones = Eigen::VectorXf::Constant(image.pixel_count(), 255.0f);
-      write_png(dir + "mask.png", texture_png(image, ones));
-      Eigen::VectorXf raw(image.pixel_count());
-      cv::Mat bgr;
-      ProgressBar bar("exporting textures");
-      for (size_t k = 0; k < chosen.size(); ++k) {
-        const ProjectFrame& f = *chosen[k];
-        if (!source->read(f.frame, bgr))
-          throw InputError("Frame " + std::to_string(f.frame) + " of '" + media + "' cannot be decoded.");
-        const Eigen::VectorXd b = fit_to_parameters(f.fit, basis);
-        image.sample(to_gray(bgr), project_parameters(b, basis), raw.data());
-        const std::string png = frame_file(f.frame, ".png"), json = frame_file(f.frame, ".json");
-        write_png(dir + png, texture_png(image, raw));
-        write_fit_file(dir + json, parameters_to_fit(b, basis));
-        index += index_row(f, png + "," + json);
-        bar.update(int(k + 1), int(chosen.size()), rate(int(k + 1)));
-      }
+      if (written == 0)
+        throw InputError("No frame of the " + std::to_string(projects.size()) + " projects in '" + o->project + "' has " +
+                         (o->status.empty() ? std::string("a fit that is not lost") : "the status " + o->status) +
+                         (o->frames.empty() ? "" : " in --frames " + o->frames) + ".");
     }
+    const std::string dir = o->output + "/";
     write_file_atomically(dir + "index.csv", index);
-    std::cout << "exported " << chosen.size() << (chosen.size() == 1 ? " frame" : " frames") << " as " << o->format
-              << " to " << o->output << " (index.csv lists them)\n";
+    std::cout << "exported " << written << (written == 1 ? " frame" : " frames");
+    if (set_of_many) std::cout << " of " << projects.size() << " projects";
+    std::cout << " as " << o->format << " to " << o->output << " (index.csv lists them)\n";
     return 0;
   };
 }

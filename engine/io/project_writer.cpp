@@ -27,6 +27,17 @@ class ProjectWriter {
   // UTF-8 are refused, because a JSON reader would refuse the whole file when reopened.
   ProjectWriter& string(const std::string& s) {
     out_.push_back('"');
+    // Most strings (statuses, sources, unit names) need no escape: appended whole.
+    bool plain = true;
+    for (const char ch : s) {
+      const auto c = static_cast<unsigned char>(ch);
+      plain = plain && c >= 0x20 && c < 0x80 && c != '"' && c != '\\';
+    }
+    if (plain) {
+      out_.append(s);
+      out_.push_back('"');
+      return *this;
+    }
     for (size_t i = 0; i < s.size(); ++i) {
       const auto c = static_cast<unsigned char>(s[i]);
       if (c == '"' || c == '\\') {
