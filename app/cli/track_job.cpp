@@ -80,6 +80,20 @@ void write_outputs(const TrackJob& job, std::vector<FrameRecord>& frames, int be
   }
 }
 
+TrackReport report_of(const PropagationSummary& summary, const TrackingSetup& setup, const TrackingModels& models,
+                      const FrameRange& range, int project_saves) {
+  TrackReport report;
+  report.tracked = summary.adapted + 1;
+  report.range = range.end - range.begin;
+  report.adapter = setup.adapter->name() + std::string(" (error ") + to_string(models.settings.error) + ")";
+  report.stop_reason = summary.stop_reason;
+  report.mean_ms = summary.mean_ms;
+  report.mean_evaluations = summary.mean_evaluations;
+  report.project_saves = project_saves;
+  report.cancelled = summary.cancelled;
+  return report;
+}
+
 }  // namespace
 
 TrackReport run_track_job(const TrackJob& job, const TrackSettings& o, bool show_progress, const CancelToken* cancel) {
@@ -149,15 +163,8 @@ TrackReport run_track_job(const TrackJob& job, const TrackSettings& o, bool show
       project->save();
     }
     write_outputs(job, frames, range.begin, models.basis);
-    TrackReport report;
-    report.tracked = summary.adapted + std::abs(saved.frame - start) + 1;
-    report.range = range.end - range.begin;
-    report.adapter = setup.adapter->name() + std::string(" (error ") + to_string(models.settings.error) + ")";
-    report.stop_reason = summary.stop_reason;
-    report.mean_ms = summary.mean_ms;
-    report.mean_evaluations = summary.mean_evaluations;
-    report.project_saves = project->saves();
-    report.cancelled = summary.cancelled;
+    TrackReport report = report_of(summary, setup, models, range, project->saves());
+    report.tracked = summary.adapted + std::abs(saved.frame - start) + 1;  // the saved frames count
     report.resumed_from = saved.kind == ResumePoint::resume ? saved.frame : -1;
     return report;
   }
@@ -215,17 +222,7 @@ TrackReport run_track_job(const TrackJob& job, const TrackSettings& o, bool show
   }
 
   write_outputs(job, frames, range.begin, models.basis);
-
-  TrackReport report;
-  report.tracked = summary.adapted + 1;
-  report.range = range.end - range.begin;
-  report.adapter = setup.adapter->name() + std::string(" (error ") + to_string(models.settings.error) + ")";
-  report.stop_reason = summary.stop_reason;
-  report.mean_ms = summary.mean_ms;
-  report.mean_evaluations = summary.mean_evaluations;
-  report.project_saves = project ? project->saves() : 0;
-  report.cancelled = summary.cancelled;
-  return report;
+  return report_of(summary, setup, models, range, project ? project->saves() : 0);
 }
 
 }  // namespace candide::cli
