@@ -6,23 +6,33 @@
 #  2. an array task cancelled mid-run (scancel, as a pre-empted node is) leaves its project
 #     part-saved; re-submitting the array resumes that video from its last save, skips the
 #     finished ones (their files untouched) and gives the same fits as the local run.
-# Exit 77 (a skip, with the reason) when not root or when Slurm cannot start here.
+# Exit 77 (a skip, with the reason) when not root or when Slurm cannot start here. The
+# daemons are stopped by their PIDs at the end, whatever happened (trap on EXIT).
 #   bash tests/cluster/slurm_array_test.sh CANDIDE ASSETS_DIR REPO_DIR WORK_DIR
 set -uo pipefail
 candide=${1:?CANDIDE binary}; assets=${2:?assets dir}; repo=${3:?repo dir}; work=${4:?work dir}
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 frames=0:300   # clipped to each clip's length
-rm -rf "$work" && mkdir -p "$work"
+rm -rf "$work" && mkdir -p "$work" && work=$(cd "$work" && pwd -P)
 slurm=$work/slurm
 
 fail() { echo "FAIL: $*" >&2; for f in "$work"/logs*/*.out; do [[ -f $f ]] && { echo "--- $f" >&2; tail -n 5 "$f" >&2; }; done; exit 1; }
-cleanup() { bash "$here/slurm_down.sh" "$slurm"; }
+cleanup() {
+    # Cancel what is still queued or running on this test's own Slurm first, so no job
+    # step outlives slurmd; then stop the three daemons by their PIDs.
+    if [[ ${SLURM_CONF:-} == "$slurm/slurm.conf" ]] && command -v scancel >/dev/null; then
+        scancel --user="$(id -un)" 2>/dev/null
+        for _ in $(seq 50); do [[ -z $(squeue -h 2>/dev/null) ]] && break; sleep 0.1; done
+    fi
+    bash "$here/slurm_down.sh" "$slurm"
+}
 trap cleanup EXIT
 
 bash "$here/slurm_up.sh" "$slurm" $((20000 + $$ % 20000 * 2 % 20000))
 rc=$?
-[[ $rc == 77 ]] && { echo "SKIP: Slurm cannot run here (reason above)."; exit 77; }
-[[ $rc == 0 ]] || fail "Slurm did not start."
+# Not root, no packages, or daemons that would not start (a container without the rights
+# slurmd needs): a skip with the reason slurm_up printed above, not a failure.
+[[ $rc == 0 ]] || { echo "SKIP: Slurm cannot run here (reason above, exit $rc)."; exit 77; }
 source "$slurm/slurm.env"
 
 # Three clips with their own names: the two sample videos, and a 60-frame synthetic
