@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <exception>
+#include <optional>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -193,24 +194,22 @@ struct Reader {
     return v.get<int>();
   }
 };
-}  // namespace
 
-namespace {
-
-// One element of "frames", checked field by field; its number's range and repetition are
-// checked later, once the media's frame count is known (it comes after "frames" in the file).
-struct FrameResult {
-  ProjectFrame frame;
-  bool has_number = false;  // "frame" was read (so its range and repetition can be checked)
-  std::exception_ptr error;  // the element's first problem, or null
+// The first element of "frames" that is refused: its place, whether its number was read
+// (its range and repetition are checked first, as a whole-DOM reader would), and why.
+struct FrameProblem {
+  size_t index = 0;
+  bool has_number = false;
+  std::exception_ptr error;
 };
 
-FrameResult read_frame(const Reader& r, const json& f) {
-  FrameResult out;
-  ProjectFrame& pf = out.frame;
+// One element of "frames", checked field by field into `pf`; its number's range and
+// repetition are checked later, once the media's frame count is known (it comes after
+// "frames" in the file). Returns false, filling `problem`, when refused.
+bool read_frame(const Reader& r, const json& f, ProjectFrame& pf, FrameProblem& problem) {
   try {
     pf.frame = r.integer(f, "frame", "frames[].");
-    out.has_number = true;
+    problem.has_number = true;
     const std::string at = "frame " + std::to_string(pf.frame);
     const std::string at_dot = at + ".";
     const std::string status = r.text(f, "status", at_dot);
@@ -224,18 +223,21 @@ FrameResult read_frame(const Reader& r, const json& f) {
     if (!e.is_null()) pf.error = r.number(e, at + ".error");
     // fit_from_json's own sentence, naming the project and the frame.
     pf.fit = fit_from_json(r.field(f, "fit", at_dot), r.where + " " + at);
+    return true;
   } catch (...) {  // rethrown when its turn comes, after the header's checks
-    out.error = std::current_exception();
+    problem.error = std::current_exception();
+    return false;
   }
-  return out;
 }
 
 }  // namespace
 
 // The checks of a parsed project: `j` is the document without the elements of "frames"
-// (which must still be an array), `read` those elements in file order. Messages and their
-// order are those of checking a whole DOM: the header's problems first, then the frames'.
-static Project checked_project(const Reader& r, const json& j, std::vector<FrameResult>& read) {
+// (which must still be an array), `frames` those elements in file order (moved into the
+// project), `problem` the first refused one if any. Messages and their order are those of
+// checking a whole DOM: the header's problems first, then the frames' in order.
+static Project checked_project(const Reader& r, const json& j, std::vector<ProjectFrame>& frames,
+                               const std::optional<FrameProblem>& problem) {
   if (!j.is_object()) r.fail("is not a JSON object");
   Project p;
   const int version = r.integer(j, "format_version", "");
@@ -281,23 +283,24 @@ static Project checked_project(const Reader& r, const json& j, std::vector<Frame
   if (j.contains("trained_models_dir")) p.trained_models_dir = r.text(j, "trained_models_dir", "");
 
   // "frames" is still in the DOM, emptied of the elements taken above.
-  const json& frames = r.field(j, "frames", "");
-  if (!frames.is_array()) r.fail("has a 'frames' that is not an array");
+  const json& frames_member = r.field(j, "frames", "");
+  if (!frames_member.is_array()) r.fail("has a 'frames' that is not an array");
   std::vector<char> seen(static_cast<size_t>(p.media_frame_count), 0);
   std::set<int> seen_unbounded;  // a project of unknown length (frame_count 0)
-  p.frames.reserve(read.size());
-  for (FrameResult& fr : read) {
-    if (fr.has_number) {
-      const int f = fr.frame.frame;
-      const std::string at = "frame " + std::to_string(f);
+  const size_t checked = problem ? problem->index + 1 : frames.size();
+  for (size_t i = 0; i < checked; ++i) {
+    const bool refused_here = problem && problem->index == i;
+    if (!refused_here || problem->has_number) {
+      const int f = frames[i].frame;
       if (f < 0 || (p.media_frame_count > 0 && f >= p.media_frame_count))
-        r.fail("has " + at + ", outside the media's " + std::to_string(p.media_frame_count) + " frames");
+        r.fail("has frame " + std::to_string(f) + ", outside the media's " + std::to_string(p.media_frame_count) +
+               " frames");
       const bool repeated = p.media_frame_count > 0 ? seen[f]++ != 0 : !seen_unbounded.insert(f).second;
-      if (repeated) r.fail("lists " + at + " twice");
+      if (repeated) r.fail("lists frame " + std::to_string(f) + " twice");
     }
-    if (fr.error) std::rethrow_exception(fr.error);
-    p.frames.push_back(std::move(fr.frame));
+    if (refused_here) std::rethrow_exception(problem->error);
   }
+  p.frames = std::move(frames);
   if (!std::is_sorted(p.frames.begin(), p.frames.end(), [](const auto& a, const auto& b) { return a.frame < b.frame; }))
     std::sort(p.frames.begin(), p.frames.end(), [](const auto& a, const auto& b) { return a.frame < b.frame; });
   return p;
@@ -313,17 +316,10 @@ Project project_from_json_view(std::string_view text, const std::string& where) 
   {
     json header;
     std::vector<ProjectFrame> frames;
-    if (scan_project_text(text, header, frames)) {
-      std::vector<FrameResult> read(frames.size());
-      for (size_t i = 0; i < frames.size(); ++i) {
-        read[i].frame = std::move(frames[i]);
-        read[i].has_number = true;
-      }
-      frames = {};
-      return checked_project(r, header, read);
-    }
+    if (scan_project_text(text, header, frames)) return checked_project(r, header, frames, std::nullopt);
   }
-  std::vector<FrameResult> read;
+  std::vector<ProjectFrame> read;
+  std::optional<FrameProblem> problem;
   std::string top_key;
   bool in_frames = false;
   const json::parser_callback_t take_frames = [&](int depth, json::parse_event_t event, json& parsed) {
@@ -333,6 +329,7 @@ Project project_from_json_view(std::string_view text, const std::string& where) 
       } else if (event == json::parse_event_t::array_start && top_key == "frames") {
         in_frames = true;
         read.clear();  // a repeated "frames": the last one counts, as in a DOM
+        problem.reset();
       } else if (event == json::parse_event_t::array_end) {
         in_frames = false;
       }
@@ -341,7 +338,10 @@ Project project_from_json_view(std::string_view text, const std::string& where) 
     if (depth == 2 && in_frames &&
         (event == json::parse_event_t::object_end || event == json::parse_event_t::array_end ||
          event == json::parse_event_t::value)) {
-      read.push_back(read_frame(r, parsed));
+      FrameProblem why;
+      why.index = read.size();
+      read.emplace_back();
+      if (!read_frame(r, parsed, read.back(), why) && !problem) problem = why;
       return false;  // not kept in the DOM
     }
     return true;
@@ -354,7 +354,7 @@ Project project_from_json_view(std::string_view text, const std::string& where) 
   } catch (const json::exception&) {  // out_of_range: a number too large for a double (1e999)
     r.fail("is not valid JSON (a number is too large)");
   }
-  return checked_project(r, j, read);
+  return checked_project(r, j, read, problem);
 }
 
 Project project_from_json_text(const std::string& text, const std::string& where) {
