@@ -11,8 +11,10 @@
 #include "batch/resume_point.h"
 #include "io/frame_table.h"
 #include "io/pts_file.h"
-#include "model/wfm_reader.h"
 #include "track/prefetching_frame_source.h"
+#include "project/project_frames.h"
+#include "io/wfm_reader.h"
+#include "texture/gray_image.h"
 #include "track/propagation.h"
 #include "track/tracking_setup.h"
 #include "util/input_error.h"
@@ -43,9 +45,7 @@ void write_pts_files(const std::string& dir, const std::vector<FrameRecord>& row
   std::filesystem::create_directories(dir);
   for (const auto& row : rows)
     if (row.landmarks.cols() > 0) {
-      char name[32];
-      std::snprintf(name, sizeof name, "/frame_%06d.pts", row.frame);
-      write_pts(dir + name, row.landmarks);
+      write_pts(dir + "/" + frame_file_name(row.frame, ".pts"), row.landmarks);
     }
 }
 
@@ -56,13 +56,7 @@ void seed_saved_frames(std::vector<FrameRecord>& frames, const std::vector<Proje
   const int lo = std::min(first, last), hi = std::max(first, last);
   for (const ProjectFrame& pf : saved) {
     if (pf.frame < lo || pf.frame > hi || pf.frame >= static_cast<int>(frames.size())) continue;
-    FrameRecord& r = frames[pf.frame];
-    r.frame = pf.frame;
-    r.status = pf.status;
-    r.source = pf.source;
-    r.error = pf.error;
-    r.b = fit_to_parameters(pf.fit, basis);
-    r.landmarks = project_parameters(r.b, basis);  // derived from the fit, never stored
+    frames[pf.frame] = record_from_project_frame(pf, basis);  // the vertices derived from the fit
   }
 }
 

@@ -18,6 +18,7 @@
 
 #include <string_view>
 
+#include "core/adapter_names.h"
 #include "io/atomic_file.h"
 #include "io/fit_json.h"
 #include "io/project_fast_scan.h"
@@ -267,7 +268,7 @@ static Project checked_project(const Reader& r, const json& j, std::vector<Proje
 
   const json& adapter = r.field(j, "adapter", "");
   p.adapter.method = r.text(adapter, "method", "adapter.");
-  if (p.adapter.method != "aam" && p.adapter.method != "exhaustive" && p.adapter.method != "decoupled")
+  if (!is_adapter_name(p.adapter.method))
     r.fail("names an unknown adapter '" + p.adapter.method + "' (aam, exhaustive or decoupled)");
   p.adapter.error = r.text(adapter, "error", "adapter.");
   if (p.adapter.error != "pca" && p.adapter.error != "previous")

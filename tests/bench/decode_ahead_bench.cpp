@@ -12,8 +12,9 @@
 
 #include "adapt/face_detector.h"
 #include "geometry/fit.h"
-#include "model/wfm_reader.h"
+#include "io/wfm_reader.h"
 #include "track/prefetching_frame_source.h"
+#include "texture/gray_image.h"
 #include "track/propagation.h"
 #include "track/tracking_models.h"
 

@@ -16,7 +16,7 @@
 #include "io/frame_table.h"
 #include "io/project_file.h"
 #include "model/shape_basis.h"
-#include "model/wfm_reader.h"
+#include "io/wfm_reader.h"
 
 using namespace candide;
 
