@@ -4,14 +4,24 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <exception>
+#include <optional>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <string_view>
+
 #include "core/adapter_names.h"
 #include "io/atomic_file.h"
 #include "io/fit_json.h"
+#include "io/project_fast_scan.h"
 #include "util/input_error.h"
 
 namespace candide {
@@ -185,18 +195,50 @@ struct Reader {
     return v.get<int>();
   }
 };
+
+// The first element of "frames" that is refused: its place, whether its number was read
+// (its range and repetition are checked first, as a whole-DOM reader would), and why.
+struct FrameProblem {
+  size_t index = 0;
+  bool has_number = false;
+  std::exception_ptr error;
+};
+
+// One element of "frames", checked field by field into `pf`; its number's range and
+// repetition are checked later, once the media's frame count is known (it comes after
+// "frames" in the file). Returns false, filling `problem`, when refused.
+bool read_frame(const Reader& r, const json& f, ProjectFrame& pf, FrameProblem& problem) {
+  try {
+    pf.frame = r.integer(f, "frame", "frames[].");
+    problem.has_number = true;
+    const std::string at = "frame " + std::to_string(pf.frame);
+    const std::string at_dot = at + ".";
+    const std::string status = r.text(f, "status", at_dot);
+    try {
+      pf.status = frame_status_from_string(status);
+    } catch (const InputError&) {
+      r.fail("gives " + at + " an unknown status '" + status + "'");
+    }
+    pf.source = r.text(f, "source", at_dot);
+    const json& e = r.field(f, "error", at_dot);
+    if (!e.is_null()) pf.error = r.number(e, at + ".error");
+    // fit_from_json's own sentence, naming the project and the frame.
+    pf.fit = fit_from_json(r.field(f, "fit", at_dot), r.where + " " + at);
+    return true;
+  } catch (...) {  // rethrown when its turn comes, after the header's checks
+    problem.error = std::current_exception();
+    return false;
+  }
+}
+
 }  // namespace
 
-Project project_from_json_text(const std::string& text, const std::string& where) {
-  const Reader r{where};
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    r.fail("is not valid JSON (byte " + std::to_string(e.byte) + ")");
-  } catch (const json::exception&) {  // out_of_range: a number too large for a double (1e999)
-    r.fail("is not valid JSON (a number is too large)");
-  }
+// The checks of a parsed project: `j` is the document without the elements of "frames"
+// (which must still be an array), `frames` those elements in file order (moved into the
+// project), `problem` the first refused one if any. Messages and their order are those of
+// checking a whole DOM: the header's problems first, then the frames' in order.
+static Project checked_project(const Reader& r, const json& j, std::vector<ProjectFrame>& frames,
+                               const std::optional<FrameProblem>& problem) {
   if (!j.is_object()) r.fail("is not a JSON object");
   Project p;
   const int version = r.integer(j, "format_version", "");
@@ -241,37 +283,108 @@ Project project_from_json_text(const std::string& text, const std::string& where
   }
   if (j.contains("trained_models_dir")) p.trained_models_dir = r.text(j, "trained_models_dir", "");
 
-  const json& frames = r.field(j, "frames", "");
-  if (!frames.is_array()) r.fail("has a 'frames' that is not an array");
-  std::set<int> seen;
-  p.frames.reserve(frames.size());
-  for (const auto& f : frames) {
-    ProjectFrame pf;
-    pf.frame = r.integer(f, "frame", "frames[].");
-    const std::string at = "frame " + std::to_string(pf.frame);
-    if (pf.frame < 0 || (p.media_frame_count > 0 && pf.frame >= p.media_frame_count))
-      r.fail("has " + at + ", outside the media's " + std::to_string(p.media_frame_count) + " frames");
-    if (!seen.insert(pf.frame).second) r.fail("lists " + at + " twice");
-    const std::string at_dot = at + ".";
-    const std::string status = r.text(f, "status", at_dot);
-    try {
-      pf.status = frame_status_from_string(status);
-    } catch (const InputError&) {
-      r.fail("gives " + at + " an unknown status '" + status + "'");
+  // "frames" is still in the DOM, emptied of the elements taken above.
+  const json& frames_member = r.field(j, "frames", "");
+  if (!frames_member.is_array()) r.fail("has a 'frames' that is not an array");
+  std::vector<char> seen(static_cast<size_t>(p.media_frame_count), 0);
+  std::set<int> seen_unbounded;  // a project of unknown length (frame_count 0)
+  const size_t checked = problem ? problem->index + 1 : frames.size();
+  for (size_t i = 0; i < checked; ++i) {
+    const bool refused_here = problem && problem->index == i;
+    if (!refused_here || problem->has_number) {
+      const int f = frames[i].frame;
+      if (f < 0 || (p.media_frame_count > 0 && f >= p.media_frame_count))
+        r.fail("has frame " + std::to_string(f) + ", outside the media's " + std::to_string(p.media_frame_count) +
+               " frames");
+      const bool repeated = p.media_frame_count > 0 ? seen[f]++ != 0 : !seen_unbounded.insert(f).second;
+      if (repeated) r.fail("lists frame " + std::to_string(f) + " twice");
     }
-    pf.source = r.text(f, "source", at_dot);
-    const json& e = r.field(f, "error", at_dot);
-    if (!e.is_null()) pf.error = r.number(e, at + ".error");
-    // fit_from_json's own sentence, naming the project and the frame.
-    pf.fit = fit_from_json(r.field(f, "fit", at_dot), where + " " + at);
-    p.frames.push_back(std::move(pf));
+    if (refused_here) std::rethrow_exception(problem->error);
   }
-  std::sort(p.frames.begin(), p.frames.end(), [](const auto& a, const auto& b) { return a.frame < b.frame; });
+  p.frames = std::move(frames);
+  if (!std::is_sorted(p.frames.begin(), p.frames.end(), [](const auto& a, const auto& b) { return a.frame < b.frame; }))
+    std::sort(p.frames.begin(), p.frames.end(), [](const auto& a, const auto& b) { return a.frame < b.frame; });
   return p;
 }
 
+// Two ways in, one set of checks. A project as our writer (or any tidy JSON writer) leaves
+// it takes the one-pass scan (io/project_fast_scan.h): no DOM, about 3× faster on a
+// 100 000-frame project. Anything else is parsed by nlohmann with a callback that hands over
+// each element of "frames" as soon as it is complete and drops its DOM, so even then the
+// whole document is never held as a DOM.
+Project project_from_json_view(std::string_view text, const std::string& where) {
+  const Reader r{where};
+  {
+    json header;
+    std::vector<ProjectFrame> frames;
+    if (scan_project_text(text, header, frames)) return checked_project(r, header, frames, std::nullopt);
+  }
+  std::vector<ProjectFrame> read;
+  std::optional<FrameProblem> problem;
+  std::string top_key;
+  bool in_frames = false;
+  const json::parser_callback_t take_frames = [&](int depth, json::parse_event_t event, json& parsed) {
+    if (depth == 1) {
+      if (event == json::parse_event_t::key) {
+        top_key = parsed.get<std::string>();
+      } else if (event == json::parse_event_t::array_start && top_key == "frames") {
+        in_frames = true;
+        read.clear();  // a repeated "frames": the last one counts, as in a DOM
+        problem.reset();
+      } else if (event == json::parse_event_t::array_end) {
+        in_frames = false;
+      }
+      return true;
+    }
+    if (depth == 2 && in_frames &&
+        (event == json::parse_event_t::object_end || event == json::parse_event_t::array_end ||
+         event == json::parse_event_t::value)) {
+      FrameProblem why;
+      why.index = read.size();
+      read.emplace_back();
+      if (!read_frame(r, parsed, read.back(), why) && !problem) problem = why;
+      return false;  // not kept in the DOM
+    }
+    return true;
+  };
+  json j;
+  try {
+    j = json::parse(text.begin(), text.end(), take_frames);
+  } catch (const json::parse_error& e) {
+    r.fail("is not valid JSON (byte " + std::to_string(e.byte) + ")");
+  } catch (const json::exception&) {  // out_of_range: a number too large for a double (1e999)
+    r.fail("is not valid JSON (a number is too large)");
+  }
+  return checked_project(r, j, read, problem);
+}
+
+Project project_from_json_text(const std::string& text, const std::string& where) {
+  return project_from_json_view(text, where);
+}
+
+// The file is mapped rather than copied into a string: copying a 50 MB project cost about
+// as much as scanning it. Saves replace the file by a rename (io/atomic_file.h), so the
+// mapped file is never changed under the reader. Anything unusual (a folder, no access, an
+// empty or special file) goes through read_text_file, whose sentences name the problem.
 Project load_project(const std::string& path) {
-  return project_from_json_text(read_text_file(path, "project"), path);
+  std::error_code ec;
+  const int fd = fs::is_regular_file(path, ec) ? ::open(path.c_str(), O_RDONLY | O_CLOEXEC) : -1;
+  struct stat st {};
+  if (fd < 0 || ::fstat(fd, &st) != 0 || st.st_size <= 0) {
+    if (fd >= 0) ::close(fd);
+    return project_from_json_text(read_text_file(path, "project"), path);
+  }
+  const auto size = static_cast<size_t>(st.st_size);
+  void* map = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE, fd, 0);
+  ::close(fd);
+  if (map == MAP_FAILED) return project_from_json_text(read_text_file(path, "project"), path);
+  struct Unmap {
+    void* at;
+    size_t n;
+    ~Unmap() { ::munmap(at, n); }
+  } unmap{map, size};
+  ::madvise(map, size, MADV_SEQUENTIAL);
+  return project_from_json_view(std::string_view(static_cast<const char*>(map), size), path);
 }
 
 }  // namespace candide
