@@ -1,6 +1,6 @@
 # candide_engine: everything but GL, so the math is testable alone.
 file(GLOB_RECURSE ENGINE_SOURCES CONFIGURE_DEPENDS
-  model/*.cpp geometry/*.cpp texture/*.cpp adapt/*.cpp track/*.cpp io/*.cpp synth/*.cpp util/*.cpp eval/*.cpp)
+  model/*.cpp geometry/*.cpp fit/*.cpp texture/*.cpp adapt/*.cpp track/*.cpp io/*.cpp synth/*.cpp util/*.cpp eval/*.cpp)
 add_library(candide_engine STATIC ${ENGINE_SOURCES})
 target_include_directories(candide_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(candide_engine PRIVATE ${CANDIDE_WARNINGS})

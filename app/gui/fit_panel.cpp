@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "geometry/projection.h"
-#include "gui/shape_drag_fit.h"
+#include "fit/drag_fit.h"
 #include "gui/studio_app.h"
 #include "gui/widget_registry.h"
 #include "render/overlay_style.h"
@@ -14,6 +14,13 @@
 namespace candide::gui {
 
 namespace {
+// A unit on its bound: its slider turns amber, so a fit held by a limit is seen as one.
+void push_bound_colour() {
+  ImGui::PushStyleColor(ImGuiCol_FrameBg, ImVec4(0.55f, 0.35f, 0.05f, 1.0f));
+  ImGui::PushStyleColor(ImGuiCol_SliderGrab, ImVec4(1.0f, 0.65f, 0.1f, 1.0f));
+}
+void pop_bound_colour() { ImGui::PopStyleColor(2); }
+
 ImVec4 status_vec(FrameStatus s) {
   const Rgba c = status_colour(s);
   return ImVec4(c.r, c.g, c.b, 1.0f);
@@ -41,7 +48,10 @@ void StudioApp::draw_fit_panel() {
   const cv::Size size = session_->frame_size();
   auto slider = [&](const char* label, int index, double lo, double hi, const char* format) {
     double v = b[index];
+    const bool at_bound = session_->has_fit(f) && (v <= lo + 1e-6 * (hi - lo) || v >= hi - 1e-6 * (hi - lo));
+    if (at_bound) push_bound_colour();
     const bool changed = ImGui::SliderScalar(label, ImGuiDataType_Double, &v, &lo, &hi, format);
+    if (at_bound) pop_bound_colour();
     widgets().note(label);
     if (ImGui::IsItemActivated()) slider_before_ = session_->record(f);
     if (changed && !locked) {
@@ -80,14 +90,20 @@ void StudioApp::draw_fit_panel() {
   }
   if (tracked_header("Shape units (whole video)")) {
     // σ belongs to the person, not the frame: an edit here moves every frame's mesh.
+    ImGui::TextWrapped("The shape is the person's, for the whole video: a change here re-fits the other key "
+                       "frames' pose and AUs so their vertices stay where they were approved.");
     ImGui::Checkbox("Shape: vertex drags solve the SUs too", &shape_unlocked_);
     widgets().note("Shape: vertex drags solve the SUs too");
     Eigen::VectorXd sigma = session_->basis().shape_parameters();
-    const double lo = kShapeUnitLo, hi = kShapeUnitHi;
+    const DragFitSettings limits;  // the range vertex drags keep σ in
+    const double lo = limits.su_lo, hi = limits.su_hi;
     for (int j = 0; j < sigma.size(); ++j) {
       const std::string label = session_->model().shape_units[j].name + "##su" + std::to_string(j);
       double v = sigma[j];
+      const bool at_bound = v <= lo + 1e-6 || v >= hi - 1e-6;
+      if (at_bound) push_bound_colour();
       const bool changed = ImGui::SliderScalar(label.c_str(), ImGuiDataType_Double, &v, &lo, &hi, "%.3f");
+      if (at_bound) pop_bound_colour();
       widgets().note(label.c_str());
       if (ImGui::IsItemActivated()) sigma_before_ = sigma;
       if (changed && !locked) {
@@ -98,7 +114,12 @@ void StudioApp::draw_fit_panel() {
         UndoStep step{"edit shape unit " + session_->model().shape_units[j].name, {}};
         step.sigma_before = sigma_before_;
         step.sigma_after = session_->basis().shape_parameters();
-        if (step.sigma_before != step.sigma_after) session_->history.push(std::move(step));
+        if (step.sigma_before != step.sigma_after) {
+          ShapeBasis old_basis = session_->basis();
+          old_basis.set_shape_parameters(sigma_before_);
+          refit_other_keys(old_basis, f, step);
+          session_->history.push(std::move(step));
+        }
       }
     }
     if (tracked_button("Reset SUs")) {
@@ -106,7 +127,12 @@ void StudioApp::draw_fit_panel() {
       step.sigma_before = sigma;
       step.sigma_after = Eigen::VectorXd::Zero(sigma.size());
       session_->set_sigma(step.sigma_after);
-      if (step.sigma_before != step.sigma_after) session_->history.push(std::move(step));
+      if (step.sigma_before != step.sigma_after) {
+        ShapeBasis old_basis = session_->basis();
+        old_basis.set_shape_parameters(step.sigma_before);
+        refit_other_keys(old_basis, f, step);
+        session_->history.push(std::move(step));
+      }
     }
   }
   ImGui::PopItemWidth();

@@ -192,9 +192,16 @@ bool ScriptPlayer::feed(ImGuiIO& io, ScriptHost& host) {
       } else if (s.contains("drag_vertex")) {
         const auto& d = s.at("drag_vertex");
         if (phase_ == 0) {
-          auto from = host.vertex_on_screen(d.at("vertex").get<int>());
-          const ImVec2 target = point(d.at("to"));
-          auto to = host.image_to_screen(target.x, target.y);
+          const int vertex = d.at("vertex").get<int>();
+          auto from = host.vertex_on_screen(vertex);
+          std::optional<ImVec2> to;
+          if (d.contains("by")) {  // an offset in image pixels from where the vertex is
+            const ImVec2 by = point(d.at("by"));
+            if (auto at = host.vertex_in_image(vertex)) to = host.image_to_screen(at->x + by.x, at->y + by.y);
+          } else {
+            const ImVec2 target = point(d.at("to"));
+            to = host.image_to_screen(target.x, target.y);
+          }
           if (!from || !to) fail("the current frame shows no mesh to drag");
           from_ = *from, to_ = *to;
         }

@@ -7,6 +7,7 @@
 //   {"drag":{"from":[x,y],"to":[x,y],"mod":"Shift"}}   screen coordinates
 //   {"drag":{"from":"scale handle","by":[dx,dy]}}      from a named widget, by an offset
 //   {"drag_vertex":{"vertex":7,"to":[x,y]}}            the target in image coordinates
+//   {"drag_vertex":{"vertex":7,"by":[dx,dy]}}          or an offset from the vertex, in image pixels
 //   {"drag_mesh":{"from":[dx,dy],"to":[dx,dy],"mod":"Ctrl"}}  screen offsets from the mesh centre
 //   {"ctrl_click":"rotation z"}          a click with Ctrl held (a slider then takes typing)
 //   {"type":"0.35"}                      characters into the focused text field
@@ -29,6 +30,7 @@ class ScriptHost {
   virtual ~ScriptHost() = default;
   virtual bool job_running() const = 0;
   virtual std::optional<ImVec2> vertex_on_screen(int vertex) const = 0;
+  virtual std::optional<ImVec2> vertex_in_image(int vertex) const = 0;  // image pixels
   virtual std::optional<ImVec2> image_to_screen(double x, double y) const = 0;
   virtual std::optional<ImVec2> mesh_centre_on_screen() const = 0;
   virtual bool view_settled() const = 0;     // the view shows the current frame's picture

@@ -33,7 +33,7 @@ void StudioApp::handle_shortcuts() {
   if (pressed(GLFW_KEY_RIGHT, true) || pressed(GLFW_KEY_F, true)) go_to(f + 1);
   if (pressed(GLFW_KEY_HOME)) go_to(0);
   if (pressed(GLFW_KEY_END)) go_to(session_->frame_count() - 1);
-  if (pressed(GLFW_KEY_K)) toggle_key();
+  if (pressed(GLFW_KEY_K)) mark_key(!shift);
   if (pressed(GLFW_KEY_A)) adapt_frame();
   if (pressed(GLFW_KEY_L)) show_mesh_ = !show_mesh_;
 }

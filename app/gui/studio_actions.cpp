@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <thread>
 
+#include "geometry/pose_edit.h"
 #include "gui/studio_app.h"
 #include "io/pts_file.h"
 #include "util/input_error.h"
@@ -18,8 +19,10 @@ void StudioApp::go_to(int frame) {
 }
 
 void StudioApp::set_fit(const Eigen::VectorXd& b) {
+  // The person's fit is a key frame, unless its pose folds the mesh.
   const int f = session_->current;
-  session_->replace(f, session_->make_record(f, b, FrameStatus::key, "person"));
+  const FrameStatus status = is_plausible_key_pose(pose_of(b)) ? FrameStatus::key : FrameStatus::adapted;
+  session_->replace(f, session_->make_record(f, b, status, "person"));
 }
 
 void StudioApp::push_step(const std::string& label, const FrameRecord& before, const Eigen::VectorXd* sigma_before) {
@@ -48,19 +51,21 @@ void StudioApp::auto_fit() {
   set_status("Looking for a face on frame " + std::to_string(f) + "…");
 }
 
-void StudioApp::toggle_key() {
+void StudioApp::mark_key(bool key) {
   if (job_) return;
   const int f = session_->current;
   if (!session_->has_fit(f)) return set_status("Frame " + std::to_string(f) + " has no fit to accept.");
   const FrameRecord before = session_->record(f);
+  if ((before.status == FrameStatus::key) == key)
+    return set_status(key ? "Frame " + std::to_string(f) + " is a key frame already (Shift+K unmarks it)."
+                          : "Frame " + std::to_string(f) + " is not a key frame.");
+  if (key && !is_plausible_key_pose(pose_of(before.b)))
+    return set_status("Frame " + std::to_string(f) + "'s pitch or yaw is beyond ±" + std::to_string(int(kMaxKeyTiltDeg)) +
+                      "° (a folded mesh): fix the fit before marking it key.");
   FrameRecord r = before;
-  if (r.status == FrameStatus::key) {
-    r.status = FrameStatus::adapted;
-  } else {
-    r.status = FrameStatus::key;
-  }
+  r.status = key ? FrameStatus::key : FrameStatus::adapted;
   session_->replace(f, r);
-  push_step(r.status == FrameStatus::key ? "mark key" : "unmark key", before);
+  push_step(key ? "mark key" : "unmark key", before);
 }
 
 void StudioApp::start_propagation(bool forward) {
@@ -217,6 +222,7 @@ void StudioApp::undo() {
   if (job_) return set_status("Wait for the propagation to end (or Esc) before undoing.");
   if (const UndoStep* s = session_->history.undo(session_->mutable_frames())) {
     if (s->sigma_before.size()) session_->set_sigma(s->sigma_before);
+    for (const auto& [frame, vertex] : s->pins_added) session_->pins[frame].erase(vertex);
     session_->dirty = true;
     set_status("Undid " + s->label + ".");
   }
@@ -226,6 +232,7 @@ void StudioApp::redo() {
   if (job_) return;
   if (const UndoStep* s = session_->history.redo(session_->mutable_frames())) {
     if (s->sigma_after.size()) session_->set_sigma(s->sigma_after);
+    for (const auto& [frame, vertex] : s->pins_added) session_->pins[frame].insert(vertex);
     session_->dirty = true;
     set_status("Redid " + s->label + ".");
   }

@@ -89,6 +89,13 @@ std::optional<ImVec2> StudioApp::vertex_on_screen(int vertex) const {
   return view_.to_screen(p(0, vertex), p(1, vertex));
 }
 
+std::optional<ImVec2> StudioApp::vertex_in_image(int vertex) const {
+  const int f = session_->current;
+  if (!session_->has_fit(f) || vertex < 0 || vertex >= session_->record(f).landmarks.cols()) return std::nullopt;
+  const auto& p = session_->record(f).landmarks;
+  return ImVec2(float(p(0, vertex)), float(p(1, vertex)));
+}
+
 bool StudioApp::view_settled() const {
   // Shown, and the decoder quiet, so what a screenshot holds does not depend on timing.
   return shown_frame_ == session_->current && session_->cache().idle();

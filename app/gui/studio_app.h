@@ -6,6 +6,7 @@
 // keys are in shortcuts.cpp, actions (auto-fit, propagate, undo, save) in studio_actions.cpp.
 #include <chrono>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,7 @@ class StudioApp : public ScriptHost {
   // ---- ScriptHost
   bool job_running() const override { return job_ != nullptr; }
   std::optional<ImVec2> vertex_on_screen(int vertex) const override;
+  std::optional<ImVec2> vertex_in_image(int vertex) const override;
   std::optional<ImVec2> image_to_screen(double x, double y) const override;
   std::optional<ImVec2> mesh_centre_on_screen() const override;
   void request_screenshot(const std::string& name) override { screenshots_.push_back(name); }
@@ -73,7 +75,7 @@ class StudioApp : public ScriptHost {
   // actions
   void go_to(int frame);
   void auto_fit();
-  void toggle_key();
+  void mark_key(bool key);  // K marks the frame key, Shift+K (or the button) unmarks it
   void start_propagation(bool forward);
   void adapt_frame();        // "Adapt this frame": the selected adapter on the current frame
   void train_from_keys();    // "Train from accepted frames"
@@ -126,7 +128,12 @@ class StudioApp : public ScriptHost {
   Eigen::Vector2d grab_offset_;
   FrameRecord drag_before_;
   Eigen::VectorXd drag_start_b_;
-  Eigen::Matrix2Xd drag_targets_;
+  std::optional<ShapeBasis> drag_basis_;  // the basis (and σ) when a vertex drag began
+  void end_vertex_drag();  // the drag's undo step: its frame, its pin, σ and the other key frames' re-fits
+  // After σ changed from old_basis' σ to the session's: every key frame but `except` gets the
+  // pose and AUs that put its vertices back where the person approved them; the changes join
+  // `step`.
+  void refit_other_keys(const ShapeBasis& old_basis, int except, UndoStep& step);
   FrameRecord slider_before_;
   Eigen::VectorXd sigma_before_;  // σ when a drag or shape-unit slider began
   bool shape_unlocked_ = false;   // vertex drags also solve the shape units

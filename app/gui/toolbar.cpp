@@ -148,7 +148,10 @@ void StudioApp::draw_toolbar() {
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("Adapt this frame: run the selected adapter from this frame's fit (or the nearest fitted one's)");
   ImGui::SameLine();
-  if (tracked_button("Key (K)")) toggle_key();
+  if (tracked_button("Key (K)")) mark_key(true);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Accept this frame's fit as a key frame");
+  ImGui::SameLine();
+  if (tracked_button("Unkey (Shift+K)")) mark_key(false);
   ImGui::SameLine();
   if (tracked_button("Train")) train_from_keys();
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Train the texture model and the AAM from the accepted (key) frames");

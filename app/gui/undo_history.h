@@ -24,6 +24,8 @@ struct UndoStep {
   // unit slider, a vertex drag with "shape" unlocked); empty otherwise. The caller applies
   // them (Session::set_sigma), since σ moves every frame's vertices.
   Eigen::VectorXd sigma_before, sigma_after;
+  // Vertices the step pinned (frame, vertex): undo unpins them, redo pins them again.
+  std::vector<std::pair<int, int>> pins_added;
 };
 
 class UndoHistory {

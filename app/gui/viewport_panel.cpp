@@ -11,36 +11,20 @@
 
 #include "gui/studio_app.h"
 #include "gui/widget_registry.h"
-#include "gui/shape_drag_fit.h"
-#include "io/landmark_fit.h"
+#include "fit/drag_fit.h"
+#include "geometry/pose_edit.h"
 #include "render/mesh_depth.h"
 
 namespace candide::gui {
 
 namespace {
 constexpr float kGrabRadius = 8.0f;  // screen pixels within which a press takes a vertex
-// Weights of the drag's least squares: the dragged vertex leads, the pinned ones hold, and
-// every other vertex gets a whisper of weight so that freedom the pins leave open (a single
-// dragged vertex could be met by any mix of pose and AUs) is spent keeping the rest of the
-// mesh where it was, not on an arbitrary least-norm step.
-constexpr double kDraggedWeight = 4.0, kPinnedWeight = 1.0, kOtherWeight = 1e-4;
 const Rgba kViewBackground{0.09f, 0.09f, 0.10f, 1.0f};
 constexpr float kRingReach = 6.0f;     // screen pixels either side of the ring that grab it
 constexpr float kHandleHalf = 6.0f;    // half the scale handle's side
 constexpr float kMinLever = 10.0f;     // a rotate/scale lever shorter than this is too twitchy
 constexpr double kWheelScaleStep = 1.05;
 
-// Rotates (angle in radians, image axes: x right, y down) and scales the pose about the
-// image point c. Image-plane roll is θz (R = Rz·Ry·Rx, Rz outermost); a turn by `angle` in
-// image axes is −angle in θz, because the projection flips y (model y up, image y down).
-void turn_about(Pose& p, const Eigen::Vector2d& c, double angle, double factor) {
-  const double cs = std::cos(angle), sn = std::sin(angle);
-  const Eigen::Vector2d t(p.tx - c.x(), p.ty - c.y());
-  p.tx = c.x() + factor * (cs * t.x() - sn * t.y());
-  p.ty = c.y() + factor * (sn * t.x() + cs * t.y());
-  p.rz -= angle / kDegToRad;
-  p.scale *= factor;
-}
 }  // namespace
 
 StudioApp::MeshRing StudioApp::mesh_ring() const {
@@ -235,9 +219,9 @@ void StudioApp::handle_view_mouse(bool active, bool activated, bool deactivated)
     } else if (hovered_vertex_ >= 0) {
       drag_ = Drag::vertex;
       drag_vertex_ = hovered_vertex_;
-      drag_targets_ = session_->record(f).landmarks;
+      drag_basis_.emplace(session_->basis());
       // Keep the grab offset, so the vertex does not jump to the cursor's hot spot.
-      grab_offset_ = drag_targets_.col(drag_vertex_) - view_.to_image(io.MousePos);
+      grab_offset_ = session_->record(f).landmarks.col(drag_vertex_) - view_.to_image(io.MousePos);
     } else {
       // A modifier chooses first; without one the ring and its handle turn and scale.
       drag_ = io.KeyShift ? Drag::scale : io.KeyCtrl ? Drag::rotate : hovered_handle_ != Drag::none ? hovered_handle_ : Drag::move;
@@ -280,21 +264,14 @@ void StudioApp::handle_view_mouse(bool active, bool activated, bool deactivated)
         break;
       }
       case Drag::vertex: {
-        const int n = static_cast<int>(drag_targets_.cols());
-        std::vector<double> w(n, kOtherWeight);
-        if (auto it = session_->pins.find(f); it != session_->pins.end())
-          for (int v : it->second) w[v] = kPinnedWeight;
-        w[drag_vertex_] = kDraggedWeight;
-        Eigen::Matrix2Xd target = drag_targets_;
-        target.col(drag_vertex_) = view_.to_image(io.MousePos) + grab_offset_;
-        // Starting from the last solution keeps each frame's solve to a few iterations.
-        if (shape_unlocked_) {
-          const ShapeDragFit fit = fit_landmarks_with_shape(session_->basis(), target, w, session_->record(f).b);
-          session_->set_sigma(fit.sigma);  // first, so the record is projected with the new σ
-          set_fit(fit.b);
-        } else {
-          set_fit(fit_landmarks(session_->basis(), target, &w, session_->record(f).b).b);
-        }
+        // The drag's least squares (fit/drag_fit.h), always from the drag-start fit and σ,
+        // so the result depends on where the cursor is, not on the path it took.
+        std::vector<int> pinned;
+        if (auto it = session_->pins.find(f); it != session_->pins.end()) pinned.assign(it->second.begin(), it->second.end());
+        const Eigen::Vector2d cursor = view_.to_image(io.MousePos) + grab_offset_;
+        const DragFitResult fit = fit_vertex_drag(*drag_basis_, drag_start_b_, drag_vertex_, cursor, pinned, shape_unlocked_);
+        if (shape_unlocked_) session_->set_sigma(fit.sigma);  // first, so the record is projected with the new σ
+        set_fit(fit.b);
         break;
       }
       case Drag::none:
@@ -304,8 +281,7 @@ void StudioApp::handle_view_mouse(bool active, bool activated, bool deactivated)
   }
   if (deactivated) {
     if (drag_ == Drag::vertex && session_->record(f).b.size()) {
-      session_->pins[f].insert(drag_vertex_);
-      push_step("drag vertex " + std::to_string(drag_vertex_), drag_before_, &sigma_before_);
+      end_vertex_drag();
     } else if (drag_ == Drag::move || drag_ == Drag::scale || drag_ == Drag::rotate) {
       push_step(drag_ == Drag::move ? "move mesh" : drag_ == Drag::scale ? "scale mesh" : "roll mesh", drag_before_);
     }

@@ -1,0 +1,53 @@
+// The end of a vertex drag, and what a change of the shape units owes the key frames. σ is
+// the person's, shared by every frame, so a shape change made on one frame would move the
+// vertices of frames the person already approved; each such key frame gets the pose and
+// AUs that bring its vertices back to where they were (the landmark least squares on its own
+// vertices), so approving a frame stays approving those vertex positions.
+#include "geometry/fit.h"
+#include "geometry/pose_edit.h"
+#include "gui/studio_app.h"
+#include "io/landmark_fit.h"
+
+namespace candide::gui {
+
+void StudioApp::end_vertex_drag() {
+  const int f = session_->current;
+  const FrameRecord& after = session_->record(f);
+  const Eigen::VectorXd& sigma = session_->basis().shape_parameters();
+  const bool fit_changed = drag_before_.b.size() != after.b.size() || drag_before_.b != after.b ||
+                           drag_before_.status != after.status;
+  const bool sigma_changed = sigma_before_ != sigma;
+  if (!fit_changed && !sigma_changed) return drag_basis_.reset();  // a click on a vertex: nothing to undo
+  UndoStep step{"drag vertex " + std::to_string(drag_vertex_), {}};
+  if (fit_changed) step.changes.push_back(FrameChange{drag_before_, after});
+  if (sigma_changed) {
+    step.sigma_before = sigma_before_;
+    step.sigma_after = sigma;
+    refit_other_keys(*drag_basis_, f, step);
+  }
+  if (session_->pins[f].insert(drag_vertex_).second) step.pins_added.emplace_back(f, drag_vertex_);
+  session_->history.push(std::move(step));
+  if (after.status != FrameStatus::key)
+    set_status("Frame " + std::to_string(f) + "'s pose is beyond ±" + std::to_string(int(kMaxKeyTiltDeg)) +
+               "° of pitch or yaw (a folded mesh), so it is not kept as a key frame.");
+  drag_basis_.reset();
+}
+
+void StudioApp::refit_other_keys(const ShapeBasis& old_basis, int except, UndoStep& step) {
+  int refitted = 0;
+  for (int g = 0; g < session_->frame_count(); ++g) {
+    if (g == except || !session_->has_fit(g) || session_->record(g).status != FrameStatus::key) continue;
+    const FrameRecord before = session_->record(g);
+    const Eigen::Matrix2Xd approved = project_parameters(before.b, old_basis);
+    const LandmarkFitResult r = fit_landmarks(session_->basis(), approved, nullptr, before.b);
+    FrameChange c = session_->replace(g, session_->make_record(g, r.b, before.status, before.source, before.error));
+    c.before.landmarks = approved;
+    step.changes.push_back(std::move(c));
+    ++refitted;
+  }
+  if (refitted)
+    set_status("The shape is the whole video's: re-fitted the pose and AUs of " + std::to_string(refitted) +
+               " other key frame" + (refitted == 1 ? "" : "s") + " to their own vertices.");
+}
+
+}  // namespace candide::gui
