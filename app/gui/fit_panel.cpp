@@ -90,8 +90,6 @@ void StudioApp::draw_fit_panel() {
   }
   if (tracked_header("Shape units (whole video)")) {
     // σ belongs to the person, not the frame: an edit here moves every frame's mesh.
-    ImGui::TextWrapped("The shape is the person's, for the whole video: a change here re-fits the other key "
-                       "frames' pose and AUs so their vertices stay where they were approved.");
     ImGui::Checkbox("Shape: vertex drags solve the SUs too", &shape_unlocked_);
     widgets().note("Shape: vertex drags solve the SUs too");
     Eigen::VectorXd sigma = session_->basis().shape_parameters();
@@ -122,7 +120,10 @@ void StudioApp::draw_fit_panel() {
         }
       }
     }
-    if (tracked_button("Reset SUs")) {
+    const bool reset = tracked_button("Reset SUs");
+    ImGui::TextWrapped("The shape is the person's, for the whole video: a change re-fits the other key frames' pose "
+                       "and AUs so their vertices stay where they were approved.");
+    if (reset) {
       UndoStep step{"reset shape units", {}};
       step.sigma_before = sigma;
       step.sigma_after = Eigen::VectorXd::Zero(sigma.size());

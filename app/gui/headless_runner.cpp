@@ -57,11 +57,13 @@ int run_headless(std::unique_ptr<Session> session, const std::string& script_pat
   std::vector<Row> rows;
   {
     StudioApp app(std::move(session), StudioOptions{true, out_dir});
+    KeyEventQueue keys;  // a script's "tap" goes through it, as a window's keys do
     bool more = true;
     // Two frames after the last step, so its effect is drawn and any last request served.
     for (int index = 0, tail = 2; more || tail-- > 0; ++index) {
       const auto t0 = std::chrono::steady_clock::now();
-      more = player.feed(io, app);
+      more = player.feed(io, app, keys);
+      if (!keys.empty()) keys.apply(io);
       ImGui_ImplOpenGL3_NewFrame();
       ImGui::NewFrame();
       app.frame();
@@ -82,6 +84,7 @@ int run_headless(std::unique_ptr<Session> session, const std::string& script_pat
         cv::flip(gl.read_buffer(), shot, 0);
         if (!cv::imwrite(path, shot)) throw InputError("Cannot write the screenshot '" + path + "'.");
       }
+      if (app.wants_quit()) break;  // File → Quit (after the save prompt, if it asked)
       if (index > 2000000) throw InputError("The script '" + script_path + "' did not finish.");
     }
     app.shutdown();

@@ -8,6 +8,8 @@
 
 namespace candide::gui {
 
+namespace fs = std::filesystem;
+
 namespace {
 struct KeyHelp {
   const char* keys;
@@ -68,17 +70,12 @@ void StudioApp::draw_autosave_offer() {
   ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.5f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
   if (!ImGui::BeginPopupModal("Recover unsaved work?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
   const std::string autosave_path = Session::autosave_path_for(session_->project_path);
-  ImGui::Text("An autosave newer than the project was found:");
-  ImGui::TextDisabled("%s", autosave_path.c_str());
+  ImGui::Text(fs::exists(session_->project_path) ? "An autosave newer than the project was found:"
+                                                 : "An autosave of this video was found:");
+  ImGui::TextDisabled("%s (%d fitted frames)", autosave_path.c_str(), autosave_frames_);
   ImGui::Text("The last session probably ended without saving.");
   if (tracked_button("Restore autosave")) {
-    try {
-      session_->apply_project(load_project(autosave_path), autosave_path);
-      session_->dirty = true;  // restored work is not in the project file yet
-      set_status("Restored the autosave; Ctrl+S keeps it.");
-    } catch (const InputError& e) {
-      set_status(e.what());
-    }
+    restore_autosave();
     offer_autosave_ = false;
     ImGui::CloseCurrentPopup();
   }

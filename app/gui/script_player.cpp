@@ -44,7 +44,7 @@ ImVec2 point(const nlohmann::json& j) {
 ScriptPlayer::ScriptPlayer(const nlohmann::json& script, const std::string& where) : where_(where) {
   if (!script.is_object() || !script.contains("steps") || !script.at("steps").is_array())
     throw InputError("The script '" + where + "' must be a JSON object with a \"steps\" array.");
-  static const char* known[] = {"key",    "click",     "ctrl_click", "drag",       "drag_vertex", "drag_mesh",
+  static const char* known[] = {"key", "tap", "right_click", "click",     "ctrl_click", "drag",       "drag_vertex", "drag_mesh",
                                 "type",   "move",      "scroll",     "frames",     "wait_job",    "wait_done",
                                 "screenshot", "save",  "export"};
   for (const auto& s : script.at("steps")) {
@@ -67,7 +67,7 @@ void ScriptPlayer::next_step() {
   waited_ = 0;
 }
 
-bool ScriptPlayer::feed_key(ImGuiIO& io, const std::string& spec) {
+bool ScriptPlayer::feed_key(ImGuiIO& io, const std::string& spec, KeyEventQueue* tap) {
   // "Ctrl+Shift+B": modifiers, then the key.
   std::vector<std::string> parts;
   size_t start = 0;
@@ -86,6 +86,17 @@ bool ScriptPlayer::feed_key(ImGuiIO& io, const std::string& spec) {
     else if (parts[i] == "Shift") shift = true;
     else if (parts[i] == "Alt") alt = true;
     else fail("'" + parts[i] + "' is not a modifier (Ctrl, Shift, Alt)");
+  }
+  if (tap) {
+    // Press and release within this one frame, through the window's key queue.
+    const int mods[] = {ctrl ? GLFW_KEY_LEFT_CONTROL : -1, shift ? GLFW_KEY_LEFT_SHIFT : -1, alt ? GLFW_KEY_LEFT_ALT : -1};
+    for (int m : mods)
+      if (m >= 0) tap->key(m, true);
+    tap->key(code, true);
+    tap->key(code, false);
+    for (int m : mods)
+      if (m >= 0) tap->key(m, false);
+    return true;
   }
   if (phase_ == 0) {
     io.KeyCtrl = ctrl, io.KeyShift = shift, io.KeyAlt = alt;
@@ -141,18 +152,42 @@ bool ScriptPlayer::feed_click(ImGuiIO& io, const nlohmann::json& c, bool ctrl) {
   return false;
 }
 
-bool ScriptPlayer::feed(ImGuiIO& io, ScriptHost& host) {
+bool ScriptPlayer::feed_right_click(ImGuiIO& io, ImVec2 at) {
+  if (phase_ == 0) mouse_ = at;
+  else if (phase_ == 1) io.MouseDown[1] = true;
+  else {
+    io.MouseDown[1] = false;
+    return true;
+  }
+  return false;
+}
+
+bool ScriptPlayer::feed(ImGuiIO& io, ScriptHost& host, KeyEventQueue& keys) {
   while (step_ < steps_.size()) {
     const nlohmann::json& s = steps_[step_];
     bool done = false;
     try {
       if (s.contains("key")) {
-        done = feed_key(io, s.at("key").get<std::string>());
+        done = feed_key(io, s.at("key").get<std::string>(), nullptr);
+      } else if (s.contains("tap")) {
+        done = feed_key(io, s.at("tap").get<std::string>(), &keys);
       } else if (s.contains("click") || s.contains("ctrl_click")) {
         // feed_click counts its own phases: a click waiting for its widget stays in phase 0.
         const bool ctrl = s.contains("ctrl_click");
         if (feed_click(io, s.at(ctrl ? "ctrl_click" : "click"), ctrl)) next_step();
         break;
+      } else if (s.contains("right_click")) {
+        const auto& c = s.at("right_click");
+        if (phase_ == 0) {
+          if (c.is_object()) {
+            auto at = host.vertex_on_screen(c.at("vertex").get<int>());
+            if (!at) fail("the current frame shows no mesh");
+            from_ = *at;
+          } else {
+            from_ = point(c);
+          }
+        }
+        done = feed_right_click(io, from_);
       } else if (s.contains("type")) {
         for (char c : s.at("type").get<std::string>()) io.AddInputCharacter(static_cast<unsigned char>(c));
         done = true;

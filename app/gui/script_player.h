@@ -3,6 +3,9 @@
 // time, exactly as a person's mouse and keyboard would arrive (1.86's io.MousePos,
 // io.MouseDown[], io.KeysDown[] with GLFW key codes). Steps:
 //   {"key":"Right"} {"key":"Ctrl+S"}      press and release a key (modifiers with '+')
+//   {"tap":"Ctrl+S"}                     press and release within one frame, through the
+//                                        window's key queue (key_event_queue.h)
+//   {"right_click":[x,y]} {"right_click":{"vertex":7}}  a right click, at a point or a vertex
 //   {"click":"Auto-fit"} {"click":[x,y]}  a widget by its label, or a screen point
 //   {"drag":{"from":[x,y],"to":[x,y],"mod":"Shift"}}   screen coordinates
 //   {"drag":{"from":"scale handle","by":[dx,dy]}}      from a named widget, by an offset
@@ -21,6 +24,8 @@
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "gui/key_event_queue.h"
 
 namespace candide::gui {
 
@@ -46,13 +51,14 @@ class ScriptPlayer {
   ScriptPlayer(const nlohmann::json& script, const std::string& where);
 
   // Sets this frame's input; returns false once every step has been played.
-  bool feed(ImGuiIO& io, ScriptHost& host);
+  bool feed(ImGuiIO& io, ScriptHost& host, KeyEventQueue& keys);
   int step_index() const { return step_; }
 
  private:
   [[noreturn]] void fail(const std::string& why) const;
   void next_step();
-  bool feed_key(ImGuiIO& io, const std::string& spec);
+  bool feed_key(ImGuiIO& io, const std::string& spec, KeyEventQueue* tap);
+  bool feed_right_click(ImGuiIO& io, ImVec2 at);
   bool feed_drag(ImGuiIO& io, ImVec2 from, ImVec2 to, const std::string& mod);
   bool feed_click(ImGuiIO& io, const nlohmann::json& target, bool ctrl);
 

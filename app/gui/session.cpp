@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "gui/project_safekeeping.h"
 #include "model/wfm_reader.h"
 #include "util/input_error.h"
 
@@ -135,7 +136,7 @@ void Session::apply_project(const Project& p, const std::string& path) {
 }
 
 void Session::save(const std::string& path) {
-  save_project(path, to_project());
+  save_project_keeping_fuller_backup(path, to_project());
   project_path = path;
   dirty = false;
 }

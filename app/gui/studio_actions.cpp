@@ -240,6 +240,7 @@ void StudioApp::redo() {
 
 void StudioApp::save() {
   try {
+    autosave_writer_.wait_idle();  // a write still going must not land after this save
     session_->save(session_->project_path);
     std::error_code ec;
     fs::remove(Session::autosave_path_for(session_->project_path), ec);  // superseded
@@ -250,17 +251,23 @@ void StudioApp::save() {
 }
 
 void StudioApp::autosave() {
+  // The UI thread only takes the snapshot; the writer's thread makes the JSON and writes it
+  // (project_safekeeping.h: never over a fuller file from a session that began emptier).
   const auto start = std::chrono::steady_clock::now();
   last_autosave_ = start;
   run_frames_unsaved_ = 0;
-  const std::string path = Session::autosave_path_for(session_->project_path);
-  try {
-    save_project(path, session_->to_project());
-  } catch (const InputError& e) {
-    set_status(std::string("Autosave failed: ") + e.what());
-    return;
-  }
+  autosave_writer_.submit(Session::autosave_path_for(session_->project_path), session_->to_project(),
+                          session_began_with_);
   last_autosave_took_ = std::chrono::steady_clock::now() - start;
+}
+
+void StudioApp::poll_autosave() {
+  auto o = autosave_writer_.take_outcome();
+  if (!o) return;
+  if (!o->error.empty()) return set_status("Autosave failed: " + o->error);
+  if (o->written != o->requested)
+    set_status("Autosaved " + std::to_string(o->frames) + " frames to " + fs::path(o->written).filename().string() + ": " +
+               fs::path(o->requested).filename().string() + " holds more fitted frames and is kept as it was.");
 }
 
 void StudioApp::maybe_autosave_during_run() {
@@ -278,6 +285,23 @@ void StudioApp::maybe_autosave() {
   if (std::chrono::steady_clock::now() - last_autosave_ >= std::chrono::minutes(1)) autosave();
 }
 
+bool StudioApp::needs_redraw() const {
+  return job_ != nullptr || shown_frame_ != session_->current || !session_->cache().idle() || !autosave_writer_.idle() ||
+         prompt_.open;
+}
+
+double StudioApp::seconds_until_timer() const {
+  if (!session_->dirty) return 60.0;
+  const double left = std::chrono::duration<double>(last_autosave_ + std::chrono::minutes(1) -
+                                                    std::chrono::steady_clock::now()).count();
+  return std::clamp(left, 0.05, 60.0);
+}
+
+void StudioApp::tick() {
+  maybe_autosave();
+  poll_autosave();
+}
+
 int StudioApp::worst_frame() const {
   int best = -1;
   double worst = -1;
@@ -293,6 +317,7 @@ void StudioApp::shutdown() {
     poll_job();
   }
   if (session_->dirty) autosave();
+  autosave_writer_.wait_idle();
 }
 
 }  // namespace candide::gui

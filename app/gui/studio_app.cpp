@@ -13,25 +13,12 @@ namespace fs = std::filesystem;
 StudioApp::StudioApp(std::unique_ptr<Session> session, StudioOptions options)
     : session_(std::move(session)), options_(std::move(options)) {
   renderer_ = std::make_unique<SceneRenderer>(session_->model());
-  const bool opened_project = !session_->project_path.empty();
-  if (!opened_project) {
-    // Headless sessions keep everything in the output folder; a window saves beside the
-    // working directory, named after the media.
-    session_->project_path = options_.headless
-                                 ? (fs::path(options_.out_dir) / "project.json").string()
-                                 : (fs::current_path() / (fs::path(session_->media_path()).stem().string() +
-                                                          ".candide.json")).string();
-  } else {
-    // A newer autosave beside the project means the last session ended without saving.
-    const std::string a = Session::autosave_path_for(session_->project_path);
-    std::error_code ec;
-    offer_autosave_ = fs::exists(a, ec) && fs::last_write_time(a, ec) >= fs::last_write_time(session_->project_path, ec);
-  }
+  const std::string opened = session_->project_path.empty() ? session_->media_path() : session_->project_path;
+  adopt_session(std::move(session_), opened);
   std::snprintf(path_field_, sizeof path_field_, "%s", session_->media_path().c_str());
-  // What the person opened (the project, else the media) heads the recent files.
-  recent_.add(opened_project ? session_->project_path : session_->media_path());
   last_autosave_ = std::chrono::steady_clock::now();
-  status_ = session_->notice.empty() ? "Opened " + fs::path(session_->media_path()).filename().string() + " (" +
+  if (status_.empty())
+    status_ = session_->notice.empty() ? "Opened " + fs::path(session_->media_path()).filename().string() + " (" +
                                            std::to_string(session_->frame_count()) + " frames). F1 lists the keys."
                                      : session_->notice;
 }
@@ -41,6 +28,7 @@ StudioApp::~StudioApp() = default;
 void StudioApp::frame() {
   widgets().begin_frame();
   poll_job();
+  poll_autosave();
   poll_file_picker();
   handle_shortcuts();
   const Layout l = layout_for(ImGui::GetIO().DisplaySize);
@@ -78,6 +66,7 @@ void StudioApp::frame() {
 
   if (show_help_) draw_help_overlay();
   if (offer_autosave_) draw_autosave_offer();
+  else if (prompt_.open) draw_save_prompt();
   maybe_autosave();
 }
 

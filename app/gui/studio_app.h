@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "gui/autosave_writer.h"
 #include "gui/file_picker.h"
 #include "gui/propagation_job.h"
 #include "gui/recent_files.h"
@@ -36,6 +37,15 @@ class StudioApp : public ScriptHost {
   // the scene into its off-screen target; leaves the default framebuffer bound.
   void frame();
   bool wants_quit() const { return quit_; }
+  // Quit, unless there is unsaved work or a run: then the save prompt asks first (the
+  // window's close button and File → Quit both come here).
+  void request_quit();
+  // True while the picture on screen is about to change without any input: a job runs, a
+  // frame is being decoded, an autosave is being written.
+  bool needs_redraw() const;
+  // Seconds until a timer (the minute autosave) needs tick(); the idle window sleeps that long.
+  double seconds_until_timer() const;
+  void tick();  // the timers, without drawing
   // Called by the runner when the window closes: autosaves unsaved work.
   void shutdown();
 
@@ -87,6 +97,7 @@ class StudioApp : public ScriptHost {
   void save();
   void autosave();  // to PROJECT.autosave.json, never over the project itself
   void maybe_autosave();
+  void poll_autosave();  // reports what the writer's thread did
   void maybe_autosave_during_run();  // poll_job, while a propagation runs
   void set_fit(const Eigen::VectorXd& b);  // the person's fit on the current frame, no undo step
   // An undo step for the current frame's change since `before`, and for σ's since
@@ -124,6 +135,7 @@ class StudioApp : public ScriptHost {
   };
   MeshRing mesh_ring() const;
   int drag_vertex_ = -1, hovered_vertex_ = -1;
+  int unpin_vertex_ = -1;  // the vertex a right press began on
   ImVec2 drag_start_mouse_, last_mouse_;
   Eigen::Vector2d grab_offset_;
   FrameRecord drag_before_;
@@ -163,8 +175,25 @@ class StudioApp : public ScriptHost {
   Eigen::VectorXf xhat_;  // the panel's reconstruction
   void update_texture_panel();  // recomputes the panel's pictures when the fit changed
 
-  // files
-  void open_path(const std::string& path);  // a media or project, replacing this session
+  // files (session_files.cpp)
+  void open_path(const std::string& path);     // a media or project, replacing this session
+  void request_open(const std::string& path);  // open_path, after the save prompt when needed
+  // Makes `s` the session: its project found (for a video) or named, the autosave offered.
+  void adopt_session(std::unique_ptr<Session> s, const std::string& opened);
+  std::string default_project_path(const std::string& media) const;
+  void restore_autosave();
+  bool has_unsaved_work() const;
+  void finish_run_for_prompt();  // cancels a run, keeping what it fitted
+  void draw_save_prompt();
+  struct SavePrompt {
+    bool open = false;
+    bool quit = false;      // else: open open_path
+    std::string open_path;
+  };
+  SavePrompt prompt_;
+  AutosaveWriter autosave_writer_;
+  int session_began_with_ = 0;  // fitted frames when the session was opened (or restored)
+  int autosave_frames_ = -1;    // fitted frames in the autosave on offer
   void poll_file_picker();
   RecentFiles recent_{RecentFiles::default_path()};
   FilePicker picker_;

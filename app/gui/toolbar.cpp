@@ -25,7 +25,7 @@ void StudioApp::draw_menu_bar() {
     widgets().note("open path");
     ImGui::SameLine();
     if (tracked_button("Open")) {
-      open_path(path_field_);
+      request_open(path_field_);
       ImGui::CloseCurrentPopup();
     }
     if (FilePicker::available() && !options_.headless) {
@@ -46,7 +46,7 @@ void StudioApp::draw_menu_bar() {
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", item.c_str());
         if (chosen) {
           const std::string path = item;  // open_path() reorders the list
-          open_path(path);
+          request_open(path);
           break;
         }
       }
@@ -80,7 +80,9 @@ void StudioApp::draw_menu_bar() {
     widgets().note("Export .pts…");
     if (export_clicked) export_pts();
     ImGui::Separator();
-    if (!options_.headless && ImGui::MenuItem("Quit")) quit_ = true;
+    const bool quit_clicked = ImGui::MenuItem("Quit");
+    widgets().note("Quit");
+    if (quit_clicked) request_quit();
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Edit")) {
@@ -110,7 +112,6 @@ void StudioApp::open_path(const std::string& path) {
   try {
     auto s = Session::open(path, session_->model_path(), session_->cache().max_bytes());
     if (session_->dirty) autosave();
-    session_ = std::move(s);
     // Models trained on the other media do not carry over; neither do the view's pictures.
     trained_.reset();
     panel_image_.reset();
@@ -118,14 +119,10 @@ void StudioApp::open_path(const std::string& path) {
     shown_image_.release();
     shown_frame_ = -1;
     pts_dir_[0] = 0;
-    if (session_->project_path.empty())
-      session_->project_path = options_.headless
-                                   ? (fs::path(options_.out_dir) / "project.json").string()
-                                   : (fs::current_path() / (fs::path(session_->media_path()).stem().string() +
-                                                            ".candide.json")).string();
+    status_.clear();
+    adopt_session(std::move(s), path);
     std::snprintf(path_field_, sizeof path_field_, "%s", path.c_str());
-    recent_.add(path);
-    set_status("Opened " + path + " (" + std::to_string(session_->frame_count()) + " frames).");
+    if (status_.empty()) set_status("Opened " + path + " (" + std::to_string(session_->frame_count()) + " frames).");
   } catch (const std::exception& e) {
     set_status(e.what());
   }
@@ -134,7 +131,7 @@ void StudioApp::open_path(const std::string& path) {
 void StudioApp::poll_file_picker() {
   if (auto chosen = picker_.take_result(); chosen && !chosen->empty()) {
     std::snprintf(path_field_, sizeof path_field_, "%s", chosen->c_str());
-    open_path(*chosen);
+    request_open(*chosen);
   }
 }
 

@@ -213,6 +213,7 @@ void StudioApp::handle_view_mouse(bool active, bool activated, bool deactivated)
     drag_start_b_ = session_->starting_fit(f);
     if (!io.MouseDown[0]) {
       drag_ = Drag::pan;
+      unpin_vertex_ = io.MouseDown[1] ? hovered_vertex_ : -1;  // a right click (not a drag) unpins it
     } else if (job_) {
       drag_ = Drag::none;  // the fits are the worker's until it ends
       set_status("The fits are locked while a propagation runs (Esc cancels it).");
@@ -280,6 +281,15 @@ void StudioApp::handle_view_mouse(bool active, bool activated, bool deactivated)
     last_mouse_ = io.MousePos;
   }
   if (deactivated) {
+    const float moved = std::hypot(io.MousePos.x - drag_start_mouse_.x, io.MousePos.y - drag_start_mouse_.y);
+    if (drag_ == Drag::pan && unpin_vertex_ >= 0 && moved < 3.0f) {
+      auto it = session_->pins.find(f);
+      if (it != session_->pins.end() && it->second.erase(unpin_vertex_))
+        set_status("Unpinned vertex " + std::to_string(unpin_vertex_) + ".");
+      else
+        set_status("Vertex " + std::to_string(unpin_vertex_) + " is not pinned (a drag pins the vertex it moves).");
+    }
+    unpin_vertex_ = -1;
     if (drag_ == Drag::vertex && session_->record(f).b.size()) {
       end_vertex_drag();
     } else if (drag_ == Drag::move || drag_ == Drag::scale || drag_ == Drag::rotate) {

@@ -1,5 +1,9 @@
-// Window mode: the GUI in a GLFW window, GL through glad (never linking libGL), input from
-// Dear ImGui's GLFW backend.
+// Window mode: the GUI in a GLFW window, GL through glad (never linking libGL). Input goes
+// through our own GLFW callbacks: the mouse, wheel and characters to Dear ImGui's GLFW
+// backend, the keys through a KeyEventQueue (no tap is lost). The window draws only when
+// something changed: it sleeps in glfwWaitEvents when idle, draws a few frames after each
+// event (ImGui settles hover and popups over two or three), and at the display's rate while
+// a job runs or a picture is being decoded.
 #include <glad/gl.h>
 #include <GLFW/glfw3.h>
 #include <imgui.h>
@@ -8,10 +12,52 @@
 
 #include "gui/gui_runners.h"
 #include "gui/gui_style.h"
+#include "gui/key_event_queue.h"
 #include "gui/studio_app.h"
 #include "render/glfw_context.h"
 
 namespace candide::gui {
+
+namespace {
+
+struct WindowInput {
+  KeyEventQueue keys;
+  int frames_to_draw = 3;  // after an event
+};
+WindowInput* input_of(GLFWwindow* w) { return static_cast<WindowInput*>(glfwGetWindowUserPointer(w)); }
+void woke(GLFWwindow* w) { input_of(w)->frames_to_draw = 3; }
+
+void install_callbacks(GLFWwindow* w) {
+  glfwSetKeyCallback(w, [](GLFWwindow* win, int key, int, int action, int) {
+    if (action != GLFW_REPEAT) input_of(win)->keys.key(key, action == GLFW_PRESS);
+    woke(win);
+  });
+  glfwSetCharCallback(w, [](GLFWwindow* win, unsigned c) {
+    ImGui_ImplGlfw_CharCallback(win, c);
+    woke(win);
+  });
+  glfwSetMouseButtonCallback(w, [](GLFWwindow* win, int button, int action, int mods) {
+    ImGui_ImplGlfw_MouseButtonCallback(win, button, action, mods);
+    woke(win);
+  });
+  glfwSetScrollCallback(w, [](GLFWwindow* win, double x, double y) {
+    ImGui_ImplGlfw_ScrollCallback(win, x, y);
+    woke(win);
+  });
+  glfwSetCursorPosCallback(w, [](GLFWwindow* win, double, double) { woke(win); });
+  glfwSetCursorEnterCallback(w, [](GLFWwindow* win, int entered) {
+    ImGui_ImplGlfw_CursorEnterCallback(win, entered);
+    woke(win);
+  });
+  glfwSetWindowFocusCallback(w, [](GLFWwindow* win, int focused) {
+    ImGui_ImplGlfw_WindowFocusCallback(win, focused);
+    woke(win);
+  });
+  glfwSetWindowSizeCallback(w, [](GLFWwindow* win, int, int) { woke(win); });
+  glfwSetWindowRefreshCallback(w, [](GLFWwindow* win) { woke(win); });
+}
+
+}  // namespace
 
 int run_window(std::unique_ptr<Session> session, cv::Size size) {
   GlfwContext gl(size, "Candide Studio", /*visible=*/true);
@@ -19,14 +65,33 @@ int run_window(std::unique_ptr<Session> session, cv::Size size) {
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = nullptr;  // the layout is fixed in code
   apply_studio_style();
-  ImGui_ImplGlfw_InitForOpenGL(gl.window(), true);
+  WindowInput input;
+  glfwSetWindowUserPointer(gl.window(), &input);
+  ImGui_ImplGlfw_InitForOpenGL(gl.window(), /*install_callbacks=*/false);
+  install_callbacks(gl.window());
   ImGui_ImplOpenGL3_Init("#version 330 core");
   {
     StudioApp app(std::move(session), StudioOptions{});
-    while (!glfwWindowShouldClose(gl.window()) && !app.wants_quit()) {
-      // Idle politely, but keep drawing while a job runs so its progress shows.
-      if (app.job_running()) glfwPollEvents();
-      else glfwWaitEventsTimeout(0.25);
+    while (!app.wants_quit()) {
+      if (glfwWindowShouldClose(gl.window())) {
+        // The close button asks like File → Quit does.
+        glfwSetWindowShouldClose(gl.window(), GLFW_FALSE);
+        app.request_quit();
+        input.frames_to_draw = 3;
+      }
+      if (app.needs_redraw() || !input.keys.empty()) input.frames_to_draw = std::max(input.frames_to_draw, 1);
+      if (input.frames_to_draw > 0) {
+        glfwPollEvents();
+      } else {
+        // Idle: sleep until an event, waking only for the minute autosave.
+        glfwWaitEventsTimeout(app.seconds_until_timer());
+        if (input.frames_to_draw == 0 && !app.needs_redraw()) {
+          app.tick();
+          continue;
+        }
+      }
+      --input.frames_to_draw;
+      input.keys.apply(ImGui::GetIO());
       ImGui_ImplOpenGL3_NewFrame();
       ImGui_ImplGlfw_NewFrame();
       ImGui::NewFrame();

@@ -18,14 +18,14 @@
 namespace candide {
 
 struct DragFitSettings {
-  double dragged_weight = 1.0;
+  double dragged_weight = 20.0;
   double pinned_weight = 1.0;
   // w_i = other_near + other_far · (d_i / face width)², d_i the vertex's drag-start distance
   // from the dragged vertex: a whisper near the hand, a firm hold across the face.
   double other_near = 2e-4, other_far = 0.02;
   // The pulls μ toward the drag-start parameters, in pixels² per unit²: per degree, per
   // pixel of translation, per percent of scale, per animation unit, per shape unit.
-  double pull_angle = 0.3, pull_translation = 1e-4, pull_scale_percent = 1e-3, pull_au = 25.0, pull_su = 1.0;
+  double pull_angle = 1.0, pull_translation = 1e-4, pull_scale_percent = 1e-3, pull_au = 60.0, pull_su = 1.0;
   // θx (pitch) and θy (yaw) stay within ±max_tilt degrees (or within the drag-start value,
   // when the drag began beyond it), θz (roll) within ±max_roll.
   double max_tilt = 50.0, max_roll = 90.0;

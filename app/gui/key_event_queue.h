@@ -1,0 +1,29 @@
+#pragma once
+// GLFW's key events, queued and handed to Dear ImGui at most one transition per key per UI
+// frame. Dear ImGui 1.86 reads keys as a state (io.KeysDown[]) once a frame, without the
+// input queue 1.87 added, so a key pressed and released between two frames — a quick tap,
+// or a frame slowed by llvmpipe — was never seen down: a first Ctrl+S did nothing. Here the
+// release waits for the next frame, and events stay in their order (Ctrl, S, S up, Ctrl up:
+// the first frame sees Ctrl and S down together).
+#include <deque>
+#include <imgui.h>
+
+namespace candide::gui {
+
+class KeyEventQueue {
+ public:
+  void key(int glfw_key, bool down);  // GLFW_PRESS → down; GLFW_REPEAT is not a transition
+  // Applies the events this frame may take to io.KeysDown[] and the modifier flags (from
+  // the modifier keys held, as 1.86's GLFW backend does); the rest wait for later frames.
+  void apply(ImGuiIO& io);
+  bool empty() const { return events_.empty(); }
+
+ private:
+  struct Event {
+    int key;
+    bool down;
+  };
+  std::deque<Event> events_;
+};
+
+}  // namespace candide::gui

@@ -1,0 +1,48 @@
+#include "gui/project_safekeeping.h"
+
+#include <filesystem>
+
+#include "io/atomic_file.h"
+#include "util/input_error.h"
+
+namespace candide::gui {
+
+namespace fs = std::filesystem;
+
+int fitted_frames_in(const std::string& path) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) return -1;
+  try {
+    return static_cast<int>(load_project(path).frames.size());
+  } catch (const std::exception&) {
+    return -1;  // unreadable: nothing in it a save could lose
+  }
+}
+
+void save_project_keeping_fuller_backup(const std::string& path, const Project& project) {
+  std::string text;
+  try {
+    text = project_to_json_text(project);
+  } catch (const InputError& e) {
+    throw InputError("The project '" + path + "' was not saved: " + e.what());
+  }
+  const int replaced = fitted_frames_in(path), backup = fitted_frames_in(path + ".bak");
+  // The replaced version becomes the .bak only when it is at least as full as the .bak.
+  write_file_atomically(path, text, replaced >= 0 && replaced >= backup);
+}
+
+std::string autosave_project(const std::string& path, const Project& project, int session_began_with) {
+  const int ours = static_cast<int>(project.frames.size());
+  const auto fuller = [&](const std::string& p) {
+    const int there = fitted_frames_in(p);
+    return there > ours && there > session_began_with;
+  };
+  std::string target = path;
+  const fs::path base(path);
+  for (int n = 2; fuller(target); ++n)
+    target = (base.parent_path() / (base.stem().string() + "-" + std::to_string(n) + base.extension().string())).string();
+  save_project_keeping_fuller_backup(target, project);
+  return target;
+}
+
+}  // namespace candide::gui

@@ -1,0 +1,143 @@
+// Where a session's work is kept, and what happens when one is opened or left: a video
+// opens with its project when one exists (in the default place or beside the video), a
+// newer autosave is offered, and quitting or opening something else with unsaved work or a
+// run in progress asks first (Save / Discard / Cancel), cancelling the run but keeping the
+// frames it fitted.
+#include <filesystem>
+#include <thread>
+
+#include "gui/project_safekeeping.h"
+#include "gui/studio_app.h"
+#include "gui/widget_registry.h"
+#include "util/input_error.h"
+
+namespace candide::gui {
+
+namespace fs = std::filesystem;
+
+namespace {
+int fitted_count(const Session& s) {
+  int n = 0;
+  for (const auto& r : s.frames()) n += r.b.size() > 0;
+  return n;
+}
+}  // namespace
+
+std::string StudioApp::default_project_path(const std::string& media) const {
+  // Headless sessions keep everything in the output folder; a window saves beside the
+  // working directory, named after the media.
+  return options_.headless ? (fs::path(options_.out_dir) / "project.json").string()
+                           : (fs::current_path() / (fs::path(media).stem().string() + ".candide.json")).string();
+}
+
+void StudioApp::adopt_session(std::unique_ptr<Session> s, const std::string& opened) {
+  session_ = std::move(s);
+  std::error_code ec;
+  if (session_->project_path.empty()) {
+    // A video: its project, when one exists in the default place or beside the video.
+    const std::string media = session_->media_path();
+    const std::string beside =
+        (fs::path(media).parent_path() / (fs::path(media).stem().string() + ".candide.json")).string();
+    for (const std::string& candidate : {default_project_path(media), beside}) {
+      if (!fs::exists(candidate, ec)) continue;
+      try {
+        auto p = Session::open(candidate, session_->model_path(), session_->cache().max_bytes());
+        session_ = std::move(p);
+        set_status("Opened " + fs::path(media).filename().string() + " with its project " + candidate + ".");
+      } catch (const InputError& e) {
+        set_status(std::string("Kept the project closed: ") + e.what());
+      }
+      break;
+    }
+    if (session_->project_path.empty()) session_->project_path = default_project_path(media);
+  }
+  // An autosave newer than the project (or with no project at all) means the last session
+  // ended without saving: offer it.
+  const std::string a = Session::autosave_path_for(session_->project_path);
+  offer_autosave_ = fs::exists(a, ec) && (!fs::exists(session_->project_path, ec) ||
+                                          fs::last_write_time(a, ec) >= fs::last_write_time(session_->project_path, ec));
+  autosave_frames_ = offer_autosave_ ? fitted_frames_in(a) : -1;
+  session_began_with_ = fitted_count(*session_);
+  recent_.add(opened);
+}
+
+void StudioApp::restore_autosave() {
+  const std::string a = Session::autosave_path_for(session_->project_path);
+  try {
+    session_->apply_project(load_project(a), a);
+    session_->dirty = true;  // restored work is not in the project file yet
+    session_began_with_ = fitted_count(*session_);
+    set_status("Restored the autosave (" + std::to_string(session_began_with_) + " fitted frames); Ctrl+S keeps it.");
+  } catch (const InputError& e) {
+    set_status(e.what());
+  }
+}
+
+bool StudioApp::has_unsaved_work() const { return session_->dirty || job_ != nullptr; }
+
+void StudioApp::request_quit() {
+  if (!has_unsaved_work()) {
+    quit_ = true;
+    return;
+  }
+  prompt_ = SavePrompt{true, true, {}};
+}
+
+void StudioApp::request_open(const std::string& path) {
+  if (!has_unsaved_work()) return open_path(path);
+  prompt_ = SavePrompt{true, false, path};
+}
+
+void StudioApp::finish_run_for_prompt() {
+  if (!job_) return;
+  // The run stops; what it fitted so far stays in the session (and so in what is saved).
+  job_->cancel();
+  while (!job_->finished()) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  poll_job();
+}
+
+void StudioApp::draw_save_prompt() {
+  const char* title = "Unsaved changes";
+  ImGui::OpenPopup(title);
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.5f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+  if (!ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  widgets().note_rect("save prompt", ImGui::GetWindowPos(),
+                      ImVec2(ImGui::GetWindowPos().x + ImGui::GetWindowSize().x,
+                             ImGui::GetWindowPos().y + ImGui::GetWindowSize().y));
+  ImGui::Text("%s has %d fitted frames with changes not saved.", fs::path(session_->project_path).filename().string().c_str(),
+              fitted_count(*session_));
+  if (job_) ImGui::Text("A run is in progress: it will be stopped, and the frames it fitted kept.");
+  ImGui::Text(prompt_.quit ? "Save before quitting?" : "Save before opening %s?",
+              fs::path(prompt_.open_path).filename().string().c_str());
+  // Named "prompt: …" for scripts, apart from the toolbar's Save.
+  const auto button = [](const char* label) {
+    const bool clicked = ImGui::Button(label);
+    widgets().note_rect(std::string("prompt: ") + label, ImGui::GetItemRectMin(), ImGui::GetItemRectMax());
+    return clicked;
+  };
+  const bool save_clicked = button("Save");
+  ImGui::SameLine();
+  const bool discard_clicked = button("Discard");
+  ImGui::SameLine();
+  const bool cancel_clicked = button("Cancel");
+  if (save_clicked || discard_clicked) {
+    finish_run_for_prompt();
+    if (save_clicked) save();
+    else session_->dirty = false;  // the person chose to drop it: no autosave on the way out
+    const SavePrompt done = prompt_;
+    prompt_ = SavePrompt{};
+    ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+    if (done.quit) quit_ = true;
+    else open_path(done.open_path);
+    return;
+  }
+  if (cancel_clicked) {
+    prompt_ = SavePrompt{};
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::EndPopup();
+}
+
+}  // namespace candide::gui
