@@ -13,6 +13,7 @@ Runner add_gui_command(CLI::App& app) {
     std::string input, model, script, out, size = "1280x800";
     bool headless = false;
     int cache_mb = 512;
+    double autosave_seconds = 60;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("gui", "Open the annotation GUI (or run it headless with a script).");
@@ -23,18 +24,20 @@ Runner add_gui_command(CLI::App& app) {
   cmd->add_option("--out", o->out, "Folder for screenshots, saved projects and frame_times.csv (--headless)");
   cmd->add_option("--size", o->size, "Window size WxH")->capture_default_str();
   cmd->add_option("--cache-mb", o->cache_mb, "Memory bound of the decoded-frame cache, in MB")->capture_default_str();
+  cmd->add_option("--autosave-seconds", o->autosave_seconds, "Autosave unsaved work this often")->capture_default_str();
   return [o]() {
     int w = 0, h = 0;
     if (std::sscanf(o->size.c_str(), "%dx%d", &w, &h) != 2 || w < 640 || h < 480)
       throw InputError("--size must be WxH of at least 640x480, like 1280x800.");
     if (o->headless && (o->script.empty() || o->out.empty()))
       throw InputError("--headless needs --script SCRIPT.json and --out DIR.");
+    if (!(o->autosave_seconds >= 0.1)) throw InputError("--autosave-seconds must be at least 0.1.");
     if (o->cache_mb < 16) throw InputError("--cache-mb must be at least 16.");
     const std::string input =
         o->input.empty() ? std::string(CANDIDE_ASSETS_DIR) + "/media/franck.mp4" : o->input;
     auto session = gui::Session::open(input, resolve_model_path(o->model), size_t(o->cache_mb) << 20);
-    if (o->headless) return gui::run_headless(std::move(session), o->script, o->out, cv::Size(w, h));
-    return gui::run_window(std::move(session), cv::Size(w, h));
+    if (o->headless) return gui::run_headless(std::move(session), o->script, o->out, cv::Size(w, h), o->autosave_seconds);
+    return gui::run_window(std::move(session), cv::Size(w, h), o->autosave_seconds);
   };
 }
 

@@ -8,11 +8,11 @@
 namespace candide::gui {
 
 // A window until it is closed; returns the exit code.
-int run_window(std::unique_ptr<Session> session, cv::Size size);
+int run_window(std::unique_ptr<Session> session, cv::Size size, double autosave_seconds = 60);
 
 // The same GUI at a fixed size on OSMesa, fed by the script; writes the screenshots, any
 // saved projects and frame_times.csv (one row per UI frame) into out_dir.
 int run_headless(std::unique_ptr<Session> session, const std::string& script_path, const std::string& out_dir,
-                 cv::Size size);
+                 cv::Size size, double autosave_seconds = 60);
 
 }  // namespace candide::gui

@@ -23,7 +23,7 @@ namespace candide::gui {
 namespace fs = std::filesystem;
 
 int run_headless(std::unique_ptr<Session> session, const std::string& script_path, const std::string& out_dir,
-                 cv::Size size) {
+                 cv::Size size, double autosave_seconds) {
   const std::string script_text = read_text_file(script_path, "script");
   nlohmann::json script;
   try {
@@ -56,7 +56,7 @@ int run_headless(std::unique_ptr<Session> session, const std::string& script_pat
   };
   std::vector<Row> rows;
   {
-    StudioApp app(std::move(session), StudioOptions{true, out_dir});
+    StudioApp app(std::move(session), StudioOptions{true, out_dir, autosave_seconds});
     KeyEventQueue keys;  // a script's "tap" goes through it, as a window's keys do
     bool more = true;
     // Two frames after the last step, so its effect is drawn and any last request served.

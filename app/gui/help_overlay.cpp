@@ -80,7 +80,7 @@ void StudioApp::draw_autosave_offer() {
     ImGui::CloseCurrentPopup();
   }
   ImGui::SameLine();
-  if (tracked_button("Keep the project")) {
+  if (tracked_button("Not now")) {
     offer_autosave_ = false;
     ImGui::CloseCurrentPopup();
   }

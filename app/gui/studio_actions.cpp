@@ -282,7 +282,8 @@ void StudioApp::maybe_autosave_during_run() {
 void StudioApp::maybe_autosave() {
   // Every minute while there is unsaved work; a crash then loses at most a minute.
   if (!session_->dirty) return;
-  if (std::chrono::steady_clock::now() - last_autosave_ >= std::chrono::minutes(1)) autosave();
+  if (std::chrono::steady_clock::now() - last_autosave_ >= std::chrono::duration<double>(options_.autosave_seconds))
+    autosave();
 }
 
 bool StudioApp::needs_redraw() const {
@@ -292,8 +293,8 @@ bool StudioApp::needs_redraw() const {
 
 double StudioApp::seconds_until_timer() const {
   if (!session_->dirty) return 60.0;
-  const double left = std::chrono::duration<double>(last_autosave_ + std::chrono::minutes(1) -
-                                                    std::chrono::steady_clock::now()).count();
+  const double since = std::chrono::duration<double>(std::chrono::steady_clock::now() - last_autosave_).count();
+  const double left = options_.autosave_seconds - since;
   return std::clamp(left, 0.05, 60.0);
 }
 

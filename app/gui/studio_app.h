@@ -25,6 +25,7 @@ namespace candide::gui {
 struct StudioOptions {
   bool headless = false;
   std::string out_dir;  // headless: screenshots, saved projects
+  double autosave_seconds = 60;  // the autosave of unsaved work, this often
 };
 
 class StudioApp : public ScriptHost {

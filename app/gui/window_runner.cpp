@@ -59,7 +59,7 @@ void install_callbacks(GLFWwindow* w) {
 
 }  // namespace
 
-int run_window(std::unique_ptr<Session> session, cv::Size size) {
+int run_window(std::unique_ptr<Session> session, cv::Size size, double autosave_seconds) {
   GlfwContext gl(size, "Candide Studio", /*visible=*/true);
   glfwSwapInterval(1);
   ImGui::CreateContext();
@@ -71,7 +71,7 @@ int run_window(std::unique_ptr<Session> session, cv::Size size) {
   install_callbacks(gl.window());
   ImGui_ImplOpenGL3_Init("#version 330 core");
   {
-    StudioApp app(std::move(session), StudioOptions{});
+    StudioApp app(std::move(session), StudioOptions{false, {}, autosave_seconds});
     while (!app.wants_quit()) {
       if (glfwWindowShouldClose(gl.window())) {
         // The close button asks like File → Quit does.

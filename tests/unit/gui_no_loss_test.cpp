@@ -1,0 +1,109 @@
+// Nothing a person did is lost, through the real GUI (headless, OSMesa) on franck.mp4:
+// the reported loss of a 3207-frame autosave when the video was reopened and auto-fitted,
+// the save prompt on quit (also during a run, whose frames are kept), and a key tap shorter
+// than a UI frame. Each test checks the files the session left behind.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "io/project_file.h"
+#include "test_support.h"
+
+namespace candide::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kMedia = std::string(CANDIDE_ASSETS_DIR) + "/media/franck.mp4";
+
+CommandResult run_script(const std::string& script, const std::string& out, const std::string& extra = "") {
+  return run_candide("gui --headless --script " + std::string(CANDIDE_ASSETS_DIR) + "/gui/" + script + ".json --out " +
+                     out + " " + extra + " " + kMedia);
+}
+
+int frames_in(const std::string& path) {
+  if (!fs::exists(path)) return -1;
+  return static_cast<int>(load_project(path).frames.size());
+}
+
+// A project like the one franck.mp4's autosave held: 3207 frames fitted by a propagation
+// (each a copy of a real auto-fit of frame 0, which is all the test needs of them).
+Project franck_autosave(int fitted) {
+  const std::string out = temp_dir("gui_no_loss_seed");
+  const CommandResult r = run_script("autofit", out);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  Project p = load_project(out + "/project.json");
+  EXPECT_EQ(p.frames.size(), 1u);
+  const ProjectFrame first = p.frames.at(0);
+  p.frames.clear();
+  for (int f = 0; f < fitted; ++f) {
+    ProjectFrame pf = first;
+    pf.frame = f;
+    pf.status = FrameStatus::propagated;
+    pf.source = "exhaustive";
+    p.frames.push_back(pf);
+  }
+  return p;
+}
+
+constexpr int kFitted = 3207;
+
+TEST(GuiNoLoss, ReopeningTheVideoAndAutoFittingKeepsTheFullerAutosave) {
+  // The report: the autosave held 3207 frames; reopening showed an empty session, and after
+  // one Auto-fit the next autosave replaced them with 1 (and the .bak too). Here the offer
+  // appears (the script's "Not now" click needs it), the person declines, auto-fits and
+  // waits past the autosave interval (1 s here), then quits.
+  const std::string out = temp_dir("gui_no_loss_decline");
+  save_project(out + "/project.autosave.json", franck_autosave(kFitted));
+  const CommandResult r = run_script("reopen_decline", out, "--autosave-seconds 1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(frames_in(out + "/project.autosave.json"), kFitted);
+  if (fs::exists(out + "/project.autosave.json.bak")) {
+    EXPECT_GE(frames_in(out + "/project.autosave.json.bak"), kFitted);
+  }
+  // The new session's own work went beside it.
+  EXPECT_EQ(frames_in(out + "/project.autosave-2.json"), 1);
+}
+
+TEST(GuiNoLoss, RestoringTheAutosaveKeepsEveryFrame) {
+  const std::string out = temp_dir("gui_no_loss_restore");
+  save_project(out + "/project.autosave.json", franck_autosave(kFitted));
+  const CommandResult r = run_script("reopen_restore", out, "--autosave-seconds 1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Project p = load_project(out + "/project.autosave.json");
+  ASSERT_EQ(static_cast<int>(p.frames.size()), kFitted);
+  EXPECT_EQ(p.frames.at(0).source, "detect");  // the auto-fit is in it
+  EXPECT_EQ(frames_in(out + "/project.autosave.json.bak"), kFitted);
+}
+
+TEST(GuiNoLoss, QuitWithUnsavedChangesAsks) {
+  // File → Quit after an auto-fit: the prompt appears; Cancel keeps the session running,
+  // the second Quit's Save writes the project and quits (the step after it never runs).
+  const std::string out = temp_dir("gui_no_loss_quit");
+  const CommandResult r = run_script("quit_prompt", out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(frames_in(out + "/project.json"), 1);
+  EXPECT_FALSE(fs::exists(out + "/never.json"));
+}
+
+TEST(GuiNoLoss, QuitDuringARunCancelsItAndKeepsItsFrames) {
+  const std::string out = temp_dir("gui_no_loss_quit_run");
+  const CommandResult r = run_script("quit_during_run", out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Project p = load_project(out + "/project.json");
+  EXPECT_GE(static_cast<int>(p.frames.size()), 11);  // frame 0 and the ≥ 10 the run had fitted
+  for (size_t i = 0; i < p.frames.size(); ++i) EXPECT_EQ(p.frames[i].frame, static_cast<int>(i));
+  EXPECT_FALSE(fs::exists(out + "/never.json"));
+}
+
+TEST(GuiNoLoss, AKeyTapWithinOneFrameStillSaves) {
+  // Ctrl+S pressed and released between two UI frames (the script's "tap"): without the
+  // key queue ImGui 1.86 never saw S down and nothing was saved.
+  const std::string out = temp_dir("gui_no_loss_tap");
+  const CommandResult r = run_script("tap_save", out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(frames_in(out + "/project.json"), 1);
+}
+
+}  // namespace
+}  // namespace candide::test
