@@ -18,7 +18,7 @@ struct KeyHelp {
 const KeyHelp kKeys[] = {
     {"← / →,  D / F", "previous / next frame"},
     {"Home / End", "first / last frame"},
-    {"K", "mark the frame as key (accepted), or unmark it"},
+    {"K / Shift+K", "mark the frame as key (accepted) / unmark it"},
     {"A", "adapt this frame with the selected adapter"},
     {"Ctrl+B", "propagate forward from this frame"},
     {"Ctrl+Shift+B", "propagate backward from this frame"},
@@ -32,6 +32,7 @@ const KeyHelp kKeys[] = {
     {"Ctrl+drag, the ring", "roll the mesh about its centre, by the angle swept"},
     {"\"Shape\" unlocked", "vertex drags also fit the shape units (whole video)"},
     {"wheel / right-drag", "zoom / pan the frame;  wheel on the timeline zooms it"},
+    {"right-click a vertex", "unpin it (a drag pins the vertex it moves)"},
     {"Ctrl+click a slider", "type a value"},
 };
 }  // namespace

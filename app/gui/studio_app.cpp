@@ -1,6 +1,7 @@
 #include "gui/studio_app.h"
 
 #include <glad/gl.h>
+#include <algorithm>
 #include <filesystem>
 
 #include "gui/gui_layout.h"
@@ -26,6 +27,7 @@ StudioApp::StudioApp(std::unique_ptr<Session> session, StudioOptions options)
 StudioApp::~StudioApp() = default;
 
 void StudioApp::frame() {
+  const auto frame_start = std::chrono::steady_clock::now();
   widgets().begin_frame();
   poll_job();
   poll_autosave();
@@ -68,6 +70,35 @@ void StudioApp::frame() {
   if (offer_autosave_) draw_autosave_offer();
   else if (prompt_.open) draw_save_prompt();
   maybe_autosave();
+  note_frame_time(frame_start);
+}
+
+void StudioApp::note_frame_time(std::chrono::steady_clock::time_point start) {
+  const auto now = std::chrono::steady_clock::now();
+  const auto push = [](std::vector<double>& v, double ms) {
+    if (v.size() >= kFrameTimeWindow) v.erase(v.begin());
+    v.push_back(ms);
+  };
+  push(frame_build_ms_, std::chrono::duration<double, std::milli>(now - start).count());
+  if (last_frame_start_.time_since_epoch().count())
+    push(frame_interval_ms_, std::chrono::duration<double, std::milli>(start - last_frame_start_).count());
+  last_frame_start_ = start;
+}
+
+std::string StudioApp::frame_time_text() const {
+  const auto median_max = [](std::vector<double> v, double& median, double& max) {
+    if (v.empty()) return void(median = max = 0);
+    std::sort(v.begin(), v.end());
+    median = v[v.size() / 2];
+    max = v.back();
+  };
+  double bm, bx, im, ix;
+  median_max(frame_build_ms_, bm, bx);
+  median_max(frame_interval_ms_, im, ix);
+  char text[160];
+  std::snprintf(text, sizeof text, "UI frame: build %.1f ms (max %.1f), interval %.1f ms (max %.1f), last %d frames", bm, bx,
+                im, ix, int(frame_build_ms_.size()));
+  return text;
 }
 
 std::optional<ImVec2> StudioApp::vertex_on_screen(int vertex) const {

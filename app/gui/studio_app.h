@@ -218,6 +218,15 @@ class StudioApp : public ScriptHost {
 
   std::string status_;
   std::vector<std::string> screenshots_;
+
+  // View → Frame time: what building each UI frame costs (panels, scene render), and the
+  // interval between frames, over the last kFrameTimeWindow frames.
+  static constexpr int kFrameTimeWindow = 120;
+  bool show_frame_time_ = false;
+  std::vector<double> frame_build_ms_, frame_interval_ms_;
+  std::chrono::steady_clock::time_point last_frame_start_{};
+  void note_frame_time(std::chrono::steady_clock::time_point start);
+  std::string frame_time_text() const;
 };
 
 }  // namespace candide::gui

@@ -95,6 +95,8 @@ void StudioApp::draw_menu_bar() {
     ImGui::MenuItem("Vertices", nullptr, &show_vertices_);
     ImGui::MenuItem("Onion skin", nullptr, &show_onion_);
     if (ImGui::MenuItem("Reset zoom")) zoom_factor_ = 1, pan_ = ImVec2(0, 0);
+    ImGui::MenuItem("Frame time", nullptr, &show_frame_time_);
+    widgets().note("Frame time");
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Help")) {
@@ -202,7 +204,7 @@ void StudioApp::draw_status_bar() {
     ImGui::ProgressBar(fraction, ImVec2(360, 0), text);
     ImGui::SameLine();
   }
-  ImGui::TextUnformatted(status_.c_str());
+  ImGui::TextUnformatted(show_frame_time_ ? frame_time_text().c_str() : status_.c_str());
   char right[160];
   char model[80] = "texture model: template";
   if (trained_)
