@@ -6,7 +6,7 @@
 #include "geometry/fit.h"
 #include "geometry/pose_edit.h"
 #include "gui/studio_app.h"
-#include "io/landmark_fit.h"
+#include "fit/landmark_fit.h"
 
 namespace candide::gui {
 
