@@ -3,10 +3,14 @@
 // time, exactly as a person's mouse and keyboard would arrive (1.86's io.MousePos,
 // io.MouseDown[], io.KeysDown[] with GLFW key codes). Steps:
 //   {"key":"Right"} {"key":"Ctrl+S"}      press and release a key (modifiers with '+')
+//   {"tap":"Ctrl+S"}                     press and release within one frame, through the
+//                                        window's key queue (key_event_queue.h)
+//   {"right_click":[x,y]} {"right_click":{"vertex":7}}  a right click, at a point or a vertex
 //   {"click":"Auto-fit"} {"click":[x,y]}  a widget by its label, or a screen point
 //   {"drag":{"from":[x,y],"to":[x,y],"mod":"Shift"}}   screen coordinates
 //   {"drag":{"from":"scale handle","by":[dx,dy]}}      from a named widget, by an offset
 //   {"drag_vertex":{"vertex":7,"to":[x,y]}}            the target in image coordinates
+//   {"drag_vertex":{"vertex":7,"by":[dx,dy]}}          or an offset from the vertex, in image pixels
 //   {"drag_mesh":{"from":[dx,dy],"to":[dx,dy],"mod":"Ctrl"}}  screen offsets from the mesh centre
 //   {"ctrl_click":"rotation z"}          a click with Ctrl held (a slider then takes typing)
 //   {"type":"0.35"}                      characters into the focused text field
@@ -21,6 +25,8 @@
 #include <string>
 #include <vector>
 
+#include "gui/key_event_queue.h"
+
 namespace candide::gui {
 
 // What the player needs from the GUI it drives.
@@ -29,6 +35,7 @@ class ScriptHost {
   virtual ~ScriptHost() = default;
   virtual bool job_running() const = 0;
   virtual std::optional<ImVec2> vertex_on_screen(int vertex) const = 0;
+  virtual std::optional<ImVec2> vertex_in_image(int vertex) const = 0;  // image pixels
   virtual std::optional<ImVec2> image_to_screen(double x, double y) const = 0;
   virtual std::optional<ImVec2> mesh_centre_on_screen() const = 0;
   virtual bool view_settled() const = 0;     // the view shows the current frame's picture
@@ -46,13 +53,14 @@ class ScriptPlayer {
   ScriptPlayer(const nlohmann::json& script, const std::string& where, int vertex_count = -1);
 
   // Sets this frame's input; returns false once every step has been played.
-  bool feed(ImGuiIO& io, ScriptHost& host);
+  bool feed(ImGuiIO& io, ScriptHost& host, KeyEventQueue& keys);
   int step_index() const { return step_; }
 
  private:
   [[noreturn]] void fail(const std::string& why) const;
   void next_step();
-  bool feed_key(ImGuiIO& io, const std::string& spec);
+  bool feed_key(ImGuiIO& io, const std::string& spec, KeyEventQueue* tap);
+  bool feed_right_click(ImGuiIO& io, ImVec2 at);
   bool feed_drag(ImGuiIO& io, ImVec2 from, ImVec2 to, const std::string& mod);
   bool feed_click(ImGuiIO& io, const nlohmann::json& target, bool ctrl);
 

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <thread>
 
+#include "geometry/pose_edit.h"
 #include "gui/studio_app.h"
 #include "io/pts_file.h"
 #include "project/project_frames.h"
@@ -19,8 +20,10 @@ void StudioApp::go_to(int frame) {
 }
 
 void StudioApp::set_fit(const Eigen::VectorXd& b) {
+  // The person's fit is a key frame, unless its pose folds the mesh.
   const int f = session_->current;
-  session_->replace(f, session_->make_record(f, b, FrameStatus::key, "person"));
+  const FrameStatus status = is_plausible_key_pose(pose_of(b)) ? FrameStatus::key : FrameStatus::adapted;
+  session_->replace(f, session_->make_record(f, b, status, "person"));
 }
 
 void StudioApp::push_step(const std::string& label, const FrameRecord& before, const Eigen::VectorXd* sigma_before) {
@@ -49,19 +52,21 @@ void StudioApp::auto_fit() {
   set_status("Looking for a face on frame " + std::to_string(f) + "…");
 }
 
-void StudioApp::toggle_key() {
+void StudioApp::mark_key(bool key) {
   if (job_) return;
   const int f = session_->current;
   if (!session_->has_fit(f)) return set_status("Frame " + std::to_string(f) + " has no fit to accept.");
   const FrameRecord before = session_->record(f);
+  if ((before.status == FrameStatus::key) == key)
+    return set_status(key ? "Frame " + std::to_string(f) + " is a key frame already (Shift+K unmarks it)."
+                          : "Frame " + std::to_string(f) + " is not a key frame.");
+  if (key && !is_plausible_key_pose(pose_of(before.b)))
+    return set_status("Frame " + std::to_string(f) + "'s pitch or yaw is beyond ±" + std::to_string(int(kMaxKeyTiltDeg)) +
+                      "° (a folded mesh): fix the fit before marking it key.");
   FrameRecord r = before;
-  if (r.status == FrameStatus::key) {
-    r.status = FrameStatus::adapted;
-  } else {
-    r.status = FrameStatus::key;
-  }
+  r.status = key ? FrameStatus::key : FrameStatus::adapted;
   session_->replace(f, r);
-  push_step(r.status == FrameStatus::key ? "mark key" : "unmark key", before);
+  push_step(key ? "mark key" : "unmark key", before);
 }
 
 void StudioApp::start_propagation(bool forward) {
@@ -216,6 +221,7 @@ void StudioApp::undo() {
   if (job_) return set_status("Wait for the propagation to end (or Esc) before undoing.");
   if (const UndoStep* s = session_->history.undo(session_->mutable_frames())) {
     if (s->sigma_before.size()) session_->set_sigma(s->sigma_before);
+    for (const auto& [frame, vertex] : s->pins_added) session_->pins[frame].erase(vertex);
     session_->dirty = true;
     set_status("Undid " + s->label + ".");
   }
@@ -225,6 +231,7 @@ void StudioApp::redo() {
   if (job_) return;
   if (const UndoStep* s = session_->history.redo(session_->mutable_frames())) {
     if (s->sigma_after.size()) session_->set_sigma(s->sigma_after);
+    for (const auto& [frame, vertex] : s->pins_added) session_->pins[frame].insert(vertex);
     session_->dirty = true;
     set_status("Redid " + s->label + ".");
   }
@@ -232,6 +239,7 @@ void StudioApp::redo() {
 
 void StudioApp::save() {
   try {
+    autosave_writer_.wait_idle();  // a write still going must not land after this save
     session_->save(session_->project_path);
     std::error_code ec;
     fs::remove(Session::autosave_path_for(session_->project_path), ec);  // superseded
@@ -242,17 +250,23 @@ void StudioApp::save() {
 }
 
 void StudioApp::autosave() {
+  // The UI thread only takes the snapshot; the writer's thread makes the JSON and writes it
+  // (project_safekeeping.h: never over a fuller file from a session that began emptier).
   const auto start = std::chrono::steady_clock::now();
   last_autosave_ = start;
   run_frames_unsaved_ = 0;
-  const std::string path = Session::autosave_path_for(session_->project_path);
-  try {
-    save_project(path, session_->to_project());
-  } catch (const InputError& e) {
-    set_status(std::string("Autosave failed: ") + e.what());
-    return;
-  }
+  autosave_writer_.submit(Session::autosave_path_for(session_->project_path), session_->to_project(),
+                          session_began_with_);
   last_autosave_took_ = std::chrono::steady_clock::now() - start;
+}
+
+void StudioApp::poll_autosave() {
+  auto o = autosave_writer_.take_outcome();
+  if (!o) return;
+  if (!o->error.empty()) return set_status("Autosave failed: " + o->error);
+  if (o->written != o->requested)
+    set_status("Autosaved " + std::to_string(o->frames) + " frames to " + fs::path(o->written).filename().string() + ": " +
+               fs::path(o->requested).filename().string() + " holds more fitted frames and is kept as it was.");
 }
 
 void StudioApp::maybe_autosave_during_run() {
@@ -267,7 +281,25 @@ void StudioApp::maybe_autosave_during_run() {
 void StudioApp::maybe_autosave() {
   // Every minute while there is unsaved work; a crash then loses at most a minute.
   if (!session_->dirty) return;
-  if (std::chrono::steady_clock::now() - last_autosave_ >= std::chrono::minutes(1)) autosave();
+  if (std::chrono::steady_clock::now() - last_autosave_ >= std::chrono::duration<double>(options_.autosave_seconds))
+    autosave();
+}
+
+bool StudioApp::needs_redraw() const {
+  return job_ != nullptr || shown_frame_ != session_->current || !session_->cache().idle() || !autosave_writer_.idle() ||
+         prompt_.open;
+}
+
+double StudioApp::seconds_until_timer() const {
+  if (!session_->dirty) return 60.0;
+  const double since = std::chrono::duration<double>(std::chrono::steady_clock::now() - last_autosave_).count();
+  const double left = options_.autosave_seconds - since;
+  return std::clamp(left, 0.05, 60.0);
+}
+
+void StudioApp::tick() {
+  maybe_autosave();
+  poll_autosave();
 }
 
 int StudioApp::worst_frame() const {
@@ -285,6 +317,7 @@ void StudioApp::shutdown() {
     poll_job();
   }
   if (session_->dirty) autosave();
+  autosave_writer_.wait_idle();
 }
 
 }  // namespace candide::gui

@@ -1,6 +1,7 @@
 #include "gui/studio_app.h"
 
 #include <glad/gl.h>
+#include <algorithm>
 #include <filesystem>
 
 #include "gui/gui_layout.h"
@@ -13,25 +14,12 @@ namespace fs = std::filesystem;
 StudioApp::StudioApp(std::unique_ptr<Session> session, StudioOptions options)
     : session_(std::move(session)), options_(std::move(options)) {
   renderer_ = std::make_unique<SceneRenderer>(session_->model());
-  const bool opened_project = !session_->project_path.empty();
-  if (!opened_project) {
-    // Headless sessions keep everything in the output folder; a window saves beside the
-    // working directory, named after the media.
-    session_->project_path = options_.headless
-                                 ? (fs::path(options_.out_dir) / "project.json").string()
-                                 : (fs::current_path() / (fs::path(session_->media_path()).stem().string() +
-                                                          ".candide.json")).string();
-  } else {
-    // A newer autosave beside the project means the last session ended without saving.
-    const std::string a = Session::autosave_path_for(session_->project_path);
-    std::error_code ec;
-    offer_autosave_ = fs::exists(a, ec) && fs::last_write_time(a, ec) >= fs::last_write_time(session_->project_path, ec);
-  }
+  const std::string opened = session_->project_path.empty() ? session_->media_path() : session_->project_path;
+  adopt_session(std::move(session_), opened);
   std::snprintf(path_field_, sizeof path_field_, "%s", session_->media_path().c_str());
-  // What the person opened (the project, else the media) heads the recent files.
-  recent_.add(opened_project ? session_->project_path : session_->media_path());
   last_autosave_ = std::chrono::steady_clock::now();
-  status_ = session_->notice.empty() ? "Opened " + fs::path(session_->media_path()).filename().string() + " (" +
+  if (status_.empty())
+    status_ = session_->notice.empty() ? "Opened " + fs::path(session_->media_path()).filename().string() + " (" +
                                            std::to_string(session_->frame_count()) + " frames). F1 lists the keys."
                                      : session_->notice;
 }
@@ -39,8 +27,10 @@ StudioApp::StudioApp(std::unique_ptr<Session> session, StudioOptions options)
 StudioApp::~StudioApp() = default;
 
 void StudioApp::frame() {
+  const auto frame_start = std::chrono::steady_clock::now();
   widgets().begin_frame();
   poll_job();
+  poll_autosave();
   poll_file_picker();
   handle_shortcuts();
   const Layout l = layout_for(ImGui::GetIO().DisplaySize);
@@ -78,7 +68,37 @@ void StudioApp::frame() {
 
   if (show_help_) draw_help_overlay();
   if (offer_autosave_) draw_autosave_offer();
+  else if (prompt_.open) draw_save_prompt();
   maybe_autosave();
+  note_frame_time(frame_start);
+}
+
+void StudioApp::note_frame_time(std::chrono::steady_clock::time_point start) {
+  const auto now = std::chrono::steady_clock::now();
+  const auto push = [](std::vector<double>& v, double ms) {
+    if (v.size() >= kFrameTimeWindow) v.erase(v.begin());
+    v.push_back(ms);
+  };
+  push(frame_build_ms_, std::chrono::duration<double, std::milli>(now - start).count());
+  if (last_frame_start_.time_since_epoch().count())
+    push(frame_interval_ms_, std::chrono::duration<double, std::milli>(start - last_frame_start_).count());
+  last_frame_start_ = start;
+}
+
+std::string StudioApp::frame_time_text() const {
+  const auto median_max = [](std::vector<double> v, double& median, double& max) {
+    if (v.empty()) return void(median = max = 0);
+    std::sort(v.begin(), v.end());
+    median = v[v.size() / 2];
+    max = v.back();
+  };
+  double bm, bx, im, ix;
+  median_max(frame_build_ms_, bm, bx);
+  median_max(frame_interval_ms_, im, ix);
+  char text[160];
+  std::snprintf(text, sizeof text, "UI frame: build %.1f ms (max %.1f), interval %.1f ms (max %.1f), last %d frames", bm, bx,
+                im, ix, int(frame_build_ms_.size()));
+  return text;
 }
 
 std::optional<ImVec2> StudioApp::vertex_on_screen(int vertex) const {
@@ -87,6 +107,13 @@ std::optional<ImVec2> StudioApp::vertex_on_screen(int vertex) const {
     return std::nullopt;
   const auto& p = session_->record(f).landmarks;
   return view_.to_screen(p(0, vertex), p(1, vertex));
+}
+
+std::optional<ImVec2> StudioApp::vertex_in_image(int vertex) const {
+  const int f = session_->current;
+  if (!session_->has_fit(f) || vertex < 0 || vertex >= session_->record(f).landmarks.cols()) return std::nullopt;
+  const auto& p = session_->record(f).landmarks;
+  return ImVec2(float(p(0, vertex)), float(p(1, vertex)));
 }
 
 bool StudioApp::view_settled() const {

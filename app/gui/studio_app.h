@@ -6,9 +6,11 @@
 // keys are in shortcuts.cpp, actions (auto-fit, propagate, undo, save) in studio_actions.cpp.
 #include <chrono>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "gui/autosave_writer.h"
 #include "gui/file_picker.h"
 #include "gui/propagation_job.h"
 #include "gui/recent_files.h"
@@ -23,6 +25,7 @@ namespace candide::gui {
 struct StudioOptions {
   bool headless = false;
   std::string out_dir;  // headless: screenshots, saved projects
+  double autosave_seconds = 60;  // the autosave of unsaved work, this often
 };
 
 class StudioApp : public ScriptHost {
@@ -35,12 +38,22 @@ class StudioApp : public ScriptHost {
   // the scene into its off-screen target; leaves the default framebuffer bound.
   void frame();
   bool wants_quit() const { return quit_; }
+  // Quit, unless there is unsaved work or a run: then the save prompt asks first (the
+  // window's close button and File → Quit both come here).
+  void request_quit();
+  // True while the picture on screen is about to change without any input: a job runs, a
+  // frame is being decoded, an autosave is being written.
+  bool needs_redraw() const;
+  // Seconds until a timer (the minute autosave) needs tick(); the idle window sleeps that long.
+  double seconds_until_timer() const;
+  void tick();  // the timers, without drawing
   // Called by the runner when the window closes: autosaves unsaved work.
   void shutdown();
 
   // ---- ScriptHost
   bool job_running() const override { return job_ != nullptr; }
   std::optional<ImVec2> vertex_on_screen(int vertex) const override;
+  std::optional<ImVec2> vertex_in_image(int vertex) const override;
   std::optional<ImVec2> image_to_screen(double x, double y) const override;
   std::optional<ImVec2> mesh_centre_on_screen() const override;
   void request_screenshot(const std::string& name) override { screenshots_.push_back(name); }
@@ -73,7 +86,7 @@ class StudioApp : public ScriptHost {
   // actions
   void go_to(int frame);
   void auto_fit();
-  void toggle_key();
+  void mark_key(bool key);  // K marks the frame key, Shift+K (or the button) unmarks it
   void start_propagation(bool forward);
   void adapt_frame();        // "Adapt this frame": the selected adapter on the current frame
   void train_from_keys();    // "Train from accepted frames"
@@ -87,6 +100,7 @@ class StudioApp : public ScriptHost {
   void save();
   void autosave();  // to PROJECT.autosave.json, never over the project itself
   void maybe_autosave();
+  void poll_autosave();  // reports what the writer's thread did
   void maybe_autosave_during_run();  // poll_job, while a propagation runs
   void set_fit(const Eigen::VectorXd& b);  // the person's fit on the current frame, no undo step
   // An undo step for the current frame's change since `before`, and for σ's since
@@ -124,11 +138,17 @@ class StudioApp : public ScriptHost {
   };
   MeshRing mesh_ring() const;
   int drag_vertex_ = -1, hovered_vertex_ = -1;
+  int unpin_vertex_ = -1;  // the vertex a right press began on
   ImVec2 drag_start_mouse_, last_mouse_;
   Eigen::Vector2d grab_offset_;
   FrameRecord drag_before_;
   Eigen::VectorXd drag_start_b_;
-  Eigen::Matrix2Xd drag_targets_;
+  std::optional<ShapeBasis> drag_basis_;  // the basis (and σ) when a vertex drag began
+  void end_vertex_drag();  // the drag's undo step: its frame, its pin, σ and the other key frames' re-fits
+  // After σ changed from old_basis' σ to the session's: every key frame but `except` gets the
+  // pose and AUs that put its vertices back where the person approved them; the changes join
+  // `step`.
+  void refit_other_keys(const ShapeBasis& old_basis, int except, UndoStep& step);
   FrameRecord slider_before_;
   Eigen::VectorXd sigma_before_;  // σ when a drag or shape-unit slider began
   bool shape_unlocked_ = false;   // vertex drags also solve the shape units
@@ -158,8 +178,25 @@ class StudioApp : public ScriptHost {
   Eigen::VectorXf xhat_;  // the panel's reconstruction
   void update_texture_panel();  // recomputes the panel's pictures when the fit changed
 
-  // files
-  void open_path(const std::string& path);  // a media or project, replacing this session
+  // files (session_files.cpp)
+  void open_path(const std::string& path);     // a media or project, replacing this session
+  void request_open(const std::string& path);  // open_path, after the save prompt when needed
+  // Makes `s` the session: its project found (for a video) or named, the autosave offered.
+  void adopt_session(std::unique_ptr<Session> s, const std::string& opened);
+  std::string default_project_path(const std::string& media) const;
+  void restore_autosave();
+  bool has_unsaved_work() const;
+  void finish_run_for_prompt();  // cancels a run, keeping what it fitted
+  void draw_save_prompt();
+  struct SavePrompt {
+    bool open = false;
+    bool quit = false;      // else: open open_path
+    std::string open_path;
+  };
+  SavePrompt prompt_;
+  AutosaveWriter autosave_writer_;
+  int session_began_with_ = 0;  // fitted frames when the session was opened (or restored)
+  int autosave_frames_ = -1;    // fitted frames in the autosave on offer
   void poll_file_picker();
   RecentFiles recent_{RecentFiles::default_path()};
   FilePicker picker_;
@@ -184,6 +221,15 @@ class StudioApp : public ScriptHost {
 
   std::string status_;
   std::vector<std::string> screenshots_;
+
+  // View → Frame time: what building each UI frame costs (panels, scene render), and the
+  // interval between frames, over the last kFrameTimeWindow frames.
+  static constexpr int kFrameTimeWindow = 120;
+  bool show_frame_time_ = false;
+  std::vector<double> frame_build_ms_, frame_interval_ms_;
+  std::chrono::steady_clock::time_point last_frame_start_{};
+  void note_frame_time(std::chrono::steady_clock::time_point start);
+  std::string frame_time_text() const;
 };
 
 }  // namespace candide::gui

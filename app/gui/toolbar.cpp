@@ -25,7 +25,7 @@ void StudioApp::draw_menu_bar() {
     widgets().note("open path");
     ImGui::SameLine();
     if (tracked_button("Open")) {
-      open_path(path_field_);
+      request_open(path_field_);
       ImGui::CloseCurrentPopup();
     }
     if (FilePicker::available() && !options_.headless) {
@@ -46,7 +46,7 @@ void StudioApp::draw_menu_bar() {
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", item.c_str());
         if (chosen) {
           const std::string path = item;  // open_path() reorders the list
-          open_path(path);
+          request_open(path);
           break;
         }
       }
@@ -91,7 +91,9 @@ void StudioApp::draw_menu_bar() {
     widgets().note("Fit shape from key frames");
     if (shape_clicked) fit_shape_from_key_frames();
     ImGui::Separator();
-    if (!options_.headless && ImGui::MenuItem("Quit")) quit_ = true;
+    const bool quit_clicked = ImGui::MenuItem("Quit");
+    widgets().note("Quit");
+    if (quit_clicked) request_quit();
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Edit")) {
@@ -104,6 +106,8 @@ void StudioApp::draw_menu_bar() {
     ImGui::MenuItem("Vertices", nullptr, &show_vertices_);
     ImGui::MenuItem("Onion skin", nullptr, &show_onion_);
     if (ImGui::MenuItem("Reset zoom")) zoom_factor_ = 1, pan_ = ImVec2(0, 0);
+    ImGui::MenuItem("Frame time", nullptr, &show_frame_time_);
+    widgets().note("Frame time");
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Help")) {
@@ -121,7 +125,6 @@ void StudioApp::open_path(const std::string& path) {
   try {
     auto s = Session::open(path, session_->model_path(), session_->cache().max_bytes());
     if (session_->dirty) autosave();
-    session_ = std::move(s);
     // Models trained on the other media do not carry over; neither do the view's pictures.
     trained_.reset();
     panel_image_.reset();
@@ -129,14 +132,10 @@ void StudioApp::open_path(const std::string& path) {
     shown_image_.release();
     shown_frame_ = -1;
     pts_dir_[0] = 0;
-    if (session_->project_path.empty())
-      session_->project_path = options_.headless
-                                   ? (fs::path(options_.out_dir) / "project.json").string()
-                                   : (fs::current_path() / (fs::path(session_->media_path()).stem().string() +
-                                                            ".candide.json")).string();
+    status_.clear();
+    adopt_session(std::move(s), path);
     std::snprintf(path_field_, sizeof path_field_, "%s", path.c_str());
-    recent_.add(path);
-    set_status("Opened " + path + " (" + std::to_string(session_->frame_count()) + " frames).");
+    if (status_.empty()) set_status("Opened " + path + " (" + std::to_string(session_->frame_count()) + " frames).");
   } catch (const std::exception& e) {
     set_status(e.what());
   }
@@ -145,7 +144,7 @@ void StudioApp::open_path(const std::string& path) {
 void StudioApp::poll_file_picker() {
   if (auto chosen = picker_.take_result(); chosen && !chosen->empty()) {
     std::snprintf(path_field_, sizeof path_field_, "%s", chosen->c_str());
-    open_path(*chosen);
+    request_open(*chosen);
   }
 }
 
@@ -159,7 +158,10 @@ void StudioApp::draw_toolbar() {
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("Adapt this frame: run the selected adapter from this frame's fit (or the nearest fitted one's)");
   ImGui::SameLine();
-  if (tracked_button("Key (K)")) toggle_key();
+  if (tracked_button("Key (K)")) mark_key(true);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Accept this frame's fit as a key frame");
+  ImGui::SameLine();
+  if (tracked_button("Unkey (Shift+K)")) mark_key(false);
   ImGui::SameLine();
   if (tracked_button("Train")) train_from_keys();
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Train the texture model and the AAM from the accepted (key) frames");
@@ -213,7 +215,7 @@ void StudioApp::draw_status_bar() {
     ImGui::ProgressBar(fraction, ImVec2(360, 0), text);
     ImGui::SameLine();
   }
-  ImGui::TextUnformatted(status_.c_str());
+  ImGui::TextUnformatted(show_frame_time_ ? frame_time_text().c_str() : status_.c_str());
   char right[160];
   char model[80] = "texture model: template";
   if (trained_)
