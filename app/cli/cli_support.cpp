@@ -6,6 +6,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "adapt/exhaustive_search_names.h"
 #include "adapt/face_detector.h"
 #include "io/fit_json.h"
 #include "fit/landmark_fit.h"
@@ -105,7 +106,7 @@ void add_search_option(CLI::App* cmd, std::string& search) {
 }
 
 ExhaustiveSettings exhaustive_settings_named(const std::string& search) {
-  return search == "paper" ? paper_exhaustive_settings() : ExhaustiveSettings();
+  return candide::exhaustive_settings_named(search);
 }
 
 TrackerSettings TrackerOptions::settings() const {

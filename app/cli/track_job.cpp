@@ -84,15 +84,20 @@ TrackReport run_track_job(const TrackJob& job, const TrackSettings& o, bool show
   if (trained) models.load(o.tracker.model_dir);
   long start_evaluations = 0;
   b = refine_start(models, gray, b, origin, trained, start_evaluations);
-  // Without trained models the start frame's texture is the template (the paper's
-  // starting point for a new sequence), and the AAM gradient is learnt there.
-  if (!trained) models.train({gray}, {b});
-
-  TrackingSetup setup(models, gray, b);
 
   std::vector<FrameRecord> frames(range.end);
   for (int f = range.begin; f < range.end; ++f) frames[f].frame = f;
   if (project) project->seed_key_frames(frames, models.basis);
+  // Without trained models the accepted frames' textures are the template (the paper's
+  // starting point for a new sequence: the start frame, and the person's key frames nearest
+  // it), and the AAM gradient is learnt there; the lost rule learns from the same frames,
+  // exactly as the GUI's propagation does.
+  std::vector<FrameRecord> keys;
+  for (const FrameRecord& r : frames)
+    if (r.status == FrameStatus::key && r.b.size() > 0) keys.push_back(r);
+  const AcceptedFrames accepted = gather_accepted_frames(*source, start, gray, b, keys);
+  train_if_untrained(models, accepted);
+  TrackingSetup setup(models, accepted);
   FrameRecord& first = frames[start];
   setup.record_start(first);
   first.status = origin == "person" ? FrameStatus::key : FrameStatus::adapted;

@@ -1,7 +1,7 @@
 #pragma once
 // The document the GUI edits: the media (behind a frame cache), the model and its free
 // units, the per-frame fits, the undo history and where the project is saved. Only the UI
-// thread touches it; the propagation worker gets copies (see PropagationJob).
+// thread touches it; a background job gets the records it needs (see BackgroundJob).
 #include <Eigen/Core>
 #include <map>
 #include <memory>

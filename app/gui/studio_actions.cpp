@@ -41,11 +41,11 @@ void StudioApp::auto_fit() {
   if (job_) return;
   // The detector runs on the worker: a cascade over a whole frame would stall the UI.
   const int f = session_->current;
-  PropagationRequest req = job_request(JobKind::detect);
+  JobRequest req = job_request(JobKind::detect);
   req.from = req.to = f;
   job_step_ = UndoStep{"auto-fit frame " + std::to_string(f), {}};
   job_change_of_frame_.clear();
-  job_ = std::make_unique<PropagationJob>(std::move(req));
+  job_ = std::make_unique<BackgroundJob>(std::move(req));
   set_status("Looking for a face on frame " + std::to_string(f) + "…");
 }
 
@@ -81,23 +81,25 @@ void StudioApp::start_propagation(bool forward) {
       }
   }
   if (to == f) return set_status("There are no frames to propagate to in that direction.");
-  PropagationRequest req = job_request(JobKind::propagate);
+  JobRequest req = job_request(JobKind::propagate);
   req.from = f;
   req.to = to;
+  req.start = session_->record(f);
   job_step_ = UndoStep{"propagate " + std::to_string(f) + "→" + std::to_string(to), {}};
   job_change_of_frame_.clear();
-  job_ = std::make_unique<PropagationJob>(std::move(req));
+  job_ = std::make_unique<BackgroundJob>(std::move(req));
   set_status("Propagating from frame " + std::to_string(f) + " toward " + std::to_string(to) + " (Esc cancels).");
 }
 
-PropagationRequest StudioApp::job_request(JobKind kind) const {
-  PropagationRequest req;
+JobRequest StudioApp::job_request(JobKind kind) const {
+  JobRequest req;
   req.kind = kind;
   req.media_path = session_->media_path();
   req.model = &session_->model();
   req.settings = session_->settings();
   req.sigma = session_->basis().shape_parameters();
-  req.frames = session_->frames();
+  for (const FrameRecord& r : session_->frames())
+    if (r.status == FrameStatus::key && r.b.size() > 0) req.key_frames.push_back(r);
   req.trained = trained_;
   return req;
 }
@@ -111,12 +113,13 @@ void StudioApp::adapt_frame() {
     for (int g : {f - d, f + d})
       if (from < 0 && session_->has_fit(g)) from = g;
   if (from < 0) return set_status("No frame has a fit to adapt from: auto-fit this frame or drag the mesh on.");
-  PropagationRequest req = job_request(JobKind::adapt);
+  JobRequest req = job_request(JobKind::adapt);
   req.from = from;
   req.to = f;
+  req.start = session_->record(from);
   job_step_ = UndoStep{"adapt frame " + std::to_string(f), {}};
   job_change_of_frame_.clear();
-  job_ = std::make_unique<PropagationJob>(std::move(req));
+  job_ = std::make_unique<BackgroundJob>(std::move(req));
   set_status("Adapting frame " + std::to_string(f) + " with " + session_->settings().method + " from frame " +
              std::to_string(from) + "'s fit…");
 }
@@ -126,11 +129,11 @@ void StudioApp::train_from_keys() {
   int keys = 0;
   for (const auto& r : session_->frames()) keys += r.status == FrameStatus::key && r.b.size() > 0;
   if (keys == 0) return set_status("No accepted frames to train from: mark good fits as key (K) first.");
-  PropagationRequest req = job_request(JobKind::train);
+  JobRequest req = job_request(JobKind::train);
   req.from = req.to = session_->current;
   job_step_ = UndoStep{};
   job_change_of_frame_.clear();
-  job_ = std::make_unique<PropagationJob>(std::move(req));
+  job_ = std::make_unique<BackgroundJob>(std::move(req));
   set_status("Training the texture model and AAM on " + std::to_string(keys) + " key frames…");
 }
 

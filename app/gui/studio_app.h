@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "gui/file_picker.h"
-#include "gui/propagation_job.h"
+#include "gui/background_job.h"
 #include "gui/recent_files.h"
 #include "gui/script_player.h"
 #include "gui/session.h"
@@ -78,7 +78,7 @@ class StudioApp : public ScriptHost {
   void adapt_frame();        // "Adapt this frame": the selected adapter on the current frame
   void train_from_keys();    // "Train from accepted frames"
   void export_pts();         // one .pts per fitted frame into pts_dir_
-  PropagationRequest job_request(JobKind kind) const;
+  JobRequest job_request(JobKind kind) const;
   void poll_job();
   void undo();
   void redo();
@@ -132,7 +132,7 @@ class StudioApp : public ScriptHost {
   bool shape_unlocked_ = false;   // vertex drags also solve the shape units
 
   // propagation
-  std::unique_ptr<PropagationJob> job_;
+  std::unique_ptr<BackgroundJob> job_;
   UndoStep job_step_;
   std::map<int, size_t> job_change_of_frame_;
   int propagate_frames_ = 50;

@@ -1,4 +1,5 @@
 #include "adapt/exhaustive_search.h"
+#include "adapt/exhaustive_search_names.h"
 
 #include <algorithm>
 #include <limits>
@@ -37,6 +38,18 @@ ExhaustiveSettings paper_exhaustive_settings() {
   s.fine_cyclic = false;
   s.basis = ExplorationBasis::parameters;
   return s;
+}
+
+ExhaustiveSettings exhaustive_settings_named(const std::string& name) {
+  if (name == "paper") return paper_exhaustive_settings();
+  if (name == "default") return ExhaustiveSettings();
+  throw InputError("'" + name.substr(0, 40) + "' is not an exhaustive search (default or paper).");
+}
+
+const char* exhaustive_settings_name(const ExhaustiveSettings& s) {
+  const ExhaustiveSettings p = paper_exhaustive_settings();
+  const bool paper = s.values == p.values && s.fine_levels == p.fine_levels && s.basis == p.basis;
+  return paper ? "paper" : "default";
 }
 
 ExhaustiveSearch::ExhaustiveSearch(TextureError& error, ExhaustiveSettings settings)

@@ -231,6 +231,29 @@ Project project_from_json_text(const std::string& text, const std::string& where
   p.adapter.error = r.text(adapter, "error", "adapter.");
   if (p.adapter.error != "pca" && p.adapter.error != "previous")
     r.fail("names an unknown error '" + p.adapter.error + "' (pca or previous)");
+  if (adapter.contains("search")) {
+    p.adapter.search = r.text(adapter, "search", "adapter.");
+    if (p.adapter.search != "default" && p.adapter.search != "paper")
+      r.fail("names an unknown search '" + p.adapter.search + "' (default or paper)");
+  }
+  if (adapter.contains("decoupled")) {
+    const json& d = adapter.at("decoupled");
+    if (!d.is_object()) r.fail("has an adapter.decoupled that is not an object");
+    if (d.contains("features")) p.adapter.features = r.integer(d, "features", "adapter.decoupled.");
+    if (d.contains("ransac_iterations"))
+      p.adapter.ransac_iterations = r.integer(d, "ransac_iterations", "adapter.decoupled.");
+    if (d.contains("ransac_threshold_px"))
+      p.adapter.ransac_threshold_px = r.number(d.at("ransac_threshold_px"), "adapter.decoupled.ransac_threshold_px");
+    if (d.contains("texture_term")) {
+      if (!d.at("texture_term").is_boolean()) r.fail("has an adapter.decoupled.texture_term that is not true or false");
+      p.adapter.texture_term = d.at("texture_term").get<bool>();
+    }
+    if (p.adapter.features < 4 || p.adapter.features > 2000)
+      r.fail("has an adapter.decoupled.features outside 4…2000");
+    if (p.adapter.ransac_iterations < 1 || p.adapter.ransac_iterations > 100000)
+      r.fail("has an adapter.decoupled.ransac_iterations outside 1…100000");
+    if (!(p.adapter.ransac_threshold_px > 0)) r.fail("has an adapter.decoupled.ransac_threshold_px that is not positive");
+  }
   if (adapter.contains("free_units")) {
     const json& u = adapter.at("free_units");
     if (!u.is_array()) r.fail("has an adapter.free_units that is not an array of unit names");

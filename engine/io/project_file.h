@@ -22,10 +22,18 @@ struct ProjectFrame {
   Fit fit;             // pose and AUs; the shape units are project-wide (Project::sigma)
 };
 
+// Every setting a track ran with, so that reopening the project runs the same thing.
 struct ProjectAdapter {
   std::string method = "exhaustive";  // aam | exhaustive | decoupled
   std::string error = "previous";     // pca (Eq. 4) | previous (Eq. 7)
+  std::string search = "default";     // the exhaustive search: default | paper (track's --search)
   std::vector<std::string> free_units;  // empty: the paper's six
+  // The decoupled adapter's (paper §5.2) settings: track's --features, --ransac-iterations,
+  // --ransac-threshold and --no-texture-term. A project without them gets these defaults.
+  int features = 100;
+  int ransac_iterations = 200;
+  double ransac_threshold_px = 2.0;
+  bool texture_term = true;
 };
 
 struct Project {

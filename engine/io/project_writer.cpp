@@ -111,9 +111,13 @@ class ProjectWriter {
 
 std::string project_to_json_text(const Project& p) {
   ProjectWriter w(p.frames.size());
-  w.raw("{\n \"adapter\": {\"error\": ").string(p.adapter.error).raw(", \"free_units\": [");
+  w.raw("{\n \"adapter\": {\"decoupled\": {\"features\": ").integer(p.adapter.features);
+  w.raw(", \"ransac_iterations\": ").integer(p.adapter.ransac_iterations);
+  w.raw(", \"ransac_threshold_px\": ").number(p.adapter.ransac_threshold_px, -1, "RANSAC threshold");
+  w.raw(", \"texture_term\": ").raw(p.adapter.texture_term ? "true" : "false");
+  w.raw("}, \"error\": ").string(p.adapter.error).raw(", \"free_units\": [");
   for (size_t i = 0; i < p.adapter.free_units.size(); ++i) w.raw(i ? ", " : "").string(p.adapter.free_units[i]);
-  w.raw("], \"method\": ").string(p.adapter.method).raw("},\n");
+  w.raw("], \"method\": ").string(p.adapter.method).raw(", \"search\": ").string(p.adapter.search).raw("},\n");
   w.raw(" \"format_version\": ").integer(Project::kFormatVersion).raw(",\n");
   w.raw(" \"frames\": [");
   for (size_t i = 0; i < p.frames.size(); ++i) {

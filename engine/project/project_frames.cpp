@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "adapt/exhaustive_search_names.h"
 #include "geometry/fit.h"
 
 namespace candide {
@@ -40,13 +41,23 @@ ProjectAdapter project_adapter(const TrackerSettings& settings) {
   ProjectAdapter a;
   a.method = settings.method;
   a.error = to_string(settings.error);
+  a.search = exhaustive_settings_name(settings.exhaustive);
   a.free_units = settings.free_units;
+  a.features = settings.decoupled.features;
+  a.ransac_iterations = settings.decoupled.ransac_iterations;
+  a.ransac_threshold_px = settings.decoupled.threshold_px;
+  a.texture_term = settings.decoupled.texture_term;
   return a;
 }
 
 void apply_project_adapter(const ProjectAdapter& adapter, TrackerSettings& settings) {
   settings.method = adapter.method;
   settings.error = error_kind_from_string(adapter.error);
+  settings.exhaustive = exhaustive_settings_named(adapter.search);
+  settings.decoupled.features = adapter.features;
+  settings.decoupled.ransac_iterations = adapter.ransac_iterations;
+  settings.decoupled.threshold_px = adapter.ransac_threshold_px;
+  settings.decoupled.texture_term = adapter.texture_term;
   if (!adapter.free_units.empty()) settings.free_units = adapter.free_units;
 }
 

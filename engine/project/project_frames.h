@@ -22,8 +22,9 @@ ProjectFrame project_frame_from_record(const FrameRecord& r, const ShapeBasis& b
 // The basis' non-zero shape units by name, as Project::sigma holds them.
 std::map<std::string, double> project_sigma(const ShapeBasis& basis);
 
-// The adapter settings a project records, and back (method, error; free units when the
-// project names them, else `settings` keeps its own).
+// The adapter settings a project records, and back: method, error, the exhaustive search,
+// the decoupled adapter's settings, and the free units (when the project names them; else
+// `settings` keeps its own).
 ProjectAdapter project_adapter(const TrackerSettings& settings);
 void apply_project_adapter(const ProjectAdapter& adapter, TrackerSettings& settings);
 

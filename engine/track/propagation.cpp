@@ -48,6 +48,36 @@ class OrderedFrames {
 
 }  // namespace
 
+FrameAdaptation adapt_frame(Adapter& adapter, TextureError& scorer, int frame, const cv::Mat& gray,
+                            const cv::Mat& previous_gray, const Eigen::VectorXd& start, Eigen::VectorXf& reconstruction,
+                            FrameRecord& rec, const CancelToken* cancel) {
+  AdaptInput in;
+  in.gray = &gray;
+  in.previous_gray = &previous_gray;
+  in.start = start;
+  in.previous_reconstruction = &reconstruction;
+  const AdaptResult r = adapter.adapt(in, cancel);
+  FrameAdaptation out;
+  if (r.status == AdaptStatus::cancelled) {
+    out.cancelled = true;
+    return out;
+  }
+  rec.frame = frame;
+  rec.b = r.b;
+  rec.source = adapter.name();
+  rec.evaluations = r.evaluations;
+  rec.ms = r.ms;
+  // Every frame is scored with Eq. 4, whatever the adapter minimised, so errors compare
+  // across adapters and the lost rule has one scale.
+  Eigen::VectorXf x;
+  scorer.set_frame(gray);
+  out.texture_ok = scorer.texture(r.b, x);
+  scorer.model().reconstruct(x, reconstruction);
+  rec.error = (x - reconstruction).squaredNorm();
+  rec.landmarks = project_parameters(r.b, scorer.basis());
+  return out;
+}
+
 PropagationSummary propagate(PropagationContext& ctx, std::vector<FrameRecord>& frames, int from, int to,
                              const ProgressCallback& progress, const CancelToken* cancel) {
   const int step = to >= from ? 1 : -1;
@@ -56,7 +86,6 @@ PropagationSummary propagate(PropagationContext& ctx, std::vector<FrameRecord>& 
   if (frames[from].b.size() == 0) throw InputError("Frame " + std::to_string(from) + " has no fit to propagate from.");
   PropagationSummary summary;
   summary.last_frame = from;
-  const ShapeBasis& basis = ctx.scorer.basis();
   OrderedFrames reader(ctx.source, step, std::min(from, to));
   cv::Mat prev_gray, gray;
   if (!reader.get(from, prev_gray)) throw InputError("Frame " + std::to_string(from) + " cannot be decoded.");
@@ -84,35 +113,18 @@ PropagationSummary propagate(PropagationContext& ctx, std::vector<FrameRecord>& 
       summary.stop_reason = "frame " + std::to_string(f) + " cannot be decoded (end of the media?)";
       break;
     }
-    AdaptInput in;
-    in.gray = &gray;
-    in.previous_gray = &prev_gray;
-    in.start = frames[f - step].b;
-    in.previous_reconstruction = &xhat;
-    AdaptResult r = ctx.adapter.adapt(in, cancel);
-    if (r.status == AdaptStatus::cancelled) {
+    FrameRecord& rec = frames[f];
+    const FrameAdaptation a = adapt_frame(ctx.adapter, ctx.scorer, f, gray, prev_gray, frames[f - step].b, xhat, rec, cancel);
+    if (a.cancelled) {
       summary.cancelled = true;
       summary.stop_reason = "cancelled";
       break;
     }
-    FrameRecord& rec = frames[f];
-    rec.frame = f;
-    rec.b = r.b;
-    rec.source = ctx.adapter.name();
-    rec.evaluations = r.evaluations;
-    rec.ms = r.ms;
-    // Every frame is scored with Eq. 4, whatever the adapter minimised, so errors compare
-    // across adapters and the lost rule has one scale.
-    ctx.scorer.set_frame(gray);
-    const bool texture_ok = ctx.scorer.texture(r.b, x);
-    ctx.scorer.model().reconstruct(x, xhat);
-    rec.error = (x - xhat).squaredNorm();
-    rec.landmarks = project_parameters(r.b, basis);
-    ms_sum += r.ms;
-    eval_sum += double(r.evaluations);
+    ms_sum += rec.ms;
+    eval_sum += double(rec.evaluations);
     ++summary.adapted;
     summary.last_frame = f;
-    if (auto why = ctx.lost.why_lost(r.b, rec.landmarks, rec.error, texture_ok, gray.size())) {
+    if (auto why = ctx.lost.why_lost(rec.b, rec.landmarks, rec.error, a.texture_ok, gray.size())) {
       rec.status = FrameStatus::lost;
       summary.lost_frame = f;
       summary.stop_reason = "frame " + std::to_string(f) + " is lost: " + *why;

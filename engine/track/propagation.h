@@ -1,5 +1,5 @@
 #pragma once
-// Propagation over a sequence (DESIGN §8): from a fitted frame, run an adapter on the next
+// Propagation over a sequence (engine/README.md, "Tracking"): from a fitted frame, run an adapter on the next
 // frames (or the previous ones), each starting from its neighbour's fit. It stops at the end
 // of the range, at a frame the person fitted (never overwritten), when the track is lost,
 // or when cancelled. Frames are decoded as they are needed, never all held.
@@ -37,6 +37,21 @@ struct PropagationContext {
   TextureError& scorer;  // Eq. 4 with the sequence's texture model: scores and x̂ per frame
   const LostRule& lost;
 };
+
+struct FrameAdaptation {
+  bool cancelled = false;
+  bool texture_ok = false;  // the fit samples a texture with contrast (LostRule::why_lost)
+};
+
+// One frame as propagation adapts each, and as "adapt this frame" adapts one: `adapter` runs
+// on `gray` from `start`, the fit on `previous_gray`, with `reconstruction` (x̂ there) as
+// Eq. 7's reference; the fit is then scored with Eq. 4 by `scorer`, whatever the adapter
+// minimised, and `reconstruction` becomes x̂ on this frame. Fills rec's frame, b, source,
+// evaluations, ms, error and projected vertices (not its status); rec is untouched when
+// cancelled.
+FrameAdaptation adapt_frame(Adapter& adapter, TextureError& scorer, int frame, const cv::Mat& gray,
+                            const cv::Mat& previous_gray, const Eigen::VectorXd& start, Eigen::VectorXf& reconstruction,
+                            FrameRecord& rec, const CancelToken* cancel = nullptr);
 
 // `frames` is indexed by frame number and must cover [min(from,to), max(from,to)];
 // frames[from] must hold a fit. Goes from `from` toward `to` (inclusive), by +1 or −1.

@@ -108,3 +108,43 @@ TEST(ProjectFile, Sha256MatchesKnownVectors) {
 
 }  // namespace
 }  // namespace candide
+
+namespace candide {
+namespace {
+
+// Every setting a track ran with travels in the project, so reopening it runs the same thing;
+// a project written before these settings were recorded reads with the defaults.
+TEST(ProjectFile, RecordsTheSearchAndTheDecoupledSettings) {
+  Project p = sample_project();
+  p.adapter.method = "decoupled";
+  p.adapter.search = "paper";
+  p.adapter.features = 321;
+  p.adapter.ransac_iterations = 77;
+  p.adapter.ransac_threshold_px = 1.25;
+  p.adapter.texture_term = false;
+  const Project q = project_from_json_text(project_to_json_text(p), "p.json");
+  EXPECT_EQ(q.adapter.search, "paper");
+  EXPECT_EQ(q.adapter.features, 321);
+  EXPECT_EQ(q.adapter.ransac_iterations, 77);
+  EXPECT_EQ(q.adapter.ransac_threshold_px, 1.25);
+  EXPECT_FALSE(q.adapter.texture_term);
+
+  Project o = sample_project();
+  o.adapter = ProjectAdapter();
+  std::string old = project_to_json_text(o);
+  const size_t a = old.find("\"decoupled\": {"), b = old.find("}, ", a);
+  old.erase(a, b + 3 - a);
+  old.erase(old.find(", \"search\": \"default\""), std::string(", \"search\": \"default\"").size());
+  ASSERT_EQ(old.find("search"), std::string::npos) << old;
+  const Project d = project_from_json_text(old, "old.json");
+  EXPECT_EQ(d.adapter.search, "default");
+  EXPECT_EQ(d.adapter.features, 100);
+  EXPECT_TRUE(d.adapter.texture_term);
+
+  std::string bad = project_to_json_text(p);
+  bad.replace(bad.find("\"search\": \"paper\""), 17, "\"search\": \"fast\"");
+  EXPECT_THROW(project_from_json_text(bad, "bad.json"), InputError);
+}
+
+}  // namespace
+}  // namespace candide

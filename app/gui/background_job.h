@@ -1,11 +1,13 @@
 #pragma once
 // A background job on a worker thread: a propagation run, the adaptation of one frame
 // ("Adapt this frame"), training the tracking models from the key frames, or the face
-// detection of "Auto-fit" — each on a worker thread, so the UI keeps drawing. The
-// worker owns everything it touches — its own frame source, tracking models and a copy of
-// the frame records — and hands each finished frame to the UI thread through a mutex-guarded
-// queue; the UI applies them (and so the view can follow). Esc sets the cancel token; the
-// adapters check it between evaluations.
+// detection of "Auto-fit" — each on a worker thread, so the UI keeps drawing. The job only
+// schedules engine work and hands results over: the tracking itself is the engine's
+// (track/tracking_setup.h, the same calls `candide track` makes). The worker owns what it
+// touches — its own frame source, tracking models, the start frame's record and the key
+// frames (never a copy of every record) — and hands each finished frame to the UI thread
+// through a mutex-guarded queue; the UI applies them (and so the view can follow). Esc sets
+// the cancel token; the adapters check it between evaluations.
 #include <atomic>
 #include <memory>
 #include <mutex>
@@ -13,7 +15,7 @@
 #include <thread>
 #include <vector>
 
-#include "io/frame_table.h"
+#include "core/frame_record.h"
 #include "model/model.h"
 #include "track/frame_source.h"
 #include "track/tracking_models.h"
@@ -28,25 +30,28 @@ enum class JobKind {
   detect,     // "Auto-fit": the face detector on frame `to`, the mean mesh placed on the face
 };
 
-struct PropagationRequest {
+struct JobRequest {
   JobKind kind = JobKind::propagate;
   std::string media_path;
   const Model* model = nullptr;  // outlives the job
   TrackerSettings settings;
   Eigen::VectorXd sigma;
-  std::vector<FrameRecord> frames;  // a copy of every record
   int from = 0, to = 0;             // inclusive; to < from runs backward
+  FrameRecord start;                // frame `from`'s record (propagate, adapt)
+  // The fitted key frames, in frame order: a propagation stops at them, the template and
+  // the lost rule learn from those nearest `from`, training uses them all.
+  std::vector<FrameRecord> key_frames;
   // Models trained from accepted frames: when set, their texture model and AAM gradient are
   // used instead of a template learnt around `from`. The worker copies them.
   std::shared_ptr<const TrackingModels> trained;
 };
 
-class PropagationJob {
+class BackgroundJob {
  public:
-  explicit PropagationJob(PropagationRequest request);
-  ~PropagationJob();  // cancels and joins
-  PropagationJob(const PropagationJob&) = delete;
-  PropagationJob& operator=(const PropagationJob&) = delete;
+  explicit BackgroundJob(JobRequest request);
+  ~BackgroundJob();  // cancels and joins
+  BackgroundJob(const BackgroundJob&) = delete;
+  BackgroundJob& operator=(const BackgroundJob&) = delete;
 
   void cancel() { cancel_.request(); }
   bool finished() const { return finished_.load(); }
@@ -67,12 +72,11 @@ class PropagationJob {
   bool was_cancelled() const { return cancel_.requested(); }
 
  private:
-  void run(PropagationRequest request);
-  std::string work(PropagationRequest& req);  // the outcome; throws on failure
-  std::string run_train(const PropagationRequest& req, FrameSource& source, TrackingModels& models);
-  std::string adapt_one(const PropagationRequest& req, FrameSource& source, TrackingModels& models,
-                        TextureError& scorer, Adapter& adapter, const cv::Mat& start_gray);
-  std::string detect_one(const PropagationRequest& req, FrameSource& source);
+  void run(JobRequest request);
+  std::string work(JobRequest& req);  // the outcome; throws on failure
+  std::string run_train(const JobRequest& req, FrameSource& source, TrackingModels& models);
+  std::string run_track(const JobRequest& req, FrameSource& source, TrackingModels& models);
+  std::string detect_one(const JobRequest& req, FrameSource& source);
 
   const JobKind kind_;
   const int from_, to_, total_;

@@ -1,0 +1,171 @@
+#include "gui/background_job.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+
+#include "adapt/face_detector.h"
+#include "geometry/fit.h"
+#include "texture/gray_image.h"
+#include "track/tracking_setup.h"
+
+namespace candide::gui {
+
+namespace {
+int total_of(const JobRequest& r) {
+  if (r.kind == JobKind::adapt || r.kind == JobKind::detect) return 1;
+  if (r.kind == JobKind::train) return static_cast<int>(r.key_frames.size());
+  return std::abs(r.to - r.from);
+}
+}  // namespace
+
+BackgroundJob::BackgroundJob(JobRequest request)
+    : kind_(request.kind), from_(request.from), to_(request.to), total_(total_of(request)) {
+  thread_ = std::thread([this, r = std::move(request)]() mutable { run(std::move(r)); });
+}
+
+BackgroundJob::~BackgroundJob() {
+  cancel_.request();
+  if (thread_.joinable()) thread_.join();
+}
+
+std::vector<FrameRecord> BackgroundJob::take_results() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::vector<FrameRecord> out;
+  out.swap(results_);
+  return out;
+}
+
+std::shared_ptr<const TrackingModels> BackgroundJob::take_trained() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return std::move(trained_);
+}
+
+// Every key frame decoded (one at a time, so Esc is heard between them), then trained.
+std::string BackgroundJob::run_train(const JobRequest& req, FrameSource& source, TrackingModels& models) {
+  std::vector<cv::Mat> grays;
+  std::vector<Eigen::VectorXd> fits;
+  for (const auto& r : req.key_frames) {
+    if (cancel_.requested()) throw std::runtime_error("cancelled");
+    cv::Mat bgr;
+    if (!source.read(r.frame, bgr)) continue;
+    grays.push_back(to_gray(bgr));
+    fits.push_back(r.b);
+    done_ = static_cast<int>(grays.size());
+  }
+  if (grays.empty()) throw std::runtime_error("no key frame could be decoded");
+  models.train(grays, fits);
+  if (cancel_.requested()) throw std::runtime_error("cancelled");
+  char text[128];
+  std::snprintf(text, sizeof text, "trained on %d key frames: %d texture modes, %.1f%% variance kept", int(grays.size()),
+                models.texture.mode_count(), 100.0 * models.texture.variance_kept());
+  auto trained = std::make_shared<TrackingModels>(std::move(models));
+  std::lock_guard<std::mutex> lock(mutex_);
+  trained_ = std::move(trained);
+  return text;
+}
+
+std::string BackgroundJob::outcome() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return outcome_;
+}
+
+void BackgroundJob::run(JobRequest req) {
+  std::string outcome;
+  try {
+    outcome = work(req);
+  } catch (const std::exception& e) {
+    outcome = cancel_.requested() ? "cancelled" : std::string("failed: ") + e.what();
+  }
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    outcome_ = outcome;
+  }
+  finished_ = true;
+}
+
+// The detector's box made a mean-shape fit; off the UI thread, as a Haar cascade over a
+// whole frame takes long enough to be seen.
+std::string BackgroundJob::detect_one(const JobRequest& req, FrameSource& source) {
+  cv::Mat bgr;
+  if (!source.read(req.to, bgr) || bgr.empty())
+    throw std::runtime_error("frame " + std::to_string(req.to) + " cannot be decoded");
+  const auto face = detect_face(bgr);
+  if (!face) return "found no face";
+  ShapeBasis basis(*req.model, req.settings.free_units);
+  basis.set_shape_parameters(req.sigma);
+  FrameRecord rec;
+  rec.frame = req.to;
+  rec.b = fit_to_parameters(initial_fit_from_detection(*req.model, *face), basis);
+  rec.status = FrameStatus::adapted;
+  rec.source = "detect";
+  rec.error = std::numeric_limits<double>::quiet_NaN();
+  rec.landmarks = project_parameters(rec.b, basis);
+  std::lock_guard<std::mutex> lock(mutex_);
+  results_.push_back(std::move(rec));
+  done_ = 1;
+  return "found the face at " + std::to_string(face->x) + "," + std::to_string(face->y) + " (" +
+         std::to_string(face->width) + " px wide)";
+}
+
+// Propagation and "Adapt this frame", through the engine calls `candide track` makes: the
+// accepted frames gathered around the start, the models trained on them unless trained
+// models were given, one TrackingSetup, then propagate() or its one-frame form.
+std::string BackgroundJob::run_track(const JobRequest& req, FrameSource& source, TrackingModels& models) {
+  cv::Mat bgr;
+  if (!source.read(req.from, bgr)) throw std::runtime_error("frame " + std::to_string(req.from) + " cannot be decoded");
+  const cv::Mat start_gray = to_gray(bgr);
+  const AcceptedFrames accepted = gather_accepted_frames(source, req.from, start_gray, req.start.b, req.key_frames);
+  if (req.trained) {
+    models.texture = req.trained->texture;
+    models.gradient = req.trained->gradient;
+  }
+  train_if_untrained(models, accepted);
+  if (cancel_.requested()) throw std::runtime_error("cancelled");
+  TrackingSetup setup(models, accepted);
+  if (req.kind == JobKind::adapt) {
+    if (!source.read(req.to, bgr)) throw std::runtime_error("frame " + std::to_string(req.to) + " cannot be decoded");
+    std::optional<FrameRecord> rec = setup.adapt_one(req.to, to_gray(bgr), start_gray, req.start.b, &cancel_);
+    if (!rec) throw std::runtime_error("cancelled");
+    const std::string outcome = std::to_string(rec->evaluations) + " evaluations";
+    std::lock_guard<std::mutex> lock(mutex_);
+    results_.push_back(std::move(*rec));
+    done_ = 1;
+    return outcome;
+  }
+  // The records propagate() works on: the range, holding only the start and the key frames.
+  std::vector<FrameRecord> frames(std::max(req.from, req.to) + 1);
+  for (int f = 0; f < static_cast<int>(frames.size()); ++f) frames[f].frame = f;
+  for (const FrameRecord& k : req.key_frames)
+    if (k.frame < static_cast<int>(frames.size())) frames[k.frame] = k;
+  frames[req.from] = req.start;
+  PropagationContext ctx = setup.context(source);
+  const PropagationSummary s = propagate(
+      ctx, frames, req.from, req.to,
+      [&](const PropagationProgress& p) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        results_.push_back(frames[p.frame]);
+        done_ = p.done;
+        fps_ = p.frames_per_second;
+      },
+      &cancel_);
+  // A lost frame ends the run without a progress call: hand it over too.
+  if (s.lost_frame >= 0) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    results_.push_back(frames[s.lost_frame]);
+    done_ = s.adapted;
+  }
+  return s.stop_reason;
+}
+
+std::string BackgroundJob::work(JobRequest& req) {
+  auto source = open_frame_source(req.media_path);
+  if (req.kind == JobKind::detect) return detect_one(req, *source);
+  TrackingModels models(*req.model, req.settings);
+  models.basis.set_shape_parameters(req.sigma);
+  if (req.kind == JobKind::train) return run_train(req, *source, models);
+  return run_track(req, *source, models);
+}
+
+}  // namespace candide::gui
