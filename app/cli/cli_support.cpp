@@ -8,6 +8,7 @@
 #include <optional>
 #include <sstream>
 
+#include "adapt/exhaustive_search_names.h"
 #include "adapt/face_detector.h"
 #include "io/fit_json.h"
 #include "fit/landmark_start.h"
@@ -139,7 +140,7 @@ void add_search_option(CLI::App* cmd, std::string& search) {
 }
 
 ExhaustiveSettings exhaustive_settings_named(const std::string& search) {
-  return search == "paper" ? paper_exhaustive_settings() : ExhaustiveSettings();
+  return candide::exhaustive_settings_named(search);
 }
 
 TrackerSettings TrackerOptions::settings() const {

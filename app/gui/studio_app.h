@@ -12,7 +12,7 @@
 
 #include "gui/autosave_writer.h"
 #include "gui/file_picker.h"
-#include "gui/propagation_job.h"
+#include "gui/background_job.h"
 #include "gui/recent_files.h"
 #include "gui/script_player.h"
 #include "gui/session.h"
@@ -93,7 +93,7 @@ class StudioApp : public ScriptHost {
   void export_pts();         // one .pts per fitted frame into pts_dir_
   void import_landmarks(const std::string& path);  // the current frame and σ from a .pts/.ljson (landmark_import.cpp)
   void fit_shape_from_key_frames();                // σ from every key frame at once (landmark_import.cpp)
-  PropagationRequest job_request(JobKind kind) const;
+  JobRequest job_request(JobKind kind) const;
   void poll_job();
   void undo();
   void redo();
@@ -154,7 +154,7 @@ class StudioApp : public ScriptHost {
   bool shape_unlocked_ = false;   // vertex drags also solve the shape units
 
   // propagation
-  std::unique_ptr<PropagationJob> job_;
+  std::unique_ptr<BackgroundJob> job_;
   UndoStep job_step_;
   std::map<int, size_t> job_change_of_frame_;
   int propagate_frames_ = 50;
