@@ -6,7 +6,9 @@
 #include <iostream>
 #include <sstream>
 
+#include "adapt/detected_start.h"
 #include "adapt/face_detector.h"
+#include "adapt/landmark_detector.h"
 #include "io/fit_json.h"
 #include "io/landmark_fit.h"
 #include "util/input_error.h"
@@ -46,7 +48,11 @@ void InitialFitOptions::add_to(CLI::App* cmd, bool detect_is_default) {
   auto* lm = cmd->add_option("--init-landmarks", landmarks,
                              "Initial fit from landmarks: a .pts or menpo .ljson of the 113 Candide vertices or of the 68 iBUG points");
   auto* det = cmd->add_flag("--detect", detect,
-                            std::string("Initial fit from OpenCV's Haar face detector") + (detect_is_default ? " (default)" : ""));
+                            std::string("Initial fit from a face detector (see --detector)") + (detect_is_default ? " (default)" : ""));
+  cmd->add_option("--detector", detector,
+                  "landmarks: dlib's 68 points, fitted (the default when " + std::string(kShapePredictorFile) +
+                      " is there); haar: the mean shape in OpenCV's Haar box")
+      ->check(CLI::IsMember({"landmarks", "haar", "auto"}));
   init->excludes(lm)->excludes(det);
   lm->excludes(det);
   if (detect_is_default) detect = true;
@@ -71,10 +77,14 @@ Fit InitialFitOptions::make(const ShapeBasis& basis, const cv::Mat& bgr, std::st
     return fit_from_landmark_file(basis, landmarks);
   }
   if (!detect) throw InputError("Say where the first fit comes from: --init FIT.json, --init-landmarks F.pts or --detect.");
-  source = "detect";
-  auto face = detect_face(bgr);
-  if (!face) throw InputError("No face was found in the first frame; give a fit with --init or --init-landmarks.");
-  return initial_fit_from_detection(basis.model(), *face);
+  std::string notice, why;
+  const DetectorChoice choice = resolve_detector(detector_choice_from_string(detector), &notice);
+  if (!notice.empty()) std::cerr << "candide: " << notice << "\n";
+  auto found = detect_fit(basis, bgr, choice, /*solve_shape=*/true, &why);
+  if (!found)
+    throw InputError("No face was found in the first frame (" + why + "); give a fit with --init or --init-landmarks.");
+  source = found->source;
+  return found->fit;
 }
 
 void TrackerOptions::add_to(CLI::App* cmd) {

@@ -19,9 +19,11 @@ FrameRange parse_frame_range(const std::string& text);
 FrameRange clip(FrameRange r, int frame_count);
 
 // --init FIT.json | --init-landmarks F.pts|F.ljson (113 Candide vertices or 68 iBUG points) | --detect
+// [--detector landmarks|haar]
 struct InitialFitOptions {
   std::string fit_json, landmarks;
   bool detect = false;
+  std::string detector = "auto";  // --detector landmarks|haar (auto: landmarks when dlib's model is there)
   void add_to(CLI::App* cmd, bool detect_is_default);
   // The fit for a frame (BGR), and the word that says where it came from.
   Fit make(const ShapeBasis& basis, const cv::Mat& bgr, std::string& source) const;

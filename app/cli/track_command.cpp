@@ -62,6 +62,10 @@ void print_report(std::ostream& out, const TrackReport& r, const TrackJob& job, 
   out << prefix << "tracked " << r.tracked << " of " << r.range << " frames with " << r.adapter << ": " << r.stop_reason
       << "\n";
   out << prefix << mean << "\n";
+  char counts[200];
+  std::snprintf(counts, sizeof counts, "lost %d, redetected %d, flagged for review %d (review checks: %d, %.1f ms each)",
+                r.lost, r.redetected, r.flagged, r.reviewed, r.review_ms);
+  out << prefix << counts << "\n";
   if (!job.csv.empty()) out << prefix << "wrote " << job.csv << "\n";
   if (!job.project.empty()) out << prefix << "wrote " << job.project << " (saved " << r.project_saves << " times)\n";
 }
@@ -84,6 +88,16 @@ Runner add_track_command(CLI::App& app) {
   cmd->add_option("--frames", o->settings.frames, "Frames A:B to track (A included, B not; default all)")
       ->capture_default_str();
   cmd->add_flag("--backward", o->settings.backward, "Start at frame B−1 and propagate toward A");
+  cmd->add_flag("--stop-on-lost", o->settings.stop_on_lost,
+                "End the track at a lost frame (default: re-detect on the next frames and resume)");
+  cmd->add_option("--review-every", o->settings.review_every,
+                  "Compare the fit with the landmark detector every N frames (0: never)")
+      ->check(CLI::Range(0, 100000000))
+      ->capture_default_str();
+  cmd->add_option("--review-flag", o->settings.review_flag,
+                  "Flag a frame for review when that distance (outer-eye-corner distances) is above this")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   cmd->add_option("-o,--output", o->output,
                   "Per-frame CSV to write; with several media a folder (FOLDER/STEM.csv) or a path with {stem}");
   cmd->add_option("--project", o->project,

@@ -6,12 +6,16 @@
 #include <optional>
 
 #include "adapt/exhaustive_search.h"
+#include "adapt/landmark_detector.h"
 #include "cli/commands.h"
 #include "cli/track_project.h"
 #include "io/frame_table.h"
 #include "io/pts_file.h"
 #include "model/wfm_reader.h"
+#include "track/frame_checks.h"
 #include "track/propagation.h"
+#include "track/recovering_track.h"
+#include "track/review_check.h"
 #include "track/tracking_setup.h"
 #include "util/input_error.h"
 
@@ -103,12 +107,29 @@ TrackReport run_track_job(const TrackJob& job, const TrackSettings& o, bool show
     project->save();  // at once, so the GUI can open the project while the track runs
   }
 
-  PropagationSummary summary;
+  // The landmark detector gives the review check and the restarts when its model is there;
+  // otherwise restarts use the Haar box and only the pose-change bound checks for runaways.
+  std::string notice;
+  const DetectorChoice detector = resolve_detector(detector_choice_from_string(o.init.detector), &notice);
+  const bool landmarks_available = shape_predictor_available();
+  FrameCheckSettings check_settings;
+  check_settings.review_every = o.review_every;
+  check_settings.landmarks = landmarks_available;
+  FrameCheckCounts check_counts;
+  const FrameCheck check = make_frame_check(check_settings, &check_counts);
+  if (landmarks_available && first.b.size() > 0) {
+    if (auto d = review_frame(gray, first.landmarks)) first.review = *d;
+  }
+  Redetector redetector(models, setup.lost, detector);
+
+  RecoverySummary recovery;
+  PropagationSummary& summary = recovery.last;
   {
     ProgressBar bar(show_progress ? "tracking" : "");
     PropagationContext ctx = setup.context(*source);
-    summary = propagate(
-        ctx, frames, start, stop,
+    ctx.check = &check;
+    recovery = track_with_recovery(
+        ctx, &redetector, o.stop_on_lost, frames, start, stop,
         [&](const PropagationProgress& p) {
           if (show_progress) bar.update(p.done, p.total, p.frames_per_second);
           if (project) project->record(frames[p.frame], models.basis);
@@ -119,6 +140,8 @@ TrackReport run_track_job(const TrackJob& job, const TrackSettings& o, bool show
     if (summary.lost_frame >= 0) project->record(frames[summary.lost_frame], models.basis);
     project->save();
   }
+  int flagged = 0;
+  for (int f = range.begin; f < range.end; ++f) flagged += flagged_for_review(frames[f], o.review_flag);
 
   if (!job.csv.empty()) {
     FrameTable table;
@@ -133,12 +156,18 @@ TrackReport run_track_job(const TrackJob& job, const TrackSettings& o, bool show
   }
 
   TrackReport report;
-  report.tracked = summary.adapted + 1;
+  report.tracked = recovery.adapted + 1;
   report.range = range.end - range.begin;
   report.adapter = setup.adapter->name() + std::string(" (error ") + to_string(models.settings.error) + ")";
   report.stop_reason = summary.stop_reason;
-  report.mean_ms = summary.mean_ms;
-  report.mean_evaluations = summary.mean_evaluations;
+  report.mean_ms = recovery.mean_ms;
+  report.mean_evaluations = recovery.mean_evaluations;
+  report.lost = recovery.lost;
+  report.redetected = recovery.redetected;
+  report.flagged = flagged;
+  report.reviewed = check_counts.reviewed;
+  report.review_ms = check_counts.reviewed ? check_counts.review_ms / check_counts.reviewed : 0;
+  report.detector_notice = notice;
   report.project_saves = project ? project->saves() : 0;
   report.cancelled = summary.cancelled;
   return report;

@@ -16,6 +16,9 @@ struct TrackSettings {
   InitialFitOptions init;
   TrackerOptions tracker;
   int save_every = 100;  // frames between project saves
+  bool stop_on_lost = false;  // true: a lost frame ends the track (no re-detection)
+  int review_every = 25;      // the review check's period in frames (0: off)
+  double review_flag = 0.08;  // review distance above which a frame is flagged
 };
 
 // Where one file's outputs go (empty: not written).
@@ -29,6 +32,9 @@ struct TrackReport {
   double mean_ms = 0, mean_evaluations = 0;
   int project_saves = 0;
   bool cancelled = false;
+  int lost = 0, redetected = 0, flagged = 0, reviewed = 0;
+  double review_ms = 0;  // mean time of one review check
+  std::string detector_notice;  // why the Haar box ran instead of the landmarks, if it did
 };
 
 // Throws InputError (one sentence) for bad input. `show_progress` draws the progress bar;

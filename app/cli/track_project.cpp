@@ -75,6 +75,7 @@ void TrackProject::record(const FrameRecord& r, const ShapeBasis& basis) {
   pf.status = r.status;
   pf.source = r.source;
   pf.error = r.error;
+  pf.review = r.review;
   pf.fit = parameters_to_fit(r.b, basis);
   pf.fit.su.clear();  // project-wide
   if (r.frame >= 0 && r.frame < static_cast<int>(is_tracked_.size())) is_tracked_[r.frame] = 1;

@@ -19,7 +19,8 @@ ImU32 status_u32(FrameStatus s, float alpha = 1.0f) {
 // frame must never hide behind its propagated neighbours.
 int rank(FrameStatus s) {
   switch (s) {
-    case FrameStatus::lost: return 4;
+    case FrameStatus::lost: return 5;
+    case FrameStatus::redetected: return 4;
     case FrameStatus::key: return 3;
     case FrameStatus::adapted: return 2;
     case FrameStatus::propagated: return 1;
@@ -40,8 +41,8 @@ void StudioApp::draw_timeline() {
   first = std::clamp(first, 0, n - span);
 
   // Header: the legend and the tools that act on the whole sequence.
-  const FrameStatus legend[] = {FrameStatus::key, FrameStatus::adapted, FrameStatus::propagated, FrameStatus::lost,
-                                FrameStatus::none};
+  const FrameStatus legend[] = {FrameStatus::key,  FrameStatus::adapted,    FrameStatus::propagated,
+                                FrameStatus::lost, FrameStatus::redetected, FrameStatus::none};
   for (FrameStatus s : legend) {
     ImDrawList* dl = ImGui::GetWindowDrawList();
     const ImVec2 p = ImGui::GetCursorScreenPos();

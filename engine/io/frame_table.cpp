@@ -15,6 +15,9 @@ const char* const kFixedColumns[] = {"frame", "status", "source", "error", "eval
                                      "rx",    "ry",     "rz",     "tx",    "ty",          "scale"};
 constexpr int kFixedCount = 12;
 constexpr int kPoseColumn = 6;
+// The review column (the landmark detector's distance to the fit, see track/review_check.h)
+// sits between ms and rx; tables written before it existed have no such column and still read.
+constexpr const char* kReviewColumn = "review";
 
 // Nine significant digits keep sub-micropixel detail on any image size and round-trip a
 // float exactly; a double is printed as the nearest 9-digit decimal. std::to_chars ignores
@@ -94,14 +97,16 @@ class TableReader {
 
   void read_header(std::string_view line, FrameTable& table) {
     std::vector<std::string_view> names = split_commas(line);
-    for (int c = 0; c < kFixedCount; ++c) {
+    review_ = names.size() > size_t(kPoseColumn) && trim(names[kPoseColumn]) == kReviewColumn ? 1 : 0;
+    for (int k = 0; k < kFixedCount; ++k) {
+      const int c = k < kPoseColumn ? k : k + review_;
       if (c >= static_cast<int>(names.size()))
         fail(1, "the header ends after " + std::to_string(names.size()) + " columns; expected column '" +
-                    kFixedColumns[c] + "' next");
-      if (trim(names[c]) != kFixedColumns[c])
-        fail(1, "column " + std::to_string(c + 1) + " must be '" + kFixedColumns[c] + "', found " + quoted(names[c]));
+                    kFixedColumns[k] + "' next");
+      if (trim(names[c]) != kFixedColumns[k])
+        fail(1, "column " + std::to_string(c + 1) + " must be '" + kFixedColumns[k] + "', found " + quoted(names[c]));
     }
-    size_t c = kFixedCount;
+    size_t c = kFixedCount + review_;
     for (; c < names.size() && trim(names[c]) != "x0"; ++c) {
       std::string code(trim(names[c]));
       if (code.empty()) fail(1, "column " + std::to_string(c + 1) + " has no name");
@@ -148,11 +153,12 @@ class TableReader {
     try {
       r.status = frame_status_from_string(std::string(trim(f[1])));
     } catch (const InputError&) {
-      fail(ln, "the status " + quoted(f[1]) + " is not one of key, adapted, propagated, lost, none");
+      fail(ln, "the status " + quoted(f[1]) + " is not one of key, adapted, propagated, lost, redetected, none");
     }
     r.source = std::string(trim(f[2]));
-    const bool none = r.status == FrameStatus::none;
-    // A frame nobody fitted may leave everything after its source empty.
+    // A frame nobody fitted, or lost where no detection restarted the track, may leave
+    // everything after its source empty.
+    const bool none = r.status == FrameStatus::none || r.status == FrameStatus::lost;
     auto optional_number = [&](int c, double fallback) {
       if (none && trim(f[c]).empty()) return fallback;
       return number(f[c], ln, kFixedColumns[c]);
@@ -167,7 +173,8 @@ class TableReader {
     }
     r.ms = optional_number(5, 0.0);
 
-    const size_t first_value = kPoseColumn;
+    if (review_ && !trim(f[kPoseColumn]).empty()) r.review = number(f[kPoseColumn], ln, kReviewColumn);
+    const size_t first_value = kPoseColumn + review_;
     bool all_empty = true;
     for (size_t c = first_value; c < f.size(); ++c) all_empty = all_empty && trim(f[c]).empty();
     if (none && all_empty) return r;  // b and landmarks stay empty
@@ -191,6 +198,7 @@ class TableReader {
   std::string content_;
   size_t columns_ = 0;
   int points_ = 0;
+  int review_ = 0;  // 1 when the table has the review column
 };
 
 }  // namespace
@@ -202,15 +210,16 @@ const char* to_string(FrameStatus s) {
     case FrameStatus::adapted: return "adapted";
     case FrameStatus::propagated: return "propagated";
     case FrameStatus::lost: return "lost";
+    case FrameStatus::redetected: return "redetected";
   }
   return "none";
 }
 
 FrameStatus frame_status_from_string(const std::string& s) {
   for (FrameStatus v : {FrameStatus::none, FrameStatus::key, FrameStatus::adapted, FrameStatus::propagated,
-                        FrameStatus::lost})
+                        FrameStatus::lost, FrameStatus::redetected})
     if (s == to_string(v)) return v;
-  throw InputError("'" + to_utf8(s.substr(0, 40)) + "' is not a frame status (key, adapted, propagated, lost, none).");
+  throw InputError("'" + to_utf8(s.substr(0, 40)) + "' is not a frame status (key, adapted, propagated, lost, redetected, none).");
 }
 
 void write_frame_table(const std::string& path, const FrameTable& table) {
@@ -224,7 +233,10 @@ void write_frame_table(const std::string& path, const FrameTable& table) {
 
   std::string out;
   out.reserve(64 + table.rows.size() * (nb + 2 * points) * 12);
-  for (int c = 0; c < kFixedCount; ++c) out.append(c ? "," : "").append(kFixedColumns[c]);
+  for (int c = 0; c < kFixedCount; ++c) {
+    if (c == kPoseColumn) out.append(",").append(kReviewColumn);
+    out.append(c ? "," : "").append(kFixedColumns[c]);
+  }
   for (const auto& code : table.au_codes) {
     if (code.empty() || !is_plain_word(code) || code == "x0")
       throw InputError("Cannot write the frame table '" + path + "': the unit code '" + code + "' cannot head a column.");
@@ -239,7 +251,8 @@ void write_frame_table(const std::string& path, const FrameTable& table) {
     if (r.frame < 0) fail(r, "has a negative number");
     if (!is_plain_word(r.source)) fail(r, "has a source with a comma, quote or control character");
     const bool empty = r.b.size() == 0 && r.landmarks.cols() == 0;
-    if (empty && r.status != FrameStatus::none) fail(r, std::string("has status ") + to_string(r.status) + " but no fit");
+    if (empty && r.status != FrameStatus::none && r.status != FrameStatus::lost)
+      fail(r, std::string("has status ") + to_string(r.status) + " but no fit");
     if (!empty && r.b.size() != nb)
       fail(r, "has " + std::to_string(r.b.size()) + " parameters, but the table's columns need " + std::to_string(nb));
     if (!empty && r.landmarks.cols() != points)
@@ -247,11 +260,14 @@ void write_frame_table(const std::string& path, const FrameTable& table) {
     if (!empty && !(r.b.allFinite() && r.landmarks.allFinite())) fail(r, "has a parameter or landmark that is not finite");
     if (!std::isfinite(r.ms) || r.evaluations < 0) fail(r, "has an invalid time or evaluation count");
     if (std::isinf(r.error)) fail(r, "has an infinite error");
+    if (std::isinf(r.review) || r.review < 0) fail(r, "has an invalid review distance");
 
     out.append(std::to_string(r.frame)).append(",").append(to_string(r.status)).append(",").append(r.source).append(",");
     if (!std::isnan(r.error)) append_number(out, r.error);  // NaN: no error was measured
     out.append(",").append(std::to_string(r.evaluations)).append(",");
     append_number(out, r.ms);
+    out.append(",");
+    if (!std::isnan(r.review)) append_number(out, r.review);  // NaN: not checked
     if (empty) {
       out.append(static_cast<size_t>(nb + 2 * points), ',');
     } else {

@@ -1,6 +1,6 @@
 #pragma once
 // The per-frame table (DESIGN §9), one row a frame, in the spirit of OpenFace's output:
-//   frame, status, source, error, evaluations, ms, rx, ry, rz, tx, ty, scale,
+//   frame, status, source, error, evaluations, ms, review, rx, ry, rz, tx, ty, scale,
 //   one column per free AU (headed by the unit's code, e.g. AUV11), then x0, y0 … x112, y112
 // (projected vertices in pixels).
 #include <Eigen/Core>
@@ -12,7 +12,8 @@
 
 namespace candide {
 
-enum class FrameStatus { none, key, adapted, propagated, lost };
+// redetected: the track was lost before this frame and restarted here from a detection.
+enum class FrameStatus { none, key, adapted, propagated, lost, redetected };
 const char* to_string(FrameStatus s);
 // Throws InputError for an unknown word.
 FrameStatus frame_status_from_string(const std::string& s);
@@ -24,6 +25,9 @@ struct FrameRecord {
   double error = std::numeric_limits<double>::quiet_NaN();
   long evaluations = 0;
   double ms = 0;
+  // The review check's distance between the fit's iBUG points and the landmark detector's,
+  // over the detector's outer-eye-corner distance; NaN where not checked.
+  double review = std::numeric_limits<double>::quiet_NaN();
   Eigen::VectorXd b;           // [θx θy θz tx ty s α…] for FrameTable::au_codes
   Eigen::Matrix2Xd landmarks;  // 2×n projected vertices
 };

@@ -261,6 +261,10 @@ Project project_from_json_text(const std::string& text, const std::string& where
     pf.source = r.text(f, "source", at_dot);
     const json& e = r.field(f, "error", at_dot);
     if (!e.is_null()) pf.error = r.number(e, at + ".error");
+    if (const auto it = f.find("review"); it != f.end() && !it->is_null()) {
+      pf.review = r.number(*it, at + ".review");
+      if (pf.review < 0) r.fail("gives " + at + " a negative review distance");
+    }
     // fit_from_json's own sentence, naming the project and the frame.
     pf.fit = fit_from_json(r.field(f, "fit", at_dot), where + " " + at);
     p.frames.push_back(std::move(pf));

@@ -19,6 +19,8 @@ struct ProjectFrame {
   FrameStatus status = FrameStatus::none;
   std::string source;  // "person", "detect", "exhaustive", …
   double error = std::numeric_limits<double>::quiet_NaN();  // NaN: not scored
+  // The review check's distance (FrameRecord::review); NaN: not checked.
+  double review = std::numeric_limits<double>::quiet_NaN();
   Fit fit;             // pose and AUs; the shape units are project-wide (Project::sigma)
 };
 

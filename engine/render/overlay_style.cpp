@@ -10,6 +10,7 @@ Rgba status_colour(FrameStatus status) {
     case FrameStatus::adapted: return {0.3f, 0.75f, 1.0f, 1.0f};
     case FrameStatus::propagated: return {1.0f, 0.85f, 0.2f, 1.0f};
     case FrameStatus::lost: return {1.0f, 0.25f, 0.2f, 1.0f};
+    case FrameStatus::redetected: return {0.85f, 0.4f, 1.0f, 1.0f};  // violet: a restart after a lost span
     case FrameStatus::none: break;
   }
   return {0.7f, 0.7f, 0.7f, 1.0f};

@@ -118,7 +118,9 @@ PropagationSummary propagate(PropagationContext& ctx, std::vector<FrameRecord>& 
     eval_sum += double(r.evaluations);
     ++summary.adapted;
     summary.last_frame = f;
-    if (auto why = ctx.lost.why_lost(r.b, rec.landmarks, rec.error, texture_ok, gray.size())) {
+    std::optional<std::string> why = ctx.lost.why_lost(r.b, rec.landmarks, rec.error, texture_ok, gray.size());
+    if (!why && ctx.check && *ctx.check) why = (*ctx.check)(gray, rec, frames[f - step]);
+    if (why) {
       rec.status = FrameStatus::lost;
       summary.lost_frame = f;
       summary.stop_reason = "frame " + std::to_string(f) + " is lost: " + *why;

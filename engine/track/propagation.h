@@ -4,6 +4,7 @@
 // of the range, at a frame the person fitted (never overwritten), when the track is lost,
 // or when cancelled. Frames are decoded as they are needed, never all held.
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,11 +32,18 @@ struct PropagationSummary {
   double mean_evaluations = 0;
 };
 
+// A further test of each adapted frame after the lost rule passed it (track/frame_checks.h:
+// the runaway bound and the review check): it may fill in the record (its review distance)
+// and returns why the frame is lost, or nothing.
+using FrameCheck = std::function<std::optional<std::string>(const cv::Mat& gray, FrameRecord& rec,
+                                                             const FrameRecord& previous)>;
+
 struct PropagationContext {
   FrameSource& source;
   Adapter& adapter;
   TextureError& scorer;  // Eq. 4 with the sequence's texture model: scores and x̂ per frame
   const LostRule& lost;
+  const FrameCheck* check = nullptr;
 };
 
 // `frames` is indexed by frame number and must cover [min(from,to), max(from,to)];

@@ -113,7 +113,7 @@ TEST(FrameTable, RoundTripIsExactToPrintedPrecision) {
 TEST(FrameTable, HeaderAndEmptyFieldsAreAsDocumented) {
   const auto lines = lines_of(written_text());
   ASSERT_EQ(lines.size(), 6u);
-  EXPECT_EQ(lines[0].rfind("frame,status,source,error,evaluations,ms,rx,ry,rz,tx,ty,scale,AUV11,AUV2,AUV14,AUV0,AUV3,AUV5,x0,y0,x1,y1,", 0), 0u)
+  EXPECT_EQ(lines[0].rfind("frame,status,source,error,evaluations,ms,review,rx,ry,rz,tx,ty,scale,AUV11,AUV2,AUV14,AUV0,AUV3,AUV5,x0,y0,x1,y1,", 0), 0u)
       << lines[0];
   EXPECT_NE(lines[0].find(",x112,y112"), std::string::npos);
   EXPECT_EQ(lines[0].substr(lines[0].size() - 10), ",x112,y112");
@@ -197,7 +197,7 @@ TEST(FrameTable, BrokenFilesGiveOneSentenceWithFileAndLine) {
       {"not_a_number", with_field(good, 3, 9, "18O.5"), "line 4: column 'tx' holds '18O.5', which is not a finite number"},
       {"nan_landmark", with_field(good, 2, 30, "nan"), "line 3: column 'x6' holds 'nan', which is not a finite number"},
       {"inf_unit", with_field(good, 1, 14, "inf"), "line 2: column 'AUV14' holds 'inf'"},
-      {"unknown_status", with_field(good, 2, 1, "done"), "line 3: the status 'done' is not one of key, adapted, propagated, lost, none"},
+      {"unknown_status", with_field(good, 2, 1, "done"), "line 3: the status 'done' is not one of key, adapted, propagated, lost, redetected, none"},
       {"bad_frame", with_field(good, 1, 0, "-3"), "line 2: column 'frame' holds '-3', which is not a frame number"},
       {"bad_evaluations", with_field(good, 2, 4, "12.5"), "line 3: column 'evaluations' holds '12.5', which is not a count"},
       {"negative_scale", with_field(good, 2, 11, "-95"), "line 3: the scale '-95' must be positive"},
