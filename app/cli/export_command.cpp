@@ -30,14 +30,26 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Default: every frame that has a fit and is not lost.
-std::set<FrameStatus> wanted_statuses(const std::string& text) {
+// Default: every frame that has a fit and is not lost. The word "unflagged" among the
+// statuses leaves out the frames the review check flagged (track/review_check.h); alone it
+// means the default statuses, unflagged.
+std::set<FrameStatus> wanted_statuses(const std::string& text, bool& unflagged) {
+  const std::set<FrameStatus> fitted = {FrameStatus::none, FrameStatus::key, FrameStatus::adapted,
+                                        FrameStatus::propagated, FrameStatus::redetected};
   std::set<FrameStatus> wanted;
-  if (text.empty()) return {FrameStatus::none, FrameStatus::key, FrameStatus::adapted, FrameStatus::propagated};
+  unflagged = false;
+  if (text.empty()) return fitted;
   std::stringstream in(text);
-  for (std::string w; std::getline(in, w, ',');)
-    if (!trim(w).empty()) wanted.insert(frame_status_from_string(std::string(trim(w))));
-  if (wanted.empty()) throw InputError("--status wants a comma-separated list of key, adapted, propagated, lost, none.");
+  for (std::string w; std::getline(in, w, ',');) {
+    if (trim(w) == "unflagged") {
+      unflagged = true;
+    } else if (!trim(w).empty()) {
+      wanted.insert(frame_status_from_string(std::string(trim(w))));
+    }
+  }
+  if (wanted.empty() && unflagged) return fitted;
+  if (wanted.empty())
+    throw InputError("--status wants a comma-separated list of key, adapted, propagated, redetected, lost, none (and unflagged).");
   return wanted;
 }
 
@@ -82,6 +94,7 @@ void write_png(const std::string& path, const cv::Mat& image) {
 Runner add_export_command(CLI::App& app) {
   struct Options {
     std::string project, format, status, frames, output, model, media;
+    double review_flag = 0.08;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("export", "Export a project's fitted frames: per-frame CSV, .pts, LJSON or normalised textures.");
@@ -89,7 +102,12 @@ Runner add_export_command(CLI::App& app) {
   cmd->add_option("--format", o->format, "csv | pts (1-based, as menpo and eos read them) | ljson (menpo v2) | textures (PNG + fit JSON)")
       ->required()
       ->check(CLI::IsMember({"csv", "pts", "ljson", "textures"}));
-  cmd->add_option("--status", o->status, "Frames to export by status, comma-separated (default: every fitted frame not lost)");
+  cmd->add_option("--status", o->status,
+                  "Frames to export by status, comma-separated (default: every fitted frame not lost); the word "
+                  "unflagged leaves out frames flagged for review");
+  cmd->add_option("--review-flag", o->review_flag, "With unflagged: the review distance above which a frame is flagged")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   cmd->add_option("--frames", o->frames, "Only frames A:B (A included, B not)");
   cmd->add_option("--model", o->model, "Candide-3 .wfm file (default: the project's, else $CANDIDE_MODEL or assets/)");
   cmd->add_option("--media", o->media, "textures: the video or image folder, when it moved since the project was saved");
@@ -105,12 +123,15 @@ Runner add_export_command(CLI::App& app) {
     ShapeBasis basis(model, project.adapter.free_units.empty() ? default_animation_units() : project.adapter.free_units);
     basis.set_shape_parameters(shape_parameters_of(project.sigma, model, o->project));
 
-    const std::set<FrameStatus> wanted = wanted_statuses(o->status);
+    bool unflagged = false;
+    const std::set<FrameStatus> wanted = wanted_statuses(o->status, unflagged);
     FrameRange range;
     if (!o->frames.empty()) range = clip(parse_frame_range(o->frames), project.media_frame_count > 0 ? project.media_frame_count : -1);
     std::vector<const ProjectFrame*> chosen;
     for (const auto& f : project.frames)
-      if (wanted.count(f.status) && f.frame >= range.begin && (range.end < 0 || f.frame < range.end)) chosen.push_back(&f);
+      if (wanted.count(f.status) && f.frame >= range.begin && (range.end < 0 || f.frame < range.end) &&
+          !(unflagged && f.review > o->review_flag))
+        chosen.push_back(&f);
     if (chosen.empty())
       throw InputError("No frame of the project '" + o->project + "' has " +
                        (o->status.empty() ? std::string("a fit that is not lost") : "the status " + o->status) +

@@ -4,7 +4,7 @@
 #include <cstdlib>
 #include <limits>
 
-#include "adapt/face_detector.h"
+#include "adapt/detected_start.h"
 #include "geometry/fit.h"
 #include "track/propagation.h"
 
@@ -125,28 +125,30 @@ std::string PropagationJob::adapt_one(const PropagationRequest& req, FrameSource
   return std::to_string(r.evaluations) + " evaluations";
 }
 
-// The detector's box made a mean-shape fit; off the UI thread, as a Haar cascade over a
-// whole frame takes long enough to be seen.
+// The start of `candide track --detect` (adapt/detected_start.h): dlib's 68 landmarks fitted
+// when its model file is there, else the mean shape in the Haar box; σ stays the project's.
+// Off the UI thread, as a detector over a whole frame takes long enough to be seen.
 std::string PropagationJob::detect_one(const PropagationRequest& req, FrameSource& source) {
   cv::Mat bgr;
   if (!source.read(req.to, bgr) || bgr.empty())
     throw std::runtime_error("frame " + std::to_string(req.to) + " cannot be decoded");
-  const auto face = detect_face(bgr);
-  if (!face) return "found no face";
   ShapeBasis basis(*req.model, req.settings.free_units);
   basis.set_shape_parameters(req.sigma);
+  std::string why;
+  const auto found = detect_fit(basis, bgr, resolve_detector(DetectorChoice::automatic), false, &why);
+  if (!found) return "found no face (" + why + ")";
   FrameRecord rec;
   rec.frame = req.to;
-  rec.b = fit_to_parameters(initial_fit_from_detection(*req.model, *face), basis);
+  rec.b = fit_to_parameters(found->fit, basis);
   rec.status = FrameStatus::adapted;
-  rec.source = "detect";
+  rec.source = found->source;
   rec.error = std::numeric_limits<double>::quiet_NaN();
   rec.landmarks = project_parameters(rec.b, basis);
   std::lock_guard<std::mutex> lock(mutex_);
   results_.push_back(std::move(rec));
   done_ = 1;
-  return "found the face at " + std::to_string(face->x) + "," + std::to_string(face->y) + " (" +
-         std::to_string(face->width) + " px wide)";
+  return "found the face at " + std::to_string(found->box.x) + "," + std::to_string(found->box.y) + " (" +
+         std::to_string(found->box.width) + " px wide, " + found->source + ")";
 }
 
 std::string PropagationJob::work(PropagationRequest& req) {

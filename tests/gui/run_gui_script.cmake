@@ -147,8 +147,8 @@ if(CHECK STREQUAL "autofit")
   read_project("${OUT}/project.json" p)
   project_frames("${p}" f)
   expect("auto-fit should give exactly frame 0 a fit, got ${f_count} frames" f_count EQUAL 1)
-  expect("frame 0 should be adapted by detect, is ${f_0_status} by ${f_0_source}"
-         f_0_status STREQUAL "adapted" AND f_0_source STREQUAL "detect")
+  expect("frame 0 should be adapted by the landmark detector, is ${f_0_status} by ${f_0_source}"
+         f_0_status STREQUAL "adapted" AND f_0_source STREQUAL "dlib68")
   # The detection puts the face in the middle of franck.mp4's 360×288 frame.
   string(JSON tx GET "${p}" frames 0 fit translation_px 0)
   string(JSON ty GET "${p}" frames 0 fit translation_px 1)
@@ -326,7 +326,7 @@ elseif(CHECK STREQUAL "shape_drag")
   expect("undo should take the shape units back to 0, σ has ${un} entries" un EQUAL 0)
   project_frames("${u}" uf)
   expect("undo should give back the auto-fit, frame 0 is ${uf_0_status} by ${uf_0_source}"
-         uf_0_status STREQUAL "adapted" AND uf_0_source STREQUAL "detect")
+         uf_0_status STREQUAL "adapted" AND uf_0_source STREQUAL "dlib68")
 
 elseif(CHECK STREQUAL "propagate_key")
   # Key frames 0 and 10 (auto-fit, K), then "Propagate →" with the range "to the next key

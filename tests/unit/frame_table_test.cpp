@@ -156,7 +156,8 @@ TEST(FrameTable, NonFiniteValuesAreRefusedAndTheOldFileKept) {
 }
 
 TEST(FrameTable, StatusWords) {
-  for (FrameStatus s : {FrameStatus::none, FrameStatus::key, FrameStatus::adapted, FrameStatus::propagated, FrameStatus::lost})
+  for (FrameStatus s : {FrameStatus::none, FrameStatus::key, FrameStatus::adapted, FrameStatus::propagated, FrameStatus::lost,
+                        FrameStatus::redetected})
     EXPECT_EQ(frame_status_from_string(to_string(s)), s);
   EXPECT_THROW(frame_status_from_string("Key"), InputError);
   EXPECT_THROW(frame_status_from_string(""), InputError);
@@ -191,17 +192,17 @@ TEST(FrameTable, BrokenFilesGiveOneSentenceWithFileAndLine) {
       {"wrong_header", with_field(good, 0, 1, "state"), "line 1: column 2 must be 'status', found 'state'"},
       {"short_header", "frame,status,source\n", "line 1: the header ends after 3 columns; expected column 'error'"},
       {"x_without_y", drop_last_field(0), "line 1: the header has an x column without its y column"},
-      {"landmark_order", with_field(good, 0, 20, "x5"), "line 1: column 21 must be 'x1', found 'x5'"},
-      {"duplicate_unit", with_field(good, 0, 13, "AUV11"), "line 1: the animation unit 'AUV11' has two columns"},
-      {"missing_value", drop_last_field(2), "line 3: the row has 243 values, but the header has 244 columns"},
-      {"not_a_number", with_field(good, 3, 9, "18O.5"), "line 4: column 'tx' holds '18O.5', which is not a finite number"},
-      {"nan_landmark", with_field(good, 2, 30, "nan"), "line 3: column 'x6' holds 'nan', which is not a finite number"},
-      {"inf_unit", with_field(good, 1, 14, "inf"), "line 2: column 'AUV14' holds 'inf'"},
+      {"landmark_order", with_field(good, 0, 21, "x5"), "line 1: column 22 must be 'x1', found 'x5'"},
+      {"duplicate_unit", with_field(good, 0, 14, "AUV11"), "line 1: the animation unit 'AUV11' has two columns"},
+      {"missing_value", drop_last_field(2), "line 3: the row has 244 values, but the header has 245 columns"},
+      {"not_a_number", with_field(good, 3, 10, "18O.5"), "line 4: column 'tx' holds '18O.5', which is not a finite number"},
+      {"nan_landmark", with_field(good, 2, 31, "nan"), "line 3: column 'x6' holds 'nan', which is not a finite number"},
+      {"inf_unit", with_field(good, 1, 15, "inf"), "line 2: column 'AUV14' holds 'inf'"},
       {"unknown_status", with_field(good, 2, 1, "done"), "line 3: the status 'done' is not one of key, adapted, propagated, lost, redetected, none"},
       {"bad_frame", with_field(good, 1, 0, "-3"), "line 2: column 'frame' holds '-3', which is not a frame number"},
       {"bad_evaluations", with_field(good, 2, 4, "12.5"), "line 3: column 'evaluations' holds '12.5', which is not a count"},
-      {"negative_scale", with_field(good, 2, 11, "-95"), "line 3: the scale '-95' must be positive"},
-      {"fitted_row_empty", with_field(good, 2, 7, ""), "line 3: column 'ry' holds '', which is not a finite number"},
+      {"negative_scale", with_field(good, 2, 12, "-95"), "line 3: the scale '-95' must be positive"},
+      {"fitted_row_empty", with_field(good, 2, 8, ""), "line 3: column 'ry' holds '', which is not a finite number"},
       {"frames_out_of_order", swap_lines(2, 3), "line 4: frame 4 comes after frame 7"},
       {"duplicate_frame", insert_line(2, lines[1]), "line 3: frame 1 comes after frame 1"},
       {"blank_line", insert_line(3, ""), "line 4: the line is empty"},

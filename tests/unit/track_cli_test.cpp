@@ -22,7 +22,7 @@ TEST(TrackCli, Franck500FramesFromDetection) {
   EXPECT_NE(r.out.find("ms per frame"), std::string::npos) << r.out;
   FrameTable t = read_frame_table(dir + "/fits.csv");
   ASSERT_EQ(t.rows.size(), 500u);
-  EXPECT_EQ(t.rows[0].source, "detect");
+  EXPECT_EQ(t.rows[0].source, "dlib68");
   int tracked = 0;
   for (const auto& row : t.rows) tracked += row.status == FrameStatus::propagated;
   EXPECT_EQ(tracked, 499) << r.out;
