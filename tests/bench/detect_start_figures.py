@@ -5,6 +5,10 @@ truth.csv. Errors are the mean distance of the 113 vertices over the eye-centre 
 (the centres of the two eye rings, the vertices iBUG 36-41 and 42-47 stand on).
 
     python3 tests/bench/detect_start_figures.py build/candide SEQ_DIR... [-- TRACK_ARGS...]
+    python3 tests/bench/detect_start_figures.py --starts build/candide SEQ_DIR... [-- TRACK_ARGS...]
+
+--starts: the detect start alone (no tracking) on frames 0, 50, 100, 150 and 200, whose true
+poses differ (yaw up to 30 degrees): its vertex error and rotation errors at each.
 """
 import csv, math, os, subprocess, sys, tempfile
 
@@ -31,8 +35,28 @@ def error(fit, truth):
     return sum(math.dist(p, q) for p, q in zip(fit, truth)) / len(truth) / unit
 
 
+def starts(candide, seqs, extra):
+    print("| sequence | frame | true rx, ry, rz ° | start error | Δrx ° | Δry ° | Δrz ° |")
+    print("| --- | --- | --- | --- | --- | --- | --- |")
+    for seq in seqs:
+        truth = rows(os.path.join(seq, "truth.csv"))
+        for k in (0, 50, 100, 150, 200):
+            out = os.path.join(tempfile.mkdtemp(), "fits.csv")
+            subprocess.run([candide, "track", os.path.join(seq, "frames"), "--detect", "--frames", "%d:%d" % (k, k + 1),
+                            "-o", out] + extra, check=True, stdout=subprocess.DEVNULL)
+            f, t = rows(out)[0], truth[k]
+            d = [abs(float(f[c]) - float(t[c])) for c in ("rx", "ry", "rz")]
+            print("| %s | %d | %.0f, %.0f, %.0f | %.3f | %.2f | %.2f | %.2f |" % (
+                os.path.basename(seq.rstrip("/")), k, float(t["rx"]), float(t["ry"]), float(t["rz"]),
+                error(vertices(f), vertices(t)), d[0], d[1], d[2]))
+
+
 def main():
     args = sys.argv[1:]
+    if args and args[0] == "--starts":
+        extra = args[args.index("--") + 1:] if "--" in args else []
+        args = args[1:args.index("--")] if "--" in args else args[1:]
+        return starts(args[0], args[1:], extra)
     extra = []
     if "--" in args:
         extra = args[args.index("--") + 1:]

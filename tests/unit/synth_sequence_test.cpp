@@ -24,7 +24,7 @@ namespace {
 
 std::string still() { return std::string(CANDIDE_ASSETS_DIR) + "/media/franck_02045.jpg"; }
 
-// The fit `candide fit franck_02045.jpg --detect` writes: the detection's frontal mean shape.
+// The fit `candide fit franck_02045.jpg --detect --detector haar` writes: the Haar box's frontal mean shape.
 Fit still_fit() {
   Fit f;
   f.pose = Pose{0, 0, 0, 423, 297.871082, 236.852459};
