@@ -6,6 +6,7 @@
 
 #include "adapt/detected_start.h"
 #include "geometry/fit.h"
+#include "texture/gray_image.h"
 #include "track/propagation.h"
 
 namespace candide::gui {

@@ -1,6 +1,6 @@
 #include "adapt/ibug68_start.h"
 
-#include "io/ibug68_mapping.h"
+#include "fit/ibug68_mapping.h"
 
 namespace candide {
 

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "geometry/fit.h"
-#include "io/landmark_fit.h"
+#include "fit/landmark_fit.h"
 #include "model/shape_basis.h"
 
 namespace candide {

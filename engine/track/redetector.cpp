@@ -2,6 +2,7 @@
 
 #include "adapt/exhaustive_search.h"
 #include "geometry/fit.h"
+#include "texture/gray_image.h"
 #include "track/propagation.h"
 #include "util/stopwatch.h"
 

@@ -1,7 +1,7 @@
 #include "track/review_check.h"
 
 #include "adapt/landmark_detector.h"
-#include "io/ibug68_mapping.h"
+#include "fit/ibug68_mapping.h"
 
 namespace candide {
 

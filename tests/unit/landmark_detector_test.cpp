@@ -8,7 +8,7 @@
 #include "adapt/ibug68_start.h"
 #include "adapt/landmark_detector.h"
 #include "geometry/projection.h"
-#include "io/ibug68_mapping.h"
+#include "fit/ibug68_mapping.h"
 #include "model/shape_basis.h"
 #include "test_support.h"
 #include "track/frame_checks.h"

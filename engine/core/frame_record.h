@@ -1,0 +1,31 @@
+#pragma once
+// What the engine knows about one frame of a sequence: its status in the annotation, where
+// its fit came from, the fit and its projected vertices. The CSV table (io/frame_table.h),
+// the project file (io/project_file.h), propagation and the GUI all speak in these.
+#include <Eigen/Core>
+#include <limits>
+#include <string>
+
+namespace candide {
+
+// redetected: the track was lost before this frame and restarted here from a detection.
+enum class FrameStatus { none, key, adapted, propagated, lost, redetected };
+const char* to_string(FrameStatus s);
+// Throws InputError for an unknown word.
+FrameStatus frame_status_from_string(const std::string& s);
+
+struct FrameRecord {
+  int frame = 0;
+  FrameStatus status = FrameStatus::none;
+  std::string source;  // "person", "detect", "exhaustive", "aam", "decoupled", "landmarks"
+  double error = std::numeric_limits<double>::quiet_NaN();
+  long evaluations = 0;
+  double ms = 0;
+  // The review check's distance between the fit's iBUG points and the landmark detector's,
+  // over the detector's outer-eye-corner distance (track/review_check.h); NaN: not checked.
+  double review = std::numeric_limits<double>::quiet_NaN();
+  Eigen::VectorXd b;           // [θx θy θz tx ty s α…] for the basis' free units
+  Eigen::Matrix2Xd landmarks;  // 2×n projected vertices
+};
+
+}  // namespace candide
