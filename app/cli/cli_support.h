@@ -26,9 +26,11 @@ void check_fits_match_media(const FrameTable& table, const std::string& fits, in
 // --init FIT.json | --init-landmarks F.pts|F.ljson (113 Candide vertices or 68 iBUG points) | --detect
 // --shape fit|fixed: whether a landmark start fits the person's shape units σ (the default)
 // or keeps the σ of --init / the project.
+// [--detector landmarks|haar]
 struct InitialFitOptions {
   std::string fit_json, landmarks, shape = "fit";
   bool detect = false;
+  std::string detector = "auto";  // --detector landmarks|haar (auto: landmarks when dlib's model is there)
   void add_to(CLI::App* cmd, bool detect_is_default);
   // The fit for a frame (BGR), and the word that says where it came from.
   Fit make(const ShapeBasis& basis, const cv::Mat& bgr, std::string& source) const;

@@ -19,6 +19,9 @@ struct TrackSettings {
   // Resume (track_resume.h): a finished video is skipped, a part-saved project goes on from
   // its last save. Set by --list and --resume.
   bool resume = false;
+  bool stop_on_lost = false;  // true: a lost frame ends the track (no re-detection)
+  int review_every = 25;      // the review check's period in frames (0: off)
+  double review_flag = 0.08;  // review distance above which a frame is flagged
 };
 
 // Where one file's outputs go (empty: not written).
@@ -34,6 +37,9 @@ struct TrackReport {
   bool cancelled = false;
   bool skipped = false;   // resume: the earlier run had finished, nothing was done
   int resumed_from = -1;  // resume: the saved frame the track went on from, or -1
+  int lost = 0, redetected = 0, flagged = 0, reviewed = 0;
+  double review_ms = 0;  // mean time of one review check
+  std::string detector_notice;  // why the Haar box ran instead of the landmarks, if it did
 };
 
 // Throws InputError (one sentence) for bad input. `show_progress` draws the progress bar;

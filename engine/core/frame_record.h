@@ -8,7 +8,8 @@
 
 namespace candide {
 
-enum class FrameStatus { none, key, adapted, propagated, lost };
+// redetected: the track was lost before this frame and restarted here from a detection.
+enum class FrameStatus { none, key, adapted, propagated, lost, redetected };
 const char* to_string(FrameStatus s);
 // Throws InputError for an unknown word.
 FrameStatus frame_status_from_string(const std::string& s);
@@ -20,6 +21,9 @@ struct FrameRecord {
   double error = std::numeric_limits<double>::quiet_NaN();
   long evaluations = 0;
   double ms = 0;
+  // The review check's distance between the fit's iBUG points and the landmark detector's,
+  // over the detector's outer-eye-corner distance (track/review_check.h); NaN: not checked.
+  double review = std::numeric_limits<double>::quiet_NaN();
   Eigen::VectorXd b;           // [θx θy θz tx ty s α…] for the basis' free units
   Eigen::Matrix2Xd landmarks;  // 2×n projected vertices
 };

@@ -184,7 +184,7 @@ bool fit(Scanner& s, Fit& f) {
 
 bool frame(Scanner& s, ProjectFrame& pf) {
   if (!s.eat('{')) return false;
-  bool number = false, status = false, source = false, error = false, has_fit = false;
+  bool number = false, status = false, source = false, error = false, has_fit = false, review = false;
   if (!s.at('}')) do {
       std::string_view key;
       if (!s.string(key) || !s.eat(':')) return false;
@@ -201,6 +201,7 @@ bool frame(Scanner& s, ProjectFrame& pf) {
         else if (word == "adapted") pf.status = FrameStatus::adapted;
         else if (word == "propagated") pf.status = FrameStatus::propagated;
         else if (word == "lost") pf.status = FrameStatus::lost;
+        else if (word == "redetected") pf.status = FrameStatus::redetected;
         else if (word == "none") pf.status = FrameStatus::none;
         else return false;
         status = true;
@@ -212,6 +213,9 @@ bool frame(Scanner& s, ProjectFrame& pf) {
       } else if (key == "error" && !error) {
         if (!s.literal("null") && !s.number(pf.error)) return false;
         error = true;
+      } else if (key == "review" && !review) {  // written only where the review check ran
+        if (!s.literal("null") && (!s.number(pf.review) || pf.review < 0)) return false;
+        review = true;
       } else if (key == "fit" && !has_fit) {
         if (!fit(s, pf.fit)) return false;
         has_fit = true;

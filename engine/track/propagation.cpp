@@ -126,7 +126,9 @@ PropagationSummary propagate(PropagationContext& ctx, std::vector<FrameRecord>& 
     eval_sum += double(rec.evaluations);
     ++summary.adapted;
     summary.last_frame = f;
-    if (auto why = ctx.lost.why_lost(rec.b, rec.landmarks, rec.error, a.texture_ok, gray.size())) {
+    std::optional<std::string> why = ctx.lost.why_lost(rec.b, rec.landmarks, rec.error, a.texture_ok, gray.size());
+    if (!why && ctx.check && *ctx.check) why = (*ctx.check)(gray, rec, frames[f - step]);
+    if (why) {
       rec.status = FrameStatus::lost;
       summary.lost_frame = f;
       summary.stop_reason = "frame " + std::to_string(f) + " is lost: " + *why;
