@@ -99,6 +99,40 @@ TrackReport report_of(const PropagationSummary& summary, const TrackingSetup& se
   return report;
 }
 
+// The track itself, fresh or resumed alike: propagation from `from` to `stop` with the
+// review check and, unless --stop-on-lost, re-detection after a lost frame; every fitted
+// frame recorded in the project as it comes.
+struct CheckedTrack {
+  RecoverySummary recovery;
+  FrameCheckCounts counts;
+};
+void run_checked_track(const TrackSettings& o, TrackingModels& models, TrackingSetup& setup, FrameSource& source,
+                       std::vector<FrameRecord>& frames, int from, int stop, std::optional<TrackProject>& project,
+                       bool show_progress, const CancelToken* cancel, CheckedTrack& out) {
+  // The landmark detector gives the review check and the restarts when its model is there;
+  // otherwise restarts use the Haar box and only the pose-change bound checks for runaways.
+  const DetectorChoice detector = resolve_detector(detector_choice_from_string(o.init.detector));
+  FrameCheckSettings check_settings;
+  check_settings.review_every = o.review_every;
+  check_settings.landmarks = shape_predictor_available();
+  const FrameCheck check = make_frame_check(check_settings, &out.counts);
+  Redetector redetector(models, setup.lost, detector);
+  ProgressBar bar(show_progress ? "tracking" : "");
+  PropagationContext ctx = setup.context(source);
+  ctx.check = &check;
+  out.recovery = track_with_recovery(
+      ctx, &redetector, o.stop_on_lost, frames, from, stop,
+      [&](const PropagationProgress& p) {
+        if (show_progress) bar.update(p.done, p.total, p.frames_per_second);
+        if (project) project->record(frames[p.frame], models.basis);
+      },
+      cancel);
+  if (project) {
+    if (out.recovery.last.lost_frame >= 0) project->record(frames[out.recovery.last.lost_frame], models.basis);
+    project->save();
+  }
+}
+
 }  // namespace
 
 TrackReport run_track_job(const TrackJob& job, const TrackSettings& o, bool show_progress, const CancelToken* cancel) {
@@ -157,23 +191,20 @@ TrackReport run_track_job(const TrackJob& job, const TrackSettings& o, bool show
     seed_saved_frames(frames, project->existing().frames, start, saved.frame, models.basis);
     PropagationSummary summary;
     summary.stop_reason = "the saved track was complete; its CSV was written from the project";
+    CheckedTrack track;
     if (saved.kind == ResumePoint::resume && saved.frame != stop) {
-      ProgressBar bar(show_progress ? "tracking" : "");
-      PropagationContext ctx = setup.context(*source);
-      summary = propagate(
-          ctx, frames, saved.frame, stop,
-          [&](const PropagationProgress& p) {
-            if (show_progress) bar.update(p.done, p.total, p.frames_per_second);
-            project->record(frames[p.frame], models.basis);
-          },
-          cancel);
-      if (summary.lost_frame >= 0) project->record(frames[summary.lost_frame], models.basis);
-      project->save();
+      run_checked_track(o, models, setup, *source, frames, saved.frame, stop, project, show_progress, cancel, track);
+      summary = track.recovery.last;
+      summary.adapted = track.recovery.adapted;
     }
     write_outputs(job, frames, range.begin, models.basis, model);
     TrackReport report = report_of(summary, setup, models, range, project->saves());
     report.tracked = summary.adapted + std::abs(saved.frame - start) + 1;  // the saved frames count
     report.resumed_from = saved.kind == ResumePoint::resume ? saved.frame : -1;
+    report.lost = track.recovery.lost;
+    report.redetected = track.recovery.redetected;
+    report.reviewed = track.counts.reviewed;
+    report.review_ms = track.counts.reviewed ? track.counts.review_ms / track.counts.reviewed : 0;
     return report;
   }
 
@@ -186,8 +217,10 @@ TrackReport run_track_job(const TrackJob& job, const TrackSettings& o, bool show
     models.basis.set_shape_parameters(shape_parameters_of(project->existing_sigma(), model, project->path()));
   } else {
     // A project's σ is the person's: a landmark start refits it from there (--shape fit) or
-    // keeps it (--shape fixed).
-    if (project && !project->existing_sigma().empty())
+    // keeps it (--shape fixed). A detection measures σ afresh from the frame, from the mean
+    // shape, so that a re-run onto a saved project fits frame 0 exactly as a fresh run does.
+    const bool detection = o.init.fit_json.empty() && o.init.landmarks.empty();
+    if (project && !project->existing_sigma().empty() && !detection)
       models.basis.set_shape_parameters(shape_parameters_of(project->existing_sigma(), model, project->path()));
     fit = o.init.make(models.basis, bgr, origin);
     models.basis.set_shape_parameters(shape_parameters_of(fit, model));
@@ -216,44 +249,22 @@ TrackReport run_track_job(const TrackJob& job, const TrackSettings& o, bool show
   first.status = origin == "person" ? FrameStatus::key : FrameStatus::adapted;
   first.source = origin;
   first.evaluations = start_evaluations;
+  // The start frame's review distance before it is saved, so a resumed run's CSV has it too.
+  if (shape_predictor_available() && first.b.size() > 0) {
+    if (auto d = review_frame(gray, first.landmarks)) first.review = *d;
+  }
   if (project) {
     project->record(first, models.basis);
     project->save();  // at once, so the GUI can open the project while the track runs
   }
 
-  // The landmark detector gives the review check and the restarts when its model is there;
-  // otherwise restarts use the Haar box and only the pose-change bound checks for runaways.
   std::string notice;
-  const DetectorChoice detector = resolve_detector(detector_choice_from_string(o.init.detector), &notice);
-  const bool landmarks_available = shape_predictor_available();
-  FrameCheckSettings check_settings;
-  check_settings.review_every = o.review_every;
-  check_settings.landmarks = landmarks_available;
-  FrameCheckCounts check_counts;
-  const FrameCheck check = make_frame_check(check_settings, &check_counts);
-  if (landmarks_available && first.b.size() > 0) {
-    if (auto d = review_frame(gray, first.landmarks)) first.review = *d;
-  }
-  Redetector redetector(models, setup.lost, detector);
-
-  RecoverySummary recovery;
-  PropagationSummary& summary = recovery.last;
-  {
-    ProgressBar bar(show_progress ? "tracking" : "");
-    PropagationContext ctx = setup.context(*source);
-    ctx.check = &check;
-    recovery = track_with_recovery(
-        ctx, &redetector, o.stop_on_lost, frames, start, stop,
-        [&](const PropagationProgress& p) {
-          if (show_progress) bar.update(p.done, p.total, p.frames_per_second);
-          if (project) project->record(frames[p.frame], models.basis);
-        },
-        cancel);
-  }
-  if (project) {
-    if (summary.lost_frame >= 0) project->record(frames[summary.lost_frame], models.basis);
-    project->save();
-  }
+  resolve_detector(detector_choice_from_string(o.init.detector), &notice);
+  CheckedTrack track;
+  run_checked_track(o, models, setup, *source, frames, start, stop, project, show_progress, cancel, track);
+  const RecoverySummary& recovery = track.recovery;
+  const PropagationSummary& summary = recovery.last;
+  const FrameCheckCounts& check_counts = track.counts;
   int flagged = 0;
   for (int f = range.begin; f < range.end; ++f) flagged += flagged_for_review(frames[f], o.review_flag);
 

@@ -26,6 +26,7 @@ void PrefetchingFrameSource::start(int from) {
   ready_.clear();
   next_ = from;
   at_end_ = false;
+  problem_.clear();
   stopping_ = false;
   decoder_ = std::thread([this] { decode_loop(); });
 }
@@ -39,6 +40,7 @@ void PrefetchingFrameSource::decode_loop() {
     lock.unlock();
     cv::Mat bgr;
     const bool ok = inner_->read(f, bgr);  // the slow part, outside the lock
+    std::string problem = ok ? std::string() : inner_->read_problem();
     lock.lock();
     if (stopping_) return;
     if (ok) {
@@ -46,6 +48,7 @@ void PrefetchingFrameSource::decode_loop() {
       ++next_;
     } else {
       at_end_ = true;
+      problem_ = std::move(problem);
     }
     changed_.notify_all();
   }
@@ -73,6 +76,11 @@ bool PrefetchingFrameSource::read(int index, cv::Mat& bgr) {
   }
   start(index);
   return read(index, bgr);
+}
+
+std::string PrefetchingFrameSource::read_problem() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return at_end_ ? problem_ : std::string();
 }
 
 }  // namespace candide

@@ -29,6 +29,9 @@ class PrefetchingFrameSource : public FrameSource {
   cv::Size size() const override { return size_; }
   std::string path() const override { return path_; }
   bool read(int index, cv::Mat& bgr) override;
+  // The wrapped source's reason for the frame where decoding stopped (a damaged or
+  // mismatched image inside the media), so that it is not taken for the media's end.
+  std::string read_problem() const override;
 
  private:
   void start(int from);  // the decoder thread from frame `from` on (stops a running one)
@@ -43,11 +46,12 @@ class PrefetchingFrameSource : public FrameSource {
   std::string path_;
 
   std::thread decoder_;
-  std::mutex mutex_;
+  mutable std::mutex mutex_;
   std::condition_variable changed_;
   std::deque<std::pair<int, cv::Mat>> ready_;  // decoded frames, consecutive, oldest first
   int next_ = 0;          // the next frame the decoder reads
   bool at_end_ = false;   // frame next_ could not be decoded: nothing after it is
+  std::string problem_;   // the wrapped source's read_problem() for frame next_, when at_end_
   bool stopping_ = false;
 };
 

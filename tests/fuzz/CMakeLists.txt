@@ -11,7 +11,7 @@ set(E ${CMAKE_SOURCE_DIR}/engine)
 set(READER_SOURCES
   ${E}/io/wfm_reader.cpp ${E}/model/model.cpp ${E}/model/shape_basis.cpp ${E}/model/mesh_edges.cpp ${E}/util/text.cpp ${E}/core/frame_record.cpp ${E}/core/adapter_names.cpp
   ${E}/io/atomic_file.cpp ${E}/io/fit_json.cpp ${E}/io/frame_table.cpp ${E}/io/pts_file.cpp
-  ${E}/io/project_file.cpp ${E}/io/project_fast_scan.cpp ${E}/io/ljson_file.cpp)
+  ${E}/io/project_file.cpp ${E}/io/project_fast_scan.cpp ${E}/io/ljson_file.cpp ${E}/io/output_guard.cpp)
 if(EXISTS ${E}/io/project_writer.cpp)
   list(APPEND READER_SOURCES ${E}/io/project_writer.cpp)
 endif()

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 
 #include "geometry/fit.h"
@@ -43,11 +44,16 @@ SavedFrame saved_frame(const std::string& project_path, int frame) {
 }
 
 // Runs one drag script on franck.mp4 and returns frame 0 before and after the drag.
+// Auto-fit runs the Haar start here (the landmark model pointed at a missing file): the drags
+// are measured from the mean shape in the face box, a closed mouth at jaw drop 0, so that
+// what is checked is the drag, not how the landmark start fits this frame.
 std::pair<SavedFrame, SavedFrame> run_drag(const std::string& script) {
   const std::string out = temp_dir("gui_" + script);
+  setenv("CANDIDE_SHAPE_PREDICTOR", (out + "/no_landmark_model.dat").c_str(), 1);
   const CommandResult r =
       run_candide("gui --headless --script " + std::string(CANDIDE_ASSETS_DIR) + "/gui/" + script + ".json --out " + out +
                   " " + std::string(CANDIDE_ASSETS_DIR) + "/media/franck.mp4");
+  unsetenv("CANDIDE_SHAPE_PREDICTOR");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   return {saved_frame(out + "/before.json", 0), saved_frame(out + "/after.json", 0)};
 }

@@ -72,7 +72,7 @@ TEST(GuiNoLoss, RestoringTheAutosaveKeepsEveryFrame) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const Project p = load_project(out + "/project.autosave.json");
   ASSERT_EQ(static_cast<int>(p.frames.size()), kFitted);
-  EXPECT_EQ(p.frames.at(0).source, "detect");  // the auto-fit is in it
+  EXPECT_EQ(p.frames.at(0).source, "dlib68");  // the auto-fit (the landmark start) is in it
   EXPECT_EQ(frames_in(out + "/project.autosave.json.bak"), kFitted);
 }
 
