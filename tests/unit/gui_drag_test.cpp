@@ -121,7 +121,9 @@ TEST(GuiDrag, BeyondTheImageNeverFoldsNorKeepsAFoldedKey) {
               to_string(after.status));
   EXPECT_LE(std::abs(after.b[0]), kMaxKeyTiltDeg);
   EXPECT_LE(std::abs(after.b[1]), kMaxKeyTiltDeg);
-  if (after.status == FrameStatus::key) EXPECT_TRUE(is_plausible_key_pose(pose_of(after.b)));
+  if (after.status == FrameStatus::key) {
+    EXPECT_TRUE(is_plausible_key_pose(pose_of(after.b)));
+  }
 }
 
 }  // namespace
