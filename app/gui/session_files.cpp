@@ -3,6 +3,7 @@
 // newer autosave is offered, and quitting or opening something else with unsaved work or a
 // run in progress asks first (Save / Discard / Cancel), cancelling the run but keeping the
 // frames it fitted.
+#include <algorithm>
 #include <filesystem>
 #include <thread>
 
@@ -80,12 +81,12 @@ void StudioApp::request_quit() {
     quit_ = true;
     return;
   }
-  prompt_ = SavePrompt{true, true, {}};
+  prompt_ = SavePrompt{true, true, {}, job_ != nullptr, {}};
 }
 
 void StudioApp::request_open(const std::string& path) {
   if (!has_unsaved_work()) return open_path(path);
-  prompt_ = SavePrompt{true, false, path};
+  prompt_ = SavePrompt{true, false, path, job_ != nullptr, {}};
 }
 
 void StudioApp::finish_run_for_prompt() {
@@ -99,17 +100,29 @@ void StudioApp::finish_run_for_prompt() {
 void StudioApp::draw_save_prompt() {
   const char* title = "Unsaved changes";
   ImGui::OpenPopup(title);
+  // The prompt keeps one size and place while it is open: a run that ends, or a fitted count
+  // that gains a digit, must not move the buttons under a pointer on its way to one of them
+  // (a click meant for Save landed beside it and the session quit unsaved).
   const ImVec2 display = ImGui::GetIO().DisplaySize;
+  const float em = ImGui::GetFontSize();
   ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.5f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
-  if (!ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  ImGui::SetNextWindowSize(ImVec2(std::min(display.x - 2 * em, 34 * em), 0), ImGuiCond_Always);
+  if (!ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove)) return;
   widgets().note_rect("save prompt", ImGui::GetWindowPos(),
                       ImVec2(ImGui::GetWindowPos().x + ImGui::GetWindowSize().x,
                              ImGui::GetWindowPos().y + ImGui::GetWindowSize().y));
-  ImGui::Text("%s has %d fitted frames with changes not saved.", fs::path(session_->project_path).filename().string().c_str(),
-              fitted_count(*session_));
-  if (job_) ImGui::Text("A run is in progress: it will be stopped, and the frames it fitted kept.");
-  ImGui::Text(prompt_.quit ? "Save before quitting?" : "Save before opening %s?",
-              fs::path(prompt_.open_path).filename().string().c_str());
+  ImGui::TextUnformatted(fs::path(session_->project_path).filename().string().c_str());
+  ImGui::Text("%d fitted frames, with changes not saved.", fitted_count(*session_));
+  // Always one line, whether or not the run is still going.
+  if (job_) ImGui::TextUnformatted("A run is in progress: it will be stopped, and the frames it fitted kept.");
+  else if (prompt_.run_when_opened) ImGui::TextUnformatted("The run has ended; the frames it fitted are kept.");
+  if (prompt_.quit) ImGui::TextUnformatted("Save before quitting?");
+  else ImGui::Text("Save before opening %s?", fs::path(prompt_.open_path).filename().string().c_str());
+  if (!prompt_.save_error.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.4f, 1.0f));
+    ImGui::TextWrapped("Not saved: %s", prompt_.save_error.c_str());
+    ImGui::PopStyleColor();
+  }
   // Named "prompt: …" for scripts, apart from the toolbar's Save.
   const auto button = [](const char* label) {
     const bool clicked = ImGui::Button(label);
@@ -123,8 +136,14 @@ void StudioApp::draw_save_prompt() {
   const bool cancel_clicked = button("Cancel");
   if (save_clicked || discard_clicked) {
     finish_run_for_prompt();
-    if (save_clicked) save();
-    else session_->dirty = false;  // the person chose to drop it: no autosave on the way out
+    // A save that failed (a full disk, a track holding the project) leaves the prompt open,
+    // with the reason in the status line: quitting then would lose the session.
+    if (save_clicked && !save()) {
+      prompt_.save_error = status_;
+      ImGui::EndPopup();
+      return;
+    }
+    if (discard_clicked) session_->dirty = false;  // the person chose to drop it: no autosave on the way out
     const SavePrompt done = prompt_;
     prompt_ = SavePrompt{};
     ImGui::CloseCurrentPopup();

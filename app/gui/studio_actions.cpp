@@ -240,15 +240,17 @@ void StudioApp::redo() {
   }
 }
 
-void StudioApp::save() {
+bool StudioApp::save() {
   try {
     autosave_writer_.wait_idle();  // a write still going must not land after this save
     session_->save(session_->project_path);
     std::error_code ec;
     fs::remove(Session::autosave_path_for(session_->project_path), ec);  // superseded
     set_status("Saved " + session_->project_path + ".");
+    return true;
   } catch (const InputError& e) {
     set_status(e.what());
+    return false;
   }
 }
 

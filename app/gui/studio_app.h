@@ -97,7 +97,7 @@ class StudioApp : public ScriptHost {
   void poll_job();
   void undo();
   void redo();
-  void save();
+  bool save();  // false (and the reason in the status line) when the project could not be written
   void autosave();  // to PROJECT.autosave.json, never over the project itself
   void maybe_autosave();
   void poll_autosave();  // reports what the writer's thread did
@@ -192,6 +192,8 @@ class StudioApp : public ScriptHost {
     bool open = false;
     bool quit = false;      // else: open open_path
     std::string open_path;
+    bool run_when_opened = false;  // keeps the run's line in place after the run ends
+    std::string save_error;        // why the prompt's Save failed; the prompt stays open
   };
   SavePrompt prompt_;
   AutosaveWriter autosave_writer_;

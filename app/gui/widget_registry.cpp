@@ -7,7 +7,16 @@ namespace candide::gui {
 void WidgetRegistry::note(const char* label) {
   const char* hash = std::strstr(label, "##");
   const std::string key = hash ? std::string(label, hash) : std::string(label);
-  rects_[key] = {ImGui::GetItemRectMin(), ImGui::GetItemRectMax()};
+  // Only the part a person can see: a widget scrolled out of its panel is not clickable, and
+  // a click at its unclipped centre would land on whatever is drawn there instead.
+  if (!ImGui::IsItemVisible()) return;
+  const ImDrawList* draw = ImGui::GetWindowDrawList();
+  const ImVec2 lo = draw->GetClipRectMin(), hi = draw->GetClipRectMax();
+  const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+  const ImVec2 min(a.x > lo.x ? a.x : lo.x, a.y > lo.y ? a.y : lo.y);
+  const ImVec2 max(b.x < hi.x ? b.x : hi.x, b.y < hi.y ? b.y : hi.y);
+  if (min.x >= max.x || min.y >= max.y) return;
+  rects_[key] = {min, max};
 }
 
 std::optional<ImVec2> WidgetRegistry::centre(const std::string& label) const {

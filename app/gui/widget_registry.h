@@ -10,7 +10,8 @@ namespace candide::gui {
 
 class WidgetRegistry {
  public:
-  // Records the last item's rectangle under `label` (the text before any "##").
+  // Records the visible part of the last item's rectangle under `label` (the text before any
+  // "##"); an item scrolled out of sight is not recorded.
   void note(const char* label);
   // Records a rectangle drawn by hand (a menu title, a handle in the frame view).
   void note_rect(const std::string& label, ImVec2 min, ImVec2 max) { rects_[label] = {min, max}; }

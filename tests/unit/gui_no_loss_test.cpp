@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "io/project_file.h"
+#include "io/project_lock.h"
 #include "test_support.h"
 
 namespace candide::test {
@@ -87,13 +88,30 @@ TEST(GuiNoLoss, QuitWithUnsavedChangesAsks) {
 }
 
 TEST(GuiNoLoss, QuitDuringARunCancelsItAndKeepsItsFrames) {
+  // A run "to the end" of franck.mp4's 4800 frames is still going when File → Quit is
+  // clicked; the prompt's Save stops it and writes what it had fitted. The prompt keeps its
+  // size while the run ends under it (its Save once moved away from the pointer and the
+  // session quit unsaved, on a loaded machine).
   const std::string out = temp_dir("gui_no_loss_quit_run");
   const CommandResult r = run_script("quit_during_run", out);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const Project p = load_project(out + "/project.json");
   EXPECT_GE(static_cast<int>(p.frames.size()), 11);  // frame 0 and the ≥ 10 the run had fitted
+  EXPECT_LT(static_cast<int>(p.frames.size()), 4800);  // the run was stopped, not finished
   for (size_t i = 0; i < p.frames.size(); ++i) EXPECT_EQ(p.frames[i].frame, static_cast<int>(i));
   EXPECT_FALSE(fs::exists(out + "/never.json"));
+}
+
+TEST(GuiNoLoss, AFailedSaveAtQuitKeepsTheSessionOpen) {
+  // While another writer (here this test) holds the project's lock, the prompt's Save is
+  // refused: the session must not quit, so the script's next step still runs and saves
+  // everything elsewhere.
+  const std::string out = temp_dir("gui_no_loss_quit_refused");
+  const ProjectLock held(out + "/project.json");
+  const CommandResult r = run_script("quit_during_run", out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_FALSE(fs::exists(out + "/project.json"));
+  EXPECT_GE(frames_in(out + "/never.json"), 11);
 }
 
 TEST(GuiNoLoss, AKeyTapWithinOneFrameStillSaves) {
