@@ -16,8 +16,9 @@ target_link_libraries(candide PRIVATE candide_engine candide_bench_scene)
 if(TARGET candide_render)
   target_link_libraries(candide PRIVATE candide_render)
 endif()
-# The GUI: Dear ImGui (Debian's static library for the core and the GLFW backend); the
-# OpenGL3 backend is compiled from source with glad's loader (DESIGN §3), warnings off.
+# The GUI: Dear ImGui (Debian's static library for the core and the GLFW backend); the OpenGL3
+# backend is compiled from source with glad's loader (engine/README.md, "Rendering and GL"),
+# warnings off.
 target_link_libraries(candide PRIVATE PkgConfig::IMGUI)
 target_include_directories(candide SYSTEM PRIVATE /usr/include/imgui/backends)
 set_source_files_properties(gui/imgui_opengl3_backend.cpp PROPERTIES COMPILE_OPTIONS "-w")

@@ -1,8 +1,8 @@
-// `candide track`: fit the first frame of a range, then propagate frame by frame (DESIGN §8)
-// and write the per-frame table and/or a GUI project. Several media files are tracked by up
-// to --jobs workers at once, one file each, each writing its own outputs; a file that fails
-// is reported in one sentence and never stops the others. Ctrl+C stops cleanly and still
-// writes what was tracked.
+// `candide track`: fit the first frame of a range, then propagate frame by frame (engine/README.md,
+// "Tracking") and write the per-frame table and/or a GUI project. Several media files are tracked
+// by up to --jobs workers at once, one file each, each writing its own outputs; a file that fails
+// is reported in one sentence and never stops the others. Ctrl+C stops cleanly and still writes
+// what was tracked.
 #include <atomic>
 #include <csignal>
 #include <cstdio>

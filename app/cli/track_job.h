@@ -1,7 +1,7 @@
 #pragma once
-// One `candide track` run on one media file: fit the first frame of the range, propagate
-// frame by frame (DESIGN §8), write the per-frame CSV, the .pts files and the project. The
-// batch form runs several of these at once, one per file, each writing its own outputs.
+// One `candide track` run on one media file: fit the first frame of the range, propagate frame by
+// frame (engine/README.md, "Tracking"), write the per-frame CSV, the .pts files and the project.
+// The batch form runs several of these at once, one per file, each writing its own outputs.
 #include <string>
 
 #include "cli/cli_support.h"

@@ -1,8 +1,8 @@
 #pragma once
-// `candide track --project P.json`: the tracked fits as a GUI project (DESIGN §9), saved
-// atomically every N frames and at the end, so a crash loses at most N frames and the GUI can
-// open what was tracked. An existing project for the same media is updated: its key frames
-// (a person's fits) are kept and bound the track, its frames outside the tracked ones are
+// `candide track --project P.json`: the tracked fits as a GUI project (engine/README.md, "The
+// project file"), saved atomically every N frames and at the end, so a crash loses at most N frames
+// and the GUI can open what was tracked. An existing project for the same media is updated: its key
+// frames (a person's fits) are kept and bound the track, its frames outside the tracked ones are
 // kept, and the frames the track fits replace the rest.
 #include <optional>
 #include <string>

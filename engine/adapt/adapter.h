@@ -1,6 +1,7 @@
 #pragma once
-// One interface for the three adapters (DESIGN §8): take a frame, the neighbour's fit and the
-// models, return a fit with its error, the number of error evaluations and a status.
+// One interface for the three adapters (engine/README.md, "The adapters"): take a frame, the
+// neighbour's fit and the models, return a fit with its error, the number of error evaluations and
+// a status.
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 #include <string>

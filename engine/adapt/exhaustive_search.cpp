@@ -159,9 +159,9 @@ AdaptResult ExhaustiveSearch::adapt(const AdaptInput& input, const CancelToken* 
   const int Nf = settings_.fine_values;
   double spacing = 1.0 / (N - 1);  // as a fraction of Δ_i
   // With the pose held (the decoupled adapter's AU step) the levels do not run: with them
-  // that adapter got worse (smooth 250-frame profile: rx 0.81° → 1.03°, vertices 1.54 →
-  // 1.81 px, 217 → 343 evaluations), presumably because a finer α fitted to a pose that is a
-  // little off bends the mesh toward that pose, and its next frame starts from the mesh.
+  // that adapter tracked worse on the smooth synthetic profile, at more evaluations (README.md,
+  // "The paper's experiments, reproduced"), presumably because a finer α fitted to a pose that
+  // is a little off bends the mesh toward that pose, and its next frame starts from the mesh.
   const int levels = settings_.pose_free ? settings_.fine_levels : 0;
   for (int level = 0; level < levels && result.status != AdaptStatus::cancelled; ++level) {
     spacing *= 0.5;

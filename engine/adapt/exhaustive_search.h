@@ -4,10 +4,12 @@
 //  [b_i − Δ_i/2, b_i + Δ_i/2] with the others held; take the single (i, value) with the
 //  largest decrease of e; repeat while e decreases (T steps).
 //  Search: along b_μ = b^T + μ (b^T − b⁰) for n_refi sampled μ.
-// Evaluations per frame: n = dim(b)·N·T + n_refi (the paper's 538 for 12·11·4 + 10).
+// Evaluations per frame of those two stages: n = dim(b)·N·T + n_refi (the paper's 538 for
+// 12·11·4 + 10).
 //
 // The default adds, after those two stages, a coarse-to-fine polish the paper does not have
-// (see ExhaustiveSettings); paper_exhaustive_settings() is §5.1 as written.
+// (see ExhaustiveSettings); paper_exhaustive_settings() is §5.1 as written. The windows, the
+// spacings of both presets and why they differ: engine/README.md, "Exhaustive search".
 #include "adapt/adapter.h"
 #include "adapt/exploration_directions.h"
 
@@ -17,11 +19,13 @@ struct ExhaustiveSettings {
   double rotation_range_deg = 12;   // Δ for θx, θy, θz (the paper's)
   double translation_range_px = 13; // Δ for tx, ty (the paper's)
   // Δ for the scale, as a fraction of the current scale: ±5 % covers a frame-to-frame
-  // zoom well beyond what a talking head does, at a step (1 %) below the translation
-  // step's effect on a 100-pixel face.
+  // zoom well beyond what a talking head does. Its spacing Δ/(N−1) (1.67 % of s at the
+  // default N = 7, 1 % at the paper's 11) changes the width of a 100-pixel face by less
+  // than the translation spacing moves it (1.67 px against 2.17 px; 1 px against 1.3 px).
   double scale_range_fraction = 0.10;
   // Δ for every AU, in unit values: their useful ranges span about 1.5, so 0.4 is a quarter
-  // of it per step, at a resolution of 0.04.
+  // of it per step, at a spacing of 0.067 (N = 7; 0.04 at N = 11) that the fine levels
+  // take down to 0.0042.
   double au_range = 0.4;
   // N. The paper uses 11 (its 538-evaluation example; "10 or 20" in its text). With the
   // fine levels below the first sweep only has to land within a value's spacing of the
@@ -36,8 +40,8 @@ struct ExhaustiveSettings {
   // times, each level spacing its values half as far apart as the level before (level ℓ:
   // Δ_i/(N−1)/2^ℓ) and sweeping `fine_values` of them about b (the centre, already scored,
   // is not evaluated again). The paper's single grid stops within a spacing (1.2° at N = 11)
-  // of the minimum, or farther where parameters are coupled; halving the spacing four times
-  // reaches 0.125°. `fine_cyclic`: at the fine levels each parameter's best value is taken
+  // of the minimum, or farther where parameters are coupled; halving the first sweep's 2°
+  // (N = 7) four times reaches 0.125°. `fine_cyclic`: at the fine levels each parameter's best value is taken
   // as soon as it is found (one sweep moves every parameter that can improve) instead of
   // the single best change per sweep; a level ends with a sweep that moves nothing.
   // The levels run only with the pose free (the decoupled adapter's AU step keeps the paper's

@@ -1,8 +1,8 @@
 #pragma once
-// The files of an evaluation report (issue 6): errors.csv (per frame, method and parameter
-// the absolute error against the truth), summary.json and summary.md (mean / median / max
-// per parameter and method, lost frames, evaluations and ms per frame, and how the models
-// were trained).
+// The files of an evaluation report (`candide eval -o REPORT/`): errors.csv (per frame, method and
+// parameter the absolute error against the truth), summary.json and summary.md (mean / median / max
+// per parameter and method, lost frames, evaluations and ms per frame, and how the models were
+// trained).
 #include <string>
 #include <vector>
 

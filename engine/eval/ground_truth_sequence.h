@@ -1,7 +1,8 @@
 #pragma once
 // A synthetic sequence with its ground truth, as `candide synth -o DIR` writes it:
 //   DIR/frames/000000.png …   one image a frame
-//   DIR/truth.csv             the per-frame table (DESIGN §9): true b and projected vertices
+//   DIR/truth.csv             the per-frame table (engine/README.md, "The frame table"): true b
+//                             and projected vertices
 //   DIR/synth.json            the settings, among them the person's shape units σ
 // Read once, checked whole: a truth that does not describe its frames would make every
 // error figure of an evaluation meaningless, so every defect is one InputError here.
@@ -29,7 +30,7 @@ struct GroundTruthSequence {
 GroundTruthSequence read_ground_truth_sequence(const std::string& dir, const Model& model,
                                           double vertex_tolerance_px = 0.05);
 
-// σ from synth.json: the shape units of its "fit" object (the fit file of DESIGN §9), or of
+// σ from synth.json: the shape units of its "fit" object (engine/README.md, "The fit file"), or of
 // a top-level "su"; zero for units it does not name. Throws InputError naming `where`.
 Eigen::VectorXd shape_units_from_settings(const nlohmann::json& settings, const Model& model, const std::string& where);
 

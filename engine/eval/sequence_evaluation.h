@@ -1,8 +1,8 @@
 #pragma once
-// An evaluation run on a synthetic sequence (issue 6): train what the adapters need from the
-// first K frames at their true fits, then track the whole sequence with each method from the
-// true fit of frame 0, the way `candide track` does (TrackingModels, propagate, the lost
-// rule from the start frame, every frame scored with Eq. 4), and measure every frame against
+// An evaluation run on a synthetic sequence (the paper's Figure 6 experiment): train what the
+// adapters need from the first K frames at their true fits, then track the whole sequence with each
+// method from the true fit of frame 0, the way `candide track` does (TrackingModels, propagate, the
+// lost rule from the start frame, every frame scored with Eq. 4), and measure every frame against
 // the truth.
 #include <memory>
 #include <string>

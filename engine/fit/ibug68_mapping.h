@@ -4,7 +4,7 @@
 //
 // Each iBUG point is a fixed blend (1 − t)·v_a + t·v_b of two model vertices (t = 0: the vertex
 // v_a itself). A blend of vertices projects to the same blend of their image points, since
-// the weak-perspective projection is affine (DESIGN §5), so a landmark fit to the 68 points is
+// the weak-perspective projection is affine (Eq. 2), so a landmark fit to the 68 points is
 // the vertex fit with each residual taken on a blend. Where iBUG marks more points than
 // Candide has vertices (the jaw contour, the brows, the lower lip, the nose ridge) the extra
 // points are placed on the mesh edge between the two neighbouring vertices, at the fraction

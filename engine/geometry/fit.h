@@ -1,7 +1,7 @@
 #pragma once
-// A fit (DESIGN §5): the pose and the animation units of one frame, plus the sequence's
-// shape units. `FitParameters` is the paper's b = [θx θy θz tx ty s α₁…α_k] for the free
-// units of a ShapeBasis; adapters work on it.
+// A fit (engine/README.md, "The parameter vector"): the pose and the animation units of one frame,
+// plus the sequence's shape units. `FitParameters` is the paper's b = [θx θy θz tx ty s α₁…α_k] for
+// the free units of a ShapeBasis; adapters work on it.
 #include <Eigen/Core>
 #include <map>
 #include <string>

@@ -1,6 +1,7 @@
 #pragma once
-// Weak-perspective head pose (DESIGN §5): p_i = s · P2(R · P_i) + t, R = Rz·Ry·Rx, angles in
-// degrees, P2 keeps x and flips y (image rows grow down), s in pixels per model unit.
+// Weak-perspective head pose (Eq. 2; engine/README.md, "Coordinates and the pose"):
+// p_i = s · P2(R · P_i) + t, R = Rz·Ry·Rx, angles in degrees, P2 keeps x and flips y (image rows
+// grow down), s in pixels per model unit.
 #include <Eigen/Core>
 
 namespace candide {

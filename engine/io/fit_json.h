@@ -1,6 +1,6 @@
 #pragma once
-// The fit file (DESIGN §9): {"rotation_deg":[x,y,z], "translation_px":[x,y], "scale":s,
-// "au":{name:value}, "su":{name:value}}.
+// The fit file (engine/README.md, "The fit file"): {"rotation_deg":[x,y,z], "translation_px":[x,y],
+// "scale":s, "au":{name:value}, "su":{name:value}}.
 #include <nlohmann/json.hpp>
 #include <string>
 

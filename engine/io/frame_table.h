@@ -1,5 +1,6 @@
 #pragma once
-// The per-frame table (DESIGN §9), one row a frame, in the spirit of OpenFace's output:
+// The per-frame table (engine/README.md, "The frame table"), one row a frame, in the spirit of
+// OpenFace's output:
 //   frame, status, source, error, evaluations, ms, review, rx, ry, rz, tx, ty, scale,
 //   one column per free AU (headed by the unit's code, e.g. AUV11), then x0, y0 … x112, y112
 // (projected vertices in pixels).

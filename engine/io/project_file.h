@@ -1,8 +1,8 @@
 #pragma once
-// The project file (DESIGN §9): everything needed to reopen an annotation session — the
-// media (path, frame count, content hash), the model (path, sha256), σ, the adapter
-// settings, and per fitted frame its fit, status, source and error. Saved atomically with a
-// backup, so a crash mid-save never loses the previous version; loading checks every field
+// The project file (engine/README.md, "The project file"): everything needed to reopen an
+// annotation session — the media (path, frame count, content hash), the model (path, sha256), σ,
+// the adapter settings, and per fitted frame its fit, status, source and error. Saved atomically
+// with a backup, so a crash mid-save never loses the previous version; loading checks every field
 // and says in one sentence what is wrong.
 #include <limits>
 #include <map>

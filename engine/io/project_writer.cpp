@@ -1,8 +1,8 @@
-// Writing the project file (DESIGN §9) straight into one string, one frame a line.
-// Building a nlohmann::json DOM of a 100 000-frame project and dumping it took about two
-// seconds (tests/bench/project_bench.cpp); this writer makes the same JSON (same keys, in the
-// same sorted order, numbers that read back exactly) in a fraction of that, and a line per
-// frame keeps the file diffable.
+// Writing the project file (engine/README.md, "The project file") straight into one string, one
+// frame a line. Building a nlohmann::json DOM of a 100 000-frame project and dumping it took about
+// two seconds (tests/bench/project_bench.cpp); this writer makes the same JSON (same keys, in the
+// same sorted order, numbers that read back exactly) in a fraction of that, and a line per frame
+// keeps the file diffable.
 #include <charconv>
 #include <cmath>
 

@@ -1,5 +1,5 @@
 #pragma once
-// iBUG `.pts` landmark files (DESIGN §9), as menpo and eos read them:
+// iBUG `.pts` landmark files (engine/README.md, "Landmark files"), as menpo and eos read them:
 //   version: 1
 //   n_points: 113
 //   {

@@ -1,6 +1,6 @@
 #pragma once
-// Reader for the Candide `.wfm` text format (DESIGN §4). Every failure is an InputError
-// whose message names the file, the line and what was expected.
+// Reader for the Candide `.wfm` text format (engine/README.md, "The model file"). Every failure is
+// an InputError whose message names the file, the line and what was expected.
 #include <istream>
 #include <string>
 

@@ -22,7 +22,7 @@ struct DeformationUnit {
 };
 
 // Vertices are stored interleaved: g = [x0 y0 z0 x1 y1 z1 …]. Model axes: +x the face's
-// left, +y up, +z toward the viewer (DESIGN §4).
+// left, +y up, +z toward the viewer (engine/README.md, "Coordinates and the pose").
 class Model {
  public:
   Eigen::VectorXd mean;                       // ḡ, 3n

@@ -50,9 +50,9 @@ class ShapeBasis {
   std::vector<UnitRange> ranges_;
 };
 
-// The range a fit keeps an animation unit in. Some units fold the mesh past a point (the
-// brow lowerer beyond about +0.5, DESIGN §4), so each has limits chosen by looking at the
-// rendered mesh; units not listed get [-1, 1].
+// The range a fit keeps an animation unit in. Some units fold the mesh past a point (the brow
+// lowerer beyond about +0.5; engine/README.md, "The parameter vector"), so each has limits chosen
+// by looking at the rendered mesh; units not listed get [-1, 1].
 UnitRange default_unit_range(const DeformationUnit& unit);
 
 }  // namespace candide

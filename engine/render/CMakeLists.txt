@@ -1,6 +1,6 @@
 # candide_render: the GL side. GL is loaded through glad only (generated here from Debian's
-# python3-glad); libGL/libOpenGL are never linked, and libOSMesa is opened with dlopen when
-# headless mode starts, so a window never sees OSMesa's gl* symbols (DESIGN §3).
+# python3-glad); libGL/libOpenGL are never linked, and libOSMesa is opened with dlopen when headless
+# mode starts, so a window never sees OSMesa's gl* symbols (engine/README.md, "Rendering and GL").
 find_program(GLAD_EXECUTABLE glad REQUIRED)
 set(GLAD_OUT "${CMAKE_CURRENT_BINARY_DIR}/glad")
 add_custom_command(

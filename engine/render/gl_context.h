@@ -2,7 +2,7 @@
 // GlContext: somewhere GL 3.3 core calls can go — an OSMesa buffer (headless) or a GLFW window.
 // Every GL call in the project goes through glad's function pointers; a context loads them
 // when it becomes current, so libGL is never linked and libOSMesa is only dlopen'ed when
-// headless mode starts (DESIGN §3).
+// headless mode starts (engine/README.md, "Rendering and GL").
 #include <opencv2/core.hpp>
 #include <stdexcept>
 #include <string>

@@ -5,8 +5,9 @@
 // `candide eval` reads:
 //
 //   DIR/frames/000000.png …  one PNG per frame; frame i is the i-th file in name order
-//   DIR/truth.csv            the per-frame table (DESIGN §9): status key, source "synth",
-//                            the true b and the projected vertices of every frame
+//   DIR/truth.csv            the per-frame table (engine/README.md, "The frame table"): status
+//                            key, source "synth", the true b and the projected vertices of
+//                            every frame
 //   DIR/synth.json           the settings; written last, so a folder without it is unfinished
 #include <Eigen/Core>
 #include <cstdint>

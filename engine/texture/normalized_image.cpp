@@ -121,8 +121,9 @@ bool NormalizedImage::warp(const cv::Mat& gray, const Eigen::Matrix2Xd& landmark
     sample(gray, landmarks, x);
     return true;  // without normalisation a flat texture is still a texture
   }
-  // Zero mean, unit variance (Eq. 2's photometric normalisation). The mean and variance are
-  // summed in double while sampling, so the normalisation costs one pass over x.
+  // Zero mean, unit variance (engine/README.md, "The normalised texture": not in the paper). The
+  // mean and variance are summed in double while sampling, so the normalisation costs one pass
+  // over x.
   const int n = pixel_count();
   const WarpSums s =
       run_warp(isa_, table_, source_of(gray, landmarks), landmarks.data(), WarpOutput::samples_and_sums, x, nullptr);

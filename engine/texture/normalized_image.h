@@ -1,9 +1,9 @@
 #pragma once
-// The geometrically normalised image (paper §2.2, DESIGN §6). The destination geometry is the
-// standard shape ḡ projected frontally into a W×H image; every pixel inside the mesh gets its
-// triangle and barycentric weights once, at construction. A warp is then, per pixel,
-// q = w0·p_a + w1·p_b + w2·p_c on the current projected vertices plus a bilinear sample —
-// no per-triangle affine warps, no seams.
+// The geometrically normalised image (paper §2.2; engine/README.md, "The normalised texture"). The
+// destination geometry is the standard shape ḡ projected frontally into a W×H image; every pixel
+// inside the mesh gets its triangle and barycentric weights once, at construction. A warp is then,
+// per pixel, q = w0·p_a + w1·p_b + w2·p_c on the current projected vertices plus a bilinear sample
+// — no per-triangle affine warps, no seams.
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 #include <vector>

@@ -1,4 +1,4 @@
-// Memory over a long video (issue 8: the 4800-frame sample tracked end to end with peak RSS
+// Memory over a long video (the target: the 4800-frame sample tracked end to end with peak RSS
 // under 500 MB): tracks the first N frames of franck.mp4 as `candide track` does (a detection,
 // a template texture model, the exhaustive search, one FrameRecord a frame) and reports the peak
 // resident set and how much the resident set grew per 1000 frames, for N = 1200 and 4800, so

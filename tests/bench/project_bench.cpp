@@ -1,4 +1,4 @@
-// Saving and loading a 100 000-frame project (issue 8: under two seconds each), with the
+// Saving and loading a 100 000-frame project (the target: under two seconds each), with the
 // naive nlohmann::json way beside it in the same run: build the whole document as a DOM and
 // dump it; parse the whole text into a DOM and walk it.
 // Run: build/tests/candide_bench --benchmark_filter=Project

@@ -1,4 +1,4 @@
-// What a 100 000-frame project costs to hold (issue 16: at most 100 MB), against holding it
+// What a 100 000-frame project costs to hold (the target: at most 100 MB), against holding it
 // the way the GUI's session did, as one FrameRecord a frame with its 113 projected vertices
 // (2 × 113 doubles, 1.8 kB a frame). The project is read by load_project; the vertices are
 // derived from a frame's fit when drawn or exported (geometry/fit.h, project_parameters).

@@ -1,7 +1,7 @@
-# The binary must not pull in Qt or GTK (no highgui), nor libGL/libOpenGL (DESIGN §3): a gl*
-# symbol from those would compete with OSMesa's. Debian's libopencv_core needs libGLX (and so
-# libGLdispatch), which export only glX* functions, no gl* entry points; they are allowed, as is
-# libgdk_pixbuf (an image decoder FFmpeg brings, not GTK).
+# The binary must not pull in Qt or GTK (no highgui), nor libGL/libOpenGL (engine/README.md,
+# "Rendering and GL"): a gl* symbol from those would compete with OSMesa's. Debian's libopencv_core
+# needs libGLX (and so libGLdispatch), which export only glX* functions, no gl* entry points; they
+# are allowed, as is libgdk_pixbuf (an image decoder FFmpeg brings, not GTK).
 execute_process(COMMAND ldd ${CANDIDE} OUTPUT_VARIABLE out RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "ldd failed on ${CANDIDE}")

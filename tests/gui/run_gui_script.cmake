@@ -1,6 +1,7 @@
 # Runs one scripted GUI session headless and checks what it saved. Called by CTest as
 #   cmake -DCANDIDE=… -DSCRIPT=… -DOUT=… -DMEDIA=… -DCHECK=<name> [-DGOLDEN=…] -P run_gui_script.cmake
-# CHECK names a function below. The environment pins llvmpipe on one thread (DESIGN §3).
+# CHECK names a function below. The environment pins llvmpipe on one thread (engine/README.md,
+# "Rendering and GL").
 cmake_minimum_required(VERSION 3.25)
 set(ENV{LP_NUM_THREADS} 1)
 set(ENV{GALLIUM_DRIVER} llvmpipe)
@@ -37,7 +38,7 @@ if(NOT EXISTS "${OUT}/frame_times.csv")
   message(FATAL_ERROR "no frame_times.csv in ${OUT}")
 endif()
 
-# ---- helpers over the saved project JSON (DESIGN §9)
+# ---- helpers over the saved project JSON (engine/README.md, "The project file")
 function(read_project file out_var)
   if(NOT EXISTS "${file}")
     message(FATAL_ERROR "the session did not save ${file}")

@@ -1,8 +1,8 @@
-// The accuracy test of issue 6: a short synthetic sequence with known parameters (60 frames
-// of the smooth motion profile, rendered by the synth engine from a real photo, the franck
-// still, at its detected fit), tracked by each adapter exactly as `candide eval` does, with
-// bounds on the mean absolute errors. The bounds are shown to discriminate: a frozen pose
-// (frame 0's fit kept for every frame) and an exhaustive search that cannot move (no
+// The accuracy test of the paper's Figure 6 experiment: a short synthetic sequence with known
+// parameters (60 frames of the smooth motion profile, rendered by the synth engine from a real
+// photo, the franck still, at its detected fit), tracked by each adapter exactly as `candide eval`
+// does, with bounds on the mean absolute errors. The bounds are shown to discriminate: a frozen
+// pose (frame 0's fit kept for every frame) and an exhaustive search that cannot move (no
 // exploration step allowed) both exceed them on the same sequence.
 #include <gtest/gtest.h>
 
@@ -72,13 +72,13 @@ MethodSummary evaluate(const std::string& method, const TrackerSettings& tracker
   return m;
 }
 
-// The bounds, per rotation (mean absolute error over frames 1-59). Issue 6's targets on
-// the 250-frame smooth profile are 1° for the exhaustive search and 1.5° for the decoupled
-// one, and 0.05 per AU for the exhaustive search; each adapter is held to them here
-// (measured on this sequence: exhaustive 0.39 / 0.51 / 0.28°, AUs up to 0.022, with its
-// coarse-to-fine default; the paper's variant alone measured 1.33 / 1.14 / 0.81°, AUs up to
-// 0.11; decoupled 0.35 / 0.43 / 0.23°; AAM 0.26 / 0.24 / 0.22°). A search that does not
-// move fails them by far (15° here, see below).
+// The bounds, per rotation (mean absolute error over frames 1-59). The project's targets on the
+// 250-frame smooth profile (README.md, "The paper's experiments, reproduced") are 1° for the
+// exhaustive search and 1.5° for the decoupled one, and 0.05 per AU for the exhaustive search; each
+// adapter is held to them here (measured on this sequence: exhaustive 0.39 / 0.51 / 0.28°, AUs up
+// to 0.022, with its coarse-to-fine default; the paper's variant alone measured 1.33 / 1.14 /
+// 0.81°, AUs up to 0.11; decoupled 0.35 / 0.43 / 0.23°; AAM 0.26 / 0.24 / 0.22°). A search that
+// does not move fails them by far (15° here, see below).
 constexpr double kExhaustiveRotationDeg = 1.0;
 constexpr double kExhaustiveAu = 0.05;
 constexpr double kDecoupledRotationDeg = 1.5;

@@ -1,5 +1,6 @@
-// The project file (DESIGN §9): a round trip keeps every field, a save keeps the previous
-// version as .bak, and broken projects are refused with one sentence naming the problem.
+// The project file (engine/README.md, "The project file"): a round trip keeps every field, a save
+// keeps the previous version as .bak, and broken projects are refused with one sentence naming the
+// problem.
 #include <filesystem>
 
 #include "io/project_file.h"

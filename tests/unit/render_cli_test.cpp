@@ -90,8 +90,8 @@ TEST(RenderCli, PngFolderWithoutDisplayIsIdenticalTwice) {
   }
 }
 
-// The check: `env -u DISPLAY candide render franck.mp4 --fits F.csv --frames 0:100
-// -o out.mp4` works, twice in a row with identical frames.
+// The headless render of the README's typical run ("Commands"): `env -u DISPLAY candide render
+// franck.mp4 --fits F.csv --frames 0:100 -o out.mp4` works, twice in a row with identical frames.
 TEST(RenderCli, SampleVideoHundredFramesTwiceIdentical) {
   const std::string video = std::string(CANDIDE_ASSETS_DIR) + "/media/franck.mp4";
   ASSERT_TRUE(fs::exists(video)) << "run `bash .ci/setup test` to fetch the sample media";

@@ -1,5 +1,5 @@
-// The synthetic trajectories: they start at the fit, stay in the ranges the issue states
-// (yaw ±30°, pitch ±20°, roll ±15°, the AUs in their ShapeBasis ranges), really use those
+// The synthetic trajectories: they start at the fit, stay in the ranges synth/motion_profile.h
+// states (yaw ±30°, pitch ±20°, roll ±15°, the AUs in their ShapeBasis ranges), really use those
 // ranges, keep the fast profile's step bound, and are reproducible from the seed.
 #include <gtest/gtest.h>
 
@@ -48,7 +48,7 @@ double largest_step(const std::vector<Eigen::VectorXd>& t, int j) {
 }
 
 void expect_in_stated_ranges(const std::vector<Eigen::VectorXd>& t, const ShapeBasis& basis) {
-  const double rotation_half[3] = {20, 30, 15};  // pitch, yaw, roll, as the issue states
+  const double rotation_half[3] = {20, 30, 15};  // pitch, yaw, roll, as synth/motion_profile.h states
   const Eigen::VectorXd& b0 = t[0];
   for (size_t f = 0; f < t.size(); ++f) {
     SCOPED_TRACE("frame " + std::to_string(f));
