@@ -1,12 +1,12 @@
 #include "fit/drag_fit.h"
 
-#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "geometry/fit.h"
 #include "geometry/projection.h"
+#include "fit/marquardt_step.h"
 #include "util/input_error.h"
 
 namespace candide {
@@ -114,57 +114,32 @@ DragFitResult fit_vertex_drag(const ShapeBasis& basis, const Eigen::VectorXd& st
   const int np = static_cast<int>(pr.q0.size());
   const Eigen::VectorXd sqrt_w2 = pr.w.cwiseSqrt().replicate(1, 2).transpose().reshaped();  // per row of J
 
-  Eigen::VectorXd q = pr.q0;
-  double cost = pr.cost(q);
-  double lambda = 1e-3;
-  DragFitResult result;
-  Eigen::VectorXd g;
-  bool converged = false;
-  for (int it = 0; it < kMaxIterations && !converged; ++it) {
-    result.iterations = it + 1;
+  MarquardtProblem problem;
+  problem.max_iterations = kMaxIterations;
+  problem.linearise = [&](const Eigen::VectorXd& q) -> DampedStep {
+    Eigen::VectorXd g;
     pr.shape_into(q, g);
     const Pose pose = pose_of(q);
-    const Eigen::MatrixXd J = sqrt_w2.asDiagonal() * projection_jacobian(pose, g, pr.columns);
-    const Eigen::VectorXd r = sqrt_w2.cwiseProduct((project(pose, g) - pr.target).reshaped());
-    Eigen::MatrixXd H = J.transpose() * J;
-    H.diagonal() += pr.mu;
-    const Eigen::VectorXd grad = J.transpose() * r + pr.mu.cwiseProduct(q - pr.q0);
-
+    const Eigen::Matrix2Xd misses = project(pose, g) - pr.target;
+    NormalEquations ne = weighted_normal_equations(projection_jacobian(pose, g, pr.columns), misses.reshaped(), sqrt_w2);
+    // The pulls μ(q − q₀)² toward the drag-start parameters.
+    ne.H.diagonal() += pr.mu;
+    ne.g += pr.mu.cwiseProduct(q - pr.q0);
     // A parameter on a bound that the gradient pushes further out stays there this step.
-    std::vector<int> free;
-    for (int j = 0; j < np; ++j)
-      if (!((q[j] <= pr.lo[j] && grad[j] > 0) || (q[j] >= pr.hi[j] && grad[j] < 0))) free.push_back(j);
-    const int nf = static_cast<int>(free.size());
-    Eigen::MatrixXd Hf(nf, nf);
-    Eigen::VectorXd gf(nf);
-    for (int a = 0; a < nf; ++a) {
-      gf[a] = grad[free[a]];
-      for (int c = 0; c < nf; ++c) Hf(a, c) = H(free[a], free[c]);
-    }
-    // Marquardt's scaling by diag(H): degrees, pixels and unit amplitudes in one step.
-    const Eigen::VectorXd D = Hf.diagonal().cwiseMax(1e-12 * std::max(1.0, Hf.diagonal().maxCoeff()));
-    bool improved = false;
-    for (int tries = 0; tries < 30 && !improved; ++tries) {
-      Eigen::MatrixXd Ha = Hf;
-      Ha.diagonal() += lambda * D;
-      const Eigen::VectorXd delta = Ha.ldlt().solve(-gf);
-      Eigen::VectorXd candidate = q;
-      for (int a = 0; a < nf; ++a) candidate[free[a]] += delta[a];
-      pr.clamp(candidate);
-      const double c = candidate[5] > 0 && candidate.allFinite() ? pr.cost(candidate) : HUGE_VAL;
-      if (c < cost) {
-        const double gain = cost - c;
-        converged = gain <= 1e-12 * cost || (candidate - q).cwiseAbs().maxCoeff() < 1e-10;
-        q = candidate;
-        cost = c;
-        lambda = std::max(lambda / 3, 1e-12);
-        improved = true;
-      } else {
-        lambda *= 4;
-      }
-    }
-    if (!improved) break;  // at a (constrained) minimum
-  }
+    const BoundedNormalEquations normal(ne.H, ne.g, q, pr.lo, pr.hi);
+    return [normal](double lambda) { return normal.step(lambda); };
+  };
+  problem.clamp = [&](Eigen::VectorXd& q) { pr.clamp(q); };
+  problem.cost = [&](const Eigen::VectorXd& q) { return pr.cost(q); };
+  // Looser than a landmark fit's: the drag is solved again at every pointer move, so it stops
+  // once a step gains less than 10⁻¹² of the cost.
+  problem.converged = [](double previous, double now, double step) {
+    return previous - now <= 1e-12 * previous || step < 1e-10;
+  };
+  const MarquardtResult run = minimise_marquardt(problem, pr.q0);
+  const Eigen::VectorXd& q = run.q;
+  DragFitResult result;
+  result.iterations = run.iterations;
   const int nb = kPoseParams + pr.k;
   result.b = q.head(nb);
   if (pr.m) result.sigma = q.tail(pr.m);

@@ -1,12 +1,12 @@
 #include "fit/landmark_fit.h"
 
-#include <Eigen/Cholesky>
 #include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
 
 #include "geometry/projection.h"
 #include "fit/ibug68_mapping.h"
+#include "fit/marquardt_step.h"
 #include "io/landmark_file.h"
 #include "util/input_error.h"
 
@@ -53,19 +53,8 @@ struct Problem {
     return m ? c + shape->pull * (q.tail(m) - sigma0).squaredNorm() : c;
   }
 
-  // The Jacobian of the stacked landmarks [u0 v0 u1 v1 …] from that of the stacked vertices:
-  // since the projection is affine, a blend of vertices moves as the same blend of their rows.
-  Eigen::MatrixXd landmark_jacobian(const Eigen::MatrixXd& J) const {
-    if (!blend) return J;
-    const Eigen::Index n = blend->cols(), m = blend->rows();
-    Eigen::MatrixXd out(2 * m, J.cols()), rows(n, J.cols());
-    for (int c = 0; c < 2; ++c) {  // c = 0: the u rows, 1: the v rows
-      for (Eigen::Index i = 0; i < n; ++i) rows.row(i) = J.row(2 * i + c);
-      const Eigen::MatrixXd blended = (*blend) * rows;
-      for (Eigen::Index k = 0; k < m; ++k) out.row(2 * k + c) = blended.row(k);
-    }
-    return out;
-  }
+  // The Jacobian of the stacked landmarks [u0 v0 u1 v1 …] from that of the stacked vertices.
+  Eigen::MatrixXd landmark_jacobian(const Eigen::MatrixXd& J) const { return blend ? blended_jacobian(*blend, J) : J; }
 };
 
 // Eq. 2 read backwards: the 2×4 affine camera M minimising Σ w_i ‖M (P_i, 1) − p_i‖², one
@@ -91,12 +80,6 @@ Eigen::VectorXd linear_start(const Problem& pr) {
   Eigen::VectorXd b = Eigen::VectorXd::Zero(kPoseParams + basis.free_count());
   set_pose(b, pose_from_camera_matrix(M));
   return b;
-}
-
-double wrap_degrees(double a) {
-  a = std::fmod(a + 180.0, 360.0);
-  if (a < 0) a += 360.0;
-  return a - 180.0;
 }
 
 // Levenberg–Marquardt over q = [b | σ] (σ only with `shape`) for landmarks that are
@@ -155,69 +138,43 @@ LandmarkFitResult solve(const ShapeBasis& basis, const Eigen::MatrixXd* blend, c
   }
   const Eigen::MatrixXd& columns = pr.m ? deformation : basis.animation_basis();
 
-  LandmarkFitResult result;
-  double cost = pr.cost(b);
-  result.initial_rms = std::sqrt(cost / pr.weight_sum);
-  const Eigen::VectorXd sqrt_w2 = pr.w.cwiseSqrt().replicate(1, 2).transpose().reshaped();  // per row of J
-  double lambda = 1e-3;
-  Eigen::VectorXd g;
-  bool converged = false;
-  for (int it = 0; it < kMaxIterations && cost > 0 && !converged; ++it) {
-    result.iterations = it + 1;
-    pr.shape_into(b, g);
-    const Pose pose = pose_of(b);
-    Eigen::MatrixXd J = pr.landmark_jacobian(projection_jacobian(pose, g, columns));
-    J = sqrt_w2.asDiagonal() * J;
-    const Eigen::Matrix2Xd q = pr.landmarks(project(pose, g));
-    const Eigen::VectorXd r = sqrt_w2.cwiseProduct((q - pr.target).reshaped());
-    Eigen::MatrixXd H = J.transpose() * J;
-    Eigen::VectorXd grad = J.transpose() * r;
-    if (pr.m) {  // the pull μ‖σ − σ₀‖²: μ on H's σ diagonal, μ(σ − σ₀) in the gradient
-      H.bottomRightCorner(pr.m, pr.m).diagonal().array() += shape->pull;
-      grad.tail(pr.m) += shape->pull * (b.tail(pr.m) - pr.sigma0);
-    }
-
-    // A unit held at a bound that the gradient pushes further out stays put this step.
-    std::vector<int> free;
-    for (int j = 0; j < np; ++j) {
-      if (j >= kPoseParams && ((b[j] <= pr.lo(j) && grad[j] > 0) || (b[j] >= pr.hi(j) && grad[j] < 0))) continue;
-      free.push_back(j);
-    }
-    const int nf = static_cast<int>(free.size());
-    Eigen::MatrixXd Hf(nf, nf);
-    Eigen::VectorXd gf(nf);
-    for (int a = 0; a < nf; ++a) {
-      gf[a] = grad[free[a]];
-      for (int c = 0; c < nf; ++c) Hf(a, c) = H(free[a], free[c]);
-    }
-    // Marquardt's scaling by diag(H) copes with degrees, pixels and unit amplitudes in one
-    // step; the floor keeps a parameter the weights leave unconstrained from dividing by 0.
-    Eigen::VectorXd D = Hf.diagonal().cwiseMax(1e-12 * std::max(1.0, Hf.diagonal().maxCoeff()));
-
-    bool improved = false;
-    for (int tries = 0; tries < 30 && !improved; ++tries) {
-      Eigen::MatrixXd Ha = Hf;
-      Ha.diagonal() += lambda * D;
-      const Eigen::VectorXd delta = Ha.ldlt().solve(-gf);
-      Eigen::VectorXd candidate = b;
-      for (int a = 0; a < nf; ++a) candidate[free[a]] += delta[a];
-      pr.clamp_units(candidate);
-      const double c = candidate[5] > 0 && candidate.allFinite() ? pr.cost(candidate) : HUGE_VAL;
-      if (c < cost) {
-        const double step = (candidate - b).cwiseAbs().maxCoeff();
-        const double gain = cost - c;
-        b = candidate;
-        cost = c;
-        lambda = std::max(lambda / 3, 1e-12);
-        improved = true;
-        // Converged when the step no longer changes the answer at double precision.
-        converged = gain <= 1e-14 * cost || step < 1e-12;
-      } else {
-        lambda *= 4;
-      }
-    }
-    if (!improved) break;  // no step lowers the cost: at a (constrained) minimum
+  // Bounds per parameter: the pose is free, the units keep their ranges.
+  Eigen::VectorXd lo = Eigen::VectorXd::Constant(np, -HUGE_VAL), hi = Eigen::VectorXd::Constant(np, HUGE_VAL);
+  for (int j = kPoseParams; j < np; ++j) {
+    lo[j] = pr.lo(j);
+    hi[j] = pr.hi(j);
   }
+  const Eigen::VectorXd sqrt_w2 = pr.w.cwiseSqrt().replicate(1, 2).transpose().reshaped();  // per row of J
+  MarquardtProblem problem;
+  problem.max_iterations = kMaxIterations;
+  problem.linearise = [&](const Eigen::VectorXd& q) -> DampedStep {
+    Eigen::VectorXd g;
+    pr.shape_into(q, g);
+    const Pose pose = pose_of(q);
+    const Eigen::Matrix2Xd misses = pr.landmarks(project(pose, g)) - pr.target;
+    NormalEquations ne =
+        weighted_normal_equations(pr.landmark_jacobian(projection_jacobian(pose, g, columns)), misses.reshaped(), sqrt_w2);
+    if (pr.m) {  // the pull μ‖σ − σ₀‖²: μ on H's σ diagonal, μ(σ − σ₀) in the gradient
+      ne.H.bottomRightCorner(pr.m, pr.m).diagonal().array() += shape->pull;
+      ne.g.tail(pr.m) += shape->pull * (q.tail(pr.m) - pr.sigma0);
+    }
+    // A unit held at a bound that the gradient pushes further out stays put this step.
+    const BoundedNormalEquations normal(ne.H, ne.g, q, lo, hi);
+    return [normal](double lambda) { return normal.step(lambda); };
+  };
+  problem.clamp = [&](Eigen::VectorXd& q) { pr.clamp_units(q); };
+  problem.cost = [&](const Eigen::VectorXd& q) { return pr.cost(q); };
+  // Converged when the step no longer changes the answer at double precision.
+  problem.converged = [](double previous, double now, double step) {
+    return previous - now <= 1e-14 * now || step < 1e-12;
+  };
+  const MarquardtResult run = minimise_marquardt(problem, b);
+  b = run.q;
+  const double cost = run.cost;
+
+  LandmarkFitResult result;
+  result.initial_rms = std::sqrt(run.initial_cost / pr.weight_sum);
+  result.iterations = run.iterations;
   for (int k = 0; k < 3; ++k) b[k] = wrap_degrees(b[k]);
   result.b = b.head(nb);
   if (pr.m) result.sigma = b.tail(pr.m);

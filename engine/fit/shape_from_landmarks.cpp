@@ -7,16 +7,11 @@
 #include "geometry/fit.h"
 #include "geometry/projection.h"
 #include "fit/landmark_fit.h"
+#include "fit/marquardt_step.h"
 #include "util/input_error.h"
 
 namespace candide {
 namespace {
-
-double wrap_degrees(double a) {
-  a = std::fmod(a + 180.0, 360.0);
-  if (a < 0) a += 360.0;
-  return a - 180.0;
-}
 
 // The problem in the unknowns q = [σ_U | b_1 | … | b_K]; σ first, so the arrow's tip is
 // the top-left block.
@@ -77,17 +72,7 @@ struct Joint {
       if (bounded(j, l, h)) q[j] = std::clamp(q[j], l, h);
   }
 
-  Eigen::MatrixXd landmark_jacobian(const Eigen::MatrixXd& J) const {
-    if (!blend) return J;
-    const Eigen::Index n = blend->cols(), m = blend->rows();
-    Eigen::MatrixXd out(2 * m, J.cols()), rows(n, J.cols());
-    for (int c = 0; c < 2; ++c) {
-      for (Eigen::Index i = 0; i < n; ++i) rows.row(i) = J.row(2 * i + c);
-      const Eigen::MatrixXd blended = (*blend) * rows;
-      for (Eigen::Index k = 0; k < m; ++k) out.row(2 * k + c) = blended.row(k);
-    }
-    return out;
-  }
+  Eigen::MatrixXd landmark_jacobian(const Eigen::MatrixXd& J) const { return blend ? blended_jacobian(*blend, J) : J; }
 };
 
 // The arrow-shaped normal equations: H_σσ, and per frame H_ff and H_fσ, with the gradient.
@@ -302,33 +287,28 @@ ShapeFitResult fit_shape_to_frames(const ShapeBasis& basis, const std::vector<La
   Eigen::MatrixXd columns(basis.animation_basis().rows(), basis.free_count() + jp.u);
   columns << basis.animation_basis(), jp.SU;
 
+  MarquardtProblem problem;
+  problem.max_iterations = s.max_iterations;
+  problem.linearise = [&](const Eigen::VectorXd& at) -> DampedStep {
+    // The arrow system at `at`, solved again for each damping tried.
+    return [&jp, from = at, ne = normal_equations(jp, at, columns)](double lambda) {
+      return damped_step(jp, ne, from, lambda);
+    };
+  };
+  problem.clamp = [&](Eigen::VectorXd& candidate) { jp.clamp(candidate); };
+  problem.valid = [&](const Eigen::VectorXd& candidate) {
+    bool valid = candidate.allFinite();
+    for (int f = 0; f < jp.K && valid; ++f) valid = candidate[jp.frame_offset(f) + 5] > 0;
+    return valid;
+  };
+  problem.cost = [&](const Eigen::VectorXd& candidate) { return jp.cost(candidate); };
+  problem.converged = [](double previous, double now, double step) {
+    return previous - now <= 1e-14 * now || step < 1e-12;
+  };
+  const MarquardtResult run = minimise_marquardt(problem, q);
+  q = run.q;
   ShapeFitResult result;
-  double cost = jp.cost(q), lambda = 1e-3;
-  bool converged = false;
-  for (int it = 0; it < s.max_iterations && cost > 0 && !converged; ++it) {
-    result.iterations = it + 1;
-    const Normal ne = normal_equations(jp, q, columns);
-    bool improved = false;
-    for (int tries = 0; tries < 30 && !improved; ++tries) {
-      Eigen::VectorXd candidate = q + damped_step(jp, ne, q, lambda);
-      jp.clamp(candidate);
-      bool valid = candidate.allFinite();
-      for (int f = 0; f < jp.K && valid; ++f) valid = candidate[jp.frame_offset(f) + 5] > 0;
-      const double c = valid ? jp.cost(candidate) : HUGE_VAL;
-      if (c < cost) {
-        const double step = (candidate - q).cwiseAbs().maxCoeff();
-        const double gain = cost - c;
-        q = candidate;
-        cost = c;
-        lambda = std::max(lambda / 3, 1e-12);
-        improved = true;
-        converged = gain <= 1e-14 * cost || step < 1e-12;
-      } else {
-        lambda *= 4;
-      }
-    }
-    if (!improved) break;  // at a (constrained) minimum
-  }
+  result.iterations = run.iterations;
 
   result.sigma = sigma0_all;
   for (int a = 0; a < jp.u; ++a) {

@@ -29,6 +29,12 @@ void euler_from_rotation(const Eigen::Matrix3d& R, double& rx, double& ry, doubl
   }
 }
 
+double wrap_degrees(double a) {
+  a = std::fmod(a + 180.0, 360.0);
+  if (a < 0) a += 360.0;
+  return a - 180.0;
+}
+
 Eigen::Matrix<double, 2, 4> camera_matrix(const Pose& p) {
   Eigen::Matrix3d R = rotation_matrix(p);
   Eigen::Matrix<double, 2, 4> M;

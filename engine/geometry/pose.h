@@ -19,6 +19,9 @@ Eigen::Matrix3d rotation_matrix(const Pose& pose);
 // Euler angles (degrees) of R = Rz·Ry·Rx. Near |θy| = 90° the split of x and z is arbitrary.
 void euler_from_rotation(const Eigen::Matrix3d& R, double& rx, double& ry, double& rz);
 
+// An angle in degrees brought into [−180°, 180°).
+double wrap_degrees(double a);
+
 // The paper's 2×4 matrix M (Eq. 2): (u, v)ᵀ = M (X, Y, Z, 1)ᵀ.
 Eigen::Matrix<double, 2, 4> camera_matrix(const Pose& pose);
 

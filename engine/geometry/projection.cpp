@@ -65,4 +65,15 @@ Eigen::MatrixXd projection_jacobian(const Pose& pose, const Eigen::VectorXd& g, 
   return J;
 }
 
+Eigen::MatrixXd blended_jacobian(const Eigen::MatrixXd& blend, const Eigen::MatrixXd& J) {
+  const Eigen::Index n = blend.cols(), m = blend.rows();
+  Eigen::MatrixXd out(2 * m, J.cols()), rows(n, J.cols());
+  for (int c = 0; c < 2; ++c) {  // c = 0: the u rows, 1: the v rows
+    for (Eigen::Index i = 0; i < n; ++i) rows.row(i) = J.row(2 * i + c);
+    const Eigen::MatrixXd blended = blend * rows;
+    for (Eigen::Index k = 0; k < m; ++k) out.row(2 * k + c) = blended.row(k);
+  }
+  return out;
+}
+
 }  // namespace candide

@@ -19,4 +19,9 @@ constexpr int kPoseParams = 6;
 // animation units, optionally followed by shape units.
 Eigen::MatrixXd projection_jacobian(const Pose& pose, const Eigen::VectorXd& g, const Eigen::MatrixXd& deformation);
 
+// The Jacobian of stacked points that are blends of the vertices (point k = Σ_i blend(k, i)·p_i,
+// blend m×n) from J, the Jacobian of the stacked vertices (2n rows): since the projection is
+// affine (Eq. 2), a blend of vertices moves as the same blend of their rows. 2m rows.
+Eigen::MatrixXd blended_jacobian(const Eigen::MatrixXd& blend, const Eigen::MatrixXd& J);
+
 }  // namespace candide
