@@ -17,10 +17,15 @@ const char* to_string(FrameStatus s) {
   return "none";
 }
 
-FrameStatus frame_status_from_string(const std::string& s) {
+std::optional<FrameStatus> parse_frame_status(std::string_view s) {
   for (FrameStatus v : {FrameStatus::none, FrameStatus::key, FrameStatus::adapted, FrameStatus::propagated,
                         FrameStatus::lost, FrameStatus::redetected})
     if (s == to_string(v)) return v;
+  return std::nullopt;
+}
+
+FrameStatus frame_status_from_string(const std::string& s) {
+  if (const std::optional<FrameStatus> v = parse_frame_status(s)) return *v;
   throw InputError("'" + to_utf8(s.substr(0, 40)) + "' is not a frame status (key, adapted, propagated, lost, redetected, none).");
 }
 

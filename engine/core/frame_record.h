@@ -4,7 +4,9 @@
 // the project file (io/project_file.h), propagation and the GUI all speak in these.
 #include <Eigen/Core>
 #include <limits>
+#include <optional>
 #include <string>
+#include <string_view>
 
 namespace candide {
 
@@ -13,6 +15,9 @@ enum class FrameStatus { none, key, adapted, propagated, lost, redetected };
 const char* to_string(FrameStatus s);
 // Throws InputError for an unknown word.
 FrameStatus frame_status_from_string(const std::string& s);
+// The same without throwing: nothing for an unknown word (the project reader's fast path,
+// which hands such a file to the checked reader).
+std::optional<FrameStatus> parse_frame_status(std::string_view s);
 
 struct FrameRecord {
   int frame = 0;

@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#include <optional>
 
 namespace candide {
 namespace {
@@ -197,13 +198,9 @@ bool frame(Scanner& s, ProjectFrame& pf) {
       } else if (key == "status" && !status) {
         std::string_view word;
         if (!s.string(word)) return false;
-        if (word == "key") pf.status = FrameStatus::key;
-        else if (word == "adapted") pf.status = FrameStatus::adapted;
-        else if (word == "propagated") pf.status = FrameStatus::propagated;
-        else if (word == "lost") pf.status = FrameStatus::lost;
-        else if (word == "redetected") pf.status = FrameStatus::redetected;
-        else if (word == "none") pf.status = FrameStatus::none;
-        else return false;
+        const std::optional<FrameStatus> parsed = parse_frame_status(word);
+        if (!parsed) return false;  // the checked reader names the unknown status
+        pf.status = *parsed;
         status = true;
       } else if (key == "source" && !source) {
         std::string_view word;

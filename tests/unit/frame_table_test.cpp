@@ -158,9 +158,15 @@ TEST(FrameTable, NonFiniteValuesAreRefusedAndTheOldFileKept) {
 TEST(FrameTable, StatusWords) {
   for (FrameStatus s : {FrameStatus::none, FrameStatus::key, FrameStatus::adapted, FrameStatus::propagated, FrameStatus::lost,
                         FrameStatus::redetected})
+  {
     EXPECT_EQ(frame_status_from_string(to_string(s)), s);
+    EXPECT_EQ(parse_frame_status(to_string(s)), s);
+  }
   EXPECT_THROW(frame_status_from_string("Key"), InputError);
   EXPECT_THROW(frame_status_from_string(""), InputError);
+  EXPECT_FALSE(parse_frame_status("Key").has_value());
+  EXPECT_FALSE(parse_frame_status("").has_value());
+  EXPECT_FALSE(parse_frame_status("keyframe").has_value());
 }
 
 TEST(FrameTable, BrokenFilesGiveOneSentenceWithFileAndLine) {

@@ -59,6 +59,20 @@ std::string replaced(std::string s, const std::string& from, const std::string& 
   return at == std::string::npos ? s : s.replace(at, from.size(), to);
 }
 
+// The scan reads the status words through core's parse_frame_status: every status the
+// writer can write comes back as itself.
+TEST(ProjectFastScan, ReadsEveryStatusWord) {
+  const FrameStatus all[] = {FrameStatus::none,       FrameStatus::key,  FrameStatus::adapted,
+                             FrameStatus::propagated, FrameStatus::lost, FrameStatus::redetected};
+  Project p = tracked_project();
+  for (size_t i = 0; i < p.frames.size(); ++i) p.frames[i].status = all[i % 6];
+  nlohmann::json header;
+  std::vector<ProjectFrame> frames;
+  ASSERT_TRUE(scan_project_text(project_to_json_text(p), header, frames));
+  ASSERT_EQ(frames.size(), p.frames.size());
+  for (size_t i = 0; i < frames.size(); ++i) EXPECT_EQ(frames[i].status, all[i % 6]) << "frame " << i;
+}
+
 TEST(ProjectFastScan, TakesOurWritersProjectAndReadsWhatTheCheckedParseReads) {
   const Project p = tracked_project();
   const std::string text = project_to_json_text(p);
