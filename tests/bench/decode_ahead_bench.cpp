@@ -10,13 +10,9 @@
 #include <ctime>
 #include <string>
 
-#include "adapt/face_detector.h"
-#include "geometry/fit.h"
+#include "bench_fixtures.h"
 #include "io/wfm_reader.h"
 #include "track/prefetching_frame_source.h"
-#include "texture/gray_image.h"
-#include "track/propagation.h"
-#include "track/tracking_models.h"
 
 using namespace candide;
 
@@ -40,27 +36,13 @@ void track_batch(benchmark::State& state, bool decode_ahead) {
     const double c0 = process_cpu_seconds();
     std::unique_ptr<FrameSource> source = open_frame_source(assets + "/media/franck.mp4");
     if (decode_ahead) source = std::make_unique<PrefetchingFrameSource>(std::move(source));
-    TrackingModels models(model, TrackerSettings{});
-    cv::Mat bgr;
-    source->read(0, bgr);
-    const cv::Mat gray = to_gray(bgr);
-    const auto face = detect_face(bgr);
-    if (!face) {
+    std::vector<FrameRecord> frames(kFrames);
+    const std::optional<int> fitted = bench::track_from_face_box(model, *source, frames);
+    if (!fitted) {
       state.SkipWithError("no face in frame 0");
       return;
     }
-    const Eigen::VectorXd b = fit_to_parameters(initial_fit_from_detection(model, *face), models.basis);
-    models.train({gray}, {b});
-    TextureError scorer(models.basis, models.image, models.texture);
-    TextureError adapter_error(models.basis, models.image, models.texture);
-    auto adapter = models.make_adapter(adapter_error);
-    const LostRule lost = LostRule::from_accepted(scorer, {gray}, {b});
-    std::vector<FrameRecord> frames(kFrames);
-    frames[0].b = b;
-    frames[0].status = FrameStatus::adapted;
-    PropagationContext ctx{*source, *adapter, scorer, lost};
-    const PropagationSummary s = propagate(ctx, frames, 0, kFrames - 1);
-    tracked += s.adapted + 1;
+    tracked += *fitted;
     ++batches;
     wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     cpu += process_cpu_seconds() - c0;

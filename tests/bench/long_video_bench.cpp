@@ -9,34 +9,14 @@
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
-#include <fstream>
 #include <string>
 
-#include "adapt/face_detector.h"
-#include "geometry/fit.h"
-#include "io/frame_table.h"
+#include "bench_fixtures.h"
 #include "io/wfm_reader.h"
-#include "texture/gray_image.h"
-#include "track/propagation.h"
-#include "track/tracking_models.h"
 
 using namespace candide;
 
 namespace {
-
-double resident_mb() {
-  std::ifstream in("/proc/self/status");
-  std::string key;
-  while (in >> key) {
-    if (key == "VmRSS:") {
-      double kb = 0;
-      in >> kb;
-      return kb / 1024.0;
-    }
-    std::getline(in, key);
-  }
-  return 0;
-}
 
 double peak_resident_mb() {
   rusage u{};
@@ -53,31 +33,17 @@ static void BM_LongVideoTrackMemory(benchmark::State& state) {
   double before = 0, after = 0;
   int tracked = 0;
   for (auto _ : state) {
-    before = resident_mb();
+    before = bench::resident_mb();
     auto source = open_frame_source(assets + "/media/franck.mp4");
-    TrackerSettings settings;  // the exhaustive search with Eq. 7, which tracks all 4800 frames
-    TrackingModels models(model, settings);
-    cv::Mat bgr;
-    source->read(0, bgr);
-    const cv::Mat gray = to_gray(bgr);
-    const auto face = detect_face(bgr);
-    if (!face) {
+    // The default settings: the exhaustive search with Eq. 7, which tracks all 4800 frames.
+    std::vector<FrameRecord> frames(n);
+    const std::optional<int> fitted = bench::track_from_face_box(model, *source, frames);
+    if (!fitted) {
       state.SkipWithError("no face in frame 0");
       return;
     }
-    const Eigen::VectorXd b = fit_to_parameters(initial_fit_from_detection(model, *face), models.basis);
-    models.train({gray}, {b});
-    TextureError scorer(models.basis, models.image, models.texture);
-    TextureError adapter_error(models.basis, models.image, models.texture);
-    auto adapter = models.make_adapter(adapter_error);
-    const LostRule lost = LostRule::from_accepted(scorer, {gray}, {b});
-    std::vector<FrameRecord> frames(n);
-    frames[0].b = b;
-    frames[0].status = FrameStatus::adapted;
-    PropagationContext ctx{*source, *adapter, scorer, lost};
-    const PropagationSummary s = propagate(ctx, frames, 0, n - 1);
-    tracked = s.adapted + 1;
-    after = resident_mb();
+    tracked = *fitted;
+    after = bench::resident_mb();
     benchmark::DoNotOptimize(frames.data());
   }
   state.counters["frames_tracked"] = tracked;

@@ -3,12 +3,12 @@
 // dump it; parse the whole text into a DOM and walk it.
 // Run: build/tests/candide_bench --benchmark_filter=Project
 #include <benchmark/benchmark.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "bench_fixtures.h"
 #include "io/atomic_file.h"
 #include "io/fit_json.h"
 #include "io/project_file.h"
@@ -19,40 +19,20 @@ namespace {
 
 constexpr int kFrames = 100000;
 
-// A project like one the tracker leaves: every frame fitted, six AUs, values with all their
-// digits (a tracked fit is never round).
+// A project like one the tracker leaves (bench_fixtures.h), with the project-wide fields a
+// tracked one also carries.
 const Project& big_project() {
   static const Project p = [] {
-    Project q;
-    q.media_path = "/data/long_video.mp4";
-    q.media_frame_count = kFrames;
-    q.media_hash = "sha256-1mib:" + std::string(64, 'c') + ":123456789";
-    q.model_path = "/data/candide3.wfm";
+    Project q = bench::tracked_project(kFrames, {"Jaw drop", "Lip stretcher", "Lip corner depressor",
+                                                 "Upper lip raiser", "Brow lowerer", "Outer brow raiser"});
     q.model_sha256 = std::string(64, 'a');
     q.sigma["Head height"] = 0.0125;
-    const char* units[] = {"Jaw drop", "Lip stretcher", "Lip corner depressor", "Upper lip raiser", "Brow lowerer",
-                           "Outer brow raiser"};
-    q.frames.resize(kFrames);
-    for (int f = 0; f < kFrames; ++f) {
-      ProjectFrame& pf = q.frames[f];
-      pf.frame = f;
-      pf.status = f % 500 == 0 ? FrameStatus::key : FrameStatus::propagated;
-      pf.source = f % 500 == 0 ? "person" : "exhaustive";
-      pf.error = 100 + 25 * std::sin(f * 0.01);
-      pf.fit.pose = Pose{3 * std::sin(f * 0.003), 5 * std::cos(f * 0.002), 0.7 * std::sin(f * 0.011),
-                         180 + 20 * std::sin(f * 0.001), 144 + 9 * std::cos(f * 0.0017), 95 + 4 * std::sin(f * 0.0007)};
-      for (int u = 0; u < 6; ++u) pf.fit.au[units[u]] = 0.3 * std::sin(f * 0.01 + u);
-    }
     return q;
   }();
   return p;
 }
 
-std::string bench_path(const char* name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("candide_project_bench_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  return (dir / name).string();
-}
+std::string bench_path(const char* name) { return bench::bench_folder("candide_project_bench") + "/" + name; }
 
 // ---- the naive baseline: a DOM of the whole project
 std::string naive_project_text(const Project& p) {
