@@ -190,14 +190,14 @@ elseif(CHECK STREQUAL "undo_redo")
   expect("redo did not restore the dragged fit" moved STREQUAL redone)
 
 elseif(CHECK STREQUAL "cancel")
-  # Esc during a 50-frame run: the run stops early, what it finished is kept, and every
-  # frame after the cancel point stays without a fit (absent from the project).
+  # Esc during a run "to the end" of franck.mp4's 4800 frames: the run stops, what it
+  # finished is kept, and every frame after the cancel point stays without a fit (absent
+  # from the project). The script presses Esc once the run has finished 5 frames
+  # (wait_done); a run to the end takes half a minute at least, so the outcome does not hang
+  # on how fast the machine is (a 50-frame run once finished before the Esc was seen).
   read_project("${OUT}/project.json" p)
   project_frames("${p}" f)
-  # The script presses Esc once the run has finished 5 frames (wait_done), so the outcome
-  # does not hang on how fast the machine is: at least those 5 are kept, and a cancel heard
-  # within a frame or two leaves most of the 50 undone.
-  expect("the cancelled run should stop before frame 50, got ${f_count} fitted frames" f_count LESS 51)
+  expect("the cancelled run should stop before the last frame, got ${f_count} fitted frames" f_count LESS 4800)
   expect("the 5 frames finished before Esc should be kept, got ${f_count} fitted frames" f_count GREATER_EQUAL 6)
   math(EXPR last "${f_count} - 1")
   foreach(i RANGE ${last})
