@@ -58,6 +58,7 @@ int run_headless(std::unique_ptr<Session> session, const std::string& script_pat
     bool job;
     int frame;
     int shown;
+    int mesh;
   };
   std::vector<Row> rows;
   {
@@ -81,7 +82,7 @@ int run_headless(std::unique_ptr<Session> session, const std::string& script_pat
       glFinish();
       const bool job = app.job_running();
       rows.push_back({index, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count(),
-                      job, app.session().current, app.shown_frame()});
+                      job, app.session().current, app.shown_frame(), app.mesh_frame()});
       for (const std::string& name : app.take_screenshot_requests()) {
         const std::string path = (fs::path(out_dir) / (name + ".png")).string();
         // ImGui draws the GL way up (row 0 at the bottom); the PNG wants the top row first.
@@ -98,10 +99,11 @@ int run_headless(std::unique_ptr<Session> session, const std::string& script_pat
   ImGui::DestroyContext();
 
   std::ofstream log(fs::path(out_dir) / "frame_times.csv");
-  // shown_frame: the frame whose picture the view drew (it lags current_frame while decoding).
-  log << "ui_frame,ms,job_running,current_frame,shown_frame\n";
+  // shown_frame: the frame whose picture the view drew (it lags current_frame while decoding);
+  // mesh_frame: the frame whose mesh it drew on that picture (-1: none).
+  log << "ui_frame,ms,job_running,current_frame,shown_frame,mesh_frame\n";
   for (const Row& r : rows)
-    log << r.index << "," << r.ms << "," << (r.job ? 1 : 0) << "," << r.frame << "," << r.shown << "\n";
+    log << r.index << "," << r.ms << "," << (r.job ? 1 : 0) << "," << r.frame << "," << r.shown << "," << r.mesh << "\n";
   return 0;
 }
 

@@ -177,6 +177,17 @@ bool ScriptPlayer::feed(ImGuiIO& io, ScriptHost& host, KeyEventQueue& keys) {
   while (step_ < steps_.size()) {
     const nlohmann::json& s = steps_[step_];
     bool done = false;
+    // A step that grabs the mesh starts once the current frame's picture (and so its mesh)
+    // is in view, as a person waits for it; the view never offers one frame's mesh on
+    // another's picture.
+    const bool grabs_mesh = s.contains("drag_vertex") || s.contains("drag_mesh") ||
+                            (s.contains("right_click") && s.at("right_click").is_object()) ||
+                            (s.contains("drag") && s.at("drag").is_object() && s.at("drag").contains("from") &&
+                             s.at("drag").at("from").is_string());
+    if (grabs_mesh && phase_ == 0 && !host.view_settled()) {
+      if (++waited_ > kMaxDecodeWaitFrames) fail("the current frame was not decoded in time");
+      break;
+    }
     try {
       if (s.contains("key")) {
         done = feed_key(io, s.at("key").get<std::string>(), nullptr);

@@ -67,6 +67,7 @@ class StudioApp : public ScriptHost {
   Session& session() { return *session_; }
   // The frame whose picture the view drew last (it lags the current frame while decoding).
   int shown_frame() const { return shown_frame_; }
+  int mesh_frame() const { return mesh_frame_; }
 
  private:
   // panels
@@ -81,6 +82,7 @@ class StudioApp : public ScriptHost {
   void draw_autosave_offer();
   void handle_shortcuts();
   // viewport parts
+  void update_shown_picture();  // the picture (and so the mesh) the view shows this frame
   void render_scene(cv::Size view_size);
   void handle_view_mouse(bool active, bool activated, bool deactivated);
   // actions
@@ -119,6 +121,7 @@ class StudioApp : public ScriptHost {
   bool view_valid_ = false;
   cv::Mat shown_image_;  // the picture in the view: the current frame's once decoded
   int shown_frame_ = -1;
+  int mesh_frame_ = -1;  // the frame whose mesh the view drew: shown_frame_'s, or none
   cv::Size view_size_;
   float zoom_factor_ = 1.0f;
   ImVec2 pan_{0, 0};

@@ -30,7 +30,7 @@ constexpr double kWheelScaleStep = 1.05;
 StudioApp::MeshRing StudioApp::mesh_ring() const {
   MeshRing ring;
   const int f = session_->current;
-  if (!view_valid_ || !session_->has_fit(f) || !show_mesh_) return ring;
+  if (!view_valid_ || mesh_frame_ != f) return ring;  // the handles act on the mesh in view
   const Eigen::Matrix2Xd& p = session_->record(f).landmarks;
   const Eigen::Vector2d lo = p.rowwise().minCoeff(), hi = p.rowwise().maxCoeff();
   ring.centre_image = 0.5 * (lo + hi);
@@ -49,11 +49,10 @@ std::optional<ImVec2> StudioApp::mesh_centre_on_screen() const {
   return ring.centre;
 }
 
-void StudioApp::render_scene(cv::Size size) {
+void StudioApp::update_shown_picture() {
+  // Never wait for the decoder: until the current frame arrives, the last picture shown
+  // stands in (the caption says so).
   const int f = session_->current;
-  renderer_->begin_frame(size, kViewBackground);
-  // Never wait for the decoder: until frame f arrives, the last frame shown stands in
-  // (the caption says so), and the mesh drawn is already f's.
   cv::Mat bgr = session_->cache().peek(f);
   if (!bgr.empty()) {
     shown_image_ = bgr;
@@ -62,15 +61,25 @@ void StudioApp::render_scene(cv::Size size) {
     shown_image_.release();
     shown_frame_ = f;
   }
+  // The mesh belongs to the picture: while f is still being decoded, the stand-in picture
+  // keeps its own frame's mesh, never f's mesh on another frame's picture (during a run the
+  // view follows the worker faster than the decoder, and the two once drifted apart).
+  mesh_frame_ = show_mesh_ && shown_frame_ >= 0 && session_->has_fit(shown_frame_) ? shown_frame_ : -1;
+}
+
+void StudioApp::render_scene(cv::Size size) {
+  const int f = session_->current;
+  const int m = mesh_frame_;  // f once its picture is shown
+  renderer_->begin_frame(size, kViewBackground);
   if (!shown_image_.empty()) {
     ImageStyle style;
     style.smooth = view_.zoom < 3.0f;  // past 3× show pixels as blocks, for precise placement
     renderer_->draw_image(shown_image_, view_.image_rect(shown_image_.size()), style);
   }
-  const FrameRecord& rec = session_->record(f);
-  if (show_synth_ && session_->has_fit(f) && panel_ok_ && panel_frame_ == f && panel_b_ == rec.b &&
+  if (m >= 0 && show_synth_ && m == f && panel_ok_ && panel_frame_ == f && panel_b_ == session_->record(f).b &&
       !synth_source_.empty()) {
     // The texture model's face for this fit, mapped from the normalised frame onto the mesh.
+    const FrameRecord& rec = session_->record(f);
     const NormalizedImage& image = trained_ ? trained_->image : *panel_image_;
     const Eigen::VectorXd g = session_->basis().shape(rec.b.tail(session_->basis().free_count()));
     renderer_->draw_textured_model(synth_source_, image.frontal_vertices(), view_.to_view_pixels(rec.landmarks),
@@ -80,19 +89,17 @@ void StudioApp::render_scene(cv::Size size) {
   wire.line_width = 1.25f;
   wire.dot_radius = show_vertices_ ? 2.0f : 0.0f;
   wire.highlight_radius = 4.0f;
-  if (show_mesh_) {
-    if (show_onion_ && session_->has_fit(f - 1))
-      renderer_->draw_onion_skin(view_.to_view_pixels(session_->record(f - 1).landmarks), session_->record(f - 1).status,
+  if (m >= 0) {
+    if (show_onion_ && session_->has_fit(m - 1))
+      renderer_->draw_onion_skin(view_.to_view_pixels(session_->record(m - 1).landmarks), session_->record(m - 1).status,
                                  wire);
-    if (session_->has_fit(f)) {
-      const auto pts = view_.to_view_pixels(session_->record(f).landmarks);
-      renderer_->draw_wireframe(pts, session_->record(f).status, wire);
-      std::vector<int> marked;
-      if (auto it = session_->pins.find(f); it != session_->pins.end()) marked.assign(it->second.begin(), it->second.end());
-      if (drag_ == Drag::vertex) marked.push_back(drag_vertex_);
-      else if (hovered_vertex_ >= 0) marked.push_back(hovered_vertex_);
-      if (!marked.empty()) renderer_->draw_highlights(pts, marked, wire);
-    }
+    const auto pts = view_.to_view_pixels(session_->record(m).landmarks);
+    renderer_->draw_wireframe(pts, session_->record(m).status, wire);
+    std::vector<int> marked;
+    if (auto it = session_->pins.find(m); it != session_->pins.end()) marked.assign(it->second.begin(), it->second.end());
+    if (m == f && drag_ == Drag::vertex) marked.push_back(drag_vertex_);
+    else if (m == f && hovered_vertex_ >= 0) marked.push_back(hovered_vertex_);
+    if (!marked.empty()) renderer_->draw_highlights(pts, marked, wire);
   }
   // Back to the default framebuffer, where ImGui draws.
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
@@ -106,6 +113,7 @@ void StudioApp::draw_viewport() {
   view_valid_ = true;
   view_size_ = size;
 
+  update_shown_picture();
   // The hit area first, so this frame's hover is known before drawing the highlight.
   ImGui::InvisibleButton("##frame_view", avail,
                          ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
@@ -115,7 +123,7 @@ void StudioApp::draw_viewport() {
   // Hover: the nearest vertex within grab reach.
   hovered_vertex_ = -1;
   const int f = session_->current;
-  if (hovered && (!active || activated) && session_->has_fit(f) && show_mesh_ && !job_) {
+  if (hovered && (!active || activated) && mesh_frame_ == f && !job_) {
     const ImVec2 m = ImGui::GetIO().MousePos;
     float best = kGrabRadius * kGrabRadius;
     const auto& p = session_->record(f).landmarks;
@@ -186,8 +194,12 @@ void StudioApp::draw_viewport() {
 
   // A caption in the corner: frame, status, zoom. Drawn by ImGui so it stays crisp.
   const FrameRecord& r = session_->record(f);
-  char caption[160];
-  const char* picture = shown_frame_ == f ? (shown_image_.empty() ? "   (cannot be decoded)" : "") : "   (decoding…)";
+  char caption[224];
+  char picture[64] = "";
+  if (shown_frame_ == f && shown_image_.empty()) std::snprintf(picture, sizeof picture, "   (cannot be decoded)");
+  else if (shown_frame_ != f && shown_frame_ >= 0)
+    std::snprintf(picture, sizeof picture, "   (decoding…; frame %d and its mesh shown)", shown_frame_);
+  else if (shown_frame_ != f) std::snprintf(picture, sizeof picture, "   (decoding…)");
   std::snprintf(caption, sizeof caption, "frame %d / %d   %s%s%s   %.0f%%%s", f, session_->frame_count() - 1,
                 to_string(r.status), r.source.empty() ? "" : " · ", r.source.c_str(), 100.0 * view_.zoom, picture);
   const ImVec2 at(origin.x + 10, origin.y + 8);
