@@ -16,7 +16,16 @@ namespace candide::gui {
 namespace fs = std::filesystem;
 
 void StudioApp::go_to(int frame) {
-  session_->current = std::clamp(frame, 0, session_->frame_count() - 1);
+  const int to = std::clamp(frame, 0, session_->frame_count() - 1);
+  // Every move a person makes comes here (timeline, keys, frame field, jumps). While the view
+  // follows a run, the next result would pull the view back and the move would look ignored:
+  // the person's move wins, following stops, and the status line says how to resume it.
+  if (job_ && follow_ && to != session_->current) {
+    follow_ = false;
+    set_status("Stopped following the run to show frame " + std::to_string(to) +
+               "; tick \"View follows the run\" to follow it again.");
+  }
+  session_->current = to;
 }
 
 void StudioApp::set_fit(const Eigen::VectorXd& b) {

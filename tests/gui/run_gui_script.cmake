@@ -241,6 +241,30 @@ elseif(CHECK STREQUAL "cancel")
     expect("frame ${i} should be propagated, is ${f_${i}_status}" f_${i}_status STREQUAL "propagated")
   endforeach()
 
+elseif(CHECK STREQUAL "follow_stop")
+  # Home during a run that the view follows: the person's move wins. Following stops (the
+  # view stays on frame 0 for the rest of the run) and the run goes on (it reaches 30 frames).
+  read_project("${OUT}/project.json" p)
+  project_frames("${p}" f)
+  expect("the run should go on after the move, got ${f_count} fitted frames" f_count GREATER_EQUAL 31)
+  file(STRINGS "${OUT}/frame_times.csv" rows)
+  list(REMOVE_AT rows 0)
+  set(followed 0)
+  set(moved 0)
+  foreach(row ${rows})
+    string(REPLACE "," ";" cols "${row}")
+    list(GET cols 2 job)
+    list(GET cols 3 current)
+    if(job EQUAL 1 AND current GREATER 0)
+      expect("the view was pulled back to the run (frame ${current}) after Home: ${row}" moved EQUAL 0)
+      set(followed 1)
+    elseif(job EQUAL 1 AND followed)
+      set(moved 1)
+    endif()
+  endforeach()
+  expect("the view never followed the run" followed)
+  expect("Home during the run never showed frame 0" moved)
+
 elseif(CHECK STREQUAL "adapt_frame")
   # Auto-fit and accept frame 0, train from it, step to frame 1 and "Adapt this frame": frame
   # 1 is adapted by the selected adapter (exhaustive by default) and scored with Eq. 4.
