@@ -150,6 +150,36 @@ function(expect what)
   endif()
 endfunction()
 
+# Every UI frame of the run drew a mesh only on that mesh's own picture (frame_times.csv's
+# mesh_frame is -1 or its shown_frame). Sets <out_var> to the number of frames that drew a
+# mesh while the job ran, and <lag_var> to those whose picture lagged the current frame.
+function(check_mesh_on_its_picture out_var lag_var)
+  file(STRINGS "${OUT}/frame_times.csv" rows)
+  list(GET rows 0 header)
+  expect("frame_times.csv lacks mesh_frame: ${header}" header MATCHES "current_frame,shown_frame,mesh_frame$")
+  list(REMOVE_AT rows 0)
+  set(meshes 0)
+  set(lagging 0)
+  foreach(row ${rows})
+    string(REPLACE "," ";" cols "${row}")
+    list(GET cols 2 job)
+    list(GET cols 3 current)
+    list(GET cols 4 shown)
+    list(GET cols 5 mesh)
+    if(NOT mesh EQUAL -1)
+      expect("UI frame drew frame ${mesh}'s mesh on frame ${shown}'s picture: ${row}" mesh EQUAL shown)
+      if(job EQUAL 1)
+        math(EXPR meshes "${meshes} + 1")
+        if(NOT current EQUAL shown)
+          math(EXPR lagging "${lagging} + 1")
+        endif()
+      endif()
+    endif()
+  endforeach()
+  set(${out_var} ${meshes} PARENT_SCOPE)
+  set(${lag_var} ${lagging} PARENT_SCOPE)
+endfunction()
+
 # ---- the checks
 if(CHECK STREQUAL "autofit")
   read_project("${OUT}/project.json" p)
@@ -180,6 +210,10 @@ elseif(CHECK STREQUAL "propagate50")
   foreach(i RANGE 1 50)
     expect("frame ${i} should be propagated, is ${f_${i}_status}" f_${i}_frame EQUAL ${i} AND f_${i}_status STREQUAL "propagated")
   endforeach()
+  # The view followed the run, each mesh on its own picture (also while the picture lagged).
+  check_mesh_on_its_picture(meshes lagging)
+  expect("no UI frame showed a mesh during the run" meshes GREATER 0)
+  message(STATUS "${meshes} UI frames showed a mesh during the run, ${lagging} of them a picture behind the run")
 
 elseif(CHECK STREQUAL "undo_redo")
   foreach(name auto moved undone redone)
@@ -191,14 +225,14 @@ elseif(CHECK STREQUAL "undo_redo")
   expect("redo did not restore the dragged fit" moved STREQUAL redone)
 
 elseif(CHECK STREQUAL "cancel")
-  # Esc during a 50-frame run: the run stops early, what it finished is kept, and every
-  # frame after the cancel point stays without a fit (absent from the project).
+  # Esc during a run "to the end" of franck.mp4's 4800 frames: the run stops, what it
+  # finished is kept, and every frame after the cancel point stays without a fit (absent
+  # from the project). The script presses Esc once the run has finished 5 frames
+  # (wait_done); a run to the end takes half a minute at least, so the outcome does not hang
+  # on how fast the machine is (a 50-frame run once finished before the Esc was seen).
   read_project("${OUT}/project.json" p)
   project_frames("${p}" f)
-  # The script presses Esc once the run has finished 5 frames (wait_done), so the outcome
-  # does not hang on how fast the machine is: at least those 5 are kept, and a cancel heard
-  # within a frame or two leaves most of the 50 undone.
-  expect("the cancelled run should stop before frame 50, got ${f_count} fitted frames" f_count LESS 51)
+  expect("the cancelled run should stop before the last frame, got ${f_count} fitted frames" f_count LESS 4800)
   expect("the 5 frames finished before Esc should be kept, got ${f_count} fitted frames" f_count GREATER_EQUAL 6)
   math(EXPR last "${f_count} - 1")
   foreach(i RANGE ${last})
@@ -207,6 +241,30 @@ elseif(CHECK STREQUAL "cancel")
   foreach(i RANGE 1 ${last})
     expect("frame ${i} should be propagated, is ${f_${i}_status}" f_${i}_status STREQUAL "propagated")
   endforeach()
+
+elseif(CHECK STREQUAL "follow_stop")
+  # Home during a run that the view follows: the person's move wins. Following stops (the
+  # view stays on frame 0 for the rest of the run) and the run goes on (it reaches 30 frames).
+  read_project("${OUT}/project.json" p)
+  project_frames("${p}" f)
+  expect("the run should go on after the move, got ${f_count} fitted frames" f_count GREATER_EQUAL 31)
+  file(STRINGS "${OUT}/frame_times.csv" rows)
+  list(REMOVE_AT rows 0)
+  set(followed 0)
+  set(moved 0)
+  foreach(row ${rows})
+    string(REPLACE "," ";" cols "${row}")
+    list(GET cols 2 job)
+    list(GET cols 3 current)
+    if(job EQUAL 1 AND current GREATER 0)
+      expect("the view was pulled back to the run (frame ${current}) after Home: ${row}" moved EQUAL 0)
+      set(followed 1)
+    elseif(job EQUAL 1 AND followed)
+      set(moved 1)
+    endif()
+  endforeach()
+  expect("the view never followed the run" followed)
+  expect("Home during the run never showed frame 0" moved)
 
 elseif(CHECK STREQUAL "adapt_frame")
   # Auto-fit and accept frame 0, train from it, step to frame 1 and "Adapt this frame": frame
@@ -260,16 +318,17 @@ elseif(CHECK STREQUAL "scrub")
   # screenshot (which waits for the decoder) shows the last frame's own picture.
   file(STRINGS "${OUT}/frame_times.csv" rows)
   list(GET rows 0 header)
-  expect("frame_times.csv lacks shown_frame: ${header}" header MATCHES "current_frame,shown_frame$")
+  expect("frame_times.csv lacks shown_frame: ${header}" header MATCHES "current_frame,shown_frame,mesh_frame$")
   set(drew_while_decoding 0)
   foreach(row ${rows})
-    if(row MATCHES ",4799,0$")
+    if(row MATCHES ",4799,0,-?[0-9]+$")
       set(drew_while_decoding 1)
     endif()
   endforeach()
   expect("no UI frame was drawn while frame 4799 was decoding: the UI waited for the decoder" drew_while_decoding)
   list(GET rows -1 last)
-  expect("the run should end showing frame 4799's own picture, last row ${last}" last MATCHES ",4799,4799$")
+  expect("the run should end showing frame 4799's own picture, last row ${last}" last MATCHES ",4799,4799,-?[0-9]+$")
+  check_mesh_on_its_picture(meshes lagging)
   execute_process(COMMAND "${CANDIDE}" compare "${OUT}/scrub_first.png" "${OUT}/scrub_last.png"
                   RESULT_VARIABLE same OUTPUT_VARIABLE out ERROR_VARIABLE err)
   # compare exits 1 for "differ" and for an unreadable image; only the first leaves stderr empty.
