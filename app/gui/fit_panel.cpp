@@ -39,7 +39,10 @@ void StudioApp::draw_fit_panel() {
     ImGui::SameLine();
     ImGui::TextDisabled("by %s", r.source.c_str());
   }
-  if (std::isfinite(r.error)) ImGui::TextDisabled("texture error (Eq. 4) %.2f", r.error);
+  // Relative to the lost threshold first: that number compares across frames and runs.
+  if (std::isfinite(relative_error(r)))
+    ImGui::TextDisabled("error %.2f of lost  (Eq. 4: %.2f of %.2f)", relative_error(r), r.error, r.lost_threshold);
+  else if (std::isfinite(r.error)) ImGui::TextDisabled("texture error (Eq. 4) %.2f, no lost threshold", r.error);
   else ImGui::TextDisabled("texture error: not scored");
   update_texture_panel();  // also feeds the synthesised face, with the header closed
   if (tracked_header("Texture", ImGuiTreeNodeFlags_DefaultOpen)) draw_texture_panel();

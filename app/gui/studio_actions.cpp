@@ -317,11 +317,17 @@ void StudioApp::tick() {
 }
 
 int StudioApp::worst_frame() const {
-  int best = -1;
-  double worst = -1;
-  for (const auto& r : session_->frames())
-    if (r.status != FrameStatus::key && std::isfinite(r.error) && r.error > worst) worst = r.error, best = r.frame;
-  return best;
+  // By the error relative to being lost, which compares across runs; frames scored without a
+  // lost threshold (older projects) rank by their raw error only when no frame has one.
+  int best = -1, best_raw = -1;
+  double worst = -1, worst_raw = -1;
+  for (const auto& r : session_->frames()) {
+    if (r.status == FrameStatus::key) continue;
+    const double rel = relative_error(r);
+    if (std::isfinite(rel) && rel > worst) worst = rel, best = r.frame;
+    if (std::isfinite(r.error) && r.error > worst_raw) worst_raw = r.error, best_raw = r.frame;
+  }
+  return best >= 0 ? best : best_raw;
 }
 
 void StudioApp::shutdown() {

@@ -94,18 +94,29 @@ void StudioApp::draw_timeline() {
                       s == FrameStatus::none ? IM_COL32(60, 62, 68, 255) : status_u32(s));
   }
 
-  // The error curve, scaled to the largest error shown.
+  // The error curve: each fit's error over its run's lost threshold (1 = lost), so runs with
+  // different texture models share one scale and the lost line stays put. A span where no
+  // frame has a threshold (an older project) shows the raw Eq. 4 error, scaled to its maximum.
+  bool relative = false;
+  for (int fr = first; fr < first + span && !relative; ++fr) relative = std::isfinite(relative_error(session_->record(fr)));
+  const auto value = [&](int fr) { return relative ? relative_error(session_->record(fr)) : session_->record(fr).error; };
   double top = 0;
   for (int fr = first; fr < first + span; ++fr)
-    if (std::isfinite(session_->record(fr).error)) top = std::max(top, session_->record(fr).error);
+    if (std::isfinite(value(fr))) top = std::max(top, value(fr));
+  const double largest = top;
+  if (relative) top = std::max(top, 1.25);  // the lost line always in view
   if (top > 0) {
+    if (relative) {
+      const float y_lost = y_strip - 3 - float(1.0 / top) * (curve_h - 8);
+      dl->AddLine(ImVec2(x0, y_lost), ImVec2(x0 + width, y_lost), IM_COL32(235, 80, 70, 150), 1.0f);
+    }
     std::vector<ImVec2> line;
     auto flush = [&]() {
       if (line.size() > 1) dl->AddPolyline(line.data(), int(line.size()), IM_COL32(255, 140, 60, 255), 0, 1.5f);
       line.clear();
     };
     for (int fr = first; fr < first + span; ++fr) {
-      const double e = session_->record(fr).error;
+      const double e = value(fr);
       if (!std::isfinite(e)) {
         flush();
         continue;
@@ -113,8 +124,9 @@ void StudioApp::draw_timeline() {
       line.emplace_back(frame_x(fr + 0.5), y_strip - 3 - float(e / top) * (curve_h - 8));
     }
     flush();
-    char label[48];
-    std::snprintf(label, sizeof label, "error  max %.3g", top);
+    char label[64];
+    if (relative) std::snprintf(label, sizeof label, "error / lost (red line = 1)  max %.2f", largest);
+    else std::snprintf(label, sizeof label, "error (Eq. 4)  max %.3g", largest);
     dl->AddText(ImVec2(x0 + 6, y_curve + 2), IM_COL32(255, 170, 110, 220), label);
   }
 

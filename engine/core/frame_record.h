@@ -24,8 +24,15 @@ struct FrameRecord {
   // The review check's distance between the fit's iBUG points and the landmark detector's,
   // over the detector's outer-eye-corner distance (track/review_check.h); NaN: not checked.
   double review = std::numeric_limits<double>::quiet_NaN();
+  // The lost rule's Eq. 4 threshold in the run that scored this fit (track/lost_rule.h):
+  // error / lost_threshold is the error relative to being lost (1 = lost), which compares
+  // across runs, whose texture models and so error scales differ. NaN: not scored by a run.
+  double lost_threshold = std::numeric_limits<double>::quiet_NaN();
   Eigen::VectorXd b;           // [θx θy θz tx ty s α…] for the basis' free units
   Eigen::Matrix2Xd landmarks;  // 2×n projected vertices
 };
+
+// The fit's Eq. 4 error over its run's lost threshold (1 = lost); NaN when either is unknown.
+inline double relative_error(const FrameRecord& r) { return r.error / r.lost_threshold; }
 
 }  // namespace candide

@@ -184,7 +184,8 @@ bool fit(Scanner& s, Fit& f) {
 
 bool frame(Scanner& s, ProjectFrame& pf) {
   if (!s.eat('{')) return false;
-  bool number = false, status = false, source = false, error = false, has_fit = false, review = false;
+  bool number = false, status = false, source = false, error = false, has_fit = false, review = false,
+       threshold = false;
   if (!s.at('}')) do {
       std::string_view key;
       if (!s.string(key) || !s.eat(':')) return false;
@@ -216,6 +217,10 @@ bool frame(Scanner& s, ProjectFrame& pf) {
       } else if (key == "review" && !review) {  // written only where the review check ran
         if (!s.literal("null") && (!s.number(pf.review) || pf.review < 0)) return false;
         review = true;
+      } else if (key == "lost_threshold" && !threshold) {  // written only where a run scored the fit
+        if (!s.literal("null") && (!s.number(pf.lost_threshold) || !(pf.lost_threshold > 0) || !std::isfinite(pf.lost_threshold)))
+          return false;
+        threshold = true;
       } else if (key == "fit" && !has_fit) {
         if (!fit(s, pf.fit)) return false;
         has_fit = true;

@@ -226,6 +226,11 @@ bool read_frame(const Reader& r, const json& f, ProjectFrame& pf, FrameProblem& 
       pf.review = r.number(*it, at + ".review");
       if (pf.review < 0) r.fail("gives " + at + " a negative review distance");
     }
+    if (const auto it = f.find("lost_threshold"); it != f.end() && !it->is_null()) {
+      pf.lost_threshold = r.number(*it, at + ".lost_threshold");
+      if (!(pf.lost_threshold > 0) || !std::isfinite(pf.lost_threshold))
+        r.fail("gives " + at + " a lost threshold that is not a positive finite number");
+    }
     // fit_from_json's own sentence, naming the project and the frame.
     pf.fit = fit_from_json(r.field(f, "fit", at_dot), r.where + " " + at);
     return true;

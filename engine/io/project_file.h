@@ -21,6 +21,8 @@ struct ProjectFrame {
   double error = std::numeric_limits<double>::quiet_NaN();  // NaN: not scored
   // The review check's distance (FrameRecord::review); NaN: not checked.
   double review = std::numeric_limits<double>::quiet_NaN();
+  // FrameRecord::lost_threshold; NaN: not scored by a run.
+  double lost_threshold = std::numeric_limits<double>::quiet_NaN();
   Fit fit;             // pose and AUs; the shape units are project-wide (Project::sigma)
 };
 

@@ -147,6 +147,7 @@ std::string project_to_json_text(const Project& p) {
     w.raw(", \"translation_px\": [").number(f.fit.pose.tx, n, "translation").raw(", ");
     w.number(f.fit.pose.ty, n, "translation").raw("]}");
     w.raw(", \"frame\": ").integer(f.frame);
+    if (!std::isnan(f.lost_threshold)) w.raw(", \"lost_threshold\": ").number(f.lost_threshold, n, "lost threshold");
     if (!std::isnan(f.review)) w.raw(", \"review\": ").number(f.review, n, "review");  // only where checked
     w.raw(", \"source\": ").string(f.source);
     w.raw(", \"status\": ").string(to_string(f.status)).raw("}");

@@ -14,6 +14,7 @@ FrameRecord record_from_project_frame(const ProjectFrame& pf, const ShapeBasis& 
   r.source = pf.source;
   r.error = pf.error;
   r.review = pf.review;
+  r.lost_threshold = pf.lost_threshold;
   r.b = fit_to_parameters(pf.fit, basis);
   r.landmarks = project_parameters(r.b, basis);
   return r;
@@ -26,6 +27,7 @@ ProjectFrame project_frame_from_record(const FrameRecord& r, const ShapeBasis& b
   pf.source = r.source;
   pf.error = r.error;
   pf.review = r.review;
+  pf.lost_threshold = r.lost_threshold;
   pf.fit = parameters_to_fit(r.b, basis);
   pf.fit.su.clear();  // project-wide (Project::sigma)
   return pf;

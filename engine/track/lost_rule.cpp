@@ -42,4 +42,8 @@ std::optional<std::string> LostRule::why_lost(const Eigen::VectorXd& b, const Ei
   return std::nullopt;
 }
 
+void LostRule::stamp(FrameRecord& rec) const {
+  rec.lost_threshold = std::isfinite(threshold_) && threshold_ > 0 ? threshold_ : std::numeric_limits<double>::quiet_NaN();
+}
+
 }  // namespace candide

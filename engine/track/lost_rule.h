@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "core/frame_record.h"
 #include "texture/texture_error.h"
 
 namespace candide {
@@ -24,6 +25,9 @@ class LostRule {
 
   double threshold() const { return threshold_; }
   void set_threshold(double t) { threshold_ = t; }
+  // Records the threshold a fit was judged by in `rec` (FrameRecord::lost_threshold), NaN
+  // when there is none (no accepted frame gave one).
+  void stamp(FrameRecord& rec) const;
 
   // Why the fit b on a frame of `size`, with Eq. 4 error `error` and texture validity
   // `texture_ok`, is lost; nullopt when it is not.

@@ -126,6 +126,7 @@ PropagationSummary propagate(PropagationContext& ctx, std::vector<FrameRecord>& 
     eval_sum += double(rec.evaluations);
     ++summary.adapted;
     summary.last_frame = f;
+    ctx.lost.stamp(rec);
     std::optional<std::string> why = ctx.lost.why_lost(rec.b, rec.landmarks, rec.error, a.texture_ok, gray.size());
     if (!why && ctx.check && *ctx.check) why = (*ctx.check)(gray, rec, frames[f - step]);
     if (why) {

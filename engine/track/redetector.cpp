@@ -36,6 +36,7 @@ std::optional<FrameRecord> Redetector::attempt(const cv::Mat& frame, int f, std:
   const bool texture_ok = scorer_.texture(rec.b, x);
   models_.texture.reconstruct(x, xhat);
   rec.error = (x - xhat).squaredNorm();
+  lost_.stamp(rec);
   if (auto lost = lost_.why_lost(rec.b, rec.landmarks, rec.error, texture_ok, gray.size())) {
     if (why) *why = "the detection's fit is not accepted: " + *lost;
     return std::nullopt;

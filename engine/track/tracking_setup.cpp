@@ -26,6 +26,7 @@ void TrackingSetup::record_start(FrameRecord& first) {
   Eigen::VectorXf r;
   scorer.set_frame(start_gray_);
   first.error = scorer.residual(start_b_, r);
+  lost.stamp(first);
 }
 
 std::optional<FrameRecord> TrackingSetup::adapt_one(int frame, const cv::Mat& gray, const cv::Mat& start_gray,
@@ -37,6 +38,7 @@ std::optional<FrameRecord> TrackingSetup::adapt_one(int frame, const cv::Mat& gr
   FrameRecord rec;
   const FrameAdaptation a = adapt_frame(*adapter, scorer, frame, gray, start_gray, start_b, xhat, rec, cancel);
   if (a.cancelled) return std::nullopt;
+  lost.stamp(rec);
   rec.status = FrameStatus::adapted;
   return rec;
 }

@@ -74,6 +74,13 @@ TEST(GuiTrackAgreement, SameKeyFramesGiveSameFitsAndLostDecisions) {
     EXPECT_EQ(g->fit.au, c->fit.au) << "frame " << f;
     if (f > 0 && f < 40) {
       EXPECT_EQ(g->error, c->error) << "frame " << f;
+      // Both record the threshold the run judged the fit by; a propagated fit is under it.
+      EXPECT_EQ(g->lost_threshold, c->lost_threshold) << "frame " << f;
+      EXPECT_GT(c->lost_threshold, 0) << "frame " << f << " has no lost threshold";
+      if (c->status == FrameStatus::propagated) {
+        EXPECT_LT(c->error / c->lost_threshold, 1.0) << "frame " << f;
+      }
+      EXPECT_EQ(c->lost_threshold, frame_of(cli, 1)->lost_threshold) << "one run, one threshold: frame " << f;
     }
   }
   EXPECT_GE(compared, 12) << "too few frames were propagated to compare";

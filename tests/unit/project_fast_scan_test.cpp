@@ -26,6 +26,8 @@ Project tracked_project() {
     pf.status = f == 0 ? FrameStatus::key : f == 39 ? FrameStatus::lost : FrameStatus::propagated;
     pf.source = f == 0 ? "person" : "exhaustive";
     if (f > 0) pf.error = 100 + 25 * std::sin(f * 0.1);
+    if (f > 0) pf.lost_threshold = 180.0 + 1.0 / 7;  // the run's, as a track writes it
+    if (f % 5 == 1) pf.review = 0.01 * f;
     pf.fit.pose = Pose{3 * std::sin(f * 0.3), -5e-7 * f, 0.1 * f, 180 + 1.0 / 3 * f, 144, 95 + 1e-9 * f};
     pf.fit.au["Jaw drop"] = 0.3 * std::sin(f);
     pf.fit.au["Lip corner depressor"] = -0.125;
@@ -45,6 +47,8 @@ void expect_same(const Project& a, const Project& b) {
     EXPECT_EQ(x.status, y.status);
     EXPECT_EQ(x.source, y.source);
     EXPECT_TRUE((std::isnan(x.error) && std::isnan(y.error)) || x.error == y.error);
+    EXPECT_TRUE((std::isnan(x.lost_threshold) && std::isnan(y.lost_threshold)) || x.lost_threshold == y.lost_threshold);
+    EXPECT_TRUE((std::isnan(x.review) && std::isnan(y.review)) || x.review == y.review);
     EXPECT_EQ(x.fit.pose.rx, y.fit.pose.rx);
     EXPECT_EQ(x.fit.pose.ry, y.fit.pose.ry);
     EXPECT_EQ(x.fit.pose.tx, y.fit.pose.tx);
@@ -100,6 +104,9 @@ TEST(ProjectFastScan, BrokenTextsGetTheCheckedReadersSentences) {
   EXPECT_NE(refused(replaced(text, "\"status\": \"lost\"", "\"status\": \"gone\"")).find("unknown status 'gone'"),
             std::string::npos);
   EXPECT_NE(refused(text.substr(0, text.size() / 2)).find("not valid JSON"), std::string::npos);
+  EXPECT_NE(refused(replaced(text, "\"lost_threshold\": 180.", "\"lost_threshold\": -180."))
+                .find("a lost threshold that is not a positive finite number"),
+            std::string::npos);
   EXPECT_NE(refused(replaced(text, "\"format_version\": 1", "\"format_version\": 2")).find("format version 2"),
             std::string::npos);
   // A fit value beyond any fit: fit_from_json's sentence, through the checked parse.
