@@ -180,17 +180,28 @@ void StudioApp::draw_fit_panel() {
       d.threshold_px = std::max(0.1, d.threshold_px);
     }
     // A combo of tracked items, so a script can pick a range by its name.
-    const bool range_open = ImGui::BeginCombo("range", ranges[range_mode_]);
+    // The range is the project's (Session::range), so it is saved and reopened with it.
+    using Range = Session::Range;
+    const Range range_of[] = {Range::frames, Range::next_key, Range::end};
+    const int shown = static_cast<int>(session_->range);
+    const bool range_open = ImGui::BeginCombo("range", ranges[shown]);
     widgets().note("range");
     if (range_open) {
       for (int i = 0; i < 3; ++i) {
-        if (ImGui::Selectable(ranges[i], range_mode_ == i)) range_mode_ = i;
+        if (ImGui::Selectable(ranges[i], shown == i) && session_->range != range_of[i]) {
+          session_->range = range_of[i];
+          session_->dirty = true;
+        }
         widgets().note(ranges[i]);
       }
       ImGui::EndCombo();
     }
-    if (range_mode_ == 0) ImGui::InputInt("frames", &propagate_frames_, 10, 100);
-    propagate_frames_ = std::max(1, propagate_frames_);
+    if (session_->range == Range::frames) {
+      int span = session_->range_frames;
+      ImGui::InputInt("frames", &span, 10, 100);
+      span = std::max(1, span);
+      if (span != session_->range_frames) session_->range_frames = span, session_->dirty = true;
+    }
     ImGui::PopItemWidth();
     ImGui::Checkbox("View follows the run", &follow_);
     ImGui::EndDisabled();

@@ -1,5 +1,6 @@
 #include "gui/session.h"
 
+#include <algorithm>
 #include <filesystem>
 
 #include "gui/project_safekeeping.h"
@@ -83,7 +84,7 @@ void Session::set_sigma(const Eigen::VectorXd& sigma) {
   dirty = true;
 }
 
-Project Session::to_project() const {
+Project Session::to_project(const std::string& destination) const {
   Project p;
   p.media_path = media_path_;
   p.media_frame_count = frame_count();
@@ -94,6 +95,20 @@ Project Session::to_project() const {
   p.adapter = project_adapter(settings_);
   for (const auto& r : frames_)
     if (r.b.size() > 0) p.frames.push_back(project_frame_from_record(r, *basis_));
+  // Where the person was, so reopening puts them back (ProjectView).
+  p.view.present = true;
+  p.view.current_frame = current;
+  p.view.range = range == Range::frames ? "frames" : range == Range::next_key ? "next_key" : "end";
+  p.view.range_frames = range_frames;
+  for (const auto& [f, vertices] : pins)
+    if (!vertices.empty()) p.view.pins[f].assign(vertices.begin(), vertices.end());
+  // Beside the project (the autosave sits in the same folder), so it is named relatively and
+  // the folder can move with the project.
+  if (!trained_models_dir.empty()) {
+    const fs::path dir(trained_models_dir);
+    const fs::path folder = fs::absolute(destination).parent_path();
+    p.trained_models_dir = dir.parent_path() == folder ? dir.filename().string() : dir.string();
+  }
   return p;
 }
 
@@ -110,13 +125,24 @@ void Session::apply_project(const Project& p, const std::string& path) {
   }
   for (const auto& pf : p.frames)
     if (pf.frame < frame_count()) frames_[pf.frame] = record_from_project_frame(pf, *basis_);
+  pins.clear();
+  if (p.view.present) {
+    current = std::clamp(p.view.current_frame, 0, frame_count() - 1);
+    range = p.view.range == "next_key" ? Range::next_key : p.view.range == "end" ? Range::end : Range::frames;
+    range_frames = p.view.range_frames;
+    const int vertex_count = model_->vertex_count();
+    for (const auto& [f, vertices] : p.view.pins)
+      for (int v : vertices)
+        if (f < frame_count() && v < vertex_count && has_fit(f)) pins[f].insert(v);
+  }
+  trained_models_dir = trained_models_path(p, path);
   history = UndoHistory();
   dirty = false;
 }
 
 void Session::save(const std::string& path) {
   const ProjectLock lock(path);  // refused, in one sentence, while a track is writing the project
-  save_project_keeping_fuller_backup(path, to_project());
+  save_project_keeping_fuller_backup(path, to_project(path));
   project_path = path;
   dirty = false;
 }

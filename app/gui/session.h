@@ -58,11 +58,19 @@ class Session {
   int current = 0;
   UndoHistory history;
   std::map<int, std::set<int>> pins;  // per frame, vertices the person placed
+  // The propagation range: N frames (range_frames), to the next key frame, or to the end.
+  enum class Range { frames, next_key, end };
+  Range range = Range::frames;
+  int range_frames = 50;
+  // The folder holding the texture model and AAM trained in this session (or reopened with
+  // the project), absolute; empty when none. Kept beside the project by save_trained_models.
+  std::string trained_models_dir;
   bool dirty = false;                 // changed since the last save
   std::string notice;                 // a warning from opening (e.g. the media changed)
 
   // ---- the project file
-  Project to_project() const;
+  // The project as it is to be written at `destination` (paths beside it are named relatively).
+  Project to_project(const std::string& destination) const;
   void apply_project(const Project& p, const std::string& path);  // frames, σ, settings; throws on a model mismatch
   void save(const std::string& path);    // atomic; clears dirty
   static std::string autosave_path_for(const std::string& project_path);

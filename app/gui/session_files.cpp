@@ -59,6 +59,7 @@ void StudioApp::adopt_session(std::unique_ptr<Session> s, const std::string& ope
                                           fs::last_write_time(a, ec) >= fs::last_write_time(session_->project_path, ec));
   autosave_frames_ = offer_autosave_ ? fitted_frames_in(a) : -1;
   session_began_with_ = fitted_count(*session_);
+  reopen_trained_models();
   recent_.add(opened);
 }
 
@@ -68,6 +69,7 @@ void StudioApp::restore_autosave() {
     session_->apply_project(load_project(a), a);
     session_->dirty = true;  // restored work is not in the project file yet
     session_began_with_ = fitted_count(*session_);
+    reopen_trained_models();
     set_status("Restored the autosave (" + std::to_string(session_began_with_) + " fitted frames); Ctrl+S keeps it.");
   } catch (const InputError& e) {
     set_status(e.what());

@@ -83,9 +83,11 @@ void StudioApp::start_propagation(bool forward) {
   const int f = session_->current, n = session_->frame_count();
   if (!session_->has_fit(f))
     return set_status("Frame " + std::to_string(f) + " has no fit to propagate: auto-fit it or drag the mesh on.");
-  int to = forward ? n - 1 : 0;  // range 2: to the end
-  if (range_mode_ == 0) to = forward ? std::min(n - 1, f + propagate_frames_) : std::max(0, f - propagate_frames_);
-  if (range_mode_ == 1) {
+  using Range = Session::Range;
+  const int span = session_->range_frames;
+  int to = forward ? n - 1 : 0;  // Range::end
+  if (session_->range == Range::frames) to = forward ? std::min(n - 1, f + span) : std::max(0, f - span);
+  if (session_->range == Range::next_key) {
     // Up to, not onto, the next key frame in that direction (the person's fit stays).
     const int step = forward ? 1 : -1;
     for (int g = f + step; g >= 0 && g < n; g += step)
@@ -194,6 +196,7 @@ void StudioApp::poll_job() {
     if (auto t = job_->take_trained()) {
       trained_ = std::move(t);
       set_status("Texture model " + outcome + "; adapts and propagations use it now.");
+      keep_trained_models();  // its own status line when it cannot
     } else {
       set_status("Training " + outcome + ".");
     }
@@ -269,7 +272,8 @@ void StudioApp::autosave() {
   const auto start = std::chrono::steady_clock::now();
   last_autosave_ = start;
   run_frames_unsaved_ = 0;
-  autosave_writer_.submit(Session::autosave_path_for(session_->project_path), session_->to_project(),
+  const std::string to = Session::autosave_path_for(session_->project_path);
+  autosave_writer_.submit(to, session_->to_project(to),
                           session_began_with_);
   last_autosave_took_ = std::chrono::steady_clock::now() - start;
 }

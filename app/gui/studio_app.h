@@ -99,6 +99,9 @@ class StudioApp : public ScriptHost {
   void poll_job();
   void undo();
   void redo();
+  // The trained models beside the project (session_models.cpp).
+  void keep_trained_models();
+  void reopen_trained_models();
   bool save();  // false (and the reason in the status line) when the project could not be written
   void autosave();  // to PROJECT.autosave.json, never over the project itself
   void maybe_autosave();
@@ -160,8 +163,6 @@ class StudioApp : public ScriptHost {
   std::unique_ptr<BackgroundJob> job_;
   UndoStep job_step_;
   std::map<int, size_t> job_change_of_frame_;
-  int propagate_frames_ = 50;
-  int range_mode_ = 0;  // 0: N frames, 1: to the next key frame (or the end), 2: to the end
   bool follow_ = true;
   // Trained from accepted frames (null until then); jobs get their own copy.
   std::shared_ptr<const TrackingModels> trained_;

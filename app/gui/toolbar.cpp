@@ -125,7 +125,8 @@ void StudioApp::open_path(const std::string& path) {
   try {
     auto s = Session::open(path, session_->model_path(), session_->cache().max_bytes());
     if (session_->dirty) autosave();
-    // Models trained on the other media do not carry over; neither do the view's pictures.
+    // Models trained on the other media do not carry over (the new project's own are
+    // reopened by adopt_session); neither do the view's pictures.
     trained_.reset();
     panel_image_.reset();
     panel_frame_ = -1;

@@ -196,6 +196,37 @@ struct Reader {
   }
 };
 
+// The GUI's "session" block (ProjectView); frames and the current frame are checked against
+// the media once its frame count is known (media_frame_count is read before this).
+void read_view(const Reader& r, const json& v, Project& p) {
+  if (!v.is_object()) r.fail("has a 'session' that is not an object");
+  ProjectView& view = p.view;
+  view.present = true;
+  const auto in_media = [&](int f) { return f >= 0 && (p.media_frame_count <= 0 || f < p.media_frame_count); };
+  view.current_frame = r.integer(v, "current_frame", "session.");
+  if (!in_media(view.current_frame)) r.fail("has a session.current_frame outside the media");
+  view.range = r.text(v, "range", "session.");
+  if (view.range != "frames" && view.range != "next_key" && view.range != "end")
+    r.fail("has a session.range '" + view.range + "' that is not frames, next_key or end");
+  view.range_frames = r.integer(v, "range_frames", "session.");
+  if (view.range_frames < 1) r.fail("has a session.range_frames below 1");
+  const json& pins = r.field(v, "pins", "session.");
+  if (!pins.is_array()) r.fail("has a session.pins that is not an array");
+  for (const json& pin : pins) {
+    const int f = r.integer(pin, "frame", "session.pins[].");
+    if (!in_media(f)) r.fail("pins vertices on frame " + std::to_string(f) + ", outside the media");
+    const json& vertices = r.field(pin, "vertices", "session.pins[].");
+    if (!vertices.is_array()) r.fail("has a session.pins[].vertices that is not an array");
+    std::vector<int>& out = view.pins[f];
+    for (const json& vertex : vertices) {
+      const json one = {{"v", vertex}};
+      const int n = r.integer(one, "v", "session.pins[].vertices ");
+      if (n < 0) r.fail("pins a negative vertex number");
+      out.push_back(n);
+    }
+  }
+}
+
 // The first element of "frames" that is refused: its place, whether its number was read
 // (its range and repetition are checked first, as a whole-DOM reader would), and why.
 struct FrameProblem {
@@ -314,6 +345,7 @@ static Project checked_project(const Reader& r, const json& j, std::vector<Proje
     }
   }
   if (j.contains("trained_models_dir")) p.trained_models_dir = r.text(j, "trained_models_dir", "");
+  if (j.contains("session")) read_view(r, j.at("session"), p);
 
   // "frames" is still in the DOM, emptied of the elements taken above.
   const json& frames_member = r.field(j, "frames", "");
@@ -417,6 +449,13 @@ Project load_project(const std::string& path) {
   } unmap{map, size};
   ::madvise(map, size, MADV_SEQUENTIAL);
   return project_from_json_view(std::string_view(static_cast<const char*>(map), size), path);
+}
+
+std::string trained_models_path(const Project& project, const std::string& project_path) {
+  if (project.trained_models_dir.empty()) return {};
+  const fs::path dir(project.trained_models_dir);
+  if (dir.is_absolute()) return dir.string();
+  return (fs::absolute(project_path).parent_path() / dir).lexically_normal().string();
 }
 
 }  // namespace candide

@@ -40,6 +40,16 @@ struct ProjectAdapter {
   bool texture_term = true;
 };
 
+// Where the GUI left the person, so reopening a project puts them back: the current frame,
+// the propagation range and the vertices they pinned. Written only by the GUI ("session").
+struct ProjectView {
+  bool present = false;
+  int current_frame = 0;
+  std::string range = "frames";  // frames (range_frames of them) | next_key | end
+  int range_frames = 50;
+  std::map<int, std::vector<int>> pins;  // frame → vertices the person placed
+};
+
 struct Project {
   static constexpr int kFormatVersion = 1;
   std::string media_path;
@@ -50,8 +60,14 @@ struct Project {
   std::map<std::string, double> sigma;  // shape unit name → value
   ProjectAdapter adapter;
   std::vector<ProjectFrame> frames;  // frames that have a fit, in increasing frame order
-  std::string trained_models_dir;    // texture model + AAM folder, empty when not trained
+  // Texture model + AAM folder, empty when not trained; a relative path is relative to the
+  // project's own folder (the GUI keeps its trained models beside the project).
+  std::string trained_models_dir;
+  ProjectView view;
 };
+
+// trained_models_dir as a path to open: a relative one taken from the project's folder.
+std::string trained_models_path(const Project& project, const std::string& project_path);
 
 std::string project_to_json_text(const Project& project);
 // `where` names the source in messages. Throws InputError (one sentence) for anything

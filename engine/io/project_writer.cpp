@@ -156,6 +156,17 @@ std::string project_to_json_text(const Project& p) {
   w.raw(" \"media\": {\"frame_count\": ").integer(p.media_frame_count).raw(", \"hash\": ").string(p.media_hash);
   w.raw(", \"path\": ").string(p.media_path).raw("},\n");
   w.raw(" \"model\": {\"path\": ").string(p.model_path).raw(", \"sha256\": ").string(p.model_sha256).raw("},\n");
+  if (p.view.present) {
+    w.raw(" \"session\": {\"current_frame\": ").integer(p.view.current_frame).raw(", \"pins\": [");
+    bool first = true;
+    for (const auto& [frame, vertices] : p.view.pins) {
+      w.raw(first ? "" : ", ").raw("{\"frame\": ").integer(frame).raw(", \"vertices\": [");
+      for (size_t i = 0; i < vertices.size(); ++i) w.raw(i ? ", " : "").integer(vertices[i]);
+      w.raw("]}");
+      first = false;
+    }
+    w.raw("], \"range\": ").string(p.view.range).raw(", \"range_frames\": ").integer(p.view.range_frames).raw("},\n");
+  }
   w.raw(" \"sigma\": ").units(p.sigma, -1).raw(",\n");
   w.raw(" \"trained_models_dir\": ").string(p.trained_models_dir).raw("\n}\n");
   return w.take();
