@@ -1,7 +1,9 @@
 // `candide export`: a project's fitted frames as a training set another tool can read — the
 // per-frame CSV, one iBUG .pts or menpo LJSON per frame, or the geometrically normalised
-// textures (paper §2.2) as PNG beside their fit JSON. Every file is written atomically, and
-// DIR/index.csv, written last, lists what was exported.
+// textures (paper §2.2) as PNG beside their fit JSON. DIR/index.csv lists what was exported.
+// Like every command's outputs (README, Reliability), the set is checked against the inputs
+// (io/output_guard) and written whole beside DIR, moved into place only when complete
+// (io/staged_output): an export that fails part-way leaves the previous set as it was.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -15,6 +17,8 @@
 #include "cli/commands.h"
 #include "batch/work_list.h"
 #include "io/atomic_file.h"
+#include "io/output_guard.h"
+#include "io/staged_output.h"
 #include "io/fit_json.h"
 #include "io/frame_table.h"
 #include "io/shape_sidecar.h"
@@ -81,7 +85,7 @@ cv::Mat texture_png(const NormalizedImage& image, const Eigen::VectorXf& raw) {
 void write_png(const std::string& path, const cv::Mat& image) {
   std::vector<uchar> bytes;
   if (!cv::imencode(".png", image, bytes)) throw InputError("Cannot encode the PNG '" + path + "'.");
-  write_file_atomically(path, std::string(bytes.begin(), bytes.end()));
+  write_file_checked(path, std::string(bytes.begin(), bytes.end()));  // inside the stage: its commit syncs
 }
 
 struct ExportOptions {
@@ -108,17 +112,26 @@ std::vector<std::string> projects_named(const std::string& arg) {
   return paths;
 }
 
-// Exports one project's chosen frames into `folder` (made when missing),
-// naming files in index rows with `prefix` before them and `video` as the first column
-// (both empty for a single project). Returns the frames written; `index` gets their rows.
+// Exports one project's chosen frames into `folder` (made when missing; inside the stage),
+// which becomes `shown` once the set is committed, naming files in index rows with `prefix`
+// before them and `video` as the first column (both empty for a single project). Returns the
+// frames written; `index` gets their rows and `inputs` the files the project read from.
 size_t export_project(const ExportOptions& opt, const std::string& project_path, const std::string& folder,
-                      const std::string& video, const std::string& prefix, std::string& index, bool allow_empty) {
+                      const std::string& shown, const std::string& video, const std::string& prefix, std::string& index,
+                      bool allow_empty, std::vector<std::string>& inputs) {
   const ExportOptions* o = &opt;
   const Project project = load_project(project_path);
   std::string model_path = project_model_path(project_path, project, o->model, "");
   if (model_path.empty()) model_path = resolve_model_path("");
   check_project_model(project, project_path, model_path);
   const Model model = read_model_file(model_path);
+  // The media the textures are sampled from; refused at once as the output (an image folder
+  // filled with textures would be other media), before any frame is exported.
+  const std::string media = o->format != "textures" ? ""
+                            : o->media.empty()      ? path_beside_project(project_path, project.media_path)
+                                                    : o->media;
+  check_output(shown, {project_path, model_path, media}, "-o", OutputKind::folder);
+  inputs.insert(inputs.end(), {project_path, model_path, media});
   TrackerSettings settings;
   apply_project_adapter(project.adapter, settings);
   ShapeBasis basis(model, settings.free_units);
@@ -141,7 +154,7 @@ size_t export_project(const ExportOptions& opt, const std::string& project_path,
 
   std::error_code ec;
   fs::create_directories(folder, ec);
-  if (ec || !fs::is_directory(folder)) throw InputError("Cannot create the output folder '" + folder + "'.");
+  if (ec || !fs::is_directory(folder)) throw InputError("Cannot create the output folder '" + shown + "'.");
   const std::string dir = folder + "/";
   const auto started = std::chrono::steady_clock::now();
   auto rate = [&](int done) {
@@ -173,7 +186,6 @@ size_t export_project(const ExportOptions& opt, const std::string& project_path,
       bar.update(int(k + 1), int(chosen.size()), rate(int(k + 1)));
     }
   } else {  // textures
-    const std::string media = o->media.empty() ? path_beside_project(project_path, project.media_path) : o->media;
     auto source = open_frame_source(media);
     check_project_media(project, project_path, media, source->frame_count(), media_content_hash(media));
     const NormalizedImage image(model);
@@ -185,8 +197,7 @@ size_t export_project(const ExportOptions& opt, const std::string& project_path,
     ProgressBar bar("exporting textures");
     for (size_t k = 0; k < chosen.size(); ++k) {
       const ProjectFrame& f = *chosen[k];
-      if (!source->read(f.frame, bgr))
-        throw InputError("Frame " + std::to_string(f.frame) + " of '" + media + "' cannot be decoded.");
+      if (!source->read(f.frame, bgr)) throw InputError(frame_read_failure(*source, f.frame));
       const Eigen::VectorXd b = fit_to_parameters(f.fit, basis);
       image.sample(to_gray(bgr), project_parameters(b, basis), raw.data());
       const std::string png = frame_file_name(f.frame, ".png"), json = frame_file_name(f.frame, ".json");
@@ -220,19 +231,25 @@ Runner add_export_command(CLI::App& app) {
   cmd->add_option("-o,--output", o->output, "Folder to write")->required();
   return [o]() {
     const std::vector<std::string> projects = projects_named(o->project);
+    std::vector<std::string> inputs = {o->project, o->model, o->media};
+    inputs.insert(inputs.end(), projects.begin(), projects.end());
+    check_output(o->output, inputs, "-o", OutputKind::folder);
+    StagedOutput stage(o->output, OutputKind::folder);
+    const std::string staged = fs::path(stage.path()).parent_path().string();  // without the '/'
     const bool set_of_many = projects.size() > 1 || fs::is_directory(o->project) || fs::path(o->project).extension() == ".txt";
     std::string index = set_of_many ? "video,frame,status,source,error,file" : "frame,status,source,error,file";
     index += o->format == "textures" ? ",fit\n" : "\n";
     size_t written = 0;
     if (!set_of_many) {
-      written = export_project(*o, projects[0], o->output, "", "", index, false);
+      written = export_project(*o, projects[0], staged, o->output, "", "", index, false, inputs);
     } else {
       // One training set: each video's files in SET/STEM/, one index.csv over all.
       if (!o->media.empty()) throw InputError("--media names one video; it cannot go with a folder or list of projects.");
       refuse_repeated_stems(projects, "'" + o->project + "'");
       for (const std::string& p : projects) {
         const std::string stem = media_stem(p);
-        const size_t n = export_project(*o, p, (fs::path(o->output) / stem).string(), stem, stem + "/", index, true);
+        const size_t n = export_project(*o, p, staged + "/" + stem, (fs::path(o->output) / stem).string(), stem,
+                                        stem + "/", index, true, inputs);
         std::cout << stem << ": " << n << (n == 1 ? " frame" : " frames") << "\n";
         written += n;
       }
@@ -241,8 +258,8 @@ Runner add_export_command(CLI::App& app) {
                          (o->status.empty() ? std::string("a fit that is not lost") : "the status " + o->status) +
                          (o->frames.empty() ? "" : " in --frames " + o->frames) + ".");
     }
-    const std::string dir = o->output + "/";
-    write_file_atomically(dir + "index.csv", index);
+    write_file_checked(stage.path() + "index.csv", index);
+    stage.commit(inputs);  // every place it writes checked against `inputs` first
     std::cout << "exported " << written << (written == 1 ? " frame" : " frames");
     if (set_of_many) std::cout << " of " << projects.size() << " projects";
     std::cout << " as " << o->format << " to " << o->output << " (index.csv lists them)\n";

@@ -53,9 +53,12 @@ Runner add_train_command(CLI::App& app) {
     for (const auto& row : table.rows) {
       if (!wanted.count(row.status) || row.b.size() == 0) continue;
       cv::Mat bgr;
-      if (!source->read(row.frame, bgr))
+      if (!source->read(row.frame, bgr)) {
+        // An image of the folder that is damaged or of another size is named by the source.
+        if (!source->read_problem().empty()) throw InputError(source->read_problem());
         throw InputError("Frame " + std::to_string(row.frame) + " of '" + o->media + "', named in '" + o->fits +
                          "', cannot be decoded.");
+      }
       frames.push_back(to_gray(bgr));
       fits.push_back(row.b);
     }

@@ -54,7 +54,8 @@ OutputTarget check_output(const std::string& output, const std::vector<std::stri
       throw InputError(named + " is the input '" + in + "': an output never overwrites an input; choose another name.");
   const bool is_dir = S_ISDIR(s.st_mode);
   if (kind == OutputKind::folder) {
-    if (!is_dir) throw InputError(named + " is a file, but a folder is wanted there.");
+    if (!is_dir)
+      throw InputError(named + (S_ISREG(s.st_mode) ? " is a file" : " is a device") + ", but a folder is wanted there.");
     return t;
   }
   if (is_dir) throw InputError(named + " is a folder; give a file name (or end the path with / where a folder is meant).");

@@ -1,6 +1,7 @@
 #include "io/staged_output.h"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -26,6 +27,27 @@ void sync_dir(const fs::path& dir) {
   if (fd >= 0) {
     ::fsync(fd);
     ::close(fd);
+  }
+}
+
+// Throws when `folder`, which a commit is about to replace whole, holds one of `inputs`
+// (by device and inode), since replacing it would delete that input.
+void refuse_folder_holding_inputs(const fs::path& folder, const std::vector<std::string>& inputs, const std::string& what) {
+  std::vector<std::pair<struct stat, std::string>> ins;
+  for (const std::string& in : inputs) {
+    struct stat s {};
+    if (!in.empty() && ::stat(in.c_str(), &s) == 0) ins.push_back({s, in});
+  }
+  if (ins.empty()) return;
+  std::error_code ec;
+  for (auto it = fs::recursive_directory_iterator(folder, ec); !ec && it != fs::recursive_directory_iterator();
+       it.increment(ec)) {
+    struct stat s {};
+    if (::lstat(it->path().c_str(), &s) != 0) continue;
+    for (const auto& [in, name] : ins)
+      if (in.st_dev == s.st_dev && in.st_ino == s.st_ino)
+        throw InputError("The output '" + folder.string() + "' (" + what + ") holds the input '" + name +
+                         "', which replacing the folder would delete; choose another folder.");
   }
 }
 
@@ -64,9 +86,28 @@ StagedOutput::~StagedOutput() {
   fs::remove_all(stage_, ec);
 }
 
-void StagedOutput::commit() {
+void StagedOutput::commit(const std::vector<std::string>& inputs, const std::string& what) {
   std::error_code ec;
   try {
+    // Where each staged piece goes, every place checked before the first rename, so a
+    // refusal leaves the target as it was.
+    check_output(target_, inputs, what, kind_);
+    std::vector<std::pair<fs::path, fs::path>> moves;  // staged entry → its place
+    const fs::path staged = kind_ == OutputKind::folder ? fs::path(stage_).parent_path() : fs::path(stage_);
+    const bool into_existing = kind_ == OutputKind::folder && fs::exists(target_, ec);
+    if (into_existing) {
+      for (const auto& e : fs::directory_iterator(staged, ec)) {
+        const fs::path to = fs::path(target_) / e.path().filename();
+        if (e.is_directory()) {
+          const fs::path real = check_output(to.string(), inputs, what, OutputKind::folder).path;
+          if (fs::is_directory(real)) refuse_folder_holding_inputs(real, inputs, what);
+          moves.push_back({e.path(), real});
+        } else {
+          moves.push_back({e.path(), check_output(to.string(), inputs, what, OutputKind::file).path});
+        }
+      }
+      if (ec) throw InputError("Cannot write the folder '" + shown_ + "': " + ec.message() + ".");
+    }
     if (kind_ == OutputKind::file) {
       sync_file(stage_, shown_);
       if (::rename(stage_.c_str(), target_.c_str()) != 0)
@@ -76,24 +117,22 @@ void StagedOutput::commit() {
       for (const auto& e : fs::recursive_directory_iterator(stage_, ec))
         if (e.is_regular_file()) sync_file(e.path().string(), shown_);
       if (ec) throw InputError("Cannot write the folder '" + shown_ + "': " + ec.message() + ".");
-      const fs::path staged = fs::path(stage_).parent_path();  // without the trailing '/'
-      if (!fs::exists(target_, ec)) {
+      if (!into_existing) {
         // A new folder appears whole, in one rename.
         if (::rename(staged.c_str(), target_.c_str()) != 0)
           throw InputError("Cannot write the folder '" + shown_ + "': " + std::strerror(errno) + ".");
       } else {
         // Into an existing folder: entry by entry, each rename replacing the old entry whole
         // (a sub-folder is swapped in, then the old one removed).
-        for (const auto& e : fs::directory_iterator(staged, ec)) {
-          const fs::path to = fs::path(target_) / e.path().filename();
-          if (e.is_directory() && fs::is_directory(to)) {
-            const fs::path old = fs::path(target_) / ("." + e.path().filename().string() + ".old" + unique_suffix());
+        for (const auto& [from, to] : moves) {
+          if (fs::is_directory(from) && fs::is_directory(to)) {
+            const fs::path old = to.parent_path() / ("." + to.filename().string() + ".old" + unique_suffix());
             fs::rename(to, old, ec);
-            if (!ec) fs::rename(e.path(), to, ec);
+            if (!ec) fs::rename(from, to, ec);
             std::error_code ignored;
             fs::remove_all(old, ignored);
           } else {
-            fs::rename(e.path(), to, ec);
+            fs::rename(from, to, ec);
           }
           if (ec) throw InputError("Cannot write '" + to.string() + "': " + ec.message() + ".");
         }

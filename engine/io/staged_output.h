@@ -6,6 +6,7 @@
 // destructor removes an uncommitted stage. What project saving already did for one file,
 // here for a video, an image, or a folder of files.
 #include <string>
+#include <vector>
 
 #include "io/output_guard.h"
 
@@ -26,9 +27,13 @@ class StagedOutput {
   const std::string& path() const { return stage_; }
   const std::string& target() const { return shown_; }
 
-  // Syncs the staged data and moves it into place. Throws InputError naming the target
-  // when a sync or a rename fails (a full disk, a vanished folder); the stage is then removed.
-  void commit();
+  // Syncs the staged data and moves it into place. Every place it would write is checked
+  // first, before anything moves (io/output_guard, named as option `what`): the target, and
+  // for a folder each entry it replaces, must not be one of `inputs` (an entry that is a link
+  // is written through to its target, which must not be an input either), and a sub-folder
+  // it swaps out must hold no input. Throws InputError naming the target when a check, a
+  // sync or a rename fails (a full disk, a vanished folder); the stage is then removed.
+  void commit(const std::vector<std::string>& inputs = {}, const std::string& what = "-o");
 
  private:
   std::string shown_, target_, stage_;

@@ -61,14 +61,28 @@ const char* const kFit =
     R"({"rotation_deg": [0, 0, 0], "translation_px": [198, 139], "scale": 115.6,)"
     R"( "au": {"Jaw drop": 0.1}, "su": {}})";
 
-std::string project_text(const std::string& frames = R"({"frame": 0, "status": "key", "source": "person",)"
-                                                      R"( "error": null, "fit": {"rotation_deg": [0, 0, 0],)"
-                                                      R"( "translation_px": [198, 139], "scale": 115.6, "au": {}}})") {
-  return R"({"format_version": 1, "media": {"path": ")" + kVideo +
-         R"(", "frame_count": 4800, "hash": ""}, "model": {"path": "", "sha256": ""}, "sigma": {},)"
+// A project of `media` (`frame_count` frames, no content hash) holding `frames`.
+std::string project_of(const std::string& media, int frame_count, const std::string& frames) {
+  return R"({"format_version": 1, "media": {"path": ")" + media + R"(", "frame_count": )" +
+         std::to_string(frame_count) + R"(, "hash": ""}, "model": {"path": "", "sha256": ""}, "sigma": {},)"
          R"( "adapter": {"method": "exhaustive", "error": "previous", "free_units": []},)"
          R"( "trained_models_dir": "", "frames": [)" +
          frames + "]}\n";
+}
+
+std::string project_text(const std::string& frames = R"({"frame": 0, "status": "key", "source": "person",)"
+                                                      R"( "error": null, "fit": {"rotation_deg": [0, 0, 0],)"
+                                                      R"( "translation_px": [198, 139], "scale": 115.6, "au": {}}})") {
+  return project_of(kVideo, 4800, frames);
+}
+
+// The project's frames 0 … n−1, each a person's key frame at kFit.
+std::string key_frames(int n) {
+  std::string s;
+  for (int f = 0; f < n; ++f)
+    s += std::string(f ? ", " : "") + R"({"frame": )" + std::to_string(f) +
+         R"(, "status": "key", "source": "person", "error": null, "fit": )" + kFit + "}";
+  return s;
 }
 
 // A per-frame table of the 113 vertices, no free AU columns, one row per given frame line
@@ -393,6 +407,12 @@ void write_png(const std::string& path, int w, int h, int seed = 0) {
   ASSERT_TRUE(cv::imwrite(path, m)) << path;
 }
 
+// `text` as the file `path`, its folders made first.
+void put(const std::string& path, const std::string& text) {
+  fs::create_directories(fs::path(path).parent_path());
+  test::write_text(path, text);
+}
+
 // Fits of the still (rows for the given frames), the 113 vertices around its face.
 std::string fits_for(std::initializer_list<int> frames) {
   std::string s = csv_header();
@@ -522,6 +542,62 @@ std::vector<Misuse> misuses() {
        "gui --headless --script {dir}/s.json --out {dir}/g {video}", "(the model has 113 vertices)"},
       {"gui_script_waits_two_billion_frames", files({{"s.json", R"({"steps": [{"frames": 2000000000}]})"}}),
        "gui --headless --script {dir}/s.json --out {dir}/g {video}", "not a whole number from 0 to 60000"},
+      // A 1×1 image cannot hold a face: one sentence, not OpenCV's assertion (the warp
+      // interpolates between neighbours)
+      {"init_on_a_one_pixel_image",
+       [](const std::string& dir) {
+         write_png(dir + "/one.png", 1, 1);
+         test::write_text(dir + "/f.json", kFit);
+       },
+       "fit {dir}/one.png --init {dir}/f.json -o {dir}/o.json", "is 1×1 pixels; a face needs at least 2×2"},
+      // train names the image of its folder that it cannot use
+      {"train_with_an_image_of_another_size",
+       folder_then([](const std::string& p) { write_png(p, 100, 80); }, "frame_0003.png"),
+       "train --media {dir}/frames --fits {dir}/f.csv --status key -o {dir}/models", "frame_0003.png', is 100×80"},
+      {"train_with_a_non_image_named_jpg",
+       folder_then([](const std::string& p) { test::write_text(p, garbage(5000)); }, "frame_0003.jpg"),
+       "train --media {dir}/frames --fits {dir}/f.csv --status key -o {dir}/models", "frame_0003.jpg', cannot be decoded"},
+      // export: its outputs are guarded like every other command's …
+      {"export_onto_its_project", files({{"p.json", project_text()}}),
+       "export {dir}/p.json --format csv -o {dir}/p.json", "is the input"},
+      {"export_into_its_projects_folder", files({{"proj/a.json", project_text()}}),
+       "export {dir}/proj --format csv -o {dir}/proj", "is the input"},
+      {"export_textures_into_the_projects_image_folder",
+       [](const std::string& dir) {
+         for (int i = 0; i < 3; ++i) copy_to(kStill, dir + "/frames/frame_000" + std::to_string(i) + ".jpg");
+         put(dir + "/p.json", project_of(dir + "/frames", 3, key_frames(3)));
+       },
+       "export {dir}/p.json --format textures -o {dir}/frames", "is the input"},
+      {"export_through_a_link_in_the_set_to_its_project",
+       [](const std::string& dir) {
+         put(dir + "/p.json", project_text());
+         fs::create_directories(dir + "/set");
+         fs::create_symlink("../p.json", dir + "/set/index.csv");
+       },
+       "export {dir}/p.json --format csv -o {dir}/set", "is the input"},
+      {"export_onto_a_device", files({{"p.json", project_text()}}), "export {dir}/p.json --format pts -o /dev/null",
+       "is a device"},
+      {"export_below_a_file", files({{"p.json", project_text()}, {"plain", "a file"}}),
+       "export {dir}/p.json --format pts -o {dir}/plain/set", "plain' is a file, not a folder"},
+      // … and staged: a failure part-way leaves the previous set as it was, nothing added
+      {"export_textures_failing_mid_way_keeps_the_previous_set",
+       [](const std::string& dir) {
+         for (int i = 0; i < 3; ++i) copy_to(kStill, dir + "/frames/frame_000" + std::to_string(i) + ".jpg");
+         put(dir + "/frames/frame_0003.jpg", garbage(5000));
+         put(dir + "/p.json", project_of(dir + "/frames", 4, key_frames(4)));
+         put(dir + "/set/index.csv", "frame,status,source,error,file,fit\n");
+         write_png(dir + "/set/mask.png", 40, 42);
+         write_png(dir + "/set/frame_000000.png", 40, 42, 7);
+       },
+       "export {dir}/p.json --format textures -o {dir}/set", "frame_0003.jpg', cannot be decoded"},
+      {"export_set_failing_at_its_second_project_keeps_the_previous_set",
+       [](const std::string& dir) {
+         put(dir + "/proj/a.json", project_text());
+         put(dir + "/proj/b.json", replaced(project_text(), "\"status\": \"key\"", "\"status\": \"approved\""));
+         put(dir + "/set/index.csv", "video,frame,status,source,error,file\n");
+         put(dir + "/set/a/frame_000000.pts", pts_text(113));
+       },
+       "export {dir}/proj --format pts -o {dir}/set", "unknown status 'approved'"},
   };
 }
 
