@@ -66,6 +66,8 @@ void print_report(std::ostream& out, const TrackReport& r, const TrackJob& job, 
   std::snprintf(counts, sizeof counts, "lost %d, redetected %d, flagged for review %d (review checks: %d, %.1f ms each)",
                 r.lost, r.redetected, r.flagged, r.reviewed, r.review_ms);
   out << prefix << counts << "\n";
+  if (r.unreadable > 0)
+    out << prefix << "of the lost frames, " << r.unreadable << " could not be read and were skipped (their source says why)\n";
   if (!job.csv.empty()) out << prefix << "wrote " << job.csv << "\n";
   if (!job.project.empty()) out << prefix << "wrote " << job.project << " (saved " << r.project_saves << " times)\n";
 }
@@ -97,6 +99,9 @@ Runner add_track_command(CLI::App& app) {
   cmd->add_flag("--backward", o->settings.backward, "Start at frame B−1 and propagate toward A");
   cmd->add_flag("--stop-on-lost", o->settings.stop_on_lost,
                 "End the track at a lost frame (default: re-detect on the next frames and resume)");
+  cmd->add_flag("--skip-unreadable", o->settings.skip_unreadable,
+                "A damaged image, or one of another size, inside the media becomes a lost frame (source "
+                "unreadable or other-size) and the track goes on (default: an error naming the file)");
   cmd->add_option("--review-every", o->settings.review_every,
                   "Compare the fit with the landmark detector every N frames (0: never)")
       ->check(CLI::Range(0, 100000000))

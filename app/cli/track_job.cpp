@@ -120,6 +120,7 @@ void run_checked_track(const TrackSettings& o, TrackingModels& models, TrackingS
   ProgressBar bar(show_progress ? "tracking" : "");
   PropagationContext ctx = setup.context(source);
   ctx.check = &check;
+  ctx.skip_unreadable = o.skip_unreadable;
   out.recovery = track_with_recovery(
       ctx, &redetector, o.stop_on_lost, frames, from, stop,
       [&](const PropagationProgress& p) {
@@ -158,7 +159,7 @@ TrackReport run_track_job(const TrackJob& job, const TrackSettings& o, bool show
   const int start = o.backward ? range.end - 1 : range.begin;
   const int stop = o.backward ? range.begin : range.end - 1;
   cv::Mat bgr;
-  if (!source->read(start, bgr)) throw InputError("Frame " + std::to_string(start) + " of '" + job.media + "' cannot be decoded.");
+  if (!source->read(start, bgr)) throw InputError(frame_read_failure(*source, start));  // no fit to go on from
   const cv::Mat gray = to_gray(bgr);
 
   std::optional<TrackProject> project;
@@ -202,6 +203,7 @@ TrackReport run_track_job(const TrackJob& job, const TrackSettings& o, bool show
     report.tracked = summary.adapted + std::abs(saved.frame - start) + 1;  // the saved frames count
     report.resumed_from = saved.kind == ResumePoint::resume ? saved.frame : -1;
     report.lost = track.recovery.lost;
+    report.unreadable = track.recovery.skipped;
     report.redetected = track.recovery.redetected;
     report.reviewed = track.counts.reviewed;
     report.review_ms = track.counts.reviewed ? track.counts.review_ms / track.counts.reviewed : 0;
@@ -274,6 +276,7 @@ TrackReport run_track_job(const TrackJob& job, const TrackSettings& o, bool show
   report.mean_ms = recovery.mean_ms;
   report.mean_evaluations = recovery.mean_evaluations;
   report.lost = recovery.lost;
+  report.unreadable = recovery.skipped;
   report.redetected = recovery.redetected;
   report.flagged = flagged;
   report.reviewed = check_counts.reviewed;

@@ -20,6 +20,9 @@ struct TrackSettings {
   // its last save. Set by --list and --resume.
   bool resume = false;
   bool stop_on_lost = false;  // true: a lost frame ends the track (no re-detection)
+  // true: a frame inside the media that cannot be read is lost, with its reason as the
+  // source, and the track goes on (PropagationContext::skip_unreadable); false: an error.
+  bool skip_unreadable = false;
   int review_every = 25;      // the review check's period in frames (0: off)
   double review_flag = 0.08;  // review distance above which a frame is flagged
 };
@@ -38,6 +41,7 @@ struct TrackReport {
   bool skipped = false;   // resume: the earlier run had finished, nothing was done
   int resumed_from = -1;  // resume: the saved frame the track went on from, or -1
   int lost = 0, redetected = 0, flagged = 0, reviewed = 0;
+  int unreadable = 0;  // of the lost frames, those skipped as unreadable (--skip-unreadable)
   double review_ms = 0;  // mean time of one review check
   std::string detector_notice;  // why the Haar box ran instead of the landmarks, if it did
 };

@@ -27,6 +27,7 @@ void PrefetchingFrameSource::start(int from) {
   next_ = from;
   at_end_ = false;
   problem_.clear();
+  reason_.clear();
   stopping_ = false;
   decoder_ = std::thread([this] { decode_loop(); });
 }
@@ -41,6 +42,7 @@ void PrefetchingFrameSource::decode_loop() {
     cv::Mat bgr;
     const bool ok = inner_->read(f, bgr);  // the slow part, outside the lock
     std::string problem = ok ? std::string() : inner_->read_problem();
+    std::string reason = ok ? std::string() : inner_->read_problem_reason();
     lock.lock();
     if (stopping_) return;
     if (ok) {
@@ -49,6 +51,7 @@ void PrefetchingFrameSource::decode_loop() {
     } else {
       at_end_ = true;
       problem_ = std::move(problem);
+      reason_ = std::move(reason);
     }
     changed_.notify_all();
   }
@@ -68,7 +71,12 @@ bool PrefetchingFrameSource::read(int index, cv::Mat& bgr) {
           changed_.notify_all();
           return true;
         }
-        if (at_end_) return false;  // the decoder failed at next_ ≤ index
+        if (at_end_) {
+          // The decoder failed at next_ ≤ index. A bad frame inside the media (a problem) does
+          // not end it: a reader that skips it asks for a later frame, decoded afresh.
+          if (problem_.empty() || index <= next_) return false;
+          break;
+        }
         changed_.notify_all();
         changed_.wait(lock);
       }
@@ -81,6 +89,11 @@ bool PrefetchingFrameSource::read(int index, cv::Mat& bgr) {
 std::string PrefetchingFrameSource::read_problem() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return at_end_ ? problem_ : std::string();
+}
+
+std::string PrefetchingFrameSource::read_problem_reason() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return at_end_ ? reason_ : std::string();
 }
 
 }  // namespace candide

@@ -30,6 +30,7 @@ struct PropagationSummary {
   std::string stop_reason;
   double mean_ms = 0;
   double mean_evaluations = 0;
+  int skipped = 0;  // frames inside the media that could not be read, marked lost (skip_unreadable)
 };
 
 // A further test of each adapted frame after the lost rule passed it (track/frame_checks.h:
@@ -44,7 +45,15 @@ struct PropagationContext {
   TextureError& scorer;  // Eq. 4 with the sequence's texture model: scores and x̂ per frame
   const LostRule& lost;
   const FrameCheck* check = nullptr;
+  // A frame inside the media that cannot be read (a damaged image, one of another size) is
+  // an error naming the file; with skip_unreadable it is marked lost instead, its source
+  // saying why (FrameSource::read_problem_reason: "unreadable" or "other-size"), and the
+  // track goes on to the next frame from the last fitted one.
+  bool skip_unreadable = false;
 };
+
+// Marks `rec` (frame `f`) lost with no fit, `source` saying why.
+void mark_lost_without_fit(FrameRecord& rec, int f, const std::string& source);
 
 struct FrameAdaptation {
   bool cancelled = false;

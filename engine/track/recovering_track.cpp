@@ -2,6 +2,8 @@
 
 #include <cstdlib>
 
+#include "util/input_error.h"
+
 namespace candide {
 
 RecoverySummary track_with_recovery(PropagationContext& ctx, Redetector* redetector, bool stop_on_lost,
@@ -23,6 +25,8 @@ RecoverySummary track_with_recovery(PropagationContext& ctx, Redetector* redetec
     eval_sum += s.mean_evaluations * s.adapted;
     propagated += s.adapted;
     out.last = s;
+    out.skipped += s.skipped;
+    out.lost += s.skipped;
     if (s.lost_frame < 0 || s.cancelled || stop_on_lost || !redetector) break;
     ++out.lost;
     // Search the following frames for a detection the lost rule accepts.
@@ -41,8 +45,19 @@ RecoverySummary track_with_recovery(PropagationContext& ctx, Redetector* redetec
       }
       cv::Mat bgr;
       if (!ctx.source.read(f, bgr)) {
-        out.last.stop_reason = "frame " + std::to_string(f) + " cannot be decoded (end of the media?)";
-        break;
+        const std::string problem = ctx.source.read_problem();
+        if (problem.empty()) {
+          out.last.stop_reason = "reached the end of the media at frame " + std::to_string(f) + " while re-detecting";
+          break;
+        }
+        // A bad frame inside the media is an error naming it, as in propagation, or lost.
+        if (!ctx.skip_unreadable) throw InputError(problem);
+        const std::string reason = ctx.source.read_problem_reason();
+        mark_lost_without_fit(frames[f], f, reason.empty() ? "unreadable" : reason);
+        ++out.lost;
+        ++out.skipped;
+        report(f);
+        continue;
       }
       if (auto rec = redetector->attempt(bgr, f, &why)) {
         frames[f] = std::move(*rec);

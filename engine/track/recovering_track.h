@@ -18,6 +18,7 @@ struct RecoverySummary {
   int lost = 0;             // frames marked lost
   int redetected = 0;       // restarts
   int restarts_failed = 0;  // lost frames after which no detection was accepted to the end
+  int skipped = 0;          // of the lost frames, those that could not be read (skip_unreadable)
   double mean_ms = 0, mean_evaluations = 0;  // over the propagated frames
 };
 
