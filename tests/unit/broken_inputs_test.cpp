@@ -579,6 +579,12 @@ std::vector<Misuse> misuses() {
        "is a device"},
       {"export_below_a_file", files({{"p.json", project_text()}, {"plain", "a file"}}),
        "export {dir}/p.json --format pts -o {dir}/plain/set", "plain' is a file, not a folder"},
+      {"export_set_whose_video_folder_holds_its_project",  // swapping set/a/ in would delete set/a/a.json
+       [](const std::string& dir) {
+         put(dir + "/set/a/a.json", project_text());
+         put(dir + "/list.txt", dir + "/set/a/a.json\n");
+       },
+       "export {dir}/list.txt --format pts -o {dir}/set", "holds the input"},
       // … and staged: a failure part-way leaves the previous set as it was, nothing added
       {"export_textures_failing_mid_way_keeps_the_previous_set",
        [](const std::string& dir) {
