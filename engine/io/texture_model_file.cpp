@@ -29,6 +29,8 @@ struct Reader {
     return v;
   }
   void floats(float* out, size_t count) {
+    // A model of one training frame has no modes: its empty arrays have no storage at all.
+    if (count == 0) return;
     if (count > (data.size() - pos) / sizeof(float)) throw InputError("The texture model '" + path + "' is truncated.");
     std::memcpy(out, data.data() + pos, count * sizeof(float));
     pos += count * sizeof(float);
@@ -47,9 +49,13 @@ void save_texture_model(const std::string& path, const TextureModel& m) {
   put<int32_t>(out, m.mode_count());
   put<int32_t>(out, m.training_size());
   put<double>(out, m.variance_kept());
-  out.append(reinterpret_cast<const char*>(m.mean().data()), sizeof(float) * m.mean().size());
-  out.append(reinterpret_cast<const char*>(m.eigenvalues().data()), sizeof(float) * m.eigenvalues().size());
-  out.append(reinterpret_cast<const char*>(m.modes().data()), sizeof(float) * m.modes().size());
+  // Empty arrays (a model of one frame has no modes) have no storage: nothing to append.
+  const auto append_floats = [&out](const float* v, Eigen::Index count) {
+    if (count > 0) out.append(reinterpret_cast<const char*>(v), sizeof(float) * size_t(count));
+  };
+  append_floats(m.mean().data(), m.mean().size());
+  append_floats(m.eigenvalues().data(), m.eigenvalues().size());
+  append_floats(m.modes().data(), m.modes().size());
   write_file_atomically(path, out);
 }
 

@@ -73,6 +73,22 @@ TEST(TextureModel, OneSampleIsTheMeanAlone) {
   EXPECT_NEAR(tm.residual_error(-x), (2 * x).squaredNorm(), 1e-3);
 }
 
+TEST(TextureModel, AModelOfOneFrameSavesAndLoads) {
+  // "Train" on a single key frame gives the mean alone: its mode and eigenvalue arrays are
+  // empty, with no storage (the GUI keeps and reopens exactly this; UBSan once caught the
+  // reader copying into that null storage).
+  Eigen::VectorXf x = Eigen::VectorXf::LinSpaced(42, -1, 1);
+  TextureModel tm = TextureModel::train({x});
+  tm.settings.width = 7;
+  tm.settings.height = 6;
+  const std::string dir = test::temp_dir("texture_model_one");
+  save_texture_model(dir + "/m.bin", tm);
+  TextureModel back = load_texture_model(dir + "/m.bin");
+  EXPECT_EQ(back.mode_count(), 0);
+  EXPECT_TRUE(back.mean().isApprox(x));
+  EXPECT_EQ(back.training_size(), 1);
+}
+
 TEST(TextureModel, SaveLoadRoundTripAndBrokenFiles) {
   KnownData d(120, 40);
   TextureModel tm = TextureModel::train(d.samples, 0.95);
