@@ -51,6 +51,7 @@ find_package(Threads REQUIRED)
 set(CANDIDE_ASSETS_DIR "${CMAKE_SOURCE_DIR}/assets")
 set(CANDIDE_SHADERS_DIR "${CMAKE_SOURCE_DIR}/shaders")
 
+include(GNUInstallDirs)
 add_subdirectory(engine)
 add_subdirectory(app)
 

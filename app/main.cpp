@@ -6,8 +6,8 @@
 #include <map>
 
 #include "cli/commands.h"
-#include "util/input_error.h"
-#include "util/quiet_libraries.h"
+#include "candide/util/input_error.h"
+#include "candide/util/quiet_libraries.h"
 
 int main(int argc, char** argv) {
   using namespace candide;

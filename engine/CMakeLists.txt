@@ -1,15 +1,27 @@
 # candide_engine: everything but GL, so the math is testable alone.
-file(GLOB_RECURSE ENGINE_SOURCES CONFIGURE_DEPENDS
-  batch/*.cpp core/*.cpp fit/*.cpp project/*.cpp model/*.cpp geometry/*.cpp texture/*.cpp adapt/*.cpp track/*.cpp io/*.cpp synth/*.cpp util/*.cpp eval/*.cpp)
+# Every room of engine/candide/ but render/ (the GL side, its own library below). The include
+# root is engine/, so code inside and outside the project writes "candide/<room>/<file>.h",
+# the same spelling an installed copy (include/candide/...) answers to.
+set(CANDIDE_ENGINE_ROOMS adapt batch core eval fit geometry io model project synth texture track util)
+set(CANDIDE_ENGINE_SOURCE_GLOBS)
+foreach(room ${CANDIDE_ENGINE_ROOMS})
+  list(APPEND CANDIDE_ENGINE_SOURCE_GLOBS candide/${room}/*.cpp)
+endforeach()
+file(GLOB ENGINE_SOURCES CONFIGURE_DEPENDS ${CANDIDE_ENGINE_SOURCE_GLOBS})
 add_library(candide_engine STATIC ${ENGINE_SOURCES})
-target_include_directories(candide_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+add_library(candide::engine ALIAS candide_engine)
+set_target_properties(candide_engine PROPERTIES EXPORT_NAME engine)
+target_include_directories(candide_engine PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_options(candide_engine PRIVATE ${CANDIDE_WARNINGS})
 # Only the OpenCV modules we use; never highgui (it drags in Qt/GTK).
 target_link_libraries(candide_engine PUBLIC
   Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
   opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio opencv_video
   opencv_objdetect opencv_calib3d opencv_features2d)
-target_include_directories(candide_engine SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+# (OpenCV's imported targets carry their include folder; this makes it a system one here, so
+# its headers' warnings stay out of ours.)
+target_include_directories(candide_engine SYSTEM PUBLIC $<BUILD_INTERFACE:${OpenCV_INCLUDE_DIRS}>)
 # dlib's 68-point landmark detector (Debian libdlib-dev). libdlib, plus LAPACK and BLAS,
 # which Debian's dlib/config.h makes its inline matrix code call from our objects; the
 # SQLite and image libraries its pkg-config file also lists are only libdlib's own and reach
@@ -21,4 +33,4 @@ find_path(DLIB_INCLUDE_DIR dlib/image_processing/shape_predictor.h REQUIRED)
 target_link_libraries(candide_engine PUBLIC ${DLIB_LIBRARY} ${DLIB_LAPACK_LIBRARY} ${DLIB_BLAS_LIBRARY})
 target_include_directories(candide_engine SYSTEM PRIVATE ${DLIB_INCLUDE_DIR})
 
-add_subdirectory(render)
+add_subdirectory(candide/render)

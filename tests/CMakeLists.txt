@@ -7,7 +7,8 @@ target_compile_definitions(candide_tests PRIVATE
   CANDIDE_ASSETS_DIR="${CANDIDE_ASSETS_DIR}"
   CANDIDE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   CANDIDE_BINARY="$<TARGET_FILE:candide>"
-  CANDIDE_BUILD_DIR="${CMAKE_BINARY_DIR}")
+  CANDIDE_BUILD_DIR="${CMAKE_BINARY_DIR}"
+  CANDIDE_SHADERS_DIR="${CANDIDE_SHADERS_DIR}")
 target_include_directories(candide_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(candide_tests PRIVATE candide_engine GTest::gtest GTest::gtest_main)
 if(TARGET candide_render)

@@ -1,12 +1,12 @@
 #include "bench/benchmark_scene.h"
 
-#include "adapt/face_detector.h"
-#include "geometry/fit.h"
-#include "io/wfm_reader.h"
-#include "track/frame_source.h"
-#include "texture/gray_image.h"
-#include "track/propagation.h"
-#include "util/input_error.h"
+#include "candide/adapt/face_detector.h"
+#include "candide/geometry/fit.h"
+#include "candide/io/wfm_reader.h"
+#include "candide/track/frame_source.h"
+#include "candide/texture/gray_image.h"
+#include "candide/track/propagation.h"
+#include "candide/util/input_error.h"
 
 namespace candide {
 

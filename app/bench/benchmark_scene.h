@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "track/tracking_models.h"
+#include "candide/track/tracking_models.h"
 
 namespace candide {
 

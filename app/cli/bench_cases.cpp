@@ -3,12 +3,12 @@
 #include <functional>
 #include <sstream>
 
-#include "adapt/decoupled_adapter.h"
-#include "adapt/directed_search.h"
-#include "adapt/exhaustive_search.h"
-#include "geometry/projection.h"
-#include "texture/per_triangle_warp.h"
-#include "util/input_error.h"
+#include "candide/adapt/decoupled_adapter.h"
+#include "candide/adapt/directed_search.h"
+#include "candide/adapt/exhaustive_search.h"
+#include "candide/geometry/projection.h"
+#include "candide/texture/per_triangle_warp.h"
+#include "candide/util/input_error.h"
 
 namespace candide::cli {
 

@@ -8,7 +8,7 @@
 #include "cli/bench_cases.h"
 #include "cli/bench_report.h"
 #include "cli/commands.h"
-#include "util/input_error.h"
+#include "candide/util/input_error.h"
 
 namespace candide::cli {
 

@@ -8,15 +8,15 @@
 #include <optional>
 #include <sstream>
 
-#include "adapt/exhaustive_search_names.h"
-#include "adapt/detected_start.h"
-#include "adapt/face_detector.h"
-#include "adapt/landmark_detector.h"
-#include "io/fit_json.h"
-#include "fit/landmark_start.h"
-#include "io/frame_table.h"
-#include "util/input_error.h"
-#include "util/text.h"
+#include "candide/adapt/exhaustive_search_names.h"
+#include "candide/adapt/detected_start.h"
+#include "candide/adapt/face_detector.h"
+#include "candide/adapt/landmark_detector.h"
+#include "candide/io/fit_json.h"
+#include "candide/fit/landmark_start.h"
+#include "candide/io/frame_table.h"
+#include "candide/util/input_error.h"
+#include "candide/util/text.h"
 
 namespace candide::cli {
 

@@ -5,9 +5,9 @@
 #include <memory>
 #include <string>
 
-#include "geometry/fit.h"
-#include "io/frame_table.h"
-#include "track/tracking_models.h"
+#include "candide/geometry/fit.h"
+#include "candide/io/frame_table.h"
+#include "candide/track/tracking_models.h"
 
 namespace candide::cli {
 

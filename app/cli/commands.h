@@ -6,7 +6,7 @@
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 
-#include "model/model.h"
+#include "candide/model/model.h"
 
 namespace candide::cli {
 

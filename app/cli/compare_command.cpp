@@ -9,10 +9,10 @@
 #include <opencv2/imgproc.hpp>
 
 #include "cli/commands.h"
-#include "io/image_file.h"
-#include "io/output_guard.h"
-#include "render/image_compare.h"
-#include "util/input_error.h"
+#include "candide/io/image_file.h"
+#include "candide/io/output_guard.h"
+#include "candide/render/image_compare.h"
+#include "candide/util/input_error.h"
 
 namespace candide::cli {
 

@@ -10,12 +10,12 @@
 
 #include "cli/cli_support.h"
 #include "cli/commands.h"
-#include "eval/error_plot.h"
-#include "eval/evaluation_report.h"
-#include "eval/sequence_evaluation.h"
-#include "io/wfm_reader.h"
-#include "util/input_error.h"
-#include "util/text.h"
+#include "candide/eval/error_plot.h"
+#include "candide/eval/evaluation_report.h"
+#include "candide/eval/sequence_evaluation.h"
+#include "candide/io/wfm_reader.h"
+#include "candide/util/input_error.h"
+#include "candide/util/text.h"
 
 namespace candide::cli {
 

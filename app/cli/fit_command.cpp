@@ -6,13 +6,13 @@
 
 #include "cli/cli_support.h"
 #include "cli/commands.h"
-#include "io/fit_json.h"
-#include "io/image_file.h"
-#include "io/output_guard.h"
-#include "io/wfm_reader.h"
-#include "track/frame_source.h"
-#include "texture/gray_image.h"
-#include "util/input_error.h"
+#include "candide/io/fit_json.h"
+#include "candide/io/image_file.h"
+#include "candide/io/output_guard.h"
+#include "candide/io/wfm_reader.h"
+#include "candide/track/frame_source.h"
+#include "candide/texture/gray_image.h"
+#include "candide/util/input_error.h"
 
 namespace candide::cli {
 

@@ -1,5 +1,5 @@
 // `candide fit-shape MEDIA --landmarks DIR|A.pts,B.pts… -o FIT.json`: the person's shape
-// units from the landmarks of several frames at once (engine/fit/shape_from_landmarks.h):
+// units from the landmarks of several frames at once (engine/candide/fit/shape_from_landmarks.h):
 // one σ for all of them, each frame its own pose and AUs. FIT.json is the first file's fit
 // with that σ, so `candide track MEDIA --init FIT.json --frames N:` tracks the person from
 // there; --fits-dir writes every file's fit.
@@ -12,13 +12,13 @@
 
 #include "cli/cli_support.h"
 #include "cli/commands.h"
-#include "fit/landmark_start.h"
-#include "io/fit_json.h"
-#include "io/ljson_file.h"
-#include "io/wfm_reader.h"
-#include "track/frame_source.h"
-#include "util/input_error.h"
-#include "util/text.h"
+#include "candide/fit/landmark_start.h"
+#include "candide/io/fit_json.h"
+#include "candide/io/ljson_file.h"
+#include "candide/io/wfm_reader.h"
+#include "candide/track/frame_source.h"
+#include "candide/util/input_error.h"
+#include "candide/util/text.h"
 
 namespace candide::cli {
 

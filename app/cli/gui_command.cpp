@@ -4,7 +4,7 @@
 
 #include "cli/commands.h"
 #include "gui/gui_runners.h"
-#include "util/input_error.h"
+#include "candide/util/input_error.h"
 
 namespace candide::cli {
 

@@ -3,7 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
-#include "io/wfm_reader.h"
+#include "candide/io/wfm_reader.h"
 
 namespace candide::cli {
 

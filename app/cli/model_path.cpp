@@ -2,7 +2,7 @@
 #include <filesystem>
 
 #include "cli/commands.h"
-#include "util/input_error.h"
+#include "candide/util/input_error.h"
 
 namespace candide::cli {
 

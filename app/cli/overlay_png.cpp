@@ -2,10 +2,10 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "cli/commands.h"
-#include "io/image_file.h"
-#include "render/osmesa_context.h"
-#include "render/scene_renderer.h"
-#include "util/input_error.h"
+#include "candide/io/image_file.h"
+#include "candide/render/osmesa_context.h"
+#include "candide/render/scene_renderer.h"
+#include "candide/util/input_error.h"
 
 namespace candide::cli {
 

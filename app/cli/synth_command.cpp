@@ -1,9 +1,9 @@
 // `candide synth`: a synthetic sequence with ground truth (the paper's Figure 6 set-up). The
 // textured model, its texture the photo FACE where FIT.json places the mesh on it, is
-// rendered along a known trajectory (engine/synth/motion_profile) over a background, by the
+// rendered along a known trajectory (engine/candide/synth/motion_profile) over a background, by the
 // GL scene renderer headless on OSMesa (the same textured-model draw `candide render` and
 // the GUI use; --renderer cpu takes the CPU z-buffer renderer instead). Writes
-// DIR/frames/*.png, DIR/truth.csv and DIR/synth.json (engine/synth/synthetic_sequence.h).
+// DIR/frames/*.png, DIR/truth.csv and DIR/synth.json (engine/candide/synth/synthetic_sequence.h).
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -15,14 +15,14 @@
 
 #include "cli/cli_support.h"
 #include "cli/commands.h"
-#include "io/output_guard.h"
-#include "geometry/fit.h"
-#include "io/fit_json.h"
-#include "io/wfm_reader.h"
-#include "render/osmesa_context.h"
-#include "render/scene_renderer.h"
-#include "synth/synthetic_sequence.h"
-#include "util/input_error.h"
+#include "candide/io/output_guard.h"
+#include "candide/geometry/fit.h"
+#include "candide/io/fit_json.h"
+#include "candide/io/wfm_reader.h"
+#include "candide/render/osmesa_context.h"
+#include "candide/render/scene_renderer.h"
+#include "candide/synth/synthetic_sequence.h"
+#include "candide/util/input_error.h"
 
 namespace candide::cli {
 
@@ -35,7 +35,7 @@ class GlFaceRenderer final : public FaceRenderer {
   GlFaceRenderer(const Model& model, const cv::Mat& photo, Eigen::Matrix2Xd photo_points)
       : scene_(model), photo_points_(std::move(photo_points)) {
     photo_texture_.upload(photo);
-    description_ = "GL scene renderer (engine/render/scene_renderer) on OSMesa: " + context_.describe();
+    description_ = "GL scene renderer (engine/candide/render/scene_renderer) on OSMesa: " + context_.describe();
   }
   void render(const Eigen::Matrix2Xd& target_points, const Eigen::VectorXd& depth, const cv::Mat& background,
               cv::Mat& out) override {

@@ -15,9 +15,9 @@
 #include "cli/cli_support.h"
 #include "cli/commands.h"
 #include "cli/track_job.h"
-#include "batch/work_list.h"
-#include "io/output_guard.h"
-#include "util/input_error.h"
+#include "candide/batch/work_list.h"
+#include "candide/io/output_guard.h"
+#include "candide/util/input_error.h"
 
 namespace candide::cli {
 

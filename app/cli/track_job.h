@@ -5,7 +5,7 @@
 #include <string>
 
 #include "cli/cli_support.h"
-#include "util/cancel.h"
+#include "candide/util/cancel.h"
 
 namespace candide::cli {
 

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "project/project_checks.h"
-#include "project/project_frames.h"
-#include "util/input_error.h"
+#include "candide/project/project_checks.h"
+#include "candide/project/project_frames.h"
+#include "candide/util/input_error.h"
 
 namespace candide::cli {
 

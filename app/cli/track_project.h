@@ -8,11 +8,11 @@
 #include <string>
 #include <vector>
 
-#include "io/frame_table.h"
-#include "io/project_file.h"
-#include "io/project_lock.h"
-#include "model/shape_basis.h"
-#include "track/tracking_models.h"
+#include "candide/io/frame_table.h"
+#include "candide/io/project_file.h"
+#include "candide/io/project_lock.h"
+#include "candide/model/shape_basis.h"
+#include "candide/track/tracking_models.h"
 
 namespace candide::cli {
 

@@ -6,14 +6,14 @@
 
 #include "cli/cli_support.h"
 #include "cli/commands.h"
-#include "io/frame_table.h"
-#include "io/output_guard.h"
-#include "io/shape_sidecar.h"
-#include "io/wfm_reader.h"
-#include "texture/gray_image.h"
-#include "track/frame_source.h"
-#include "track/propagation.h"
-#include "util/input_error.h"
+#include "candide/io/frame_table.h"
+#include "candide/io/output_guard.h"
+#include "candide/io/shape_sidecar.h"
+#include "candide/io/wfm_reader.h"
+#include "candide/texture/gray_image.h"
+#include "candide/track/frame_source.h"
+#include "candide/track/propagation.h"
+#include "candide/util/input_error.h"
 
 namespace candide::cli {
 

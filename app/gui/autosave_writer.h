@@ -9,7 +9,7 @@
 #include <string>
 #include <thread>
 
-#include "io/project_file.h"
+#include "candide/io/project_file.h"
 
 namespace candide::gui {
 

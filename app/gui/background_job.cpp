@@ -5,10 +5,10 @@
 #include <cstdlib>
 #include <limits>
 
-#include "adapt/detected_start.h"
-#include "geometry/fit.h"
-#include "texture/gray_image.h"
-#include "track/tracking_setup.h"
+#include "candide/adapt/detected_start.h"
+#include "candide/geometry/fit.h"
+#include "candide/texture/gray_image.h"
+#include "candide/track/tracking_setup.h"
 
 namespace candide::gui {
 

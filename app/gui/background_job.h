@@ -15,11 +15,11 @@
 #include <thread>
 #include <vector>
 
-#include "core/frame_record.h"
-#include "model/model.h"
-#include "track/frame_source.h"
-#include "track/tracking_models.h"
-#include "util/cancel.h"
+#include "candide/core/frame_record.h"
+#include "candide/model/model.h"
+#include "candide/track/frame_source.h"
+#include "candide/track/tracking_models.h"
+#include "candide/util/cancel.h"
 
 namespace candide::gui {
 

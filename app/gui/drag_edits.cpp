@@ -3,10 +3,10 @@
 // vertices of frames the person already approved; each such key frame gets the pose and
 // AUs that bring its vertices back to where they were (the landmark least squares on its own
 // vertices), so approving a frame stays approving those vertex positions.
-#include "geometry/fit.h"
-#include "geometry/pose_edit.h"
+#include "candide/geometry/fit.h"
+#include "candide/geometry/pose_edit.h"
 #include "gui/studio_app.h"
-#include "fit/landmark_fit.h"
+#include "candide/fit/landmark_fit.h"
 
 namespace candide::gui {
 

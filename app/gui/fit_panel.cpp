@@ -5,11 +5,11 @@
 #include <algorithm>
 #include <cmath>
 
-#include "geometry/projection.h"
-#include "fit/drag_fit.h"
+#include "candide/geometry/projection.h"
+#include "candide/fit/drag_fit.h"
 #include "gui/studio_app.h"
 #include "gui/widget_registry.h"
-#include "render/overlay_style.h"
+#include "candide/render/overlay_style.h"
 
 namespace candide::gui {
 

@@ -17,7 +17,7 @@
 #include <thread>
 #include <unordered_map>
 
-#include "track/frame_source.h"
+#include "candide/track/frame_source.h"
 
 namespace candide::gui {
 

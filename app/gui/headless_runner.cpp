@@ -14,11 +14,11 @@
 #include "gui/gui_runners.h"
 #include "gui/gui_style.h"
 #include "gui/studio_app.h"
-#include "io/atomic_file.h"
-#include "io/image_file.h"
-#include "io/output_guard.h"
-#include "render/osmesa_context.h"
-#include "util/input_error.h"
+#include "candide/io/atomic_file.h"
+#include "candide/io/image_file.h"
+#include "candide/io/output_guard.h"
+#include "candide/render/osmesa_context.h"
+#include "candide/util/input_error.h"
 
 namespace candide::gui {
 

@@ -1,12 +1,12 @@
 // File → "Import landmarks for this frame" and "Fit shape from key frames": the person's
 // shape units σ from landmarks, by the same engine call as `--init-landmarks` and
-// `candide fit-shape` (engine/fit/landmark_start.h, fit/shape_from_landmarks.h). Each is one
+// `candide fit-shape` (engine/candide/fit/landmark_start.h, fit/shape_from_landmarks.h). Each is one
 // undo step holding σ before and after and every frame fit it changed.
 #include <cstdio>
 
-#include "fit/landmark_start.h"
+#include "candide/fit/landmark_start.h"
 #include "gui/studio_app.h"
-#include "util/input_error.h"
+#include "candide/util/input_error.h"
 
 namespace candide::gui {
 

@@ -2,8 +2,8 @@
 
 #include <filesystem>
 
-#include "io/atomic_file.h"
-#include "util/input_error.h"
+#include "candide/io/atomic_file.h"
+#include "candide/util/input_error.h"
 
 namespace candide::gui {
 

@@ -6,7 +6,7 @@
 // its own file instead).
 #include <string>
 
-#include "io/project_file.h"
+#include "candide/io/project_file.h"
 
 namespace candide::gui {
 

@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "io/atomic_file.h"
-#include "util/input_error.h"
+#include "candide/io/atomic_file.h"
+#include "candide/util/input_error.h"
 
 namespace candide::gui {
 

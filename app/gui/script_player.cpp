@@ -5,7 +5,7 @@
 #include <map>
 
 #include "gui/widget_registry.h"
-#include "util/input_error.h"
+#include "candide/util/input_error.h"
 
 namespace candide::gui {
 

@@ -4,11 +4,11 @@
 #include <filesystem>
 
 #include "gui/project_safekeeping.h"
-#include "io/project_lock.h"
-#include "io/wfm_reader.h"
-#include "project/project_checks.h"
-#include "project/project_frames.h"
-#include "util/input_error.h"
+#include "candide/io/project_lock.h"
+#include "candide/io/wfm_reader.h"
+#include "candide/project/project_checks.h"
+#include "candide/project/project_frames.h"
+#include "candide/util/input_error.h"
 
 namespace candide::gui {
 

@@ -11,11 +11,11 @@
 
 #include "gui/frame_cache.h"
 #include "gui/undo_history.h"
-#include "core/frame_record.h"
-#include "io/project_file.h"
-#include "model/model.h"
-#include "model/shape_basis.h"
-#include "track/tracking_models.h"
+#include "candide/core/frame_record.h"
+#include "candide/io/project_file.h"
+#include "candide/model/model.h"
+#include "candide/model/shape_basis.h"
+#include "candide/track/tracking_models.h"
 
 namespace candide::gui {
 

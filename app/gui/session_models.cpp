@@ -6,8 +6,8 @@
 #include <unistd.h>
 
 #include "gui/studio_app.h"
-#include "io/project_file.h"
-#include "util/input_error.h"
+#include "candide/io/project_file.h"
+#include "candide/util/input_error.h"
 
 namespace candide::gui {
 

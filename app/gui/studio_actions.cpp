@@ -5,11 +5,11 @@
 #include <filesystem>
 #include <thread>
 
-#include "geometry/pose_edit.h"
+#include "candide/geometry/pose_edit.h"
 #include "gui/studio_app.h"
-#include "io/pts_file.h"
-#include "project/project_frames.h"
-#include "util/input_error.h"
+#include "candide/io/pts_file.h"
+#include "candide/project/project_frames.h"
+#include "candide/util/input_error.h"
 
 namespace candide::gui {
 

@@ -17,8 +17,8 @@
 #include "gui/script_player.h"
 #include "gui/session.h"
 #include "gui/view_transform.h"
-#include "render/gl_texture.h"
-#include "render/scene_renderer.h"
+#include "candide/render/gl_texture.h"
+#include "candide/render/scene_renderer.h"
 
 namespace candide::gui {
 

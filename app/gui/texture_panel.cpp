@@ -7,7 +7,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "gui/studio_app.h"
-#include "texture/gray_image.h"
+#include "candide/texture/gray_image.h"
 
 namespace candide::gui {
 

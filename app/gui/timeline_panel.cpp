@@ -6,7 +6,7 @@
 
 #include "gui/studio_app.h"
 #include "gui/widget_registry.h"
-#include "render/overlay_style.h"
+#include "candide/render/overlay_style.h"
 
 namespace candide::gui {
 

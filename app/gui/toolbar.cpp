@@ -5,7 +5,7 @@
 #include "gui/file_picker.h"
 #include "gui/studio_app.h"
 #include "gui/widget_registry.h"
-#include "util/input_error.h"
+#include "candide/util/input_error.h"
 
 namespace candide::gui {
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "io/frame_table.h"
+#include "candide/io/frame_table.h"
 
 namespace candide::gui {
 

@@ -11,9 +11,9 @@
 
 #include "gui/studio_app.h"
 #include "gui/widget_registry.h"
-#include "fit/drag_fit.h"
-#include "geometry/pose_edit.h"
-#include "render/mesh_depth.h"
+#include "candide/fit/drag_fit.h"
+#include "candide/geometry/pose_edit.h"
+#include "candide/render/mesh_depth.h"
 
 namespace candide::gui {
 

@@ -14,7 +14,7 @@
 #include "gui/gui_style.h"
 #include "gui/key_event_queue.h"
 #include "gui/studio_app.h"
-#include "render/glfw_context.h"
+#include "candide/render/glfw_context.h"
 
 namespace candide::gui {
 

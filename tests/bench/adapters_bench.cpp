@@ -5,11 +5,11 @@
 // Run: build/tests/candide_bench --benchmark_filter='Adapt|Decoupled'
 #include <benchmark/benchmark.h>
 
-#include "adapt/decoupled_adapter.h"
-#include "adapt/exhaustive_search.h"
-#include "adapt/mesh_backprojection.h"
+#include "candide/adapt/decoupled_adapter.h"
+#include "candide/adapt/exhaustive_search.h"
+#include "candide/adapt/mesh_backprojection.h"
 #include "bench_scene.h"
-#include "geometry/fit.h"
+#include "candide/geometry/fit.h"
 
 using namespace candide;
 

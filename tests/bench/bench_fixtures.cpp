@@ -6,12 +6,12 @@
 #include <filesystem>
 #include <fstream>
 
-#include "adapt/face_detector.h"
-#include "geometry/fit.h"
-#include "texture/gray_image.h"
-#include "track/propagation.h"
-#include "track/tracking_models.h"
-#include "track/tracking_setup.h"
+#include "candide/adapt/face_detector.h"
+#include "candide/geometry/fit.h"
+#include "candide/texture/gray_image.h"
+#include "candide/track/propagation.h"
+#include "candide/track/tracking_models.h"
+#include "candide/track/tracking_setup.h"
 
 namespace candide::bench {
 

@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "core/frame_record.h"
-#include "io/project_file.h"
-#include "model/model.h"
-#include "track/frame_source.h"
+#include "candide/core/frame_record.h"
+#include "candide/io/project_file.h"
+#include "candide/model/model.h"
+#include "candide/track/frame_source.h"
 
 namespace candide::bench {
 

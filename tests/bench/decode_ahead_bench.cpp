@@ -1,4 +1,4 @@
-// Decoding ahead on its own thread (engine/track/prefetching_frame_source.h) against
+// Decoding ahead on its own thread (engine/candide/track/prefetching_frame_source.h) against
 // decoding inline, in the same run: the first 300 frames of franck.mp4 tracked as `candide
 // track` does (a detection, a template texture model, the exhaustive search with Eq. 7).
 // Reported per batch: frames per second of wall time, and frames per CPU-second of the whole
@@ -11,8 +11,8 @@
 #include <string>
 
 #include "bench_fixtures.h"
-#include "io/wfm_reader.h"
-#include "track/prefetching_frame_source.h"
+#include "candide/io/wfm_reader.h"
+#include "candide/track/prefetching_frame_source.h"
 
 using namespace candide;
 

@@ -12,7 +12,7 @@
 #include <string>
 
 #include "bench_fixtures.h"
-#include "io/wfm_reader.h"
+#include "candide/io/wfm_reader.h"
 
 using namespace candide;
 

@@ -9,9 +9,9 @@
 #include <nlohmann/json.hpp>
 
 #include "bench_fixtures.h"
-#include "io/atomic_file.h"
-#include "io/fit_json.h"
-#include "io/project_file.h"
+#include "candide/io/atomic_file.h"
+#include "candide/io/fit_json.h"
+#include "candide/io/project_file.h"
 
 using namespace candide;
 

@@ -10,11 +10,11 @@
 #include <filesystem>
 
 #include "bench_fixtures.h"
-#include "io/frame_table.h"
-#include "io/project_file.h"
-#include "model/shape_basis.h"
-#include "project/project_frames.h"
-#include "io/wfm_reader.h"
+#include "candide/io/frame_table.h"
+#include "candide/io/project_file.h"
+#include "candide/model/shape_basis.h"
+#include "candide/project/project_frames.h"
+#include "candide/io/wfm_reader.h"
 
 using namespace candide;
 

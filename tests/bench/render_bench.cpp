@@ -9,10 +9,10 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "geometry/projection.h"
-#include "io/wfm_reader.h"
-#include "render/osmesa_context.h"
-#include "render/reference_scene.h"
+#include "candide/geometry/projection.h"
+#include "candide/io/wfm_reader.h"
+#include "candide/render/osmesa_context.h"
+#include "candide/render/reference_scene.h"
 
 namespace candide {
 namespace {

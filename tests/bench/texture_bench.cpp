@@ -5,8 +5,8 @@
 #include <benchmark/benchmark.h>
 
 #include "bench_scene.h"
-#include "texture/per_triangle_warp.h"
-#include "texture/texture_error.h"
+#include "candide/texture/per_triangle_warp.h"
+#include "candide/texture/texture_error.h"
 
 using namespace candide;
 

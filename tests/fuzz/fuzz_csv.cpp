@@ -1,4 +1,4 @@
-// libFuzzer target: bytes → the per-frame CSV reader (engine/io/frame_table), in memory. An
+// libFuzzer target: bytes → the per-frame CSV reader (engine/candide/io/frame_table), in memory. An
 // InputError is the reader's answer to bad bytes; anything else (a crash, another exception,
 // a sanitizer report, a hang) is a finding. What reads must be what the writer promises:
 // finite numbers, rows in increasing frame order, one landmark count.
@@ -9,8 +9,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "io/frame_table.h"
-#include "util/input_error.h"
+#include "candide/io/frame_table.h"
+#include "candide/util/input_error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   candide::FrameTable table;

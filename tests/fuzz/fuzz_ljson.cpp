@@ -1,4 +1,4 @@
-// libFuzzer target: bytes → the LJSON reader (engine/io/ljson_file), in memory. An
+// libFuzzer target: bytes → the LJSON reader (engine/candide/io/ljson_file), in memory. An
 // InputError is the reader's answer to bad bytes; anything else (a crash, another exception,
 // a sanitizer report, a hang) is a finding. What reads must write back and read again.
 #include <cstddef>
@@ -7,8 +7,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "io/ljson_file.h"
-#include "util/input_error.h"
+#include "candide/io/ljson_file.h"
+#include "candide/util/input_error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   candide::LjsonLandmarks read;

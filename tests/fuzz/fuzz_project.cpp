@@ -1,5 +1,5 @@
-// libFuzzer target: bytes → the project reader (engine/io/project_file), in memory, which
-// also reads every frame's fit (engine/io/fit_json). An InputError is the reader's answer to
+// libFuzzer target: bytes → the project reader (engine/candide/io/project_file), in memory, which
+// also reads every frame's fit (engine/candide/io/fit_json). An InputError is the reader's answer to
 // bad bytes; anything else (a crash, another exception, a sanitizer report, a hang) is a
 // finding. A project that loads must also save, and the saved text must load to the same
 // project: the GUI saves what it opened, and a file it cannot reopen loses the user's work.
@@ -9,8 +9,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "io/project_file.h"
-#include "util/input_error.h"
+#include "candide/io/project_file.h"
+#include "candide/util/input_error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -1,4 +1,4 @@
-// libFuzzer target: bytes → the .pts reader (engine/io/pts_file). The reader takes a path,
+// libFuzzer target: bytes → the .pts reader (engine/candide/io/pts_file). The reader takes a path,
 // so each input goes through one temporary file (in the fuzzer's own folder, rewritten per
 // input). An InputError is the reader's answer to bad bytes; anything else (a crash, another
 // exception, a sanitizer report, a hang) is a finding. Points that read must be finite.
@@ -11,8 +11,8 @@
 #include <fstream>
 #include <string>
 
-#include "io/pts_file.h"
-#include "util/input_error.h"
+#include "candide/io/pts_file.h"
+#include "candide/util/input_error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   static const std::string path = "fuzz_pts_input." + std::to_string(::getpid()) + ".pts";

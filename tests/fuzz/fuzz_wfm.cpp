@@ -1,4 +1,4 @@
-// libFuzzer target: bytes → the .wfm reader (engine/model/wfm_reader), in memory. An
+// libFuzzer target: bytes → the .wfm reader (engine/candide/model/wfm_reader), in memory. An
 // InputError is the reader's answer to bad bytes; anything else (a crash, another exception,
 // a sanitizer report, a hang) is a finding. A model that reads must also be usable by what
 // every command does next: build the shape basis of its units and deform the mean shape.
@@ -7,9 +7,9 @@
 #include <sstream>
 #include <string>
 
-#include "model/shape_basis.h"
-#include "io/wfm_reader.h"
-#include "util/input_error.h"
+#include "candide/model/shape_basis.h"
+#include "candide/io/wfm_reader.h"
+#include "candide/util/input_error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   std::istringstream in(std::string(reinterpret_cast<const char*>(data), size));

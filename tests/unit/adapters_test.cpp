@@ -1,11 +1,11 @@
 // Each adapter, started off the answer on a frame rendered from a known fit, returns it.
 #include <gtest/gtest.h>
 
-#include "adapt/directed_search.h"
-#include "adapt/exhaustive_search.h"
-#include "io/gradient_file.h"
-#include "geometry/fit.h"
-#include "geometry/projection.h"
+#include "candide/adapt/directed_search.h"
+#include "candide/adapt/exhaustive_search.h"
+#include "candide/io/gradient_file.h"
+#include "candide/geometry/fit.h"
+#include "candide/geometry/projection.h"
 #include "template_scene.h"
 
 using namespace candide;

@@ -5,10 +5,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "adapt/decoupled_adapter.h"
-#include "adapt/directed_search.h"
-#include "adapt/exhaustive_search.h"
-#include "geometry/projection.h"
+#include "candide/adapt/decoupled_adapter.h"
+#include "candide/adapt/directed_search.h"
+#include "candide/adapt/exhaustive_search.h"
+#include "candide/geometry/projection.h"
 #include "test_support.h"
 
 namespace candide {

@@ -21,13 +21,13 @@
 #include <string>
 #include <vector>
 
-#include "geometry/fit.h"
-#include "io/fit_json.h"
-#include "io/frame_table.h"
-#include "io/pts_file.h"
+#include "candide/geometry/fit.h"
+#include "candide/io/fit_json.h"
+#include "candide/io/frame_table.h"
+#include "candide/io/pts_file.h"
 #include "test_support.h"
-#include "texture/normalized_image.h"
-#include "util/input_error.h"
+#include "candide/texture/normalized_image.h"
+#include "candide/util/input_error.h"
 
 using namespace candide;
 using namespace std::string_literals;
@@ -146,7 +146,7 @@ struct BrokenInput {
 std::vector<BrokenInput> cases() {
   const auto text = [](std::string s) { return [s] { return s; }; };
   return {
-      // .wfm model (engine/model/wfm_reader)
+      // .wfm model (engine/candide/model/wfm_reader)
       {"wfm_empty", "m.wfm", text(""), "model --model {in}", "", "is empty"},
       {"wfm_garbage", "m.wfm", [] { return garbage(3000); }, "fit {still} --detect --model {in} -o {out}", "out.json",
        "binary data"},
@@ -164,7 +164,7 @@ std::vector<BrokenInput> cases() {
             "# ANIMATION UNITS LIST:\n0\n# SHAPE UNITS LIST:\n0\n"),
        "fit {still} --detect --model {in} -o {out}", "out.json", "has no animation unit named 'AUV11'"},
 
-      // project JSON (engine/io/project_file), through the GUI, export and track --project
+      // project JSON (engine/candide/io/project_file), through the GUI, export and track --project
       {"project_empty", "p.json", text(""), "gui --headless --script {dir}/none.json --out {dir}/gui {in}", "",
        "is not valid JSON"},
       {"project_truncated", "p.json", [] { return project_text().substr(0, 200); },
@@ -214,7 +214,7 @@ std::vector<BrokenInput> cases() {
        [] { return replaced(project_text(), R"("sigma": {})", R"("sigma": {"Ear size": 0.2})"); },
        "gui --headless --script {dir}/none.json --out {dir}/gui {in}", "", "σ names a shape unit 'Ear size'"},
 
-      // fit JSON (engine/io/fit_json)
+      // fit JSON (engine/candide/io/fit_json)
       {"fit_empty", "f.json", text(""), "fit {still} --init {in} -o {out}", "out.json", "is not valid JSON"},
       {"fit_an_array", "f.json", text("[1, 2, 3]"), "fit {still} --init {in} -o {out}", "out.json",
        "must be a JSON object"},
@@ -233,7 +233,7 @@ std::vector<BrokenInput> cases() {
       {"fit_unknown_unit", "f.json", [] { return replaced(kFit, "Jaw drop", "Ear wiggle"); },
        "fit {still} --init {in} -o {out}", "out.json", "animation unit 'Ear wiggle'"},
 
-      // per-frame CSV (engine/io/frame_table)
+      // per-frame CSV (engine/candide/io/frame_table)
       {"csv_empty", "t.csv", text(""), "render {video} --fits {in} --frames 0:2 -o {out}", "out.mp4", "is empty"},
       {"csv_garbage", "t.csv", [] { return garbage(4000); }, "train --media {video} --fits {in} -o {dir}/models", "",
        "binary data"},
@@ -263,7 +263,7 @@ std::vector<BrokenInput> cases() {
        },
        "render {video} --fits {in} --frames 0:2 -o {out}", "out.mp4", "1 landmarks per frame, but the model has 113"},
 
-      // .pts landmarks (engine/io/pts_file, engine/io/landmark_fit)
+      // .pts landmarks (engine/candide/io/pts_file, engine/candide/io/landmark_fit)
       {"pts_empty", "l.pts", text(""), "fit {still} --init-landmarks {in} -o {out}", "out.json", "is empty"},
       {"pts_no_closing_brace", "l.pts", [] { return replaced(pts_text(113), "}\n", ""); },
        "track {video} --init-landmarks {in} --frames 0:2 -o {out}", "out.csv", "without the closing '}'"},
@@ -276,7 +276,7 @@ std::vector<BrokenInput> cases() {
       {"pts_all_points_the_same", "l.pts", [] { return pts_text(113, "100 120"); },
        "fit {still} --init-landmarks {in} -o {out}", "out.json", "all at one place"},
 
-      // video and image folders (engine/track/frame_source)
+      // video and image folders (engine/candide/track/frame_source)
       {"video_truncated", "v.mp4", [] { return head_of(kVideo, 200000); }, "track {in} --detect --frames 0:2 -o {out}",
        "out.csv", "neither a video that can be decoded nor an image"},
       {"video_garbage", "v.mp4", [] { return garbage(50000); }, "render {in} --fits {dir}/none.csv -o {out}", "out.mp4",
@@ -287,7 +287,7 @@ std::vector<BrokenInput> cases() {
       {"folder_with_a_damaged_image", "frames", [] { return head_of(kStill, 9000); },
        "track {in} --detect -o {out}", "out.csv", "truncated", true},
 
-      // images (engine/track/frame_source read_image)
+      // images (engine/candide/track/frame_source read_image)
       {"jpg_garbage", "i.jpg", [] { return garbage(20000); }, "fit {in} --detect -o {out}", "out.json",
        "cannot be decoded (it is not a PNG, JPEG"},
       {"jpg_truncated", "i.jpg", [] { return head_of(kStill, 20000); }, "fit {in} --detect -o {out}", "out.json",
@@ -297,7 +297,7 @@ std::vector<BrokenInput> cases() {
       {"png_header_only", "i.png", text("\x89PNG\r\n\x1a\n"), "fit {in} --detect -o {out}", "out.json", "truncated"},
       {"png_empty", "i.png", text(""), "track {in} --detect -o {out}", "out.csv", "is empty"},
 
-      // LJSON landmarks (engine/io/ljson_file), read by --init-landmarks like a .pts
+      // LJSON landmarks (engine/candide/io/ljson_file), read by --init-landmarks like a .pts
       {"ljson_truncated", "l.ljson", [] { return ljson_text(113).substr(0, 100); },
        "fit {still} --init-landmarks {in} -o {out}", "out.json", "is not valid JSON"},
       {"ljson_version_1", "l.ljson", [] { return replaced(ljson_text(113), "\"version\": 2", "\"version\": 1"); },

@@ -4,10 +4,10 @@
 
 #include <cmath>
 
-#include "adapt/decoupled_adapter.h"
-#include "adapt/mesh_backprojection.h"
-#include "geometry/fit.h"
-#include "geometry/projection.h"
+#include "candide/adapt/decoupled_adapter.h"
+#include "candide/adapt/mesh_backprojection.h"
+#include "candide/geometry/fit.h"
+#include "candide/geometry/projection.h"
 #include "synthetic_scene.h"
 #include "test_support.h"
 

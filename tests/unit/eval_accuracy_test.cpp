@@ -11,12 +11,12 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "adapt/face_detector.h"
-#include "eval/ground_truth_sequence.h"
-#include "eval/sequence_evaluation.h"
-#include "geometry/fit.h"
-#include "geometry/projection.h"
-#include "synth/synthetic_sequence.h"
+#include "candide/adapt/face_detector.h"
+#include "candide/eval/ground_truth_sequence.h"
+#include "candide/eval/sequence_evaluation.h"
+#include "candide/geometry/fit.h"
+#include "candide/geometry/projection.h"
+#include "candide/synth/synthetic_sequence.h"
 #include "test_support.h"
 
 using namespace candide;

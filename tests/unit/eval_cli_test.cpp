@@ -12,10 +12,10 @@
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
-#include "adapt/exhaustive_search.h"
-#include "eval/tracking_errors.h"
-#include "geometry/projection.h"
-#include "synth/synthetic_sequence.h"
+#include "candide/adapt/exhaustive_search.h"
+#include "candide/eval/tracking_errors.h"
+#include "candide/geometry/projection.h"
+#include "candide/synth/synthetic_sequence.h"
 #include "synthetic_scene.h"
 #include "test_support.h"
 

@@ -3,7 +3,7 @@
 // frame is left out of the statistics and lost frames are counted.
 #include <gtest/gtest.h>
 
-#include "eval/tracking_errors.h"
+#include "candide/eval/tracking_errors.h"
 
 using namespace candide;
 

@@ -5,10 +5,10 @@
 
 #include <Eigen/Dense>
 
-#include "adapt/exhaustive_search.h"
-#include "adapt/exploration_directions.h"
-#include "geometry/fit.h"
-#include "geometry/projection.h"
+#include "candide/adapt/exhaustive_search.h"
+#include "candide/adapt/exploration_directions.h"
+#include "candide/geometry/fit.h"
+#include "candide/geometry/projection.h"
 #include "template_scene.h"
 
 using namespace candide;

@@ -9,19 +9,19 @@
 #include <set>
 #include <sstream>
 
-#include "geometry/fit.h"
-#include "io/fit_json.h"
-#include "io/frame_table.h"
-#include "io/ljson_file.h"
-#include "model/mesh_edges.h"
-#include "io/project_file.h"
-#include "io/pts_file.h"
+#include "candide/geometry/fit.h"
+#include "candide/io/fit_json.h"
+#include "candide/io/frame_table.h"
+#include "candide/io/ljson_file.h"
+#include "candide/model/mesh_edges.h"
+#include "candide/io/project_file.h"
+#include "candide/io/pts_file.h"
 #include "synthetic_scene.h"
 #include "test_support.h"
-#include "texture/normalized_image.h"
-#include "texture/gray_image.h"
-#include "track/frame_source.h"
-#include "util/text.h"
+#include "candide/texture/normalized_image.h"
+#include "candide/texture/gray_image.h"
+#include "candide/track/frame_source.h"
+#include "candide/util/text.h"
 
 using namespace candide;
 namespace fs = std::filesystem;

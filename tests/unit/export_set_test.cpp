@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "io/project_file.h"
+#include "candide/io/project_file.h"
 #include "test_support.h"
 
 namespace candide {

@@ -5,11 +5,11 @@
 #include <future>
 #include <opencv2/imgcodecs.hpp>
 
-#include "adapt/face_detector.h"
-#include "geometry/projection.h"
+#include "candide/adapt/face_detector.h"
+#include "candide/geometry/projection.h"
 #include "test_support.h"
-#include "track/frame_source.h"
-#include "util/input_error.h"
+#include "candide/track/frame_source.h"
+#include "candide/util/input_error.h"
 
 using namespace candide;
 

@@ -8,8 +8,8 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "test_support.h"
-#include "track/frame_source.h"
-#include "util/input_error.h"
+#include "candide/track/frame_source.h"
+#include "candide/util/input_error.h"
 
 using namespace candide;
 

@@ -6,11 +6,11 @@
 #include <cstdio>
 #include <random>
 
-#include "geometry/fit.h"
-#include "io/frame_table.h"
-#include "model/shape_basis.h"
+#include "candide/geometry/fit.h"
+#include "candide/io/frame_table.h"
+#include "candide/model/shape_basis.h"
 #include "test_support.h"
-#include "util/input_error.h"
+#include "candide/util/input_error.h"
 
 using namespace candide;
 

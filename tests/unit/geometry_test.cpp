@@ -4,11 +4,11 @@
 #include <Eigen/Geometry>
 #include <random>
 
-#include "geometry/fit.h"
-#include "geometry/projection.h"
-#include "model/shape_basis.h"
+#include "candide/geometry/fit.h"
+#include "candide/geometry/projection.h"
+#include "candide/model/shape_basis.h"
 #include "test_support.h"
-#include "util/input_error.h"
+#include "candide/util/input_error.h"
 
 using namespace candide;
 

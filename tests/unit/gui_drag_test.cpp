@@ -7,10 +7,10 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "geometry/fit.h"
-#include "geometry/pose_edit.h"
-#include "io/project_file.h"
-#include "model/shape_basis.h"
+#include "candide/geometry/fit.h"
+#include "candide/geometry/pose_edit.h"
+#include "candide/io/project_file.h"
+#include "candide/model/shape_basis.h"
 #include "test_support.h"
 
 namespace candide::test {

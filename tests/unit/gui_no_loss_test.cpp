@@ -6,8 +6,8 @@
 
 #include <filesystem>
 
-#include "io/project_file.h"
-#include "io/project_lock.h"
+#include "candide/io/project_file.h"
+#include "candide/io/project_lock.h"
 #include "test_support.h"
 
 namespace candide::test {

@@ -6,7 +6,7 @@
 
 #include <filesystem>
 
-#include "io/project_file.h"
+#include "candide/io/project_file.h"
 #include "test_support.h"
 
 namespace candide::test {

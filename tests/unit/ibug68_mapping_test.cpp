@@ -8,16 +8,16 @@
 #include <random>
 #include <set>
 
-#include "fit/shape_from_landmarks.h"
-#include "geometry/fit.h"
-#include "io/fit_json.h"
-#include "fit/ibug68_mapping.h"
-#include "fit/landmark_fit.h"
-#include "io/ljson_file.h"
-#include "model/mesh_edges.h"
-#include "io/pts_file.h"
+#include "candide/fit/shape_from_landmarks.h"
+#include "candide/geometry/fit.h"
+#include "candide/io/fit_json.h"
+#include "candide/fit/ibug68_mapping.h"
+#include "candide/fit/landmark_fit.h"
+#include "candide/io/ljson_file.h"
+#include "candide/model/mesh_edges.h"
+#include "candide/io/pts_file.h"
 #include "test_support.h"
-#include "util/input_error.h"
+#include "candide/util/input_error.h"
 
 using namespace candide;
 

@@ -17,9 +17,9 @@
 #include <random>
 #include <thread>
 
-#include "io/project_file.h"
+#include "candide/io/project_file.h"
 #include "test_support.h"
-#include "util/input_error.h"
+#include "candide/util/input_error.h"
 
 extern char** environ;
 

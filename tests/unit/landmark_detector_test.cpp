@@ -4,17 +4,17 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "adapt/detected_start.h"
-#include "adapt/ibug68_start.h"
-#include "adapt/landmark_detector.h"
-#include "geometry/projection.h"
-#include "fit/ibug68_mapping.h"
-#include "model/shape_basis.h"
+#include "candide/adapt/detected_start.h"
+#include "candide/adapt/ibug68_start.h"
+#include "candide/adapt/landmark_detector.h"
+#include "candide/geometry/projection.h"
+#include "candide/fit/ibug68_mapping.h"
+#include "candide/model/shape_basis.h"
 #include "test_support.h"
-#include "track/frame_checks.h"
-#include "track/frame_source.h"
-#include "track/review_check.h"
-#include "util/input_error.h"
+#include "candide/track/frame_checks.h"
+#include "candide/track/frame_source.h"
+#include "candide/track/review_check.h"
+#include "candide/util/input_error.h"
 
 using namespace candide;
 

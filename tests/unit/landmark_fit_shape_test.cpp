@@ -6,11 +6,11 @@
 
 #include <cmath>
 
-#include "geometry/fit.h"
-#include "fit/ibug68_mapping.h"
-#include "fit/landmark_fit.h"
+#include "candide/geometry/fit.h"
+#include "candide/fit/ibug68_mapping.h"
+#include "candide/fit/landmark_fit.h"
 #include "test_support.h"
-#include "util/input_error.h"
+#include "candide/util/input_error.h"
 
 using namespace candide;
 

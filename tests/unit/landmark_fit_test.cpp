@@ -5,11 +5,11 @@
 #include <cmath>
 #include <random>
 
-#include "geometry/fit.h"
-#include "fit/landmark_fit.h"
-#include "io/pts_file.h"
+#include "candide/geometry/fit.h"
+#include "candide/fit/landmark_fit.h"
+#include "candide/io/pts_file.h"
 #include "test_support.h"
-#include "util/input_error.h"
+#include "candide/util/input_error.h"
 
 using namespace candide;
 

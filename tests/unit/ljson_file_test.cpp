@@ -8,11 +8,11 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
-#include "geometry/fit.h"
-#include "fit/landmark_fit.h"
-#include "io/ljson_file.h"
+#include "candide/geometry/fit.h"
+#include "candide/fit/landmark_fit.h"
+#include "candide/io/ljson_file.h"
 #include "test_support.h"
-#include "util/input_error.h"
+#include "candide/util/input_error.h"
 
 using namespace candide;
 

@@ -6,7 +6,7 @@
 #include <Eigen/Cholesky>
 #include <cmath>
 
-#include "fit/marquardt_step.h"
+#include "candide/fit/marquardt_step.h"
 
 namespace candide {
 namespace {

@@ -4,9 +4,9 @@
 
 #include <sstream>
 
-#include "io/wfm_reader.h"
+#include "candide/io/wfm_reader.h"
 #include "test_support.h"
-#include "util/input_error.h"
+#include "candide/util/input_error.h"
 
 using namespace candide;
 

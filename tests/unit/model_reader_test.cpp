@@ -5,8 +5,8 @@
 #include <set>
 #include <sstream>
 
-#include "model/shape_basis.h"
-#include "io/wfm_reader.h"
+#include "candide/model/shape_basis.h"
+#include "candide/io/wfm_reader.h"
 #include "test_support.h"
 
 using namespace candide;

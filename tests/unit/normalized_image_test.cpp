@@ -3,12 +3,12 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "geometry/fit.h"
-#include "geometry/projection.h"
-#include "synth/cpu_face_renderer.h"
+#include "candide/geometry/fit.h"
+#include "candide/geometry/projection.h"
+#include "candide/synth/cpu_face_renderer.h"
 #include "synthetic_scene.h"
 #include "test_support.h"
-#include "texture/normalized_image.h"
+#include "candide/texture/normalized_image.h"
 
 using namespace candide;
 

@@ -5,10 +5,10 @@
 
 #include <cmath>
 
-#include "io/project_fast_scan.h"
-#include "io/project_file.h"
+#include "candide/io/project_fast_scan.h"
+#include "candide/io/project_file.h"
 #include "test_support.h"
-#include "util/input_error.h"
+#include "candide/util/input_error.h"
 
 namespace candide {
 namespace {

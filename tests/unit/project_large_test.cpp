@@ -6,9 +6,9 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "io/project_file.h"
+#include "candide/io/project_file.h"
 #include "test_support.h"
-#include "util/input_error.h"
+#include "candide/util/input_error.h"
 
 namespace candide {
 namespace {

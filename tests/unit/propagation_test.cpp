@@ -4,13 +4,13 @@
 
 #include <opencv2/imgcodecs.hpp>
 
-#include "geometry/fit.h"
-#include "geometry/projection.h"
+#include "candide/geometry/fit.h"
+#include "candide/geometry/projection.h"
 #include "synthetic_scene.h"
 #include "test_support.h"
-#include "texture/gray_image.h"
-#include "track/propagation.h"
-#include "track/tracking_models.h"
+#include "candide/texture/gray_image.h"
+#include "candide/track/propagation.h"
+#include "candide/track/tracking_models.h"
 
 using namespace candide;
 

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include "io/pts_file.h"
+#include "candide/io/pts_file.h"
 #include "test_support.h"
-#include "util/input_error.h"
+#include "candide/util/input_error.h"
 
 using namespace candide;
 

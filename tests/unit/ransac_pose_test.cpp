@@ -4,7 +4,7 @@
 
 #include <random>
 
-#include "adapt/ransac_pose.h"
+#include "candide/adapt/ransac_pose.h"
 #include "test_support.h"
 
 using namespace candide;

@@ -17,11 +17,11 @@
 #include <cerrno>
 #include <cstring>
 
-#include "io/frame_table.h"
-#include "io/project_file.h"
-#include "io/project_lock.h"
-#include "io/pts_file.h"
-#include "io/wfm_reader.h"
+#include "candide/io/frame_table.h"
+#include "candide/io/project_file.h"
+#include "candide/io/project_lock.h"
+#include "candide/io/pts_file.h"
+#include "candide/io/wfm_reader.h"
 #include "test_support.h"
 
 using namespace candide;

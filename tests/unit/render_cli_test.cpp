@@ -7,12 +7,12 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
-#include "geometry/fit.h"
-#include "geometry/projection.h"
-#include "io/frame_table.h"
-#include "model/shape_basis.h"
-#include "render/image_compare.h"
-#include "render/reference_scene.h"
+#include "candide/geometry/fit.h"
+#include "candide/geometry/projection.h"
+#include "candide/io/frame_table.h"
+#include "candide/model/shape_basis.h"
+#include "candide/render/image_compare.h"
+#include "candide/render/reference_scene.h"
 #include "test_support.h"
 
 namespace candide {

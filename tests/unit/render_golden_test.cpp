@@ -14,9 +14,9 @@
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 
-#include "render/image_compare.h"
-#include "render/osmesa_context.h"
-#include "render/reference_scene.h"
+#include "candide/render/image_compare.h"
+#include "candide/render/osmesa_context.h"
+#include "candide/render/reference_scene.h"
 #include "test_support.h"
 
 namespace candide {

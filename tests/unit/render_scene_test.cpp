@@ -8,12 +8,12 @@
 #include <filesystem>
 #include <opencv2/imgproc.hpp>
 
-#include "render/image_compare.h"
-#include "model/mesh_edges.h"
-#include "render/osmesa_context.h"
-#include "render/scene_renderer.h"
-#include "render/shader_program.h"
-#include "render/shader_source.h"
+#include "candide/render/image_compare.h"
+#include "candide/model/mesh_edges.h"
+#include "candide/render/osmesa_context.h"
+#include "candide/render/scene_renderer.h"
+#include "candide/render/shader_program.h"
+#include "candide/render/shader_source.h"
 #include "test_support.h"
 
 namespace candide {

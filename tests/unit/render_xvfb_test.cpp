@@ -14,10 +14,10 @@
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
-#include "render/glfw_context.h"
-#include "render/image_compare.h"
-#include "render/osmesa_context.h"
-#include "render/reference_scene.h"
+#include "candide/render/glfw_context.h"
+#include "candide/render/image_compare.h"
+#include "candide/render/osmesa_context.h"
+#include "candide/render/reference_scene.h"
 #include "test_support.h"
 
 namespace candide {

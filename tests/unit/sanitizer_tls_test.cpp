@@ -16,7 +16,7 @@
 
 #include <gtest/gtest.h>
 
-#include "render/asan_default_options.h"
+#include "candide/render/asan_default_options.h"
 
 #if defined(CANDIDE_UNDER_ASAN)
 #include <sanitizer/lsan_interface.h>

@@ -9,13 +9,13 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
-#include "fit/shape_from_landmarks.h"
-#include "geometry/fit.h"
-#include "io/fit_json.h"
-#include "fit/ibug68_mapping.h"
-#include "io/project_file.h"
-#include "io/pts_file.h"
-#include "io/shape_sidecar.h"
+#include "candide/fit/shape_from_landmarks.h"
+#include "candide/geometry/fit.h"
+#include "candide/io/fit_json.h"
+#include "candide/fit/ibug68_mapping.h"
+#include "candide/io/project_file.h"
+#include "candide/io/pts_file.h"
+#include "candide/io/shape_sidecar.h"
 #include "test_support.h"
 
 using namespace candide;

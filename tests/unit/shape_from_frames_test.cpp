@@ -1,4 +1,4 @@
-// The joint shape fit (engine/fit/shape_from_landmarks) on synthetic truth: a person with
+// The joint shape fit (engine/candide/fit/shape_from_landmarks) on synthetic truth: a person with
 // known non-zero shape units seen in K views at different yaw, their 68 iBUG points (or 113
 // vertices) projected and given 1 px of Gaussian noise. σ must come back, its error must fall
 // as views are added, and the depth units a frontal view cannot see must be recovered once
@@ -8,12 +8,12 @@
 #include <cmath>
 #include <random>
 
-#include "fit/shape_from_landmarks.h"
-#include "geometry/fit.h"
-#include "geometry/projection.h"
-#include "fit/ibug68_mapping.h"
+#include "candide/fit/shape_from_landmarks.h"
+#include "candide/geometry/fit.h"
+#include "candide/geometry/projection.h"
+#include "candide/fit/ibug68_mapping.h"
 #include "test_support.h"
-#include "util/input_error.h"
+#include "candide/util/input_error.h"
 
 using namespace candide;
 

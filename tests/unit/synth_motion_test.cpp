@@ -5,11 +5,11 @@
 
 #include <cmath>
 
-#include "geometry/projection.h"
-#include "model/shape_basis.h"
-#include "synth/motion_profile.h"
+#include "candide/geometry/projection.h"
+#include "candide/model/shape_basis.h"
+#include "candide/synth/motion_profile.h"
 #include "test_support.h"
-#include "util/input_error.h"
+#include "candide/util/input_error.h"
 
 using namespace candide;
 

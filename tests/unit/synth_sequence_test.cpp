@@ -9,14 +9,14 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "geometry/fit.h"
-#include "geometry/projection.h"
-#include "io/fit_json.h"
-#include "io/frame_table.h"
-#include "synth/synthetic_sequence.h"
+#include "candide/geometry/fit.h"
+#include "candide/geometry/projection.h"
+#include "candide/io/fit_json.h"
+#include "candide/io/frame_table.h"
+#include "candide/synth/synthetic_sequence.h"
 #include "test_support.h"
-#include "texture/normalized_image.h"
-#include "track/frame_source.h"
+#include "candide/texture/normalized_image.h"
+#include "candide/track/frame_source.h"
 
 using namespace candide;
 

@@ -1,8 +1,8 @@
 #include "synthetic_scene.h"
 
-#include "geometry/fit.h"
-#include "geometry/projection.h"
-#include "synth/cpu_face_renderer.h"
+#include "candide/geometry/fit.h"
+#include "candide/geometry/projection.h"
+#include "candide/synth/cpu_face_renderer.h"
 
 namespace candide::test {
 

@@ -4,7 +4,7 @@
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 
-#include "model/shape_basis.h"
+#include "candide/model/shape_basis.h"
 
 namespace candide::test {
 

@@ -4,12 +4,12 @@
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 
-#include "geometry/projection.h"
-#include "model/shape_basis.h"
+#include "candide/geometry/projection.h"
+#include "candide/model/shape_basis.h"
 #include "synthetic_scene.h"
 #include "test_support.h"
-#include "texture/normalized_image.h"
-#include "texture/texture_model.h"
+#include "candide/texture/normalized_image.h"
+#include "candide/texture/texture_model.h"
 
 namespace candide::test {
 

@@ -8,8 +8,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "io/wfm_reader.h"
-#include "util/input_error.h"
+#include "candide/io/wfm_reader.h"
+#include "candide/util/input_error.h"
 
 namespace candide::test {
 

@@ -5,7 +5,7 @@
 #include <functional>
 #include <string>
 
-#include "model/model.h"
+#include "candide/model/model.h"
 
 namespace candide::test {
 

@@ -1,11 +1,11 @@
 // The error functions: Eq. 4 and Eq. 7 as defined, and their evaluation counter.
 #include <gtest/gtest.h>
 
-#include "geometry/fit.h"
-#include "geometry/projection.h"
+#include "candide/geometry/fit.h"
+#include "candide/geometry/projection.h"
 #include "synthetic_scene.h"
 #include "test_support.h"
-#include "texture/texture_error.h"
+#include "candide/texture/texture_error.h"
 
 using namespace candide;
 

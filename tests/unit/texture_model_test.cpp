@@ -5,9 +5,9 @@
 #include <random>
 
 #include "test_support.h"
-#include "io/texture_model_file.h"
-#include "texture/texture_model.h"
-#include "util/input_error.h"
+#include "candide/io/texture_model_file.h"
+#include "candide/texture/texture_model.h"
+#include "candide/util/input_error.h"
 
 using namespace candide;
 

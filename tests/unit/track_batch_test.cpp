@@ -4,9 +4,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "io/frame_table.h"
-#include "io/project_file.h"
-#include "model/shape_basis.h"
+#include "candide/io/frame_table.h"
+#include "candide/io/project_file.h"
+#include "candide/model/shape_basis.h"
 #include "test_support.h"
 
 namespace candide {

@@ -8,9 +8,9 @@
 #include <opencv2/objdetect.hpp>
 #include <opencv2/videoio.hpp>
 
-#include "adapt/face_detector.h"
-#include "io/frame_table.h"
-#include "io/pts_file.h"
+#include "candide/adapt/face_detector.h"
+#include "candide/io/frame_table.h"
+#include "candide/io/pts_file.h"
 #include "test_support.h"
 
 using namespace candide;

@@ -8,10 +8,10 @@
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 
-#include "io/frame_table.h"
-#include "io/project_file.h"
+#include "candide/io/frame_table.h"
+#include "candide/io/project_file.h"
 #include "test_support.h"
-#include "track/frame_source.h"
+#include "candide/track/frame_source.h"
 
 using namespace candide;
 

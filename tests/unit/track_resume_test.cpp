@@ -1,6 +1,6 @@
-// Tracking a corpus in tasks: the work list and each task's share (engine/batch/work_list.h),
-// where a saved track resumes (engine/batch/resume_point.h), the decoder thread
-// (engine/track/prefetching_frame_source.h), and `candide track --list` end to end on the
+// Tracking a corpus in tasks: the work list and each task's share (engine/candide/batch/work_list.h),
+// where a saved track resumes (engine/candide/batch/resume_point.h), the decoder thread
+// (engine/candide/track/prefetching_frame_source.h), and `candide track --list` end to end on the
 // real video: a part-saved project resumes, a finished one is left alone, a failure is one line.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
@@ -9,13 +9,13 @@
 #include <filesystem>
 #include <fstream>
 
-#include "batch/resume_point.h"
-#include "batch/work_list.h"
-#include "io/frame_table.h"
-#include "io/project_file.h"
+#include "candide/batch/resume_point.h"
+#include "candide/batch/work_list.h"
+#include "candide/io/frame_table.h"
+#include "candide/io/project_file.h"
 #include "test_support.h"
-#include "track/prefetching_frame_source.h"
-#include "util/input_error.h"
+#include "candide/track/prefetching_frame_source.h"
+#include "candide/util/input_error.h"
 
 namespace candide {
 namespace {

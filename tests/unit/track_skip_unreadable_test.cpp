@@ -11,8 +11,8 @@
 #include <opencv2/imgproc.hpp>
 #include <set>
 
-#include "io/frame_table.h"
-#include "io/project_file.h"
+#include "candide/io/frame_table.h"
+#include "candide/io/project_file.h"
 #include "test_support.h"
 
 using namespace candide;

@@ -14,13 +14,13 @@
 #include <vector>
 #include <opencv2/imgproc.hpp>
 
-#include "geometry/fit.h"
-#include "geometry/projection.h"
-#include "model/shape_basis.h"
+#include "candide/geometry/fit.h"
+#include "candide/geometry/projection.h"
+#include "candide/model/shape_basis.h"
 #include "synthetic_scene.h"
 #include "test_support.h"
-#include "texture/normalized_image.h"
-#include "texture/warp_kernels.h"
+#include "candide/texture/normalized_image.h"
+#include "candide/texture/warp_kernels.h"
 
 using namespace candide;
 

@@ -1,0 +1,177 @@
+#include "candide/adapt/exhaustive_search.h"
+#include "candide/adapt/exhaustive_search_names.h"
+
+#include <algorithm>
+#include <limits>
+
+#include "candide/geometry/projection.h"
+#include "candide/util/input_error.h"
+#include "candide/util/stopwatch.h"
+
+namespace candide {
+
+void prepare_error(TextureError& error, const AdaptInput& input, ErrorKind kind) {
+  if (!input.gray || input.gray->empty() || input.gray->type() != CV_8UC1)
+    throw InputError("An adapter needs an 8-bit grey frame.");
+  error.set_kind(kind);
+  if (kind == ErrorKind::previous) {
+    if (input.previous_reconstruction) {
+      error.set_reference(*input.previous_reconstruction);
+    } else if (input.previous_gray) {
+      // x̂_{f−1} from the neighbour's frame and fit: one warp and one PCA projection.
+      Eigen::VectorXf x, xhat;
+      error.set_frame(*input.previous_gray);
+      error.texture(input.start, x);
+      error.model().reconstruct(x, xhat);
+      error.set_reference(xhat);
+    } else {
+      error.set_reference(error.model().mean());  // no neighbour: the model's mean
+    }
+  }
+  error.set_frame(*input.gray);
+}
+
+ExhaustiveSettings paper_exhaustive_settings() {
+  ExhaustiveSettings s;
+  s.values = 11;
+  s.fine_levels = 0;
+  s.fine_cyclic = false;
+  s.basis = ExplorationBasis::parameters;
+  return s;
+}
+
+ExhaustiveSettings exhaustive_settings_named(const std::string& name) {
+  if (name == "paper") return paper_exhaustive_settings();
+  if (name == "default") return ExhaustiveSettings();
+  throw InputError("'" + name.substr(0, 40) + "' is not an exhaustive search (default or paper).");
+}
+
+const char* exhaustive_settings_name(const ExhaustiveSettings& s) {
+  const ExhaustiveSettings p = paper_exhaustive_settings();
+  const bool paper = s.values == p.values && s.fine_levels == p.fine_levels && s.basis == p.basis;
+  return paper ? "paper" : "default";
+}
+
+ExhaustiveSearch::ExhaustiveSearch(TextureError& error, ExhaustiveSettings settings)
+    : error_(error), settings_(settings) {
+  if (settings_.values < 2) throw InputError("The exhaustive search needs at least 2 values per parameter.");
+  if (settings_.fine_levels > 0 && settings_.fine_values < 2)
+    throw InputError("The exhaustive search's fine levels need at least 2 values per parameter.");
+}
+
+double ExhaustiveSearch::range_of(int i, const Eigen::VectorXd& b) const {
+  if (i < 3) return settings_.rotation_range_deg;
+  if (i < 5) return settings_.translation_range_px;
+  if (i == 5) return settings_.scale_range_fraction * b[5];
+  return settings_.au_range;
+}
+
+int ExhaustiveSearch::explore(Eigen::VectorXd& b, double& e, bool first_stage, double window_scale, int N,
+                              const CancelToken* cancel, AdaptResult& result) {
+  const ShapeBasis& basis = error_.basis();
+  const int dim = static_cast<int>(b.size());
+  const int first = settings_.pose_free ? 0 : kPoseParams;
+  // With the pose held, only identity columns are swept: no directions to work out.
+  const ExplorationBasis kind = settings_.pose_free ? settings_.basis : ExplorationBasis::parameters;
+  const bool centred = N % 2 == 1;
+  const bool cyclic = !first_stage && settings_.fine_cyclic;
+  int steps = 0;
+  Eigen::VectorXd trial = b, best_b = b;
+  for (; steps < settings_.max_steps; ++steps) {
+    if (cancelled(cancel)) { result.status = AdaptStatus::cancelled; break; }
+    const Eigen::MatrixXd D = exploration_directions(kind, b, basis);
+    double best_e = std::numeric_limits<double>::infinity();
+    bool moved = false;
+    for (int i = first; i < dim; ++i) {
+      if (cyclic) best_e = e;  // this parameter's best, against the current b
+      const double delta = window_scale * range_of(i, b);
+      for (int k = 0; k < N; ++k) {
+        const bool centre = centred && 2 * k == N - 1;
+        if (centre && !first_stage) continue;  // b itself: its error e is known
+        const double t = centre ? 0.0 : -0.5 * delta + delta * k / (N - 1);
+        trial = b + t * D.col(i);
+        if (i >= kPoseParams) {  // an AU past its range folds the mesh: stay at the limit
+          const UnitRange& r = basis.range(i - kPoseParams);
+          trial[i] = std::clamp(trial[i], r.lo, r.hi);
+        }
+        const double ek = error_(trial);
+        if (centre) e = ek;  // every centre is b: the current error
+        if (ek < best_e) { best_e = ek; best_b = trial; }
+      }
+      if (cyclic && best_e < e) { b = best_b; e = best_e; moved = true; }
+    }
+    if (steps == 0 && first_stage && centred) result.error_history.push_back(e);  // e(b⁰)
+    if (cyclic) {
+      if (!moved) { ++steps; break; }
+      result.error_history.push_back(e);
+      continue;
+    }
+    if (!(best_e < e)) { ++steps; break; }  // no decrease this step: T counts it, then stop
+    b = best_b;
+    e = best_e;
+    result.error_history.push_back(e);
+  }
+  return steps;
+}
+
+AdaptResult ExhaustiveSearch::adapt(const AdaptInput& input, const CancelToken* cancel) {
+  const Stopwatch clock;
+  prepare_error(error_, input, settings_.error);
+  const long count0 = error_.evaluations();
+  const ShapeBasis& basis = error_.basis();
+  const int dim = kPoseParams + basis.free_count();
+  const int first = settings_.pose_free ? 0 : kPoseParams;
+  AdaptResult result;
+  Eigen::VectorXd b = input.start;
+  clamp_parameters(b, basis);
+  const Eigen::VectorXd b0 = b;
+  const int N = settings_.values;
+  // With N odd the window's centre is b itself, so e(b) comes out of the first step's
+  // sweep and the count is exactly dim(b)·N·T + n_refi, as in the paper; with N even the
+  // current error costs one evaluation more.
+  const bool centred = N % 2 == 1 && first < dim;
+  double e = centred ? 0.0 : error_(b);
+  if (!centred) result.error_history.push_back(e);
+
+  // Exploration stage.
+  last_steps_ = explore(b, e, true, 1.0, N, cancel, result);
+  last_fine_steps_ = 0;
+
+  // Search stage along the direction the exploration took.
+  const Eigen::VectorXd dir = b - b0;
+  if (result.status != AdaptStatus::cancelled && dir.squaredNorm() > 0) {
+    const Eigen::VectorXd bT = b;
+    Eigen::VectorXd trial;
+    for (int k = 1; k <= settings_.refinement_values; ++k) {
+      // μ in (0, 1]: continue the move by up to its own length (motion between frames tends
+      // to persist beyond the exploration's coarse last step).
+      const double mu = double(k) / settings_.refinement_values;
+      trial = bT + mu * dir;
+      clamp_parameters(trial, basis);
+      const double ek = error_(trial);
+      if (ek < e) { e = ek; b = trial; }
+    }
+    result.error_history.push_back(e);
+  }
+
+  // Coarse to fine (not in the paper): level ℓ spaces its values Δ_i/(N−1)/2^ℓ apart and
+  // sweeps fine_values of them about b, so its window is (fine_values − 1) spacings wide.
+  const int Nf = settings_.fine_values;
+  double spacing = 1.0 / (N - 1);  // as a fraction of Δ_i
+  // With the pose held (the decoupled adapter's AU step) the levels do not run: with them
+  // that adapter tracked worse on the smooth synthetic profile, at more evaluations (README.md,
+  // "The paper's experiments, reproduced"), presumably because a finer α fitted to a pose that
+  // is a little off bends the mesh toward that pose, and its next frame starts from the mesh.
+  const int levels = settings_.pose_free ? settings_.fine_levels : 0;
+  for (int level = 0; level < levels && result.status != AdaptStatus::cancelled; ++level) {
+    spacing *= 0.5;
+    last_fine_steps_ += explore(b, e, false, spacing * (Nf - 1), Nf, cancel, result);
+  }
+  result.b = b;
+  result.error = e;
+  result.evaluations = error_.evaluations() - count0;
+  result.ms = clock.ms();
+  return result;
+}
+
+}  // namespace candide

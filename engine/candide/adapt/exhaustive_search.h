@@ -1,0 +1,90 @@
+#pragma once
+// The locally exhaustive and directed search of the paper's §5.1.
+//  Exploration: at each step, for every free parameter i, evaluate N equispaced values in
+//  [b_i − Δ_i/2, b_i + Δ_i/2] with the others held; take the single (i, value) with the
+//  largest decrease of e; repeat while e decreases (T steps).
+//  Search: along b_μ = b^T + μ (b^T − b⁰) for n_refi sampled μ.
+// Evaluations per frame of those two stages: n = dim(b)·N·T + n_refi (the paper's 538 for
+// 12·11·4 + 10).
+//
+// The default adds, after those two stages, a coarse-to-fine polish the paper does not have
+// (see ExhaustiveSettings); paper_exhaustive_settings() is §5.1 as written. The windows, the
+// spacings of both presets and why they differ: engine/README.md, "Exhaustive search".
+#include "candide/adapt/adapter.h"
+#include "candide/adapt/exploration_directions.h"
+
+namespace candide {
+
+struct ExhaustiveSettings {
+  double rotation_range_deg = 12;   // Δ for θx, θy, θz (the paper's)
+  double translation_range_px = 13; // Δ for tx, ty (the paper's)
+  // Δ for the scale, as a fraction of the current scale: ±5 % covers a frame-to-frame
+  // zoom well beyond what a talking head does. Its spacing Δ/(N−1) (1.67 % of s at the
+  // default N = 7, 1 % at the paper's 11) changes the width of a 100-pixel face by less
+  // than the translation spacing moves it (1.67 px against 2.17 px; 1 px against 1.3 px).
+  double scale_range_fraction = 0.10;
+  // Δ for every AU, in unit values: their useful ranges span about 1.5, so 0.4 is a quarter
+  // of it per step, at a spacing of 0.067 (N = 7; 0.04 at N = 11) that the fine levels
+  // take down to 0.0042.
+  double au_range = 0.4;
+  // N. The paper uses 11 (its 538-evaluation example; "10 or 20" in its text). With the
+  // fine levels below the first sweep only has to land within a value's spacing of the
+  // minimum, so 7 (2° and 2.2 px apart) does, at 7/11 of the cost per step.
+  int values = 7;
+  int max_steps = 60;       // a bound on T (and on each fine level's steps), for safety
+  int refinement_values = 10;  // n_refi
+  ErrorKind error = ErrorKind::previous;
+  bool pose_free = true;    // false: only the AUs move (the decoupled adapter's second step)
+
+  // Beyond the paper. After the search stage, the exploration runs again `fine_levels`
+  // times, each level spacing its values half as far apart as the level before (level ℓ:
+  // Δ_i/(N−1)/2^ℓ) and sweeping `fine_values` of them about b (the centre, already scored,
+  // is not evaluated again). The paper's single grid stops within a spacing (1.2° at N = 11)
+  // of the minimum, or farther where parameters are coupled; halving the first sweep's 2°
+  // (N = 7) four times reaches 0.125°. `fine_cyclic`: at the fine levels each parameter's best value is taken
+  // as soon as it is found (one sweep moves every parameter that can improve) instead of
+  // the single best change per sweep; a level ends with a sweep that moves nothing.
+  // The levels run only with the pose free (the decoupled adapter's AU step keeps the paper's
+  // stages alone; see exhaustive_search.cpp for why).
+  int fine_levels = 4;
+  int fine_values = 3;
+  bool fine_cyclic = true;
+  // What the exploration sweeps: the parameters (the paper's), or rotations compensated by
+  // the translation and scale that keep the mesh in place (exploration_directions.h).
+  ExplorationBasis basis = ExplorationBasis::decorrelated;
+};
+
+// §5.1 exactly as the paper describes it: N = 11, the parameters themselves, the two
+// stages and nothing after them (n = dim(b)·N·T + n_refi).
+ExhaustiveSettings paper_exhaustive_settings();
+
+class ExhaustiveSearch : public Adapter {
+ public:
+  ExhaustiveSearch(TextureError& error, ExhaustiveSettings settings = {});
+  std::string name() const override { return "exhaustive"; }
+  AdaptResult adapt(const AdaptInput& input, const CancelToken* cancel = nullptr) override;
+
+  const ExhaustiveSettings& settings() const { return settings_; }
+  // Δ_i for parameter i at b.
+  double range_of(int i, const Eigen::VectorXd& b) const;
+  int last_steps() const { return last_steps_; }            // T of the last frame
+  int last_fine_steps() const { return last_fine_steps_; }  // sweeps of its fine levels
+
+ private:
+  // One exploration with windows window_scale·Δ_i and N values per parameter; updates b and
+  // e and returns the steps taken (the last, which found no decrease, counted).
+  // `first_stage`: the paper's stage 1 (every value scored, the centre included, so e(b⁰)
+  // comes out of the first sweep; the best single change per step). Otherwise a fine level.
+  int explore(Eigen::VectorXd& b, double& e, bool first_stage, double window_scale, int N,
+              const CancelToken* cancel, AdaptResult& result);
+
+  TextureError& error_;
+  ExhaustiveSettings settings_;
+  int last_steps_ = 0;
+  int last_fine_steps_ = 0;
+};
+
+// Sets the error function's reference for Eq. 7 from the input (shared by the adapters).
+void prepare_error(TextureError& error, const AdaptInput& input, ErrorKind kind);
+
+}  // namespace candide

@@ -1,0 +1,39 @@
+#include "candide/adapt/ibug68_start.h"
+
+#include "candide/fit/ibug68_mapping.h"
+
+namespace candide {
+
+const std::vector<double>& ibug68_fit_weights() {
+  static const std::vector<double> w = [] {
+    std::vector<double> v(kIbug68Count, 1.0);
+    for (int k = 0; k <= 16; ++k) v[k] = 0.25;   // jaw contour
+    for (int k = 17; k <= 26; ++k) v[k] = 0.5;   // brows
+    for (int k = 27; k <= 30; ++k) v[k] = 0.7;   // nose ridge
+    for (int k = 31; k <= 35; ++k) v[k] = 1.0;   // nose base
+    for (int k = 36; k <= 47; ++k) v[k] = 0.7;   // eyelids …
+    for (int k : {36, 39, 42, 45}) v[k] = 1.0;   // … and the eye corners
+    for (int k = 48; k <= 59; ++k) v[k] = 0.7;   // outer lips
+    for (int k = 60; k <= 67; ++k) v[k] = 0.4;   // inner lips
+    return v;
+  }();
+  return w;
+}
+
+LandmarkFitResult fit_ibug68(const ShapeBasis& basis, const Eigen::Matrix2Xd& points, bool solve_shape) {
+  static thread_local Eigen::MatrixXd blend;
+  if (blend.cols() != basis.vertex_count()) blend = ibug68_blend_matrix(basis.vertex_count());
+  std::optional<ShapeUnitSolve> shape;
+  if (solve_shape) shape = ShapeUnitSolve{};
+  return fit_blended_landmarks(basis, blend, points, &ibug68_fit_weights(), {}, shape);
+}
+
+Fit fit_from_ibug68(const ShapeBasis& basis, const Eigen::Matrix2Xd& points, bool solve_shape) {
+  const LandmarkFitResult r = fit_ibug68(basis, points, solve_shape);
+  if (!solve_shape || r.sigma.size() == 0) return parameters_to_fit(r.b, basis);
+  ShapeBasis shaped = basis;
+  shaped.set_shape_parameters(r.sigma);
+  return parameters_to_fit(r.b, shaped);
+}
+
+}  // namespace candide

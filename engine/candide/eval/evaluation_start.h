@@ -1,0 +1,35 @@
+#pragma once
+// Where an evaluation's track starts (`candide eval --start`): every start path a user has,
+// run through the same code the commands run, so the report measures what a user gets.
+//   truth      frame 0's true fit and the true σ (the paper's experiment);
+//   landmarks  frame 0's true 113 vertices written as a .pts and read back through the
+//              --init-landmarks path (fit/landmark_start.h), which fits σ with the pose and AUs;
+//   detect     the automatic start: OpenCV's face detector places the mean shape (σ = 0),
+//              refined by the exhaustive search with Eq. 4 against the trained texture model,
+//              as `candide track --detect --model-dir` does.
+#include <Eigen/Core>
+#include <string>
+
+#include "candide/eval/ground_truth_sequence.h"
+#include "candide/model/model.h"
+
+namespace candide {
+
+enum class StartKind { truth, landmarks, detect };
+const char* to_string(StartKind k);
+StartKind start_kind_from_string(const std::string& text);  // throws InputError naming --start
+
+struct EvaluationStart {
+  StartKind kind = StartKind::truth;
+  Eigen::VectorXd b;         // frame 0's start over the truth's AUs; empty: the true fit
+  Eigen::VectorXd sigma;     // the σ the track runs with; empty: the true σ
+  bool refine = false;       // refine b by the exhaustive search (Eq. 4) once the models are trained
+  std::string landmark_file; // landmarks: the .pts written and read back
+};
+
+// Makes the start. `work_dir` (created) receives the landmarks start's .pts. Throws
+// InputError when the detector finds no face in frame 0.
+EvaluationStart make_evaluation_start(StartKind kind, const GroundTruthSequence& sequence, const Model& model,
+                                      const std::string& work_dir);
+
+}  // namespace candide

@@ -1,0 +1,73 @@
+#include "candide/eval/tracking_errors.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "candide/geometry/projection.h"
+
+namespace candide {
+
+namespace {
+// |a − b| for angles in degrees, the short way round: 359° and 1° are 2° apart.
+double angle_difference(double a, double b) {
+  const double d = std::fmod(std::abs(a - b), 360.0);
+  return d > 180.0 ? 360.0 - d : d;
+}
+}  // namespace
+
+FrameErrors frame_errors(const FrameRecord& truth, const FrameRecord& estimate) {
+  if (estimate.b.size() != truth.b.size() || estimate.landmarks.cols() != truth.landmarks.cols() ||
+      truth.b.size() < kPoseParams)
+    throw std::invalid_argument("frame_errors: the estimate and the truth have different sizes");
+  FrameErrors e;
+  e.frame = estimate.frame;
+  e.status = estimate.status;
+  e.evaluations = estimate.evaluations;
+  e.ms = estimate.ms;
+  e.abs_error = (estimate.b - truth.b).cwiseAbs();
+  for (int i = 0; i < 3; ++i) e.abs_error[i] = angle_difference(estimate.b[i], truth.b[i]);
+  e.vertex_px = truth.landmarks.cols() > 0 ? (estimate.landmarks - truth.landmarks).colwise().norm().mean() : 0.0;
+  return e;
+}
+
+Statistics statistics(std::vector<double> values) {
+  Statistics s;
+  s.count = static_cast<int>(values.size());
+  if (values.empty()) return s;
+  double sum = 0;
+  for (double v : values) sum += v;
+  s.mean = sum / s.count;
+  std::sort(values.begin(), values.end());
+  const size_t mid = values.size() / 2;
+  s.median = values.size() % 2 ? values[mid] : 0.5 * (values[mid - 1] + values[mid]);
+  s.max = values.back();
+  return s;
+}
+
+MethodSummary summarize(const std::string& method, const std::vector<FrameErrors>& errors) {
+  MethodSummary m;
+  m.method = method;
+  const int dim = errors.empty() ? 0 : static_cast<int>(errors.front().abs_error.size());
+  std::vector<std::vector<double>> per_parameter(dim);
+  std::vector<double> vertex;
+  double evaluations = 0, ms = 0;
+  for (const FrameErrors& e : errors) {
+    if (e.status == FrameStatus::key) continue;
+    ++m.frames;
+    for (int i = 0; i < dim; ++i) per_parameter[i].push_back(e.abs_error[i]);
+    vertex.push_back(e.vertex_px);
+    evaluations += double(e.evaluations);
+    ms += e.ms;
+    if (e.status == FrameStatus::lost) m.lost_frames.push_back(e.frame);
+  }
+  for (auto& values : per_parameter) m.parameters.push_back(statistics(std::move(values)));
+  m.vertex_px = statistics(std::move(vertex));
+  if (m.frames > 0) {
+    m.evaluations_per_frame = evaluations / m.frames;
+    m.ms_per_frame = ms / m.frames;
+  }
+  return m;
+}
+
+}  // namespace candide

@@ -1,0 +1,46 @@
+#pragma once
+// What an evaluation measures, per frame and over a sequence: the absolute error of every
+// parameter of b against the truth (the paper's Figure 6 measure: "the absolute value of
+// the difference between the estimated value and its ground truth value"), the mean
+// distance of the projected vertices to the true ones, and their mean, median and maximum.
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "candide/core/parameter_names.h"
+#include "candide/io/frame_table.h"
+
+namespace candide {
+
+struct FrameErrors {
+  int frame = 0;
+  FrameStatus status = FrameStatus::none;
+  long evaluations = 0;
+  double ms = 0;
+  Eigen::VectorXd abs_error;  // |b̂_i − b_i| per parameter; rotations wrapped to [0°, 180°]
+  double vertex_px = 0;       // mean over the vertices of ‖p̂_k − p_k‖
+};
+
+// `estimate` must hold b and vertices of the truth's sizes (throws std::invalid_argument).
+FrameErrors frame_errors(const FrameRecord& truth, const FrameRecord& estimate);
+
+struct Statistics {
+  double mean = 0, median = 0, max = 0;  // all 0 for no values
+  int count = 0;
+};
+// The median of an even count is the mean of the two middle values.
+Statistics statistics(std::vector<double> values);
+
+struct MethodSummary {
+  std::string method;
+  int frames = 0;                      // frames the adapter fitted (the start is given, not counted)
+  std::vector<Statistics> parameters;  // per parameter of b
+  Statistics vertex_px;
+  std::vector<int> lost_frames;        // frames the lost rule marked
+  double evaluations_per_frame = 0, ms_per_frame = 0;
+};
+
+// Over the frames the adapter fitted: every row but key frames (the start, given its truth).
+MethodSummary summarize(const std::string& method, const std::vector<FrameErrors>& errors);
+
+}  // namespace candide

@@ -1,0 +1,25 @@
+#pragma once
+// The per-frame table (engine/README.md, "The frame table"), one row a frame, in the spirit of
+// OpenFace's output:
+//   frame, status, source, error, evaluations, ms, review, rx, ry, rz, tx, ty, scale,
+//   one column per free AU (headed by the unit's code, e.g. AUV11), then x0, y0 … x112, y112
+// (projected vertices in pixels).
+#include <string>
+#include <vector>
+
+#include "candide/core/frame_record.h"
+
+namespace candide {
+
+struct FrameTable {
+  std::vector<std::string> au_codes;  // the free AUs, in column order
+  std::vector<FrameRecord> rows;      // in frame order
+};
+
+void write_frame_table(const std::string& path, const FrameTable& table);
+// Checks the header, column counts, numbers; rows with status none may have empty values.
+FrameTable read_frame_table(const std::string& path);
+// The same from text in memory; `name` stands for the file in messages (the fuzz target).
+FrameTable parse_frame_table(const std::string& text, const std::string& name);
+
+}  // namespace candide
