@@ -42,10 +42,23 @@ find_package(CLI11 QUIET)
 find_package(glfw3 3.3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
-find_package(GTest REQUIRED)
-find_package(benchmark REQUIRED)
 find_package(Threads REQUIRED)
+
+# What to build besides the engine, the renderer and the command line. The tests drive the
+# GUI (scripted sessions, the no-loss tests), so they need it.
+include(CMakeDependentOption)
+option(CANDIDE_BUILD_GUI "Build the annotation GUI (Dear ImGui on GLFW) into candide" ON)
+cmake_dependent_option(CANDIDE_BUILD_TESTS "Build the tests (GoogleTest, CTest)" ON "CANDIDE_BUILD_GUI" OFF)
+option(CANDIDE_BUILD_BENCHMARKS "Build the Google Benchmark programs of tests/bench" ON)
+if(CANDIDE_BUILD_GUI)
+  pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+endif()
+if(CANDIDE_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+endif()
+if(CANDIDE_BUILD_TESTS AND CANDIDE_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()
 
 # Where the model and the sample media are fetched by set-up (git-ignored).
 set(CANDIDE_ASSETS_DIR "${CMAKE_SOURCE_DIR}/assets")
@@ -55,5 +68,19 @@ include(GNUInstallDirs)
 add_subdirectory(engine)
 add_subdirectory(app)
 
-enable_testing()
-add_subdirectory(tests)
+# The CMake package of the installed engine (engine/CMakeLists.txt installs its parts), and the
+# same targets from this build tree for a project that points candide_DIR here.
+include(CMakePackageConfigHelpers)
+set(CANDIDE_PACKAGE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/candide)
+install(EXPORT candideTargets NAMESPACE candide:: DESTINATION ${CANDIDE_PACKAGE_DIR} COMPONENT engine)
+export(EXPORT candideTargets NAMESPACE candide:: FILE ${CMAKE_BINARY_DIR}/candideTargets.cmake)
+configure_package_config_file(engine/candideConfig.cmake.in ${CMAKE_BINARY_DIR}/candideConfig.cmake
+  INSTALL_DESTINATION ${CANDIDE_PACKAGE_DIR})
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/candideConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/candideConfig.cmake ${CMAKE_BINARY_DIR}/candideConfigVersion.cmake
+  DESTINATION ${CANDIDE_PACKAGE_DIR} COMPONENT engine)
+
+if(CANDIDE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

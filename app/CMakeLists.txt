@@ -6,7 +6,16 @@ target_compile_options(candide_bench_scene PRIVATE ${CANDIDE_WARNINGS})
 target_link_libraries(candide_bench_scene PUBLIC candide_engine)
 
 # The `candide` executable: one subcommand per file in cli/, the GUI in gui/.
-file(GLOB APP_SOURCES CONFIGURE_DEPENDS *.cpp cli/*.cpp gui/*.cpp)
+# Without the GUI (CANDIDE_BUILD_GUI=OFF) cli/gui_command_absent.cpp stands in for
+# cli/gui_command.cpp and says so when `candide gui` is run.
+file(GLOB APP_SOURCES CONFIGURE_DEPENDS *.cpp cli/*.cpp)
+if(CANDIDE_BUILD_GUI)
+  file(GLOB GUI_SOURCES CONFIGURE_DEPENDS gui/*.cpp)
+  list(APPEND APP_SOURCES ${GUI_SOURCES})
+  list(REMOVE_ITEM APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cli/gui_command_absent.cpp)
+else()
+  list(REMOVE_ITEM APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cli/gui_command.cpp)
+endif()
 add_executable(candide ${APP_SOURCES})
 target_include_directories(candide PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(candide PRIVATE ${CANDIDE_WARNINGS})
@@ -16,11 +25,13 @@ target_link_libraries(candide PRIVATE candide_engine candide_bench_scene)
 if(TARGET candide_render)
   target_link_libraries(candide PRIVATE candide_render)
 endif()
-# The GUI: Dear ImGui (Debian's static library for the core and the GLFW backend); the OpenGL3
-# backend is compiled from source with glad's loader (engine/README.md, "Rendering and GL"),
-# warnings off.
-target_link_libraries(candide PRIVATE PkgConfig::IMGUI)
-target_include_directories(candide SYSTEM PRIVATE /usr/include/imgui/backends)
-set_source_files_properties(gui/imgui_opengl3_backend.cpp PROPERTIES COMPILE_OPTIONS "-w")
+# The GUI: Dear ImGui, Debian's static library for the core and its GLFW input backend; the
+# drawing is our own GL 3.3 renderer (gui/imgui_gl_renderer.h) through glad's loader.
+if(CANDIDE_BUILD_GUI)
+  target_link_libraries(candide PRIVATE PkgConfig::IMGUI)
+  target_include_directories(candide SYSTEM PRIVATE /usr/include/imgui/backends)
+endif()
+# `cmake --install` (component "app") puts the command line in bin/.
+install(TARGETS candide RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT app)
 # Put the binary at the top of the build tree, where the README and tests expect it.
 set_target_properties(candide PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -34,3 +34,11 @@ target_link_libraries(candide_engine PUBLIC ${DLIB_LIBRARY} ${DLIB_LAPACK_LIBRAR
 target_include_directories(candide_engine SYSTEM PRIVATE ${DLIB_INCLUDE_DIR})
 
 add_subdirectory(candide/render)
+
+# Installed for other projects (component "engine"): the libraries, every header under
+# include/candide/<room>/, and the CMake package the root CMakeLists writes (find_package(candide)
+# → candide::engine, candide::render). tests/package builds an outside project against it.
+install(TARGETS candide_engine EXPORT candideTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT engine)
+install(DIRECTORY candide/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/candide COMPONENT engine
+  FILES_MATCHING PATTERN "*.h")

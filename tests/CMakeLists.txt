@@ -41,14 +41,26 @@ endif()
 
 file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
 # Benchmarks measure speed, which a sanitizer build does not have: not built there.
-if(BENCH_SOURCES AND NOT CANDIDE_SANITIZE AND NOT CANDIDE_FUZZ)
+if(BENCH_SOURCES AND CANDIDE_BUILD_BENCHMARKS AND NOT CANDIDE_SANITIZE AND NOT CANDIDE_FUZZ)
   add_executable(candide_bench ${BENCH_SOURCES})
+  target_compile_options(candide_bench PRIVATE ${CANDIDE_WARNINGS})
   target_link_libraries(candide_bench PRIVATE candide_engine candide_bench_scene benchmark::benchmark benchmark::benchmark_main)
   target_compile_definitions(candide_bench PRIVATE CANDIDE_ASSETS_DIR="${CANDIDE_ASSETS_DIR}")
   target_include_directories(candide_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   if(TARGET candide_render)
     target_link_libraries(candide_bench PRIVATE candide_render)
   endif()
+endif()
+
+# The installed engine used from an outside project (tests/package): install, find_package,
+# build, run. Not in the sanitizer or fuzz trees, whose flags an outside project does not have.
+if(NOT CANDIDE_SANITIZE AND NOT CANDIDE_FUZZ)
+  add_test(NAME package.find_package COMMAND ${CMAKE_COMMAND}
+    -DBUILD=${CMAKE_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/package
+    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/package -DMODEL=${CANDIDE_ASSETS_DIR}/candide3.wfm
+    "-DGENERATOR=${CMAKE_GENERATOR}" "-DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run_package_test.cmake)
+  set_tests_properties(package.find_package PROPERTIES TIMEOUT 300)
 endif()
 
 # Scripted GUI sessions, run headless on OSMesa; each checks the saved project or compares a

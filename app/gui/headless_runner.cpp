@@ -7,11 +7,12 @@
 #include <filesystem>
 #include <fstream>
 #include <imgui.h>
-#include <imgui_impl_opengl3.h>
+#include <memory>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
 #include "gui/gui_runners.h"
+#include "gui/imgui_gl_renderer.h"
 #include "gui/gui_style.h"
 #include "gui/studio_app.h"
 #include "candide/io/atomic_file.h"
@@ -50,7 +51,7 @@ int run_headless(std::unique_ptr<Session> session, const std::string& script_pat
   io.DeltaTime = 1.0f / 60.0f;
   map_glfw_keys();
   apply_studio_style();
-  ImGui_ImplOpenGL3_Init("#version 330 core");
+  auto imgui_renderer = std::make_unique<ImGuiGlRenderer>();
 
   struct Row {
     int index;
@@ -70,7 +71,6 @@ int run_headless(std::unique_ptr<Session> session, const std::string& script_pat
       const auto t0 = std::chrono::steady_clock::now();
       more = player.feed(io, app, keys);
       if (!keys.empty()) keys.apply(io);
-      ImGui_ImplOpenGL3_NewFrame();
       ImGui::NewFrame();
       app.frame();
       ImGui::Render();
@@ -78,7 +78,7 @@ int run_headless(std::unique_ptr<Session> session, const std::string& script_pat
       glViewport(0, 0, size.width, size.height);
       glClearColor(0.1f, 0.1f, 0.1f, 1.0f);
       glClear(GL_COLOR_BUFFER_BIT);
-      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+      imgui_renderer->render(ImGui::GetDrawData());
       glFinish();
       const bool job = app.job_running();
       rows.push_back({index, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count(),
@@ -95,7 +95,7 @@ int run_headless(std::unique_ptr<Session> session, const std::string& script_pat
     }
     app.shutdown();
   }
-  ImGui_ImplOpenGL3_Shutdown();
+  imgui_renderer.reset();
   ImGui::DestroyContext();
 
   std::ofstream log(fs::path(out_dir) / "frame_times.csv");

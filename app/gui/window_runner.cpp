@@ -7,10 +7,11 @@
 #include <glad/gl.h>
 #include <GLFW/glfw3.h>
 #include <imgui.h>
+#include <memory>
 #include <imgui_impl_glfw.h>
-#include <imgui_impl_opengl3.h>
 
 #include "gui/gui_runners.h"
+#include "gui/imgui_gl_renderer.h"
 #include "gui/gui_style.h"
 #include "gui/key_event_queue.h"
 #include "gui/studio_app.h"
@@ -69,7 +70,7 @@ int run_window(std::unique_ptr<Session> session, cv::Size size, double autosave_
   glfwSetWindowUserPointer(gl.window(), &input);
   ImGui_ImplGlfw_InitForOpenGL(gl.window(), /*install_callbacks=*/false);
   install_callbacks(gl.window());
-  ImGui_ImplOpenGL3_Init("#version 330 core");
+  auto imgui_renderer = std::make_unique<ImGuiGlRenderer>();
   {
     StudioApp app(std::move(session), StudioOptions{false, {}, autosave_seconds});
     while (!app.wants_quit()) {
@@ -92,7 +93,6 @@ int run_window(std::unique_ptr<Session> session, cv::Size size, double autosave_
       }
       --input.frames_to_draw;
       input.keys.apply(ImGui::GetIO());
-      ImGui_ImplOpenGL3_NewFrame();
       ImGui_ImplGlfw_NewFrame();
       ImGui::NewFrame();
       app.frame();
@@ -102,12 +102,12 @@ int run_window(std::unique_ptr<Session> session, cv::Size size, double autosave_
       glViewport(0, 0, fb.width, fb.height);
       glClearColor(0.1f, 0.1f, 0.1f, 1.0f);
       glClear(GL_COLOR_BUFFER_BIT);
-      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+      imgui_renderer->render(ImGui::GetDrawData());
       gl.swap_buffers();
     }
     app.shutdown();
   }
-  ImGui_ImplOpenGL3_Shutdown();
+  imgui_renderer.reset();
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext();
   return 0;

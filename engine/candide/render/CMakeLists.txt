@@ -41,3 +41,10 @@ if(RENDER_SOURCES)
   target_include_directories(candide_render SYSTEM PRIVATE ${OSMESA_INCLUDE_DIRS})
   target_link_libraries(candide_render PUBLIC candide_engine candide_glad glfw ${CMAKE_DL_LIBS})
 endif()
+
+if(TARGET candide_render)
+  install(TARGETS candide_render candide_glad EXPORT candideTargets
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT engine)
+  install(DIRECTORY "${GLAD_OUT}/include/" DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/candide/third_party
+    COMPONENT engine)
+endif()
