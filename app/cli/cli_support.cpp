@@ -155,7 +155,7 @@ ExhaustiveSettings exhaustive_settings_named(const std::string& search) {
 
 TrackerSettings TrackerOptions::settings() const {
   TrackerSettings s;
-  s.method = method;
+  s.method = method_from_string(method, "--method");
   s.error = error_kind_from_string(error);
   s.exhaustive = exhaustive_settings_named(search);
   s.decoupled = decoupled;

@@ -21,17 +21,16 @@ namespace candide::cli {
 
 namespace {
 
-std::vector<std::string> parse_methods(const std::string& text) {
-  std::vector<std::string> methods;
+std::vector<Method> parse_methods(const std::string& text) {
+  std::vector<Method> methods;
   std::stringstream in(text);
   for (std::string m; std::getline(in, m, ',');) {
     const std::string name(trim(m));
     if (name.empty()) continue;
-    if (std::find(adapter_names().begin(), adapter_names().end(), name) == adapter_names().end())
-      throw InputError("Unknown method '" + name + "' in --methods: use aam, exhaustive or decoupled.");
-    if (std::find(methods.begin(), methods.end(), name) != methods.end())
+    const Method method = method_from_string(name, "--methods");
+    if (std::find(methods.begin(), methods.end(), method) != methods.end())
       throw InputError("--methods names '" + name + "' twice.");
-    methods.push_back(name);
+    methods.push_back(method);
   }
   if (methods.empty()) throw InputError("--methods is empty: give some of aam, exhaustive, decoupled.");
   return methods;
@@ -94,10 +93,10 @@ Runner add_eval_command(CLI::App& app) {
     report.settings = &evaluation.settings();
     report.training = &evaluation.training();
     report.model = &model;
-    for (const std::string& method : settings.methods) {
+    for (const Method method : settings.methods) {
       MethodRun run;
       {
-        ProgressBar bar("eval " + method);
+        ProgressBar bar(std::string("eval ") + to_string(method));
         run = evaluation.run(method, [&](const PropagationProgress& p) { bar.update(p.done, p.total, p.frames_per_second); });
       }
       const MethodSummary& m = run.summary;
@@ -105,7 +104,7 @@ Runner add_eval_command(CLI::App& app) {
                    "eval: %-10s %d frames, %zu lost, %.0f evaluations and %.2f ms per frame; mean error rx %.2f ry %.2f rz "
                    "%.2f deg, vertices %.2f px; start %s: frame 0 %.3f px (%.4f d), track %.4f d mean, %.1f %% of frames "
                    "above 0.1 d (d: eye-centre distance)\n",
-                   method.c_str(), m.frames, m.lost_frames.size(), m.evaluations_per_frame, m.ms_per_frame,
+                   to_string(method), m.frames, m.lost_frames.size(), m.evaluations_per_frame, m.ms_per_frame,
                    m.parameters[0].mean, m.parameters[1].mean, m.parameters[2].mean, m.vertex_px.mean, o->start.c_str(),
                    run.relative.frame0_px, run.relative.frame0_fraction, run.relative.fraction.mean,
                    100 * run.relative.share_above);

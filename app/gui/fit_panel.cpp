@@ -159,17 +159,22 @@ void StudioApp::draw_fit_panel() {
   }
   if (tracked_header("Adapter", ImGuiTreeNodeFlags_DefaultOpen)) {
     ImGui::BeginDisabled(locked);
-    static const char* methods[] = {"exhaustive", "aam", "decoupled"};
+    // The engine's list, in its order (core/adapter_names.h).
+    const std::vector<Method>& methods = all_methods();
     int m = 0;
-    for (int i = 0; i < 3; ++i)
-      if (session_->settings().method == methods[i]) m = i;
+    for (size_t i = 0; i < methods.size(); ++i)
+      if (session_->settings().method == methods[i]) m = int(i);
     ImGui::PushItemWidth(-145);
-    if (ImGui::Combo("method", &m, methods, 3)) session_->settings().method = methods[m];
+    if (ImGui::BeginCombo("method", to_string(methods[size_t(m)]))) {
+      for (Method each : methods)
+        if (ImGui::Selectable(to_string(each), each == session_->settings().method)) session_->settings().method = each;
+      ImGui::EndCombo();
+    }
     int e = session_->settings().error == ErrorKind::pca ? 0 : 1;
     static const char* errors[] = {"Eq. 4 (texture model)", "Eq. 7 (previous frame)"};
     if (ImGui::Combo("error", &e, errors, 2)) session_->settings().error = e == 0 ? ErrorKind::pca : ErrorKind::previous;
     static const char* ranges[] = {"N frames", "to the next key frame", "to the end"};
-    if (session_->settings().method == "decoupled") {
+    if (session_->settings().method == Method::decoupled) {
       DecoupledSettings& d = session_->settings().decoupled;
       ImGui::InputInt("features", &d.features, 10, 50);
       ImGui::InputInt("RANSAC iterations", &d.ransac_iterations, 50, 200);

@@ -136,7 +136,7 @@ void StudioApp::adapt_frame() {
   job_step_ = UndoStep{"adapt frame " + std::to_string(f), {}};
   job_change_of_frame_.clear();
   job_ = std::make_unique<BackgroundJob>(std::move(req));
-  set_status("Adapting frame " + std::to_string(f) + " with " + session_->settings().method + " from frame " +
+  set_status("Adapting frame " + std::to_string(f) + " with " + std::string(to_string(session_->settings().method)) + " from frame " +
              std::to_string(from) + "'s fit…");
 }
 

@@ -6,6 +6,8 @@
 // a job runs or a picture is being decoded.
 #include <glad/gl.h>
 #include <GLFW/glfw3.h>
+#include <chrono>
+#include <fstream>
 #include <imgui.h>
 #include <memory>
 #include <imgui_impl_glfw.h>
@@ -16,6 +18,7 @@
 #include "gui/key_event_queue.h"
 #include "gui/studio_app.h"
 #include "candide/render/glfw_context.h"
+#include "candide/util/input_error.h"
 
 namespace candide::gui {
 
@@ -60,7 +63,8 @@ void install_callbacks(GLFWwindow* w) {
 
 }  // namespace
 
-int run_window(std::unique_ptr<Session> session, cv::Size size, double autosave_seconds) {
+int run_window(std::unique_ptr<Session> session, cv::Size size, double autosave_seconds,
+               const std::string& frame_times_path) {
   GlfwContext gl(size, "Candide Studio", /*visible=*/true);
   glfwSwapInterval(1);
   ImGui::CreateContext();
@@ -71,6 +75,16 @@ int run_window(std::unique_ptr<Session> session, cv::Size size, double autosave_
   ImGui_ImplGlfw_InitForOpenGL(gl.window(), /*install_callbacks=*/false);
   install_callbacks(gl.window());
   auto imgui_renderer = std::make_unique<ImGuiGlRenderer>();
+  // ms: from the start of the UI frame to the draw calls issued and finished (glFinish, so
+  // llvmpipe's rasterising is counted); swap_ms: the buffer swap after it. Each row is
+  // flushed as it is drawn, so a measurement may end the process any way it likes.
+  std::ofstream times;
+  if (!frame_times_path.empty()) {
+    times.open(frame_times_path);
+    if (!times) throw InputError("Cannot write the frame times to '" + frame_times_path + "' (--frame-times).");
+    times << "ui_frame,ms,swap_ms,job_running,current_frame" << std::endl;
+  }
+  int drawn = 0;
   {
     StudioApp app(std::move(session), StudioOptions{false, {}, autosave_seconds});
     while (!app.wants_quit()) {
@@ -92,6 +106,7 @@ int run_window(std::unique_ptr<Session> session, cv::Size size, double autosave_
         }
       }
       --input.frames_to_draw;
+      const auto t0 = std::chrono::steady_clock::now();
       input.keys.apply(ImGui::GetIO());
       ImGui_ImplGlfw_NewFrame();
       ImGui::NewFrame();
@@ -103,7 +118,14 @@ int run_window(std::unique_ptr<Session> session, cv::Size size, double autosave_
       glClearColor(0.1f, 0.1f, 0.1f, 1.0f);
       glClear(GL_COLOR_BUFFER_BIT);
       imgui_renderer->render(ImGui::GetDrawData());
+      if (!frame_times_path.empty()) glFinish();
+      const auto t1 = std::chrono::steady_clock::now();
       gl.swap_buffers();
+      if (times.is_open()) {
+        const auto ms = [](auto d) { return std::chrono::duration<double, std::milli>(d).count(); };
+        times << drawn++ << "," << ms(t1 - t0) << "," << ms(std::chrono::steady_clock::now() - t1) << ","
+              << (app.job_running() ? 1 : 0) << "," << app.session().current << std::endl;
+      }
     }
     app.shutdown();
   }

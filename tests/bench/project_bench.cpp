@@ -41,7 +41,7 @@ std::string naive_project_text(const Project& p) {
   j["media"] = {{"path", p.media_path}, {"frame_count", p.media_frame_count}, {"hash", p.media_hash}};
   j["model"] = {{"path", p.model_path}, {"sha256", p.model_sha256}};
   j["sigma"] = p.sigma;
-  j["adapter"] = {{"method", p.adapter.method}, {"error", p.adapter.error}, {"free_units", p.adapter.free_units}};
+  j["adapter"] = {{"method", to_string(p.adapter.method)}, {"error", p.adapter.error}, {"free_units", p.adapter.free_units}};
   j["trained_models_dir"] = p.trained_models_dir;
   j["frames"] = nlohmann::json::array();
   for (const auto& f : p.frames) {

@@ -58,14 +58,14 @@ const AccuracySequence& accuracy_sequence() {
 }
 
 // Trained on the first 20 frames, as `candide eval` does by default.
-MethodSummary evaluate(const std::string& method, const TrackerSettings& tracker = {}) {
+MethodSummary evaluate(Method method, const TrackerSettings& tracker = {}) {
   EvaluationSettings settings;
   settings.methods = {method};
   settings.tracker = tracker;
   SequenceEvaluation evaluation(test::real_model(), accuracy_sequence().sequence, settings);
   const MethodSummary m = evaluation.run(method).summary;
   // The measured figures, in the test log: what a change to an adapter moved.
-  std::printf("%s: mean |error| rx %.3f ry %.3f rz %.3f deg, tx %.3f ty %.3f px, AUs", method.c_str(), m.parameters[0].mean,
+  std::printf("%s: mean |error| rx %.3f ry %.3f rz %.3f deg, tx %.3f ty %.3f px, AUs", to_string(method), m.parameters[0].mean,
               m.parameters[1].mean, m.parameters[2].mean, m.parameters[3].mean, m.parameters[4].mean);
   for (size_t j = 6; j < m.parameters.size(); ++j) std::printf(" %.3f", m.parameters[j].mean);
   std::printf(", vertices %.3f px, %zu lost\n", m.vertex_px.mean, m.lost_frames.size());
@@ -97,7 +97,7 @@ TEST(EvalAccuracy, TheSequenceMovesEnoughForTheBoundsToMean) {
     frozen.status = truth.frame == 0 ? FrameStatus::key : FrameStatus::propagated;
     errors.push_back(frame_errors(truth, frozen));
   }
-  const MethodSummary m = summarize("frozen", errors);
+  const MethodSummary m = summarize(errors);
   std::printf("frozen: mean |error| rx %.3f ry %.3f rz %.3f deg, vertices %.3f px\n", m.parameters[0].mean,
               m.parameters[1].mean, m.parameters[2].mean, m.vertex_px.mean);
   for (int i = 0; i < 3; ++i) EXPECT_GT(m.parameters[i].mean, 4 * kExhaustiveRotationDeg) << "rotation " << i;
@@ -105,7 +105,7 @@ TEST(EvalAccuracy, TheSequenceMovesEnoughForTheBoundsToMean) {
 }
 
 TEST(EvalAccuracy, ExhaustiveSearchMeetsItsBounds) {
-  const MethodSummary m = evaluate("exhaustive");
+  const MethodSummary m = evaluate(Method::exhaustive);
   EXPECT_EQ(m.frames, kFrames - 1);
   EXPECT_TRUE(m.lost_frames.empty()) << m.lost_frames.size() << " lost frames";
   for (int i = 0; i < 3; ++i) EXPECT_LT(m.parameters[i].mean, kExhaustiveRotationDeg) << "rotation " << i;
@@ -117,7 +117,7 @@ TEST(EvalAccuracy, ExhaustiveSearchMeetsItsBounds) {
 }
 
 TEST(EvalAccuracy, DecoupledAdapterMeetsItsBounds) {
-  const MethodSummary m = evaluate("decoupled");
+  const MethodSummary m = evaluate(Method::decoupled);
   EXPECT_TRUE(m.lost_frames.empty()) << m.lost_frames.size() << " lost frames";
   for (int i = 0; i < 3; ++i) EXPECT_LT(m.parameters[i].mean, kDecoupledRotationDeg) << "rotation " << i;
   for (size_t j = 6; j < m.parameters.size(); ++j) EXPECT_LT(m.parameters[j].mean, 0.05) << "AU " << j - 6;
@@ -125,7 +125,7 @@ TEST(EvalAccuracy, DecoupledAdapterMeetsItsBounds) {
 }
 
 TEST(EvalAccuracy, AamSearchMeetsItsBounds) {
-  const MethodSummary m = evaluate("aam");
+  const MethodSummary m = evaluate(Method::aam);
   EXPECT_TRUE(m.lost_frames.empty()) << m.lost_frames.size() << " lost frames";
   for (int i = 0; i < 3; ++i) EXPECT_LT(m.parameters[i].mean, kAamRotationDeg) << "rotation " << i;
   EXPECT_LT(m.vertex_px.mean, kVertexPx);
@@ -134,7 +134,7 @@ TEST(EvalAccuracy, AamSearchMeetsItsBounds) {
 TEST(EvalAccuracy, AnExhaustiveSearchThatCannotMoveFailsTheBounds) {
   TrackerSettings broken;
   broken.exhaustive.max_steps = 0;  // no exploration step: every frame keeps its start
-  const MethodSummary m = evaluate("exhaustive", broken);
+  const MethodSummary m = evaluate(Method::exhaustive, broken);
   for (int i = 0; i < 3; ++i) EXPECT_GT(m.parameters[i].mean, kExhaustiveRotationDeg) << "rotation " << i;
   EXPECT_GT(m.vertex_px.mean, kVertexPx);
 }

@@ -109,8 +109,7 @@ TEST(EvalErrors, SummaryLeavesOutTheStartAndCountsLostFrames) {
     errors.push_back(frame_errors(record(f, b0, triangle(0, 0)),
                                   record(f, b, triangle(0, f), status[f - 1], 100 * f, 2.0 * f)));
   }
-  const MethodSummary m = summarize("exhaustive", errors);
-  EXPECT_EQ(m.method, "exhaustive");
+  const MethodSummary m = summarize(errors);
   EXPECT_EQ(m.frames, 4);
   ASSERT_EQ(m.parameters.size(), 7u);
   EXPECT_DOUBLE_EQ(m.parameters[1].mean, 3.0);     // (1 + 3 + 2 + 6) / 4

@@ -18,7 +18,7 @@ Project sample_project() {
   p.model_path = "/data/candide3.wfm";
   p.model_sha256 = std::string(64, 'a');
   p.sigma["Head height"] = 0.25;
-  p.adapter.method = "aam";
+  p.adapter.method = Method::aam;
   p.adapter.error = "pca";
   p.adapter.free_units = {"AUV0", "AUV11"};
   ProjectFrame f;
@@ -54,7 +54,7 @@ TEST(ProjectFile, RoundTripKeepsEveryField) {
   EXPECT_EQ(q.media_hash, p.media_hash);
   EXPECT_EQ(q.model_sha256, p.model_sha256);
   EXPECT_DOUBLE_EQ(q.sigma.at("Head height"), 0.25);
-  EXPECT_EQ(q.adapter.method, "aam");
+  EXPECT_EQ(q.adapter.method, Method::aam);
   EXPECT_EQ(q.adapter.error, "pca");
   EXPECT_EQ(q.adapter.free_units, p.adapter.free_units);
   ASSERT_EQ(q.frames.size(), 2u);
@@ -117,7 +117,7 @@ namespace {
 // a project written before these settings were recorded reads with the defaults.
 TEST(ProjectFile, RecordsTheSearchAndTheDecoupledSettings) {
   Project p = sample_project();
-  p.adapter.method = "decoupled";
+  p.adapter.method = Method::decoupled;
   p.adapter.search = "paper";
   p.adapter.features = 321;
   p.adapter.ransac_iterations = 77;

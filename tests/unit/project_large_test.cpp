@@ -22,7 +22,7 @@ Project long_project(int n) {
   p.model_sha256 = std::string(64, 'e');
   p.sigma["Head height"] = -0.0375;
   p.sigma["Eyes width"] = 1e-7;
-  p.adapter.method = "decoupled";
+  p.adapter.method = Method::decoupled;
   p.adapter.error = "pca";
   p.adapter.free_units = {"AUV11", "AUV2"};
   p.trained_models_dir = "/models/trained\ttab";

@@ -95,7 +95,7 @@ TEST(TrackProjectOutput, LoadsAndMatchesTheCsv) {
   EXPECT_EQ(p.media_frame_count, 4800);
   EXPECT_EQ(p.media_hash, media_content_hash(media("franck.mp4")));
   EXPECT_EQ(p.model_sha256, sha256_of_file(test::model_path()));
-  EXPECT_EQ(p.adapter.method, "exhaustive");
+  EXPECT_EQ(p.adapter.method, Method::exhaustive);
   // 1 at the start + 39 / 7 periodic + 1 at the end.
   EXPECT_NE(r.out.find("saved 7 times"), std::string::npos) << r.out;
   ASSERT_EQ(p.frames.size(), table.rows.size());

@@ -36,7 +36,7 @@ std::string data_file(const std::vector<MethodRun>& runs) {
   std::string out;
   char buf[40];
   for (const MethodRun& run : runs) {
-    out += "# " + run.method + "\n";
+    out += std::string("# ") + to_string(run.method) + "\n";
     for (const FrameErrors& e : run.errors) {
       out += std::to_string(e.frame);
       std::snprintf(buf, sizeof buf, "\t%.6g", e.vertex_px);
@@ -53,9 +53,12 @@ std::string data_file(const std::vector<MethodRun>& runs) {
 }
 
 // The paper draws the AAM solid, the exhaustive search dashed, the decoupled dash-dotted.
-int dash_type(const std::string& method) {
-  if (method == "exhaustive") return 2;
-  if (method == "decoupled") return 4;
+int dash_type(Method method) {
+  switch (method) {
+    case Method::aam: return 1;
+    case Method::exhaustive: return 2;
+    case Method::decoupled: return 4;
+  }
   return 1;
 }
 
@@ -64,7 +67,7 @@ std::string plot_command(const std::vector<MethodRun>& runs, const std::string& 
   for (size_t k = 0; k < runs.size(); ++k) {
     if (k) cmd += ", \\\n     ";
     cmd += (k ? std::string("''") : gnuplot_string(data)) + " index " + std::to_string(k) + " using 1:" + std::to_string(column) +
-           " with lines lw 1.5 dt " + std::to_string(dash_type(runs[k].method)) + " title " + gnuplot_string(runs[k].method);
+           " with lines lw 1.5 dt " + std::to_string(dash_type(runs[k].method)) + " title " + gnuplot_string(to_string(runs[k].method));
   }
   return cmd + "\n";
 }

@@ -40,7 +40,7 @@ void write_errors_csv(const std::string& path, const EvaluationReport& report) {
   for (int f = 0; f < n; ++f)
     for (const MethodRun& run : report.runs) {
       const FrameErrors& e = run.errors[f];
-      out += std::to_string(f) + "," + run.method + "," + to_string(e.status) + "," + std::to_string(e.evaluations) +
+      out += std::to_string(f) + "," + to_string(run.method) + "," + to_string(e.status) + "," + std::to_string(e.evaluations) +
              "," + number(e.ms, "%.4f") + "," + number(e.vertex_px);
       for (int i = 0; i < e.abs_error.size(); ++i) out += "," + number(e.abs_error[i]);
       out += "\n";
@@ -129,8 +129,8 @@ std::string summary_json(const EvaluationReport& report) {
     nlohmann::json errors = nlohmann::json::object();
     for (size_t i = 0; i < names.size(); ++i) errors[names[i]] = stats_json(m.parameters[i]);
     errors["vertex_px"] = stats_json(m.vertex_px);
-    j["method_order"].push_back(run.method);
-    j["methods"][run.method] = {{"frames", m.frames},
+    j["method_order"].push_back(to_string(run.method));
+    j["methods"][to_string(run.method)] = {{"frames", m.frames},
                                 {"lost_count", m.lost_frames.size()},
                                 {"lost_frames", m.lost_frames},
                                 {"evaluations_per_frame", m.evaluations_per_frame},
@@ -159,7 +159,7 @@ std::string summary_markdown(const EvaluationReport& report) {
         "| --- | --- | --- | --- | --- | --- |\n";
   for (const MethodRun& run : report.runs) {
     const MethodSummary& m = run.summary;
-    md += "| " + run.method + " | " + std::to_string(m.frames) + " | " + std::to_string(m.lost_frames.size()) + " | " +
+    md += std::string("| ") + to_string(run.method) + " | " + std::to_string(m.frames) + " | " + std::to_string(m.lost_frames.size()) + " | " +
           number(m.evaluations_per_frame, "%.0f") + " | " + number(m.ms_per_frame, "%.2f") + " | " +
           number(m.vertex_px.mean, "%.3f") + " |\n";
   }
@@ -168,12 +168,12 @@ std::string summary_markdown(const EvaluationReport& report) {
         "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
   for (const MethodRun& run : report.runs) {
     const RelativeErrors& r = run.relative;
-    md += "| " + run.method + " | " + number(r.frame0_px, "%.3f") + " | " + number(r.frame0_fraction, "%.4f") + " | " +
+    md += std::string("| ") + to_string(run.method) + " | " + number(r.frame0_px, "%.3f") + " | " + number(r.frame0_fraction, "%.4f") + " | " +
           number(r.px.mean, "%.3f") + " | " + number(r.fraction.mean, "%.4f") + " | " + number(r.fraction.median, "%.4f") +
           " | " + number(r.fraction.max, "%.4f") + " | " + number(100 * r.share_above, "%.1f") + " % |\n";
   }
   md += "\n## Absolute error per parameter: mean / median / max\n\n| parameter | unit |";
-  for (const MethodRun& run : report.runs) md += " " + run.method + " |";
+  for (const MethodRun& run : report.runs) md += std::string(" ") + to_string(run.method) + " |";
   md += "\n| --- | --- |";
   for (size_t k = 0; k < report.runs.size(); ++k) md += " --- |";
   md += "\n";

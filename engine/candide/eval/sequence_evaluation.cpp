@@ -57,9 +57,6 @@ SequenceEvaluation::SequenceEvaluation(const Model& model, const GroundTruthSequ
   if (k < 1 || k > n)
     throw InputError("--train-frames " + std::to_string(k) + " is not within 1 and the " + std::to_string(n) +
                      " frames of the sequence '" + sequence.dir + "'.");
-  for (const auto& m : settings_.methods)
-    if (std::find(adapter_names().begin(), adapter_names().end(), m) == adapter_names().end())
-      throw InputError("Unknown method '" + m + "': use aam, exhaustive or decoupled.");
   // The track runs under the start's σ (a landmark start fits its own; detection has none);
   // the models are trained at the true fits of frames 0 … K−1 under that σ, as a user's
   // models would be trained on fits made with it.
@@ -100,7 +97,7 @@ SequenceEvaluation::SequenceEvaluation(const Model& model, const GroundTruthSequ
     }
 }
 
-MethodRun SequenceEvaluation::run(const std::string& method, const ProgressCallback& progress) {
+MethodRun SequenceEvaluation::run(Method method, const ProgressCallback& progress) {
   const int n = sequence_.frame_count();
   models_.settings.method = method;
   // Set up as `candide track` does, from the true start fit.
@@ -123,7 +120,7 @@ MethodRun SequenceEvaluation::run(const std::string& method, const ProgressCallb
     });
     run.stops.push_back(s.stop_reason);
     if (s.lost_frame < 0 && s.last_frame < n - 1)
-      throw InputError("Tracking '" + sequence_.frames_dir + "' with " + method + " stopped: " + s.stop_reason + ".");
+      throw InputError("Tracking '" + sequence_.frames_dir + "' with " + to_string(method) + " stopped: " + s.stop_reason + ".");
     // A fit that is not a number cannot be measured or tracked from: the lost frame keeps
     // its predecessor's fit instead (still marked lost), so no NaN reaches the report.
     FrameRecord& last = run.frames[s.last_frame];
@@ -135,7 +132,7 @@ MethodRun SequenceEvaluation::run(const std::string& method, const ProgressCallb
   }
   if (progress) progress({n - 1, n - 1, n - 1, 0});
   for (int f = 0; f < n; ++f) run.errors.push_back(frame_errors(sequence_.truth.rows[f], run.frames[f]));
-  run.summary = summarize(method, run.errors);
+  run.summary = summarize(run.errors);
   run.relative = relative_errors(sequence_.truth.rows, run.errors);
   return run;
 }

@@ -18,7 +18,7 @@
 namespace candide {
 
 struct EvaluationSettings {
-  std::vector<std::string> methods = adapter_names();
+  std::vector<Method> methods = all_methods();
   // The adapters' settings, as `candide track` builds them; `tracker.error` is what the
   // exhaustive search minimises (track's --error). Its free units are replaced by the
   // truth's, and its method by each of `methods` in turn.
@@ -46,7 +46,7 @@ struct TrainingStatement {
 };
 
 struct MethodRun {
-  std::string method;
+  Method method = Method::exhaustive;
   std::vector<FrameRecord> frames;   // one per frame; frame 0 is the given start
   std::vector<FrameErrors> errors;   // one per frame, against the truth
   MethodSummary summary;
@@ -70,7 +70,7 @@ class SequenceEvaluation {
   // marks keeps its status, and the track goes on from its fit (as a person pressing
   // Propagate again would), so every frame has an error and a lost track shows as a curve
   // that stays high. `progress` receives frames done of n−1.
-  MethodRun run(const std::string& method, const ProgressCallback& progress = {});
+  MethodRun run(Method method, const ProgressCallback& progress = {});
 
  private:
   const GroundTruthSequence& sequence_;

@@ -45,9 +45,8 @@ Statistics statistics(std::vector<double> values) {
   return s;
 }
 
-MethodSummary summarize(const std::string& method, const std::vector<FrameErrors>& errors) {
+MethodSummary summarize(const std::vector<FrameErrors>& errors) {
   MethodSummary m;
-  m.method = method;
   const int dim = errors.empty() ? 0 : static_cast<int>(errors.front().abs_error.size());
   std::vector<std::vector<double>> per_parameter(dim);
   std::vector<double> vertex;

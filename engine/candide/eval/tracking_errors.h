@@ -31,8 +31,8 @@ struct Statistics {
 // The median of an even count is the mean of the two middle values.
 Statistics statistics(std::vector<double> values);
 
+// The adapter it summarises is its MethodRun's (sequence_evaluation.h).
 struct MethodSummary {
-  std::string method;
   int frames = 0;                      // frames the adapter fitted (the start is given, not counted)
   std::vector<Statistics> parameters;  // per parameter of b
   Statistics vertex_px;
@@ -41,6 +41,6 @@ struct MethodSummary {
 };
 
 // Over the frames the adapter fitted: every row but key frames (the start, given its truth).
-MethodSummary summarize(const std::string& method, const std::vector<FrameErrors>& errors);
+MethodSummary summarize(const std::vector<FrameErrors>& errors);
 
 }  // namespace candide

@@ -307,9 +307,12 @@ static Project checked_project(const Reader& r, const json& j, std::vector<Proje
   }
 
   const json& adapter = r.field(j, "adapter", "");
-  p.adapter.method = r.text(adapter, "method", "adapter.");
-  if (!is_adapter_name(p.adapter.method))
-    r.fail("names an unknown adapter '" + p.adapter.method + "' (aam, exhaustive or decoupled)");
+  const std::string method = r.text(adapter, "method", "adapter.");
+  if (const auto m = parse_method(method)) {
+    p.adapter.method = *m;
+  } else {
+    r.fail("names an unknown adapter '" + method + "' (aam, exhaustive or decoupled)");
+  }
   p.adapter.error = r.text(adapter, "error", "adapter.");
   if (p.adapter.error != "pca" && p.adapter.error != "previous")
     r.fail("names an unknown error '" + p.adapter.error + "' (pca or previous)");

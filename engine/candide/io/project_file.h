@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "candide/geometry/fit.h"
+#include "candide/core/adapter_names.h"
 #include "candide/core/frame_record.h"
 
 namespace candide {
@@ -28,7 +29,7 @@ struct ProjectFrame {
 
 // Every setting a track ran with, so that reopening the project runs the same thing.
 struct ProjectAdapter {
-  std::string method = "exhaustive";  // aam | exhaustive | decoupled
+  Method method = Method::exhaustive;
   std::string error = "previous";     // pca (Eq. 4) | previous (Eq. 7)
   std::string search = "default";     // the exhaustive search: default | paper (track's --search)
   std::vector<std::string> free_units;  // empty: the paper's six

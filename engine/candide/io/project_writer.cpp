@@ -128,7 +128,7 @@ std::string project_to_json_text(const Project& p) {
   w.raw(", \"texture_term\": ").raw(p.adapter.texture_term ? "true" : "false");
   w.raw("}, \"error\": ").string(p.adapter.error).raw(", \"free_units\": [");
   for (size_t i = 0; i < p.adapter.free_units.size(); ++i) w.raw(i ? ", " : "").string(p.adapter.free_units[i]);
-  w.raw("], \"method\": ").string(p.adapter.method).raw(", \"search\": ").string(p.adapter.search).raw("},\n");
+  w.raw("], \"method\": ").string(to_string(p.adapter.method)).raw(", \"search\": ").string(p.adapter.search).raw("},\n");
   w.raw(" \"format_version\": ").integer(Project::kFormatVersion).raw(",\n");
   w.raw(" \"frames\": [");
   for (size_t i = 0; i < p.frames.size(); ++i) {

@@ -100,17 +100,18 @@ void TrackingModels::load(const std::string& dir) {
 }
 
 std::unique_ptr<Adapter> TrackingModels::make_adapter(TextureError& error) const {
-  if (settings.method == "exhaustive") {
-    ExhaustiveSettings s = settings.exhaustive;
-    s.error = settings.error;
-    return std::make_unique<ExhaustiveSearch>(error, s);
+  switch (settings.method) {
+    case Method::exhaustive: {
+      ExhaustiveSettings s = settings.exhaustive;
+      s.error = settings.error;
+      return std::make_unique<ExhaustiveSearch>(error, s);
+    }
+    case Method::aam: return std::make_unique<DirectedSearch>(error, gradient, settings.directed);
+    case Method::decoupled:
+      if (auto a = make_decoupled_adapter(error, settings)) return a;
+      throw InputError("The decoupled adapter is not available in this build.");
   }
-  if (settings.method == "aam") return std::make_unique<DirectedSearch>(error, gradient, settings.directed);
-  if (settings.method == "decoupled") {
-    if (auto a = make_decoupled_adapter(error, settings)) return a;
-    throw InputError("The decoupled adapter is not available in this build.");
-  }
-  throw InputError("Unknown method '" + settings.method + "': use aam, exhaustive or decoupled.");
+  throw InputError("Unknown adapter.");
 }
 
 }  // namespace candide

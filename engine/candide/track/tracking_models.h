@@ -14,7 +14,7 @@
 namespace candide {
 
 struct TrackerSettings {
-  std::string method = "exhaustive";  // aam | exhaustive | decoupled
+  Method method = Method::exhaustive;
   ErrorKind error = ErrorKind::previous;
   ExhaustiveSettings exhaustive;
   DirectedSettings directed;
