@@ -7,6 +7,7 @@
 
 #include "candide/geometry/pose_edit.h"
 #include "gui/studio_app.h"
+#include "candide/track/better_fit.h"
 #include "candide/io/pts_file.h"
 #include "candide/project/project_frames.h"
 #include "candide/util/input_error.h"
@@ -174,9 +175,17 @@ void StudioApp::poll_job() {
   if (!job_) return;
   const bool finished = job_->finished();  // read before taking, so no result is left behind
   std::vector<FrameRecord> results = job_->take_results();
-  if (job_->kind() == JobKind::propagate) run_frames_unsaved_ += static_cast<int>(results.size());
+  const bool run = job_->kind() == JobKind::propagate;
+  if (run) run_frames_unsaved_ += static_cast<int>(results.size());
   for (FrameRecord& r : results) {
     const int f = r.frame;
+    // A frame an earlier run fitted better keeps that fit (track/better_fit.h); the run goes
+    // on from its own fit, and the status line counts the frames kept.
+    if (run && !job_change_of_frame_.count(f) && keeps_existing_fit(session_->record(f), r)) {
+      ++job_kept_earlier_;
+      if (follow_) session_->current = f;
+      continue;
+    }
     FrameChange c = session_->replace(f, std::move(r));
     // One step per run: a frame changed twice keeps its first "before".
     auto it = job_change_of_frame_.find(f);
@@ -227,8 +236,13 @@ void StudioApp::poll_job() {
     }
     return;
   }
+  std::string kept;
+  if (job_kept_earlier_ > 0)
+    kept = "; " + std::to_string(job_kept_earlier_) + " frame" + (job_kept_earlier_ == 1 ? "" : "s") +
+           " kept an earlier run's better fit";
+  job_kept_earlier_ = 0;
   set_status("Propagation " + std::string(adapted ? "fitted " + std::to_string(adapted) + " frames" : "fitted nothing") +
-             ": " + outcome + ".");
+             kept + ": " + outcome + ".");
   if (adapted) autosave();
 }
 

@@ -163,6 +163,7 @@ class StudioApp : public ScriptHost {
   std::unique_ptr<BackgroundJob> job_;
   UndoStep job_step_;
   std::map<int, size_t> job_change_of_frame_;
+  int job_kept_earlier_ = 0;  // frames of the running propagation that kept an earlier run's better fit
   bool follow_ = true;
   // Trained from accepted frames (null until then); jobs get their own copy.
   std::shared_ptr<const TrackingModels> trained_;
