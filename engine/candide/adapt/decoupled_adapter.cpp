@@ -68,6 +68,84 @@ double DecoupledAdapter::refine_pose_on_texture(Eigen::VectorXd& b, double e, co
   return e;
 }
 
+void DecoupledAdapter::take_reference(const AdaptInput& input, const Eigen::VectorXd& b, bool have_previous) {
+  // x̂_{f−1}, the reference of Eq. 7, is taken at the start fit in the previous frame —
+  // before the pose step moves b.
+  if (input.previous_reconstruction) {
+    reference_ = *input.previous_reconstruction;
+  } else if (have_previous) {
+    Eigen::VectorXf x;
+    error_.set_frame(*input.previous_gray);
+    error_.texture(b, x);
+    error_.model().reconstruct(x, reference_);
+  } else {
+    reference_ = error_.model().mean();
+  }
+}
+
+RansacPoseResult DecoupledAdapter::pose_hypotheses(const AdaptInput& input, const Eigen::VectorXd& b,
+                                                   AdaptResult& result) {
+  // 2D points tracked into this frame, 3D points on the previous fit's mesh.
+  const ShapeBasis& basis = error_.basis();
+  const Eigen::VectorXd g = basis.shape(b.tail(basis.free_count()));
+  const MeshBackprojection mesh(basis.model(), g, pose_of(b));
+  const TrackedFeatures tracked =
+      tracker_.track(*input.previous_gray, *input.gray, basis.model(), mesh.projected(), mesh.front_triangles());
+  Eigen::Matrix2Xd image(2, tracked.current.size());
+  Eigen::Matrix3Xd points(3, tracked.current.size());
+  int m = 0;
+  for (size_t k = 0; k < tracked.current.size(); ++k) {
+    Eigen::Vector3d P;
+    if (!mesh.backproject(tracked.previous[k], P)) continue;  // off the mesh after erosion rounding
+    image.col(m) = tracked.current[k];
+    points.col(m) = P;
+    ++m;
+  }
+  result.matches = m;
+  RansacPoseResult ransac;
+  if (m < std::max(4, settings_.min_matches)) return ransac;
+  RansacSettings rs;
+  rs.iterations = settings_.ransac_iterations;
+  rs.threshold_px = settings_.threshold_px;
+  rs.hypotheses = settings_.texture_term ? settings_.hypotheses : 1;
+  rs.seed = settings_.seed;
+  ransac = estimate_pose_ransac(image.leftCols(m), points.leftCols(m), rs);
+  if (ransac.ok) result.inliers = ransac.hypotheses[0].inliers;
+  if (result.inliers < std::max(4, settings_.min_matches)) ransac.hypotheses.clear();  // not trusted
+  return ransac;
+}
+
+void DecoupledAdapter::choose_pose(const AdaptInput& input, const RansacPoseResult& ransac, Eigen::VectorXd& b,
+                                   AdaptResult& result, const CancelToken* cancel) {
+  const ShapeBasis& basis = error_.basis();
+  if (!settings_.texture_term) {
+    if (ransac.hypotheses.empty()) return;
+    set_pose(b, ransac.hypotheses[0].pose);
+    clamp_parameters(b, basis);
+    return;
+  }
+  // Anti-drift (§5.2): the texture consistency measure (Eq. 4) picks among the best
+  // hypotheses and the previous pose, then refines the pose. The features only say how
+  // the face moved since the last fit; the texture model says where the face is.
+  error_.set_kind(ErrorKind::pca);
+  error_.set_frame(*input.gray);
+  double best = error_(b);  // the previous pose
+  Eigen::VectorXd trial = b;
+  const Eigen::VectorXd kept = b;
+  for (const PoseHypothesis& h : ransac.hypotheses) {
+    trial = kept;
+    set_pose(trial, h.pose);
+    clamp_parameters(trial, basis);
+    const double e = error_(trial);
+    if (e < best) {
+      best = e;
+      b = trial;
+    }
+  }
+  result.error_history.push_back(best);
+  result.error_history.push_back(refine_pose_on_texture(b, best, cancel));
+}
+
 AdaptResult DecoupledAdapter::adapt(const AdaptInput& input, const CancelToken* cancel) {
   const Stopwatch clock;
   const ShapeBasis& basis = error_.basis();
@@ -84,81 +162,16 @@ AdaptResult DecoupledAdapter::adapt(const AdaptInput& input, const CancelToken* 
   const long count0 = error_.evaluations();
   Eigen::VectorXd b = input.start;
   clamp_parameters(b, basis);
-  const Pose previous_pose = pose_of(b);
   const bool have_previous = usable(input.previous_gray) && input.previous_gray->size() == input.gray->size();
+  take_reference(input, b, have_previous);
 
-  // x̂_{f−1}, the reference of Eq. 7, is taken at the start fit in the previous frame —
-  // before the pose step moves b.
-  if (input.previous_reconstruction) {
-    reference_ = *input.previous_reconstruction;
-  } else if (have_previous) {
-    Eigen::VectorXf x;
-    error_.set_frame(*input.previous_gray);
-    error_.texture(b, x);
-    error_.model().reconstruct(x, reference_);
-  } else {
-    reference_ = error_.model().mean();
-  }
-
-  // 1. Pose. 2D points tracked into this frame, 3D points on the previous fit's mesh.
-  RansacPoseResult ransac;
-  if (have_previous) {
-    const Eigen::VectorXd g = basis.shape(b.tail(basis.free_count()));
-    const MeshBackprojection mesh(basis.model(), g, previous_pose);
-    const TrackedFeatures tracked =
-        tracker_.track(*input.previous_gray, *input.gray, basis.model(), mesh.projected(), mesh.front_triangles());
-    Eigen::Matrix2Xd image(2, tracked.current.size());
-    Eigen::Matrix3Xd points(3, tracked.current.size());
-    int m = 0;
-    for (size_t k = 0; k < tracked.current.size(); ++k) {
-      Eigen::Vector3d P;
-      if (!mesh.backproject(tracked.previous[k], P)) continue;  // off the mesh after erosion rounding
-      image.col(m) = tracked.current[k];
-      points.col(m) = P;
-      ++m;
-    }
-    result.matches = m;
-    if (m >= std::max(4, settings_.min_matches)) {
-      RansacSettings rs;
-      rs.iterations = settings_.ransac_iterations;
-      rs.threshold_px = settings_.threshold_px;
-      rs.hypotheses = settings_.texture_term ? settings_.hypotheses : 1;
-      rs.seed = settings_.seed;
-      ransac = estimate_pose_ransac(image.leftCols(m), points.leftCols(m), rs);
-      if (ransac.ok) result.inliers = ransac.hypotheses[0].inliers;
-      if (result.inliers < std::max(4, settings_.min_matches)) ransac.hypotheses.clear();  // not trusted
-    }
-  }
+  // 1. Pose, from the tracked features by RANSAC, checked on the texture.
+  const RansacPoseResult ransac = have_previous ? pose_hypotheses(input, b, result) : RansacPoseResult{};
   if (cancelled(cancel)) {
     result.status = AdaptStatus::cancelled;
     return finish(result);
   }
-
-  if (settings_.texture_term) {
-    // Anti-drift (§5.2): the texture consistency measure (Eq. 4) picks among the best
-    // hypotheses and the previous pose, then refines the pose. The features only say how
-    // the face moved since the last fit; the texture model says where the face is.
-    error_.set_kind(ErrorKind::pca);
-    error_.set_frame(*input.gray);
-    double best = error_(b);  // the previous pose
-    Eigen::VectorXd trial = b;
-    const Eigen::VectorXd kept = b;
-    for (const PoseHypothesis& h : ransac.hypotheses) {
-      trial = kept;
-      set_pose(trial, h.pose);
-      clamp_parameters(trial, basis);
-      const double e = error_(trial);
-      if (e < best) {
-        best = e;
-        b = trial;
-      }
-    }
-    result.error_history.push_back(best);
-    result.error_history.push_back(refine_pose_on_texture(b, best, cancel));
-  } else if (!ransac.hypotheses.empty()) {
-    set_pose(b, ransac.hypotheses[0].pose);
-    clamp_parameters(b, basis);
-  }
+  choose_pose(input, ransac, b, result, cancel);
   if (cancelled(cancel)) {
     result.b = b;
     result.status = AdaptStatus::cancelled;

@@ -55,6 +55,16 @@ class DecoupledAdapter : public Adapter {
   const DecoupledSettings& settings() const { return settings_; }
 
  private:
+  // x̂_{f−1} for Eq. 7 into reference_: the caller's, else reconstructed at b in the
+  // previous frame, else the model's mean.
+  void take_reference(const AdaptInput& input, const Eigen::VectorXd& b, bool have_previous);
+  // The RANSAC pose hypotheses (best first) from features tracked out of the previous frame;
+  // none when too few matches or inliers. Fills result.matches and result.inliers.
+  RansacPoseResult pose_hypotheses(const AdaptInput& input, const Eigen::VectorXd& b, AdaptResult& result);
+  // Moves b's pose to the chosen hypothesis: with the texture term, the one (or the previous
+  // pose) of least Eq. 4 error, refined on the texture; without, the best-supported one.
+  void choose_pose(const AdaptInput& input, const RansacPoseResult& ransac, Eigen::VectorXd& b, AdaptResult& result,
+                   const CancelToken* cancel);
   // The compass search on Eq. 4 over the pose of b; returns e at the result.
   double refine_pose_on_texture(Eigen::VectorXd& b, double e, const CancelToken* cancel);
 
