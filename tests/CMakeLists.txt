@@ -54,7 +54,7 @@ endif()
 # Scripted GUI sessions, run headless on OSMesa; each checks the saved project or compares a
 # screenshot with its golden (tests/gui/run_gui_script.cmake).
 foreach(s autofit drag_vertex propagate50 undo_redo cancel adapt_frame rotate_scale shape_units shape_drag
-    recent_files scrub propagate_key landmark_import follow_stop)
+    recent_files scrub propagate_key landmark_import follow_stop review_queue)
   add_test(NAME gui.${s} COMMAND ${CMAKE_COMMAND} -DCANDIDE=$<TARGET_FILE:candide>
     -DSCRIPT=${CANDIDE_ASSETS_DIR}/gui/${s}.json -DOUT=${CMAKE_CURRENT_BINARY_DIR}/gui/${s}
     -DMEDIA=${CANDIDE_ASSETS_DIR}/media/franck.mp4 -DCHECK=${s}

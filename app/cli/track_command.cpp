@@ -102,6 +102,11 @@ Runner add_track_command(CLI::App& app) {
   cmd->add_flag("--skip-unreadable", o->settings.skip_unreadable,
                 "A damaged image, or one of another size, inside the media becomes a lost frame (source "
                 "unreadable or other-size) and the track goes on (default: an error naming the file)");
+  cmd->add_option("--shape-frames", o->settings.shape_frames,
+                  "With --detect and the landmark detector: fit the shape units to the 68 points of K frames "
+                  "spread over the first 2 s (1: the start frame alone)")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
   cmd->add_option("--review-every", o->settings.review_every,
                   "Compare the fit with the landmark detector every N frames (0: never)")
       ->check(CLI::Range(0, 100000000))

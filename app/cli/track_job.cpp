@@ -5,6 +5,7 @@
 #include <iterator>
 #include <optional>
 
+#include "candide/adapt/detected_start.h"
 #include "candide/adapt/exhaustive_search.h"
 #include "candide/adapt/landmark_detector.h"
 #include "cli/commands.h"
@@ -19,11 +20,13 @@
 #include "candide/io/wfm_reader.h"
 #include "candide/project/project_frames.h"
 #include "candide/texture/gray_image.h"
+#include "candide/track/checked_track.h"
 #include "candide/track/frame_checks.h"
 #include "candide/track/propagation.h"
 #include "candide/track/recovering_track.h"
 #include "candide/track/review_check.h"
 #include "candide/track/tracking_setup.h"
+#include "candide/track/video_shape_start.h"
 #include "candide/util/input_error.h"
 
 namespace candide::cli {
@@ -99,30 +102,20 @@ TrackReport report_of(const PropagationSummary& summary, const TrackingSetup& se
   return report;
 }
 
-// The track itself, fresh or resumed alike: propagation from `from` to `stop` with the
-// review check and, unless --stop-on-lost, re-detection after a lost frame; every fitted
-// frame recorded in the project as it comes.
-struct CheckedTrack {
-  RecoverySummary recovery;
-  FrameCheckCounts counts;
-};
+// The track itself, fresh or resumed alike: the engine's checked track (the one the GUI's
+// propagation runs too: track/checked_track.h), every fitted frame recorded in the project as
+// it comes.
 void run_checked_track(const TrackSettings& o, TrackingModels& models, TrackingSetup& setup, FrameSource& source,
                        std::vector<FrameRecord>& frames, int from, int stop, std::optional<TrackProject>& project,
                        bool show_progress, const CancelToken* cancel, CheckedTrack& out) {
-  // The landmark detector gives the review check and the restarts when its model is there;
-  // otherwise restarts use the Haar box and only the pose-change bound checks for runaways.
-  const DetectorChoice detector = resolve_detector(detector_choice_from_string(o.init.detector));
-  FrameCheckSettings check_settings;
-  check_settings.review_every = o.review_every;
-  check_settings.landmarks = shape_predictor_available();
-  const FrameCheck check = make_frame_check(check_settings, &out.counts);
-  Redetector redetector(models, setup.lost, detector);
+  CheckedTrackSettings settings;
+  settings.review_every = o.review_every;
+  settings.stop_on_lost = o.stop_on_lost;
+  settings.skip_unreadable = o.skip_unreadable;
+  settings.detector = detector_choice_from_string(o.init.detector);
   ProgressBar bar(show_progress ? "tracking" : "");
-  PropagationContext ctx = setup.context(source);
-  ctx.check = &check;
-  ctx.skip_unreadable = o.skip_unreadable;
-  out.recovery = track_with_recovery(
-      ctx, &redetector, o.stop_on_lost, frames, from, stop,
+  out = candide::run_checked_track(
+      settings, models, setup, source, frames, from, stop,
       [&](const PropagationProgress& p) {
         if (show_progress) bar.update(p.done, p.total, p.frames_per_second);
         if (project) project->record(frames[p.frame], models.basis);
@@ -225,6 +218,15 @@ TrackReport run_track_job(const TrackJob& job, const TrackSettings& o, bool show
     if (project && !project->existing_sigma().empty() && !detection)
       models.basis.set_shape_parameters(shape_parameters_of(project->existing_sigma(), model, project->path()));
     fit = o.init.make(models.basis, bgr, origin);
+    // σ from the landmarks of the first frames, not the start frame alone, when asked.
+    if (detection && origin == kLandmarkSource && o.shape_frames > 1) {
+      const std::vector<int> sample = shape_sample_frames(start, o.shape_frames, kShapeSeconds, source->fps(),
+                                                          source->frame_count(), o.backward);
+      if (auto shape = shape_from_first_frames(models.basis, *source, sample); shape && shape->start_b.size() > 0) {
+        models.basis.set_shape_parameters(shape->sigma);
+        fit = parameters_to_fit(shape->start_b, models.basis);
+      }
+    }
     models.basis.set_shape_parameters(shape_parameters_of(fit, model));
   }
   Eigen::VectorXd b = fit_to_parameters(fit, models.basis);

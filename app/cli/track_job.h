@@ -5,6 +5,7 @@
 #include <string>
 
 #include "cli/cli_support.h"
+#include "candide/track/video_shape_start.h"
 #include "candide/util/cancel.h"
 
 namespace candide::cli {
@@ -24,6 +25,9 @@ struct TrackSettings {
   // source, and the track goes on (PropagationContext::skip_unreadable); false: an error.
   bool skip_unreadable = false;
   int review_every = 25;      // the review check's period in frames (0: off)
+  // --detect with the landmark detector: σ from the 68 points of this many frames spread over
+  // the first seconds (track/video_shape_start.h); 1: from the start frame alone.
+  int shape_frames = kShapeFrames;
   double review_flag = 0.08;  // review distance above which a frame is flagged
 };
 

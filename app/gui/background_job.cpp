@@ -8,13 +8,15 @@
 #include "candide/adapt/detected_start.h"
 #include "candide/geometry/fit.h"
 #include "candide/texture/gray_image.h"
+#include "candide/track/checked_track.h"
+#include "candide/track/review_check.h"
 #include "candide/track/tracking_setup.h"
 
 namespace candide::gui {
 
 namespace {
 int total_of(const JobRequest& r) {
-  if (r.kind == JobKind::adapt || r.kind == JobKind::detect) return 1;
+  if (r.kind == JobKind::adapt || r.kind == JobKind::detect || r.kind == JobKind::review) return 1;
   if (r.kind == JobKind::train) return static_cast<int>(r.key_frames.size());
   return std::abs(r.to - r.from);
 }
@@ -111,6 +113,30 @@ std::string BackgroundJob::detect_one(const JobRequest& req, FrameSource& source
          std::to_string(found->box.width) + " px wide, " + found->source + ")";
 }
 
+// The review check of `candide track` (track/review_check.h) on one frame, on demand: the
+// detector's 68 points against the fit's mesh at the same iBUG points, in outer-eye-corner
+// distances. Off the UI thread, as the detector takes a good fraction of a second.
+std::string BackgroundJob::review_one(const JobRequest& req, FrameSource& source) {
+  if (req.start.b.size() == 0) throw std::runtime_error("frame " + std::to_string(req.to) + " has no fit to check");
+  cv::Mat bgr;
+  if (!source.read(req.to, bgr) || bgr.empty())
+    throw std::runtime_error("frame " + std::to_string(req.to) + " cannot be decoded");
+  ShapeBasis basis(*req.model, req.settings.free_units);
+  basis.set_shape_parameters(req.sigma);
+  std::string why;
+  const auto d = review_frame(to_gray(bgr), project_parameters(req.start.b, basis), &why);
+  if (cancel_.requested()) throw std::runtime_error("cancelled");
+  if (!d) return "found no face (" + why + ")";
+  FrameRecord rec;
+  rec.frame = req.to;
+  rec.b = req.start.b;  // the fit the distance is of: the UI keeps it only for that fit
+  rec.review = *d;
+  std::lock_guard<std::mutex> lock(mutex_);
+  results_.push_back(std::move(rec));
+  done_ = 1;
+  return "checked";
+}
+
 // Propagation and "Adapt this frame", through the engine calls `candide track` makes: the
 // accepted frames gathered around the start, the models trained on them unless trained
 // models were given, one TrackingSetup, then propagate() or its one-frame form.
@@ -142,28 +168,38 @@ std::string BackgroundJob::run_track(const JobRequest& req, FrameSource& source,
   for (const FrameRecord& k : req.key_frames)
     if (k.frame < static_cast<int>(frames.size())) frames[k.frame] = k;
   frames[req.from] = req.start;
-  PropagationContext ctx = setup.context(source);
-  const PropagationSummary s = propagate(
-      ctx, frames, req.from, req.to,
+  // The checked track of `candide track` (track/checked_track.h): the review check every
+  // kReviewEvery frames, the runaway bounds, and re-detection after a lost frame unless the
+  // person chose to stop there.
+  CheckedTrackSettings settings;
+  settings.review_every = kReviewEvery;
+  settings.stop_on_lost = req.stop_on_lost;
+  const CheckedTrack track = run_checked_track(
+      settings, models, setup, source, frames, req.from, req.to,
       [&](const PropagationProgress& p) {
         std::lock_guard<std::mutex> lock(mutex_);
         results_.push_back(frames[p.frame]);
         done_ = p.done;
-        fps_ = p.frames_per_second;
+        if (p.frames_per_second > 0) fps_ = p.frames_per_second;
       },
       &cancel_);
-  // A lost frame ends the run without a progress call: hand it over too.
-  if (s.lost_frame >= 0) {
+  const RecoverySummary& r = track.recovery;
+  // A lost frame that ends the run (stop on lost) comes without a progress call: hand it
+  // over too. With re-detection every lost frame was handed over as it came.
+  if (r.last.lost_frame >= 0 && req.stop_on_lost) {
     std::lock_guard<std::mutex> lock(mutex_);
-    results_.push_back(frames[s.lost_frame]);
-    done_ = s.adapted;
+    results_.push_back(frames[r.last.lost_frame]);
   }
-  return s.stop_reason;
+  std::string outcome = r.last.stop_reason;
+  if (r.lost > 0 || r.redetected > 0)
+    outcome += " (lost " + std::to_string(r.lost) + ", redetected " + std::to_string(r.redetected) + ")";
+  return outcome;
 }
 
 std::string BackgroundJob::work(JobRequest& req) {
   auto source = open_frame_source(req.media_path);
   if (req.kind == JobKind::detect) return detect_one(req, *source);
+  if (req.kind == JobKind::review) return review_one(req, *source);
   TrackingModels models(*req.model, req.settings);
   models.basis.set_shape_parameters(req.sigma);
   if (req.kind == JobKind::train) return run_train(req, *source, models);

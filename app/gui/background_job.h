@@ -6,7 +6,8 @@
 // (track/tracking_setup.h, the same calls `candide track` makes). The worker owns what it
 // touches — its own frame source, tracking models, the start frame's record and the key
 // frames (never a copy of every record) — and hands each finished frame to the UI thread
-// through a mutex-guarded queue; the UI applies them (and so the view can follow). Esc sets
+// through a mutex-guarded queue; the UI applies them (and so the view can follow). A review
+// job hands back the checked frame's record with only its `review` distance filled. Esc sets
 // the cancel token; the adapters check it between evaluations.
 #include <atomic>
 #include <memory>
@@ -28,6 +29,7 @@ enum class JobKind {
   adapt,      // frame `to` only, starting from frames[from]'s fit (from == to: its own fit)
   train,      // TrackingModels::train on every key frame; take_trained() afterwards
   detect,     // "Auto-fit": the face detector on frame `to`, the mean mesh placed on the face
+  review,     // "Check this frame": the review distance of frame `to`'s fit (`start`) to the landmarks
 };
 
 struct JobRequest {
@@ -44,6 +46,9 @@ struct JobRequest {
   // Models trained from accepted frames: when set, their texture model and AAM gradient are
   // used instead of a template learnt around `from`. The worker copies them.
   std::shared_ptr<const TrackingModels> trained;
+  // propagate: after a lost frame, re-detect and resume (the default, as `candide track`),
+  // or end the run there.
+  bool stop_on_lost = false;
 };
 
 class BackgroundJob {
@@ -77,6 +82,7 @@ class BackgroundJob {
   std::string run_train(const JobRequest& req, FrameSource& source, TrackingModels& models);
   std::string run_track(const JobRequest& req, FrameSource& source, TrackingModels& models);
   std::string detect_one(const JobRequest& req, FrameSource& source);
+  std::string review_one(const JobRequest& req, FrameSource& source);
 
   const JobKind kind_;
   const int from_, to_, total_;

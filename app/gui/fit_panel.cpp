@@ -203,6 +203,11 @@ void StudioApp::draw_fit_panel() {
       if (span != session_->range_frames) session_->range_frames = span, session_->dirty = true;
     }
     ImGui::PopItemWidth();
+    ImGui::Checkbox("Stop at a lost frame", &stop_on_lost_);
+    widgets().note("Stop at a lost frame");
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("Unticked (the default, as candide track): after a lost frame the run re-detects the face on the "
+                        "next frames and resumes from the first accepted detection; a key frame is never overwritten");
     ImGui::Checkbox("View follows the run", &follow_);
     ImGui::EndDisabled();
   }

@@ -20,6 +20,7 @@ const KeyHelp kKeys[] = {
     {"Home / End", "first / last frame"},
     {"K / Shift+K", "mark the frame as key (accepted) / unmark it"},
     {"A", "adapt this frame with the selected adapter"},
+    {"C / R", "check this frame against the landmarks / next frame to review"},
     {"Ctrl+B", "propagate forward from this frame"},
     {"Ctrl+Shift+B", "propagate backward from this frame"},
     {"Esc", "cancel the running propagation; close this help"},

@@ -35,6 +35,8 @@ void StudioApp::handle_shortcuts() {
   if (pressed(GLFW_KEY_END)) go_to(session_->frame_count() - 1);
   if (pressed(GLFW_KEY_K)) mark_key(!shift);
   if (pressed(GLFW_KEY_A)) adapt_frame();
+  if (pressed(GLFW_KEY_C)) check_frame();
+  if (pressed(GLFW_KEY_R)) next_frame_to_review();
   if (pressed(GLFW_KEY_L)) show_mesh_ = !show_mesh_;
 }
 

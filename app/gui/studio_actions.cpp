@@ -9,6 +9,7 @@
 #include "gui/studio_app.h"
 #include "candide/io/pts_file.h"
 #include "candide/project/project_frames.h"
+#include "candide/track/review_check.h"
 #include "candide/util/input_error.h"
 
 namespace candide::gui {
@@ -117,7 +118,53 @@ JobRequest StudioApp::job_request(JobKind kind) const {
   for (const FrameRecord& r : session_->frames())
     if (r.status == FrameStatus::key && r.b.size() > 0) req.key_frames.push_back(r);
   req.trained = trained_;
+  req.stop_on_lost = stop_on_lost_;
   return req;
+}
+
+void StudioApp::check_frame() {
+  if (job_) return;
+  const int f = session_->current;
+  if (!session_->has_fit(f)) return set_status("Frame " + std::to_string(f) + " has no fit to check.");
+  JobRequest req = job_request(JobKind::review);
+  req.from = req.to = f;
+  req.start = session_->record(f);
+  job_step_ = UndoStep{};
+  job_change_of_frame_.clear();
+  job_ = std::make_unique<BackgroundJob>(std::move(req));
+  set_status("Checking frame " + std::to_string(f) + "'s fit against the landmark detector…");
+}
+
+void StudioApp::apply_review(const std::vector<FrameRecord>& results) {
+  // The distance belongs to the fit it was measured on: kept only while the frame still has
+  // that fit (the person may have edited it while the detector ran). Not an undo step: it
+  // changes no fit, and a later check replaces it.
+  for (const FrameRecord& r : results) {
+    if (!session_->has_fit(r.frame) || session_->record(r.frame).b != r.b) continue;
+    session_->mutable_frames()[r.frame].review = r.review;
+    session_->dirty = true;
+    char text[200];
+    std::snprintf(text, sizeof text, "Frame %d: the fit is %.3f outer-eye-corner distances from the landmark detector's points%s.",
+                  r.frame, r.review, flagged_for_review(r) ? ", flagged for review" : "");
+    set_status(text);
+  }
+}
+
+void StudioApp::next_frame_to_review() {
+  const int n = session_->frame_count(), f = session_->current;
+  for (int d = 1; d <= n; ++d) {
+    const int g = (f + d) % n;
+    if (flagged_for_review(session_->record(g))) {
+      go_to(g);
+      char text[160];
+      std::snprintf(text, sizeof text, "Frame %d is flagged for review: the fit is %.3f outer-eye-corner distances from the "
+                    "landmark detector's points.", g, session_->record(g).review);
+      return set_status(text);
+    }
+  }
+  char text[160];
+  std::snprintf(text, sizeof text, "No frame is flagged for review (none has a review distance above %.2f).", kReviewFlag);
+  set_status(text);
 }
 
 void StudioApp::adapt_frame() {
@@ -174,6 +221,14 @@ void StudioApp::poll_job() {
   if (!job_) return;
   const bool finished = job_->finished();  // read before taking, so no result is left behind
   std::vector<FrameRecord> results = job_->take_results();
+  if (job_->kind() == JobKind::review) {
+    apply_review(results);
+    if (!finished) return;
+    const std::string outcome = job_->outcome();
+    if (outcome != "checked") set_status("Checking frame " + std::to_string(job_->to()) + ": " + outcome + ".");
+    job_.reset();
+    return;
+  }
   if (job_->kind() == JobKind::propagate) run_frames_unsaved_ += static_cast<int>(results.size());
   for (FrameRecord& r : results) {
     const int f = r.frame;

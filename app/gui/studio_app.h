@@ -91,6 +91,9 @@ class StudioApp : public ScriptHost {
   void mark_key(bool key);  // K marks the frame key, Shift+K (or the button) unmarks it
   void start_propagation(bool forward);
   void adapt_frame();        // "Adapt this frame": the selected adapter on the current frame
+  void check_frame();        // "Check this frame": the review distance of the current fit (C)
+  void next_frame_to_review();  // the next flagged frame after the current one, wrapping round (R)
+  void apply_review(const std::vector<FrameRecord>& results);  // a finished review job's distance
   void train_from_keys();    // "Train from accepted frames"
   void export_pts();         // one .pts per fitted frame into pts_dir_
   void import_landmarks(const std::string& path);  // the current frame and σ from a .pts/.ljson (landmark_import.cpp)
@@ -164,6 +167,9 @@ class StudioApp : public ScriptHost {
   UndoStep job_step_;
   std::map<int, size_t> job_change_of_frame_;
   bool follow_ = true;
+  // After a lost frame a propagation re-detects and resumes (as `candide track` does), unless
+  // the person chose to stop there.
+  bool stop_on_lost_ = false;
   // Trained from accepted frames (null until then); jobs get their own copy.
   std::shared_ptr<const TrackingModels> trained_;
 
@@ -220,6 +226,10 @@ class StudioApp : public ScriptHost {
   static constexpr int kRunAutosaveFrames = 25;
   static constexpr int kRunAutosaveSpacing = 20;
   int run_frames_unsaved_ = 0;  // frames the running propagation handed back since the last autosave
+
+  // The rows the toolbar took when last drawn: it wraps its groups of buttons in a narrow
+  // window, and the layout gives it that height the next frame.
+  int toolbar_rows_ = 1;
 
   // timeline
   int timeline_span_ = 0;   // frames shown; 0 until first drawn

@@ -1,12 +1,15 @@
 // The timeline: one cell per frame coloured by status (key / adapted / propagated / lost /
-// none), the texture-error curve over it, the current frame, and click-or-drag to seek. The
-// wheel zooms the span shown, so a 50-frame run is visible on a 5000-frame video.
+// redetected / none), the texture-error curve over it, a mark over every frame flagged for
+// review (the landmarks disagree with the fit: track/review_check.h), the current frame, and
+// click-or-drag to seek. The wheel zooms the span shown, so a 50-frame run is visible on a
+// 5000-frame video.
 #include <algorithm>
 #include <cmath>
 
 #include "gui/studio_app.h"
 #include "gui/widget_registry.h"
 #include "candide/render/overlay_style.h"
+#include "candide/track/review_check.h"
 
 namespace candide::gui {
 
@@ -28,6 +31,8 @@ int rank(FrameStatus s) {
   }
   return 0;
 }
+// Flagged for review: its own colour (teal), distinct from every status's.
+constexpr ImU32 kReviewColour = IM_COL32(40, 235, 200, 255);
 }  // namespace
 
 void StudioApp::draw_timeline() {
@@ -53,9 +58,37 @@ void StudioApp::draw_timeline() {
     ImGui::TextUnformatted(to_string(s));
     ImGui::SameLine(0, 14);
   }
+  {
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    const ImVec2 p = ImGui::GetCursorScreenPos();
+    const float h = ImGui::GetTextLineHeight();
+    dl->AddTriangleFilled(ImVec2(p.x, p.y + 3), ImVec2(p.x + 12, p.y + 3), ImVec2(p.x + 6, p.y + h - 3), kReviewColour);
+    ImGui::Dummy(ImVec2(14, h));
+    ImGui::SameLine();
+    ImGui::TextUnformatted("review");
+    ImGui::SameLine(0, 14);
+  }
   ImGui::TextDisabled("|  frames %d–%d of %d  (wheel zooms)", first, first + span - 1, n);
-  ImGui::SameLine(ImGui::GetWindowWidth() - 175);
-  if (tracked_button("Jump to worst frame")) {
+  // The review tools and the worst frame, at the right end (on a line of their own when the
+  // window is too narrow for the legend beside them).
+  const char* tools[] = {"Check this frame", "Next frame to review", "Jump to worst frame"};
+  const ImGuiStyle& style = ImGui::GetStyle();
+  float tools_width = 0;
+  for (const char* t : tools) tools_width += ImGui::CalcTextSize(t).x + 2 * style.FramePadding.x + style.ItemSpacing.x;
+  const float right = ImGui::GetWindowContentRegionMax().x - tools_width;
+  ImGui::SameLine();
+  if (ImGui::GetCursorPosX() > right) ImGui::NewLine();
+  else ImGui::SameLine(right);
+  ImGui::BeginDisabled(job_ != nullptr);
+  if (tracked_button(tools[0])) check_frame();
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("Run the landmark detector on this frame and compare its 68 points with the fit (C)");
+  ImGui::SameLine();
+  if (tracked_button(tools[1])) next_frame_to_review();
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("The next frame after this one whose review distance is above %.2f (R)", kReviewFlag);
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  if (tracked_button(tools[2])) {
     const int w = worst_frame();
     if (w >= 0) go_to(w);
     else set_status("No scored frame to jump to yet.");
@@ -128,6 +161,17 @@ void StudioApp::draw_timeline() {
     if (relative) std::snprintf(label, sizeof label, "error / lost (red line = 1)  max %.2f", largest);
     else std::snprintf(label, sizeof label, "error (Eq. 4)  max %.3g", largest);
     dl->AddText(ImVec2(x0 + 6, y_curve + 2), IM_COL32(255, 170, 110, 220), label);
+  }
+
+  // Review marks: a teal notch over each column holding a flagged frame, atop the status strip.
+  for (int c = 0; c < columns; ++c) {
+    const int a = first + int(std::floor(double(c) * span / columns));
+    const int e = std::max(a + 1, first + int(std::floor(double(c + 1) * span / columns)));
+    bool flagged = false;
+    for (int fr = a; fr < e && fr < n && !flagged; ++fr) flagged = flagged_for_review(session_->record(fr));
+    if (!flagged) continue;
+    const float xm = (frame_x(a) + frame_x(e)) * 0.5f, w = std::max(3.0f, std::min(6.0f, per_frame * 0.5f));
+    dl->AddTriangleFilled(ImVec2(xm - w, y_strip - 9), ImVec2(xm + w, y_strip - 9), ImVec2(xm, y_strip), kReviewColour);
   }
 
   // Ruler: a tick every "nice" number of frames.

@@ -29,6 +29,10 @@ RecoverySummary track_with_recovery(PropagationContext& ctx, Redetector* redetec
     out.lost += s.skipped;
     if (s.lost_frame < 0 || s.cancelled || stop_on_lost || !redetector) break;
     ++out.lost;
+    // propagate() makes no progress call for the frame that ends it; the track goes on past
+    // it here, so its record is handed over like the others (the GUI shows it, a project
+    // keeps it).
+    report(s.lost_frame);
     // Search the following frames for a detection the lost rule accepts.
     int restart = -1;
     std::string why;

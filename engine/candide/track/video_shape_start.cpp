@@ -1,0 +1,62 @@
+#include "candide/track/video_shape_start.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "candide/adapt/ibug68_start.h"
+#include "candide/adapt/landmark_detector.h"
+#include "candide/fit/ibug68_mapping.h"
+#include "candide/fit/shape_from_landmarks.h"
+
+namespace candide {
+
+std::vector<int> shape_sample_frames(int start, int count, double seconds, double fps, int frame_count, bool backward) {
+  std::vector<int> out;
+  if (count < 1 || start < 0 || start >= frame_count) return out;
+  if (!(fps > 0)) fps = 25;
+  const int available = backward ? start : frame_count - 1 - start;  // frames beyond the start
+  const int span = std::min(available, static_cast<int>(std::lround(seconds * fps)));
+  const int step = backward ? -1 : 1;
+  out.push_back(start);
+  for (int i = 1; i < count; ++i) {
+    const int offset = static_cast<int>(std::lround(double(i) * span / std::max(1, count - 1)));
+    const int f = start + step * offset;
+    if (offset > 0 && std::find(out.begin(), out.end(), f) == out.end()) out.push_back(f);
+  }
+  return out;
+}
+
+std::optional<VideoShape> shape_from_first_frames(const ShapeBasis& basis, FrameSource& source,
+                                                  const std::vector<int>& frames, std::string* why) {
+  ShapeBasis mean_shape = basis;
+  mean_shape.set_shape_parameters(Eigen::VectorXd::Zero(basis.shape_parameters().size()));
+  std::vector<LandmarkFrame> points;
+  VideoShape out;
+  for (int f : frames) {
+    cv::Mat bgr;
+    if (!source.read(f, bgr) || bgr.empty()) continue;
+    const auto found = shared_landmark_detector().detect(bgr, why);
+    if (!found) continue;
+    LandmarkFrame lf;
+    lf.points = found->points;
+    lf.weights = ibug68_fit_weights();
+    // Each frame's pose and AUs start from its own one-frame fit under the mean shape.
+    lf.start = fit_ibug68(mean_shape, found->points, false).b;
+    points.push_back(std::move(lf));
+    out.frames.push_back(f);
+  }
+  if (points.empty()) {
+    if (why && why->empty()) *why = "the landmark detector found no face in the frames sampled";
+    return std::nullopt;
+  }
+  ShapeFitSettings settings;
+  settings.blend = ibug68_blend_matrix(basis.vertex_count());
+  settings.prior = Eigen::VectorXd::Zero(basis.shape_parameters().size());
+  const ShapeFitResult r = fit_shape_to_frames(mean_shape, points, settings);
+  out.sigma = r.sigma;
+  out.units_at_bound = r.units_at_bound;
+  if (!frames.empty() && out.frames.front() == frames.front()) out.start_b = r.b.front();
+  return out;
+}
+
+}  // namespace candide

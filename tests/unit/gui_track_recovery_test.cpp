@@ -1,0 +1,174 @@
+// Recovery inside the GUI's propagation: across a stretch where the face is gone (franck.mp4
+// frames 0–39 as an image folder, frames 15–19 black), "Propagate →" re-detects and resumes by
+// default, as `candide track` does, through the same engine path (track/checked_track.h):
+// the same statuses frame by frame as the command line. A key frame in the way is never
+// written over: the run stops at it, whether it meets it while propagating or while
+// re-detecting. "Stop at a lost frame" ends the run at the first lost frame instead. The GUI
+// runs for real, headless on OSMesa through a script.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+
+#include "candide/io/project_file.h"
+#include "candide/track/frame_source.h"
+#include "test_support.h"
+
+namespace candide {
+namespace {
+
+std::string media(const std::string& name) { return std::string(CANDIDE_ASSETS_DIR) + "/media/" + name; }
+
+const ProjectFrame* frame_of(const Project& p, int f) {
+  for (const auto& pf : p.frames)
+    if (pf.frame == f) return &pf;
+  return nullptr;
+}
+
+std::string folder_with_black_span(const std::string& dir) {
+  const std::string frames = dir + "/frames";
+  std::filesystem::create_directories(frames);
+  auto source = open_frame_source(media("franck.mp4"));
+  for (int f = 0; f < 40; ++f) {
+    cv::Mat m;
+    EXPECT_TRUE(source->read(f, m));
+    if (f >= 15 && f < 20) m.setTo(cv::Scalar::all(0));
+    char name[32];
+    std::snprintf(name, sizeof name, "/%06d.png", f);
+    cv::imwrite(frames + name, m);
+  }
+  return frames;
+}
+
+// A project over `frames` holding only the person's key frames `keys`, their fits taken
+// from a command-line track of the whole folder (`tracked`): frame `fit_from[i]`'s fit
+// becomes key frame keys[i].
+Project keys_project(const Project& tracked, const std::vector<int>& keys, const std::vector<int>& fit_from) {
+  Project p = tracked;
+  p.frames.clear();
+  for (size_t i = 0; i < keys.size(); ++i) {
+    const ProjectFrame* src = frame_of(tracked, fit_from[i]);
+    EXPECT_NE(src, nullptr) << "the seed track has no fit on frame " << fit_from[i];
+    if (!src) continue;
+    ProjectFrame k = *src;
+    k.frame = keys[i];
+    k.status = FrameStatus::key;
+    k.source = "person";
+    k.error = k.review = k.lost_threshold = std::numeric_limits<double>::quiet_NaN();
+    p.frames.push_back(k);
+  }
+  return p;
+}
+
+Project propagate_in_gui(const std::string& dir, const std::string& name, const Project& seed, bool stop_on_lost) {
+  save_project(dir + "/" + name + ".json", seed);
+  const std::string script = dir + "/" + name + "_script.json";
+  test::write_text(script, std::string("{\"steps\":[{\"frames\":2},") +
+                               // The adapter settings are below the fit's sections: those are folded first.
+                               (stop_on_lost ? "{\"click\":\"Texture\"},{\"frames\":2},{\"click\":\"Pose\"},{\"frames\":2},"
+                                               "{\"click\":\"Animation units\"},{\"frames\":2},"
+                                               "{\"click\":\"Stop at a lost frame\"},{\"frames\":2},"
+                                             : "") +
+                               "{\"click\":\"Propagate →\"},{\"wait_job\":true},{\"frames\":2},"
+                               "{\"save\":\"project.json\"}]}");
+  auto r = test::run_candide("gui --headless --script " + script + " --out " + dir + "/" + name + "_out " + dir + "/" +
+                             name + ".json");
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  return load_project(dir + "/" + name + "_out/project.json");
+}
+
+void expect_same_fit(const ProjectFrame& a, const ProjectFrame& b, int f) {
+  EXPECT_EQ(to_string(a.status), to_string(b.status)) << "frame " << f;
+  EXPECT_EQ(a.source, b.source) << "frame " << f;
+  EXPECT_EQ(a.fit.pose.rx, b.fit.pose.rx) << "frame " << f;
+  EXPECT_EQ(a.fit.pose.ry, b.fit.pose.ry) << "frame " << f;
+  EXPECT_EQ(a.fit.pose.rz, b.fit.pose.rz) << "frame " << f;
+  EXPECT_EQ(a.fit.pose.tx, b.fit.pose.tx) << "frame " << f;
+  EXPECT_EQ(a.fit.pose.ty, b.fit.pose.ty) << "frame " << f;
+  EXPECT_EQ(a.fit.pose.scale, b.fit.pose.scale) << "frame " << f;
+  EXPECT_EQ(a.fit.au, b.fit.au) << "frame " << f;
+}
+
+class GuiTrackRecovery : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = test::temp_dir("gui_track_recovery");
+    frames_ = folder_with_black_span(dir_);
+    auto r = test::run_candide("track " + frames_ + " --detect --project " + dir_ + "/tracked.json");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  static std::string dir_, frames_;
+};
+std::string GuiTrackRecovery::dir_, GuiTrackRecovery::frames_;
+
+TEST_F(GuiTrackRecovery, ResumesAfterTheLostSpanAndStopsAtTheKeyFrameBeyond) {
+  const Project tracked = load_project(dir_ + "/tracked.json");
+  const Project seed = keys_project(tracked, {0, 30}, {0, 30});
+  const Project gui = propagate_in_gui(dir_, "resume", seed, false);
+  // The command line from the same key frames, for the agreement frame by frame.
+  save_project(dir_ + "/cli.json", seed);
+  auto r = test::run_candide("track " + frames_ + " --project " + dir_ + "/cli.json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("reached key frame 30"), std::string::npos) << r.out;
+  const Project cli = load_project(dir_ + "/cli.json");
+
+  for (int f = 1; f < 15; ++f) {
+    ASSERT_NE(frame_of(gui, f), nullptr) << "frame " << f;
+    EXPECT_EQ(frame_of(gui, f)->status, FrameStatus::propagated) << "frame " << f;
+  }
+  // 15: the propagation's fit on the first black frame, lost; 16–19: no face, lost with no fit
+  // (a project keeps fitted frames only); 20: the restart; on to the key frame.
+  ASSERT_NE(frame_of(gui, 15), nullptr);
+  EXPECT_EQ(frame_of(gui, 15)->status, FrameStatus::lost);
+  for (int f = 16; f < 20; ++f) EXPECT_EQ(frame_of(gui, f), nullptr) << "frame " << f << " should have no fit";
+  ASSERT_NE(frame_of(gui, 20), nullptr) << "the run did not resume after the black frames";
+  EXPECT_EQ(frame_of(gui, 20)->status, FrameStatus::redetected);
+  EXPECT_EQ(frame_of(gui, 20)->source, "dlib68");
+  for (int f = 21; f < 30; ++f) {
+    ASSERT_NE(frame_of(gui, f), nullptr) << "frame " << f;
+    EXPECT_EQ(frame_of(gui, f)->status, FrameStatus::propagated) << "frame " << f;
+  }
+  // The key frame is the person's, exactly as it was; nothing past it is touched.
+  ASSERT_NE(frame_of(gui, 30), nullptr);
+  expect_same_fit(*frame_of(gui, 30), *frame_of(seed, 30), 30);
+  for (int f = 31; f < 40; ++f) EXPECT_EQ(frame_of(gui, f), nullptr) << "the run went past key frame 30 to " << f;
+  // The review check ran where `track` runs it (every 25 frames from the start).
+  EXPECT_TRUE(frame_of(gui, 25)->review == frame_of(gui, 25)->review) << "frame 25 has no review distance";
+  // One engine path: the command line gives the same frames, statuses and fits.
+  for (int f = 0; f < 40; ++f) {
+    const ProjectFrame* g = frame_of(gui, f);
+    const ProjectFrame* c = frame_of(cli, f);
+    ASSERT_EQ(g != nullptr, c != nullptr) << "frame " << f << " is fitted by only one of them";
+    if (g) expect_same_fit(*g, *c, f);
+  }
+}
+
+TEST_F(GuiTrackRecovery, KeyFrameInsideTheLostSpanStopsTheReDetectionUntouched) {
+  // A person's fit on black frame 18 (frame 14's): re-detection after lost frame 15 finds no
+  // face on 16 and 17, then meets the key frame and stops there, leaving it as it was.
+  const Project tracked = load_project(dir_ + "/tracked.json");
+  const Project seed = keys_project(tracked, {0, 18}, {0, 14});
+  const Project gui = propagate_in_gui(dir_, "key_inside", seed, false);
+  ASSERT_NE(frame_of(gui, 15), nullptr);
+  EXPECT_EQ(frame_of(gui, 15)->status, FrameStatus::lost);
+  ASSERT_NE(frame_of(gui, 18), nullptr);
+  expect_same_fit(*frame_of(gui, 18), *frame_of(seed, 18), 18);
+  for (int f = 19; f < 40; ++f) EXPECT_EQ(frame_of(gui, f), nullptr) << "the run went past key frame 18 to " << f;
+}
+
+TEST_F(GuiTrackRecovery, StopAtALostFrameEndsTheRunThere) {
+  const Project tracked = load_project(dir_ + "/tracked.json");
+  const Project seed = keys_project(tracked, {0}, {0});
+  const Project gui = propagate_in_gui(dir_, "stop", seed, true);
+  for (int f = 1; f < 15; ++f) {
+    ASSERT_NE(frame_of(gui, f), nullptr) << "frame " << f;
+    EXPECT_EQ(frame_of(gui, f)->status, FrameStatus::propagated) << "frame " << f;
+  }
+  ASSERT_NE(frame_of(gui, 15), nullptr);
+  EXPECT_EQ(frame_of(gui, 15)->status, FrameStatus::lost);
+  for (int f = 16; f < 40; ++f) EXPECT_EQ(frame_of(gui, f), nullptr) << "the run went on past lost frame 15 to " << f;
+}
+
+}  // namespace
+}  // namespace candide
