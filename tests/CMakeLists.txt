@@ -60,6 +60,12 @@ foreach(s autofit drag_vertex propagate50 undo_redo cancel adapt_frame rotate_sc
     -DMEDIA=${CANDIDE_ASSETS_DIR}/media/franck.mp4 -DCHECK=${s}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/gui/run_gui_script.cmake)
 endforeach()
+# The layout at the smallest size it is made for (800×500): the toolbar's Save and frame field
+# are reachable.
+add_test(NAME gui.layout_small COMMAND ${CMAKE_COMMAND} -DCANDIDE=$<TARGET_FILE:candide>
+  -DSCRIPT=${CANDIDE_ASSETS_DIR}/gui/layout_small.json -DOUT=${CMAKE_CURRENT_BINARY_DIR}/gui/layout_small
+  -DMEDIA=${CANDIDE_ASSETS_DIR}/media/franck.mp4 -DCHECK=layout_small -DSIZE=800x500
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/gui/run_gui_script.cmake)
 add_test(NAME gui.help_overlay COMMAND ${CMAKE_COMMAND} -DCANDIDE=$<TARGET_FILE:candide>
   -DSCRIPT=${CANDIDE_ASSETS_DIR}/gui/help_overlay.json -DOUT=${CMAKE_CURRENT_BINARY_DIR}/gui/help
   -DMEDIA=${CANDIDE_ASSETS_DIR}/media/franck.mp4 -DCHECK=golden

@@ -18,12 +18,15 @@ inline constexpr float kToolbarHeight = 38;
 inline constexpr float kTimelineHeight = 150;
 inline constexpr float kStatusHeight = 26;
 
-inline Layout layout_for(ImVec2 display) {
+// `toolbar_rows`: the rows the toolbar wrapped onto when last drawn (a narrow window wraps
+// it rather than push Save and the frame field off-screen).
+inline Layout layout_for(ImVec2 display, int toolbar_rows = 1) {
   const float menu = ImGui::GetFrameHeight();
-  const float top = menu + kToolbarHeight;
+  const float toolbar = kToolbarHeight + float(toolbar_rows - 1) * ImGui::GetFrameHeightWithSpacing();
+  const float top = menu + toolbar;
   const float bottom = display.y - kTimelineHeight - kStatusHeight;
   Layout l;
-  l.toolbar = {{0, menu}, {display.x, kToolbarHeight}};
+  l.toolbar = {{0, menu}, {display.x, toolbar}};
   l.viewport = {{0, top}, {display.x - kSideWidth, bottom - top}};
   l.side = {{display.x - kSideWidth, top}, {kSideWidth, bottom - top}};
   l.timeline = {{0, bottom}, {display.x, kTimelineHeight}};

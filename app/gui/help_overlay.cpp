@@ -61,7 +61,8 @@ void StudioApp::draw_help_overlay() {
     ImGui::EndTable();
   }
   ImGui::Spacing();
-  ImGui::TextDisabled("Colours: key green, adapted blue, propagated yellow, lost red, none grey.");
+  ImGui::TextDisabled("Colours: key green, adapted blue, propagated yellow, lost red, redetected violet, none grey;");
+  ImGui::TextDisabled("a teal mark over the timeline: flagged for review (the landmark detector disagrees).");
   if (tracked_button("Close")) show_help_ = false;
   ImGui::End();
 }

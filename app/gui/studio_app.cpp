@@ -33,7 +33,7 @@ void StudioApp::frame() {
   poll_autosave();
   poll_file_picker();
   handle_shortcuts();
-  const Layout l = layout_for(ImGui::GetIO().DisplaySize);
+  const Layout l = layout_for(ImGui::GetIO().DisplaySize, toolbar_rows_);
   draw_menu_bar();
 
   const ImGuiWindowFlags fixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |

@@ -5,6 +5,7 @@
 // 5000-frame video.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "gui/studio_app.h"
 #include "gui/widget_registry.h"
@@ -68,7 +69,14 @@ void StudioApp::draw_timeline() {
     ImGui::TextUnformatted("review");
     ImGui::SameLine(0, 14);
   }
-  ImGui::TextDisabled("|  frames %d–%d of %d  (wheel zooms)", first, first + span - 1, n);
+  {
+    // The shown span; shorter when the window is narrow (800 px), rather than clipped.
+    char shown[96];
+    std::snprintf(shown, sizeof shown, "|  frames %d–%d of %d  (wheel zooms)", first, first + span - 1, n);
+    if (ImGui::GetCursorPosX() + ImGui::CalcTextSize(shown).x > ImGui::GetWindowContentRegionMax().x)
+      std::snprintf(shown, sizeof shown, "|  %d–%d of %d", first, first + span - 1, n);
+    ImGui::TextDisabled("%s", shown);
+  }
   // The review tools and the worst frame, at the right end (on a line of their own when the
   // window is too narrow for the legend beside them).
   const char* tools[] = {"Check this frame", "Next frame to review", "Jump to worst frame"};

@@ -149,8 +149,29 @@ void StudioApp::poll_file_picker() {
   }
 }
 
+namespace {
+// The width a row of buttons with these labels takes (plus `extra` for other widgets).
+float buttons_width(std::initializer_list<const char*> labels, float extra = 0) {
+  const ImGuiStyle& st = ImGui::GetStyle();
+  float w = extra;
+  for (const char* l : labels) w += ImGui::CalcTextSize(l, nullptr, true).x + 2 * st.FramePadding.x + st.ItemSpacing.x;
+  return w;
+}
+}  // namespace
+
 void StudioApp::draw_toolbar() {
   const bool busy = job_ != nullptr;
+  // The toolbar is groups of buttons; a group that does not fit on the row goes to the next,
+  // so at 800 px Save and the frame field stay on screen (the layout grows the toolbar).
+  int rows = 1;
+  const float right_edge = ImGui::GetWindowContentRegionMax().x;
+  const auto group = [&](float width, float gap) {
+    ImGui::SameLine(0, gap);
+    if (ImGui::GetCursorPosX() + width > right_edge) {
+      ImGui::NewLine();
+      ++rows;
+    }
+  };
   ImGui::BeginDisabled(busy);
   if (tracked_button("Auto-fit")) auto_fit();
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Detect the face on this frame and place the mean mesh on it");
@@ -166,7 +187,7 @@ void StudioApp::draw_toolbar() {
   ImGui::SameLine();
   if (tracked_button("Train")) train_from_keys();
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Train the texture model and the AAM from the accepted (key) frames");
-  ImGui::SameLine(0, 18);
+  group(buttons_width({"← Propagate", "Propagate →", "Cancel (Esc)"}), 18);
   if (tracked_button("← Propagate")) start_propagation(false);
   ImGui::SameLine();
   if (tracked_button("Propagate →")) start_propagation(true);
@@ -175,7 +196,7 @@ void StudioApp::draw_toolbar() {
   ImGui::BeginDisabled(!busy);
   if (tracked_button("Cancel (Esc)") && job_) job_->cancel();
   ImGui::EndDisabled();
-  ImGui::SameLine(0, 18);
+  group(buttons_width({"Undo", "Redo", "Save"}, 18), 18);
   ImGui::BeginDisabled(busy || !session_->history.can_undo());
   if (tracked_button("Undo")) undo();
   ImGui::EndDisabled();
@@ -185,7 +206,7 @@ void StudioApp::draw_toolbar() {
   ImGui::EndDisabled();
   ImGui::SameLine(0, 18);
   if (tracked_button("Save")) save();
-  ImGui::SameLine(0, 18);
+  group(buttons_width({"|<", "<", ">", ">|"}, 90), 18);
   if (tracked_button("|<")) go_to(0);
   ImGui::SameLine();
   if (tracked_button("<")) go_to(session_->current - 1);
@@ -193,13 +214,22 @@ void StudioApp::draw_toolbar() {
   if (tracked_button(">")) go_to(session_->current + 1);
   ImGui::SameLine();
   if (tracked_button(">|")) go_to(session_->frame_count() - 1);
-  ImGui::SameLine(0, 18);
+  ImGui::SameLine();
   int frame = session_->current;
   ImGui::SetNextItemWidth(90);
   if (ImGui::InputInt("##frame", &frame, 0, 0, ImGuiInputTextFlags_EnterReturnsTrue)) go_to(frame);
   widgets().note("frame number");
-  ImGui::SameLine(ImGui::GetWindowWidth() - 60);
+  // Help at the right end of the last row.
+  const float help_width = buttons_width({"Help"});
+  ImGui::SameLine();
+  if (ImGui::GetCursorPosX() + help_width > right_edge) {
+    ImGui::NewLine();
+    ++rows;
+  } else {
+    ImGui::SameLine(right_edge - help_width + ImGui::GetStyle().ItemSpacing.x);
+  }
   if (tracked_button("Help")) show_help_ = !show_help_;
+  toolbar_rows_ = rows;
 }
 
 void StudioApp::draw_status_bar() {
@@ -211,6 +241,10 @@ void StudioApp::draw_status_bar() {
                     job_->frames_per_second());
     else if (job_->kind() == JobKind::adapt)
       std::snprintf(text, sizeof text, "adapting frame %d", job_->to());
+    else if (job_->kind() == JobKind::review)
+      std::snprintf(text, sizeof text, "checking frame %d", job_->to());
+    else if (job_->kind() == JobKind::detect)
+      std::snprintf(text, sizeof text, "looking for a face on frame %d", job_->to());
     else
       std::snprintf(text, sizeof text, "training: %d / %d key frames decoded", job_->done(), job_->total());
     ImGui::ProgressBar(fraction, ImVec2(360, 0), text);

@@ -1,5 +1,5 @@
 # Runs one scripted GUI session headless and checks what it saved. Called by CTest as
-#   cmake -DCANDIDE=… -DSCRIPT=… -DOUT=… -DMEDIA=… -DCHECK=<name> [-DGOLDEN=…] -P run_gui_script.cmake
+#   cmake -DCANDIDE=… -DSCRIPT=… -DOUT=… -DMEDIA=… -DCHECK=<name> [-DGOLDEN=…] [-DSIZE=WxH] -P run_gui_script.cmake
 # CHECK names a function below. The environment pins llvmpipe on one thread (engine/README.md,
 # "Rendering and GL").
 cmake_minimum_required(VERSION 3.25)
@@ -21,7 +21,11 @@ function(run_script script)
     configure_file("${script}" "${OUT}/filled_${name}" @ONLY)
     set(script "${OUT}/filled_${name}")
   endif()
-  execute_process(COMMAND "${CANDIDE}" gui --headless --script "${script}" --out "${OUT}" "${MEDIA}"
+  set(size_args)
+  if(DEFINED SIZE)
+    set(size_args --size "${SIZE}")
+  endif()
+  execute_process(COMMAND "${CANDIDE}" gui --headless ${size_args} --script "${script}" --out "${OUT}" "${MEDIA}"
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "candide gui --headless exited ${rc}: ${out}${err}")
@@ -507,6 +511,24 @@ elseif(CHECK STREQUAL "review_queue")
   string(REPLACE "," ";" lastrow "${lastrow}")
   list(GET lastrow 4 shown)
   expect("the view should show frame 0's picture at the end, shows ${shown}" shown EQUAL 0)
+
+elseif(CHECK STREQUAL "layout_small")
+  # At 800×500 the toolbar wraps instead of pushing its end off-screen: the script types 120
+  # into the frame field, auto-fits there and clicks the toolbar's Save (a widget off-screen
+  # cannot be clicked: the script would fail). The project Save wrote holds frame 120's fit
+  # and the current frame 120, and the view shows frame 120.
+  read_project("${OUT}/project.json" p)
+  project_frames("${p}" f)
+  expect("Save should have written frame 120's auto-fit, the project holds ${f_count} frames" f_count EQUAL 1)
+  expect("the fitted frame should be 120 (typed into the frame field), is ${f_0_frame}" f_0_frame EQUAL 120)
+  string(JSON c GET "${p}" session current_frame)
+  expect("the saved current frame should be 120, is ${c}" c EQUAL 120)
+  frame_time_rows(rows)
+  list(GET rows -1 lastrow)
+  string(REPLACE "," ";" lastrow "${lastrow}")
+  list(GET lastrow 4 shown)
+  expect("the view should show frame 120's picture, shows ${shown}" shown EQUAL 120)
+  expect("no screenshot" EXISTS "${OUT}/layout_small.png")
 
 elseif(CHECK STREQUAL "golden")
   get_filename_component(name "${GOLDEN}" NAME_WE)
