@@ -2,6 +2,7 @@
 // adapters. Trains the texture model and the AAM on the sequence's first K frames at their
 // true fits, tracks the whole sequence with each method from the true fit of frame 0, and
 // writes the per-frame errors, the summary tables and the figures into REPORT/.
+#include "candide/track/video_shape_start.h"
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -44,6 +45,7 @@ Runner add_eval_command(CLI::App& app) {
     std::string dir, output, methods = "aam,exhaustive,decoupled", error = "previous", model, gnuplot = "gnuplot";
     std::string search = "default", start = "truth";
     int train_frames = EvaluationSettings{}.train_frames;
+    int shape_frames = kShapeFrames;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
@@ -56,8 +58,14 @@ Runner add_eval_command(CLI::App& app) {
   add_search_option(cmd, o->search);
   cmd->add_option("--start", o->start,
                   "Where the tracks start: truth (frame 0's true fit and shape), landmarks (frame 0's true vertices "
-                  "as a .pts through --init-landmarks, which fits the shape units) or detect (the face detector)")
-      ->check(CLI::IsMember({"truth", "landmarks", "detect"}))
+                  "as a .pts through --init-landmarks, which fits the shape units), detect (the start of track --detect: "
+                  "dlib's 68 landmarks fit the pose, AUs and shape units) or haar (the Haar box with the mean shape)")
+      ->check(CLI::IsMember({"truth", "landmarks", "detect", "haar"}))
+      ->capture_default_str();
+  cmd->add_option("--shape-frames", o->shape_frames,
+                  "--start detect: fit the shape units to the landmarks of K frames over the first 2 s, as "
+                  "track --shape-frames does (1: frame 0 alone)")
+      ->check(CLI::Range(1, 1000))
       ->capture_default_str();
   cmd->add_option("--train-frames", o->train_frames,
                   "K: train the texture model and the AAM on frames 0 … K−1 at their true fits")
@@ -79,7 +87,7 @@ Runner add_eval_command(CLI::App& app) {
                        std::to_string(n) + " frames of '" + o->dir + "'.");
     if (n < 2) throw InputError("The sequence '" + o->dir + "' has one frame only: there is nothing to track.");
 
-    settings.start = make_evaluation_start(start_kind_from_string(o->start), sequence, model, o->output);
+    settings.start = make_evaluation_start(start_kind_from_string(o->start), sequence, model, o->output, o->shape_frames);
     std::cerr << "eval: " << n << " frames in " << o->dir << "; training on frames 0-" << o->train_frames - 1 << "\n";
     SequenceEvaluation evaluation(model, sequence, settings);
     std::cerr << "eval: " << evaluation.training().text() << "\n";

@@ -2,11 +2,13 @@
 
 #include <filesystem>
 
+#include "candide/adapt/detected_start.h"
 #include "candide/adapt/face_detector.h"
 #include "candide/fit/landmark_start.h"
 #include "candide/geometry/fit.h"
 #include "candide/io/pts_file.h"
 #include "candide/track/frame_source.h"
+#include "candide/track/video_shape_start.h"
 #include "candide/util/input_error.h"
 
 namespace candide {
@@ -16,18 +18,19 @@ const char* to_string(StartKind k) {
     case StartKind::truth: return "truth";
     case StartKind::landmarks: return "landmarks";
     case StartKind::detect: return "detect";
+    case StartKind::haar: return "haar";
   }
   return "?";
 }
 
 StartKind start_kind_from_string(const std::string& text) {
-  for (StartKind k : {StartKind::truth, StartKind::landmarks, StartKind::detect})
+  for (StartKind k : {StartKind::truth, StartKind::landmarks, StartKind::detect, StartKind::haar})
     if (text == to_string(k)) return k;
-  throw InputError("--start wants truth, landmarks or detect, got '" + text + "'.");
+  throw InputError("--start wants truth, landmarks, detect or haar, got '" + text + "'.");
 }
 
 EvaluationStart make_evaluation_start(StartKind kind, const GroundTruthSequence& sequence, const Model& model,
-                                      const std::string& work_dir) {
+                                      const std::string& work_dir, int shape_frames) {
   EvaluationStart start;
   start.kind = kind;
   if (kind == StartKind::truth) return start;
@@ -46,8 +49,32 @@ EvaluationStart make_evaluation_start(StartKind kind, const GroundTruthSequence&
   auto source = open_frame_source(sequence.frames_dir);
   cv::Mat bgr;
   if (!source->read(0, bgr)) throw InputError("Frame 0 of '" + sequence.frames_dir + "' cannot be decoded.");
+  if (kind == StartKind::detect) {
+    const DetectorChoice choice = resolve_detector(DetectorChoice::automatic);
+    std::string why;
+    const auto found = detect_fit(mean_shape, bgr, choice, /*solve_shape=*/true, &why);
+    if (!found)
+      throw InputError("No face was found in frame 0 of '" + sequence.frames_dir + "' for --start detect (" + why + ").");
+    start.detector = found->source;
+    start.sigma = shape_parameters_of(found->fit, model);
+    ShapeBasis person = mean_shape;
+    person.set_shape_parameters(start.sigma);
+    start.b = fit_to_parameters(found->fit, person);
+    if (choice == DetectorChoice::landmarks && shape_frames > 1) {
+      const std::vector<int> sample =
+          shape_sample_frames(0, shape_frames, kShapeSeconds, source->fps(), source->frame_count(), false);
+      if (auto shape = shape_from_first_frames(mean_shape, *source, sample); shape && shape->start_b.size() > 0) {
+        start.sigma = shape->sigma;
+        start.b = shape->start_b;
+        start.shape_frames = static_cast<int>(shape->frames.size());
+      }
+    }
+    start.refine = true;
+    return start;
+  }
   const auto face = detect_face(bgr);
-  if (!face) throw InputError("No face was found in frame 0 of '" + sequence.frames_dir + "' for --start detect.");
+  if (!face) throw InputError("No face was found in frame 0 of '" + sequence.frames_dir + "' for --start haar.");
+  start.detector = kHaarSource;
   start.sigma = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(model.shape_units.size()));
   start.b = fit_to_parameters(initial_fit_from_detection(model, *face), mean_shape);
   start.refine = true;
