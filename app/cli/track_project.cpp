@@ -57,7 +57,18 @@ void TrackProject::record(const FrameRecord& r, const ShapeBasis& basis) {
     sigma_set_ = true;
   }
   ProjectFrame pf = project_frame_from_record(r, basis);
-  if (r.frame >= 0 && r.frame < static_cast<int>(is_tracked_.size())) is_tracked_[r.frame] = 1;
+  const bool in_range = r.frame >= 0 && r.frame < static_cast<int>(is_tracked_.size());
+  if (in_range && is_tracked_[r.frame]) {
+    // Recorded once already (the lost frame that ended a propagation, handed over before the
+    // re-detection and again when the track ends there): the newer record replaces it, so the
+    // project lists each frame once. It is one of the last recorded: searched from the back.
+    for (auto it = tracked_.rbegin(); it != tracked_.rend(); ++it)
+      if (it->frame == r.frame) {
+        *it = std::move(pf);
+        return;
+      }
+  }
+  if (in_range) is_tracked_[r.frame] = 1;
   tracked_.push_back(std::move(pf));
   if (save_every > 0 && ++since_save_ >= save_every) save();
 }
