@@ -20,6 +20,7 @@ const KeyHelp kKeys[] = {
     {"Home / End", "first / last frame"},
     {"K / Shift+K", "mark the frame as key (accepted) / unmark it"},
     {"A", "adapt this frame with the selected adapter"},
+    {"C / R", "check this frame against the landmarks / next frame to review"},
     {"Ctrl+B", "propagate forward from this frame"},
     {"Ctrl+Shift+B", "propagate backward from this frame"},
     {"Esc", "cancel the running propagation; close this help"},
@@ -60,7 +61,8 @@ void StudioApp::draw_help_overlay() {
     ImGui::EndTable();
   }
   ImGui::Spacing();
-  ImGui::TextDisabled("Colours: key green, adapted blue, propagated yellow, lost red, none grey.");
+  ImGui::TextDisabled("Colours: key green, adapted blue, propagated yellow, lost red, redetected violet, none grey;");
+  ImGui::TextDisabled("a teal mark over the timeline: flagged for review (the landmark detector disagrees).");
   if (tracked_button("Close")) show_help_ = false;
   ImGui::End();
 }

@@ -1,5 +1,5 @@
 # Runs one scripted GUI session headless and checks what it saved. Called by CTest as
-#   cmake -DCANDIDE=… -DSCRIPT=… -DOUT=… -DMEDIA=… -DCHECK=<name> [-DGOLDEN=…] -P run_gui_script.cmake
+#   cmake -DCANDIDE=… -DSCRIPT=… -DOUT=… -DMEDIA=… -DCHECK=<name> [-DGOLDEN=…] [-DSIZE=WxH] -P run_gui_script.cmake
 # CHECK names a function below. The environment pins llvmpipe on one thread (engine/README.md,
 # "Rendering and GL").
 cmake_minimum_required(VERSION 3.25)
@@ -21,7 +21,11 @@ function(run_script script)
     configure_file("${script}" "${OUT}/filled_${name}" @ONLY)
     set(script "${OUT}/filled_${name}")
   endif()
-  execute_process(COMMAND "${CANDIDE}" gui --headless --script "${script}" --out "${OUT}" "${MEDIA}"
+  set(size_args)
+  if(DEFINED SIZE)
+    set(size_args --size "${SIZE}")
+  endif()
+  execute_process(COMMAND "${CANDIDE}" gui --headless ${size_args} --script "${script}" --out "${OUT}" "${MEDIA}"
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "candide gui --headless exited ${rc}: ${out}${err}")
@@ -457,6 +461,74 @@ elseif(CHECK STREQUAL "propagate_key")
   string(REPLACE "," ";" last "${last}")
   list(GET last 3 current)
   expect("Jump to worst frame should show frame ${worst} (error ${worst_error}/1000), shows ${current}" current EQUAL worst)
+
+elseif(CHECK STREQUAL "review_queue")
+  # "Check this frame" (C or the button) runs the landmark detector on the current frame and
+  # stores the review distance in the project; a fit moved about 40 px off the face (frames 0 and 6,
+  # translation x typed in) is flagged (above 0.08), the auto-fit of frame 3 is not. "Next frame
+  # to review" (R or the button) goes to the next flagged frame after the current one, wrapping
+  # round, and stays put when none is flagged.
+  function(frame_review json frame out_var)
+    set(v "")
+    string(JSON n LENGTH "${json}" frames)
+    math(EXPR last "${n} - 1")
+    foreach(i RANGE ${last})
+      string(JSON f GET "${json}" frames ${i} frame)
+      if(f EQUAL ${frame})
+        string(JSON v ERROR_VARIABLE none GET "${json}" frames ${i} review)
+        if(none)
+          set(v "")
+        endif()
+      endif()
+    endforeach()
+    expect("frame ${frame} has no review distance in the project" v MATCHES "^-?[0-9]")
+    to_milli("${v}" m)
+    set(${out_var} ${m} PARENT_SCOPE)
+  endfunction()
+  function(saved_current name out_var)
+    read_project("${OUT}/${name}.json" j)
+    string(JSON c GET "${j}" session current_frame)
+    set(${out_var} ${c} PARENT_SCOPE)
+  endfunction()
+  saved_current(none_flagged c)
+  expect("with no frame flagged, Next frame to review should stay on frame 5, went to ${c}" c EQUAL 5)
+  read_project("${OUT}/off_face.json" j)
+  frame_review("${j}" 0 r0)
+  expect("a fit 40 px off the face should be flagged (review > 0.08), frame 0 has ${r0}/1000" r0 GREATER 80)
+  read_project("${OUT}/next_after_6.json" j)
+  frame_review("${j}" 3 r3)
+  frame_review("${j}" 6 r6)
+  expect("the auto-fit of frame 3 should not be flagged, has review ${r3}/1000" r3 LESS 80)
+  expect("a fit 40 px off the face should be flagged, frame 6 has ${r6}/1000" r6 GREATER 80)
+  saved_current(next_from_end c)
+  expect("Next frame to review from the last frame should wrap round to frame 0, went to ${c}" c EQUAL 0)
+  saved_current(next_after_0 c)
+  expect("Next frame to review from frame 0 should skip unflagged frame 3 and go to 6, went to ${c}" c EQUAL 6)
+  saved_current(next_after_6 c)
+  expect("Next frame to review from frame 6 should wrap round to frame 0, went to ${c}" c EQUAL 0)
+  frame_time_rows(rows)
+  list(GET rows -1 lastrow)
+  string(REPLACE "," ";" lastrow "${lastrow}")
+  list(GET lastrow 4 shown)
+  expect("the view should show frame 0's picture at the end, shows ${shown}" shown EQUAL 0)
+
+elseif(CHECK STREQUAL "layout_small")
+  # At 800×500 the toolbar wraps instead of pushing its end off-screen: the script types 120
+  # into the frame field, auto-fits there and clicks the toolbar's Save (a widget off-screen
+  # cannot be clicked: the script would fail). The project Save wrote holds frame 120's fit
+  # and the current frame 120, and the view shows frame 120.
+  read_project("${OUT}/project.json" p)
+  project_frames("${p}" f)
+  expect("Save should have written frame 120's auto-fit, the project holds ${f_count} frames" f_count EQUAL 1)
+  expect("the fitted frame should be 120 (typed into the frame field), is ${f_0_frame}" f_0_frame EQUAL 120)
+  string(JSON c GET "${p}" session current_frame)
+  expect("the saved current frame should be 120, is ${c}" c EQUAL 120)
+  frame_time_rows(rows)
+  list(GET rows -1 lastrow)
+  string(REPLACE "," ";" lastrow "${lastrow}")
+  list(GET lastrow 4 shown)
+  expect("the view should show frame 120's picture, shows ${shown}" shown EQUAL 120)
+  expect("no screenshot" EXISTS "${OUT}/layout_small.png")
 
 elseif(CHECK STREQUAL "golden")
   get_filename_component(name "${GOLDEN}" NAME_WE)
