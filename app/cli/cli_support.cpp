@@ -62,10 +62,13 @@ FrameRange clip(FrameRange r, int frame_count) {
 
 void check_fits_match_media(const FrameTable& table, const std::string& fits, int frame_count, const std::string& media) {
   if (frame_count < 0) return;  // unknown length: a row past the end shows when it is read
-  for (const auto& row : table.rows)
-    if (row.frame >= frame_count && (row.b.size() > 0 || row.landmarks.cols() > 0))
+  for (size_t i = 0; i < table.rows.size(); ++i) {
+    const FrameRecord& row = table.rows[i];
+    const bool vertices = i < table.vertices.size() && table.vertices[i].cols() > 0;
+    if (row.frame >= frame_count && (row.b.size() > 0 || vertices))
       throw InputError("The fits '" + fits + "' have a row for frame " + std::to_string(row.frame) +
                        ", beyond the end of '" + media + "' (" + std::to_string(frame_count) + " frames).");
+  }
 }
 
 void InitialFitOptions::add_to(CLI::App* cmd, bool detect_is_default) {

@@ -169,7 +169,7 @@ size_t export_project(const ExportOptions& opt, const std::string& project_path,
       table.rows.push_back(record_from_project_frame(*f, basis));
       index += index_row(video, *f, prefix + "fits.csv");
     }
-    write_frame_table(dir + "fits.csv", table);
+    write_frame_table(dir + "fits.csv", table, basis);
     write_shape_sidecar(dir + "fits.csv", basis.shape_parameters(), model);
   } else if (o->format == "pts" || o->format == "ljson") {
     const bool pts = o->format == "pts";

@@ -44,7 +44,13 @@ Eigen::Matrix2Xd scaled(const Eigen::Matrix2Xd& p, double sx, double sy) {
   return q;
 }
 
-bool has_fit(const FrameRecord* r) { return r && r->landmarks.cols() > 0; }
+// A row of the table and its vertex columns (the file's: its σ is not in the table).
+struct FitRow {
+  const FrameRecord* rec = nullptr;
+  const Eigen::Matrix2Xd* vertices = nullptr;
+};
+
+bool has_fit(const FitRow& r) { return r.vertices && r.vertices->cols() > 0; }
 
 // The face that the textured style carries: a frame's image and its landmarks.
 struct TextureSource {
@@ -53,27 +59,28 @@ struct TextureSource {
 };
 
 TextureSource texture_source(FrameSource& media, const FrameTable& table, int wanted, const std::string& fits) {
-  const FrameRecord* pick = nullptr;
-  for (const auto& r : table.rows) {
-    if (!has_fit(&r)) continue;
-    if (wanted >= 0 ? r.frame == wanted : r.status == FrameStatus::key) {
-      pick = &r;
+  FitRow pick;
+  for (size_t i = 0; i < table.rows.size(); ++i) {
+    const FitRow r{&table.rows[i], &table.vertices[i]};
+    if (!has_fit(r)) continue;
+    if (wanted >= 0 ? r.rec->frame == wanted : r.rec->status == FrameStatus::key) {
+      pick = r;
       break;
     }
   }
-  if (!pick && wanted < 0)  // no key frame: the first fitted one
-    for (const auto& r : table.rows)
-      if (has_fit(&r)) {
-        pick = &r;
+  if (!pick.rec && wanted < 0)  // no key frame: the first fitted one
+    for (size_t i = 0; i < table.rows.size(); ++i)
+      if (has_fit({&table.rows[i], &table.vertices[i]})) {
+        pick = {&table.rows[i], &table.vertices[i]};
         break;
       }
-  if (!pick)
+  if (!pick.rec)
     throw InputError(wanted >= 0 ? "--texture-frame " + std::to_string(wanted) + " has no fit in " + fits + "."
                                  : fits + " has no fitted frame to take the texture from.");
   TextureSource s;
-  if (!media.read(pick->frame, s.image))
-    throw InputError("Frame " + std::to_string(pick->frame) + " of " + media.path() + " cannot be decoded.");
-  s.points = pick->landmarks;
+  if (!media.read(pick.rec->frame, s.image))
+    throw InputError("Frame " + std::to_string(pick.rec->frame) + " of " + media.path() + " cannot be decoded.");
+  s.points = *pick.vertices;
   return s;
 }
 }  // namespace
@@ -105,12 +112,13 @@ Runner add_render_command(CLI::App& app) {
     const bool to_folder = !o->output.empty() && o->output.back() == '/';
     check_output(o->output, {o->media, o->fits, model_path}, "-o", to_folder ? OutputKind::folder : OutputKind::file);
     check_fits_match_media(table, o->fits, media->frame_count(), o->media);
-    std::map<int, const FrameRecord*> by_frame;
-    for (const auto& r : table.rows) {
-      if (has_fit(&r) && r.landmarks.cols() != model.vertex_count())
-        throw InputError(o->fits + " has " + std::to_string(r.landmarks.cols()) + " landmarks per frame, but the model has " +
-                         std::to_string(model.vertex_count()) + " vertices.");
-      by_frame[r.frame] = &r;
+    std::map<int, FitRow> by_frame;
+    for (size_t i = 0; i < table.rows.size(); ++i) {
+      const FitRow r{&table.rows[i], &table.vertices[i]};
+      if (has_fit(r) && r.vertices->cols() != model.vertex_count())
+        throw InputError(o->fits + " has " + std::to_string(r.vertices->cols()) +
+                         " landmarks per frame, but the model has " + std::to_string(model.vertex_count()) + " vertices.");
+      by_frame[r.rec->frame] = r;
     }
     const FrameRange range = clip(parse_frame_range(o->frames), media->frame_count());
     const cv::Size media_size = media->size();
@@ -148,9 +156,10 @@ Runner add_render_command(CLI::App& app) {
         renderer.begin_frame(out_size);
         renderer.draw_frame(sized);
         const auto it = by_frame.find(f);
-        const FrameRecord* rec = it == by_frame.end() ? nullptr : it->second;
-        if (has_fit(rec)) {
-          const Eigen::Matrix2Xd points = scaled(rec->landmarks, sx, sy);
+        const FitRow row = it == by_frame.end() ? FitRow{} : it->second;
+        if (has_fit(row)) {
+          const FrameRecord* rec = row.rec;
+          const Eigen::Matrix2Xd points = scaled(*row.vertices, sx, sy);
           if (textured) {
             // Depth from the row's pose and AUs (σ is not in the table: the mean shape's depth).
             Eigen::VectorXd depth = Eigen::VectorXd::Zero(model.vertex_count());
@@ -161,7 +170,7 @@ Runner add_render_command(CLI::App& app) {
           if (wire) {
             const auto prev = by_frame.find(f - 1);
             if (o->onion && prev != by_frame.end() && has_fit(prev->second))
-              renderer.draw_onion_skin(scaled(prev->second->landmarks, sx, sy), prev->second->status, style);
+              renderer.draw_onion_skin(scaled(*prev->second.vertices, sx, sy), prev->second.rec->status, style);
             renderer.draw_wireframe(points, rec->status, style);
           }
         }

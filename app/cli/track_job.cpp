@@ -10,6 +10,7 @@
 #include "cli/commands.h"
 #include "cli/track_project.h"
 #include "candide/batch/resume_point.h"
+#include "candide/geometry/record_vertices.h"
 #include "candide/io/frame_table.h"
 #include "candide/io/output_guard.h"
 #include "candide/io/pts_file.h"
@@ -48,14 +49,12 @@ Eigen::VectorXd refine_start(TrackingModels& models, const cv::Mat& gray, const 
   return r.b;
 }
 
-void write_pts_files(const std::string& dir, const std::vector<FrameRecord>& rows) {
+void write_pts_files(const std::string& dir, const std::vector<FrameRecord>& rows, const ShapeBasis& basis) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw InputError("Cannot create the folder '" + dir + "' (--pts-dir): " + ec.message() + ".");
   for (const auto& row : rows)
-    if (row.landmarks.cols() > 0) {
-      write_pts(dir + "/" + frame_file_name(row.frame, ".pts"), row.landmarks);
-    }
+    if (row.b.size() > 0) write_pts(dir + "/" + frame_file_name(row.frame, ".pts"), record_vertices(row, basis));
 }
 
 // Puts the saved frames [first, last] (either order) of an earlier run into `frames`, as
@@ -77,11 +76,11 @@ void write_outputs(const TrackJob& job, std::vector<FrameRecord>& frames, int be
     // Moved, not copied: a long video's records need not be held twice.
     table.rows.assign(std::make_move_iterator(frames.begin() + begin), std::make_move_iterator(frames.end()));
     frames = {};
-    write_frame_table(job.csv, table);
+    write_frame_table(job.csv, table, basis);
     write_shape_sidecar(job.csv, basis.shape_parameters(), model);
-    if (!job.pts_dir.empty()) write_pts_files(job.pts_dir, table.rows);
+    if (!job.pts_dir.empty()) write_pts_files(job.pts_dir, table.rows, basis);
   } else if (!job.pts_dir.empty()) {
-    write_pts_files(job.pts_dir, {frames.begin() + begin, frames.end()});
+    write_pts_files(job.pts_dir, {frames.begin() + begin, frames.end()}, basis);
   }
 }
 
@@ -253,7 +252,7 @@ TrackReport run_track_job(const TrackJob& job, const TrackSettings& o, bool show
   first.evaluations = start_evaluations;
   // The start frame's review distance before it is saved, so a resumed run's CSV has it too.
   if (shape_predictor_available() && first.b.size() > 0) {
-    if (auto d = review_frame(gray, first.landmarks)) first.review = *d;
+    if (auto d = review_frame(gray, record_vertices(first, models.basis))) first.review = *d;
   }
   if (project) {
     project->record(first, models.basis);

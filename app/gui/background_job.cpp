@@ -103,7 +103,6 @@ std::string BackgroundJob::detect_one(const JobRequest& req, FrameSource& source
   rec.status = FrameStatus::adapted;
   rec.source = found->source;
   rec.error = std::numeric_limits<double>::quiet_NaN();
-  rec.landmarks = project_parameters(rec.b, basis);
   std::lock_guard<std::mutex> lock(mutex_);
   results_.push_back(std::move(rec));
   done_ = 1;

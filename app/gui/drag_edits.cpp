@@ -41,7 +41,6 @@ void StudioApp::refit_other_keys(const ShapeBasis& old_basis, int except, UndoSt
     const Eigen::Matrix2Xd approved = project_parameters(before.b, old_basis);
     const LandmarkFitResult r = fit_landmarks(session_->basis(), approved, nullptr, before.b);
     FrameChange c = session_->replace(g, session_->make_record(g, r.b, before.status, before.source, before.error));
-    c.before.landmarks = approved;
     step.changes.push_back(std::move(c));
     ++refitted;
   }

@@ -40,10 +40,10 @@ void StudioApp::fit_shape_from_key_frames() {
   for (const FrameRecord& r : session_->frames()) {
     if (r.status != FrameStatus::key || r.b.size() == 0) continue;
     LandmarkFrame lf;
-    lf.points = r.landmarks;
+    lf.points = session_->vertices(r.frame);
     lf.start = r.b;
     if (auto it = session_->pins.find(r.frame); it != session_->pins.end() && it->second.size() >= 4) {
-      lf.weights.assign(r.landmarks.cols(), 0.0);
+      lf.weights.assign(lf.points.cols(), 0.0);
       for (int v : it->second) lf.weights[v] = 1.0;
     }
     keys.push_back(r.frame);

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "gui/project_safekeeping.h"
+#include "candide/geometry/record_vertices.h"
 #include "candide/io/project_lock.h"
 #include "candide/io/wfm_reader.h"
 #include "candide/project/project_checks.h"
@@ -48,7 +49,6 @@ FrameRecord Session::make_record(int f, const Eigen::VectorXd& b, FrameStatus st
   r.status = status;
   r.source = source;
   r.error = error;
-  r.landmarks = project(b);
   return r;
 }
 
@@ -75,12 +75,15 @@ Eigen::VectorXd Session::starting_fit(int f) const {
   return b;
 }
 
-Eigen::Matrix2Xd Session::project(const Eigen::VectorXd& b) const { return project_parameters(b, *basis_); }
+Eigen::Matrix2Xd Session::projected_vertices(const Eigen::VectorXd& b) const { return project_parameters(b, *basis_); }
+
+Eigen::Matrix2Xd Session::vertices(int f) const {
+  if (!has_fit(f)) return Eigen::Matrix2Xd(2, 0);
+  return record_vertices(frames_[f], *basis_);
+}
 
 void Session::set_sigma(const Eigen::VectorXd& sigma) {
   basis_->set_shape_parameters(sigma);
-  for (auto& r : frames_)
-    if (r.b.size() > 0) r.landmarks = project(r.b);
   dirty = true;
 }
 

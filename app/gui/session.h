@@ -42,7 +42,10 @@ class Session {
   std::vector<FrameRecord>& mutable_frames() { return frames_; }
   const FrameRecord& record(int f) const { return frames_[f]; }
   bool has_fit(int f) const { return f >= 0 && f < frame_count() && frames_[f].b.size() > 0; }
-  // A record for b with its projected vertices.
+  // Frame f's projected vertices under the current σ (2×0 without a fit). Derived from the
+  // fit on each call, not kept: a caller drawing every UI frame asks for the frames it draws.
+  Eigen::Matrix2Xd vertices(int f) const;
+  // A record for b.
   FrameRecord make_record(int f, const Eigen::VectorXd& b, FrameStatus status, const std::string& source,
                           double error = std::numeric_limits<double>::quiet_NaN()) const;
   // Replaces frame f's record and returns the change (for an undo step).
@@ -50,9 +53,10 @@ class Session {
   // The fit an edit of frame f starts from: its own, else the nearest fitted frame's, else
   // a frontal mean face in the middle of the image.
   Eigen::VectorXd starting_fit(int f) const;
-  Eigen::Matrix2Xd project(const Eigen::VectorXd& b) const;
-  // Sets the project-wide shape units σ (one per model shape unit) and re-projects every
-  // fitted frame's vertices with them.
+  // The projected vertices of b under the current σ (2×n image points).
+  Eigen::Matrix2Xd projected_vertices(const Eigen::VectorXd& b) const;
+  // Sets the project-wide shape units σ (one per model shape unit); every frame's vertices
+  // follow, being derived from its fit.
   void set_sigma(const Eigen::VectorXd& sigma);
 
   int current = 0;

@@ -160,8 +160,8 @@ void StudioApp::export_pts() {
   try {
     fs::create_directories(dir);
     for (const auto& r : session_->frames())
-      if (r.b.size() > 0 && r.landmarks.cols() > 0) {
-        write_pts((dir / frame_file_name(r.frame, ".pts")).string(), r.landmarks);
+      if (r.b.size() > 0) {
+        write_pts((dir / frame_file_name(r.frame, ".pts")).string(), session_->vertices(r.frame));
         ++written;
       }
   } catch (const std::exception& e) {

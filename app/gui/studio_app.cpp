@@ -103,16 +103,16 @@ std::string StudioApp::frame_time_text() const {
 
 std::optional<ImVec2> StudioApp::vertex_on_screen(int vertex) const {
   const int f = session_->current;
-  if (!view_valid_ || !session_->has_fit(f) || vertex < 0 || vertex >= session_->record(f).landmarks.cols())
+  if (!view_valid_ || !session_->has_fit(f) || vertex < 0 || vertex >= session_->model().vertex_count())
     return std::nullopt;
-  const auto& p = session_->record(f).landmarks;
+  const Eigen::Matrix2Xd p = session_->vertices(f);
   return view_.to_screen(p(0, vertex), p(1, vertex));
 }
 
 std::optional<ImVec2> StudioApp::vertex_in_image(int vertex) const {
   const int f = session_->current;
-  if (!session_->has_fit(f) || vertex < 0 || vertex >= session_->record(f).landmarks.cols()) return std::nullopt;
-  const auto& p = session_->record(f).landmarks;
+  if (!session_->has_fit(f) || vertex < 0 || vertex >= session_->model().vertex_count()) return std::nullopt;
+  const Eigen::Matrix2Xd p = session_->vertices(f);
   return ImVec2(float(p(0, vertex)), float(p(1, vertex)));
 }
 
@@ -137,7 +137,7 @@ void StudioApp::export_frame_table(const std::string& name) {
   FrameTable table;
   table.au_codes = session_->basis().unit_codes();
   table.rows = session_->frames();
-  write_frame_table(p.string(), table);
+  write_frame_table(p.string(), table, session_->basis());
 }
 
 std::vector<std::string> StudioApp::take_screenshot_requests() {

@@ -50,7 +50,7 @@ void StudioApp::update_texture_panel() {
     const cv::Mat bgr = session_->cache().peek(f);
     if (bgr.empty() && session_->cache().pending(f)) panel_frame_ = -1;  // not decoded yet: try next frame
     Eigen::VectorXf x;
-    if (!bgr.empty() && image.warp(to_gray(bgr), rec.landmarks, x)) {
+    if (!bgr.empty() && image.warp(to_gray(bgr), session_->vertices(f), x)) {
       const cv::Mat mask = image.to_image(Eigen::VectorXf::Ones(x.size()));
       panel_texture_[0].upload(to_grey8(image.to_image(x), mask, 1.0));
       if (models) {

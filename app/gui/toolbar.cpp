@@ -62,7 +62,7 @@ void StudioApp::draw_menu_bar() {
       table.rows = session_->frames();
       const std::string path = fs::path(session_->project_path).replace_extension(".csv").string();
       try {
-        write_frame_table(path, table);
+        write_frame_table(path, table, session_->basis());
         set_status("Wrote " + path + ".");
       } catch (const InputError& e) {
         set_status(e.what());

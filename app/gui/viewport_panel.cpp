@@ -31,7 +31,7 @@ StudioApp::MeshRing StudioApp::mesh_ring() const {
   MeshRing ring;
   const int f = session_->current;
   if (!view_valid_ || mesh_frame_ != f) return ring;  // the handles act on the mesh in view
-  const Eigen::Matrix2Xd& p = session_->record(f).landmarks;
+  const Eigen::Matrix2Xd p = session_->vertices(f);
   const Eigen::Vector2d lo = p.rowwise().minCoeff(), hi = p.rowwise().maxCoeff();
   ring.centre_image = 0.5 * (lo + hi);
   ring.centre = view_.to_screen(ring.centre_image.x(), ring.centre_image.y());
@@ -82,7 +82,7 @@ void StudioApp::render_scene(cv::Size size) {
     const FrameRecord& rec = session_->record(f);
     const NormalizedImage& image = trained_ ? trained_->image : *panel_image_;
     const Eigen::VectorXd g = session_->basis().shape(rec.b.tail(session_->basis().free_count()));
-    renderer_->draw_textured_model(synth_source_, image.frontal_vertices(), view_.to_view_pixels(rec.landmarks),
+    renderer_->draw_textured_model(synth_source_, image.frontal_vertices(), view_.to_view_pixels(session_->vertices(f)),
                                    vertex_depth(pose_of(rec.b), g));
   }
   WireStyle wire;
@@ -91,9 +91,9 @@ void StudioApp::render_scene(cv::Size size) {
   wire.highlight_radius = 4.0f;
   if (m >= 0) {
     if (show_onion_ && session_->has_fit(m - 1))
-      renderer_->draw_onion_skin(view_.to_view_pixels(session_->record(m - 1).landmarks), session_->record(m - 1).status,
+      renderer_->draw_onion_skin(view_.to_view_pixels(session_->vertices(m - 1)), session_->record(m - 1).status,
                                  wire);
-    const auto pts = view_.to_view_pixels(session_->record(m).landmarks);
+    const auto pts = view_.to_view_pixels(session_->vertices(m));
     renderer_->draw_wireframe(pts, session_->record(m).status, wire);
     std::vector<int> marked;
     if (auto it = session_->pins.find(m); it != session_->pins.end()) marked.assign(it->second.begin(), it->second.end());
@@ -126,7 +126,7 @@ void StudioApp::draw_viewport() {
   if (hovered && (!active || activated) && mesh_frame_ == f && !job_) {
     const ImVec2 m = ImGui::GetIO().MousePos;
     float best = kGrabRadius * kGrabRadius;
-    const auto& p = session_->record(f).landmarks;
+    const Eigen::Matrix2Xd p = session_->vertices(f);
     for (int i = 0; i < p.cols(); ++i) {
       const ImVec2 s = view_.to_screen(p(0, i), p(1, i));
       const float d = (s.x - m.x) * (s.x - m.x) + (s.y - m.y) * (s.y - m.y);
@@ -234,7 +234,7 @@ void StudioApp::handle_view_mouse(bool active, bool activated, bool deactivated)
       drag_vertex_ = hovered_vertex_;
       drag_basis_.emplace(session_->basis());
       // Keep the grab offset, so the vertex does not jump to the cursor's hot spot.
-      grab_offset_ = session_->record(f).landmarks.col(drag_vertex_) - view_.to_image(io.MousePos);
+      grab_offset_ = session_->vertices(f).col(drag_vertex_) - view_.to_image(io.MousePos);
     } else {
       // A modifier chooses first; without one the ring and its handle turn and scale.
       drag_ = io.KeyShift ? Drag::scale : io.KeyCtrl ? Drag::rotate : hovered_handle_ != Drag::none ? hovered_handle_ : Drag::move;

@@ -2,6 +2,7 @@
 // What several Google Benchmark programs set up alike, written once: the resident set of the
 // process, a track of franck.mp4 from a face detection as `candide track` runs one, and a
 // long tracked project to save, load and hold.
+#include <Eigen/Core>
 #include <optional>
 #include <string>
 #include <vector>
@@ -26,6 +27,14 @@ std::optional<int> track_from_face_box(const Model& model, FrameSource& source, 
 // "person" every 500, the rest propagated by "exhaustive"), a pose and the animation units
 // `units` (by name) that drift smoothly, with all their digits (a tracked fit is never round).
 Project tracked_project(int frames, const std::vector<std::string>& units);
+
+// A frame as the engine held one before its records stopped keeping their projected vertices
+// (geometry/record_vertices.h): the record and its 2×113 vertices. The memory benchmarks'
+// baseline.
+struct FrameRecordWithVertices {
+  FrameRecord record;
+  Eigen::Matrix2Xd landmarks;
+};
 
 // A folder for one benchmark's files under the system's temporary folder, named after
 // `stem` and this process, created if needed.

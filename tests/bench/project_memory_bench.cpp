@@ -1,7 +1,7 @@
 // What a 100 000-frame project costs to hold (the target: at most 100 MB), against holding it
 // the way the GUI's session did, as one FrameRecord a frame with its 113 projected vertices
 // (2 × 113 doubles, 1.8 kB a frame). The project is read by load_project; the vertices are
-// derived from a frame's fit when drawn or exported (geometry/fit.h, project_parameters).
+// derived from a frame's fit when drawn or exported (geometry/record_vertices.h).
 // Reported: heap bytes in use while held (glibc mallinfo2), and the growth of the resident set.
 // Run: build/tests/candide_bench --benchmark_filter=ProjectHeld
 #include <benchmark/benchmark.h>
@@ -10,6 +10,7 @@
 #include <filesystem>
 
 #include "bench_fixtures.h"
+#include "candide/geometry/record_vertices.h"
 #include "candide/io/frame_table.h"
 #include "candide/io/project_file.h"
 #include "candide/model/shape_basis.h"
@@ -66,8 +67,11 @@ static void BM_ProjectHeld100kWithVerticesBaseline(benchmark::State& state) {
   for (auto _ : state) {
     const double heap0 = heap_mb(), rss0 = bench::resident_mb();
     const Project p = load_project(path);
-    std::vector<FrameRecord> records(p.media_frame_count);
-    for (const ProjectFrame& pf : p.frames) records[pf.frame] = record_from_project_frame(pf, basis);
+    std::vector<bench::FrameRecordWithVertices> records(p.media_frame_count);
+    for (const ProjectFrame& pf : p.frames) {
+      records[pf.frame].record = record_from_project_frame(pf, basis);
+      records[pf.frame].landmarks = record_vertices(records[pf.frame].record, basis);
+    }
     benchmark::DoNotOptimize(records.data());
     report(state, heap0, rss0);
   }

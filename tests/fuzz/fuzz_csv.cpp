@@ -22,7 +22,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   for (size_t i = 0; i < table.rows.size(); ++i) {
     const auto& r = table.rows[i];
     const bool ordered = i == 0 || table.rows[i - 1].frame < r.frame;
-    const bool finite = r.b.allFinite() && r.landmarks.allFinite() && std::isfinite(r.ms) && !std::isinf(r.error);
+    const bool finite = i < table.vertices.size() && r.b.allFinite() && table.vertices[i].allFinite() &&
+                        std::isfinite(r.ms) && !std::isinf(r.error);
     if (!ordered || !finite) {
       std::fprintf(stderr, "row %zu (frame %d) read but breaks the table's promises\n", i, r.frame);
       std::abort();

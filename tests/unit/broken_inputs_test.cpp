@@ -702,11 +702,12 @@ TEST(NonFiniteValues, TableAndLandmarkWritersRefuse) {
   r.status = FrameStatus::adapted;
   r.b = Eigen::VectorXd::Zero(6);
   r.b[5] = 100;
-  r.landmarks = Eigen::Matrix2Xd::Constant(2, 3, 50.0);
-  r.landmarks(1, 2) = std::numeric_limits<double>::quiet_NaN();
+  Eigen::Matrix2Xd vertices = Eigen::Matrix2Xd::Constant(2, 3, 50.0);
+  vertices(1, 2) = std::numeric_limits<double>::quiet_NaN();
   table.rows.push_back(r);
+  table.vertices.push_back(vertices);
   test::expect_input_error([&] { write_frame_table(dir + "/t.csv", table); }, dir + "/t.csv", "not finite");
-  test::expect_input_error([&] { write_pts(dir + "/l.pts", r.landmarks); }, dir + "/l.pts", "not finite");
+  test::expect_input_error([&] { write_pts(dir + "/l.pts", vertices); }, dir + "/l.pts", "not finite");
   EXPECT_FALSE(fs::exists(dir + "/t.csv"));
   EXPECT_FALSE(fs::exists(dir + "/l.pts"));
 }

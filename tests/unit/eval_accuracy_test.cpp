@@ -91,11 +91,12 @@ TEST(EvalAccuracy, TheSequenceMovesEnoughForTheBoundsToMean) {
   // A frozen pose: frame 0's true fit kept for every frame.
   const GroundTruthSequence& s = accuracy_sequence().sequence;
   std::vector<FrameErrors> errors;
-  for (const FrameRecord& truth : s.truth.rows) {
+  for (size_t f = 0; f < s.truth.rows.size(); ++f) {
+    const FrameRecord& truth = s.truth.rows[f];
     FrameRecord frozen = s.truth.rows[0];
     frozen.frame = truth.frame;
     frozen.status = truth.frame == 0 ? FrameStatus::key : FrameStatus::propagated;
-    errors.push_back(frame_errors(truth, frozen));
+    errors.push_back(frame_errors(truth, s.truth.vertices[f], frozen, s.truth.vertices[0]));
   }
   const MethodSummary m = summarize("frozen", errors);
   std::printf("frozen: mean |error| rx %.3f ry %.3f rz %.3f deg, vertices %.3f px\n", m.parameters[0].mean,

@@ -9,16 +9,26 @@ using namespace candide;
 
 namespace {
 
-FrameRecord record(int frame, const Eigen::VectorXd& b, const Eigen::Matrix2Xd& points,
-                   FrameStatus status = FrameStatus::propagated, long evaluations = 0, double ms = 0) {
-  FrameRecord r;
-  r.frame = frame;
-  r.b = b;
-  r.landmarks = points;
-  r.status = status;
-  r.evaluations = evaluations;
-  r.ms = ms;
+// A record and its projected vertices (which a record does not keep).
+struct Fitted {
+  FrameRecord rec;
+  Eigen::Matrix2Xd vertices;
+};
+
+Fitted record(int frame, const Eigen::VectorXd& b, const Eigen::Matrix2Xd& points,
+              FrameStatus status = FrameStatus::propagated, long evaluations = 0, double ms = 0) {
+  Fitted r;
+  r.rec.frame = frame;
+  r.rec.b = b;
+  r.rec.status = status;
+  r.rec.evaluations = evaluations;
+  r.rec.ms = ms;
+  r.vertices = points;
   return r;
+}
+
+FrameErrors errors_of(const Fitted& truth, const Fitted& estimate) {
+  return frame_errors(truth.rec, truth.vertices, estimate.rec, estimate.vertices);
 }
 
 Eigen::VectorXd vec(std::initializer_list<double> v) {
@@ -37,11 +47,11 @@ Eigen::Matrix2Xd triangle(double dx, double dy) {
 }  // namespace
 
 TEST(EvalErrors, KnownTruthAndEstimateGiveKnownErrors) {
-  const FrameRecord truth = record(7, vec({10, -5, 3, 100, 120, 90, 0.1, -0.2}), triangle(0, 0));
+  const Fitted truth = record(7, vec({10, -5, 3, 100, 120, 90, 0.1, -0.2}), triangle(0, 0));
   // Every vertex moved by (3, 4): 5 px each.
-  const FrameRecord estimate =
+  const Fitted estimate =
       record(7, vec({11.5, -7, 3, 103, 116, 91.25, 0.15, -0.1}), triangle(3, 4), FrameStatus::lost, 321, 4.5);
-  const FrameErrors e = frame_errors(truth, estimate);
+  const FrameErrors e = errors_of(truth, estimate);
   const Eigen::VectorXd expected = vec({1.5, 2, 0, 3, 4, 1.25, 0.05, 0.1});
   ASSERT_EQ(e.abs_error.size(), expected.size());
   for (int i = 0; i < expected.size(); ++i) EXPECT_NEAR(e.abs_error[i], expected[i], 1e-12) << "parameter " << i;
@@ -53,26 +63,26 @@ TEST(EvalErrors, KnownTruthAndEstimateGiveKnownErrors) {
 }
 
 TEST(EvalErrors, VertexErrorIsTheMeanOfTheDistances) {
-  const FrameRecord truth = record(0, vec({0, 0, 0, 0, 0, 1}), triangle(0, 0));
+  const Fitted truth = record(0, vec({0, 0, 0, 0, 0, 1}), triangle(0, 0));
   Eigen::Matrix2Xd moved = triangle(0, 0);
   moved(0, 0) += 6;  // one vertex 6 px off, one 8 px, one exact: mean 14/3
   moved(1, 1) -= 8;
-  EXPECT_NEAR(frame_errors(truth, record(0, truth.b, moved)).vertex_px, 14.0 / 3.0, 1e-12);
+  EXPECT_NEAR(errors_of(truth, record(0, truth.rec.b, moved)).vertex_px, 14.0 / 3.0, 1e-12);
 }
 
 TEST(EvalErrors, RotationErrorsGoTheShortWayRound) {
-  const FrameRecord truth = record(0, vec({179, -170, 0, 0, 0, 1}), triangle(0, 0));
-  const FrameRecord estimate = record(0, vec({-179, 170, 360, 0, 0, 1}), triangle(0, 0));
-  const FrameErrors e = frame_errors(truth, estimate);
+  const Fitted truth = record(0, vec({179, -170, 0, 0, 0, 1}), triangle(0, 0));
+  const Fitted estimate = record(0, vec({-179, 170, 360, 0, 0, 1}), triangle(0, 0));
+  const FrameErrors e = errors_of(truth, estimate);
   EXPECT_NEAR(e.abs_error[0], 2, 1e-9);
   EXPECT_NEAR(e.abs_error[1], 20, 1e-9);
   EXPECT_NEAR(e.abs_error[2], 0, 1e-9);
 }
 
 TEST(EvalErrors, SizesThatDoNotMatchAreRefused) {
-  const FrameRecord truth = record(0, vec({0, 0, 0, 0, 0, 1, 0}), triangle(0, 0));
-  EXPECT_THROW(frame_errors(truth, record(0, vec({0, 0, 0, 0, 0, 1}), triangle(0, 0))), std::invalid_argument);
-  EXPECT_THROW(frame_errors(truth, record(0, truth.b, Eigen::Matrix2Xd(2, 2))), std::invalid_argument);
+  const Fitted truth = record(0, vec({0, 0, 0, 0, 0, 1, 0}), triangle(0, 0));
+  EXPECT_THROW(errors_of(truth, record(0, vec({0, 0, 0, 0, 0, 1}), triangle(0, 0))), std::invalid_argument);
+  EXPECT_THROW(errors_of(truth, record(0, truth.rec.b, Eigen::Matrix2Xd(2, 2))), std::invalid_argument);
 }
 
 TEST(EvalErrors, StatisticsOfOddAndEvenCounts) {
@@ -97,16 +107,16 @@ TEST(EvalErrors, SummaryLeavesOutTheStartAndCountsLostFrames) {
   const Eigen::VectorXd b0 = vec({0, 0, 0, 50, 50, 100, 0});
   std::vector<FrameErrors> errors;
   // Frame 0: the given start (key), with a large error that must not count.
-  FrameRecord start = record(0, b0, triangle(0, 0), FrameStatus::key);
-  start.b[1] = 90;
-  errors.push_back(frame_errors(record(0, b0, triangle(0, 0)), start));
+  Fitted start = record(0, b0, triangle(0, 0), FrameStatus::key);
+  start.rec.b[1] = 90;
+  errors.push_back(errors_of(record(0, b0, triangle(0, 0)), start));
   const double ry[] = {1, 3, 2, 6};
   const FrameStatus status[] = {FrameStatus::propagated, FrameStatus::lost, FrameStatus::propagated, FrameStatus::lost};
   for (int f = 1; f <= 4; ++f) {
     Eigen::VectorXd b = b0;
     b[1] += ry[f - 1];
     b[6] -= 0.1 * f;
-    errors.push_back(frame_errors(record(f, b0, triangle(0, 0)),
+    errors.push_back(errors_of(record(f, b0, triangle(0, 0)),
                                   record(f, b, triangle(0, f), status[f - 1], 100 * f, 2.0 * f)));
   }
   const MethodSummary m = summarize("exhaustive", errors);

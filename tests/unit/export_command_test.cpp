@@ -160,7 +160,7 @@ TEST(ExportCommand, CsvHoldsTheChosenFramesFits) {
     EXPECT_EQ(r.frame, want[k]);
     EXPECT_EQ(r.status, scene().status.at(r.frame));
     EXPECT_LT((r.b - scene().b[r.frame]).cwiseAbs().maxCoeff(), 1e-6);
-    EXPECT_LT((r.landmarks - projected(r.frame)).cwiseAbs().maxCoeff(), 1e-5);
+    EXPECT_LT((t.vertices[k] - projected(r.frame)).cwiseAbs().maxCoeff(), 1e-5);
   }
   EXPECT_EQ(t.rows[0].source, "person");
   EXPECT_TRUE(std::isnan(t.rows[0].error));

@@ -16,8 +16,15 @@ using namespace candide;
 
 namespace {
 
+const ShapeBasis& sample_basis() {
+  static const ShapeBasis basis(test::real_model(), default_animation_units());
+  return basis;
+}
+
+// Four fitted frames and one nobody fitted, with their vertices (as a table read from a file
+// holds them).
 FrameTable sample_table() {
-  const ShapeBasis basis(test::real_model(), default_animation_units());
+  const ShapeBasis& basis = sample_basis();
   FrameTable t;
   t.au_codes = basis.unit_codes();
   std::mt19937 rng(7);
@@ -34,12 +41,13 @@ FrameTable sample_table() {
     r.b.resize(6 + basis.free_count());
     r.b << 10 * u(rng), 20 * u(rng), 5 * u(rng), 180 + 3 * u(rng), 144 + 3 * u(rng), 95.123456789123 + u(rng),
         0.3 * u(rng), 0.3 * u(rng), 0.3 * u(rng), 0.3 * u(rng), 0.3 * u(rng), 0.3 * u(rng);
-    r.landmarks = project_parameters(r.b, basis);
     t.rows.push_back(r);
+    t.vertices.push_back(project_parameters(r.b, basis));
   }
   FrameRecord none;  // a frame nobody fitted: no b, no landmarks
   none.frame = 20;
   t.rows.push_back(none);
+  t.vertices.emplace_back(2, 0);
   return t;
 }
 
@@ -100,14 +108,34 @@ TEST(FrameTable, RoundTripIsExactToPrintedPrecision) {
       EXPECT_EQ(b.error, test::printed(a.error));
     ASSERT_EQ(b.b.size(), a.b.size());
     for (int j = 0; j < a.b.size(); ++j) EXPECT_EQ(b.b[j], test::printed(a.b[j])) << j;
-    ASSERT_EQ(b.landmarks.cols(), a.landmarks.cols());
-    for (int i = 0; i < a.landmarks.cols(); ++i) {
-      EXPECT_EQ(b.landmarks(0, i), test::printed(a.landmarks(0, i)));
-      EXPECT_EQ(b.landmarks(1, i), test::printed(a.landmarks(1, i)));
+    const Eigen::Matrix2Xd &pa = t.vertices[k], &pb = back.vertices[k];
+    ASSERT_EQ(pb.cols(), pa.cols());
+    for (int i = 0; i < pa.cols(); ++i) {
+      EXPECT_EQ(pb(0, i), test::printed(pa(0, i)));
+      EXPECT_EQ(pb(1, i), test::printed(pa(1, i)));
     }
   }
   // Nine digits: sub-micropixel on any image, so the landmarks are kept to < 1e-6 px.
-  EXPECT_LT((back.rows[1].landmarks - t.rows[1].landmarks).cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_LT((back.vertices[1] - t.vertices[1]).cwiseAbs().maxCoeff(), 1e-6);
+}
+
+// A record keeps no vertices: a table of fits is written by projecting each row's b over the
+// video's basis, and that gives the very bytes a table holding the projected vertices gives
+// (the file did not change when the records stopped carrying them).
+TEST(FrameTable, VerticesDerivedFromTheFitsWriteTheSameBytesAsStoredOnes) {
+  const std::string dir = test::temp_dir("frame_table_derived");
+  FrameTable stored = sample_table();
+  write_frame_table(dir + "/stored.csv", stored);
+  FrameTable fits = stored;
+  fits.vertices.clear();
+  write_frame_table(dir + "/derived.csv", fits, sample_basis());
+  EXPECT_EQ(test::read_text(dir + "/derived.csv"), test::read_text(dir + "/stored.csv"));
+  // The derived columns are the fit's projection: a changed b moves them.
+  fits.rows[1].b[3] += 2.0;
+  write_frame_table(dir + "/moved.csv", fits, sample_basis());
+  const FrameTable moved = read_frame_table(dir + "/moved.csv");
+  EXPECT_NEAR(moved.vertices[1](0, 0) - stored.vertices[1](0, 0), 2.0, 1e-6);
+  EXPECT_NEAR(moved.vertices[1](1, 0), stored.vertices[1](1, 0), 1e-6);
 }
 
 TEST(FrameTable, HeaderAndEmptyFieldsAreAsDocumented) {
@@ -131,7 +159,7 @@ TEST(FrameTable, NoneRowsReadBackEmpty) {
   const FrameRecord& none = back.rows.back();
   EXPECT_EQ(none.status, FrameStatus::none);
   EXPECT_EQ(none.b.size(), 0);
-  EXPECT_EQ(none.landmarks.cols(), 0);
+  EXPECT_EQ(back.vertices.back().cols(), 0);
   EXPECT_TRUE(std::isnan(none.error));
 }
 
@@ -141,7 +169,7 @@ TEST(FrameTable, NonFiniteValuesAreRefusedAndTheOldFileKept) {
   const std::string before = test::read_text(path);
   for (double bad : {std::nan(""), HUGE_VAL}) {
     FrameTable t = sample_table();
-    t.rows[2].landmarks(1, 40) = bad;
+    t.vertices[2](1, 40) = bad;
     EXPECT_THROW(write_frame_table(path, t), InputError);
     t = sample_table();
     t.rows[1].b[3] = bad;
@@ -149,7 +177,7 @@ TEST(FrameTable, NonFiniteValuesAreRefusedAndTheOldFileKept) {
   }
   FrameTable t = sample_table();
   t.rows[0].status = FrameStatus::key;
-  t.rows[0].landmarks.resize(2, 0);
+  t.vertices[0].resize(2, 0);
   t.rows[0].b.resize(0);
   EXPECT_THROW(write_frame_table(path, t), InputError);  // a key frame without a fit
   EXPECT_EQ(test::read_text(path), before);
@@ -231,5 +259,5 @@ TEST(FrameTable, MissingFileAndCrLfLines) {
   test::write_text(path, crlf);
   const FrameTable t = read_frame_table(path);
   EXPECT_EQ(t.rows.size(), 5u);
-  EXPECT_EQ(t.rows[0].landmarks.cols(), 113);
+  EXPECT_EQ(t.vertices[0].cols(), 113);
 }

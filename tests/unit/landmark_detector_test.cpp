@@ -106,7 +106,6 @@ TEST(FrameChecks, PoseJumpAndLandmarkDisagreementAreLost) {
   FrameRecord previous, rec;
   previous.frame = 0;
   previous.b = fit_ibug68(basis, d->points, false).b;
-  previous.landmarks = project_parameters(previous.b, basis);
   FrameCheckCounts counts;
   const FrameCheck check = make_frame_check({25, true}, &counts);
   const cv::Mat gray = [&] { cv::Mat g; cv::cvtColor(frame, g, cv::COLOR_BGR2GRAY); return g; }();
@@ -114,7 +113,7 @@ TEST(FrameChecks, PoseJumpAndLandmarkDisagreementAreLost) {
   // A frame equal to its predecessor, on a review frame: checked, agrees, not lost.
   rec = previous;
   rec.frame = 25;
-  EXPECT_FALSE(check(gray, rec, previous).has_value());
+  EXPECT_FALSE(check(gray, rec, project_parameters(rec.b, basis), previous).has_value());
   EXPECT_EQ(counts.reviewed, 1);
   EXPECT_LT(rec.review, kReviewFlag);
 
@@ -122,7 +121,7 @@ TEST(FrameChecks, PoseJumpAndLandmarkDisagreementAreLost) {
   rec = previous;
   rec.frame = 1;
   rec.b[1] += 20;
-  const auto jump = check(gray, rec, previous);
+  const auto jump = check(gray, rec, project_parameters(rec.b, basis), previous);
   ASSERT_TRUE(jump.has_value());
   EXPECT_NE(jump->find("pose jumped"), std::string::npos) << *jump;
 
@@ -132,8 +131,7 @@ TEST(FrameChecks, PoseJumpAndLandmarkDisagreementAreLost) {
   rec.frame = 3;
   rec.b[1] += 6;
   rec.b[3] += 40;
-  rec.landmarks = project_parameters(rec.b, basis);
-  const auto away = check(gray, rec, previous);
+  const auto away = check(gray, rec, project_parameters(rec.b, basis), previous);
   ASSERT_TRUE(away.has_value());
   EXPECT_NE(away->find("landmark detector"), std::string::npos) << *away;
   EXPECT_EQ(counts.reviewed, 2);

@@ -40,9 +40,10 @@ std::string write_fits(const std::string& dir, int frames, cv::Size size, int po
     pose.ry += 0.3 * f, pose.tx += 0.4 * f;
     r.b.resize(8);
     r.b << pose.rx, pose.ry, pose.rz, pose.tx, pose.ty, pose.scale, 0.2, 0.1;
-    r.landmarks = project_parameters(r.b, basis);
-    if (points > 0) r.landmarks.conservativeResize(2, points);
+    Eigen::Matrix2Xd vertices = project_parameters(r.b, basis);
+    if (points > 0) vertices.conservativeResize(2, points);  // a table from another tool
     table.rows.push_back(r);
+    table.vertices.push_back(vertices);
   }
   const std::string path = dir + "/fits.csv";
   write_frame_table(path, table);

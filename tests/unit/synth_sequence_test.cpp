@@ -77,7 +77,8 @@ TEST(SynthSequence, TruthReadsBackAndItsVerticesAreItsParametersProjected) {
   ASSERT_EQ(t.rows.size(), 12u);
   const auto expected =
       make_trajectory(MotionKind::smooth, start, motion_ranges(MotionKind::smooth, start, basis, photo.size()), 12, 5);
-  for (const auto& row : t.rows) {
+  for (size_t i = 0; i < t.rows.size(); ++i) {
+    const FrameRecord& row = t.rows[i];
     SCOPED_TRACE("frame " + std::to_string(row.frame));
     EXPECT_EQ(row.status, FrameStatus::key);
     EXPECT_EQ(row.source, "synth");
@@ -85,10 +86,10 @@ TEST(SynthSequence, TruthReadsBackAndItsVerticesAreItsParametersProjected) {
     for (int j = 0; j < row.b.size(); ++j) EXPECT_EQ(row.b[j], test::printed(expected[row.frame][j]));
     // The vertices written are the parameters projected (to the file's 9 digits).
     const Eigen::Matrix2Xd p = project_parameters(row.b, basis);
-    ASSERT_EQ(row.landmarks.cols(), model.vertex_count());
-    EXPECT_LT((row.landmarks - p).cwiseAbs().maxCoeff(), 1e-4);
+    ASSERT_EQ(t.vertices[i].cols(), model.vertex_count());
+    EXPECT_LT((t.vertices[i] - p).cwiseAbs().maxCoeff(), 1e-4);
   }
-  EXPECT_GT((t.rows[11].landmarks - t.rows[0].landmarks).cwiseAbs().maxCoeff(), 5.0);  // the face moved
+  EXPECT_GT((t.vertices[11] - t.vertices[0]).cwiseAbs().maxCoeff(), 5.0);  // the face moved
 
   // The frames folder reads as media, frame i being file i, at the photo's size.
   EXPECT_FALSE(std::filesystem::exists(dir + "/frames/000040.png"));
@@ -129,7 +130,7 @@ TEST(SynthCli, FramesAreTexturedWhereTheTruthPutsTheFace) {
     if (row.b.head<3>().norm() > t.rows[far].b.head<3>().norm()) far = row.frame;
   ASSERT_GT(t.rows[far].b.head<3>().norm(), 15.0);
   const cv::Mat frame = gray(cv::imread(dir + "/seq/frames/" + synthetic_frame_name(far)));
-  const Eigen::Matrix2Xd truth = t.rows[far].landmarks;
+  const Eigen::Matrix2Xd truth = t.vertices[far];
   // Warped at its truth, the frame gives back the photo's face texture...
   const double at_truth = correlation(ni, frame, truth, photo, photo_points);
   EXPECT_GT(at_truth, 0.9) << "frame " << far;
@@ -138,7 +139,7 @@ TEST(SynthCli, FramesAreTexturedWhereTheTruthPutsTheFace) {
   shifted.row(0).array() += 0.2 * (truth.row(0).maxCoeff() - truth.row(0).minCoeff());
   EXPECT_LT(correlation(ni, frame, shifted, photo, photo_points), at_truth - 0.3);
   const int other = far > 20 ? far - 20 : far + 20;
-  EXPECT_LT(correlation(ni, frame, t.rows[other].landmarks, photo, photo_points), at_truth - 0.2);
+  EXPECT_LT(correlation(ni, frame, t.vertices[other], photo, photo_points), at_truth - 0.2);
 }
 
 TEST(SynthCli, NoiseBlurAndLightingChangeTheFramesNotTheTruth) {

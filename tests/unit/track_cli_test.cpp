@@ -48,8 +48,8 @@ TEST(TrackCli, Franck500FramesFromDetection) {
     cascade.detectMultiScale(gray, faces, 1.1, 5, 0, cv::Size(60, 60));
     if (faces.size() != 1) continue;  // no face or an ambiguous one: no reference here
     const cv::Rect box = faces[0];
-    const Eigen::Vector2d c = t.rows[f].landmarks.rowwise().mean();
-    const double width = t.rows[f].landmarks.row(0).maxCoeff() - t.rows[f].landmarks.row(0).minCoeff();
+    const Eigen::Vector2d c = t.vertices[f].rowwise().mean();
+    const double width = t.vertices[f].row(0).maxCoeff() - t.vertices[f].row(0).minCoeff();
     EXPECT_LT(std::abs(c.x() - (box.x + box.width / 2.0)), 0.2 * box.width) << "frame " << f;
     EXPECT_GT(c.y(), box.y) << "frame " << f;
     EXPECT_LT(c.y(), box.y + box.height) << "frame " << f;

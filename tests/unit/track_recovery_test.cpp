@@ -60,7 +60,7 @@ TEST(TrackRecovery, BlackSpanIsLostThenRedetectedAndResumed) {
   EXPECT_EQ(t.rows[20].source, "dlib68");
   for (int f = 21; f < 40; ++f) EXPECT_EQ(t.rows[f].status, FrameStatus::propagated) << f;
   // The restart is on the face: close to the fit before the span (the head barely moves).
-  EXPECT_LT((t.rows[20].landmarks - t.rows[14].landmarks).colwise().norm().mean(), 8.0);
+  EXPECT_LT((t.vertices[20] - t.vertices[14]).colwise().norm().mean(), 8.0);
   // The review check ran on frames 0 and 25 (every 25) and found the fit on the face.
   EXPECT_LT(t.rows[25].review, 0.08);
   EXPECT_TRUE(std::isnan(t.rows[24].review));

@@ -168,7 +168,7 @@ TEST(TrackList, PartSavedResumesFinishedIsLeftAloneFailureIsOneLine) {
     SCOPED_TRACE("row " + std::to_string(i));
     EXPECT_EQ(resumed.rows[i].status, ref.rows[i].status);
     EXPECT_EQ(resumed.rows[i].b, ref.rows[i].b);
-    EXPECT_EQ(resumed.rows[i].landmarks, ref.rows[i].landmarks);
+    EXPECT_EQ(resumed.vertices[i], ref.vertices[i]);
   }
 
   // A re-run changes nothing that finished.

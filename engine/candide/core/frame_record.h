@@ -1,6 +1,8 @@
 #pragma once
 // What the engine knows about one frame of a sequence: its status in the annotation, where
-// its fit came from, the fit and its projected vertices. The CSV table (io/frame_table.h),
+// its fit came from, and the fit. Its projected vertices are not kept: they follow from b, the
+// video's σ and the model (geometry/record_vertices.h), and a long video need not hold
+// 2×113 doubles a frame. The CSV table (io/frame_table.h),
 // the project file (io/project_file.h), propagation and the GUI all speak in these.
 #include <Eigen/Core>
 #include <limits>
@@ -33,8 +35,7 @@ struct FrameRecord {
   // error / lost_threshold is the error relative to being lost (1 = lost), which compares
   // across runs, whose texture models and so error scales differ. NaN: not scored by a run.
   double lost_threshold = std::numeric_limits<double>::quiet_NaN();
-  Eigen::VectorXd b;           // [θx θy θz tx ty s α…] for the basis' free units
-  Eigen::Matrix2Xd landmarks;  // 2×n projected vertices
+  Eigen::VectorXd b;  // [θx θy θz tx ty s α…] for the basis' free units; empty: no fit
 };
 
 // The fit's Eq. 4 error over its run's lost threshold (1 = lost); NaN when either is unknown.

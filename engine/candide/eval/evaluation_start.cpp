@@ -35,7 +35,7 @@ EvaluationStart make_evaluation_start(StartKind kind, const GroundTruthSequence&
   if (kind == StartKind::landmarks) {
     std::filesystem::create_directories(work_dir);
     start.landmark_file = (std::filesystem::path(work_dir) / "frame0_true_vertices.pts").string();
-    write_pts(start.landmark_file, sequence.truth.rows[0].landmarks);
+    write_pts(start.landmark_file, sequence.truth.vertices[0]);
     const LandmarkStart fitted = start_from_landmark_files(mean_shape, {start.landmark_file}, ShapeMode::fit);
     start.sigma = fitted.sigma;
     ShapeBasis person = mean_shape;

@@ -20,17 +20,17 @@ double eye_centre_distance(const Eigen::Matrix2Xd& vertices) {
   return (centre(vertices, kRightEye) - centre(vertices, kLeftEye)).norm();
 }
 
-RelativeErrors relative_errors(const std::vector<FrameRecord>& truth, const std::vector<FrameErrors>& errors,
+RelativeErrors relative_errors(const std::vector<Eigen::Matrix2Xd>& truth, const std::vector<FrameErrors>& errors,
                                double threshold) {
   RelativeErrors r;
   r.threshold = threshold;
   if (errors.empty() || truth.size() != errors.size()) return r;
   r.frame0_px = errors[0].vertex_px;
-  r.frame0_fraction = errors[0].vertex_px / eye_centre_distance(truth[0].landmarks);
+  r.frame0_fraction = errors[0].vertex_px / eye_centre_distance(truth[0]);
   std::vector<double> px, fraction;
   int above = 0;
   for (size_t f = 1; f < errors.size(); ++f) {
-    const double d = eye_centre_distance(truth[f].landmarks);
+    const double d = eye_centre_distance(truth[f]);
     px.push_back(errors[f].vertex_px);
     fraction.push_back(errors[f].vertex_px / d);
     if (fraction.back() > threshold) ++above;

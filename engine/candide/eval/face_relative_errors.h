@@ -20,8 +20,8 @@ struct RelativeErrors {
   double share_above = 0;                     // of the frames tracked
 };
 
-// `truth` and `errors` per frame, frame 0 first (the start).
-RelativeErrors relative_errors(const std::vector<FrameRecord>& truth, const std::vector<FrameErrors>& errors,
+// The true projected vertices and `errors` per frame, frame 0 first (the start).
+RelativeErrors relative_errors(const std::vector<Eigen::Matrix2Xd>& truth, const std::vector<FrameErrors>& errors,
                                double threshold = 0.1);
 
 }  // namespace candide

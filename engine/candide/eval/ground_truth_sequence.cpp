@@ -70,9 +70,9 @@ GroundTruthSequence read_ground_truth_sequence(const std::string& dir, const Mod
     if (row.frame != f)
       fail("skips from frame " + std::to_string(f - 1) + " to frame " + std::to_string(row.frame) +
            "; it needs one row per frame from 0");
-    if (row.status == FrameStatus::none || row.b.size() != dim || row.landmarks.cols() != model.vertex_count())
+    if (row.status == FrameStatus::none || row.b.size() != dim || s.truth.vertices[f].cols() != model.vertex_count())
       fail("has no complete fit for frame " + std::to_string(f));
-    const double off = (project_parameters(row.b, *basis) - row.landmarks).colwise().norm().maxCoeff();
+    const double off = (project_parameters(row.b, *basis) - s.truth.vertices[f]).colwise().norm().maxCoeff();
     if (!(off <= vertex_tolerance_px)) {
       char num[32];
       std::snprintf(num, sizeof num, "%.3g", off);

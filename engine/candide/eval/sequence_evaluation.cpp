@@ -5,6 +5,7 @@
 
 #include "candide/adapt/exhaustive_search.h"
 #include "candide/geometry/fit.h"
+#include "candide/geometry/record_vertices.h"
 #include "candide/texture/gray_image.h"
 #include "candide/track/tracking_setup.h"
 #include "candide/util/input_error.h"
@@ -127,16 +128,16 @@ MethodRun SequenceEvaluation::run(const std::string& method, const ProgressCallb
     // A fit that is not a number cannot be measured or tracked from: the lost frame keeps
     // its predecessor's fit instead (still marked lost), so no NaN reaches the report.
     FrameRecord& last = run.frames[s.last_frame];
-    if (!last.b.allFinite() || !last.landmarks.allFinite()) {
-      last.b = run.frames[s.last_frame - 1].b;
-      last.landmarks = run.frames[s.last_frame - 1].landmarks;
-    }
+    if (!last.b.allFinite()) last.b = run.frames[s.last_frame - 1].b;
     from = s.last_frame;
   }
   if (progress) progress({n - 1, n - 1, n - 1, 0});
-  for (int f = 0; f < n; ++f) run.errors.push_back(frame_errors(sequence_.truth.rows[f], run.frames[f]));
+  // The estimates' vertices under the run's σ, as the track projected them.
+  for (int f = 0; f < n; ++f)
+    run.errors.push_back(frame_errors(sequence_.truth.rows[f], sequence_.truth.vertices[f], run.frames[f],
+                                      record_vertices(run.frames[f], models_.basis)));
   run.summary = summarize(method, run.errors);
-  run.relative = relative_errors(sequence_.truth.rows, run.errors);
+  run.relative = relative_errors(sequence_.truth.vertices, run.errors);
   return run;
 }
 

@@ -16,8 +16,9 @@ double angle_difference(double a, double b) {
 }
 }  // namespace
 
-FrameErrors frame_errors(const FrameRecord& truth, const FrameRecord& estimate) {
-  if (estimate.b.size() != truth.b.size() || estimate.landmarks.cols() != truth.landmarks.cols() ||
+FrameErrors frame_errors(const FrameRecord& truth, const Eigen::Matrix2Xd& truth_vertices, const FrameRecord& estimate,
+                         const Eigen::Matrix2Xd& estimate_vertices) {
+  if (estimate.b.size() != truth.b.size() || estimate_vertices.cols() != truth_vertices.cols() ||
       truth.b.size() < kPoseParams)
     throw std::invalid_argument("frame_errors: the estimate and the truth have different sizes");
   FrameErrors e;
@@ -27,7 +28,8 @@ FrameErrors frame_errors(const FrameRecord& truth, const FrameRecord& estimate) 
   e.ms = estimate.ms;
   e.abs_error = (estimate.b - truth.b).cwiseAbs();
   for (int i = 0; i < 3; ++i) e.abs_error[i] = angle_difference(estimate.b[i], truth.b[i]);
-  e.vertex_px = truth.landmarks.cols() > 0 ? (estimate.landmarks - truth.landmarks).colwise().norm().mean() : 0.0;
+  e.vertex_px =
+      truth_vertices.cols() > 0 ? (estimate_vertices - truth_vertices).colwise().norm().mean() : 0.0;
   return e;
 }
 

@@ -21,8 +21,10 @@ struct FrameErrors {
   double vertex_px = 0;       // mean over the vertices of ‖p̂_k − p_k‖
 };
 
-// `estimate` must hold b and vertices of the truth's sizes (throws std::invalid_argument).
-FrameErrors frame_errors(const FrameRecord& truth, const FrameRecord& estimate);
+// `estimate` and its projected vertices must be of the truth's sizes (throws
+// std::invalid_argument).
+FrameErrors frame_errors(const FrameRecord& truth, const Eigen::Matrix2Xd& truth_vertices, const FrameRecord& estimate,
+                         const Eigen::Matrix2Xd& estimate_vertices);
 
 struct Statistics {
   double mean = 0, median = 0, max = 0;  // all 0 for no values

@@ -2,7 +2,11 @@
 
 #include <charconv>
 #include <cmath>
+#include <functional>
+#include <stdexcept>
 
+#include "candide/geometry/projection.h"
+#include "candide/geometry/record_vertices.h"
 #include "candide/io/atomic_file.h"
 #include "candide/model/model.h"
 #include "candide/util/input_error.h"
@@ -62,11 +66,13 @@ class TableReader {
     FrameTable table;
     read_header(lines[0], table);
     for (size_t i = 1; i < lines.size(); ++i) {
-      FrameRecord r = read_row(lines[i], static_cast<int>(i) + 1, table);
+      Eigen::Matrix2Xd vertices(2, 0);
+      FrameRecord r = read_row(lines[i], static_cast<int>(i) + 1, table, vertices);
       if (!table.rows.empty() && r.frame <= table.rows.back().frame)
         fail(static_cast<int>(i) + 1, "frame " + std::to_string(r.frame) + " comes after frame " +
                                           std::to_string(table.rows.back().frame) + "; rows must be in increasing frame order");
       table.rows.push_back(std::move(r));
+      table.vertices.push_back(std::move(vertices));
     }
     return table;
   }
@@ -139,7 +145,9 @@ class TableReader {
     return *v;
   }
 
-  FrameRecord read_row(std::string_view line, int number_of_line, const FrameTable& table) const {
+  // The row's record, and its vertex columns into `vertices` (left 2×0 for a row without a fit).
+  FrameRecord read_row(std::string_view line, int number_of_line, const FrameTable& table,
+                       Eigen::Matrix2Xd& vertices) const {
     const int ln = number_of_line;
     if (trim(line).empty()) fail(ln, "the line is empty");
     std::vector<std::string_view> f = split_commas(line);
@@ -187,10 +195,10 @@ class TableReader {
       r.b[j] = number(f[first_value + j], ln, column);
     }
     if (r.b[5] <= 0) fail(ln, "the scale " + quoted(f[first_value + 5]) + " must be positive");
-    r.landmarks.resize(2, points_);
+    vertices.resize(2, points_);
     for (int i = 0; i < points_; ++i)
       for (int k = 0; k < 2; ++k)
-        r.landmarks(k, i) = number(f[first_value + nb + 2 * i + k], ln, (k == 0 ? "x" : "y") + std::to_string(i));
+        vertices(k, i) = number(f[first_value + nb + 2 * i + k], ln, (k == 0 ? "x" : "y") + std::to_string(i));
     return r;
   }
 
@@ -202,13 +210,12 @@ class TableReader {
   int review_ = 0;  // 1 when the table has the review column
 };
 
-}  // namespace
+// Row i's vertex columns (2×0 for a row without a fit).
+using VerticesOfRow = std::function<Eigen::Matrix2Xd(size_t)>;
 
-void write_frame_table(const std::string& path, const FrameTable& table) {
+// `points`: the vertex count of the fitted rows; rows with status none may carry nothing.
+void write_table(const std::string& path, const FrameTable& table, const VerticesOfRow& vertices_of, int points) {
   const int nb = kFixedCount - kPoseColumn + static_cast<int>(table.au_codes.size());
-  // The landmark count comes from the fitted rows; rows with status none may carry nothing.
-  int points = 0;
-  for (const auto& r : table.rows) points = std::max(points, static_cast<int>(r.landmarks.cols()));
   auto fail = [&](const FrameRecord& r, const std::string& what) {
     throw InputError("Cannot write the frame table '" + path + "': frame " + std::to_string(r.frame) + " " + what + ".");
   };
@@ -228,18 +235,20 @@ void write_frame_table(const std::string& path, const FrameTable& table) {
   out.append("\n");
 
   const FrameRecord* previous = nullptr;
-  for (const auto& r : table.rows) {
+  for (size_t row = 0; row < table.rows.size(); ++row) {
+    const FrameRecord& r = table.rows[row];
+    const Eigen::Matrix2Xd vertices = vertices_of(row);
     if (previous && r.frame <= previous->frame) fail(r, "comes after frame " + std::to_string(previous->frame) + "; rows must be in increasing frame order");
     if (r.frame < 0) fail(r, "has a negative number");
     if (!is_plain_word(r.source)) fail(r, "has a source with a comma, quote or control character");
-    const bool empty = r.b.size() == 0 && r.landmarks.cols() == 0;
+    const bool empty = r.b.size() == 0 && vertices.cols() == 0;
     if (empty && r.status != FrameStatus::none && r.status != FrameStatus::lost)
       fail(r, std::string("has status ") + to_string(r.status) + " but no fit");
     if (!empty && r.b.size() != nb)
       fail(r, "has " + std::to_string(r.b.size()) + " parameters, but the table's columns need " + std::to_string(nb));
-    if (!empty && r.landmarks.cols() != points)
-      fail(r, "has " + std::to_string(r.landmarks.cols()) + " landmarks, but other frames have " + std::to_string(points));
-    if (!empty && !(r.b.allFinite() && r.landmarks.allFinite())) fail(r, "has a parameter or landmark that is not finite");
+    if (!empty && vertices.cols() != points)
+      fail(r, "has " + std::to_string(vertices.cols()) + " landmarks, but other frames have " + std::to_string(points));
+    if (!empty && !(r.b.allFinite() && vertices.allFinite())) fail(r, "has a parameter or landmark that is not finite");
     if (!std::isfinite(r.ms) || r.evaluations < 0) fail(r, "has an invalid time or evaluation count");
     if (std::isinf(r.error)) fail(r, "has an infinite error");
     if (std::isinf(r.review) || r.review < 0) fail(r, "has an invalid review distance");
@@ -255,14 +264,38 @@ void write_frame_table(const std::string& path, const FrameTable& table) {
     } else {
       for (int j = 0; j < nb; ++j) append_number(out.append(","), r.b[j]);
       for (int i = 0; i < points; ++i) {
-        append_number(out.append(","), r.landmarks(0, i));
-        append_number(out.append(","), r.landmarks(1, i));
+        append_number(out.append(","), vertices(0, i));
+        append_number(out.append(","), vertices(1, i));
       }
     }
     out.append("\n");
     previous = &r;
   }
   write_file_atomically(path, out);
+}
+
+}  // namespace
+
+void write_frame_table(const std::string& path, const FrameTable& table, const ShapeBasis& basis) {
+  bool any_fit = false;
+  for (const auto& r : table.rows) any_fit = any_fit || r.b.size() > 0;
+  const int nb = kFixedCount - kPoseColumn + static_cast<int>(table.au_codes.size());
+  if (nb != kPoseParams + basis.free_count())
+    throw std::invalid_argument("write_frame_table: the table's units are not the basis' free units");
+  // A b of the wrong size is the table's error to report, not a projection to attempt.
+  write_table(
+      path, table,
+      [&](size_t i) { return table.rows[i].b.size() == nb ? record_vertices(table.rows[i], basis) : Eigen::Matrix2Xd(2, 0); },
+      any_fit ? basis.vertex_count() : 0);
+}
+
+void write_frame_table(const std::string& path, const FrameTable& table) {
+  if (table.vertices.size() != table.rows.size())
+    throw std::invalid_argument("write_frame_table: the table holds " + std::to_string(table.vertices.size()) +
+                                " vertex sets for " + std::to_string(table.rows.size()) + " rows");
+  int points = 0;
+  for (const auto& v : table.vertices) points = std::max(points, static_cast<int>(v.cols()));
+  write_table(path, table, [&](size_t i) { return table.vertices[i]; }, points);
 }
 
 FrameTable read_frame_table(const std::string& path) {

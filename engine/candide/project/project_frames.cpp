@@ -16,7 +16,6 @@ FrameRecord record_from_project_frame(const ProjectFrame& pf, const ShapeBasis& 
   r.review = pf.review;
   r.lost_threshold = pf.lost_threshold;
   r.b = fit_to_parameters(pf.fit, basis);
-  r.landmarks = project_parameters(r.b, basis);
   return r;
 }
 

@@ -13,8 +13,8 @@
 
 namespace candide {
 
-// The record of a project frame over `basis`: its b and the projected vertices (σ is the
-// basis', since a project keeps the shape units project-wide).
+// The record of a project frame over `basis`: its b (σ is the basis', since a project keeps
+// the shape units project-wide, and so are the vertices record_vertices derives from b).
 FrameRecord record_from_project_frame(const ProjectFrame& frame, const ShapeBasis& basis);
 // The project frame of a fitted record (r.b not empty); the fit carries no σ.
 ProjectFrame project_frame_from_record(const FrameRecord& r, const ShapeBasis& basis);

@@ -63,7 +63,6 @@ FrameTable truth_table(const std::vector<Eigen::VectorXd>& trajectory, const Sha
     r.status = FrameStatus::key;  // the truth is as certain as a person's fit
     r.source = "synth";
     r.b = trajectory[f];
-    r.landmarks = project_parameters(r.b, basis);
     table.rows.push_back(std::move(r));
   }
   return table;
@@ -112,7 +111,7 @@ SequenceTimes write_synthetic_sequence(const std::string& dir, const SynthSettin
     if (progress) progress(f + 1, settings.frames);
   }
 
-  write_frame_table((root / "truth.csv").string(), truth);
+  write_frame_table((root / "truth.csv").string(), truth, basis);
 
   nlohmann::json j = settings_json;
   j["image"] = settings.image;

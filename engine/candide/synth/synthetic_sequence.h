@@ -41,7 +41,7 @@ cv::Mat blurred_background(const cv::Mat& photo);
 double blurred_background_sigma(cv::Size size);
 
 // The truth table of a trajectory: one key row per frame, source "synth", no error (NaN,
-// written empty), the parameters and their projected vertices.
+// written empty) and the parameters; write_frame_table projects their vertices.
 FrameTable truth_table(const std::vector<Eigen::VectorXd>& trajectory, const ShapeBasis& basis);
 
 // The frame (before degradation) for parameters b.

@@ -9,7 +9,7 @@
 namespace candide {
 
 FrameCheck make_frame_check(const FrameCheckSettings& settings, FrameCheckCounts* counts) {
-  return [settings, counts](const cv::Mat& gray, FrameRecord& rec,
+  return [settings, counts](const cv::Mat& gray, FrameRecord& rec, const Eigen::Matrix2Xd& vertices,
                             const FrameRecord& previous) -> std::optional<std::string> {
     double rotation_step = 0, scale_step = 0;
     if (previous.b.size() >= 6) {
@@ -27,7 +27,7 @@ FrameCheck make_frame_check(const FrameCheckSettings& settings, FrameCheckCounts
     const bool suspicious = rotation_step > kMaxRotationStep / 3 || scale_step > kMaxScaleStep / 3;
     if (!periodic && !suspicious) return std::nullopt;
     Stopwatch watch;
-    const std::optional<double> d = review_frame(gray, rec.landmarks);
+    const std::optional<double> d = review_frame(gray, vertices);
     if (counts) {
       ++counts->reviewed;
       counts->review_ms += watch.ms();

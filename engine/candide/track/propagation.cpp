@@ -80,7 +80,6 @@ void mark_lost_without_fit(FrameRecord& rec, int f, const std::string& source) {
   rec.frame = f;
   rec.status = FrameStatus::lost;
   rec.source = source;
-  rec.landmarks.resize(2, 0);
 }
 
 FrameAdaptation adapt_frame(Adapter& adapter, TextureError& scorer, int frame, const cv::Mat& gray,
@@ -109,7 +108,7 @@ FrameAdaptation adapt_frame(Adapter& adapter, TextureError& scorer, int frame, c
   out.texture_ok = scorer.texture(r.b, x);
   scorer.model().reconstruct(x, reconstruction);
   rec.error = (x - reconstruction).squaredNorm();
-  rec.landmarks = project_parameters(r.b, scorer.basis());
+  out.vertices = project_parameters(r.b, scorer.basis());
   return out;
 }
 
@@ -170,8 +169,8 @@ PropagationSummary propagate(PropagationContext& ctx, std::vector<FrameRecord>& 
     ++summary.adapted;
     summary.last_frame = f;
     ctx.lost.stamp(rec);
-    std::optional<std::string> why = ctx.lost.why_lost(rec.b, rec.landmarks, rec.error, a.texture_ok, gray.size());
-    if (!why && ctx.check && *ctx.check) why = (*ctx.check)(gray, rec, frames[last]);
+    std::optional<std::string> why = ctx.lost.why_lost(rec.b, a.vertices, rec.error, a.texture_ok, gray.size());
+    if (!why && ctx.check && *ctx.check) why = (*ctx.check)(gray, rec, a.vertices, frames[last]);
     if (why) {
       rec.status = FrameStatus::lost;
       summary.lost_frame = f;

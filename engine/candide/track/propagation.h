@@ -35,8 +35,9 @@ struct PropagationSummary {
 
 // A further test of each adapted frame after the lost rule passed it (track/frame_checks.h:
 // the runaway bound and the review check): it may fill in the record (its review distance)
-// and returns why the frame is lost, or nothing.
+// and returns why the frame is lost, or nothing. `vertices` are rec's projected vertices.
 using FrameCheck = std::function<std::optional<std::string>(const cv::Mat& gray, FrameRecord& rec,
+                                                             const Eigen::Matrix2Xd& vertices,
                                                              const FrameRecord& previous)>;
 
 struct PropagationContext {
@@ -58,13 +59,14 @@ void mark_lost_without_fit(FrameRecord& rec, int f, const std::string& source);
 struct FrameAdaptation {
   bool cancelled = false;
   bool texture_ok = false;  // the fit samples a texture with contrast (LostRule::why_lost)
+  Eigen::Matrix2Xd vertices;  // the fit's projected vertices (the record does not keep them)
 };
 
 // One frame as propagation adapts each, and as "adapt this frame" adapts one: `adapter` runs
 // on `gray` from `start`, the fit on `previous_gray`, with `reconstruction` (x̂ there) as
 // Eq. 7's reference; the fit is then scored with Eq. 4 by `scorer`, whatever the adapter
 // minimised, and `reconstruction` becomes x̂ on this frame. Fills rec's frame, b, source,
-// evaluations, ms, error and projected vertices (not its status); rec is untouched when
+// evaluations, ms and error (not its status); rec is untouched when
 // cancelled.
 FrameAdaptation adapt_frame(Adapter& adapter, TextureError& scorer, int frame, const cv::Mat& gray,
                             const cv::Mat& previous_gray, const Eigen::VectorXd& start, Eigen::VectorXf& reconstruction,

@@ -69,7 +69,6 @@ RecoverySummary track_with_recovery(PropagationContext& ctx, Redetector* redetec
       gap.status = FrameStatus::lost;
       gap.source = "redetect";
       gap.b.resize(0);
-      gap.landmarks.resize(2, 0);
       ++out.lost;
       report(f);
     }

@@ -30,14 +30,14 @@ std::optional<FrameRecord> Redetector::attempt(const cv::Mat& frame, int f, std:
   const AdaptResult r = search.adapt(in);
   rec.b = r.b;
   rec.evaluations = r.evaluations;
-  rec.landmarks = project_parameters(rec.b, models_.basis);
+  const Eigen::Matrix2Xd vertices = project_parameters(rec.b, models_.basis);
   Eigen::VectorXf x, xhat;
   scorer_.set_frame(gray);
   const bool texture_ok = scorer_.texture(rec.b, x);
   models_.texture.reconstruct(x, xhat);
   rec.error = (x - xhat).squaredNorm();
   lost_.stamp(rec);
-  if (auto lost = lost_.why_lost(rec.b, rec.landmarks, rec.error, texture_ok, gray.size())) {
+  if (auto lost = lost_.why_lost(rec.b, vertices, rec.error, texture_ok, gray.size())) {
     if (why) *why = "the detection's fit is not accepted: " + *lost;
     return std::nullopt;
   }

@@ -22,7 +22,6 @@ TrackingSetup::TrackingSetup(TrackingModels& models, const cv::Mat& start_gray, 
 
 void TrackingSetup::record_start(FrameRecord& first) {
   first.b = start_b_;
-  first.landmarks = project_parameters(start_b_, basis_);
   Eigen::VectorXf r;
   scorer.set_frame(start_gray_);
   first.error = scorer.residual(start_b_, r);

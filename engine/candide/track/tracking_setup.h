@@ -33,7 +33,7 @@ class TrackingSetup {
   TrackingSetup(const TrackingSetup&) = delete;
   TrackingSetup& operator=(const TrackingSetup&) = delete;
 
-  // Fills the start frame's record with its fit, projected vertices and Eq. 4 error; its
+  // Fills the start frame's record with its fit and Eq. 4 error; its
   // status, source and evaluations are the caller's to set.
   void record_start(FrameRecord& first);
 
