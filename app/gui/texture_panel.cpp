@@ -43,8 +43,8 @@ void StudioApp::update_texture_panel() {
     panel_models_ = models;
     panel_ok_ = false;
     if (!panel_image_) panel_image_ = std::make_unique<NormalizedImage>(session_->model(), session_->settings().texture);
-    // The UI's own copy of the texture model: reconstruct() keeps scratch, and workers copy
-    // trained_ while this thread draws.
+    // The panel's own copy of the texture model, whose mode count and variance it shows
+    // (reconstruct() writes no shared scratch, so sharing would be safe too).
     if (models) panel_texture_model_ = models->texture;
     const NormalizedImage& image = models ? models->image : *panel_image_;
     const cv::Mat bgr = session_->cache().peek(f);

@@ -1,8 +1,11 @@
-// PCA texture model: recovers known modes, keeps the asked variance, saves and loads.
+// PCA texture model: recovers known modes, keeps the asked variance, saves and loads, and
+// reconstructs the same when threads share it.
 #include <gtest/gtest.h>
 
 #include <Eigen/SVD>
+#include <atomic>
 #include <random>
+#include <thread>
 
 #include "test_support.h"
 #include "candide/io/texture_model_file.h"
@@ -108,4 +111,69 @@ TEST(TextureModel, SaveLoadRoundTripAndBrokenFiles) {
   EXPECT_THROW(load_texture_model(dir + "/truncated.bin"), InputError);
   EXPECT_THROW(load_texture_model(dir + "/junk.bin"), InputError);
   EXPECT_THROW(load_texture_model(dir + "/missing.bin"), InputError);
+}
+
+namespace {
+// x̄ + X Xᵀ (x − x̄), written out (Eq. 3's reconstruction), to check reconstruct() against.
+Eigen::VectorXf projected(const TextureModel& tm, const Eigen::VectorXf& x) {
+  const Eigen::VectorXf xi = tm.modes().transpose() * (x - tm.mean());
+  return tm.mean() + tm.modes() * xi;
+}
+}  // namespace
+
+// Both ways reconstruct() holds the mode coefficients: on the stack (up to kStackModes modes)
+// and, for a larger loaded model, on the heap; each gives Eq. 3's projection.
+TEST(TextureModel, ReconstructionIsTheProjectionOntoTheModes) {
+  KnownData d(300, 200);
+  for (int max_modes : {3, TextureModel::kStackModes + 16}) {
+    SCOPED_TRACE(max_modes);
+    const TextureModel tm = TextureModel::train(d.samples, 1.0, max_modes);
+    ASSERT_EQ(tm.mode_count(), max_modes);  // the noise gives modes past the three true ones
+    Eigen::VectorXf off = d.samples[3];
+    off[7] += 5;
+    for (const Eigen::VectorXf* x : {&d.samples[1], &off}) {
+      Eigen::VectorXf xhat;
+      tm.reconstruct(*x, xhat);
+      const Eigen::VectorXf want = projected(tm, *x);
+      ASSERT_EQ(xhat.size(), want.size());
+      EXPECT_LT((xhat - want).cwiseAbs().maxCoeff(), 1e-4f * want.cwiseAbs().maxCoeff());
+    }
+  }
+}
+
+// The tracking models are shared between threads (a GUI worker and the panel, the jobs of a
+// batch), and reconstruct() is const: two threads reconstructing with one model at once get,
+// bit for bit, what one thread gets alone. (Before, it wrote its coefficients into scratch
+// inside the model, so one thread's ξ could be the other's.)
+TEST(TextureModel, SharedModelReconstructsTheSameOnTwoThreadsAtOnce) {
+  KnownData d(2000, 60);
+  const TextureModel tm = TextureModel::train(d.samples, 1.0, 40);
+  ASSERT_EQ(tm.mode_count(), 40);
+  std::vector<Eigen::VectorXf> inputs;
+  std::mt19937 rng(11);
+  std::normal_distribution<float> g(0, 1);
+  for (int i = 0; i < 32; ++i)
+    inputs.push_back(d.samples[i] + Eigen::VectorXf::NullaryExpr(d.samples[i].size(), [&]() { return g(rng); }));
+  std::vector<Eigen::VectorXf> alone(inputs.size());
+  for (size_t i = 0; i < inputs.size(); ++i) tm.reconstruct(inputs[i], alone[i]);
+
+  std::atomic<int> ready{0};
+  std::atomic<int> mismatches[2] = {{0}, {0}};
+  auto work = [&](int t) {
+    ready.fetch_add(1);
+    while (ready.load() < 2) {
+    }  // both start together, so the calls overlap
+    Eigen::VectorXf xhat;
+    for (int round = 0; round < 40; ++round)
+      for (size_t k = 0; k < inputs.size(); ++k) {
+        const size_t i = t == 0 ? k : inputs.size() - 1 - k;  // the two threads on different inputs
+        tm.reconstruct(inputs[i], xhat);
+        if (!(xhat.array() == alone[i].array()).all()) mismatches[t].fetch_add(1);
+      }
+  };
+  std::thread a(work, 0), b(work, 1);
+  a.join();
+  b.join();
+  EXPECT_EQ(mismatches[0].load(), 0);
+  EXPECT_EQ(mismatches[1].load(), 0);
 }

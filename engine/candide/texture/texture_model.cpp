@@ -43,15 +43,34 @@ TextureModel TextureModel::train(const std::vector<Eigen::VectorXf>& samples, do
   return tm;
 }
 
+namespace {
+
+// Eq. 3's x̂ = x̄ + X ξ with ξ = Xᵀ(x − x̄) in `xi`; xhat holds x − x̄ in between, so the
+// only other memory touched is xi, the caller's.
+template <typename Coefficients>
+void reconstruct_with(const Eigen::VectorXf& x, const Eigen::VectorXf& mean, const Eigen::MatrixXf& modes,
+                      Coefficients& xi, Eigen::VectorXf& xhat) {
+  xhat = x - mean;
+  xi.noalias() = modes.transpose() * xhat;
+  xhat = mean;
+  xhat.noalias() += modes * xi;
+}
+
+}  // namespace
+
 void TextureModel::reconstruct(const Eigen::VectorXf& x, Eigen::VectorXf& xhat) const {
-  if (modes_.cols() == 0) {
+  const Eigen::Index k = modes_.cols();
+  if (k == 0) {
     xhat = mean_;
     return;
   }
-  xhat = x - mean_;
-  coeffs_.noalias() = modes_.transpose() * xhat;
-  xhat = mean_;
-  xhat.noalias() += modes_ * coeffs_;
+  if (k <= kStackModes) {
+    Eigen::Matrix<float, Eigen::Dynamic, 1, 0, kStackModes, 1> xi(k);  // no allocation
+    reconstruct_with(x, mean_, modes_, xi, xhat);
+  } else {
+    Eigen::VectorXf xi(k);
+    reconstruct_with(x, mean_, modes_, xi, xhat);
+  }
 }
 
 double TextureModel::residual_error(const Eigen::VectorXf& x, Eigen::VectorXf* residual) const {

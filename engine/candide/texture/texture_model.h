@@ -26,8 +26,11 @@ class TextureModel {
   double variance_kept() const { return variance_kept_; }  // fraction in [0, 1]
   int training_size() const { return training_size_; }
 
-  // x̂ = x̄ + X Xᵀ (x − x̄)
+  // x̂ = x̄ + X Xᵀ (x − x̄). Writes nothing but xhat, so threads may share one model: the
+  // mode coefficients ξ = Xᵀ(x − x̄) live on the call's stack (up to kStackModes modes, which
+  // training's default max_modes stays under; a larger loaded model takes them from the heap).
   void reconstruct(const Eigen::VectorXf& x, Eigen::VectorXf& xhat) const;
+  static constexpr int kStackModes = 64;
   // e = ‖x − x̂‖² (Eq. 4); `residual` receives r = x − x̂ when given.
   double residual_error(const Eigen::VectorXf& x, Eigen::VectorXf* residual = nullptr) const;
 
@@ -45,7 +48,6 @@ class TextureModel {
   Eigen::VectorXf eigenvalues_;
   double variance_kept_ = 1.0;
   int training_size_ = 0;
-  mutable Eigen::VectorXf coeffs_;  // scratch for reconstruct (a model is used by one thread)
 };
 
 }  // namespace candide
