@@ -6,15 +6,19 @@
 // a job runs or a picture is being decoded.
 #include <glad/gl.h>
 #include <GLFW/glfw3.h>
+#include <chrono>
+#include <fstream>
 #include <imgui.h>
+#include <memory>
 #include <imgui_impl_glfw.h>
-#include <imgui_impl_opengl3.h>
 
 #include "gui/gui_runners.h"
+#include "gui/imgui_gl_renderer.h"
 #include "gui/gui_style.h"
 #include "gui/key_event_queue.h"
 #include "gui/studio_app.h"
 #include "candide/render/glfw_context.h"
+#include "candide/util/input_error.h"
 
 namespace candide::gui {
 
@@ -59,7 +63,8 @@ void install_callbacks(GLFWwindow* w) {
 
 }  // namespace
 
-int run_window(std::unique_ptr<Session> session, cv::Size size, double autosave_seconds) {
+int run_window(std::unique_ptr<Session> session, cv::Size size, double autosave_seconds,
+               const std::string& frame_times_path) {
   GlfwContext gl(size, "Candide Studio", /*visible=*/true);
   glfwSwapInterval(1);
   ImGui::CreateContext();
@@ -69,7 +74,17 @@ int run_window(std::unique_ptr<Session> session, cv::Size size, double autosave_
   glfwSetWindowUserPointer(gl.window(), &input);
   ImGui_ImplGlfw_InitForOpenGL(gl.window(), /*install_callbacks=*/false);
   install_callbacks(gl.window());
-  ImGui_ImplOpenGL3_Init("#version 330 core");
+  auto imgui_renderer = std::make_unique<ImGuiGlRenderer>();
+  // ms: from the start of the UI frame to the draw calls issued and finished (glFinish, so
+  // llvmpipe's rasterising is counted); swap_ms: the buffer swap after it. Each row is
+  // flushed as it is drawn, so a measurement may end the process any way it likes.
+  std::ofstream times;
+  if (!frame_times_path.empty()) {
+    times.open(frame_times_path);
+    if (!times) throw InputError("Cannot write the frame times to '" + frame_times_path + "' (--frame-times).");
+    times << "ui_frame,ms,swap_ms,job_running,current_frame" << std::endl;
+  }
+  int drawn = 0;
   {
     StudioApp app(std::move(session), StudioOptions{false, {}, autosave_seconds});
     while (!app.wants_quit()) {
@@ -91,8 +106,8 @@ int run_window(std::unique_ptr<Session> session, cv::Size size, double autosave_
         }
       }
       --input.frames_to_draw;
+      const auto t0 = std::chrono::steady_clock::now();
       input.keys.apply(ImGui::GetIO());
-      ImGui_ImplOpenGL3_NewFrame();
       ImGui_ImplGlfw_NewFrame();
       ImGui::NewFrame();
       app.frame();
@@ -102,12 +117,19 @@ int run_window(std::unique_ptr<Session> session, cv::Size size, double autosave_
       glViewport(0, 0, fb.width, fb.height);
       glClearColor(0.1f, 0.1f, 0.1f, 1.0f);
       glClear(GL_COLOR_BUFFER_BIT);
-      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+      imgui_renderer->render(ImGui::GetDrawData());
+      if (!frame_times_path.empty()) glFinish();
+      const auto t1 = std::chrono::steady_clock::now();
       gl.swap_buffers();
+      if (times.is_open()) {
+        const auto ms = [](auto d) { return std::chrono::duration<double, std::milli>(d).count(); };
+        times << drawn++ << "," << ms(t1 - t0) << "," << ms(std::chrono::steady_clock::now() - t1) << ","
+              << (app.job_running() ? 1 : 0) << "," << app.session().current << std::endl;
+      }
     }
     app.shutdown();
   }
-  ImGui_ImplOpenGL3_Shutdown();
+  imgui_renderer.reset();
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext();
   return 0;
