@@ -43,14 +43,14 @@ void StudioApp::update_texture_panel() {
     panel_models_ = models;
     panel_ok_ = false;
     if (!panel_image_) panel_image_ = std::make_unique<NormalizedImage>(session_->model(), session_->settings().texture);
-    // The UI's own copy of the texture model: reconstruct() keeps scratch, and workers copy
-    // trained_ while this thread draws.
+    // The panel's own copy of the texture model, whose mode count and variance it shows
+    // (reconstruct() writes no shared scratch, so sharing would be safe too).
     if (models) panel_texture_model_ = models->texture;
     const NormalizedImage& image = models ? models->image : *panel_image_;
     const cv::Mat bgr = session_->cache().peek(f);
     if (bgr.empty() && session_->cache().pending(f)) panel_frame_ = -1;  // not decoded yet: try next frame
     Eigen::VectorXf x;
-    if (!bgr.empty() && image.warp(to_gray(bgr), rec.landmarks, x)) {
+    if (!bgr.empty() && image.warp(to_gray(bgr), session_->vertices(f), x)) {
       const cv::Mat mask = image.to_image(Eigen::VectorXf::Ones(x.size()));
       panel_texture_[0].upload(to_grey8(image.to_image(x), mask, 1.0));
       if (models) {
