@@ -208,7 +208,7 @@ void StudioApp::draw_fit_panel() {
       if (span != session_->range_frames) session_->range_frames = span, session_->dirty = true;
     }
     ImGui::PopItemWidth();
-    ImGui::Checkbox("Stop at a lost frame", &stop_on_lost_);
+    if (ImGui::Checkbox("Stop at a lost frame", &session_->stop_on_lost)) session_->dirty = true;
     widgets().note("Stop at a lost frame");
     if (ImGui::IsItemHovered())
       ImGui::SetTooltip("Unticked (the default, as candide track): after a lost frame the run re-detects the face on the "

@@ -103,6 +103,7 @@ Project Session::to_project(const std::string& destination) const {
   p.view.current_frame = current;
   p.view.range = range == Range::frames ? "frames" : range == Range::next_key ? "next_key" : "end";
   p.view.range_frames = range_frames;
+  p.view.stop_on_lost = stop_on_lost;
   for (const auto& [f, vertices] : pins)
     if (!vertices.empty()) p.view.pins[f].assign(vertices.begin(), vertices.end());
   // Beside the project (the autosave sits in the same folder), so it is named relatively and
@@ -133,6 +134,7 @@ void Session::apply_project(const Project& p, const std::string& path) {
     current = std::clamp(p.view.current_frame, 0, frame_count() - 1);
     range = p.view.range == "next_key" ? Range::next_key : p.view.range == "end" ? Range::end : Range::frames;
     range_frames = p.view.range_frames;
+    stop_on_lost = p.view.stop_on_lost;
     const int vertex_count = model_->vertex_count();
     for (const auto& [f, vertices] : p.view.pins)
       for (int v : vertices)

@@ -66,6 +66,7 @@ class Session {
   enum class Range { frames, next_key, end };
   Range range = Range::frames;
   int range_frames = 50;
+  bool stop_on_lost = false;  // a propagation ends at a lost frame instead of re-detecting
   // The folder holding the texture model and AAM trained in this session (or reopened with
   // the project), absolute; empty when none. Kept beside the project by save_trained_models.
   std::string trained_models_dir;

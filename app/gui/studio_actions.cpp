@@ -119,7 +119,7 @@ JobRequest StudioApp::job_request(JobKind kind) const {
   for (const FrameRecord& r : session_->frames())
     if (r.status == FrameStatus::key && r.b.size() > 0) req.key_frames.push_back(r);
   req.trained = trained_;
-  req.stop_on_lost = stop_on_lost_;
+  req.stop_on_lost = session_->stop_on_lost;
   return req;
 }
 

@@ -170,7 +170,6 @@ class StudioApp : public ScriptHost {
   bool follow_ = true;
   // After a lost frame a propagation re-detects and resumes (as `candide track` does), unless
   // the person chose to stop there.
-  bool stop_on_lost_ = false;
   // Trained from accepted frames (null until then); jobs get their own copy.
   std::shared_ptr<const TrackingModels> trained_;
 

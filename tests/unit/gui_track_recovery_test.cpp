@@ -168,6 +168,23 @@ TEST_F(GuiTrackRecovery, StopAtALostFrameEndsTheRunThere) {
   ASSERT_NE(frame_of(gui, 15), nullptr);
   EXPECT_EQ(frame_of(gui, 15)->status, FrameStatus::lost);
   for (int f = 16; f < 40; ++f) EXPECT_EQ(frame_of(gui, f), nullptr) << "the run went on past lost frame 15 to " << f;
+  // The choice is saved with the project …
+  ASSERT_TRUE(gui.view.present);
+  EXPECT_TRUE(gui.view.stop_on_lost);
+}
+
+TEST_F(GuiTrackRecovery, AProjectSavedWithStopAtALostFrameReopensWithIt) {
+  // … and comes back: a project saved with the box ticked stops at the lost frame without
+  // anyone ticking it again, and saves it ticked.
+  const Project tracked = load_project(dir_ + "/tracked.json");
+  Project seed = keys_project(tracked, {0}, {0});
+  seed.view.present = true;
+  seed.view.stop_on_lost = true;
+  const Project gui = propagate_in_gui(dir_, "stop_reopened", seed, false);
+  ASSERT_NE(frame_of(gui, 15), nullptr);
+  EXPECT_EQ(frame_of(gui, 15)->status, FrameStatus::lost);
+  for (int f = 16; f < 40; ++f) EXPECT_EQ(frame_of(gui, f), nullptr) << "the run went on past lost frame 15 to " << f;
+  EXPECT_TRUE(gui.view.stop_on_lost);
 }
 
 }  // namespace

@@ -210,6 +210,11 @@ void read_view(const Reader& r, const json& v, Project& p) {
     r.fail("has a session.range '" + view.range + "' that is not frames, next_key or end");
   view.range_frames = r.integer(v, "range_frames", "session.");
   if (view.range_frames < 1) r.fail("has a session.range_frames below 1");
+  // Optional: projects saved before the GUI offered the choice re-detect, as it does now.
+  if (const auto s = v.find("stop_on_lost"); s != v.end()) {
+    if (!s->is_boolean()) r.fail("has a session.stop_on_lost that is not true or false");
+    view.stop_on_lost = s->get<bool>();
+  }
   const json& pins = r.field(v, "pins", "session.");
   if (!pins.is_array()) r.fail("has a session.pins that is not an array");
   for (const json& pin : pins) {

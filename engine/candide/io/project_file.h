@@ -48,6 +48,7 @@ struct ProjectView {
   int current_frame = 0;
   std::string range = "frames";  // frames (range_frames of them) | next_key | end
   int range_frames = 50;
+  bool stop_on_lost = false;  // "Stop at a lost frame" rather than re-detect and resume
   std::map<int, std::vector<int>> pins;  // frame → vertices the person placed
 };
 

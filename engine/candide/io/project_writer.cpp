@@ -165,7 +165,8 @@ std::string project_to_json_text(const Project& p) {
       w.raw("]}");
       first = false;
     }
-    w.raw("], \"range\": ").string(p.view.range).raw(", \"range_frames\": ").integer(p.view.range_frames).raw("},\n");
+    w.raw("], \"range\": ").string(p.view.range).raw(", \"range_frames\": ").integer(p.view.range_frames)
+        .raw(", \"stop_on_lost\": ").raw(p.view.stop_on_lost ? "true" : "false").raw("},\n");
   }
   w.raw(" \"sigma\": ").units(p.sigma, -1).raw(",\n");
   w.raw(" \"trained_models_dir\": ").string(p.trained_models_dir).raw("\n}\n");
