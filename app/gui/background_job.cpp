@@ -7,6 +7,7 @@
 
 #include "candide/adapt/detected_start.h"
 #include "candide/geometry/fit.h"
+#include "candide/geometry/record_vertices.h"
 #include "candide/texture/gray_image.h"
 #include "candide/track/checked_track.h"
 #include "candide/track/review_check.h"
@@ -87,15 +88,31 @@ void BackgroundJob::run(JobRequest req) {
   finished_ = true;
 }
 
+namespace {
+
+// The frame a one-frame job works on, decoded; a frame that cannot be is the job's outcome.
+cv::Mat decoded_frame(const JobRequest& req, FrameSource& source) {
+  cv::Mat bgr;
+  if (!source.read(req.to, bgr) || bgr.empty())
+    throw std::runtime_error("frame " + std::to_string(req.to) + " cannot be decoded");
+  return bgr;
+}
+
+// The request's free units under the session's σ.
+ShapeBasis request_basis(const JobRequest& req) {
+  ShapeBasis basis(*req.model, req.settings.free_units);
+  basis.set_shape_parameters(req.sigma);
+  return basis;
+}
+
+}  // namespace
+
 // The start of `candide track --detect` (adapt/detected_start.h): dlib's 68 landmarks fitted
 // when its model file is there, else the mean shape in the Haar box; σ stays the project's.
 // Off the UI thread, as a detector over a whole frame takes long enough to be seen.
 std::string BackgroundJob::detect_one(const JobRequest& req, FrameSource& source) {
-  cv::Mat bgr;
-  if (!source.read(req.to, bgr) || bgr.empty())
-    throw std::runtime_error("frame " + std::to_string(req.to) + " cannot be decoded");
-  ShapeBasis basis(*req.model, req.settings.free_units);
-  basis.set_shape_parameters(req.sigma);
+  const cv::Mat bgr = decoded_frame(req, source);
+  const ShapeBasis basis = request_basis(req);
   std::string why;
   const auto found = detect_fit(basis, bgr, resolve_detector(DetectorChoice::automatic), false, &why);
   if (!found) return "found no face (" + why + ")";
@@ -117,13 +134,10 @@ std::string BackgroundJob::detect_one(const JobRequest& req, FrameSource& source
 // distances. Off the UI thread, as the detector takes a good fraction of a second.
 std::string BackgroundJob::review_one(const JobRequest& req, FrameSource& source) {
   if (req.start.b.size() == 0) throw std::runtime_error("frame " + std::to_string(req.to) + " has no fit to check");
-  cv::Mat bgr;
-  if (!source.read(req.to, bgr) || bgr.empty())
-    throw std::runtime_error("frame " + std::to_string(req.to) + " cannot be decoded");
-  ShapeBasis basis(*req.model, req.settings.free_units);
-  basis.set_shape_parameters(req.sigma);
+  const cv::Mat bgr = decoded_frame(req, source);
+  const ShapeBasis basis = request_basis(req);
   std::string why;
-  const auto d = review_frame(to_gray(bgr), project_parameters(req.start.b, basis), &why);
+  const auto d = review_frame(to_gray(bgr), record_vertices(req.start, basis), &why);
   if (cancel_.requested()) throw std::runtime_error("cancelled");
   if (!d) return "found no face (" + why + ")";
   FrameRecord rec;
