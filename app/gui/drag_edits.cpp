@@ -14,23 +14,23 @@ void StudioApp::end_vertex_drag() {
   const int f = session_->current;
   const FrameRecord& after = session_->record(f);
   const Eigen::VectorXd& sigma = session_->basis().shape_parameters();
-  const bool fit_changed = drag_before_.b.size() != after.b.size() || drag_before_.b != after.b ||
-                           drag_before_.status != after.status;
-  const bool sigma_changed = sigma_before_ != sigma;
-  if (!fit_changed && !sigma_changed) return drag_basis_.reset();  // a click on a vertex: nothing to undo
-  UndoStep step{"drag vertex " + std::to_string(drag_vertex_), {}};
-  if (fit_changed) step.changes.push_back(FrameChange{drag_before_, after});
+  const bool fit_changed = drag_.before.b.size() != after.b.size() || drag_.before.b != after.b ||
+                           drag_.before.status != after.status;
+  const bool sigma_changed = drag_.sigma_before != sigma;
+  if (!fit_changed && !sigma_changed) return drag_.basis.reset();  // a click on a vertex: nothing to undo
+  UndoStep step{"drag vertex " + std::to_string(drag_.vertex), {}};
+  if (fit_changed) step.changes.push_back(FrameChange{drag_.before, after});
   if (sigma_changed) {
-    step.sigma_before = sigma_before_;
+    step.sigma_before = drag_.sigma_before;
     step.sigma_after = sigma;
-    refit_other_keys(*drag_basis_, f, step);
+    refit_other_keys(*drag_.basis, f, step);
   }
-  if (session_->pins[f].insert(drag_vertex_).second) step.pins_added.emplace_back(f, drag_vertex_);
+  if (session_->pins[f].insert(drag_.vertex).second) step.pins_added.emplace_back(f, drag_.vertex);
   session_->history.push(std::move(step));
   if (after.status != FrameStatus::key)
     set_status("Frame " + std::to_string(f) + "'s pose is beyond ±" + std::to_string(int(kMaxKeyTiltDeg)) +
                "° of pitch or yaw (a folded mesh), so it is not kept as a key frame.");
-  drag_basis_.reset();
+  drag_.basis.reset();
 }
 
 void StudioApp::refit_other_keys(const ShapeBasis& old_basis, int except, UndoStep& step) {

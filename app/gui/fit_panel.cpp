@@ -25,13 +25,120 @@ ImVec4 status_vec(FrameStatus s) {
   const Rgba c = status_colour(s);
   return ImVec4(c.r, c.g, c.b, 1.0f);
 }
+
+// The View section: what the frame view draws.
+void draw_view_section(ViewState& view) {
+  if (tracked_header("View", ImGuiTreeNodeFlags_DefaultOpen)) {
+    ImGui::Checkbox("Mesh (L)", &view.show_mesh);
+    widgets().note("Mesh (L)");
+    ImGui::SameLine(160);
+    ImGui::Checkbox("Vertices", &view.show_vertices);
+    ImGui::Checkbox("Onion skin", &view.show_onion);
+    widgets().note("Onion skin");
+    ImGui::SameLine(160);
+    ImGui::Checkbox("Synthesised face", &view.show_synth);
+    widgets().note("Synthesised face");
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("The face the texture model makes for this fit (its reconstruction x̂, or x(b) before training), "
+                        "drawn on the mesh");
+    if (tracked_button("Reset zoom")) view.reset_zoom();
+  }
+}
+
+// The propagation's range: N frames, to the next key frame, or to the end.
+void draw_range_settings(Session& session) {
+  static const char* ranges[] = {"N frames", "to the next key frame", "to the end"};
+  // A combo of tracked items, so a script can pick a range by its name.
+  // The range is the project's (Session::range), so it is saved and reopened with it.
+  using Range = Session::Range;
+  const Range range_of[] = {Range::frames, Range::next_key, Range::end};
+  const int shown = static_cast<int>(session.range);
+  const bool range_open = ImGui::BeginCombo("range", ranges[shown]);
+  widgets().note("range");
+  if (range_open) {
+    for (int i = 0; i < 3; ++i) {
+      if (ImGui::Selectable(ranges[i], shown == i) && session.range != range_of[i]) {
+        session.range = range_of[i];
+        session.dirty = true;
+      }
+      widgets().note(ranges[i]);
+    }
+    ImGui::EndCombo();
+  }
+  if (session.range == Range::frames) {
+    int span = session.range_frames;
+    ImGui::InputInt("frames", &span, 10, 100);
+    span = std::max(1, span);
+    if (span != session.range_frames) session.range_frames = span, session.dirty = true;
+  }
+}
+
+// The Adapter section: the method, its settings and the propagation's range, all the
+// project's (saved with it).
+void draw_adapter_section(Session& session, bool locked, bool& follow) {
+  if (tracked_header("Adapter", ImGuiTreeNodeFlags_DefaultOpen)) {
+    ImGui::BeginDisabled(locked);
+    // The engine's list, in its order (core/adapter_names.h).
+    const std::vector<Method>& methods = all_methods();
+    int m = 0;
+    for (size_t i = 0; i < methods.size(); ++i)
+      if (session.settings().method == methods[i]) m = int(i);
+    ImGui::PushItemWidth(-145);
+    if (ImGui::BeginCombo("method", to_string(methods[size_t(m)]))) {
+      for (Method each : methods)
+        if (ImGui::Selectable(to_string(each), each == session.settings().method)) session.settings().method = each;
+      ImGui::EndCombo();
+    }
+    int e = session.settings().error == ErrorKind::pca ? 0 : 1;
+    static const char* errors[] = {"Eq. 4 (texture model)", "Eq. 7 (previous frame)"};
+    if (ImGui::Combo("error", &e, errors, 2)) session.settings().error = e == 0 ? ErrorKind::pca : ErrorKind::previous;
+    if (session.settings().method == Method::decoupled) {
+      DecoupledSettings& d = session.settings().decoupled;
+      ImGui::InputInt("features", &d.features, 10, 50);
+      ImGui::InputInt("RANSAC iterations", &d.ransac_iterations, 50, 200);
+      ImGui::InputDouble("RANSAC threshold px", &d.threshold_px, 0.5, 1.0, "%.1f");
+      ImGui::Checkbox("texture term (Eq. 4)", &d.texture_term);
+      d.features = std::clamp(d.features, 4, 2000);
+      d.ransac_iterations = std::clamp(d.ransac_iterations, 1, 100000);
+      d.threshold_px = std::max(0.1, d.threshold_px);
+    }
+    draw_range_settings(session);
+    ImGui::PopItemWidth();
+    if (ImGui::Checkbox("Stop at a lost frame", &session.stop_on_lost)) session.dirty = true;
+    widgets().note("Stop at a lost frame");
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("Unticked (the default, as candide track): after a lost frame the run re-detects the face on the "
+                        "next frames and resumes from the first accepted detection; a key frame is never overwritten");
+    ImGui::Checkbox("View follows the run", &follow);
+    ImGui::EndDisabled();
+  }
+}
+
 }  // namespace
 
 void StudioApp::draw_fit_panel() {
+  const bool locked = jobs_.job != nullptr;
+  draw_frame_summary();
+  update_texture_panel(texture_, *session_, trained_.get());  // also feeds the synthesised face, with the header closed
+  if (tracked_header("Texture", ImGuiTreeNodeFlags_DefaultOpen)) draw_texture_panel(texture_, *session_, trained_.get());
+
+  // One starting fit for the pose and AU sliders, so two edits in one frame build on each other.
+  Eigen::VectorXd b = session_->starting_fit(session_->current);
+  ImGui::BeginDisabled(locked);
+  ImGui::PushItemWidth(-145);
+  draw_pose_sliders(b, locked);
+  draw_au_sliders(b, locked);
+  draw_shape_units(locked);
+  ImGui::PopItemWidth();
+  ImGui::EndDisabled();
+
+  draw_view_section(view_);
+  draw_adapter_section(*session_, locked, jobs_.follow);
+}
+
+void StudioApp::draw_frame_summary() {
   const int f = session_->current;
   const FrameRecord& r = session_->record(f);
-  const bool locked = job_ != nullptr;
-
   ImGui::Text("Frame %d", f);
   ImGui::SameLine(110);
   ImGui::TextColored(status_vec(r.status), "%s", to_string(r.status));
@@ -44,43 +151,46 @@ void StudioApp::draw_fit_panel() {
     ImGui::TextDisabled("error %.2f of lost  (Eq. 4: %.2f of %.2f)", relative_error(r), r.error, r.lost_threshold);
   else if (std::isfinite(r.error)) ImGui::TextDisabled("texture error (Eq. 4) %.2f, no lost threshold", r.error);
   else ImGui::TextDisabled("texture error: not scored");
-  update_texture_panel();  // also feeds the synthesised face, with the header closed
-  if (tracked_header("Texture", ImGuiTreeNodeFlags_DefaultOpen)) draw_texture_panel();
+}
 
-  Eigen::VectorXd b = session_->starting_fit(f);
-  const cv::Size size = session_->frame_size();
-  auto slider = [&](const char* label, int index, double lo, double hi, const char* format) {
-    double v = b[index];
-    const bool at_bound = session_->has_fit(f) && (v <= lo + 1e-6 * (hi - lo) || v >= hi - 1e-6 * (hi - lo));
-    if (at_bound) push_bound_colour();
-    const bool changed = ImGui::SliderScalar(label, ImGuiDataType_Double, &v, &lo, &hi, format);
-    if (at_bound) pop_bound_colour();
-    widgets().note(label);
-    if (ImGui::IsItemActivated()) slider_before_ = session_->record(f);
-    if (changed && !locked) {
-      b[index] = v;
-      set_fit(b);
-    }
-    if (ImGui::IsItemDeactivatedAfterEdit() && !locked) push_step(std::string("edit ") + label, slider_before_);
-  };
-
-  ImGui::BeginDisabled(locked);
-  ImGui::PushItemWidth(-145);
-  if (tracked_header("Pose", ImGuiTreeNodeFlags_DefaultOpen)) {
-    slider("rotation x", 0, -60, 60, "%.1f°");
-    slider("rotation y", 1, -60, 60, "%.1f°");
-    slider("rotation z", 2, -60, 60, "%.1f°");
-    slider("translation x", 3, 0, size.width, "%.1f px");
-    slider("translation y", 4, 0, size.height, "%.1f px");
-    slider("scale", 5, 0.05 * size.height, 2.0 * size.height, "%.1f px/unit");
+void StudioApp::fit_slider(const char* label, Eigen::VectorXd& b, int index, double lo, double hi, const char* format,
+                           bool locked) {
+  const int f = session_->current;
+  double v = b[index];
+  const bool at_bound = session_->has_fit(f) && (v <= lo + 1e-6 * (hi - lo) || v >= hi - 1e-6 * (hi - lo));
+  if (at_bound) push_bound_colour();
+  const bool changed = ImGui::SliderScalar(label, ImGuiDataType_Double, &v, &lo, &hi, format);
+  if (at_bound) pop_bound_colour();
+  widgets().note(label);
+  if (ImGui::IsItemActivated()) drag_.slider_before = session_->record(f);
+  if (changed && !locked) {
+    b[index] = v;
+    set_fit(b);
   }
+  if (ImGui::IsItemDeactivatedAfterEdit() && !locked) push_step(std::string("edit ") + label, drag_.slider_before);
+}
+
+void StudioApp::draw_pose_sliders(Eigen::VectorXd& b, bool locked) {
+  const cv::Size size = session_->frame_size();
+  if (tracked_header("Pose", ImGuiTreeNodeFlags_DefaultOpen)) {
+    fit_slider("rotation x", b, 0, -60, 60, "%.1f°", locked);
+    fit_slider("rotation y", b, 1, -60, 60, "%.1f°", locked);
+    fit_slider("rotation z", b, 2, -60, 60, "%.1f°", locked);
+    fit_slider("translation x", b, 3, 0, size.width, "%.1f px", locked);
+    fit_slider("translation y", b, 4, 0, size.height, "%.1f px", locked);
+    fit_slider("scale", b, 5, 0.05 * size.height, 2.0 * size.height, "%.1f px/unit", locked);
+  }
+}
+
+void StudioApp::draw_au_sliders(Eigen::VectorXd& b, bool locked) {
+  const int f = session_->current;
   if (tracked_header("Animation units", ImGuiTreeNodeFlags_DefaultOpen)) {
     const ShapeBasis& basis = session_->basis();
     for (int j = 0; j < basis.free_count(); ++j) {
       const auto& unit = session_->model().animation_units[basis.unit_indices()[j]];
       // The unit's name shows; the code keeps labels unique for scripts and ImGui ids.
       const std::string label = unit.name + "##" + basis.unit_codes()[j];
-      slider(label.c_str(), kPoseParams + j, basis.range(j).lo, basis.range(j).hi, "%.2f");
+      fit_slider(label.c_str(), b, kPoseParams + j, basis.range(j).lo, basis.range(j).hi, "%.2f", locked);
     }
     if (tracked_button("Reset AUs") && session_->has_fit(f)) {
       const FrameRecord before = session_->record(f);
@@ -91,9 +201,23 @@ void StudioApp::draw_fit_panel() {
     ImGui::SameLine();
     if (tracked_button("Clear pins")) session_->pins.erase(f);
   }
+}
+
+void StudioApp::push_sigma_step(const std::string& label, const Eigen::VectorXd& sigma_before) {
+  UndoStep step{label, {}};
+  step.sigma_before = sigma_before;
+  step.sigma_after = session_->basis().shape_parameters();
+  if (step.sigma_before == step.sigma_after) return;
+  ShapeBasis old_basis = session_->basis();
+  old_basis.set_shape_parameters(sigma_before);
+  refit_other_keys(old_basis, session_->current, step);
+  session_->history.push(std::move(step));
+}
+
+void StudioApp::draw_shape_units(bool locked) {
   if (tracked_header("Shape units (whole video)")) {
     // σ belongs to the person, not the frame: an edit here moves every frame's mesh.
-    ImGui::Checkbox("Shape: vertex drags solve the SUs too", &shape_unlocked_);
+    ImGui::Checkbox("Shape: vertex drags solve the SUs too", &drag_.shape_unlocked);
     widgets().note("Shape: vertex drags solve the SUs too");
     Eigen::VectorXd sigma = session_->basis().shape_parameters();
     const DragFitSettings limits;  // the range vertex drags keep σ in
@@ -106,115 +230,21 @@ void StudioApp::draw_fit_panel() {
       const bool changed = ImGui::SliderScalar(label.c_str(), ImGuiDataType_Double, &v, &lo, &hi, "%.3f");
       if (at_bound) pop_bound_colour();
       widgets().note(label.c_str());
-      if (ImGui::IsItemActivated()) sigma_before_ = sigma;
+      if (ImGui::IsItemActivated()) drag_.sigma_before = sigma;
       if (changed && !locked) {
         sigma[j] = std::clamp(v, lo, hi);
         session_->set_sigma(sigma);
       }
-      if (ImGui::IsItemDeactivatedAfterEdit() && !locked) {
-        UndoStep step{"edit shape unit " + session_->model().shape_units[j].name, {}};
-        step.sigma_before = sigma_before_;
-        step.sigma_after = session_->basis().shape_parameters();
-        if (step.sigma_before != step.sigma_after) {
-          ShapeBasis old_basis = session_->basis();
-          old_basis.set_shape_parameters(sigma_before_);
-          refit_other_keys(old_basis, f, step);
-          session_->history.push(std::move(step));
-        }
-      }
+      if (ImGui::IsItemDeactivatedAfterEdit() && !locked)
+        push_sigma_step("edit shape unit " + session_->model().shape_units[j].name, drag_.sigma_before);
     }
     const bool reset = tracked_button("Reset SUs");
     ImGui::TextWrapped("The shape is the person's, for the whole video: a change re-fits the other key frames' pose "
                        "and AUs so their vertices stay where they were approved.");
     if (reset) {
-      UndoStep step{"reset shape units", {}};
-      step.sigma_before = sigma;
-      step.sigma_after = Eigen::VectorXd::Zero(sigma.size());
-      session_->set_sigma(step.sigma_after);
-      if (step.sigma_before != step.sigma_after) {
-        ShapeBasis old_basis = session_->basis();
-        old_basis.set_shape_parameters(step.sigma_before);
-        refit_other_keys(old_basis, f, step);
-        session_->history.push(std::move(step));
-      }
+      session_->set_sigma(Eigen::VectorXd::Zero(sigma.size()));
+      push_sigma_step("reset shape units", sigma);
     }
-  }
-  ImGui::PopItemWidth();
-  ImGui::EndDisabled();
-
-  if (tracked_header("View", ImGuiTreeNodeFlags_DefaultOpen)) {
-    ImGui::Checkbox("Mesh (L)", &show_mesh_);
-    widgets().note("Mesh (L)");
-    ImGui::SameLine(160);
-    ImGui::Checkbox("Vertices", &show_vertices_);
-    ImGui::Checkbox("Onion skin", &show_onion_);
-    widgets().note("Onion skin");
-    ImGui::SameLine(160);
-    ImGui::Checkbox("Synthesised face", &show_synth_);
-    widgets().note("Synthesised face");
-    if (ImGui::IsItemHovered())
-      ImGui::SetTooltip("The face the texture model makes for this fit (its reconstruction x̂, or x(b) before training), "
-                        "drawn on the mesh");
-    if (tracked_button("Reset zoom")) zoom_factor_ = 1, pan_ = ImVec2(0, 0);
-  }
-  if (tracked_header("Adapter", ImGuiTreeNodeFlags_DefaultOpen)) {
-    ImGui::BeginDisabled(locked);
-    // The engine's list, in its order (core/adapter_names.h).
-    const std::vector<Method>& methods = all_methods();
-    int m = 0;
-    for (size_t i = 0; i < methods.size(); ++i)
-      if (session_->settings().method == methods[i]) m = int(i);
-    ImGui::PushItemWidth(-145);
-    if (ImGui::BeginCombo("method", to_string(methods[size_t(m)]))) {
-      for (Method each : methods)
-        if (ImGui::Selectable(to_string(each), each == session_->settings().method)) session_->settings().method = each;
-      ImGui::EndCombo();
-    }
-    int e = session_->settings().error == ErrorKind::pca ? 0 : 1;
-    static const char* errors[] = {"Eq. 4 (texture model)", "Eq. 7 (previous frame)"};
-    if (ImGui::Combo("error", &e, errors, 2)) session_->settings().error = e == 0 ? ErrorKind::pca : ErrorKind::previous;
-    static const char* ranges[] = {"N frames", "to the next key frame", "to the end"};
-    if (session_->settings().method == Method::decoupled) {
-      DecoupledSettings& d = session_->settings().decoupled;
-      ImGui::InputInt("features", &d.features, 10, 50);
-      ImGui::InputInt("RANSAC iterations", &d.ransac_iterations, 50, 200);
-      ImGui::InputDouble("RANSAC threshold px", &d.threshold_px, 0.5, 1.0, "%.1f");
-      ImGui::Checkbox("texture term (Eq. 4)", &d.texture_term);
-      d.features = std::clamp(d.features, 4, 2000);
-      d.ransac_iterations = std::clamp(d.ransac_iterations, 1, 100000);
-      d.threshold_px = std::max(0.1, d.threshold_px);
-    }
-    // A combo of tracked items, so a script can pick a range by its name.
-    // The range is the project's (Session::range), so it is saved and reopened with it.
-    using Range = Session::Range;
-    const Range range_of[] = {Range::frames, Range::next_key, Range::end};
-    const int shown = static_cast<int>(session_->range);
-    const bool range_open = ImGui::BeginCombo("range", ranges[shown]);
-    widgets().note("range");
-    if (range_open) {
-      for (int i = 0; i < 3; ++i) {
-        if (ImGui::Selectable(ranges[i], shown == i) && session_->range != range_of[i]) {
-          session_->range = range_of[i];
-          session_->dirty = true;
-        }
-        widgets().note(ranges[i]);
-      }
-      ImGui::EndCombo();
-    }
-    if (session_->range == Range::frames) {
-      int span = session_->range_frames;
-      ImGui::InputInt("frames", &span, 10, 100);
-      span = std::max(1, span);
-      if (span != session_->range_frames) session_->range_frames = span, session_->dirty = true;
-    }
-    ImGui::PopItemWidth();
-    if (ImGui::Checkbox("Stop at a lost frame", &session_->stop_on_lost)) session_->dirty = true;
-    widgets().note("Stop at a lost frame");
-    if (ImGui::IsItemHovered())
-      ImGui::SetTooltip("Unticked (the default, as candide track): after a lost frame the run re-detects the face on the "
-                        "next frames and resumes from the first accepted detection; a key frame is never overwritten");
-    ImGui::Checkbox("View follows the run", &follow_);
-    ImGui::EndDisabled();
   }
 }
 

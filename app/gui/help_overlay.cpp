@@ -75,16 +75,16 @@ void StudioApp::draw_autosave_offer() {
   const std::string autosave_path = Session::autosave_path_for(session_->project_path);
   ImGui::Text(fs::exists(session_->project_path) ? "An autosave newer than the project was found:"
                                                  : "An autosave of this video was found:");
-  ImGui::TextDisabled("%s (%d fitted frames)", autosave_path.c_str(), autosave_frames_);
+  ImGui::TextDisabled("%s (%d fitted frames)", autosave_path.c_str(), autosave_.offered_frames);
   ImGui::Text("The last session probably ended without saving.");
   if (tracked_button("Restore autosave")) {
     restore_autosave();
-    offer_autosave_ = false;
+    autosave_.offer = false;
     ImGui::CloseCurrentPopup();
   }
   ImGui::SameLine();
   if (tracked_button("Not now")) {
-    offer_autosave_ = false;
+    autosave_.offer = false;
     ImGui::CloseCurrentPopup();
   }
   ImGui::EndPopup();

@@ -55,12 +55,12 @@ void StudioApp::adopt_session(std::unique_ptr<Session> s, const std::string& ope
   // An autosave newer than the project (or with no project at all) means the last session
   // ended without saving: offer it.
   const std::string a = Session::autosave_path_for(session_->project_path);
-  offer_autosave_ = fs::exists(a, ec) && (!fs::exists(session_->project_path, ec) ||
+  autosave_.offer = fs::exists(a, ec) && (!fs::exists(session_->project_path, ec) ||
                                           fs::last_write_time(a, ec) >= fs::last_write_time(session_->project_path, ec));
-  autosave_frames_ = offer_autosave_ ? fitted_frames_in(a) : -1;
-  session_began_with_ = fitted_count(*session_);
+  autosave_.offered_frames = autosave_.offer ? fitted_frames_in(a) : -1;
+  autosave_.session_began_with = fitted_count(*session_);
   reopen_trained_models();
-  recent_.add(opened);
+  files_.recent.add(opened);
 }
 
 void StudioApp::restore_autosave() {
@@ -68,34 +68,34 @@ void StudioApp::restore_autosave() {
   try {
     session_->apply_project(load_project(a), a);
     session_->dirty = true;  // restored work is not in the project file yet
-    session_began_with_ = fitted_count(*session_);
+    autosave_.session_began_with = fitted_count(*session_);
     reopen_trained_models();
-    set_status("Restored the autosave (" + std::to_string(session_began_with_) + " fitted frames); Ctrl+S keeps it.");
+    set_status("Restored the autosave (" + std::to_string(autosave_.session_began_with) + " fitted frames); Ctrl+S keeps it.");
   } catch (const InputError& e) {
     set_status(e.what());
   }
 }
 
-bool StudioApp::has_unsaved_work() const { return session_->dirty || job_ != nullptr; }
+bool StudioApp::has_unsaved_work() const { return session_->dirty || jobs_.job != nullptr; }
 
 void StudioApp::request_quit() {
   if (!has_unsaved_work()) {
     quit_ = true;
     return;
   }
-  prompt_ = SavePrompt{true, true, {}, job_ != nullptr, {}};
+  files_.prompt = SavePrompt{true, true, {}, jobs_.job != nullptr, {}};
 }
 
 void StudioApp::request_open(const std::string& path) {
   if (!has_unsaved_work()) return open_path(path);
-  prompt_ = SavePrompt{true, false, path, job_ != nullptr, {}};
+  files_.prompt = SavePrompt{true, false, path, jobs_.job != nullptr, {}};
 }
 
 void StudioApp::finish_run_for_prompt() {
-  if (!job_) return;
+  if (!jobs_.job) return;
   // The run stops; what it fitted so far stays in the session (and so in what is saved).
-  job_->cancel();
-  while (!job_->finished()) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  jobs_.job->cancel();
+  while (!jobs_.job->finished()) std::this_thread::sleep_for(std::chrono::milliseconds(2));
   poll_job();
 }
 
@@ -116,13 +116,13 @@ void StudioApp::draw_save_prompt() {
   ImGui::TextUnformatted(fs::path(session_->project_path).filename().string().c_str());
   ImGui::Text("%d fitted frames, with changes not saved.", fitted_count(*session_));
   // Always one line, whether or not the run is still going.
-  if (job_) ImGui::TextUnformatted("A run is in progress: it will be stopped, and the frames it fitted kept.");
-  else if (prompt_.run_when_opened) ImGui::TextUnformatted("The run has ended; the frames it fitted are kept.");
-  if (prompt_.quit) ImGui::TextUnformatted("Save before quitting?");
-  else ImGui::Text("Save before opening %s?", fs::path(prompt_.open_path).filename().string().c_str());
-  if (!prompt_.save_error.empty()) {
+  if (jobs_.job) ImGui::TextUnformatted("A run is in progress: it will be stopped, and the frames it fitted kept.");
+  else if (files_.prompt.run_when_opened) ImGui::TextUnformatted("The run has ended; the frames it fitted are kept.");
+  if (files_.prompt.quit) ImGui::TextUnformatted("Save before quitting?");
+  else ImGui::Text("Save before opening %s?", fs::path(files_.prompt.open_path).filename().string().c_str());
+  if (!files_.prompt.save_error.empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.4f, 1.0f));
-    ImGui::TextWrapped("Not saved: %s", prompt_.save_error.c_str());
+    ImGui::TextWrapped("Not saved: %s", files_.prompt.save_error.c_str());
     ImGui::PopStyleColor();
   }
   // Named "prompt: …" for scripts, apart from the toolbar's Save.
@@ -141,13 +141,13 @@ void StudioApp::draw_save_prompt() {
     // A save that failed (a full disk, a track holding the project) leaves the prompt open,
     // with the reason in the status line: quitting then would lose the session.
     if (save_clicked && !save()) {
-      prompt_.save_error = status_;
+      files_.prompt.save_error = status_;
       ImGui::EndPopup();
       return;
     }
     if (discard_clicked) session_->dirty = false;  // the person chose to drop it: no autosave on the way out
-    const SavePrompt done = prompt_;
-    prompt_ = SavePrompt{};
+    const SavePrompt done = files_.prompt;
+    files_.prompt = SavePrompt{};
     ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
     if (done.quit) quit_ = true;
@@ -155,7 +155,7 @@ void StudioApp::draw_save_prompt() {
     return;
   }
   if (cancel_clicked) {
-    prompt_ = SavePrompt{};
+    files_.prompt = SavePrompt{};
     ImGui::CloseCurrentPopup();
   }
   ImGui::EndPopup();

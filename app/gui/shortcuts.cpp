@@ -15,7 +15,7 @@ void StudioApp::handle_shortcuts() {
   const int f = session_->current;
 
   if (pressed(GLFW_KEY_ESCAPE)) {
-    if (job_) job_->cancel(), set_status("Cancelling the propagation…");
+    if (jobs_.job) jobs_.job->cancel(), set_status("Cancelling the propagation…");
     else show_help_ = false;
   }
   bool question = false;
@@ -37,7 +37,7 @@ void StudioApp::handle_shortcuts() {
   if (pressed(GLFW_KEY_A)) adapt_frame();
   if (pressed(GLFW_KEY_C)) check_frame();
   if (pressed(GLFW_KEY_R)) next_frame_to_review();
-  if (pressed(GLFW_KEY_L)) show_mesh_ = !show_mesh_;
+  if (pressed(GLFW_KEY_L)) view_.show_mesh = !view_.show_mesh;
 }
 
 }  // namespace candide::gui

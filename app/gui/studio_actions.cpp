@@ -22,8 +22,8 @@ void StudioApp::go_to(int frame) {
   // Every move a person makes comes here (timeline, keys, frame field, jumps). While the view
   // follows a run, the next result would pull the view back and the move would look ignored:
   // the person's move wins, following stops, and the status line says how to resume it.
-  if (job_ && follow_ && to != session_->current) {
-    follow_ = false;
+  if (jobs_.job && jobs_.follow && to != session_->current) {
+    jobs_.follow = false;
     set_status("Stopped following the run to show frame " + std::to_string(to) +
                "; tick \"View follows the run\" to follow it again.");
   }
@@ -52,19 +52,17 @@ void StudioApp::push_step(const std::string& label, const FrameRecord& before, c
 }
 
 void StudioApp::auto_fit() {
-  if (job_) return;
+  if (jobs_.job) return;
   // The detector runs on the worker: a cascade over a whole frame would stall the UI.
   const int f = session_->current;
   JobRequest req = job_request(JobKind::detect);
   req.from = req.to = f;
-  job_step_ = UndoStep{"auto-fit frame " + std::to_string(f), {}};
-  job_change_of_frame_.clear();
-  job_ = std::make_unique<BackgroundJob>(std::move(req));
+  jobs_.start(std::make_unique<BackgroundJob>(std::move(req)), UndoStep{"auto-fit frame " + std::to_string(f), {}});
   set_status("Looking for a face on frame " + std::to_string(f) + "…");
 }
 
 void StudioApp::mark_key(bool key) {
-  if (job_) return;
+  if (jobs_.job) return;
   const int f = session_->current;
   if (!session_->has_fit(f)) return set_status("Frame " + std::to_string(f) + " has no fit to accept.");
   const FrameRecord before = session_->record(f);
@@ -81,7 +79,7 @@ void StudioApp::mark_key(bool key) {
 }
 
 void StudioApp::start_propagation(bool forward) {
-  if (job_) return;
+  if (jobs_.job) return;
   const int f = session_->current, n = session_->frame_count();
   if (!session_->has_fit(f))
     return set_status("Frame " + std::to_string(f) + " has no fit to propagate: auto-fit it or drag the mesh on.");
@@ -103,9 +101,8 @@ void StudioApp::start_propagation(bool forward) {
   req.from = f;
   req.to = to;
   req.start = session_->record(f);
-  job_step_ = UndoStep{"propagate " + std::to_string(f) + "→" + std::to_string(to), {}};
-  job_change_of_frame_.clear();
-  job_ = std::make_unique<BackgroundJob>(std::move(req));
+  jobs_.start(std::make_unique<BackgroundJob>(std::move(req)),
+              UndoStep{"propagate " + std::to_string(f) + "→" + std::to_string(to), {}});
   set_status("Propagating from frame " + std::to_string(f) + " toward " + std::to_string(to) + " (Esc cancels).");
 }
 
@@ -124,15 +121,13 @@ JobRequest StudioApp::job_request(JobKind kind) const {
 }
 
 void StudioApp::check_frame() {
-  if (job_) return;
+  if (jobs_.job) return;
   const int f = session_->current;
   if (!session_->has_fit(f)) return set_status("Frame " + std::to_string(f) + " has no fit to check.");
   JobRequest req = job_request(JobKind::review);
   req.from = req.to = f;
   req.start = session_->record(f);
-  job_step_ = UndoStep{};
-  job_change_of_frame_.clear();
-  job_ = std::make_unique<BackgroundJob>(std::move(req));
+  jobs_.start(std::make_unique<BackgroundJob>(std::move(req)));
   set_status("Checking frame " + std::to_string(f) + "'s fit against the landmark detector…");
 }
 
@@ -169,7 +164,7 @@ void StudioApp::next_frame_to_review() {
 }
 
 void StudioApp::adapt_frame() {
-  if (job_) return;
+  if (jobs_.job) return;
   const int f = session_->current, n = session_->frame_count();
   // From the frame's own fit, else from the nearest fitted neighbour's.
   int from = -1;
@@ -181,28 +176,24 @@ void StudioApp::adapt_frame() {
   req.from = from;
   req.to = f;
   req.start = session_->record(from);
-  job_step_ = UndoStep{"adapt frame " + std::to_string(f), {}};
-  job_change_of_frame_.clear();
-  job_ = std::make_unique<BackgroundJob>(std::move(req));
+  jobs_.start(std::make_unique<BackgroundJob>(std::move(req)), UndoStep{"adapt frame " + std::to_string(f), {}});
   set_status("Adapting frame " + std::to_string(f) + " with " + std::string(to_string(session_->settings().method)) + " from frame " +
              std::to_string(from) + "'s fit…");
 }
 
 void StudioApp::train_from_keys() {
-  if (job_) return;
+  if (jobs_.job) return;
   int keys = 0;
   for (const auto& r : session_->frames()) keys += r.status == FrameStatus::key && r.b.size() > 0;
   if (keys == 0) return set_status("No accepted frames to train from: mark good fits as key (K) first.");
   JobRequest req = job_request(JobKind::train);
   req.from = req.to = session_->current;
-  job_step_ = UndoStep{};
-  job_change_of_frame_.clear();
-  job_ = std::make_unique<BackgroundJob>(std::move(req));
+  jobs_.start(std::make_unique<BackgroundJob>(std::move(req)));
   set_status("Training the texture model and AAM on " + std::to_string(keys) + " key frames…");
 }
 
 void StudioApp::export_pts() {
-  const fs::path dir = pts_dir_;
+  const fs::path dir = files_.pts_dir;
   if (dir.empty()) return set_status("Type the folder to export the .pts files into.");
   int written = 0;
   try {
@@ -219,58 +210,58 @@ void StudioApp::export_pts() {
 }
 
 void StudioApp::poll_job() {
-  if (!job_) return;
-  const bool finished = job_->finished();  // read before taking, so no result is left behind
-  std::vector<FrameRecord> results = job_->take_results();
-  if (job_->kind() == JobKind::review) {
+  if (!jobs_.job) return;
+  const bool finished = jobs_.job->finished();  // read before taking, so no result is left behind
+  std::vector<FrameRecord> results = jobs_.job->take_results();
+  if (jobs_.job->kind() == JobKind::review) {
     apply_review(results);
     if (!finished) return;
-    const std::string outcome = job_->outcome();
-    if (outcome != "checked") set_status("Checking frame " + std::to_string(job_->to()) + ": " + outcome + ".");
-    job_.reset();
+    const std::string outcome = jobs_.job->outcome();
+    if (outcome != "checked") set_status("Checking frame " + std::to_string(jobs_.job->to()) + ": " + outcome + ".");
+    jobs_.job.reset();
     return;
   }
-  const bool run = job_->kind() == JobKind::propagate;
-  if (run) run_frames_unsaved_ += static_cast<int>(results.size());
+  const bool run = jobs_.job->kind() == JobKind::propagate;
+  if (run) autosave_.run_frames_unsaved += static_cast<int>(results.size());
   for (FrameRecord& r : results) {
     const int f = r.frame;
     // A frame an earlier run fitted better keeps that fit (track/better_fit.h); the run goes
     // on from its own fit, and the status line counts the frames kept.
-    if (run && !job_change_of_frame_.count(f) && keeps_existing_fit(session_->record(f), r)) {
-      ++job_kept_earlier_;
-      if (follow_) session_->current = f;
+    if (run && !jobs_.change_of_frame.count(f) && keeps_existing_fit(session_->record(f), r)) {
+      ++jobs_.kept_earlier;
+      if (jobs_.follow) session_->current = f;
       continue;
     }
     FrameChange c = session_->replace(f, std::move(r));
     // One step per run: a frame changed twice keeps its first "before".
-    auto it = job_change_of_frame_.find(f);
-    if (it == job_change_of_frame_.end()) {
-      job_change_of_frame_[f] = job_step_.changes.size();
-      job_step_.changes.push_back(std::move(c));
+    auto it = jobs_.change_of_frame.find(f);
+    if (it == jobs_.change_of_frame.end()) {
+      jobs_.change_of_frame[f] = jobs_.step.changes.size();
+      jobs_.step.changes.push_back(std::move(c));
     } else {
-      job_step_.changes[it->second].after = std::move(c.after);
+      jobs_.step.changes[it->second].after = std::move(c.after);
     }
-    if (follow_) session_->current = f;
+    if (jobs_.follow) session_->current = f;
   }
   if (!finished) return maybe_autosave_during_run();
-  const std::string outcome = job_->outcome();
-  const JobKind kind = job_->kind();
-  const int adapted = static_cast<int>(job_step_.changes.size());
+  const std::string outcome = jobs_.job->outcome();
+  const JobKind kind = jobs_.job->kind();
+  const int adapted = static_cast<int>(jobs_.step.changes.size());
   if (kind == JobKind::train) {
-    if (auto t = job_->take_trained()) {
+    if (auto t = jobs_.job->take_trained()) {
       trained_ = std::move(t);
       set_status("Texture model " + outcome + "; adapts and propagations use it now.");
       keep_trained_models();  // its own status line when it cannot
     } else {
       set_status("Training " + outcome + ".");
     }
-    job_.reset();
+    jobs_.job.reset();
     return;
   }
-  const int to = job_->to();
-  session_->history.push(std::move(job_step_));
-  job_step_ = UndoStep{};
-  job_.reset();
+  const int to = jobs_.job->to();
+  session_->history.push(std::move(jobs_.step));
+  jobs_.step = UndoStep{};
+  jobs_.job.reset();
   if (kind == JobKind::detect) {
     if (adapted) set_status("Auto-fit " + outcome + " on frame " + std::to_string(to) + " and placed the mesh there.");
     else if (outcome == "found no face")
@@ -292,17 +283,17 @@ void StudioApp::poll_job() {
     return;
   }
   std::string kept;
-  if (job_kept_earlier_ > 0)
-    kept = "; " + std::to_string(job_kept_earlier_) + " frame" + (job_kept_earlier_ == 1 ? "" : "s") +
+  if (jobs_.kept_earlier > 0)
+    kept = "; " + std::to_string(jobs_.kept_earlier) + " frame" + (jobs_.kept_earlier == 1 ? "" : "s") +
            " kept an earlier run's better fit";
-  job_kept_earlier_ = 0;
+  jobs_.kept_earlier = 0;
   set_status("Propagation " + std::string(adapted ? "fitted " + std::to_string(adapted) + " frames" : "fitted nothing") +
              kept + ": " + outcome + ".");
   if (adapted) autosave();
 }
 
 void StudioApp::undo() {
-  if (job_) return set_status("Wait for the propagation to end (or Esc) before undoing.");
+  if (jobs_.job) return set_status("Wait for the propagation to end (or Esc) before undoing.");
   if (const UndoStep* s = session_->history.undo(session_->mutable_frames())) {
     if (s->sigma_before.size()) session_->set_sigma(s->sigma_before);
     for (const auto& [frame, vertex] : s->pins_added) session_->pins[frame].erase(vertex);
@@ -312,7 +303,7 @@ void StudioApp::undo() {
 }
 
 void StudioApp::redo() {
-  if (job_) return;
+  if (jobs_.job) return;
   if (const UndoStep* s = session_->history.redo(session_->mutable_frames())) {
     if (s->sigma_after.size()) session_->set_sigma(s->sigma_after);
     for (const auto& [frame, vertex] : s->pins_added) session_->pins[frame].insert(vertex);
@@ -323,7 +314,7 @@ void StudioApp::redo() {
 
 bool StudioApp::save() {
   try {
-    autosave_writer_.wait_idle();  // a write still going must not land after this save
+    autosave_.writer.wait_idle();  // a write still going must not land after this save
     session_->save(session_->project_path);
     std::error_code ec;
     fs::remove(Session::autosave_path_for(session_->project_path), ec);  // superseded
@@ -339,16 +330,16 @@ void StudioApp::autosave() {
   // The UI thread only takes the snapshot; the writer's thread makes the JSON and writes it
   // (project_safekeeping.h: never over a fuller file from a session that began emptier).
   const auto start = std::chrono::steady_clock::now();
-  last_autosave_ = start;
-  run_frames_unsaved_ = 0;
+  autosave_.last = start;
+  autosave_.run_frames_unsaved = 0;
   const std::string to = Session::autosave_path_for(session_->project_path);
-  autosave_writer_.submit(to, session_->to_project(to),
-                          session_began_with_);
-  last_autosave_took_ = std::chrono::steady_clock::now() - start;
+  autosave_.writer.submit(to, session_->to_project(to),
+                          autosave_.session_began_with);
+  autosave_.last_took = std::chrono::steady_clock::now() - start;
 }
 
 void StudioApp::poll_autosave() {
-  auto o = autosave_writer_.take_outcome();
+  auto o = autosave_.writer.take_outcome();
   if (!o) return;
   if (!o->error.empty()) return set_status("Autosave failed: " + o->error);
   if (o->written != o->requested)
@@ -360,26 +351,26 @@ void StudioApp::maybe_autosave_during_run() {
   // The session holds exactly the frames poll_job has applied (the worker only ever writes to
   // its own copy and the results queue), so saving it here, on the UI thread between two
   // polls, writes a consistent prefix of the run without stopping or waiting for the worker.
-  if (run_frames_unsaved_ < kRunAutosaveFrames) return;
-  if (std::chrono::steady_clock::now() - last_autosave_ < kRunAutosaveSpacing * last_autosave_took_) return;
+  if (autosave_.run_frames_unsaved < AutosaveState::kRunFrames) return;
+  if (std::chrono::steady_clock::now() - autosave_.last < AutosaveState::kRunSpacing * autosave_.last_took) return;
   autosave();
 }
 
 void StudioApp::maybe_autosave() {
   // Every minute while there is unsaved work; a crash then loses at most a minute.
   if (!session_->dirty) return;
-  if (std::chrono::steady_clock::now() - last_autosave_ >= std::chrono::duration<double>(options_.autosave_seconds))
+  if (std::chrono::steady_clock::now() - autosave_.last >= std::chrono::duration<double>(options_.autosave_seconds))
     autosave();
 }
 
 bool StudioApp::needs_redraw() const {
-  return job_ != nullptr || shown_frame_ != session_->current || !session_->cache().idle() || !autosave_writer_.idle() ||
-         prompt_.open;
+  return jobs_.job != nullptr || view_.shown_frame != session_->current || !session_->cache().idle() || !autosave_.writer.idle() ||
+         files_.prompt.open;
 }
 
 double StudioApp::seconds_until_timer() const {
   if (!session_->dirty) return 60.0;
-  const double since = std::chrono::duration<double>(std::chrono::steady_clock::now() - last_autosave_).count();
+  const double since = std::chrono::duration<double>(std::chrono::steady_clock::now() - autosave_.last).count();
   const double left = options_.autosave_seconds - since;
   return std::clamp(left, 0.05, 60.0);
 }
@@ -404,13 +395,13 @@ int StudioApp::worst_frame() const {
 }
 
 void StudioApp::shutdown() {
-  if (job_) {
-    job_->cancel();
-    while (!job_->finished()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  if (jobs_.job) {
+    jobs_.job->cancel();
+    while (!jobs_.job->finished()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
     poll_job();
   }
   if (session_->dirty) autosave();
-  autosave_writer_.wait_idle();
+  autosave_.writer.wait_idle();
 }
 
 }  // namespace candide::gui

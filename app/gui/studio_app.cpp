@@ -16,8 +16,8 @@ StudioApp::StudioApp(std::unique_ptr<Session> session, StudioOptions options)
   renderer_ = std::make_unique<SceneRenderer>(session_->model());
   const std::string opened = session_->project_path.empty() ? session_->media_path() : session_->project_path;
   adopt_session(std::move(session_), opened);
-  std::snprintf(path_field_, sizeof path_field_, "%s", session_->media_path().c_str());
-  last_autosave_ = std::chrono::steady_clock::now();
+  std::snprintf(files_.path_field, sizeof files_.path_field, "%s", session_->media_path().c_str());
+  autosave_.last = std::chrono::steady_clock::now();
   if (status_.empty())
     status_ = session_->notice.empty() ? "Opened " + fs::path(session_->media_path()).filename().string() + " (" +
                                            std::to_string(session_->frame_count()) + " frames). F1 lists the keys."
@@ -58,7 +58,7 @@ void StudioApp::frame() {
 
   place(l.timeline);
   ImGui::Begin("Timeline", nullptr, fixed | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
-  draw_timeline();
+  draw_timeline_panel();
   ImGui::End();
 
   place(l.status);
@@ -67,46 +67,30 @@ void StudioApp::frame() {
   ImGui::End();
 
   if (show_help_) draw_help_overlay();
-  if (offer_autosave_) draw_autosave_offer();
-  else if (prompt_.open) draw_save_prompt();
+  if (autosave_.offer) draw_autosave_offer();
+  else if (files_.prompt.open) draw_save_prompt();
   maybe_autosave();
-  note_frame_time(frame_start);
+  frame_time_.note(frame_start);
 }
 
-void StudioApp::note_frame_time(std::chrono::steady_clock::time_point start) {
-  const auto now = std::chrono::steady_clock::now();
-  const auto push = [](std::vector<double>& v, double ms) {
-    if (v.size() >= kFrameTimeWindow) v.erase(v.begin());
-    v.push_back(ms);
-  };
-  push(frame_build_ms_, std::chrono::duration<double, std::milli>(now - start).count());
-  if (last_frame_start_.time_since_epoch().count())
-    push(frame_interval_ms_, std::chrono::duration<double, std::milli>(start - last_frame_start_).count());
-  last_frame_start_ = start;
-}
-
-std::string StudioApp::frame_time_text() const {
-  const auto median_max = [](std::vector<double> v, double& median, double& max) {
-    if (v.empty()) return void(median = max = 0);
-    std::sort(v.begin(), v.end());
-    median = v[v.size() / 2];
-    max = v.back();
-  };
-  double bm, bx, im, ix;
-  median_max(frame_build_ms_, bm, bx);
-  median_max(frame_interval_ms_, im, ix);
-  char text[160];
-  std::snprintf(text, sizeof text, "UI frame: build %.1f ms (max %.1f), interval %.1f ms (max %.1f), last %d frames", bm, bx,
-                im, ix, int(frame_build_ms_.size()));
-  return text;
+void StudioApp::draw_timeline_panel() {
+  const TimelineActions asked = draw_timeline(timeline_, *session_, jobs_.job.get());
+  if (asked.seek) go_to(*asked.seek);
+  if (asked.check_frame) check_frame();
+  if (asked.next_to_review) next_frame_to_review();
+  if (asked.jump_to_worst) {
+    const int w = worst_frame();
+    if (w >= 0) go_to(w);
+    else set_status("No scored frame to jump to yet.");
+  }
 }
 
 std::optional<ImVec2> StudioApp::vertex_on_screen(int vertex) const {
   const int f = session_->current;
-  if (!view_valid_ || !session_->has_fit(f) || vertex < 0 || vertex >= session_->model().vertex_count())
+  if (!view_.valid || !session_->has_fit(f) || vertex < 0 || vertex >= session_->model().vertex_count())
     return std::nullopt;
   const Eigen::Matrix2Xd p = session_->vertices(f);
-  return view_.to_screen(p(0, vertex), p(1, vertex));
+  return view_.transform.to_screen(p(0, vertex), p(1, vertex));
 }
 
 std::optional<ImVec2> StudioApp::vertex_in_image(int vertex) const {
@@ -118,12 +102,12 @@ std::optional<ImVec2> StudioApp::vertex_in_image(int vertex) const {
 
 bool StudioApp::view_settled() const {
   // Shown, and the decoder quiet, so what a screenshot holds does not depend on timing.
-  return shown_frame_ == session_->current && session_->cache().idle();
+  return view_.shown_frame == session_->current && session_->cache().idle();
 }
 
 std::optional<ImVec2> StudioApp::image_to_screen(double x, double y) const {
-  if (!view_valid_) return std::nullopt;
-  return view_.to_screen(x, y);
+  if (!view_.valid) return std::nullopt;
+  return view_.transform.to_screen(x, y);
 }
 
 void StudioApp::save_project_as(const std::string& name) {

@@ -4,20 +4,25 @@
 // where input comes from and where the pixels go. Each panel is drawn by its own file:
 // toolbar.cpp, viewport_panel.cpp, fit_panel.cpp, timeline_panel.cpp, help_overlay.cpp;
 // keys are in shortcuts.cpp, actions (auto-fit, propagate, undo, save) in studio_actions.cpp.
+// Each panel's state is its own struct (view_state.h, drag_state.h, texture_panel_state.h,
+// file_state.h, autosave_state.h, run_state.h, timeline_panel.h, frame_time_stats.h); the
+// panels that need only their state and the session are free functions.
 #include <chrono>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "gui/autosave_writer.h"
-#include "gui/file_picker.h"
-#include "gui/background_job.h"
-#include "gui/recent_files.h"
+#include "gui/autosave_state.h"
+#include "gui/drag_state.h"
+#include "gui/file_state.h"
+#include "gui/frame_time_stats.h"
+#include "gui/run_state.h"
 #include "gui/script_player.h"
 #include "gui/session.h"
-#include "gui/view_transform.h"
-#include "candide/render/gl_texture.h"
+#include "gui/texture_panel_state.h"
+#include "gui/timeline_panel.h"
+#include "gui/view_state.h"
 #include "candide/render/scene_renderer.h"
 
 namespace candide::gui {
@@ -51,14 +56,14 @@ class StudioApp : public ScriptHost {
   void shutdown();
 
   // ---- ScriptHost
-  bool job_running() const override { return job_ != nullptr; }
+  bool job_running() const override { return jobs_.job != nullptr; }
   std::optional<ImVec2> vertex_on_screen(int vertex) const override;
   std::optional<ImVec2> vertex_in_image(int vertex) const override;
   std::optional<ImVec2> image_to_screen(double x, double y) const override;
   std::optional<ImVec2> mesh_centre_on_screen() const override;
   void request_screenshot(const std::string& name) override { screenshots_.push_back(name); }
   bool view_settled() const override;
-  int job_frames_done() const override { return job_ ? job_->done() : -1; }
+  int job_frames_done() const override { return jobs_.job ? jobs_.job->done() : -1; }
   void save_project_as(const std::string& name) override;
   void export_frame_table(const std::string& name) override;
   // Screenshot names requested for the frame just drawn (the runner writes them).
@@ -66,17 +71,24 @@ class StudioApp : public ScriptHost {
 
   Session& session() { return *session_; }
   // The frame whose picture the view drew last (it lags the current frame while decoding).
-  int shown_frame() const { return shown_frame_; }
-  int mesh_frame() const { return mesh_frame_; }
+  int shown_frame() const { return view_.shown_frame; }
+  int mesh_frame() const { return view_.mesh_frame; }
 
  private:
   // panels
   void draw_menu_bar();
   void draw_toolbar();
   void draw_viewport();
-  void draw_fit_panel();
-  void draw_texture_panel();
-  void draw_timeline();
+  void draw_fit_panel();  // the steps below, in order
+  void draw_frame_summary();
+  void draw_pose_sliders(Eigen::VectorXd& b, bool locked);
+  void draw_au_sliders(Eigen::VectorXd& b, bool locked);
+  void draw_shape_units(bool locked);
+  // A change of σ since sigma_before as one undo step, with the other key frames' re-fits.
+  void push_sigma_step(const std::string& label, const Eigen::VectorXd& sigma_before);
+  // A pose or AU slider over b[index]; an edit is one undo step.
+  void fit_slider(const char* label, Eigen::VectorXd& b, int index, double lo, double hi, const char* format, bool locked);
+  void draw_timeline_panel();  // timeline_panel.h's, and what the person asked of it
   void draw_status_bar();
   void draw_help_overlay();
   void draw_autosave_offer();
@@ -121,72 +133,21 @@ class StudioApp : public ScriptHost {
   StudioOptions options_;
   std::unique_ptr<SceneRenderer> renderer_;
   bool quit_ = false;
+  bool show_help_ = false;
 
-  // view
-  ViewTransform view_;
-  bool view_valid_ = false;
-  cv::Mat shown_image_;  // the picture in the view: the current frame's once decoded
-  int shown_frame_ = -1;
-  int mesh_frame_ = -1;  // the frame whose mesh the view drew: shown_frame_'s, or none
-  cv::Size view_size_;
-  float zoom_factor_ = 1.0f;
-  ImVec2 pan_{0, 0};
-  bool show_mesh_ = true, show_vertices_ = true, show_onion_ = false, show_help_ = false, show_synth_ = false;
-
-  // mouse editing: one drag is one undo step
-  enum class Drag { none, vertex, move, scale, rotate, pan };
-  Drag drag_ = Drag::none;
-  Drag hovered_handle_ = Drag::none;  // rotate: the ring; scale: its square handle
-  Eigen::Vector2d drag_centre_;       // image point a rotate/scale drag turns about
-  // The rotate/scale ring around the current fit, in screen coordinates.
-  struct MeshRing {
-    bool valid = false;
-    Eigen::Vector2d centre_image;
-    ImVec2 centre, handle;
-    float radius = 0;
-  };
+  ViewState view_;
+  DragState drag_;  // one drag or slider edit is one undo step
   MeshRing mesh_ring() const;
-  int drag_vertex_ = -1, hovered_vertex_ = -1;
-  int unpin_vertex_ = -1;  // the vertex a right press began on
-  ImVec2 drag_start_mouse_, last_mouse_;
-  Eigen::Vector2d grab_offset_;
-  FrameRecord drag_before_;
-  Eigen::VectorXd drag_start_b_;
-  std::optional<ShapeBasis> drag_basis_;  // the basis (and σ) when a vertex drag began
   void end_vertex_drag();  // the drag's undo step: its frame, its pin, σ and the other key frames' re-fits
   // After σ changed from old_basis' σ to the session's: every key frame but `except` gets the
   // pose and AUs that put its vertices back where the person approved them; the changes join
   // `step`.
   void refit_other_keys(const ShapeBasis& old_basis, int except, UndoStep& step);
-  FrameRecord slider_before_;
-  Eigen::VectorXd sigma_before_;  // σ when a drag or shape-unit slider began
-  bool shape_unlocked_ = false;   // vertex drags also solve the shape units
 
-  // propagation
-  std::unique_ptr<BackgroundJob> job_;
-  UndoStep job_step_;
-  std::map<int, size_t> job_change_of_frame_;
-  int job_kept_earlier_ = 0;  // frames of the running propagation that kept an earlier run's better fit
-  bool follow_ = true;
-  // After a lost frame a propagation re-detects and resumes (as `candide track` does), unless
-  // the person chose to stop there.
+  RunState jobs_;
   // Trained from accepted frames (null until then); jobs get their own copy.
   std::shared_ptr<const TrackingModels> trained_;
-
-  // the Texture panel: x(b), x̂ and the residual of the current fit, redrawn when it changes
-  std::unique_ptr<NormalizedImage> panel_image_;
-  GlTexture panel_texture_[3];
-  int panel_frame_ = -1;
-  Eigen::VectorXd panel_b_;
-  const TrackingModels* panel_models_ = nullptr;
-  TextureModel panel_texture_model_;
-  double panel_error_ = 0;
-  bool panel_ok_ = false;
-  // The synthesised face: the panel's x̂ (or x(b) untrained) as a picture in the normalised
-  // frame, drawn onto the mesh at the frontal vertices' places. Valid for panel_frame_.
-  cv::Mat synth_source_;
-  Eigen::VectorXf xhat_;  // the panel's reconstruction
-  void update_texture_panel();  // recomputes the panel's pictures when the fit changed
+  TexturePanelState texture_;
 
   // files (session_files.cpp)
   void open_path(const std::string& path);     // a media or project, replacing this session
@@ -198,54 +159,18 @@ class StudioApp : public ScriptHost {
   bool has_unsaved_work() const;
   void finish_run_for_prompt();  // cancels a run, keeping what it fitted
   void draw_save_prompt();
-  struct SavePrompt {
-    bool open = false;
-    bool quit = false;      // else: open open_path
-    std::string open_path;
-    bool run_when_opened = false;  // keeps the run's line in place after the run ends
-    std::string save_error;        // why the prompt's Save failed; the prompt stays open
-  };
-  SavePrompt prompt_;
-  AutosaveWriter autosave_writer_;
-  int session_began_with_ = 0;  // fitted frames when the session was opened (or restored)
-  int autosave_frames_ = -1;    // fitted frames in the autosave on offer
   void poll_file_picker();
-  RecentFiles recent_{RecentFiles::default_path()};
-  FilePicker picker_;
-  char path_field_[1024] = {};
-  char pts_dir_[1024] = {};
-  char landmarks_path_[1024] = {};
-  std::chrono::steady_clock::time_point last_autosave_;
-  std::chrono::steady_clock::duration last_autosave_took_{};
-  bool offer_autosave_ = false;
-  // A running propagation is autosaved every kRunAutosaveFrames frames it hands back, so a kill
-  // loses at most that many; but never sooner than kRunAutosaveSpacing times the last autosave
-  // took, so that a big project (a 1082-frame one took 0.15–0.2 s at load 10, fsync included)
-  // costs the UI thread at most 1/kRunAutosaveSpacing of its time. The minute rule of
-  // maybe_autosave() holds besides.
-  static constexpr int kRunAutosaveFrames = 25;
-  static constexpr int kRunAutosaveSpacing = 20;
-  int run_frames_unsaved_ = 0;  // frames the running propagation handed back since the last autosave
+  FileState files_;
+  AutosaveState autosave_;
 
   // The rows the toolbar took when last drawn: it wraps its groups of buttons in a narrow
   // window, and the layout gives it that height the next frame.
   int toolbar_rows_ = 1;
-
-  // timeline
-  int timeline_span_ = 0;   // frames shown; 0 until first drawn
-  int timeline_first_ = 0;  // the first frame shown
+  TimelineState timeline_;
 
   std::string status_;
   std::vector<std::string> screenshots_;
-
-  // View → Frame time: what building each UI frame costs (panels, scene render), and the
-  // interval between frames, over the last kFrameTimeWindow frames.
-  static constexpr int kFrameTimeWindow = 120;
-  bool show_frame_time_ = false;
-  std::vector<double> frame_build_ms_, frame_interval_ms_;
-  std::chrono::steady_clock::time_point last_frame_start_{};
-  void note_frame_time(std::chrono::steady_clock::time_point start);
-  std::string frame_time_text() const;
+  FrameTimeStats frame_time_;
 };
 
 }  // namespace candide::gui

@@ -4,9 +4,11 @@
 // when the frame, its fit or the model changes.
 #include <cmath>
 #include <cstdint>
+#include <imgui.h>
 #include <opencv2/imgproc.hpp>
 
-#include "gui/studio_app.h"
+#include "gui/session.h"
+#include "gui/texture_panel_state.h"
 #include "candide/texture/gray_image.h"
 
 namespace candide::gui {
@@ -30,51 +32,51 @@ cv::Mat to_grey8(const cv::Mat& values, const cv::Mat& mask, double gain) {
 }
 }  // namespace
 
-void StudioApp::update_texture_panel() {
-  const int f = session_->current;
-  if (!session_->has_fit(f)) return;
-  const FrameRecord& rec = session_->record(f);
-  const TrackingModels* models = trained_.get();
-  const bool changed = f != panel_frame_ || models != panel_models_ || panel_b_.size() != rec.b.size() ||
-                       panel_b_ != rec.b;
+void update_texture_panel(TexturePanelState& panel, Session& session, const TrackingModels* trained) {
+  const int f = session.current;
+  if (!session.has_fit(f)) return;
+  const FrameRecord& rec = session.record(f);
+  const TrackingModels* models = trained;
+  const bool changed = f != panel.frame || models != panel.models || panel.b.size() != rec.b.size() ||
+                       panel.b != rec.b;
   if (changed) {
-    panel_frame_ = f;
-    panel_b_ = rec.b;
-    panel_models_ = models;
-    panel_ok_ = false;
-    if (!panel_image_) panel_image_ = std::make_unique<NormalizedImage>(session_->model(), session_->settings().texture);
+    panel.frame = f;
+    panel.b = rec.b;
+    panel.models = models;
+    panel.ok = false;
+    if (!panel.image) panel.image = std::make_unique<NormalizedImage>(session.model(), session.settings().texture);
     // The panel's own copy of the texture model, whose mode count and variance it shows
     // (reconstruct() writes no shared scratch, so sharing would be safe too).
-    if (models) panel_texture_model_ = models->texture;
-    const NormalizedImage& image = models ? models->image : *panel_image_;
-    const cv::Mat bgr = session_->cache().peek(f);
-    if (bgr.empty() && session_->cache().pending(f)) panel_frame_ = -1;  // not decoded yet: try next frame
+    if (models) panel.texture_model = models->texture;
+    const NormalizedImage& image = models ? models->image : *panel.image;
+    const cv::Mat bgr = session.cache().peek(f);
+    if (bgr.empty() && session.cache().pending(f)) panel.frame = -1;  // not decoded yet: try next frame
     Eigen::VectorXf x;
-    if (!bgr.empty() && image.warp(to_gray(bgr), session_->vertices(f), x)) {
+    if (!bgr.empty() && image.warp(to_gray(bgr), session.vertices(f), x)) {
       const cv::Mat mask = image.to_image(Eigen::VectorXf::Ones(x.size()));
-      panel_texture_[0].upload(to_grey8(image.to_image(x), mask, 1.0));
+      panel.textures[0].upload(to_grey8(image.to_image(x), mask, 1.0));
       if (models) {
-        Eigen::VectorXf& xhat = xhat_;
-        panel_texture_model_.reconstruct(x, xhat);
+        Eigen::VectorXf& xhat = panel.xhat;
+        panel.texture_model.reconstruct(x, xhat);
         const Eigen::VectorXf r = x - xhat;
-        panel_error_ = r.squaredNorm();
-        panel_texture_[1].upload(to_grey8(image.to_image(xhat), mask, 1.0));
-        panel_texture_[2].upload(to_grey8(image.to_image(r), mask, 2.0));
+        panel.error = r.squaredNorm();
+        panel.textures[1].upload(to_grey8(image.to_image(xhat), mask, 1.0));
+        panel.textures[2].upload(to_grey8(image.to_image(r), mask, 2.0));
       }
-      for (auto& t : panel_texture_) t.set_smooth(false);
-      synth_source_ = to_grey8(image.to_image(models ? xhat_ : x), mask, 1.0);
-      panel_ok_ = true;
+      for (auto& t : panel.textures) t.set_smooth(false);
+      panel.synth_source = to_grey8(image.to_image(models ? panel.xhat : x), mask, 1.0);
+      panel.ok = true;
     }
   }
 }
 
-void StudioApp::draw_texture_panel() {
-  const int f = session_->current;
-  if (!session_->has_fit(f)) return ImGui::TextDisabled("No fit on this frame.");
-  const TrackingModels* models = trained_.get();
-  if (!panel_ok_) return ImGui::TextDisabled("The fit samples no texture (off the image, or flat).");
+void draw_texture_panel(const TexturePanelState& panel, const Session& session, const TrackingModels* trained) {
+  const int f = session.current;
+  if (!session.has_fit(f)) return ImGui::TextDisabled("No fit on this frame.");
+  const TrackingModels* models = trained;
+  if (!panel.ok) return ImGui::TextDisabled("The fit samples no texture (off the image, or flat).");
 
-  const cv::Size size = panel_texture_[0].size();
+  const cv::Size size = panel.textures[0].size();
   const float avail = ImGui::GetContentRegionAvail().x;
   const float scale = std::max(1.0f, std::floor((avail - 2 * kSpacing) / (3.0f * float(size.width))));
   const ImVec2 shown(float(size.width) * scale, float(size.height) * scale);
@@ -84,12 +86,12 @@ void StudioApp::draw_texture_panel() {
     if (i > 0) ImGui::SameLine(0, kSpacing);
     ImGui::BeginGroup();
     ImGui::TextDisabled("%s", labels[i]);
-    ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(panel_texture_[i].id())), shown);
+    ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(panel.textures[i].id())), shown);
     ImGui::EndGroup();
   }
   if (models) {
-    ImGui::TextDisabled("Eq. 4 here %.2f  ·  %d modes, %.1f%% variance", panel_error_,
-                        panel_texture_model_.mode_count(), 100.0 * panel_texture_model_.variance_kept());
+    ImGui::TextDisabled("Eq. 4 here %.2f  ·  %d modes, %.1f%% variance", panel.error,
+                        panel.texture_model.mode_count(), 100.0 * panel.texture_model.variance_kept());
   } else {
     ImGui::SameLine(0, kSpacing);
     ImGui::TextWrapped("The reconstruction and the residual need a texture model: mark good fits as key (K), then Train.");

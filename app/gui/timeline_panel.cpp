@@ -2,12 +2,15 @@
 // redetected / none), the texture-error curve over it, a mark over every frame flagged for
 // review (the landmarks disagree with the fit: track/review_check.h), the current frame, and
 // click-or-drag to seek. The wheel zooms the span shown, so a 50-frame run is visible on a
-// 5000-frame video.
+// 5000-frame video. Drawn in steps: the shown window, the header (legend, span, tools), then
+// the strip's layers (status cells, error curve, review marks, ruler, cursor).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
-#include "gui/studio_app.h"
+#include "gui/background_job.h"
+#include "gui/session.h"
+#include "gui/timeline_panel.h"
 #include "gui/widget_registry.h"
 #include "candide/render/overlay_style.h"
 #include "candide/track/review_check.h"
@@ -34,19 +37,18 @@ int rank(FrameStatus s) {
 }
 // Flagged for review: its own colour (teal), distinct from every status's.
 constexpr ImU32 kReviewColour = IM_COL32(40, 235, 200, 255);
-}  // namespace
 
-void StudioApp::draw_timeline() {
-  const int n = session_->frame_count(), cur = session_->current;
-  if (timeline_span_ <= 0) timeline_span_ = std::min(n, 300);
-  // The shown window [first, first + span) keeps the current frame inside, a little in.
-  int& first = timeline_first_;
-  const int span = std::clamp(timeline_span_, std::min(n, 20), n);
+// The shown window [first, first + span) keeps the current frame inside, a little in.
+void keep_current_in_view(TimelineState& state, int n, int cur, int& span) {
+  if (state.span <= 0) state.span = std::min(n, 300);
+  int& first = state.first;
+  span = std::clamp(state.span, std::min(n, 20), n);
   if (cur < first + span / 10) first = cur - span / 10;
   if (cur > first + span - 1 - span / 10) first = cur - span + 1 + span / 10;
   first = std::clamp(first, 0, n - span);
+}
 
-  // Header: the legend and the tools that act on the whole sequence.
+void draw_legend() {
   const FrameStatus legend[] = {FrameStatus::key,  FrameStatus::adapted,    FrameStatus::propagated,
                                 FrameStatus::lost, FrameStatus::redetected, FrameStatus::none};
   for (FrameStatus s : legend) {
@@ -59,26 +61,28 @@ void StudioApp::draw_timeline() {
     ImGui::TextUnformatted(to_string(s));
     ImGui::SameLine(0, 14);
   }
-  {
-    ImDrawList* dl = ImGui::GetWindowDrawList();
-    const ImVec2 p = ImGui::GetCursorScreenPos();
-    const float h = ImGui::GetTextLineHeight();
-    dl->AddTriangleFilled(ImVec2(p.x, p.y + 3), ImVec2(p.x + 12, p.y + 3), ImVec2(p.x + 6, p.y + h - 3), kReviewColour);
-    ImGui::Dummy(ImVec2(14, h));
-    ImGui::SameLine();
-    ImGui::TextUnformatted("review");
-    ImGui::SameLine(0, 14);
-  }
-  {
-    // The shown span; shorter when the window is narrow (800 px), rather than clipped.
-    char shown[96];
-    std::snprintf(shown, sizeof shown, "|  frames %d–%d of %d  (wheel zooms)", first, first + span - 1, n);
-    if (ImGui::GetCursorPosX() + ImGui::CalcTextSize(shown).x > ImGui::GetWindowContentRegionMax().x)
-      std::snprintf(shown, sizeof shown, "|  %d–%d of %d", first, first + span - 1, n);
-    ImGui::TextDisabled("%s", shown);
-  }
-  // The review tools and the worst frame, at the right end (on a line of their own when the
-  // window is too narrow for the legend beside them).
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const ImVec2 p = ImGui::GetCursorScreenPos();
+  const float h = ImGui::GetTextLineHeight();
+  dl->AddTriangleFilled(ImVec2(p.x, p.y + 3), ImVec2(p.x + 12, p.y + 3), ImVec2(p.x + 6, p.y + h - 3), kReviewColour);
+  ImGui::Dummy(ImVec2(14, h));
+  ImGui::SameLine();
+  ImGui::TextUnformatted("review");
+  ImGui::SameLine(0, 14);
+}
+
+void draw_span_label(int first, int span, int n) {
+  // The shown span; shorter when the window is narrow (800 px), rather than clipped.
+  char shown[96];
+  std::snprintf(shown, sizeof shown, "|  frames %d–%d of %d  (wheel zooms)", first, first + span - 1, n);
+  if (ImGui::GetCursorPosX() + ImGui::CalcTextSize(shown).x > ImGui::GetWindowContentRegionMax().x)
+    std::snprintf(shown, sizeof shown, "|  %d–%d of %d", first, first + span - 1, n);
+  ImGui::TextDisabled("%s", shown);
+}
+
+// The review tools and the worst frame, at the right end (on a line of their own when the
+// window is too narrow for the legend beside them).
+void draw_tools(bool busy, TimelineActions& out) {
   const char* tools[] = {"Check this frame", "Next frame to review", "Jump to worst frame"};
   const ImGuiStyle& style = ImGui::GetStyle();
   float tools_width = 0;
@@ -87,20 +91,146 @@ void StudioApp::draw_timeline() {
   ImGui::SameLine();
   if (ImGui::GetCursorPosX() > right) ImGui::NewLine();
   else ImGui::SameLine(right);
-  ImGui::BeginDisabled(job_ != nullptr);
-  if (tracked_button(tools[0])) check_frame();
+  ImGui::BeginDisabled(busy);
+  if (tracked_button(tools[0])) out.check_frame = true;
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("Run the landmark detector on this frame and compare its 68 points with the fit (C)");
   ImGui::SameLine();
-  if (tracked_button(tools[1])) next_frame_to_review();
+  if (tracked_button(tools[1])) out.next_to_review = true;
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("The next frame after this one whose review distance is above %.2f (R)", kReviewFlag);
   ImGui::EndDisabled();
   ImGui::SameLine();
-  if (tracked_button(tools[2])) {
-    const int w = worst_frame();
-    if (w >= 0) go_to(w);
-    else set_status("No scored frame to jump to yet.");
+  if (tracked_button(tools[2])) out.jump_to_worst = true;
+}
+
+// Where the strip is on the screen and which frames it shows.
+struct Strip {
+  ImDrawList* dl;
+  int first, span, n;
+  float x0, width, curve_h, y_curve, y_strip, y_ruler;
+  float strip = 18;
+  float per_frame;
+  float frame_x(double fr) const { return x0 + float((fr - first) * per_frame); }
+  int columns() const { return std::min(span, int(width)); }
+  // Column c's frames [a, e).
+  void column(int c, int& a, int& e) const {
+    const int cs = columns();
+    a = first + int(std::floor(double(c) * span / cs));
+    e = std::max(a + 1, first + int(std::floor(double(c + 1) * span / cs)));
   }
+};
+
+// Status cells, one per column or per frame, whichever is coarser.
+void draw_status_cells(const Strip& s, const Session& session) {
+  for (int c = 0; c < s.columns(); ++c) {
+    int a, e;
+    s.column(c, a, e);
+    FrameStatus st = FrameStatus::none;
+    for (int fr = a; fr < e && fr < s.n; ++fr)
+      if (rank(session.record(fr).status) > rank(st)) st = session.record(fr).status;
+    const float xa = s.frame_x(a), xb = std::max(s.frame_x(e) - (s.per_frame > 3 ? 1.0f : 0.0f), xa + 1);
+    s.dl->AddRectFilled(ImVec2(xa, s.y_strip + 1), ImVec2(xb, s.y_strip + s.strip - 1),
+                        st == FrameStatus::none ? IM_COL32(60, 62, 68, 255) : status_u32(st));
+  }
+}
+
+// The error curve: each fit's error over its run's lost threshold (1 = lost), so runs with
+// different texture models share one scale and the lost line stays put. A span where no
+// frame has a threshold (an older project) shows the raw Eq. 4 error, scaled to its maximum.
+void draw_error_curve(const Strip& s, const Session& session) {
+  ImDrawList* dl = s.dl;
+  const int first = s.first, span = s.span;
+  const float x0 = s.x0, width = s.width, y_strip = s.y_strip, curve_h = s.curve_h;
+  bool relative = false;
+  for (int fr = first; fr < first + span && !relative; ++fr) relative = std::isfinite(relative_error(session.record(fr)));
+  const auto value = [&](int fr) { return relative ? relative_error(session.record(fr)) : session.record(fr).error; };
+  double top = 0;
+  for (int fr = first; fr < first + span; ++fr)
+    if (std::isfinite(value(fr))) top = std::max(top, value(fr));
+  const double largest = top;
+  if (relative) top = std::max(top, 1.25);  // the lost line always in view
+  if (top <= 0) return;
+  if (relative) {
+    const float y_lost = y_strip - 3 - float(1.0 / top) * (curve_h - 8);
+    dl->AddLine(ImVec2(x0, y_lost), ImVec2(x0 + width, y_lost), IM_COL32(235, 80, 70, 150), 1.0f);
+  }
+  std::vector<ImVec2> line;
+  auto flush = [&]() {
+    if (line.size() > 1) dl->AddPolyline(line.data(), int(line.size()), IM_COL32(255, 140, 60, 255), 0, 1.5f);
+    line.clear();
+  };
+  for (int fr = first; fr < first + span; ++fr) {
+    const double e = value(fr);
+    if (!std::isfinite(e)) {
+      flush();
+      continue;
+    }
+    line.emplace_back(s.frame_x(fr + 0.5), y_strip - 3 - float(e / top) * (curve_h - 8));
+  }
+  flush();
+  char label[64];
+  if (relative) std::snprintf(label, sizeof label, "error / lost (red line = 1)  max %.2f", largest);
+  else std::snprintf(label, sizeof label, "error (Eq. 4)  max %.3g", largest);
+  dl->AddText(ImVec2(x0 + 6, s.y_curve + 2), IM_COL32(255, 170, 110, 220), label);
+}
+
+// Review marks: a teal notch over each column holding a flagged frame, atop the status strip.
+void draw_review_marks(const Strip& s, const Session& session) {
+  for (int c = 0; c < s.columns(); ++c) {
+    int a, e;
+    s.column(c, a, e);
+    bool flagged = false;
+    for (int fr = a; fr < e && fr < s.n && !flagged; ++fr) flagged = flagged_for_review(session.record(fr));
+    if (!flagged) continue;
+    const float xm = (s.frame_x(a) + s.frame_x(e)) * 0.5f, w = std::max(3.0f, std::min(6.0f, s.per_frame * 0.5f));
+    s.dl->AddTriangleFilled(ImVec2(xm - w, s.y_strip - 9), ImVec2(xm + w, s.y_strip - 9), ImVec2(xm, s.y_strip),
+                            kReviewColour);
+  }
+}
+
+// Ruler: a tick every "nice" number of frames.
+void draw_ruler(const Strip& s) {
+  int step = 1;
+  for (int k : {1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 2000, 5000})
+    if (k * s.per_frame >= 60) {
+      step = k;
+      break;
+    }
+  for (int fr = (s.first / step) * step; fr < s.first + s.span; fr += step) {
+    if (fr < s.first) continue;
+    const float x = s.frame_x(fr);
+    s.dl->AddLine(ImVec2(x, s.y_ruler), ImVec2(x, s.y_ruler + 4), IM_COL32(150, 150, 150, 255));
+    char t[16];
+    std::snprintf(t, sizeof t, "%d", fr);
+    s.dl->AddText(ImVec2(x + 2, s.y_ruler + 1), IM_COL32(150, 150, 150, 255), t);
+  }
+}
+
+// The current frame, and a running job's range.
+void draw_cursor(const Strip& s, int cur, const BackgroundJob* job) {
+  ImDrawList* dl = s.dl;
+  if (job) {
+    const float a = s.frame_x(std::min(job->from(), job->to())), b = s.frame_x(std::max(job->from(), job->to()) + 1);
+    dl->AddRect(ImVec2(a, s.y_curve), ImVec2(b, s.y_strip + s.strip), IM_COL32(120, 200, 255, 200), 0, 0, 1.5f);
+  }
+  const float xc = s.frame_x(cur + 0.5);
+  dl->AddLine(ImVec2(xc, s.y_curve), ImVec2(xc, s.y_ruler), IM_COL32(255, 255, 255, 255), 2.0f);
+  dl->AddTriangleFilled(ImVec2(xc - 5, s.y_curve), ImVec2(xc + 5, s.y_curve), ImVec2(xc, s.y_curve + 6),
+                        IM_COL32(255, 255, 255, 255));
+}
+}  // namespace
+
+TimelineActions draw_timeline(TimelineState& state, const Session& session, const BackgroundJob* job) {
+  TimelineActions out;
+  const int n = session.frame_count(), cur = session.current;
+  int span = 0;
+  keep_current_in_view(state, n, cur, span);
+  const int first = state.first;
+
+  // Header: the legend and the tools that act on the whole sequence.
+  draw_legend();
+  draw_span_label(first, span, n);
+  draw_tools(job != nullptr, out);
 
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   const ImVec2 avail = ImGui::GetContentRegionAvail();
@@ -111,102 +241,20 @@ void StudioApp::draw_timeline() {
   const bool hovered = ImGui::IsItemHovered();
   if (ImGui::IsItemActive()) {
     const float t = (ImGui::GetIO().MousePos.x - origin.x) / width;
-    go_to(first + int(std::floor(t * span)));
+    out.seek = first + int(std::floor(t * span));
   }
   if (hovered && ImGui::GetIO().MouseWheel != 0)
-    timeline_span_ = std::clamp(int(span * std::pow(0.8f, ImGui::GetIO().MouseWheel)), 20, n);
+    state.span = std::clamp(int(span * std::pow(0.8f, ImGui::GetIO().MouseWheel)), 20, n);
 
-  ImDrawList* dl = ImGui::GetWindowDrawList();
-  const float x0 = origin.x, y_curve = origin.y, y_strip = origin.y + curve_h, y_ruler = y_strip + strip;
-  dl->AddRectFilled(ImVec2(x0, y_curve), ImVec2(x0 + width, y_strip), IM_COL32(24, 26, 30, 255));
-  const float per_frame = width / span;
-  const auto frame_x = [&](double fr) { return x0 + float((fr - first) * per_frame); };
-
-  // Status cells, one per column or per frame, whichever is coarser.
-  const int columns = std::min(span, int(width));
-  for (int c = 0; c < columns; ++c) {
-    const int a = first + int(std::floor(double(c) * span / columns));
-    const int e = std::max(a + 1, first + int(std::floor(double(c + 1) * span / columns)));
-    FrameStatus s = FrameStatus::none;
-    for (int fr = a; fr < e && fr < n; ++fr)
-      if (rank(session_->record(fr).status) > rank(s)) s = session_->record(fr).status;
-    const float xa = frame_x(a), xb = std::max(frame_x(e) - (per_frame > 3 ? 1.0f : 0.0f), xa + 1);
-    dl->AddRectFilled(ImVec2(xa, y_strip + 1), ImVec2(xb, y_strip + strip - 1),
-                      s == FrameStatus::none ? IM_COL32(60, 62, 68, 255) : status_u32(s));
-  }
-
-  // The error curve: each fit's error over its run's lost threshold (1 = lost), so runs with
-  // different texture models share one scale and the lost line stays put. A span where no
-  // frame has a threshold (an older project) shows the raw Eq. 4 error, scaled to its maximum.
-  bool relative = false;
-  for (int fr = first; fr < first + span && !relative; ++fr) relative = std::isfinite(relative_error(session_->record(fr)));
-  const auto value = [&](int fr) { return relative ? relative_error(session_->record(fr)) : session_->record(fr).error; };
-  double top = 0;
-  for (int fr = first; fr < first + span; ++fr)
-    if (std::isfinite(value(fr))) top = std::max(top, value(fr));
-  const double largest = top;
-  if (relative) top = std::max(top, 1.25);  // the lost line always in view
-  if (top > 0) {
-    if (relative) {
-      const float y_lost = y_strip - 3 - float(1.0 / top) * (curve_h - 8);
-      dl->AddLine(ImVec2(x0, y_lost), ImVec2(x0 + width, y_lost), IM_COL32(235, 80, 70, 150), 1.0f);
-    }
-    std::vector<ImVec2> line;
-    auto flush = [&]() {
-      if (line.size() > 1) dl->AddPolyline(line.data(), int(line.size()), IM_COL32(255, 140, 60, 255), 0, 1.5f);
-      line.clear();
-    };
-    for (int fr = first; fr < first + span; ++fr) {
-      const double e = value(fr);
-      if (!std::isfinite(e)) {
-        flush();
-        continue;
-      }
-      line.emplace_back(frame_x(fr + 0.5), y_strip - 3 - float(e / top) * (curve_h - 8));
-    }
-    flush();
-    char label[64];
-    if (relative) std::snprintf(label, sizeof label, "error / lost (red line = 1)  max %.2f", largest);
-    else std::snprintf(label, sizeof label, "error (Eq. 4)  max %.3g", largest);
-    dl->AddText(ImVec2(x0 + 6, y_curve + 2), IM_COL32(255, 170, 110, 220), label);
-  }
-
-  // Review marks: a teal notch over each column holding a flagged frame, atop the status strip.
-  for (int c = 0; c < columns; ++c) {
-    const int a = first + int(std::floor(double(c) * span / columns));
-    const int e = std::max(a + 1, first + int(std::floor(double(c + 1) * span / columns)));
-    bool flagged = false;
-    for (int fr = a; fr < e && fr < n && !flagged; ++fr) flagged = flagged_for_review(session_->record(fr));
-    if (!flagged) continue;
-    const float xm = (frame_x(a) + frame_x(e)) * 0.5f, w = std::max(3.0f, std::min(6.0f, per_frame * 0.5f));
-    dl->AddTriangleFilled(ImVec2(xm - w, y_strip - 9), ImVec2(xm + w, y_strip - 9), ImVec2(xm, y_strip), kReviewColour);
-  }
-
-  // Ruler: a tick every "nice" number of frames.
-  int step = 1;
-  for (int s : {1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 2000, 5000})
-    if (s * per_frame >= 60) {
-      step = s;
-      break;
-    }
-  for (int fr = (first / step) * step; fr < first + span; fr += step) {
-    if (fr < first) continue;
-    const float x = frame_x(fr);
-    dl->AddLine(ImVec2(x, y_ruler), ImVec2(x, y_ruler + 4), IM_COL32(150, 150, 150, 255));
-    char t[16];
-    std::snprintf(t, sizeof t, "%d", fr);
-    dl->AddText(ImVec2(x + 2, y_ruler + 1), IM_COL32(150, 150, 150, 255), t);
-  }
-
-  // The current frame, and a running job's range.
-  if (job_) {
-    const float a = frame_x(std::min(job_->from(), job_->to())), b = frame_x(std::max(job_->from(), job_->to()) + 1);
-    dl->AddRect(ImVec2(a, y_curve), ImVec2(b, y_strip + strip), IM_COL32(120, 200, 255, 200), 0, 0, 1.5f);
-  }
-  const float xc = frame_x(cur + 0.5);
-  dl->AddLine(ImVec2(xc, y_curve), ImVec2(xc, y_ruler), IM_COL32(255, 255, 255, 255), 2.0f);
-  dl->AddTriangleFilled(ImVec2(xc - 5, y_curve), ImVec2(xc + 5, y_curve), ImVec2(xc, y_curve + 6),
-                        IM_COL32(255, 255, 255, 255));
+  Strip s{ImGui::GetWindowDrawList(), first, span, n, origin.x, width, curve_h, origin.y, origin.y + curve_h,
+          origin.y + curve_h + strip, strip, width / span};
+  s.dl->AddRectFilled(ImVec2(s.x0, s.y_curve), ImVec2(s.x0 + width, s.y_strip), IM_COL32(24, 26, 30, 255));
+  draw_status_cells(s, session);
+  draw_error_curve(s, session);
+  draw_review_marks(s, session);
+  draw_ruler(s);
+  draw_cursor(s, cur, job);
+  return out;
 }
 
 }  // namespace candide::gui

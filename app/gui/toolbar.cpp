@@ -21,23 +21,23 @@ void StudioApp::draw_menu_bar() {
   if (file_open) {
     ImGui::TextDisabled("Open a project (.json), video or image folder:");
     ImGui::SetNextItemWidth(FilePicker::available() && !options_.headless ? 340 : 420);
-    ImGui::InputText("##open_path", path_field_, sizeof path_field_);
+    ImGui::InputText("##open_path", files_.path_field, sizeof files_.path_field);
     widgets().note("open path");
     ImGui::SameLine();
     if (tracked_button("Open")) {
-      request_open(path_field_);
+      request_open(files_.path_field);
       ImGui::CloseCurrentPopup();
     }
     if (FilePicker::available() && !options_.headless) {
       ImGui::SameLine();
-      ImGui::BeginDisabled(picker_.is_open());
-      if (tracked_button("Browse…")) picker_.open(fs::path(session_->media_path()).parent_path().string());
+      ImGui::BeginDisabled(files_.picker.is_open());
+      if (tracked_button("Browse…")) files_.picker.open(fs::path(session_->media_path()).parent_path().string());
       ImGui::EndDisabled();
     }
-    if (!recent_.items().empty()) {
+    if (!files_.recent.items().empty()) {
       ImGui::TextDisabled("Recent:");
-      for (size_t i = 0; i < recent_.items().size(); ++i) {
-        const std::string& item = recent_.items()[i];
+      for (size_t i = 0; i < files_.recent.items().size(); ++i) {
+        const std::string& item = files_.recent.items()[i];
         // The file name shows; the whole path is the tooltip; the index keeps ids unique.
         const std::string label = "  " + fs::path(item).filename().string() + "##recent" + std::to_string(i);
         const bool chosen = ImGui::MenuItem(label.c_str());
@@ -51,7 +51,7 @@ void StudioApp::draw_menu_bar() {
         }
       }
     }
-    if (!recent_.problem().empty()) ImGui::TextDisabled("%s", recent_.problem().c_str());
+    if (!files_.recent.problem().empty()) ImGui::TextDisabled("%s", files_.recent.problem().c_str());
     ImGui::Separator();
     if (ImGui::MenuItem("Save project", "Ctrl+S")) save();
     ImGui::TextDisabled("  %s", session_->project_path.c_str());
@@ -70,23 +70,23 @@ void StudioApp::draw_menu_bar() {
     }
     ImGui::Separator();
     ImGui::TextDisabled("Folder for one .pts per fitted frame:");
-    if (pts_dir_[0] == 0)
-      std::snprintf(pts_dir_, sizeof pts_dir_, "%s",
+    if (files_.pts_dir[0] == 0)
+      std::snprintf(files_.pts_dir, sizeof files_.pts_dir, "%s",
                     (fs::path(session_->project_path).parent_path() / (fs::path(session_->project_path).stem().string() +
                                                                        "_pts")).string().c_str());
     ImGui::SetNextItemWidth(420);
-    ImGui::InputText("##pts_dir", pts_dir_, sizeof pts_dir_);
+    ImGui::InputText("##pts_dir", files_.pts_dir, sizeof files_.pts_dir);
     const bool export_clicked = ImGui::MenuItem("Export .pts…");
     widgets().note("Export .pts…");
     if (export_clicked) export_pts();
     ImGui::Separator();
     ImGui::TextDisabled("Landmarks of this frame (.pts/.ljson, 113 vertices or 68 iBUG points):");
     ImGui::SetNextItemWidth(420);
-    ImGui::InputText("##landmarks_path", landmarks_path_, sizeof landmarks_path_);
+    ImGui::InputText("##landmarks_path", files_.landmarks_path, sizeof files_.landmarks_path);
     widgets().note("landmarks path");
     const bool import_clicked = ImGui::MenuItem("Import landmarks (fits the shape units)");
     widgets().note("Import landmarks");
-    if (import_clicked) import_landmarks(landmarks_path_);
+    if (import_clicked) import_landmarks(files_.landmarks_path);
     const bool shape_clicked = ImGui::MenuItem("Fit shape from key frames");
     widgets().note("Fit shape from key frames");
     if (shape_clicked) fit_shape_from_key_frames();
@@ -102,11 +102,11 @@ void StudioApp::draw_menu_bar() {
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("View")) {
-    ImGui::MenuItem("Mesh", "L", &show_mesh_);
-    ImGui::MenuItem("Vertices", nullptr, &show_vertices_);
-    ImGui::MenuItem("Onion skin", nullptr, &show_onion_);
-    if (ImGui::MenuItem("Reset zoom")) zoom_factor_ = 1, pan_ = ImVec2(0, 0);
-    ImGui::MenuItem("Frame time", nullptr, &show_frame_time_);
+    ImGui::MenuItem("Mesh", "L", &view_.show_mesh);
+    ImGui::MenuItem("Vertices", nullptr, &view_.show_vertices);
+    ImGui::MenuItem("Onion skin", nullptr, &view_.show_onion);
+    if (ImGui::MenuItem("Reset zoom")) view_.reset_zoom();
+    ImGui::MenuItem("Frame time", nullptr, &frame_time_.shown);
     widgets().note("Frame time");
     ImGui::EndMenu();
   }
@@ -121,21 +121,19 @@ void StudioApp::draw_menu_bar() {
 }
 
 void StudioApp::open_path(const std::string& path) {
-  if (job_) return set_status("Cancel the propagation before opening something else.");
+  if (jobs_.job) return set_status("Cancel the propagation before opening something else.");
   try {
     auto s = Session::open(path, session_->model_path(), session_->cache().max_bytes());
     if (session_->dirty) autosave();
     // Models trained on the other media do not carry over (the new project's own are
     // reopened by adopt_session); neither do the view's pictures.
     trained_.reset();
-    panel_image_.reset();
-    panel_frame_ = -1;
-    shown_image_.release();
-    shown_frame_ = -1;
-    pts_dir_[0] = 0;
+    texture_.forget();
+    view_.forget_picture();
+    files_.pts_dir[0] = 0;
     status_.clear();
     adopt_session(std::move(s), path);
-    std::snprintf(path_field_, sizeof path_field_, "%s", path.c_str());
+    std::snprintf(files_.path_field, sizeof files_.path_field, "%s", path.c_str());
     if (status_.empty()) set_status("Opened " + path + " (" + std::to_string(session_->frame_count()) + " frames).");
   } catch (const std::exception& e) {
     set_status(e.what());
@@ -143,8 +141,8 @@ void StudioApp::open_path(const std::string& path) {
 }
 
 void StudioApp::poll_file_picker() {
-  if (auto chosen = picker_.take_result(); chosen && !chosen->empty()) {
-    std::snprintf(path_field_, sizeof path_field_, "%s", chosen->c_str());
+  if (auto chosen = files_.picker.take_result(); chosen && !chosen->empty()) {
+    std::snprintf(files_.path_field, sizeof files_.path_field, "%s", chosen->c_str());
     request_open(*chosen);
   }
 }
@@ -160,7 +158,7 @@ float buttons_width(std::initializer_list<const char*> labels, float extra = 0) 
 }  // namespace
 
 void StudioApp::draw_toolbar() {
-  const bool busy = job_ != nullptr;
+  const bool busy = jobs_.job != nullptr;
   // The toolbar is groups of buttons; a group that does not fit on the row goes to the next,
   // so at 800 px Save and the frame field stay on screen (the layout grows the toolbar).
   int rows = 1;
@@ -194,7 +192,7 @@ void StudioApp::draw_toolbar() {
   ImGui::EndDisabled();
   ImGui::SameLine();
   ImGui::BeginDisabled(!busy);
-  if (tracked_button("Cancel (Esc)") && job_) job_->cancel();
+  if (tracked_button("Cancel (Esc)") && jobs_.job) jobs_.job->cancel();
   ImGui::EndDisabled();
   group(buttons_width({"Undo", "Redo", "Save"}, 18), 18);
   ImGui::BeginDisabled(busy || !session_->history.can_undo());
@@ -233,24 +231,24 @@ void StudioApp::draw_toolbar() {
 }
 
 void StudioApp::draw_status_bar() {
-  if (job_) {
-    const float fraction = job_->total() > 0 ? float(job_->done()) / float(job_->total()) : 0.0f;
+  if (jobs_.job) {
+    const float fraction = jobs_.job->total() > 0 ? float(jobs_.job->done()) / float(jobs_.job->total()) : 0.0f;
     char text[96];
-    if (job_->kind() == JobKind::propagate)
-      std::snprintf(text, sizeof text, "propagating %d / %d  ·  %.1f frames/s", job_->done(), job_->total(),
-                    job_->frames_per_second());
-    else if (job_->kind() == JobKind::adapt)
-      std::snprintf(text, sizeof text, "adapting frame %d", job_->to());
-    else if (job_->kind() == JobKind::review)
-      std::snprintf(text, sizeof text, "checking frame %d", job_->to());
-    else if (job_->kind() == JobKind::detect)
-      std::snprintf(text, sizeof text, "looking for a face on frame %d", job_->to());
+    if (jobs_.job->kind() == JobKind::propagate)
+      std::snprintf(text, sizeof text, "propagating %d / %d  ·  %.1f frames/s", jobs_.job->done(), jobs_.job->total(),
+                    jobs_.job->frames_per_second());
+    else if (jobs_.job->kind() == JobKind::adapt)
+      std::snprintf(text, sizeof text, "adapting frame %d", jobs_.job->to());
+    else if (jobs_.job->kind() == JobKind::review)
+      std::snprintf(text, sizeof text, "checking frame %d", jobs_.job->to());
+    else if (jobs_.job->kind() == JobKind::detect)
+      std::snprintf(text, sizeof text, "looking for a face on frame %d", jobs_.job->to());
     else
-      std::snprintf(text, sizeof text, "training: %d / %d key frames decoded", job_->done(), job_->total());
+      std::snprintf(text, sizeof text, "training: %d / %d key frames decoded", jobs_.job->done(), jobs_.job->total());
     ImGui::ProgressBar(fraction, ImVec2(360, 0), text);
     ImGui::SameLine();
   }
-  ImGui::TextUnformatted(show_frame_time_ ? frame_time_text().c_str() : status_.c_str());
+  ImGui::TextUnformatted(frame_time_.shown ? frame_time_.text().c_str() : status_.c_str());
   char right[160];
   char model[80] = "texture model: template";
   if (trained_)

@@ -1,0 +1,30 @@
+#pragma once
+// What the File menu and the save prompt hold between frames: the fields a person types
+// paths into, the recent files, the system file picker, and the open "Unsaved changes"
+// prompt (session_files.cpp).
+#include <string>
+
+#include "gui/file_picker.h"
+#include "gui/recent_files.h"
+
+namespace candide::gui {
+
+// Quit or open another file, with unsaved work or a run: Save / Discard / Cancel first.
+struct SavePrompt {
+  bool open = false;
+  bool quit = false;  // else: open open_path
+  std::string open_path;
+  bool run_when_opened = false;  // keeps the run's line in place after the run ends
+  std::string save_error;        // why the prompt's Save failed; the prompt stays open
+};
+
+struct FileState {
+  SavePrompt prompt;
+  RecentFiles recent{RecentFiles::default_path()};
+  FilePicker picker;
+  char path_field[1024] = {};      // File → Open
+  char pts_dir[1024] = {};         // File → Export .pts
+  char landmarks_path[1024] = {};  // File → Import landmarks
+};
+
+}  // namespace candide::gui
