@@ -27,6 +27,7 @@ const KeyHelp kKeys[] = {
     {"Ctrl+Z / Ctrl+Y", "undo / redo (one drag, one edit, one run)"},
     {"Ctrl+S", "save the project"},
     {"L", "mesh on / off"},
+    {"Ctrl+L", "the frame list: sort by error, status or review; act on a range"},
     {"F1 or ?", "this help"},
     {"drag a vertex", "move it; the fit follows by least squares; it stays pinned"},
     {"drag the mesh", "move it;  Shift+drag, Ctrl+wheel or the ring's square scales it"},

@@ -44,9 +44,9 @@ ImVec2 point(const nlohmann::json& j) {
 ScriptPlayer::ScriptPlayer(const nlohmann::json& script, const std::string& where, int vertex_count) : where_(where) {
   if (!script.is_object() || !script.contains("steps") || !script.at("steps").is_array())
     throw InputError("The script '" + where + "' must be a JSON object with a \"steps\" array.");
-  static const char* known[] = {"key", "tap", "right_click", "click",     "ctrl_click", "drag",       "drag_vertex", "drag_mesh",
-                                "type",   "move",      "scroll",     "frames",     "wait_job",    "wait_done",
-                                "screenshot", "save",  "export"};
+  static const char* known[] = {"key",       "tap",        "right_click", "click",     "ctrl_click", "shift_click",
+                                "drag",      "drag_vertex", "drag_mesh",  "type",      "move",       "scroll",
+                                "frames",    "wait_job",   "wait_done",   "screenshot", "save",      "export"};
   for (const auto& s : script.at("steps")) {
     const bool ok = s.is_object() && s.size() == 1 &&
                     std::any_of(std::begin(known), std::end(known), [&](const char* k) { return s.contains(k); });
@@ -138,7 +138,7 @@ bool ScriptPlayer::feed_drag(ImGuiIO& io, ImVec2 from, ImVec2 to, const std::str
   return false;
 }
 
-bool ScriptPlayer::feed_click(ImGuiIO& io, const nlohmann::json& c, bool ctrl) {
+bool ScriptPlayer::feed_click(ImGuiIO& io, const nlohmann::json& c, bool ctrl, bool shift) {
   if (phase_ == 0) {
     if (c.is_string()) {
       // The label may appear a frame or two later (after a popup opens): wait a little.
@@ -152,11 +152,13 @@ bool ScriptPlayer::feed_click(ImGuiIO& io, const nlohmann::json& c, bool ctrl) {
       mouse_ = point(c);
     }
     io.KeyCtrl = ctrl;
+    io.KeyShift = shift;
   } else if (phase_ == 1) {
     io.MouseDown[0] = true;
   } else {
     io.MouseDown[0] = false;
     io.KeyCtrl = false;
+    io.KeyShift = false;
     return true;
   }
   ++phase_;
@@ -193,10 +195,10 @@ bool ScriptPlayer::feed(ImGuiIO& io, ScriptHost& host, KeyEventQueue& keys) {
         done = feed_key(io, s.at("key").get<std::string>(), nullptr);
       } else if (s.contains("tap")) {
         done = feed_key(io, s.at("tap").get<std::string>(), &keys);
-      } else if (s.contains("click") || s.contains("ctrl_click")) {
+      } else if (s.contains("click") || s.contains("ctrl_click") || s.contains("shift_click")) {
         // feed_click counts its own phases: a click waiting for its widget stays in phase 0.
-        const bool ctrl = s.contains("ctrl_click");
-        if (feed_click(io, s.at(ctrl ? "ctrl_click" : "click"), ctrl)) next_step();
+        const bool ctrl = s.contains("ctrl_click"), shift = s.contains("shift_click");
+        if (feed_click(io, s.at(ctrl ? "ctrl_click" : shift ? "shift_click" : "click"), ctrl, shift)) next_step();
         break;
       } else if (s.contains("right_click")) {
         const auto& c = s.at("right_click");

@@ -13,6 +13,7 @@
 //   {"drag_vertex":{"vertex":7,"by":[dx,dy]}}          or an offset from the vertex, in image pixels
 //   {"drag_mesh":{"from":[dx,dy],"to":[dx,dy],"mod":"Ctrl"}}  screen offsets from the mesh centre
 //   {"ctrl_click":"rotation z"}          a click with Ctrl held (a slider then takes typing)
+//   {"shift_click":"frames: row 5"}      a click with Shift held (extends a selection)
 //   {"type":"0.35"}                      characters into the focused text field
 //   {"move":[x,y]} {"scroll":1} {"frames":N} {"wait_job":true}
 //   {"wait_done":N}                      until the running job has finished N frames
@@ -62,7 +63,7 @@ class ScriptPlayer {
   bool feed_key(ImGuiIO& io, const std::string& spec, KeyEventQueue* tap);
   bool feed_right_click(ImGuiIO& io, ImVec2 at);
   bool feed_drag(ImGuiIO& io, ImVec2 from, ImVec2 to, const std::string& mod);
-  bool feed_click(ImGuiIO& io, const nlohmann::json& target, bool ctrl);
+  bool feed_click(ImGuiIO& io, const nlohmann::json& target, bool ctrl, bool shift = false);
 
   std::vector<nlohmann::json> steps_;
   std::string where_;

@@ -27,6 +27,7 @@ void StudioApp::handle_shortcuts() {
     if (pressed(GLFW_KEY_Z)) shift ? redo() : undo();
     if (pressed(GLFW_KEY_Y)) redo();
     if (pressed(GLFW_KEY_B)) start_propagation(!shift);
+    if (pressed(GLFW_KEY_L)) frame_list_.shown = !frame_list_.shown;
     return;
   }
   if (pressed(GLFW_KEY_LEFT, true) || pressed(GLFW_KEY_D, true)) go_to(f - 1);

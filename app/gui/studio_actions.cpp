@@ -97,13 +97,17 @@ void StudioApp::start_propagation(bool forward) {
       }
   }
   if (to == f) return set_status("There are no frames to propagate to in that direction.");
+  start_run(f, to);
+}
+
+void StudioApp::start_run(int from, int to) {
   JobRequest req = job_request(JobKind::propagate);
-  req.from = f;
+  req.from = from;
   req.to = to;
-  req.start = session_->record(f);
+  req.start = session_->record(from);
   jobs_.start(std::make_unique<BackgroundJob>(std::move(req)),
-              UndoStep{"propagate " + std::to_string(f) + "→" + std::to_string(to), {}});
-  set_status("Propagating from frame " + std::to_string(f) + " toward " + std::to_string(to) + " (Esc cancels).");
+              UndoStep{"propagate " + std::to_string(from) + "→" + std::to_string(to), {}});
+  set_status("Propagating from frame " + std::to_string(from) + " toward " + std::to_string(to) + " (Esc cancels).");
 }
 
 JobRequest StudioApp::job_request(JobKind kind) const {

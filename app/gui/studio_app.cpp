@@ -52,9 +52,16 @@ void StudioApp::frame() {
   ImGui::PopStyleVar();
 
   place(l.side);
-  ImGui::Begin("Fit", nullptr, fixed);
-  draw_fit_panel();
-  ImGui::End();
+  if (frame_list_.shown) {
+    ImGui::Begin("Frames", nullptr, fixed | ImGuiWindowFlags_NoScrollbar);
+    draw_frame_list_panel();
+    ImGui::End();
+    update_texture_panel(texture_, *session_, trained_.get());  // the synthesised face, without the Fit panel
+  } else {
+    ImGui::Begin("Fit", nullptr, fixed);
+    draw_fit_panel();
+    ImGui::End();
+  }
 
   place(l.timeline);
   ImGui::Begin("Timeline", nullptr, fixed | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);

@@ -16,6 +16,7 @@
 #include "gui/autosave_state.h"
 #include "gui/drag_state.h"
 #include "gui/file_state.h"
+#include "gui/frame_list_panel.h"
 #include "gui/frame_time_stats.h"
 #include "gui/run_state.h"
 #include "gui/script_player.h"
@@ -89,6 +90,7 @@ class StudioApp : public ScriptHost {
   // A pose or AU slider over b[index]; an edit is one undo step.
   void fit_slider(const char* label, Eigen::VectorXd& b, int index, double lo, double hi, const char* format, bool locked);
   void draw_timeline_panel();  // timeline_panel.h's, and what the person asked of it
+  void draw_frame_list_panel();  // frame_list_panel.h's, in the side panel's place (frame_list_actions.cpp)
   void draw_status_bar();
   void draw_help_overlay();
   void draw_autosave_offer();
@@ -101,7 +103,12 @@ class StudioApp : public ScriptHost {
   void go_to(int frame);
   void auto_fit();
   void mark_key(bool key);  // K marks the frame key, Shift+K (or the button) unmarks it
-  void start_propagation(bool forward);
+  void start_propagation(bool forward);  // over the range the Adapter section sets
+  void start_run(int from, int to);      // a propagation from `from`'s fit toward `to`
+  // The frame list's actions on its selection, each one undo step (frame_list_actions.cpp).
+  void accept_frames(const std::vector<int>& frames);  // key frames, as K makes them
+  void delete_fits(const std::vector<int>& frames);
+  void repropagate(const std::vector<int>& frames);    // from the first frame's fit to the last
   void adapt_frame();        // "Adapt this frame": the selected adapter on the current frame
   void check_frame();        // "Check this frame": the review distance of the current fit (C)
   void next_frame_to_review();  // the next flagged frame after the current one, wrapping round (R)
@@ -167,6 +174,7 @@ class StudioApp : public ScriptHost {
   // window, and the layout gives it that height the next frame.
   int toolbar_rows_ = 1;
   TimelineState timeline_;
+  FrameListState frame_list_;
 
   std::string status_;
   std::vector<std::string> screenshots_;

@@ -101,11 +101,17 @@ void StudioApp::draw_menu_bar() {
     if (ImGui::MenuItem("Redo", "Ctrl+Y", false, session_->history.can_redo())) redo();
     ImGui::EndMenu();
   }
-  if (ImGui::BeginMenu("View")) {
+  const ImVec2 view_at = ImGui::GetCursorScreenPos();
+  const bool view_open = ImGui::BeginMenu("View");
+  widgets().note_rect("menu: View", view_at,
+                      ImVec2(view_at.x + ImGui::CalcTextSize("View").x + 8, view_at.y + ImGui::GetFrameHeight()));
+  if (view_open) {
     ImGui::MenuItem("Mesh", "L", &view_.show_mesh);
     ImGui::MenuItem("Vertices", nullptr, &view_.show_vertices);
     ImGui::MenuItem("Onion skin", nullptr, &view_.show_onion);
     if (ImGui::MenuItem("Reset zoom")) view_.reset_zoom();
+    ImGui::MenuItem("Frame list", "Ctrl+L", &frame_list_.shown);
+    widgets().note("Frame list");
     ImGui::MenuItem("Frame time", nullptr, &frame_time_.shown);
     widgets().note("Frame time");
     ImGui::EndMenu();

@@ -1,0 +1,78 @@
+// What the frame list's buttons do to the selected frames (frame_list_panel.h). Each is one
+// undo step over every frame it changed, as one drag or one run is.
+#include <algorithm>
+
+#include "candide/geometry/pose_edit.h"
+#include "gui/studio_app.h"
+
+namespace candide::gui {
+
+namespace {
+std::string frames_text(int n) { return std::to_string(n) + (n == 1 ? " frame" : " frames"); }
+}  // namespace
+
+void StudioApp::draw_frame_list_panel() {
+  const FrameListActions asked = draw_frame_list(frame_list_, *session_, jobs_.job != nullptr);
+  if (asked.jump) go_to(*asked.jump);
+  if (asked.close) frame_list_.shown = false;
+  if (asked.accept) accept_frames(frame_list_.selection());
+  if (asked.remove) delete_fits(frame_list_.selection());
+  if (asked.repropagate) repropagate(frame_list_.selection());
+}
+
+void StudioApp::accept_frames(const std::vector<int>& frames) {
+  if (jobs_.job) return;
+  // As K on each frame: a fit becomes a key frame unless its pose folds the mesh.
+  UndoStep step{"accept " + frames_text(int(frames.size())) + " as key", {}};
+  int folded = 0, unfitted = 0;
+  for (int f : frames) {
+    if (!session_->has_fit(f)) {
+      ++unfitted;
+      continue;
+    }
+    const FrameRecord& before = session_->record(f);
+    if (before.status == FrameStatus::key) continue;
+    if (!is_plausible_key_pose(pose_of(before.b))) {
+      ++folded;
+      continue;
+    }
+    FrameRecord r = before;
+    r.status = FrameStatus::key;
+    step.changes.push_back(session_->replace(f, std::move(r)));
+  }
+  const int accepted = int(step.changes.size());
+  if (accepted) session_->history.push(std::move(step));
+  std::string text = "Accepted " + frames_text(accepted) + " as key frames";
+  if (folded)
+    text += "; " + frames_text(folded) + " kept back, their pitch or yaw beyond ±" + std::to_string(int(kMaxKeyTiltDeg)) +
+            "° (a folded mesh)";
+  if (unfitted) text += "; " + frames_text(unfitted) + " without a fit";
+  set_status(text + ".");
+}
+
+void StudioApp::delete_fits(const std::vector<int>& frames) {
+  if (jobs_.job) return;
+  UndoStep step{"delete the fits of " + frames_text(int(frames.size())), {}};
+  for (int f : frames) {
+    if (!session_->has_fit(f)) continue;
+    FrameRecord empty;
+    empty.frame = f;
+    step.changes.push_back(session_->replace(f, std::move(empty)));
+  }
+  const int deleted = int(step.changes.size());
+  if (deleted) session_->history.push(std::move(step));
+  set_status("Deleted the fits of " + frames_text(deleted) + (deleted ? " (Ctrl+Z brings them back)." : "."));
+}
+
+void StudioApp::repropagate(const std::vector<int>& frames) {
+  if (jobs_.job || frames.empty()) return;
+  // From the first selected frame's fit over the rest of the range, as Propagate would.
+  const int from = frames.front(), to = frames.back();
+  if (!session_->has_fit(from))
+    return set_status("Frame " + std::to_string(from) + ", the first selected, has no fit to propagate from.");
+  if (from == to) return set_status("Select more than one frame to re-propagate over.");
+  go_to(from);
+  start_run(from, to);
+}
+
+}  // namespace candide::gui

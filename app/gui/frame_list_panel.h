@@ -1,0 +1,55 @@
+#pragma once
+// The frame list (View → Frame list, Ctrl+L): every frame in a table, sortable by frame, by
+// status and provenance, by the error relative to the lost threshold (1 = lost, as the
+// timeline draws it) and by the review distance; a click jumps to the frame, Shift+click
+// selects the rows between, Ctrl+click adds or removes one; the selection is accepted as key
+// frames, its fits deleted, or the selected adapter re-run over it. Drawn ImGui-style: a free
+// function of its own state and the session, returning what the person asked for; the app
+// carries it out (frame_list_actions.cpp). Built for long videos: only the rows on screen are
+// drawn (ImGuiListClipper) and the order is sorted again only when the sort or the frames'
+// statuses, errors or review distances changed.
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+namespace candide::gui {
+
+class Session;
+
+enum class FrameListColumn { frame, status, error, review };
+
+struct FrameListState {
+  bool shown = false;       // in the side panel's place
+  bool fitted_only = true;  // hide frames without a fit
+  FrameListColumn sort = FrameListColumn::frame;
+  bool descending = false;
+  // The frames in the order shown, and what it was computed from.
+  std::vector<int> order;
+  uint64_t order_of = 0;  // order_signature() of the data and sort the order was built for
+  bool order_valid = false;
+  std::vector<char> selected;  // per frame
+  int anchor = -1;             // the frame a Shift+click extends from
+  bool press_shift = false, press_ctrl = false;  // held when the row under the mouse was pressed
+
+  // The selected frames, in frame order.
+  std::vector<int> selection() const;
+  void clear_selection();
+};
+
+struct FrameListActions {
+  std::optional<int> jump;  // a row was clicked
+  bool accept = false, remove = false, repropagate = false;
+  bool close = false;  // back to the Fit panel
+};
+
+// `busy`: a job runs (the actions are off until it ends).
+FrameListActions draw_frame_list(FrameListState& state, const Session& session, bool busy);
+
+// What the order depends on: the frame count, each frame's fit presence, status, error, lost
+// threshold and review distance, the filter and the sort. O(frames), with no allocation, so
+// it is cheap to take every UI frame (the sort it guards is not).
+uint64_t order_signature(const FrameListState& state, const Session& session);
+// The frames to show, sorted (ties by frame number; unscored frames last in either direction).
+std::vector<int> sorted_frames(const FrameListState& state, const Session& session);
+
+}  // namespace candide::gui
