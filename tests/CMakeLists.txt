@@ -83,6 +83,15 @@ add_test(NAME gui.help_overlay COMMAND ${CMAKE_COMMAND} -DCANDIDE=$<TARGET_FILE:
   -DMEDIA=${CANDIDE_ASSETS_DIR}/media/franck.mp4 -DCHECK=golden
   -DGOLDEN=${CANDIDE_ASSETS_DIR}/golden/gui_help_overlay.png
   -P ${CMAKE_CURRENT_SOURCE_DIR}/gui/run_gui_script.cmake)
+# Quick key taps in a real GLFW window under Xvfb, sent by xdotool as a person's keyboard
+# would (tests/gui/window_keys_test.sh). Not in the sanitizer tree: the headless GUI tests
+# run the same StudioApp there, and X11's libraries would need their own leak suppressions.
+if(NOT CANDIDE_SANITIZE AND NOT CANDIDE_FUZZ)
+  add_test(NAME gui.window_keys COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui/window_keys_test.sh
+    $<TARGET_FILE:candide> ${CANDIDE_ASSETS_DIR}/media/franck.mp4 ${CMAKE_CURRENT_BINARY_DIR}/gui/window_keys)
+  set_tests_properties(gui.window_keys PROPERTIES TIMEOUT 300
+    ENVIRONMENT "LP_NUM_THREADS=1;GALLIUM_DRIVER=llvmpipe")
+endif()
 set_tests_properties(gui.autofit gui.drag_vertex gui.propagate50 gui.undo_redo gui.cancel gui.adapt_frame
   gui.help_overlay
   PROPERTIES ENVIRONMENT "LP_NUM_THREADS=1;GALLIUM_DRIVER=llvmpipe")

@@ -10,8 +10,23 @@ void KeyEventQueue::key(int glfw_key, bool down) {
   events_.push_back({glfw_key, down});
 }
 
+namespace {
+
+bool is_modifier(int key) {
+  switch (key) {
+    case GLFW_KEY_LEFT_CONTROL: case GLFW_KEY_RIGHT_CONTROL: case GLFW_KEY_LEFT_SHIFT: case GLFW_KEY_RIGHT_SHIFT:
+    case GLFW_KEY_LEFT_ALT: case GLFW_KEY_RIGHT_ALT: case GLFW_KEY_LEFT_SUPER: case GLFW_KEY_RIGHT_SUPER:
+      return true;
+    default:
+      return false;
+  }
+}
+
+}  // namespace
+
 void KeyEventQueue::apply(ImGuiIO& io) {
   std::set<int> moved;  // keys that changed this frame
+  bool key_went_down = false;  // a key other than a modifier was pressed this frame
   while (!events_.empty()) {
     const Event e = events_.front();
     if (io.KeysDown[e.key] == e.down) {  // no change (e.g. a press while held): drop it
@@ -19,8 +34,11 @@ void KeyEventQueue::apply(ImGuiIO& io) {
       continue;
     }
     if (moved.count(e.key)) break;  // its second transition, and all after it, wait a frame
+    // The modifiers a pressed key is read with are those held when it went down.
+    if (key_went_down && is_modifier(e.key)) break;
     io.KeysDown[e.key] = e.down;
     moved.insert(e.key);
+    key_went_down |= e.down && !is_modifier(e.key);
     events_.pop_front();
   }
   io.KeyCtrl = io.KeysDown[GLFW_KEY_LEFT_CONTROL] || io.KeysDown[GLFW_KEY_RIGHT_CONTROL];

@@ -44,9 +44,9 @@ ImVec2 point(const nlohmann::json& j) {
 ScriptPlayer::ScriptPlayer(const nlohmann::json& script, const std::string& where, int vertex_count) : where_(where) {
   if (!script.is_object() || !script.contains("steps") || !script.at("steps").is_array())
     throw InputError("The script '" + where + "' must be a JSON object with a \"steps\" array.");
-  static const char* known[] = {"key", "tap", "right_click", "click",     "ctrl_click", "drag",       "drag_vertex", "drag_mesh",
+  static const char* known[] = {"key", "tap", "hurried_tap", "right_click", "click",     "ctrl_click", "drag",       "drag_vertex", "drag_mesh",
                                 "type",   "move",      "scroll",     "frames",     "wait_job",    "wait_done",
-                                "screenshot", "save",  "export"};
+                                "screenshot", "save",  "export",     "expect_status"};
   for (const auto& s : script.at("steps")) {
     const bool ok = s.is_object() && s.size() == 1 &&
                     std::any_of(std::begin(known), std::end(known), [&](const char* k) { return s.contains(k); });
@@ -78,7 +78,7 @@ void ScriptPlayer::next_step() {
   waited_ = 0;
 }
 
-bool ScriptPlayer::feed_key(ImGuiIO& io, const std::string& spec, KeyEventQueue* tap) {
+bool ScriptPlayer::feed_key(ImGuiIO& io, const std::string& spec, KeyEventQueue* tap, bool modifiers_up_first) {
   // "Ctrl+Shift+B": modifiers, then the key.
   std::vector<std::string> parts;
   size_t start = 0;
@@ -101,6 +101,20 @@ bool ScriptPlayer::feed_key(ImGuiIO& io, const std::string& spec, KeyEventQueue*
   if (tap) {
     // Press and release within this one frame, through the window's key queue.
     const int mods[] = {ctrl ? GLFW_KEY_LEFT_CONTROL : -1, shift ? GLFW_KEY_LEFT_SHIFT : -1, alt ? GLFW_KEY_LEFT_ALT : -1};
+    // A hurried tap, as xdotool sends one: the modifiers go down while the window is still
+    // in one frame, then the key down, the modifiers up and the key up arrive together.
+    if (modifiers_up_first) {
+      if (phase_ == 0) {
+        for (int m : mods)
+          if (m >= 0) tap->key(m, true);
+        return false;
+      }
+      tap->key(code, true);
+      for (int m : mods)
+        if (m >= 0) tap->key(m, false);
+      tap->key(code, false);
+      return true;
+    }
     for (int m : mods)
       if (m >= 0) tap->key(m, true);
     tap->key(code, true);
@@ -193,6 +207,8 @@ bool ScriptPlayer::feed(ImGuiIO& io, ScriptHost& host, KeyEventQueue& keys) {
         done = feed_key(io, s.at("key").get<std::string>(), nullptr);
       } else if (s.contains("tap")) {
         done = feed_key(io, s.at("tap").get<std::string>(), &keys);
+      } else if (s.contains("hurried_tap")) {
+        done = feed_key(io, s.at("hurried_tap").get<std::string>(), &keys, /*modifiers_up_first=*/true);
       } else if (s.contains("click") || s.contains("ctrl_click")) {
         // feed_click counts its own phases: a click waiting for its widget stays in phase 0.
         const bool ctrl = s.contains("ctrl_click");
@@ -271,6 +287,11 @@ bool ScriptPlayer::feed(ImGuiIO& io, ScriptHost& host, KeyEventQueue& keys) {
         done = true;
       } else if (s.contains("frames")) {
         done = phase_ >= s.at("frames").get<int>();
+      } else if (s.contains("expect_status")) {
+        const std::string want = s.at("expect_status").get<std::string>();
+        if (host.status_line().find(want) == std::string::npos)
+          fail("the status bar says \"" + host.status_line() + "\", not \"" + want + "\"");
+        done = true;
       } else if (s.contains("wait_job")) {
         // One frame first, so a job started by the previous step has been seen to start.
         if (phase_ > kMaxWaitFrames) fail("the background job did not end");

@@ -5,6 +5,9 @@
 //   {"key":"Right"} {"key":"Ctrl+S"}      press and release a key (modifiers with '+')
 //   {"tap":"Ctrl+S"}                     press and release within one frame, through the
 //                                        window's key queue (key_event_queue.h)
+//   {"expect_status":"text"}             fails the script unless the status bar holds text
+//   {"hurried_tap":"Ctrl+B"}             Ctrl down one frame; then B down, Ctrl up and B up
+//                                        within the next (xdotool's order)
 //   {"right_click":[x,y]} {"right_click":{"vertex":7}}  a right click, at a point or a vertex
 //   {"click":"Auto-fit"} {"click":[x,y]}  a widget by its label, or a screen point
 //   {"drag":{"from":[x,y],"to":[x,y],"mod":"Shift"}}   screen coordinates
@@ -43,6 +46,7 @@ class ScriptHost {
   virtual void request_screenshot(const std::string& name) = 0;  // taken after this frame
   virtual void save_project_as(const std::string& name) = 0;
   virtual void export_frame_table(const std::string& name) = 0;  // the per-frame CSV
+  virtual std::string status_line() const = 0;  // what the status bar says now
 };
 
 class ScriptPlayer {
@@ -59,7 +63,8 @@ class ScriptPlayer {
  private:
   [[noreturn]] void fail(const std::string& why) const;
   void next_step();
-  bool feed_key(ImGuiIO& io, const std::string& spec, KeyEventQueue* tap);
+  // modifiers_up_first: a hurried tap lets go of Ctrl/Shift/Alt before the key.
+  bool feed_key(ImGuiIO& io, const std::string& spec, KeyEventQueue* tap, bool modifiers_up_first = false);
   bool feed_right_click(ImGuiIO& io, ImVec2 at);
   bool feed_drag(ImGuiIO& io, ImVec2 from, ImVec2 to, const std::string& mod);
   bool feed_click(ImGuiIO& io, const nlohmann::json& target, bool ctrl);

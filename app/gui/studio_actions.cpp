@@ -51,8 +51,17 @@ void StudioApp::push_step(const std::string& label, const FrameRecord& before, c
   session_->history.push(std::move(step));
 }
 
+bool StudioApp::refused_during_run(const char* action) {
+  if (!job_) return false;
+  // Said, not silently dropped: a key pressed as a run ends looked lost. The run's own
+  // closing line repeats it (frame()), since the run's progress overwrites this one.
+  set_status(std::string("A run is in progress: ") + action + " waits until it ends (Esc cancels the run).");
+  refused_during_run_ = action;
+  return true;
+}
+
 void StudioApp::auto_fit() {
-  if (job_) return;
+  if (refused_during_run("Auto-fit")) return;
   // The detector runs on the worker: a cascade over a whole frame would stall the UI.
   const int f = session_->current;
   JobRequest req = job_request(JobKind::detect);
@@ -64,7 +73,7 @@ void StudioApp::auto_fit() {
 }
 
 void StudioApp::mark_key(bool key) {
-  if (job_) return;
+  if (refused_during_run("Marking the key frame")) return;
   const int f = session_->current;
   if (!session_->has_fit(f)) return set_status("Frame " + std::to_string(f) + " has no fit to accept.");
   const FrameRecord before = session_->record(f);
@@ -81,7 +90,7 @@ void StudioApp::mark_key(bool key) {
 }
 
 void StudioApp::start_propagation(bool forward) {
-  if (job_) return;
+  if (refused_during_run("Propagating")) return;
   const int f = session_->current, n = session_->frame_count();
   if (!session_->has_fit(f))
     return set_status("Frame " + std::to_string(f) + " has no fit to propagate: auto-fit it or drag the mesh on.");
@@ -124,7 +133,7 @@ JobRequest StudioApp::job_request(JobKind kind) const {
 }
 
 void StudioApp::check_frame() {
-  if (job_) return;
+  if (refused_during_run("Checking this frame")) return;
   const int f = session_->current;
   if (!session_->has_fit(f)) return set_status("Frame " + std::to_string(f) + " has no fit to check.");
   JobRequest req = job_request(JobKind::review);
@@ -169,7 +178,7 @@ void StudioApp::next_frame_to_review() {
 }
 
 void StudioApp::adapt_frame() {
-  if (job_) return;
+  if (refused_during_run("Adapting this frame")) return;
   const int f = session_->current, n = session_->frame_count();
   // From the frame's own fit, else from the nearest fitted neighbour's.
   int from = -1;
@@ -189,7 +198,7 @@ void StudioApp::adapt_frame() {
 }
 
 void StudioApp::train_from_keys() {
-  if (job_) return;
+  if (refused_during_run("Training")) return;
   int keys = 0;
   for (const auto& r : session_->frames()) keys += r.status == FrameStatus::key && r.b.size() > 0;
   if (keys == 0) return set_status("No accepted frames to train from: mark good fits as key (K) first.");
@@ -312,7 +321,7 @@ void StudioApp::undo() {
 }
 
 void StudioApp::redo() {
-  if (job_) return;
+  if (refused_during_run("Redo")) return;
   if (const UndoStep* s = session_->history.redo(session_->mutable_frames())) {
     if (s->sigma_after.size()) session_->set_sigma(s->sigma_after);
     for (const auto& [frame, vertex] : s->pins_added) session_->pins[frame].insert(vertex);

@@ -30,6 +30,10 @@ void StudioApp::frame() {
   const auto frame_start = std::chrono::steady_clock::now();
   widgets().begin_frame();
   poll_job();
+  if (!job_ && !refused_during_run_.empty()) {
+    status_ += "  (" + refused_during_run_ + " was refused while the run went on; do it again now.)";
+    refused_during_run_.clear();
+  }
   poll_autosave();
   poll_file_picker();
   handle_shortcuts();

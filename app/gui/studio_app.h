@@ -61,6 +61,7 @@ class StudioApp : public ScriptHost {
   int job_frames_done() const override { return job_ ? job_->done() : -1; }
   void save_project_as(const std::string& name) override;
   void export_frame_table(const std::string& name) override;
+  std::string status_line() const override { return status_; }
   // Screenshot names requested for the frame just drawn (the runner writes them).
   std::vector<std::string> take_screenshot_requests();
 
@@ -115,6 +116,10 @@ class StudioApp : public ScriptHost {
   // *sigma_before when given; nothing when nothing changed.
   void push_step(const std::string& label, const FrameRecord& before, const Eigen::VectorXd* sigma_before = nullptr);
   void set_status(const std::string& text) { status_ = text; }
+  // True (and the reason in the status line) when a run is in progress, so `action` cannot
+  // start; the run's closing status names it again.
+  bool refused_during_run(const char* action);
+  std::string refused_during_run_;
   int worst_frame() const;
 
   std::unique_ptr<Session> session_;

@@ -123,5 +123,24 @@ TEST(GuiNoLoss, AKeyTapWithinOneFrameStillSaves) {
   EXPECT_EQ(frames_in(out + "/project.json"), 1);
 }
 
+TEST(GuiNoLoss, AHurriedTapThatLetsGoOfCtrlFirstStillSaves) {
+  // Ctrl down, S down, Ctrl up, S up within one frame: the order xdotool sends and a hurried
+  // hand types. The queue once gave one frame S down and Ctrl up together, which read as a
+  // bare S, so nothing was saved.
+  const std::string out = temp_dir("gui_no_loss_hurried_tap");
+  const CommandResult r = run_script("hurried_tap_save", out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(frames_in(out + "/project.json"), 1);
+}
+
+TEST(GuiNoLoss, AKeyPressedDuringARunSaysWhyItWasRefused) {
+  // Ctrl+B while a run goes on cannot start a second one. It used to be dropped without a
+  // word, so a press as a run ended looked like a lost key; the script fails unless the status
+  // bar says so at once and again when the run ends.
+  const std::string out = temp_dir("gui_no_loss_refused");
+  const CommandResult r = run_script("refused_during_run", out);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+}
+
 }  // namespace
 }  // namespace candide::test
