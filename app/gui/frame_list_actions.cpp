@@ -21,7 +21,7 @@ void StudioApp::draw_frame_list_panel() {
 }
 
 void StudioApp::accept_frames(const std::vector<int>& frames) {
-  if (jobs_.job) return;
+  if (refused_during_run("Accepting frames")) return;
   // As K on each frame: a fit becomes a key frame unless its pose folds the mesh.
   UndoStep step{"accept " + frames_text(int(frames.size())) + " as key", {}};
   int folded = 0, unfitted = 0;
@@ -51,7 +51,7 @@ void StudioApp::accept_frames(const std::vector<int>& frames) {
 }
 
 void StudioApp::delete_fits(const std::vector<int>& frames) {
-  if (jobs_.job) return;
+  if (refused_during_run("Deleting fits")) return;
   UndoStep step{"delete the fits of " + frames_text(int(frames.size())), {}};
   for (int f : frames) {
     if (!session_->has_fit(f)) continue;
@@ -65,7 +65,7 @@ void StudioApp::delete_fits(const std::vector<int>& frames) {
 }
 
 void StudioApp::repropagate(const std::vector<int>& frames) {
-  if (jobs_.job || frames.empty()) return;
+  if (refused_during_run("Re-propagating") || frames.empty()) return;
   // From the first selected frame's fit over the rest of the range, as Propagate would.
   const int from = frames.front(), to = frames.back();
   if (!session_->has_fit(from))

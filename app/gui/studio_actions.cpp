@@ -51,8 +51,17 @@ void StudioApp::push_step(const std::string& label, const FrameRecord& before, c
   session_->history.push(std::move(step));
 }
 
+bool StudioApp::refused_during_run(const char* action) {
+  if (!jobs_.job) return false;
+  // Said, not silently dropped: a key pressed as a run ends looked lost. The run's own
+  // closing line repeats it (frame()), since the run's progress overwrites this one.
+  set_status(std::string("A run is in progress: ") + action + " waits until it ends (Esc cancels the run).");
+  refused_during_run_ = action;
+  return true;
+}
+
 void StudioApp::auto_fit() {
-  if (jobs_.job) return;
+  if (refused_during_run("Auto-fit")) return;
   // The detector runs on the worker: a cascade over a whole frame would stall the UI.
   const int f = session_->current;
   JobRequest req = job_request(JobKind::detect);
@@ -62,7 +71,7 @@ void StudioApp::auto_fit() {
 }
 
 void StudioApp::mark_key(bool key) {
-  if (jobs_.job) return;
+  if (refused_during_run("Marking the key frame")) return;
   const int f = session_->current;
   if (!session_->has_fit(f)) return set_status("Frame " + std::to_string(f) + " has no fit to accept.");
   const FrameRecord before = session_->record(f);
@@ -79,7 +88,7 @@ void StudioApp::mark_key(bool key) {
 }
 
 void StudioApp::start_propagation(bool forward) {
-  if (jobs_.job) return;
+  if (refused_during_run("Propagating")) return;
   const int f = session_->current, n = session_->frame_count();
   if (!session_->has_fit(f))
     return set_status("Frame " + std::to_string(f) + " has no fit to propagate: auto-fit it or drag the mesh on.");
@@ -125,7 +134,7 @@ JobRequest StudioApp::job_request(JobKind kind) const {
 }
 
 void StudioApp::check_frame() {
-  if (jobs_.job) return;
+  if (refused_during_run("Checking this frame")) return;
   const int f = session_->current;
   if (!session_->has_fit(f)) return set_status("Frame " + std::to_string(f) + " has no fit to check.");
   JobRequest req = job_request(JobKind::review);
@@ -168,7 +177,7 @@ void StudioApp::next_frame_to_review() {
 }
 
 void StudioApp::adapt_frame() {
-  if (jobs_.job) return;
+  if (refused_during_run("Adapting this frame")) return;
   const int f = session_->current, n = session_->frame_count();
   // From the frame's own fit, else from the nearest fitted neighbour's.
   int from = -1;
@@ -186,7 +195,7 @@ void StudioApp::adapt_frame() {
 }
 
 void StudioApp::train_from_keys() {
-  if (jobs_.job) return;
+  if (refused_during_run("Training")) return;
   int keys = 0;
   for (const auto& r : session_->frames()) keys += r.status == FrameStatus::key && r.b.size() > 0;
   if (keys == 0) return set_status("No accepted frames to train from: mark good fits as key (K) first.");
@@ -307,7 +316,7 @@ void StudioApp::undo() {
 }
 
 void StudioApp::redo() {
-  if (jobs_.job) return;
+  if (refused_during_run("Redo")) return;
   if (const UndoStep* s = session_->history.redo(session_->mutable_frames())) {
     if (s->sigma_after.size()) session_->set_sigma(s->sigma_after);
     for (const auto& [frame, vertex] : s->pins_added) session_->pins[frame].insert(vertex);
