@@ -82,11 +82,9 @@ Eigen::VectorXd linear_start(const Problem& pr) {
   return b;
 }
 
-// Levenberg–Marquardt over q = [b | σ] (σ only with `shape`) for landmarks that are
-// vertices (blend null) or blends of them.
-LandmarkFitResult solve(const ShapeBasis& basis, const Eigen::MatrixXd* blend, const Eigen::Matrix2Xd& target,
-                        const std::vector<double>* weights, std::optional<Eigen::VectorXd> start,
-                        const std::optional<ShapeUnitSolve>& shape) {
+// The problem's weights and targets, checked: one sentence per kind of bad input.
+Problem make_problem(const ShapeBasis& basis, const Eigen::MatrixXd* blend, const Eigen::Matrix2Xd& target,
+                     const std::vector<double>* weights, const std::optional<ShapeUnitSolve>& shape) {
   const int n = static_cast<int>(target.cols());  // landmarks
   Problem pr{basis, blend, target, Eigen::VectorXd::Ones(n)};
   pr.k = basis.free_count();
@@ -97,7 +95,6 @@ LandmarkFitResult solve(const ShapeBasis& basis, const Eigen::MatrixXd* blend, c
     pr.sigma0 = basis.shape_parameters();
     pr.m = static_cast<int>(pr.sigma0.size());
   }
-  const int nb = kPoseParams + pr.k, np = nb + pr.m;
   if (weights) {
     if (static_cast<int>(weights->size()) != n)
       throw InputError("The landmark weights have " + std::to_string(weights->size()) + " values, but there are " +
@@ -116,8 +113,13 @@ LandmarkFitResult solve(const ShapeBasis& basis, const Eigen::MatrixXd* blend, c
   }
   pr.weight_sum = pr.w.sum();
   if (!(pr.weight_sum > 0)) throw InputError("A fit to landmarks needs at least one vertex with weight.");
+  return pr;
+}
 
-  Eigen::VectorXd b(np);
+// Where the iterations start: the given fit, else the linear start; σ at the basis' own.
+Eigen::VectorXd starting_point(const Problem& pr, const std::optional<Eigen::VectorXd>& start) {
+  const int nb = kPoseParams + pr.k;
+  Eigen::VectorXd b(nb + pr.m);
   if (start) {
     if (start->size() != nb)
       throw InputError("The start of a landmark fit has " + std::to_string(start->size()) + " parameters, expected " +
@@ -129,7 +131,14 @@ LandmarkFitResult solve(const ShapeBasis& basis, const Eigen::MatrixXd* blend, c
   }
   if (pr.m) b.tail(pr.m) = pr.sigma0;
   pr.clamp_units(b);
+  return b;
+}
 
+// Levenberg–Marquardt from b: the Gauss–Newton normal equations of the weighted landmark
+// misses (plus the σ pull), each unit kept inside its range.
+MarquardtResult minimise(const Problem& pr, const Eigen::VectorXd& b) {
+  const ShapeBasis& basis = pr.basis;
+  const int np = static_cast<int>(b.size());
   // The deformation columns of the Jacobian: the free AUs, then the shape units when solved.
   Eigen::MatrixXd deformation;
   if (pr.m) {
@@ -155,8 +164,8 @@ LandmarkFitResult solve(const ShapeBasis& basis, const Eigen::MatrixXd* blend, c
     NormalEquations ne =
         weighted_normal_equations(pr.landmark_jacobian(projection_jacobian(pose, g, columns)), misses.reshaped(), sqrt_w2);
     if (pr.m) {  // the pull μ‖σ − σ₀‖²: μ on H's σ diagonal, μ(σ − σ₀) in the gradient
-      ne.H.bottomRightCorner(pr.m, pr.m).diagonal().array() += shape->pull;
-      ne.g.tail(pr.m) += shape->pull * (q.tail(pr.m) - pr.sigma0);
+      ne.H.bottomRightCorner(pr.m, pr.m).diagonal().array() += pr.shape->pull;
+      ne.g.tail(pr.m) += pr.shape->pull * (q.tail(pr.m) - pr.sigma0);
     }
     // A unit held at a bound that the gradient pushes further out stays put this step.
     const BoundedNormalEquations normal(ne.H, ne.g, q, lo, hi);
@@ -168,9 +177,18 @@ LandmarkFitResult solve(const ShapeBasis& basis, const Eigen::MatrixXd* blend, c
   problem.converged = [](double previous, double now, double step) {
     return previous - now <= 1e-14 * now || step < 1e-12;
   };
-  const MarquardtResult run = minimise_marquardt(problem, b);
-  b = run.q;
-  const double cost = run.cost;
+  return minimise_marquardt(problem, b);
+}
+
+// Levenberg–Marquardt over q = [b | σ] (σ only with `shape`) for landmarks that are
+// vertices (blend null) or blends of them: the checked problem, its start, the iterations.
+LandmarkFitResult solve(const ShapeBasis& basis, const Eigen::MatrixXd* blend, const Eigen::Matrix2Xd& target,
+                        const std::vector<double>* weights, std::optional<Eigen::VectorXd> start,
+                        const std::optional<ShapeUnitSolve>& shape) {
+  const Problem pr = make_problem(basis, blend, target, weights, shape);
+  const MarquardtResult run = minimise(pr, starting_point(pr, start));
+  Eigen::VectorXd b = run.q;
+  const int nb = kPoseParams + pr.k;
 
   LandmarkFitResult result;
   result.initial_rms = std::sqrt(run.initial_cost / pr.weight_sum);
@@ -178,7 +196,7 @@ LandmarkFitResult solve(const ShapeBasis& basis, const Eigen::MatrixXd* blend, c
   for (int k = 0; k < 3; ++k) b[k] = wrap_degrees(b[k]);
   result.b = b.head(nb);
   if (pr.m) result.sigma = b.tail(pr.m);
-  result.rms = std::sqrt(cost / pr.weight_sum);
+  result.rms = std::sqrt(run.cost / pr.weight_sum);
   return result;
 }
 
