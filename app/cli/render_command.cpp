@@ -83,6 +83,52 @@ TextureSource texture_source(FrameSource& media, const FrameTable& table, int wa
   s.points = *pick.vertices;
   return s;
 }
+
+// Every fitted row by its frame, each checked to have the model's vertex count.
+std::map<int, FitRow> fits_by_frame(const FrameTable& table, const Model& model, const std::string& fits) {
+  std::map<int, FitRow> by_frame;
+  for (size_t i = 0; i < table.rows.size(); ++i) {
+    const FitRow r{&table.rows[i], &table.vertices[i]};
+    if (has_fit(r) && r.vertices->cols() != model.vertex_count())
+      throw InputError(fits + " has " + std::to_string(r.vertices->cols()) + " landmarks per frame, but the model has " +
+                       std::to_string(model.vertex_count()) + " vertices.");
+    by_frame[r.rec->frame] = r;
+  }
+  return by_frame;
+}
+
+// How a frame's fit is drawn: the styles chosen, the scale to the output, the carried face.
+struct FitDrawing {
+  SceneRenderer& renderer;
+  const ShapeBasis& basis;
+  double sx, sy;
+  bool wire, textured, onion;
+  WireStyle style;
+  const TextureSource* face;
+  GlTexture* face_texture;
+};
+
+// Frame f's fit over the picture already drawn (nothing when f has no fit).
+void draw_fit(const FitDrawing& d, const std::map<int, FitRow>& by_frame, int f) {
+  const auto it = by_frame.find(f);
+  if (it == by_frame.end() || !has_fit(it->second)) return;
+  const FrameRecord* rec = it->second.rec;
+  const Eigen::Matrix2Xd points = scaled(*it->second.vertices, d.sx, d.sy);
+  if (d.textured) {
+    // Depth from the row's pose and AUs (σ is not in the table: the mean shape's depth).
+    Eigen::VectorXd depth = Eigen::VectorXd::Zero(d.basis.vertex_count());
+    if (rec->b.size() == kPoseParams + d.basis.free_count())
+      depth = vertex_depth(pose_of(rec->b), d.basis.shape(rec->b.tail(d.basis.free_count())));
+    d.renderer.draw_textured_model(*d.face_texture, d.face->points, points, depth);
+  }
+  if (d.wire) {
+    const auto prev = by_frame.find(f - 1);
+    if (d.onion && prev != by_frame.end() && has_fit(prev->second))
+      d.renderer.draw_onion_skin(scaled(*prev->second.vertices, d.sx, d.sy), prev->second.rec->status, d.style);
+    d.renderer.draw_wireframe(points, rec->status, d.style);
+  }
+}
+
 }  // namespace
 
 Runner add_render_command(CLI::App& app) {
@@ -112,14 +158,7 @@ Runner add_render_command(CLI::App& app) {
     const bool to_folder = !o->output.empty() && o->output.back() == '/';
     check_output(o->output, {o->media, o->fits, model_path}, "-o", to_folder ? OutputKind::folder : OutputKind::file);
     check_fits_match_media(table, o->fits, media->frame_count(), o->media);
-    std::map<int, FitRow> by_frame;
-    for (size_t i = 0; i < table.rows.size(); ++i) {
-      const FitRow r{&table.rows[i], &table.vertices[i]};
-      if (has_fit(r) && r.vertices->cols() != model.vertex_count())
-        throw InputError(o->fits + " has " + std::to_string(r.vertices->cols()) +
-                         " landmarks per frame, but the model has " + std::to_string(model.vertex_count()) + " vertices.");
-      by_frame[r.rec->frame] = r;
-    }
+    const std::map<int, FitRow> by_frame = fits_by_frame(table, model, o->fits);
     const FrameRange range = clip(parse_frame_range(o->frames), media->frame_count());
     const cv::Size media_size = media->size();
     const cv::Size out_size = o->size.empty() ? media_size : parse_size(o->size);
@@ -139,6 +178,7 @@ Runner add_render_command(CLI::App& app) {
       }
       FrameWriter writer(o->output, media->fps(), out_size);
       const WireStyle style = wire_style_for(out_size);
+      const FitDrawing drawing{renderer, basis, sx, sy, wire, textured, o->onion, style, &face, &face_texture};
       auto progress = std::make_unique<ProgressBar>("render");
       const auto start = std::chrono::steady_clock::now();
       cv::Mat frame, sized, picture;
@@ -155,25 +195,7 @@ Runner add_render_command(CLI::App& app) {
           sized = frame;
         renderer.begin_frame(out_size);
         renderer.draw_frame(sized);
-        const auto it = by_frame.find(f);
-        const FitRow row = it == by_frame.end() ? FitRow{} : it->second;
-        if (has_fit(row)) {
-          const FrameRecord* rec = row.rec;
-          const Eigen::Matrix2Xd points = scaled(*row.vertices, sx, sy);
-          if (textured) {
-            // Depth from the row's pose and AUs (σ is not in the table: the mean shape's depth).
-            Eigen::VectorXd depth = Eigen::VectorXd::Zero(model.vertex_count());
-            if (rec->b.size() == kPoseParams + basis.free_count())
-              depth = vertex_depth(pose_of(rec->b), basis.shape(rec->b.tail(basis.free_count())));
-            renderer.draw_textured_model(face_texture, face.points, points, depth);
-          }
-          if (wire) {
-            const auto prev = by_frame.find(f - 1);
-            if (o->onion && prev != by_frame.end() && has_fit(prev->second))
-              renderer.draw_onion_skin(scaled(*prev->second.vertices, sx, sy), prev->second.rec->status, style);
-            renderer.draw_wireframe(points, rec->status, style);
-          }
-        }
+        draw_fit(drawing, by_frame, f);
         renderer.read_back(picture);
         writer.write(picture, f);
         ++done;
