@@ -3,6 +3,7 @@
 // and the undo step its results are gathered into: a whole run is one step.
 #include <map>
 #include <memory>
+#include <string>
 
 #include "gui/background_job.h"
 #include "gui/undo_history.h"
@@ -15,6 +16,7 @@ struct RunState {
   std::map<int, size_t> change_of_frame;  // frame → its change in `step` (a frame changed twice keeps one)
   int kept_earlier = 0;  // frames of the running propagation that kept an earlier run's better fit
   bool follow = true;    // "View follows the run"
+  std::string refused;   // an action refused while the run went on, named again when it ends
 
   // A new job, its results gathered into a step labelled `label` (none: not an undo step).
   void start(std::unique_ptr<BackgroundJob> j, UndoStep s = UndoStep{}) {

@@ -56,7 +56,7 @@ bool StudioApp::refused_during_run(const char* action) {
   // Said, not silently dropped: a key pressed as a run ends looked lost. The run's own
   // closing line repeats it (frame()), since the run's progress overwrites this one.
   set_status(std::string("A run is in progress: ") + action + " waits until it ends (Esc cancels the run).");
-  refused_during_run_ = action;
+  jobs_.refused = action;
   return true;
 }
 

@@ -30,9 +30,9 @@ void StudioApp::frame() {
   const auto frame_start = std::chrono::steady_clock::now();
   widgets().begin_frame();
   poll_job();
-  if (!jobs_.job && !refused_during_run_.empty()) {
-    status_ += "  (" + refused_during_run_ + " was refused while the run went on; do it again now.)";
-    refused_during_run_.clear();
+  if (!jobs_.job && !jobs_.refused.empty()) {
+    status_ += "  (" + jobs_.refused + " was refused while the run went on; do it again now.)";
+    jobs_.refused.clear();
   }
   poll_autosave();
   poll_file_picker();
