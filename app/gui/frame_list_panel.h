@@ -34,6 +34,7 @@ struct FrameListState {
   // The selected frames, in frame order.
   std::vector<int> selection() const;
   void clear_selection();
+  void forget() { selected.clear(), order.clear(), order_valid = false, anchor = -1; }  // another media opened
 };
 
 struct FrameListActions {

@@ -136,6 +136,7 @@ void StudioApp::open_path(const std::string& path) {
     trained_.reset();
     texture_.forget();
     view_.forget_picture();
+    frame_list_.forget();
     files_.pts_dir[0] = 0;
     status_.clear();
     adopt_session(std::move(s), path);
