@@ -93,9 +93,9 @@ void InitialFitOptions::add_to(CLI::App* cmd, bool detect_is_default) {
   if (detect_is_default) detect = true;
 }
 
-Fit InitialFitOptions::make(const ShapeBasis& basis, const cv::Mat& bgr, std::string& source) const {
+Fit InitialFitOptions::make(const ShapeBasis& basis, const cv::Mat& bgr, RecordSource& source) const {
   if (!fit_json.empty()) {
-    source = "person";
+    source = RecordSource::person;
     Fit fit = read_fit_file(fit_json);
     try {  // a unit the model lacks: say which file names it
       check_given_units(fit, basis);
@@ -109,7 +109,7 @@ Fit InitialFitOptions::make(const ShapeBasis& basis, const cv::Mat& bgr, std::st
     return fit;
   }
   if (!landmarks.empty()) {
-    source = "landmarks";
+    source = RecordSource::landmarks;
     const LandmarkStart start = start_from_landmark_files(basis, {landmarks}, shape_mode_from_string(shape));
     for (const std::string& w : start.warnings) std::cerr << "candide: warning: " << w << "\n";
     return start.fits.front();

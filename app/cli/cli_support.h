@@ -33,7 +33,7 @@ struct InitialFitOptions {
   std::string detector = "auto";  // --detector landmarks|haar (auto: landmarks when dlib's model is there)
   void add_to(CLI::App* cmd, bool detect_is_default);
   // The fit for a frame (BGR), and the word that says where it came from.
-  Fit make(const ShapeBasis& basis, const cv::Mat& bgr, std::string& source) const;
+  Fit make(const ShapeBasis& basis, const cv::Mat& bgr, RecordSource& source) const;
 };
 
 // Options shared by fit and track: the model, the method and its error, the model folder.

@@ -71,7 +71,7 @@ std::string index_row(const std::string& video, const ProjectFrame& f, const std
     std::snprintf(buf, sizeof buf, "%.9g", f.error);
     error = buf;
   }
-  return (video.empty() ? "" : video + ",") + std::to_string(f.frame) + "," + to_string(f.status) + "," + f.source +
+  return (video.empty() ? "" : video + ",") + std::to_string(f.frame) + "," + to_string(f.status) + "," + to_string(f.source) +
          "," + error + "," + files + "\n";
 }
 

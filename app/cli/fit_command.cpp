@@ -42,7 +42,7 @@ Runner add_fit_command(CLI::App& app) {
     TrackerSettings settings = o->tracker.settings();
     settings.error = ErrorKind::pca;  // one image: no previous frame for Eq. 7
     TrackingModels models(model, settings);
-    std::string origin;
+    RecordSource origin = RecordSource::none;
     Fit fit = o->init.make(models.basis, bgr, origin);
     models.basis.set_shape_parameters(shape_parameters_of(fit, model));
     Eigen::VectorXd b = fit_to_parameters(fit, models.basis);
@@ -58,7 +58,7 @@ Runner add_fit_command(CLI::App& app) {
       b = r.b;
       std::printf("%s: error %.1f after %ld evaluations, %.1f ms\n", adapter->name().c_str(), r.error, r.evaluations, r.ms);
     } else {
-      std::cerr << "candide: no --model-dir, so the " << origin << " fit is written unrefined.\n";
+      std::cerr << "candide: no --model-dir, so the " << to_string(origin) << " fit is written unrefined.\n";
     }
     // The overlay first: if it cannot be written, neither is the fit (all or nothing).
     if (!o->overlay.empty()) write_overlay_png(o->overlay, bgr, model, project_parameters(b, models.basis));

@@ -37,9 +37,9 @@ namespace {
 // The start frame's fit, refined by the exhaustive search with Eq. 4 when a trained texture
 // model exists (a detection or landmark fit is only a placement); a person's fit is kept.
 Eigen::VectorXd refine_start(TrackingModels& models, const cv::Mat& gray, const Eigen::VectorXd& b,
-                             const std::string& source, bool have_trained_model, long& evaluations) {
+                             RecordSource source, bool have_trained_model, long& evaluations) {
   evaluations = 0;
-  if (!have_trained_model || source == "person") return b;
+  if (!have_trained_model || source == RecordSource::person) return b;
   TextureError error(models.basis, models.image, models.texture);
   ExhaustiveSettings s = models.settings.exhaustive;
   s.error = ErrorKind::pca;
@@ -203,11 +203,11 @@ TrackReport run_track_job(const TrackJob& job, const TrackSettings& o, bool show
   }
 
   // A key frame of the project at the start is a person's fit: the track starts from it.
-  std::string origin;
+  RecordSource origin = RecordSource::none;
   Fit fit;
   if (const ProjectFrame* key = project ? project->key_frame(start) : nullptr) {
     fit = key->fit;
-    origin = "person";
+    origin = RecordSource::person;
     models.basis.set_shape_parameters(shape_parameters_of(project->existing_sigma(), model, project->path()));
   } else {
     // A project's σ is the person's: a landmark start refits it from there (--shape fit) or
@@ -218,7 +218,7 @@ TrackReport run_track_job(const TrackJob& job, const TrackSettings& o, bool show
       models.basis.set_shape_parameters(shape_parameters_of(project->existing_sigma(), model, project->path()));
     fit = o.init.make(models.basis, bgr, origin);
     // σ from the landmarks of the first frames, not the start frame alone, when asked.
-    if (detection && origin == kLandmarkSource && o.shape_frames > 1) {
+    if (detection && origin == RecordSource::dlib68 && o.shape_frames > 1) {
       const std::vector<int> sample = shape_sample_frames(start, o.shape_frames, kShapeSeconds, source->fps(),
                                                           source->frame_count(), o.backward);
       if (auto shape = shape_from_first_frames(models.basis, *source, sample); shape && shape->start_b.size() > 0) {
@@ -249,7 +249,7 @@ TrackReport run_track_job(const TrackJob& job, const TrackSettings& o, bool show
   TrackingSetup setup(models, accepted);
   FrameRecord& first = frames[start];
   setup.record_start(first);
-  first.status = origin == "person" ? FrameStatus::key : FrameStatus::adapted;
+  first.status = origin == RecordSource::person ? FrameStatus::key : FrameStatus::adapted;
   first.source = origin;
   first.evaluations = start_evaluations;
   // The start frame's review distance before it is saved, so a resumed run's CSV has it too.

@@ -126,7 +126,7 @@ std::string BackgroundJob::detect_one(const JobRequest& req, FrameSource& source
   results_.push_back(std::move(rec));
   done_ = 1;
   return "found the face at " + std::to_string(found->box.x) + "," + std::to_string(found->box.y) + " (" +
-         std::to_string(found->box.width) + " px wide, " + found->source + ")";
+         std::to_string(found->box.width) + " px wide, " + to_string(found->source) + ")";
 }
 
 // The review check of `candide track` (track/review_check.h) on one frame, on demand: the

@@ -35,9 +35,9 @@ void StudioApp::draw_fit_panel() {
   ImGui::Text("Frame %d", f);
   ImGui::SameLine(110);
   ImGui::TextColored(status_vec(r.status), "%s", to_string(r.status));
-  if (!r.source.empty()) {
+  if (r.source != RecordSource::none) {
     ImGui::SameLine();
-    ImGui::TextDisabled("by %s", r.source.c_str());
+    ImGui::TextDisabled("by %s", to_string(r.source));
   }
   // Relative to the lost threshold first: that number compares across frames and runs.
   if (std::isfinite(relative_error(r)))

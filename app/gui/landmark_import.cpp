@@ -19,7 +19,7 @@ void StudioApp::import_landmarks(const std::string& path) {
     const Eigen::VectorXd sigma_before = session_->basis().shape_parameters();
     session_->set_sigma(start.sigma);  // first, so the record is projected with the new σ
     session_->replace(f, session_->make_record(f, fit_to_parameters(start.fits.front(), session_->basis()), FrameStatus::key,
-                                               "landmarks"));
+                                               RecordSource::landmarks));
     push_step("import landmarks " + path, before, &sigma_before);
     session_->dirty = true;
     char rms[64];

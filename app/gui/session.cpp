@@ -41,7 +41,7 @@ std::unique_ptr<Session> Session::open(const std::string& media_or_project, cons
   return s;
 }
 
-FrameRecord Session::make_record(int f, const Eigen::VectorXd& b, FrameStatus status, const std::string& source,
+FrameRecord Session::make_record(int f, const Eigen::VectorXd& b, FrameStatus status, RecordSource source,
                                  double error) const {
   FrameRecord r;
   r.frame = f;

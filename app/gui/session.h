@@ -46,7 +46,7 @@ class Session {
   // fit on each call, not kept: a caller drawing every UI frame asks for the frames it draws.
   Eigen::Matrix2Xd vertices(int f) const;
   // A record for b.
-  FrameRecord make_record(int f, const Eigen::VectorXd& b, FrameStatus status, const std::string& source,
+  FrameRecord make_record(int f, const Eigen::VectorXd& b, FrameStatus status, RecordSource source,
                           double error = std::numeric_limits<double>::quiet_NaN()) const;
   // Replaces frame f's record and returns the change (for an undo step).
   FrameChange replace(int f, FrameRecord r);

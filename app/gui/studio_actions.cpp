@@ -34,7 +34,7 @@ void StudioApp::set_fit(const Eigen::VectorXd& b) {
   // The person's fit is a key frame, unless its pose folds the mesh.
   const int f = session_->current;
   const FrameStatus status = is_plausible_key_pose(pose_of(b)) ? FrameStatus::key : FrameStatus::adapted;
-  session_->replace(f, session_->make_record(f, b, status, "person"));
+  session_->replace(f, session_->make_record(f, b, status, RecordSource::person));
 }
 
 void StudioApp::push_step(const std::string& label, const FrameRecord& before, const Eigen::VectorXd* sigma_before) {
@@ -282,7 +282,7 @@ void StudioApp::poll_job() {
     if (adapted) {
       const FrameRecord& r = session_->record(to);
       char text[200];
-      std::snprintf(text, sizeof text, "Adapted frame %d with %s: error (Eq. 4) %.2f, %s.", to, r.source.c_str(), r.error,
+      std::snprintf(text, sizeof text, "Adapted frame %d with %s: error (Eq. 4) %.2f, %s.", to, to_string(r.source), r.error,
                     outcome.c_str());
       set_status(text);
       autosave();

@@ -201,7 +201,7 @@ void StudioApp::draw_viewport() {
     std::snprintf(picture, sizeof picture, "   (decoding…; frame %d and its mesh shown)", shown_frame_);
   else if (shown_frame_ != f) std::snprintf(picture, sizeof picture, "   (decoding…)");
   std::snprintf(caption, sizeof caption, "frame %d / %d   %s%s%s   %.0f%%%s", f, session_->frame_count() - 1,
-                to_string(r.status), r.source.empty() ? "" : " · ", r.source.c_str(), 100.0 * view_.zoom, picture);
+                to_string(r.status), r.source == RecordSource::none ? "" : " · ", to_string(r.source), 100.0 * view_.zoom, picture);
   const ImVec2 at(origin.x + 10, origin.y + 8);
   const ImVec2 ts = ImGui::CalcTextSize(caption);
   dl->AddRectFilled(ImVec2(at.x - 6, at.y - 3), ImVec2(at.x + ts.x + 6, at.y + ts.y + 3), IM_COL32(0, 0, 0, 160), 4);

@@ -58,7 +58,7 @@ Project tracked_project(int frames, const std::vector<std::string>& units) {
     ProjectFrame& pf = q.frames[f];
     pf.frame = f;
     pf.status = f % 500 == 0 ? FrameStatus::key : FrameStatus::propagated;
-    pf.source = f % 500 == 0 ? "person" : "exhaustive";
+    pf.source = f % 500 == 0 ? RecordSource::person : RecordSource::exhaustive;
     pf.error = 100 + 25 * std::sin(f * 0.01);
     pf.fit.pose = Pose{3 * std::sin(f * 0.003), 5 * std::cos(f * 0.002), 0.7 * std::sin(f * 0.011),
                        180 + 20 * std::sin(f * 0.001), 144 + 9 * std::cos(f * 0.0017), 95 + 4 * std::sin(f * 0.0007)};

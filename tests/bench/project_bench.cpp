@@ -49,7 +49,7 @@ std::string naive_project_text(const Project& p) {
     fit.erase("su");
     j["frames"].push_back({{"frame", f.frame},
                            {"status", to_string(f.status)},
-                           {"source", f.source},
+                           {"source", to_string(f.source)},
                            {"error", std::isfinite(f.error) ? nlohmann::json(f.error) : nlohmann::json(nullptr)},
                            {"fit", fit}});
   }
@@ -65,7 +65,7 @@ Project naive_project_from_text(const std::string& text) {
     ProjectFrame pf;
     pf.frame = f.at("frame").get<int>();
     pf.status = frame_status_from_string(f.at("status").get<std::string>());
-    pf.source = f.at("source").get<std::string>();
+    pf.source = parse_record_source(f.at("source").get<std::string>()).value();
     if (!f.at("error").is_null()) pf.error = f.at("error").get<double>();
     pf.fit = fit_from_json(f.at("fit"), "bench");
     p.frames.push_back(std::move(pf));

@@ -604,6 +604,14 @@ std::vector<Misuse> misuses() {
          put(dir + "/set/a/frame_000000.pts", pts_text(113));
        },
        "export {dir}/proj --format pts -o {dir}/set", "unknown status 'approved'"},
+      // A record's source is a closed set of words (core/frame_record.h): another word is
+      // damage or another program's file, named with its file and frame, not carried along.
+      {"project_with_an_unknown_source",
+       files({{"p.json", replaced(project_text(), "\"source\": \"person\"", "\"source\": \"gui\"")}}),
+       "export {dir}/p.json --format csv -o {dir}/out", "gives frame 0 an unknown source 'gui'"},
+      {"fits_with_an_unknown_source",
+       files({{"f.csv", csv_header() + replaced(csv_row(0), ",person,", ",manual,")}}),
+       "render {video} --fits {dir}/f.csv --frames 0:2 -o {dir}/o.mp4", "line 2: frame 0 has an unknown source 'manual'"},
   };
 }
 

@@ -195,6 +195,7 @@ TEST(DecoupledAdapter, KeepsThePoseWithoutAPreviousFrameAndStillAdaptsTheUnits) 
   DecoupledSettings settings;
   settings.texture_term = false;
   DecoupledAdapter adapter(error, settings);
+  EXPECT_EQ(adapter.method(), Method::decoupled);
   EXPECT_EQ(adapter.name(), "decoupled");
   AdaptInput in;
   in.gray = &s.frames[0];

@@ -70,7 +70,8 @@ const Scene& scene() {
     p.sigma["Head height"] = kHeadHeight;
     const FrameStatus statuses[] = {FrameStatus::key, FrameStatus::adapted, FrameStatus::propagated,
                                     FrameStatus::lost, FrameStatus::propagated, FrameStatus::key};
-    const char* sources[] = {"person", "detect", "exhaustive", "exhaustive", "exhaustive", "person"};
+    const RecordSource sources[] = {RecordSource::person,     RecordSource::detect,     RecordSource::exhaustive,
+                                    RecordSource::exhaustive, RecordSource::exhaustive, RecordSource::person};
     for (int f = 0; f < 6; ++f) {
       ProjectFrame pf;
       pf.frame = f;
@@ -162,7 +163,7 @@ TEST(ExportCommand, CsvHoldsTheChosenFramesFits) {
     EXPECT_LT((r.b - scene().b[r.frame]).cwiseAbs().maxCoeff(), 1e-6);
     EXPECT_LT((t.vertices[k] - projected(r.frame)).cwiseAbs().maxCoeff(), 1e-5);
   }
-  EXPECT_EQ(t.rows[0].source, "person");
+  EXPECT_EQ(t.rows[0].source, RecordSource::person);
   EXPECT_TRUE(std::isnan(t.rows[0].error));
   EXPECT_NEAR(t.rows[1].error, 102.0, 1e-9);
 }

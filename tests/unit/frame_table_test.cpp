@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <sstream>
 
 #include "candide/geometry/fit.h"
 #include "candide/io/frame_table.h"
@@ -34,7 +35,7 @@ FrameTable sample_table() {
     FrameRecord r;
     r.frame = 3 * f + 1;
     r.status = statuses[f];
-    r.source = f == 0 ? "person" : "exhaustive";
+    r.source = f == 0 ? RecordSource::person : RecordSource::exhaustive;
     r.error = f == 0 ? std::nan("") : 1234.56789012345 * (f + u(rng));
     r.evaluations = 538 * f;
     r.ms = 1.0 / 3.0 + f;
@@ -195,6 +196,49 @@ TEST(FrameTable, StatusWords) {
   EXPECT_FALSE(parse_frame_status("Key").has_value());
   EXPECT_FALSE(parse_frame_status("").has_value());
   EXPECT_FALSE(parse_frame_status("keyframe").has_value());
+}
+
+// The source words are the file formats' (CSV column and project key): old files use them,
+// so each value must keep its word exactly, and only these words read.
+TEST(FrameTable, SourceWordsAreTheFilesWords) {
+  const std::pair<RecordSource, const char*> words[] = {
+      {RecordSource::none, ""},           {RecordSource::person, "person"},
+      {RecordSource::landmarks, "landmarks"}, {RecordSource::dlib68, "dlib68"},
+      {RecordSource::haar, "haar"},       {RecordSource::detect, "detect"},
+      {RecordSource::truth, "truth"},     {RecordSource::synth, "synth"},
+      {RecordSource::aam, "aam"},         {RecordSource::exhaustive, "exhaustive"},
+      {RecordSource::decoupled, "decoupled"}, {RecordSource::redetect, "redetect"},
+      {RecordSource::unreadable, "unreadable"}, {RecordSource::other_size, "other-size"}};
+  for (const auto& [source, word] : words) {
+    EXPECT_STREQ(to_string(source), word);
+    EXPECT_EQ(parse_record_source(word), source) << word;
+  }
+  for (Method m : all_methods()) EXPECT_STREQ(to_string(record_source_of(m)), to_string(m));
+  for (const char* other : {"Person", "redetected", "other_size", "gui", " person"})
+    EXPECT_FALSE(parse_record_source(other).has_value()) << other;
+
+  // Every word through a written table and back: the same value, the same bytes.
+  FrameTable t;
+  for (size_t i = 0; i < std::size(words); ++i) {
+    FrameRecord r;
+    r.frame = static_cast<int>(i);
+    r.status = FrameStatus::lost;
+    r.source = words[i].first;
+    t.rows.push_back(r);
+    t.vertices.emplace_back(2, 0);
+  }
+  const std::string path = test::temp_dir("source_words") + "/t.csv";
+  write_frame_table(path, t);
+  const FrameTable back = read_frame_table(path);
+  ASSERT_EQ(back.rows.size(), std::size(words));
+  std::istringstream lines(test::read_text(path));
+  std::string line;
+  std::getline(lines, line);  // the header
+  for (size_t i = 0; i < std::size(words); ++i) {
+    EXPECT_EQ(back.rows[i].source, words[i].first) << i;
+    ASSERT_TRUE(std::getline(lines, line));
+    EXPECT_EQ(line.rfind(std::to_string(i) + ",lost," + words[i].second + ",", 0), 0u) << line;
+  }
 }
 
 TEST(FrameTable, BrokenFilesGiveOneSentenceWithFileAndLine) {

@@ -41,7 +41,7 @@ Project franck_autosave(int fitted) {
     ProjectFrame pf = first;
     pf.frame = f;
     pf.status = FrameStatus::propagated;
-    pf.source = "exhaustive";
+    pf.source = RecordSource::exhaustive;
     p.frames.push_back(pf);
   }
   return p;
@@ -73,7 +73,7 @@ TEST(GuiNoLoss, RestoringTheAutosaveKeepsEveryFrame) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const Project p = load_project(out + "/project.autosave.json");
   ASSERT_EQ(static_cast<int>(p.frames.size()), kFitted);
-  EXPECT_EQ(p.frames.at(0).source, "dlib68");  // the auto-fit (the landmark start) is in it
+  EXPECT_EQ(p.frames.at(0).source, RecordSource::dlib68);  // the auto-fit (the landmark start) is in it
   EXPECT_EQ(frames_in(out + "/project.autosave.json.bak"), kFitted);
 }
 

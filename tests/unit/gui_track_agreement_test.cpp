@@ -35,7 +35,7 @@ TEST(GuiTrackAgreement, SameKeyFramesGiveSameFitsAndLostDecisions) {
     if (pf.frame == 0 || pf.frame == 40) {
       ProjectFrame k = pf;
       k.status = FrameStatus::key;
-      k.source = "person";
+      k.source = RecordSource::person;
       keys.push_back(k);
     }
   ASSERT_EQ(keys.size(), 2u);

@@ -54,7 +54,7 @@ Project keys_project(const Project& tracked, const std::vector<int>& keys, const
     ProjectFrame k = *src;
     k.frame = keys[i];
     k.status = FrameStatus::key;
-    k.source = "person";
+    k.source = RecordSource::person;
     k.error = k.review = k.lost_threshold = std::numeric_limits<double>::quiet_NaN();
     p.frames.push_back(k);
   }
@@ -124,7 +124,7 @@ TEST_F(GuiTrackRecovery, ResumesAfterTheLostSpanAndStopsAtTheKeyFrameBeyond) {
   for (int f = 16; f < 20; ++f) EXPECT_EQ(frame_of(gui, f), nullptr) << "frame " << f << " should have no fit";
   ASSERT_NE(frame_of(gui, 20), nullptr) << "the run did not resume after the black frames";
   EXPECT_EQ(frame_of(gui, 20)->status, FrameStatus::redetected);
-  EXPECT_EQ(frame_of(gui, 20)->source, "dlib68");
+  EXPECT_EQ(frame_of(gui, 20)->source, RecordSource::dlib68);
   for (int f = 21; f < 30; ++f) {
     ASSERT_NE(frame_of(gui, f), nullptr) << "frame " << f;
     EXPECT_EQ(frame_of(gui, f)->status, FrameStatus::propagated) << "frame " << f;

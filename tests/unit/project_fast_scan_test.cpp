@@ -24,7 +24,7 @@ Project tracked_project() {
     ProjectFrame pf;
     pf.frame = f;
     pf.status = f == 0 ? FrameStatus::key : f == 39 ? FrameStatus::lost : FrameStatus::propagated;
-    pf.source = f == 0 ? "person" : "exhaustive";
+    pf.source = f == 0 ? RecordSource::person : RecordSource::exhaustive;
     if (f > 0) pf.error = 100 + 25 * std::sin(f * 0.1);
     if (f > 0) pf.lost_threshold = 180.0 + 1.0 / 7;  // the run's, as a track writes it
     if (f % 5 == 1) pf.review = 0.01 * f;

@@ -24,13 +24,13 @@ Project sample_project() {
   ProjectFrame f;
   f.frame = 3;
   f.status = FrameStatus::key;
-  f.source = "person";
+  f.source = RecordSource::person;
   f.fit.pose = Pose{1, -2, 3, 150.5, 120.25, 110};
   f.fit.au["Jaw drop"] = 0.4;
   p.frames.push_back(f);
   f.frame = 4;
   f.status = FrameStatus::propagated;
-  f.source = "exhaustive";
+  f.source = RecordSource::exhaustive;
   f.error = 12.5;
   p.frames.push_back(f);
   return p;

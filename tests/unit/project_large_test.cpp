@@ -31,7 +31,7 @@ Project long_project(int n) {
     ProjectFrame& pf = p.frames[f];
     pf.frame = f;
     pf.status = f % 97 == 0 ? FrameStatus::key : f % 1000 == 999 ? FrameStatus::lost : FrameStatus::propagated;
-    pf.source = pf.status == FrameStatus::key ? "person" : "exhaustive";
+    pf.source = pf.status == FrameStatus::key ? RecordSource::person : RecordSource::exhaustive;
     pf.error = f % 13 == 0 ? std::numeric_limits<double>::quiet_NaN() : 1e-3 * f + std::sqrt(2.0);
     // Doubles with all their digits, tiny, huge and integral ones.
     pf.fit.pose = Pose{std::sin(f * 0.37) * 30, std::cos(f) * 1e-12, f % 5 == 0 ? 0.0 : -std::exp(f % 13),

@@ -71,7 +71,7 @@ PropagationRun run(Sequence& s, int from, int to, const std::vector<int>& keys =
     r.frames[k].b = s.truth[k];
     r.frames[k].b[3] += 5;  // a person's fit, deliberately not the truth
     r.frames[k].status = FrameStatus::key;
-    r.frames[k].source = "person";
+    r.frames[k].source = RecordSource::person;
   }
   PropagationContext ctx{*source, *adapter, scorer, lost};
   r.summary = propagate(ctx, r.frames, from, to);
@@ -86,7 +86,7 @@ TEST(Propagation, TracksASmoothSequenceForward) {
   EXPECT_EQ(r.summary.adapted, 11) << r.summary.stop_reason;
   for (int f = 1; f < 12; ++f) {
     EXPECT_EQ(r.frames[f].status, FrameStatus::propagated) << f;
-    EXPECT_EQ(r.frames[f].source, "exhaustive");
+    EXPECT_EQ(r.frames[f].source, RecordSource::exhaustive);
     EXPECT_GT(r.frames[f].evaluations, 0);
     EXPECT_LT(s.vertex_error(r.frames[f].b, f), 1.0) << "frame " << f;
   }
@@ -106,7 +106,7 @@ TEST(Propagation, NeverOverwritesAKeyFrame) {
   EXPECT_EQ(r.summary.stop_reason, "reached key frame 6");
   EXPECT_EQ(r.summary.last_frame, 5);
   EXPECT_EQ(r.frames[6].status, FrameStatus::key);
-  EXPECT_EQ(r.frames[6].source, "person");
+  EXPECT_EQ(r.frames[6].source, RecordSource::person);
   Eigen::VectorXd person = s.truth[6];
   person[3] += 5;
   EXPECT_EQ(r.frames[6].b, person);

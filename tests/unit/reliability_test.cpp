@@ -93,12 +93,12 @@ TEST(TrackProject, InitFitIsKeptAsFrameZero) {
   ASSERT_FALSE(p.frames.empty());
   EXPECT_EQ(p.frames[0].frame, 0);
   EXPECT_EQ(p.frames[0].status, FrameStatus::key);
-  EXPECT_EQ(p.frames[0].source, "person");
+  EXPECT_EQ(p.frames[0].source, RecordSource::person);
   EXPECT_NEAR(p.frames[0].fit.pose.tx, 198, 1e-9);
   EXPECT_NEAR(p.frames[0].fit.pose.scale, 115.6, 1e-9);
   EXPECT_EQ(p.frames.size(), 4u);
   const FrameTable t = read_frame_table(dir + "/o.csv");
-  EXPECT_EQ(t.rows[0].source, "person");  // the CSV and the project agree
+  EXPECT_EQ(t.rows[0].source, RecordSource::person);  // the CSV and the project agree
 }
 
 // ---- symbolic links and devices as outputs

@@ -34,7 +34,7 @@ std::string write_fits(const std::string& dir, int frames, cv::Size size, int po
     FrameRecord r;
     r.frame = f;
     r.status = cycle[f % 4];
-    r.source = "person";
+    r.source = RecordSource::person;
     r.error = 0.5;
     Pose pose = reference_pose(size);
     pose.ry += 0.3 * f, pose.tx += 0.4 * f;

@@ -36,7 +36,7 @@ TEST(ShapeFromFirstFrames, TrackDetectFitsSigmaToSeveralFramesWhenAsked) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const Project one = load_project(dir + "/one.json"), ten = load_project(dir + "/ten.json");
   ASSERT_FALSE(ten.frames.empty());
-  EXPECT_EQ(ten.frames.front().source, "dlib68");
+  EXPECT_EQ(ten.frames.front().source, RecordSource::dlib68);
   EXPECT_FALSE(ten.sigma.empty());
   // Ten frames' points give another σ than frame 0's alone (the head moves over 2 s).
   EXPECT_NE(one.sigma, ten.sigma);

@@ -81,7 +81,7 @@ TEST(SynthSequence, TruthReadsBackAndItsVerticesAreItsParametersProjected) {
     const FrameRecord& row = t.rows[i];
     SCOPED_TRACE("frame " + std::to_string(row.frame));
     EXPECT_EQ(row.status, FrameStatus::key);
-    EXPECT_EQ(row.source, "synth");
+    EXPECT_EQ(row.source, RecordSource::synth);
     ASSERT_EQ(row.b.size(), kPoseParams + basis.free_count());
     for (int j = 0; j < row.b.size(); ++j) EXPECT_EQ(row.b[j], test::printed(expected[row.frame][j]));
     // The vertices written are the parameters projected (to the file's 9 digits).

@@ -122,7 +122,7 @@ TEST(TrackProjectOutput, UpdatingKeepsAPersonsKeyFrame) {
   Project p = load_project(dir + "/p.json");
   ASSERT_EQ(p.frames.size(), 30u);
   p.frames[12].status = FrameStatus::key;
-  p.frames[12].source = "person";
+  p.frames[12].source = RecordSource::person;
   p.frames[12].fit.pose.tx += 3;
   const ProjectFrame corrected = p.frames[12];
   const ProjectFrame later = p.frames[20];
@@ -134,7 +134,7 @@ TEST(TrackProjectOutput, UpdatingKeepsAPersonsKeyFrame) {
   EXPECT_NE(r.out.find("reached key frame 12"), std::string::npos) << r.out;
   const Project q = load_project(dir + "/p.json");
   ASSERT_EQ(q.frames.size(), 30u);
-  EXPECT_EQ(q.frames[5].source, "aam") << "the track replaced the frames before the key frame";
+  EXPECT_EQ(q.frames[5].source, RecordSource::aam) << "the track replaced the frames before the key frame";
   EXPECT_EQ(q.frames[12].status, FrameStatus::key);
   EXPECT_EQ(q.frames[12].fit.pose.tx, corrected.fit.pose.tx) << "a person's fit is never overwritten";
   EXPECT_EQ(q.frames[20].source, later.source) << "frames past the key frame are kept";

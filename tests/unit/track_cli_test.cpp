@@ -27,7 +27,7 @@ TEST(TrackCli, Franck500FramesFromDetection) {
   EXPECT_NE(r.out.find("ms per frame"), std::string::npos) << r.out;
   FrameTable t = read_frame_table(dir + "/fits.csv");
   ASSERT_EQ(t.rows.size(), 500u);
-  EXPECT_EQ(t.rows[0].source, "dlib68");
+  EXPECT_EQ(t.rows[0].source, RecordSource::dlib68);
   int tracked = 0;
   for (const auto& row : t.rows) tracked += row.status == FrameStatus::propagated;
   EXPECT_EQ(tracked, 499) << r.out;
@@ -73,7 +73,7 @@ TEST(TrackCli, TrainThenTrackWithTheAam) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   FrameTable t = read_frame_table(dir + "/aam.csv");
   EXPECT_EQ(t.rows.size(), 40u);
-  EXPECT_EQ(t.rows[5].source, "aam");
+  EXPECT_EQ(t.rows[5].source, RecordSource::aam);
   EXPECT_EQ(read_pts(dir + "/pts/frame_000005.pts").cols(), 113);
 }
 
@@ -123,7 +123,7 @@ TEST(TrackCli, DecoupledWithItsSettings) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   FrameTable t = read_frame_table(dir + "/d.csv");
   ASSERT_EQ(t.rows.size(), 30u);
-  EXPECT_EQ(t.rows[10].source, "decoupled");
+  EXPECT_EQ(t.rows[10].source, RecordSource::decoupled);
   EXPECT_EQ(t.rows[29].status, FrameStatus::propagated);
   // A setting out of range is refused before any work.
   r = test::run_candide("track '" + media("franck.mp4") + "' --detect --method decoupled --features 1 -o " + dir + "/x.csv");

@@ -47,7 +47,7 @@ TEST(TrackRecovery, BlackSpanIsLostThenRedetectedAndResumed) {
   EXPECT_NE(r.out.find("lost 5, redetected 1"), std::string::npos) << r.out;
   const FrameTable t = read_frame_table(dir + "/fits.csv");
   ASSERT_EQ(t.rows.size(), 40u);
-  EXPECT_EQ(t.rows[0].source, "dlib68");
+  EXPECT_EQ(t.rows[0].source, RecordSource::dlib68);
   for (int f = 1; f < 15; ++f) EXPECT_EQ(t.rows[f].status, FrameStatus::propagated) << f;
   // 15: the propagation's fit on a black frame, lost (no texture); 16–19: no face found,
   // lost with no fit at all; 20: the restart; then propagated to the end.
@@ -57,7 +57,7 @@ TEST(TrackRecovery, BlackSpanIsLostThenRedetectedAndResumed) {
     EXPECT_EQ(t.rows[f].b.size(), 0) << f;
   }
   EXPECT_EQ(t.rows[20].status, FrameStatus::redetected);
-  EXPECT_EQ(t.rows[20].source, "dlib68");
+  EXPECT_EQ(t.rows[20].source, RecordSource::dlib68);
   for (int f = 21; f < 40; ++f) EXPECT_EQ(t.rows[f].status, FrameStatus::propagated) << f;
   // The restart is on the face: close to the fit before the span (the head barely moves).
   EXPECT_LT((t.vertices[20] - t.vertices[14]).colwise().norm().mean(), 8.0);
@@ -100,5 +100,5 @@ TEST(TrackRecovery, MissingLandmarkModelFallsBackToHaarAndSaysSo) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find(missing), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("libdlib-data"), std::string::npos) << r.err;
-  EXPECT_EQ(read_frame_table(dir + "/fits.csv").rows[0].source, "haar");
+  EXPECT_EQ(read_frame_table(dir + "/fits.csv").rows[0].source, RecordSource::haar);
 }

@@ -85,7 +85,8 @@ TEST(TrackSkipUnreadable, BadFramesBecomeLostWithTheirReasonAndTheTrackGoesOn) {
   const auto rows = by_frame(table);
   ASSERT_EQ(rows.size(), 9u) << "a row for every frame of the folder";
   // The bad frames: lost, no fit, the reason as the source.
-  const std::map<int, std::string> reasons = {{2, "unreadable"}, {4, "other-size"}, {7, "unreadable"}};
+  const std::map<int, RecordSource> reasons = {
+      {2, RecordSource::unreadable}, {4, RecordSource::other_size}, {7, RecordSource::unreadable}};
   for (const auto& [f, reason] : reasons) {
     EXPECT_EQ(rows.at(f)->status, FrameStatus::lost) << f;
     EXPECT_EQ(rows.at(f)->source, reason) << f;
@@ -121,9 +122,9 @@ TEST(TrackSkipUnreadable, BackwardSkipsTheSameFrames) {
   const FrameTable table = read_frame_table(dir + "/t.csv");
   const auto rows = by_frame(table);
   ASSERT_EQ(rows.size(), 9u);
-  EXPECT_EQ(rows.at(7)->source, "unreadable");
-  EXPECT_EQ(rows.at(4)->source, "other-size");
-  EXPECT_EQ(rows.at(2)->source, "unreadable");
+  EXPECT_EQ(rows.at(7)->source, RecordSource::unreadable);
+  EXPECT_EQ(rows.at(4)->source, RecordSource::other_size);
+  EXPECT_EQ(rows.at(2)->source, RecordSource::unreadable);
   for (int f : {2, 4, 7}) EXPECT_EQ(rows.at(f)->status, FrameStatus::lost) << f;
   // Decoding backward reads blocks of frames; a bad frame in a block is that frame's alone,
   // so the frames beside it are still tracked, down to frame 0.

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "candide/core/adapter_names.h"
 #include "candide/texture/texture_error.h"
 #include "candide/util/cancel.h"
 
@@ -36,7 +37,9 @@ struct AdaptResult {
 class Adapter {
  public:
   virtual ~Adapter() = default;
-  virtual std::string name() const = 0;
+  // Which adapter this is; its name (options, reports) is to_string(method()).
+  virtual Method method() const = 0;
+  std::string name() const { return to_string(method()); }
   virtual AdaptResult adapt(const AdaptInput& input, const CancelToken* cancel = nullptr) = 0;
 };
 

@@ -43,7 +43,7 @@ class DecoupledAdapter : public Adapter {
  public:
   // `error` carries the texture model (Eq. 4) and is shared with the animation step.
   DecoupledAdapter(TextureError& error, DecoupledSettings settings = {});
-  std::string name() const override { return "decoupled"; }
+  Method method() const override { return Method::decoupled; }
   // Needs `previous_gray` to track features; without it (or with too few matches) the
   // previous pose is kept, refined on Eq. 4 when the texture term is on, and the AUs are
   // still adapted. A missing or non-grey current frame gives status `failed` and b = start.

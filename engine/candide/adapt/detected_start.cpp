@@ -33,7 +33,7 @@ std::optional<DetectedFit> detect_fit(const ShapeBasis& basis, const cv::Mat& fr
       return std::nullopt;
     }
     d.box = *face;
-    d.source = kHaarSource;
+    d.source = RecordSource::haar;
     d.fit = initial_fit_from_detection(basis.model(), *face);
     for (int j = 0; j < int(basis.model().shape_units.size()); ++j)
       d.fit.su[basis.model().shape_units[j].name] = basis.shape_parameters()[j];
@@ -43,7 +43,7 @@ std::optional<DetectedFit> detect_fit(const ShapeBasis& basis, const cv::Mat& fr
   if (!found) return std::nullopt;
   d.box = found->box;
   d.ibug68 = found->points;
-  d.source = kLandmarkSource;
+  d.source = RecordSource::dlib68;
   d.fit = fit_from_ibug68(basis, found->points, solve_shape);
   return d;
 }

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "candide/core/frame_record.h"
 #include "candide/geometry/fit.h"
 #include "candide/model/shape_basis.h"
 
@@ -16,13 +17,9 @@ enum class DetectorChoice { automatic, landmarks, haar };
 // "landmarks" | "haar" (and "auto"); throws InputError naming --detector for anything else.
 DetectorChoice detector_choice_from_string(const std::string& s);
 
-// The provenance words of the two detectors, as the CSV's and the project's `source`.
-inline constexpr const char* kLandmarkSource = "dlib68";
-inline constexpr const char* kHaarSource = "haar";
-
 struct DetectedFit {
   Fit fit;
-  std::string source;            // kLandmarkSource or kHaarSource
+  RecordSource source = RecordSource::none;  // dlib68 or haar: the detector that ran
   Eigen::Matrix2Xd ibug68;       // the detector's 68 points (landmark path), else empty
   cv::Rect box;
 };

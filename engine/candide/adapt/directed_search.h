@@ -39,7 +39,7 @@ struct DirectedSettings {
 class DirectedSearch : public Adapter {
  public:
   DirectedSearch(TextureError& error, const GradientMatrix& gradient, DirectedSettings settings = {});
-  std::string name() const override { return "aam"; }
+  Method method() const override { return Method::aam; }
   AdaptResult adapt(const AdaptInput& input, const CancelToken* cancel = nullptr) override;
 
  private:

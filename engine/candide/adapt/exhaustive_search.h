@@ -61,7 +61,7 @@ ExhaustiveSettings paper_exhaustive_settings();
 class ExhaustiveSearch : public Adapter {
  public:
   ExhaustiveSearch(TextureError& error, ExhaustiveSettings settings = {});
-  std::string name() const override { return "exhaustive"; }
+  Method method() const override { return Method::exhaustive; }
   AdaptResult adapt(const AdaptInput& input, const CancelToken* cancel = nullptr) override;
 
   const ExhaustiveSettings& settings() const { return settings_; }

@@ -29,4 +29,42 @@ FrameStatus frame_status_from_string(const std::string& s) {
   throw InputError("'" + to_utf8(s.substr(0, 40)) + "' is not a frame status (key, adapted, propagated, lost, redetected, none).");
 }
 
+const char* to_string(RecordSource s) {
+  switch (s) {
+    case RecordSource::none: return "";
+    case RecordSource::person: return "person";
+    case RecordSource::landmarks: return "landmarks";
+    case RecordSource::dlib68: return "dlib68";
+    case RecordSource::haar: return "haar";
+    case RecordSource::detect: return "detect";
+    case RecordSource::truth: return "truth";
+    case RecordSource::synth: return "synth";
+    case RecordSource::aam: return "aam";
+    case RecordSource::exhaustive: return "exhaustive";
+    case RecordSource::decoupled: return "decoupled";
+    case RecordSource::redetect: return "redetect";
+    case RecordSource::unreadable: return "unreadable";
+    case RecordSource::other_size: return "other-size";
+  }
+  return "";
+}
+
+std::optional<RecordSource> parse_record_source(std::string_view s) {
+  for (RecordSource v : {RecordSource::none, RecordSource::person, RecordSource::landmarks, RecordSource::dlib68,
+                         RecordSource::haar, RecordSource::detect, RecordSource::truth, RecordSource::synth,
+                         RecordSource::aam, RecordSource::exhaustive, RecordSource::decoupled, RecordSource::redetect,
+                         RecordSource::unreadable, RecordSource::other_size})
+    if (s == to_string(v)) return v;
+  return std::nullopt;
+}
+
+RecordSource record_source_of(Method m) {
+  switch (m) {
+    case Method::aam: return RecordSource::aam;
+    case Method::exhaustive: return RecordSource::exhaustive;
+    case Method::decoupled: return RecordSource::decoupled;
+  }
+  return RecordSource::none;
+}
+
 }  // namespace candide

@@ -10,6 +10,8 @@
 #include <string>
 #include <string_view>
 
+#include "candide/core/adapter_names.h"
+
 namespace candide {
 
 // redetected: the track was lost before this frame and restarted here from a detection.
@@ -21,10 +23,34 @@ FrameStatus frame_status_from_string(const std::string& s);
 // which hands such a file to the checked reader).
 std::optional<FrameStatus> parse_frame_status(std::string_view s);
 
+// Where a record's fit came from, or for a lost frame without a fit why it has none. The
+// set is closed: these words, and only these, are the CSV's and the project's `source`.
+enum class RecordSource {
+  none,        // "": not fitted
+  person,      // "person": placed or corrected by a person (the GUI, or track --init FIT.json)
+  landmarks,   // "landmarks": fitted to landmarks from a file (--init-landmarks, the GUI's import)
+  dlib68,      // "dlib68": fitted to dlib's 68 detected points (adapt/detected_start.h)
+  haar,        // "haar": the mean shape in OpenCV's Haar box
+  detect,      // "detect": the evaluation's detection start (and track's word before dlib68/haar)
+  truth,       // "truth": the evaluation's start at the true fit
+  synth,       // "synth": the true fit of a synthetic sequence
+  aam,         // "aam", "exhaustive", "decoupled": the adapter that fitted the frame
+  exhaustive,  //   (the adapter's Method, core/adapter_names.h)
+  decoupled,
+  redetect,    // "redetect": lost, and re-detection found no face on it
+  unreadable,  // "unreadable": lost, skipped because the image could not be decoded
+  other_size,  // "other-size": lost, skipped because the image's size is not the media's
+};
+const char* to_string(RecordSource s);
+// Nothing for a word outside the set; the readers name the file and the frame.
+std::optional<RecordSource> parse_record_source(std::string_view s);
+// The source word of frames that the adapter `m` fitted.
+RecordSource record_source_of(Method m);
+
 struct FrameRecord {
   int frame = 0;
   FrameStatus status = FrameStatus::none;
-  std::string source;  // "person", "detect", "exhaustive", "aam", "decoupled", "landmarks"
+  RecordSource source = RecordSource::none;
   double error = std::numeric_limits<double>::quiet_NaN();
   long evaluations = 0;
   double ms = 0;

@@ -63,7 +63,7 @@ std::string start_text(const EvaluationStart& s) {
       return "landmarks: frame 0's true 113 vertices written as '" + s.landmark_file +
              "' and read back through --init-landmarks, which fits the shape units with the pose and the AUs";
     case StartKind::detect:
-      return "detect: the start of track --detect (" + s.detector + ") on frame 0 fits the pose, the AUs and the shape "
+      return "detect: the start of track --detect (" + std::string(to_string(s.detector)) + ") on frame 0 fits the pose, the AUs and the shape "
              "units (to the landmarks of " + std::to_string(s.shape_frames) + " frame" + (s.shape_frames == 1 ? "" : "s") +
              "), refined by the exhaustive search with Eq. 4 against the trained texture model";
     case StartKind::haar:

@@ -23,6 +23,16 @@ const char* to_string(StartKind k) {
   return "?";
 }
 
+RecordSource record_source_of(StartKind k) {
+  switch (k) {
+    case StartKind::truth: return RecordSource::truth;
+    case StartKind::landmarks: return RecordSource::landmarks;
+    case StartKind::detect: return RecordSource::detect;
+    case StartKind::haar: return RecordSource::haar;
+  }
+  return RecordSource::none;
+}
+
 StartKind start_kind_from_string(const std::string& text) {
   for (StartKind k : {StartKind::truth, StartKind::landmarks, StartKind::detect, StartKind::haar})
     if (text == to_string(k)) return k;
@@ -74,7 +84,7 @@ EvaluationStart make_evaluation_start(StartKind kind, const GroundTruthSequence&
   }
   const auto face = detect_face(bgr);
   if (!face) throw InputError("No face was found in frame 0 of '" + sequence.frames_dir + "' for --start haar.");
-  start.detector = kHaarSource;
+  start.detector = RecordSource::haar;
   start.sigma = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(model.shape_units.size()));
   start.b = fit_to_parameters(initial_fit_from_detection(model, *face), mean_shape);
   start.refine = true;

@@ -14,6 +14,7 @@
 #include <Eigen/Core>
 #include <string>
 
+#include "candide/core/frame_record.h"
 #include "candide/eval/ground_truth_sequence.h"
 #include "candide/model/model.h"
 
@@ -21,6 +22,8 @@ namespace candide {
 
 enum class StartKind { truth, landmarks, detect, haar };
 const char* to_string(StartKind k);
+// The source word of frame 0's record under each start (the same words: truth, landmarks, …).
+RecordSource record_source_of(StartKind k);
 StartKind start_kind_from_string(const std::string& text);  // throws InputError naming --start
 
 struct EvaluationStart {
@@ -29,7 +32,7 @@ struct EvaluationStart {
   Eigen::VectorXd sigma;     // the σ the track runs with; empty: the true σ
   bool refine = false;       // refine b by the exhaustive search (Eq. 4) once the models are trained
   std::string landmark_file; // landmarks: the .pts written and read back
-  std::string detector;      // detect, haar: the detector that ran (dlib68 | haar)
+  RecordSource detector = RecordSource::none;  // detect, haar: the detector that ran (dlib68 | haar)
   int shape_frames = 1;      // detect: the frames σ was fitted to
 };
 

@@ -111,7 +111,7 @@ MethodRun SequenceEvaluation::run(Method method, const ProgressCallback& progres
   FrameRecord& first = run.frames[0];
   setup.record_start(first);
   first.status = FrameStatus::key;
-  first.source = to_string(settings_.start.kind);
+  first.source = record_source_of(settings_.start.kind);
 
   PropagationContext ctx = setup.context(*source_);
   int from = 0;

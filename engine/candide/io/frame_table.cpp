@@ -164,7 +164,9 @@ class TableReader {
     } catch (const InputError&) {
       fail(ln, "the status " + quoted(f[1]) + " is not one of key, adapted, propagated, lost, redetected, none");
     }
-    r.source = std::string(trim(f[2]));
+    const std::optional<RecordSource> source = parse_record_source(trim(f[2]));
+    if (!source) fail(ln, "frame " + std::to_string(r.frame) + " has an unknown source " + quoted(trim(f[2])));
+    r.source = *source;
     // A frame nobody fitted, or lost where no detection restarted the track, may leave
     // everything after its source empty.
     const bool none = r.status == FrameStatus::none || r.status == FrameStatus::lost;
@@ -240,7 +242,6 @@ void write_table(const std::string& path, const FrameTable& table, const Vertice
     const Eigen::Matrix2Xd vertices = vertices_of(row);
     if (previous && r.frame <= previous->frame) fail(r, "comes after frame " + std::to_string(previous->frame) + "; rows must be in increasing frame order");
     if (r.frame < 0) fail(r, "has a negative number");
-    if (!is_plain_word(r.source)) fail(r, "has a source with a comma, quote or control character");
     const bool empty = r.b.size() == 0 && vertices.cols() == 0;
     if (empty && r.status != FrameStatus::none && r.status != FrameStatus::lost)
       fail(r, std::string("has status ") + to_string(r.status) + " but no fit");
@@ -253,7 +254,7 @@ void write_table(const std::string& path, const FrameTable& table, const Vertice
     if (std::isinf(r.error)) fail(r, "has an infinite error");
     if (std::isinf(r.review) || r.review < 0) fail(r, "has an invalid review distance");
 
-    out.append(std::to_string(r.frame)).append(",").append(to_string(r.status)).append(",").append(r.source).append(",");
+    out.append(std::to_string(r.frame)).append(",").append(to_string(r.status)).append(",").append(to_string(r.source)).append(",");
     if (!std::isnan(r.error)) append_number(out, r.error);  // NaN: no error was measured
     out.append(",").append(std::to_string(r.evaluations)).append(",");
     append_number(out, r.ms);

@@ -206,7 +206,9 @@ bool frame(Scanner& s, ProjectFrame& pf) {
       } else if (key == "source" && !source) {
         std::string_view word;
         if (!s.string(word)) return false;
-        pf.source.assign(word.data(), word.size());
+        const std::optional<RecordSource> parsed = parse_record_source(word);
+        if (!parsed) return false;  // the checked reader names the unknown source
+        pf.source = *parsed;
         source = true;
       } else if (key == "error" && !error) {
         if (!s.literal("null") && !s.number(pf.error)) return false;

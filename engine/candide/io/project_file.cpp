@@ -23,6 +23,7 @@
 #include "candide/io/fit_json.h"
 #include "candide/io/project_fast_scan.h"
 #include "candide/util/input_error.h"
+#include "candide/util/text.h"
 
 namespace candide {
 
@@ -255,7 +256,10 @@ bool read_frame(const Reader& r, const json& f, ProjectFrame& pf, FrameProblem& 
     } catch (const InputError&) {
       r.fail("gives " + at + " an unknown status '" + status + "'");
     }
-    pf.source = r.text(f, "source", at_dot);
+    const std::string source = r.text(f, "source", at_dot);
+    const std::optional<RecordSource> parsed = parse_record_source(source);
+    if (!parsed) r.fail("gives " + at + " an unknown source '" + to_utf8(source.substr(0, 40)) + "'");
+    pf.source = *parsed;
     const json& e = r.field(f, "error", at_dot);
     if (!e.is_null()) pf.error = r.number(e, at + ".error");
     if (const auto it = f.find("review"); it != f.end() && !it->is_null()) {

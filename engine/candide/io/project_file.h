@@ -18,7 +18,7 @@ namespace candide {
 struct ProjectFrame {
   int frame = 0;
   FrameStatus status = FrameStatus::none;
-  std::string source;  // "person", "detect", "exhaustive", …
+  RecordSource source = RecordSource::none;
   double error = std::numeric_limits<double>::quiet_NaN();  // NaN: not scored
   // The review check's distance (FrameRecord::review); NaN: not checked.
   double review = std::numeric_limits<double>::quiet_NaN();

@@ -149,7 +149,7 @@ std::string project_to_json_text(const Project& p) {
     w.raw(", \"frame\": ").integer(f.frame);
     if (!std::isnan(f.lost_threshold)) w.raw(", \"lost_threshold\": ").number(f.lost_threshold, n, "lost threshold");
     if (!std::isnan(f.review)) w.raw(", \"review\": ").number(f.review, n, "review");  // only where checked
-    w.raw(", \"source\": ").string(f.source);
+    w.raw(", \"source\": ").string(to_string(f.source));
     w.raw(", \"status\": ").string(to_string(f.status)).raw("}");
   }
   w.raw(p.frames.empty() ? "],\n" : "\n ],\n");

@@ -61,7 +61,7 @@ FrameTable truth_table(const std::vector<Eigen::VectorXd>& trajectory, const Sha
     FrameRecord r;
     r.frame = static_cast<int>(f);
     r.status = FrameStatus::key;  // the truth is as certain as a person's fit
-    r.source = "synth";
+    r.source = RecordSource::synth;
     r.b = trajectory[f];
     table.rows.push_back(std::move(r));
   }

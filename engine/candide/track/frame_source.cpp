@@ -87,7 +87,7 @@ class ImageSequence final : public FrameSource {
   // downstream (the fits, the warps) assumes one image size per sequence.
   bool read(int index, cv::Mat& bgr) override {
     problem_.clear();
-    reason_.clear();
+    reason_ = RecordSource::none;
     if (index < 0 || index >= frame_count()) return false;
     if (index != cached_index_) {
       cached_index_ = -1;
@@ -96,14 +96,14 @@ class ImageSequence final : public FrameSource {
       if (cached_.empty()) {
         const std::string why = image_problem(files_[index]);
         problem_ = where + " " + (why.empty() ? "cannot be decoded (it is not a PNG, JPEG, BMP or TIFF file)" : why) + ".";
-        reason_ = "unreadable";
+        reason_ = RecordSource::unreadable;
         return false;
       }
       if (cached_.size() != size_) {
         problem_ = where + " is " + std::to_string(cached_.cols) + "×" + std::to_string(cached_.rows) +
                    ", but the folder's first image is " + std::to_string(size_.width) + "×" +
                    std::to_string(size_.height) + ".";
-        reason_ = "other-size";
+        reason_ = RecordSource::other_size;
         return false;
       }
       cached_index_ = index;
@@ -112,7 +112,7 @@ class ImageSequence final : public FrameSource {
     return true;
   }
   std::string read_problem() const override { return problem_; }
-  std::string read_problem_reason() const override { return reason_; }
+  RecordSource read_problem_reason() const override { return reason_; }
 
  private:
   std::string path_;
@@ -120,7 +120,8 @@ class ImageSequence final : public FrameSource {
   cv::Size size_;
   int cached_index_ = -1;
   cv::Mat cached_;  // the last frame read, so asking twice does not decode twice
-  std::string problem_, reason_;
+  std::string problem_;
+  RecordSource reason_ = RecordSource::none;
 };
 
 // A forward jump up to this many frames decodes through (grab) instead of seeking: measured

@@ -5,6 +5,8 @@
 #include <opencv2/core.hpp>
 #include <string>
 
+#include "candide/core/frame_record.h"
+
 namespace candide {
 
 class FrameSource {
@@ -22,10 +24,10 @@ class FrameSource {
   // "" when it was the media's end. A reader that gets false checks this before taking it
   // for the end, so a bad frame in the middle is an error, never an early end.
   virtual std::string read_problem() const { return ""; }
-  // The same problem as one word, for a record's `source` when the frame is skipped as lost
-  // (track --skip-unreadable): "unreadable" (damaged, not an image) or "other-size"; "" when
-  // there is no problem.
-  virtual std::string read_problem_reason() const { return ""; }
+  // The same problem as a record's `source` when the frame is skipped as lost (track
+  // --skip-unreadable): unreadable (damaged, not an image) or other_size; none when there is
+  // no problem.
+  virtual RecordSource read_problem_reason() const { return RecordSource::none; }
 };
 
 // The sentence for a frame `index` that `source.read` refused: its read_problem(), or that

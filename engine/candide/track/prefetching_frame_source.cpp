@@ -27,7 +27,7 @@ void PrefetchingFrameSource::start(int from) {
   next_ = from;
   at_end_ = false;
   problem_.clear();
-  reason_.clear();
+  reason_ = RecordSource::none;
   stopping_ = false;
   decoder_ = std::thread([this] { decode_loop(); });
 }
@@ -42,7 +42,7 @@ void PrefetchingFrameSource::decode_loop() {
     cv::Mat bgr;
     const bool ok = inner_->read(f, bgr);  // the slow part, outside the lock
     std::string problem = ok ? std::string() : inner_->read_problem();
-    std::string reason = ok ? std::string() : inner_->read_problem_reason();
+    const RecordSource reason = ok ? RecordSource::none : inner_->read_problem_reason();
     lock.lock();
     if (stopping_) return;
     if (ok) {
@@ -51,7 +51,7 @@ void PrefetchingFrameSource::decode_loop() {
     } else {
       at_end_ = true;
       problem_ = std::move(problem);
-      reason_ = std::move(reason);
+      reason_ = reason;
     }
     changed_.notify_all();
   }
@@ -91,9 +91,9 @@ std::string PrefetchingFrameSource::read_problem() const {
   return at_end_ ? problem_ : std::string();
 }
 
-std::string PrefetchingFrameSource::read_problem_reason() const {
+RecordSource PrefetchingFrameSource::read_problem_reason() const {
   std::lock_guard<std::mutex> lock(mutex_);
-  return at_end_ ? reason_ : std::string();
+  return at_end_ ? reason_ : RecordSource::none;
 }
 
 }  // namespace candide

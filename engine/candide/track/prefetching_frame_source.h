@@ -32,7 +32,7 @@ class PrefetchingFrameSource : public FrameSource {
   // The wrapped source's reason for the frame where decoding stopped (a damaged or
   // mismatched image inside the media), so that it is not taken for the media's end.
   std::string read_problem() const override;
-  std::string read_problem_reason() const override;
+  RecordSource read_problem_reason() const override;
 
  private:
   void start(int from);  // the decoder thread from frame `from` on (stops a running one)
@@ -53,7 +53,7 @@ class PrefetchingFrameSource : public FrameSource {
   int next_ = 0;          // the next frame the decoder reads
   bool at_end_ = false;   // frame next_ could not be decoded: nothing after it is
   std::string problem_;   // the wrapped source's read_problem() for frame next_, when at_end_
-  std::string reason_;    // and its read_problem_reason()
+  RecordSource reason_ = RecordSource::none;  // and its read_problem_reason()
   bool stopping_ = false;
 };
 

@@ -22,7 +22,7 @@ class OrderedFrames {
   // then say why (empty at the end).
   bool get(int f, cv::Mat& gray) {
     problem_.clear();
-    reason_.clear();
+    reason_ = RecordSource::none;
     if (step_ > 0) {
       cv::Mat bgr;
       if (!source_.read(f, bgr)) {
@@ -47,7 +47,7 @@ class OrderedFrames {
           return false;
         }
         block_.push_back(ok ? to_gray(bgr) : cv::Mat());
-        problems_.push_back(ok ? std::pair<std::string, std::string>()
+        problems_.push_back(ok ? std::pair<std::string, RecordSource>(std::string(), RecordSource::none)
                                : std::make_pair(source_.read_problem(), source_.read_problem_reason()));
       }
     }
@@ -61,21 +61,22 @@ class OrderedFrames {
     return true;
   }
   const std::string& problem() const { return problem_; }
-  const std::string& reason() const { return reason_; }
+  RecordSource reason() const { return reason_; }
 
  private:
   static constexpr int kBlock = 48;  // ~5 MB of 360×288 grey frames
   FrameSource& source_;
   int step_, limit_;
   std::deque<cv::Mat> block_;
-  std::deque<std::pair<std::string, std::string>> problems_;  // per block frame: problem, reason
+  std::deque<std::pair<std::string, RecordSource>> problems_;  // per block frame: problem, reason
   int block_start_ = 0;
-  std::string problem_, reason_;
+  std::string problem_;
+  RecordSource reason_ = RecordSource::none;
 };
 
 }  // namespace
 
-void mark_lost_without_fit(FrameRecord& rec, int f, const std::string& source) {
+void mark_lost_without_fit(FrameRecord& rec, int f, RecordSource source) {
   rec = FrameRecord();
   rec.frame = f;
   rec.status = FrameStatus::lost;
@@ -98,7 +99,7 @@ FrameAdaptation adapt_frame(Adapter& adapter, TextureError& scorer, int frame, c
   }
   rec.frame = frame;
   rec.b = r.b;
-  rec.source = adapter.name();
+  rec.source = record_source_of(adapter.method());
   rec.evaluations = r.evaluations;
   rec.ms = r.ms;
   // Every frame is scored with Eq. 4, whatever the adapter minimised, so errors compare
@@ -152,7 +153,7 @@ PropagationSummary propagate(PropagationContext& ctx, std::vector<FrameRecord>& 
       }
       // A bad frame inside the media, not its end: an error naming the file, or lost.
       if (!ctx.skip_unreadable) throw InputError(reader.problem());
-      mark_lost_without_fit(frames[f], f, reader.reason().empty() ? "unreadable" : reader.reason());
+      mark_lost_without_fit(frames[f], f, reader.reason() == RecordSource::none ? RecordSource::unreadable : reader.reason());
       ++summary.skipped;
       if (progress) progress({summary.adapted, total, f, 0});
       continue;

@@ -48,13 +48,13 @@ struct PropagationContext {
   const FrameCheck* check = nullptr;
   // A frame inside the media that cannot be read (a damaged image, one of another size) is
   // an error naming the file; with skip_unreadable it is marked lost instead, its source
-  // saying why (FrameSource::read_problem_reason: "unreadable" or "other-size"), and the
+  // saying why (FrameSource::read_problem_reason: unreadable or other_size), and the
   // track goes on to the next frame from the last fitted one.
   bool skip_unreadable = false;
 };
 
 // Marks `rec` (frame `f`) lost with no fit, `source` saying why.
-void mark_lost_without_fit(FrameRecord& rec, int f, const std::string& source);
+void mark_lost_without_fit(FrameRecord& rec, int f, RecordSource source);
 
 struct FrameAdaptation {
   bool cancelled = false;

@@ -56,8 +56,8 @@ RecoverySummary track_with_recovery(PropagationContext& ctx, Redetector* redetec
         }
         // A bad frame inside the media is an error naming it, as in propagation, or lost.
         if (!ctx.skip_unreadable) throw InputError(problem);
-        const std::string reason = ctx.source.read_problem_reason();
-        mark_lost_without_fit(frames[f], f, reason.empty() ? "unreadable" : reason);
+        const RecordSource reason = ctx.source.read_problem_reason();
+        mark_lost_without_fit(frames[f], f, reason == RecordSource::none ? RecordSource::unreadable : reason);
         ++out.lost;
         ++out.skipped;
         report(f);
@@ -71,7 +71,7 @@ RecoverySummary track_with_recovery(PropagationContext& ctx, Redetector* redetec
       FrameRecord& gap = frames[f];
       gap.frame = f;
       gap.status = FrameStatus::lost;
-      gap.source = "redetect";
+      gap.source = RecordSource::redetect;
       gap.b.resize(0);
       ++out.lost;
       report(f);
