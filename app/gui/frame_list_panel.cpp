@@ -128,6 +128,62 @@ void read_sort(FrameListState& state) {
   }
   specs->SpecsDirty = false;
 }
+
+// The table, its columns and their headers (drawn by hand, so a script can click one by
+// name: "frames: error"); false when the table is not shown.
+bool begin_table(FrameListState& state) {
+  const ImGuiTableFlags flags = ImGuiTableFlags_Sortable | ImGuiTableFlags_ScrollY | ImGuiTableFlags_RowBg |
+                                ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingFixedFit;
+  if (!ImGui::BeginTable("frames", 4, flags, ImVec2(0, ImGui::GetContentRegionAvail().y))) return false;
+  ImGui::TableSetupScrollFreeze(0, 1);
+  ImGui::TableSetupColumn("frame", ImGuiTableColumnFlags_DefaultSort | ImGuiTableColumnFlags_WidthFixed, 58,
+                          ImGuiID(FrameListColumn::frame));
+  ImGui::TableSetupColumn("status", ImGuiTableColumnFlags_WidthStretch, 0, ImGuiID(FrameListColumn::status));
+  ImGui::TableSetupColumn("error", ImGuiTableColumnFlags_PreferSortDescending | ImGuiTableColumnFlags_WidthFixed, 52,
+                          ImGuiID(FrameListColumn::error));
+  ImGui::TableSetupColumn("review", ImGuiTableColumnFlags_PreferSortDescending | ImGuiTableColumnFlags_WidthFixed, 56,
+                          ImGuiID(FrameListColumn::review));
+  read_sort(state);
+  ImGui::TableNextRow(ImGuiTableRowFlags_Headers);
+  for (int c = 0; c < 4; ++c) {
+    ImGui::TableSetColumnIndex(c);
+    const char* name = ImGui::TableGetColumnName(c);
+    ImGui::TableHeader(name);
+    widgets().note((std::string("frames: ") + name).c_str());
+  }
+  return true;
+}
+
+// The rows on screen only (ImGuiListClipper), in the order shown.
+void draw_rows(FrameListState& state, const Session& session, FrameListActions& out) {
+  const bool shift = ImGui::GetIO().KeyShift, ctrl = ImGui::GetIO().KeyCtrl;
+  ImGuiListClipper clipper;
+  clipper.Begin(int(state.order.size()));
+  while (clipper.Step()) {
+    for (int i = clipper.DisplayStart; i < clipper.DisplayEnd; ++i) {
+      const int f = state.order[size_t(i)];
+      const FrameRecord& r = session.record(f);
+      ImGui::TableNextRow();
+      if (f == session.current)
+        ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg1, ImGui::GetColorU32(ImVec4(0.35f, 0.35f, 0.20f, 0.65f)));
+      ImGui::TableSetColumnIndex(0);
+      char label[32];
+      std::snprintf(label, sizeof label, "%d##row", f);
+      const bool clicked = ImGui::Selectable(label, state.selected[size_t(f)] != 0, ImGuiSelectableFlags_SpanAllColumns);
+      // The modifiers held when the button went down count, not those at its release.
+      if (ImGui::IsItemActivated()) state.press_shift = shift, state.press_ctrl = ctrl;
+      if (clicked) {
+        click_row(state, i, state.press_shift, state.press_ctrl);
+        out.jump = f;
+      }
+      // For scripts: by its place in the order shown, and by its frame.
+      widgets().note(("frames: row " + std::to_string(i)).c_str());
+      widgets().note(("frames: frame " + std::to_string(f)).c_str());
+      draw_row(r);
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<int> FrameListState::selection() const {
@@ -192,28 +248,7 @@ FrameListActions draw_frame_list(FrameListState& state, const Session& session, 
     state.anchor = -1;
   }
   draw_actions(state, busy, out);
-
-  const ImGuiTableFlags flags = ImGuiTableFlags_Sortable | ImGuiTableFlags_ScrollY | ImGuiTableFlags_RowBg |
-                                ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingFixedFit;
-  if (!ImGui::BeginTable("frames", 4, flags, ImVec2(0, ImGui::GetContentRegionAvail().y))) return out;
-  ImGui::TableSetupScrollFreeze(0, 1);
-  ImGui::TableSetupColumn("frame", ImGuiTableColumnFlags_DefaultSort | ImGuiTableColumnFlags_WidthFixed, 58,
-                          ImGuiID(FrameListColumn::frame));
-  ImGui::TableSetupColumn("status", ImGuiTableColumnFlags_WidthStretch, 0, ImGuiID(FrameListColumn::status));
-  ImGui::TableSetupColumn("error", ImGuiTableColumnFlags_PreferSortDescending | ImGuiTableColumnFlags_WidthFixed, 52,
-                          ImGuiID(FrameListColumn::error));
-  ImGui::TableSetupColumn("review", ImGuiTableColumnFlags_PreferSortDescending | ImGuiTableColumnFlags_WidthFixed, 56,
-                          ImGuiID(FrameListColumn::review));
-  read_sort(state);
-  // The headers by hand, so a script can click one by name ("frames: error").
-  ImGui::TableNextRow(ImGuiTableRowFlags_Headers);
-  for (int c = 0; c < 4; ++c) {
-    ImGui::TableSetColumnIndex(c);
-    const char* name = ImGui::TableGetColumnName(c);
-    ImGui::TableHeader(name);
-    widgets().note((std::string("frames: ") + name).c_str());
-  }
-
+  if (!begin_table(state)) return out;
   // Sorted again only when what the order depends on changed.
   const uint64_t signature = order_signature(state, session);
   if (!state.order_valid || signature != state.order_of) {
@@ -221,33 +256,7 @@ FrameListActions draw_frame_list(FrameListState& state, const Session& session, 
     state.order_of = signature;
     state.order_valid = true;
   }
-
-  const bool shift = ImGui::GetIO().KeyShift, ctrl = ImGui::GetIO().KeyCtrl;
-  ImGuiListClipper clipper;
-  clipper.Begin(int(state.order.size()));
-  while (clipper.Step()) {
-    for (int i = clipper.DisplayStart; i < clipper.DisplayEnd; ++i) {
-      const int f = state.order[size_t(i)];
-      const FrameRecord& r = session.record(f);
-      ImGui::TableNextRow();
-      if (f == session.current)
-        ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg1, ImGui::GetColorU32(ImVec4(0.35f, 0.35f, 0.20f, 0.65f)));
-      ImGui::TableSetColumnIndex(0);
-      char label[32];
-      std::snprintf(label, sizeof label, "%d##row", f);
-      const bool clicked = ImGui::Selectable(label, state.selected[size_t(f)] != 0, ImGuiSelectableFlags_SpanAllColumns);
-      // The modifiers held when the button went down count, not those at its release.
-      if (ImGui::IsItemActivated()) state.press_shift = shift, state.press_ctrl = ctrl;
-      if (clicked) {
-        click_row(state, i, state.press_shift, state.press_ctrl);
-        out.jump = f;
-      }
-      // For scripts: by its place in the order shown, and by its frame.
-      widgets().note(("frames: row " + std::to_string(i)).c_str());
-      widgets().note(("frames: frame " + std::to_string(f)).c_str());
-      draw_row(r);
-    }
-  }
+  draw_rows(state, session, out);
   ImGui::EndTable();
   return out;
 }
