@@ -19,11 +19,17 @@ struct DragProblem {
   const ShapeBasis& basis;
   int k = 0, m = 0;            // free AUs; shape units solved (0 unless solve_shape)
   Eigen::VectorXd q0;          // drag-start [b | σ]
+  Eigen::Matrix2Xd start;      // the drag-start vertices p⁰
   Eigen::Matrix2Xd target;     // the cursor for the dragged vertex, drag-start points for the rest
   Eigen::VectorXd w;           // per vertex
   Eigen::VectorXd mu;          // per parameter
   Eigen::VectorXd lo, hi;      // per parameter
   Eigen::MatrixXd columns;     // the Jacobian's deformation columns: [A] or [A | S]
+  std::vector<int> held;       // the far vertices held within hold_px (empty: no hold)
+  double hold_px = 0, hold_weight = 0;
+
+  // The part of each held vertex's move beyond hold_px (0 inside it).
+  double excess(const Eigen::Matrix2Xd& p, int i) const { return std::max(0.0, (p.col(i) - start.col(i)).norm() - hold_px); }
 
   void shape_into(const Eigen::VectorXd& q, Eigen::VectorXd& g) const {
     basis.shape_into(q.segment(kPoseParams, k), g);
@@ -36,7 +42,8 @@ struct DragProblem {
   }
   double cost(const Eigen::VectorXd& q) const {
     const Eigen::Matrix2Xd p = points(q);
-    const double c = ((p - target).colwise().squaredNorm().transpose().array() * w.array()).sum();
+    double c = ((p - target).colwise().squaredNorm().transpose().array() * w.array()).sum();
+    for (int i : held) c += hold_weight * std::pow(excess(p, i), 2);
     return c + (mu.array() * (q - q0).array().square()).sum();
   }
   void clamp(Eigen::VectorXd& q) const { q = q.cwiseMax(lo).cwiseMin(hi); }
@@ -46,7 +53,7 @@ DragProblem make_problem(const ShapeBasis& basis, const Eigen::VectorXd& start_b
                          const Eigen::Vector2d& cursor, const std::vector<int>& pinned, bool solve_shape,
                          const DragFitSettings& s) {
   const int n = basis.vertex_count();
-  DragProblem pr{basis, 0, 0, {}, {}, {}, {}, {}, {}, {}};
+  DragProblem pr{basis, 0, 0, {}, {}, {}, {}, {}, {}, {}, {}, {}, 0, 0};
   pr.k = basis.free_count();
   pr.m = solve_shape ? static_cast<int>(basis.shape_parameters().size()) : 0;
   const int nb = kPoseParams + pr.k, np = nb + pr.m;
@@ -61,6 +68,7 @@ DragProblem make_problem(const ShapeBasis& basis, const Eigen::VectorXd& start_b
   // Weights: the dragged vertex, the pinned ones, and the rest held harder the farther away.
   const Eigen::Matrix2Xd p0 = pr.points(pr.q0);
   const double face_width = std::max(1.0, p0.row(0).maxCoeff() - p0.row(0).minCoeff());
+  pr.start = p0;
   pr.target = p0;
   pr.w.resize(n);
   for (int i = 0; i < n; ++i) {
@@ -102,6 +110,13 @@ DragProblem make_problem(const ShapeBasis& basis, const Eigen::VectorXd& start_b
   } else {
     pr.columns = basis.animation_basis();
   }
+  // A dragged vertex no solved unit moves: hold the far face (see the header).
+  if (pr.columns.middleRows(3 * dragged, 3).cwiseAbs().maxCoeff() == 0) {
+    pr.hold_px = s.hold_px;
+    pr.hold_weight = s.hold_weight;
+    for (int i = 0; i < n; ++i)
+      if ((p0.col(i) - p0.col(dragged)).norm() > s.hold_reach * face_width) pr.held.push_back(i);
+  }
   return pr;
 }
 
@@ -120,8 +135,20 @@ DragFitResult fit_vertex_drag(const ShapeBasis& basis, const Eigen::VectorXd& st
     Eigen::VectorXd g;
     pr.shape_into(q, g);
     const Pose pose = pose_of(q);
-    const Eigen::Matrix2Xd misses = project(pose, g) - pr.target;
-    NormalEquations ne = weighted_normal_equations(projection_jacobian(pose, g, pr.columns), misses.reshaped(), sqrt_w2);
+    const Eigen::Matrix2Xd p = project(pose, g);
+    const Eigen::Matrix2Xd misses = p - pr.target;
+    const Eigen::MatrixXd J = projection_jacobian(pose, g, pr.columns);
+    NormalEquations ne = weighted_normal_equations(J, misses.reshaped(), sqrt_w2);
+    // The hold: a held vertex beyond hold_px adds the residual ‖p_i − p_i⁰‖ − hold_px, whose
+    // Jacobian is the unit direction of its move times its two rows of J.
+    for (int i : pr.held) {
+      const double e = pr.excess(p, i);
+      if (e <= 0) continue;
+      const Eigen::Vector2d u = (p.col(i) - pr.start.col(i)).normalized();
+      const Eigen::RowVectorXd row = u.x() * J.row(2 * i) + u.y() * J.row(2 * i + 1);
+      ne.H.noalias() += pr.hold_weight * row.transpose() * row;
+      ne.g.noalias() += pr.hold_weight * e * row.transpose();
+    }
     // The pulls μ(q − q₀)² toward the drag-start parameters.
     ne.H.diagonal() += pr.mu;
     ne.g += pr.mu.cwiseProduct(q - pr.q0);
@@ -149,6 +176,7 @@ DragFitResult fit_vertex_drag(const ShapeBasis& basis, const Eigen::VectorXd& st
     if (q[j] <= pr.lo[j] + tol || q[j] >= pr.hi[j] - tol) result.at_bound.push_back(j);
   }
   result.dragged_miss = (pr.points(q).col(dragged) - cursor).norm();
+  result.held_by_face = !pr.held.empty();
   return result;
 }
 

@@ -10,6 +10,16 @@
 //   + Σ_j μ_j (q_j − q_j⁰)²
 // where p⁰ are the drag-start vertices, q⁰ the drag-start parameters, and w_i grows with a
 // vertex's distance from the dragged one (a far vertex is held harder: a drag is local).
+//
+// A vertex that no solved unit moves — an outer eye corner with the shape locked: none of
+// Candide-3's animation units has an entry for it, only the eye shape units do — can follow
+// the cursor only as the whole face moves: a pose change that brings it 7 px costs every
+// vertex beyond a third of the face width at least 6.9 px (tests/unit/drag_fit_test.cpp).
+// The drag is for local corrections (the mesh tools move, turn and scale the whole face),
+// so such a drag also holds the far face: each vertex farther than hold_reach face widths
+// from the dragged one pays hold_weight·(‖p_i − p_i⁰‖ − hold_px)² for the part of its move
+// beyond hold_px. The dragged vertex then goes only as far as that allows, and the result
+// says so (held_by_face), for the GUI to tell the person to unlock the shape.
 #include <Eigen/Core>
 #include <vector>
 
@@ -30,6 +40,8 @@ struct DragFitSettings {
   // when the drag began beyond it), θz (roll) within ±max_roll.
   double max_tilt = 50.0, max_roll = 90.0;
   double su_lo = -1.0, su_hi = 1.0;  // the range of each shape unit
+  // The hold on the far face when no solved unit moves the dragged vertex (see above).
+  double hold_reach = 1.0 / 3, hold_px = 0.5, hold_weight = 1e4;
 };
 
 struct DragFitResult {
@@ -39,6 +51,9 @@ struct DragFitResult {
   // AUs, then σ). The GUI colours their sliders.
   std::vector<int> at_bound;
   double dragged_miss = 0;  // pixels from the dragged vertex to the cursor at the end
+  // No solved unit moves the dragged vertex, so the far face was held (see above): a
+  // dragged_miss well above 0 is then the model's, and only the shape units could close it.
+  bool held_by_face = false;
   int iterations = 0;
 };
 
