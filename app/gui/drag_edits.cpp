@@ -1,12 +1,15 @@
 // The end of a vertex drag, and what a change of the shape units owes the key frames. σ is
 // the person's, shared by every frame, so a shape change made on one frame would move the
 // vertices of frames the person already approved; each such key frame gets the pose and
-// AUs that bring its vertices back to where they were (the landmark least squares on its own
-// vertices), so approving a frame stays approving those vertex positions.
+// AUs that bring its vertices back to where they were (fit/key_refit.h: the least largest
+// vertex move), so approving a frame stays approving those vertex positions.
+#include <algorithm>
+#include <cstdio>
+
+#include "candide/fit/key_refit.h"
 #include "candide/geometry/fit.h"
 #include "candide/geometry/pose_edit.h"
 #include "gui/studio_app.h"
-#include "candide/fit/landmark_fit.h"
 
 namespace candide::gui {
 
@@ -35,18 +38,25 @@ void StudioApp::end_vertex_drag() {
 
 void StudioApp::refit_other_keys(const ShapeBasis& old_basis, int except, UndoStep& step) {
   int refitted = 0;
+  double largest = 0;  // the largest vertex move left on any re-fitted key frame
   for (int g = 0; g < session_->frame_count(); ++g) {
     if (g == except || !session_->has_fit(g) || session_->record(g).status != FrameStatus::key) continue;
     const FrameRecord before = session_->record(g);
     const Eigen::Matrix2Xd approved = project_parameters(before.b, old_basis);
-    const LandmarkFitResult r = fit_landmarks(session_->basis(), approved, nullptr, before.b);
+    const KeyRefitResult r = refit_key_to_vertices(session_->basis(), approved, before.b);
+    largest = std::max(largest, r.largest_move);
     FrameChange c = session_->replace(g, session_->make_record(g, r.b, before.status, before.source, before.error));
     step.changes.push_back(std::move(c));
     ++refitted;
   }
-  if (refitted)
-    set_status("The shape is the whole video's: re-fitted the pose and AUs of " + std::to_string(refitted) +
-               " other key frame" + (refitted == 1 ? "" : "s") + " to their own vertices.");
+  if (refitted) {
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "The shape is the whole video's: re-fitted the pose and AUs of %d other key frame%s to %s own vertices "
+                  "(no vertex moved by more than %.2f px).",
+                  refitted, refitted == 1 ? "" : "s", refitted == 1 ? "its" : "their", largest);
+    set_status(text);
+  }
 }
 
 }  // namespace candide::gui

@@ -8,6 +8,7 @@
 #include <glad/gl.h>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 
 #include "gui/studio_app.h"
 #include "gui/widget_registry.h"
@@ -285,6 +286,15 @@ void StudioApp::handle_view_mouse(bool active, bool activated, bool deactivated)
         const DragFitResult fit = fit_vertex_drag(*drag_basis_, drag_start_b_, drag_vertex_, cursor, pinned, shape_unlocked_);
         if (shape_unlocked_) session_->set_sigma(fit.sigma);  // first, so the record is projected with the new σ
         set_fit(fit.b);
+        if (fit.held_by_face && fit.dragged_miss > 1.0) {
+          // No unit moves this vertex: it stops short rather than move the whole face (drag_fit.h).
+          char text[240];
+          std::snprintf(text, sizeof text,
+                        "Vertex %d stops %.1f px short: none of the free animation units moves it, so only Shape "
+                        "(or moving the whole mesh) can.",
+                        drag_vertex_, fit.dragged_miss);
+          set_status(text);
+        }
         break;
       }
       case Drag::none:

@@ -6,9 +6,12 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 #include "candide/geometry/fit.h"
 #include "candide/geometry/pose_edit.h"
+#include "candide/geometry/projection.h"
 #include "candide/io/project_file.h"
 #include "candide/model/shape_basis.h"
 #include "test_support.h"
@@ -47,8 +50,9 @@ SavedFrame saved_frame(const std::string& project_path, int frame) {
 // Auto-fit runs the Haar start here (the landmark model pointed at a missing file): the drags
 // are measured from the mean shape in the face box, a closed mouth at jaw drop 0, so that
 // what is checked is the drag, not how the landmark start fits this frame.
-std::pair<SavedFrame, SavedFrame> run_drag(const std::string& script) {
+std::pair<SavedFrame, SavedFrame> run_drag(const std::string& script, std::string* out_dir = nullptr) {
   const std::string out = temp_dir("gui_" + script);
+  if (out_dir) *out_dir = out;
   setenv("CANDIDE_SHAPE_PREDICTOR", (out + "/no_landmark_model.dat").c_str(), 1);
   const CommandResult r =
       run_candide("gui --headless --script " + std::string(CANDIDE_ASSETS_DIR) + "/gui/" + script + ".json --out " + out +
@@ -89,17 +93,25 @@ TEST(GuiDrag, EyeCornerSevenPixelsStaysLocalWithShape) {
   EXPECT_LE(far, 1.0);
 }
 
-TEST(GuiDrag, EyeCornerWithoutShapeTurnsTheHeadLittle) {
-  // Pose and the six AUs alone cannot move one eye corner on its own (no free AU moves it),
-  // so the drag is a compromise; it must still not turn the head.
+TEST(GuiDrag, EyeCornerWithoutShapeHoldsTheFaceAndStopsShort) {
+  // No Candide-3 animation unit moves an outer eye corner, so with the shape locked only a
+  // pose change could bring it to the cursor, and that moves the far face by 6.9 px or more
+  // (DragFit.MovingTheEyeCornerBySevenPixelsThroughPoseMovesTheFarFaceAsMuch). The drag holds
+  // the face instead: far vertices within 1 px, no turn, and the corner goes as far toward the
+  // cursor as that allows (the status line says why it stops and that Shape moves it).
   const auto [before, after] = run_drag("drag_eye");
   ASSERT_GT(before.points.cols(), 0);
   const Eigen::Vector2d cursor = before.points.col(kOuterEyeCorner) + Eigen::Vector2d(0, 7);
   const double miss = (after.points.col(kOuterEyeCorner) - cursor).norm();
   const double far = far_move(before, after, kOuterEyeCorner), turn = max_rotation_change(before, after);
-  std::printf("eye corner drag (no shape): miss %.2f px, far vertices moved ≤ %.2f px, rotations changed ≤ %.2f°\n", miss,
-              far, turn);
+  const double toward = (after.points.col(kOuterEyeCorner) - before.points.col(kOuterEyeCorner)).y();
+  std::printf("eye corner drag (no shape): moved %.2f px of 7 toward the cursor (miss %.2f px), far vertices moved ≤ "
+              "%.2f px, rotations changed ≤ %.2f°\n",
+              toward, miss, far, turn);
+  EXPECT_LE(far, 1.0);
   EXPECT_LE(turn, 2.0);
+  EXPECT_GT(toward, 0.0);
+  EXPECT_LT(miss, 7.0);
 }
 
 TEST(GuiDrag, ChinFivePixelsKeepsTheMouthClosed) {
@@ -114,8 +126,30 @@ TEST(GuiDrag, ChinFivePixelsKeepsTheMouthClosed) {
   EXPECT_LT(jaw, 0.2);
 }
 
+// Pixels of the colour a slider's frame takes when its unit is on a bound (fit_panel.cpp's
+// push_bound_colour: FrameBg 0.55, 0.35, 0.05), in a screenshot.
+int bound_coloured_pixels(const std::string& png) {
+  const cv::Mat image = cv::imread(png, cv::IMREAD_COLOR);
+  EXPECT_FALSE(image.empty()) << png;
+  int n = 0;
+  for (int y = 0; y < image.rows; ++y)
+    for (int x = 0; x < image.cols; ++x) n += image.at<cv::Vec3b>(y, x) == cv::Vec3b(13, 89, 140);  // BGR
+  return n;
+}
+
+int units_on_a_bound(const SavedFrame& f) {
+  ShapeBasis basis(real_model(), default_animation_units());
+  int n = 0;
+  for (int j = 0; j < basis.free_count(); ++j) {
+    const double v = f.b[kPoseParams + j];
+    n += v <= basis.range(j).lo + 1e-6 || v >= basis.range(j).hi - 1e-6;
+  }
+  return n;
+}
+
 TEST(GuiDrag, BeyondTheImageNeverFoldsNorKeepsAFoldedKey) {
-  const auto [before, after] = run_drag("drag_beyond");
+  std::string out;
+  const auto [before, after] = run_drag("drag_beyond", &out);
   ASSERT_GT(after.b.size(), 0);
   std::printf("chin dragged 400 px down: pitch %.1f°, yaw %.1f°, status %s\n", after.b[0], after.b[1],
               to_string(after.status));
@@ -124,6 +158,14 @@ TEST(GuiDrag, BeyondTheImageNeverFoldsNorKeepsAFoldedKey) {
   if (after.status == FrameStatus::key) {
     EXPECT_TRUE(is_plausible_key_pose(pose_of(after.b)));
   }
+  // The drag pushes units onto their bounds, and their sliders turn amber (none before).
+  const int amber_before = bound_coloured_pixels(out + "/before.png"), amber_after = bound_coloured_pixels(out + "/after.png");
+  std::printf("units on a bound: %d before, %d after; bound-coloured pixels: %d before, %d after\n", units_on_a_bound(before),
+              units_on_a_bound(after), amber_before, amber_after);
+  ASSERT_EQ(units_on_a_bound(before), 0);
+  ASSERT_GT(units_on_a_bound(after), 0);
+  EXPECT_EQ(amber_before, 0);
+  EXPECT_GT(amber_after, 1000 * units_on_a_bound(after));  // a slider frame is about 170 × 22 px
 }
 
 }  // namespace

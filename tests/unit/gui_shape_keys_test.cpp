@@ -2,10 +2,13 @@
 // with it: with key frames 0 and 10 on franck.mp4, setting Mouth width to 0.35 on frame 10
 // re-fits frame 0's pose and AUs to its own vertices under the new σ. Frame 0's 113
 // vertices are projected here from each saved project's fit and σ. The issue's target is a
-// move of at most 0.5 px; pose and the six AUs cannot fully undo a mouth-width change, and
-// the re-fit leaves 1.0 px at the mouth corners (3.6 px without it), so what is asserted
-// is what the re-fit does: it takes away most of the move the shape change alone makes.
-// The 0.5 px target is reported missed (README, "The annotation GUI").
+// move of at most 0.5 px; pose and the six AUs cannot fully undo a mouth-width change: no
+// pose and AUs give frame 0 a largest move below 0.57 px within the AU ranges, 0.54 px with
+// no range (KeyRefit.AMouthWidthChangeIsTakenBackToTheModelsFloor). The re-fit minimises
+// the largest move (fit/key_refit.h), so what is asserted is that it gets within 0.6 px,
+// against 3.6 px from the shape change alone and 1.0 px for the least-squares re-fit it
+// replaces. The 0.5 px target is reported as below the model's floor (README, "The
+// annotation GUI").
 #include <gtest/gtest.h>
 
 #include "candide/geometry/fit.h"
@@ -51,8 +54,8 @@ TEST(GuiShapeKeys, AShapeChangeReFitsAnotherKeyFrameToItsOwnVertices) {
   const double shape_alone = (unrefitted - old_points).colwise().norm().maxCoeff();
   std::printf("key frame 0: largest vertex move %.3f px after the re-fit, %.3f px from the shape change alone\n", moved,
               shape_alone);
-  EXPECT_GT(shape_alone, 1.0);
-  EXPECT_LT(moved, shape_alone / 3);
+  EXPECT_GT(shape_alone, 3.0);
+  EXPECT_LE(moved, 0.6);
 }
 
 }  // namespace
