@@ -126,7 +126,9 @@ TEST(DragFit, EyeCornerWithTheShapeLockedHoldsTheFarFaceAndSaysSo) {
   EXPECT_TRUE(held.held_by_face);
   EXPECT_LE(far, 1.0);
   EXPECT_LE(turn, 2.0);
-  EXPECT_LT(held.dragged_miss, 7.0);  // it still goes toward the cursor, as far as the hold lets it
+  // It still goes toward the cursor, about as far as the hold lets it: the far face moves
+  // ≥ 6.9/7 px per pixel the corner moves, and may move 0.5 px.
+  EXPECT_GT(7 - held.dragged_miss, 0.4);
   EXPECT_GT(free_far, 5.0);          // the hold is what keeps the face: without it the drag moves it
 }
 
