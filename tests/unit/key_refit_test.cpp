@@ -48,9 +48,10 @@ TEST(KeyRefit, AMouthWidthChangeIsTakenBackToTheModelsFloor) {
   unbounded.keep_unit_ranges = false;
   const KeyRefitResult free = refit_key_to_vertices(c.basis, c.approved, c.b, unbounded);
   std::printf("key frame 0, largest vertex move: %.3f px from the shape change alone, %.3f px after the landmark "
-              "least squares, %.3f px after the re-fit (%d rounds; floor ≥ %.3f px in the AU ranges, ≥ %.3f px with no "
-              "range: %.3f px reached)\n",
-              shape_alone, landmark_fit, r.largest_move, r.rounds, r.floor, free.floor, free.largest_move);
+              "least squares (%.3f px with no AU range), %.3f px after the re-fit (%d rounds; floor ≥ %.3f px in the AU "
+              "ranges, ≥ %.3f px with no range: %.3f px reached)\n",
+              shape_alone, landmark_fit, free.least_squares_move, r.largest_move, r.rounds, r.floor, free.floor,
+              free.largest_move);
   EXPECT_GT(shape_alone, 3.0);
   EXPECT_NEAR(r.least_squares_move, landmark_fit, 1e-3);  // round 1 is the old re-fit
   EXPECT_LT(r.largest_move, 0.8 * landmark_fit);          // minimising the largest move pays
