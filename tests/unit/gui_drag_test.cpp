@@ -98,7 +98,8 @@ TEST(GuiDrag, EyeCornerWithoutShapeHoldsTheFaceAndStopsShort) {
   // pose change could bring it to the cursor, and that moves the far face by 6.9 px or more
   // (DragFit.MovingTheEyeCornerBySevenPixelsThroughPoseMovesTheFarFaceAsMuch). The drag holds
   // the face instead: far vertices within 1 px, no turn, and the corner goes as far toward the
-  // cursor as that allows (the status line says why it stops and that Shape moves it).
+  // cursor as that allows. The script (drag_eye.json) also expects the status line to say
+  // why it stops and that only Shape moves it.
   const auto [before, after] = run_drag("drag_eye");
   ASSERT_GT(before.points.cols(), 0);
   const Eigen::Vector2d cursor = before.points.col(kOuterEyeCorner) + Eigen::Vector2d(0, 7);
