@@ -151,6 +151,42 @@ TEST(DragFit, EyeCornerWithTheShapeUnlockedReachesTheCursorAlone) {
   EXPECT_LE(turn, 2.0);
 }
 
+TEST(DragFit, EveryHeldDragKeepsTheFarFaceAndTheHead) {
+  // Every vertex dragged 7 px up, down, left and right with the shape locked. Those no free
+  // AU moves are held: their far face stays within 1 px and the head turns < 2°. Those an AU
+  // moves are solved as before; their figures are printed (the far face can still follow
+  // them, since a pose change costs less than the AU pulls).
+  ShapeBasis basis(real_model(), default_animation_units());
+  const Eigen::VectorXd b = franck_start();
+  const Eigen::Matrix2Xd before = project_parameters(b, basis);
+  const Eigen::Vector2d moves[] = {{0, 7}, {0, -7}, {7, 0}, {-7, 0}};
+  int held = 0, free = 0;
+  double held_far = 0, held_turn = 0, free_far = 0, free_turn = 0;
+  for (int v = 0; v < before.cols(); ++v)
+    for (const Eigen::Vector2d& move : moves) {
+      const DragFitResult r = fit_vertex_drag(basis, b, v, before.col(v) + move, {}, false);
+      const double far = far_move(before, project_parameters(r.b, basis), v);
+      const double turn = (r.b.head(3) - b.head(3)).cwiseAbs().maxCoeff();
+      const bool no_unit_moves_it = basis.animation_basis().middleRows(3 * v, 3).cwiseAbs().maxCoeff() == 0;
+      EXPECT_EQ(r.held_by_face, no_unit_moves_it) << "vertex " << v;
+      if (r.held_by_face) {
+        ++held;
+        held_far = std::max(held_far, far);
+        held_turn = std::max(held_turn, turn);
+      } else {
+        ++free;
+        free_far = std::max(free_far, far);
+        free_turn = std::max(free_turn, turn);
+      }
+    }
+  std::printf("7 px drags, shape locked: %d held (far ≤ %.2f px, turn ≤ %.2f°), %d not held (far ≤ %.2f px, turn ≤ "
+              "%.2f°)\n",
+              held, held_far, held_turn, free, free_far, free_turn);
+  EXPECT_EQ(held, 4 * 75);  // 75 of the 113 vertices are moved by none of the six AUs
+  EXPECT_LE(held_far, 1.0);
+  EXPECT_LE(held_turn, 2.0);
+}
+
 TEST(DragFit, TheChinMovesWithJawDropSoItsDragIsNotHeld) {
   ShapeBasis basis(real_model(), default_animation_units());
   const Eigen::VectorXd b = franck_start();
