@@ -13,8 +13,9 @@
 //
 // A vertex that no solved unit moves — an outer eye corner with the shape locked: none of
 // Candide-3's animation units has an entry for it, only the eye shape units do — can follow
-// the cursor only as the whole face moves: a pose change that brings it 7 px costs every
-// vertex beyond a third of the face width at least 6.9 px (tests/unit/drag_fit_test.cpp).
+// the cursor only as the whole face moves: any pose change that brings it 7 px moves some
+// vertex beyond a third of the face width by 6.9 px or more (tests/unit/drag_fit_test.cpp).
+// With the paper's six AUs free, 75 of the 113 vertices are such vertices.
 // The drag is for local corrections (the mesh tools move, turn and scale the whole face),
 // so such a drag also holds the far face: each vertex farther than hold_reach face widths
 // from the dragged one pays hold_weight·(‖p_i − p_i⁰‖ − hold_px)² for the part of its move
