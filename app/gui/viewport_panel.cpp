@@ -292,7 +292,7 @@ void StudioApp::handle_view_mouse(bool active, bool activated, bool deactivated)
           std::snprintf(text, sizeof text,
                         "Vertex %d stops %.1f px short: none of the free animation units moves it, so only Shape "
                         "(or moving the whole mesh) can.",
-                        drag_vertex_, fit.dragged_miss);
+                        drag_.vertex, fit.dragged_miss);
           set_status(text);
         }
         break;
