@@ -52,6 +52,15 @@ if(BENCH_SOURCES AND CANDIDE_BUILD_BENCHMARKS AND NOT CANDIDE_SANITIZE AND NOT C
   endif()
 endif()
 
+# The landmark start's error budget on synthetic sequences, stage by stage (a measuring tool,
+# not a test: tests/bench/start_budget/start_error_budget.cpp says what it prints).
+if(CANDIDE_BUILD_BENCHMARKS AND NOT CANDIDE_SANITIZE AND NOT CANDIDE_FUZZ)
+  add_executable(candide_start_budget bench/start_budget/start_error_budget.cpp)
+  target_compile_options(candide_start_budget PRIVATE ${CANDIDE_WARNINGS})
+  target_link_libraries(candide_start_budget PRIVATE candide_engine)
+  target_compile_definitions(candide_start_budget PRIVATE CANDIDE_MODEL_FILE="${CANDIDE_ASSETS_DIR}/candide3.wfm")
+endif()
+
 # The installed engine used from an outside project (tests/package): install, find_package,
 # build, run. Not in the sanitizer or fuzz trees, whose flags an outside project does not have.
 if(NOT CANDIDE_SANITIZE AND NOT CANDIDE_FUZZ)

@@ -159,14 +159,23 @@ Runner add_synth_command(CLI::App& app) {
     units.units = o->units;
     ShapeBasis basis(model, units.settings().free_units);
     Eigen::VectorXd start;
+    // The texture is the photo under its own fit (the fit's σ: where the photo's eyes, nose
+    // and mouth are); the sequence's person is drawn with `basis`' σ. With --random-shape the
+    // two differ, and the drawn face takes the random proportions: its eye-corner vertex
+    // carries the photo's eye corner wherever the random σ puts it, so what a frame shows is
+    // what its truth says. (Texturing from the random-σ mesh instead would give frame 0 the
+    // photo's own face under a truth that no image shows.)
+    Eigen::Matrix2Xd photo_points;
     try {
+      ShapeBasis photo_basis = basis;
+      photo_basis.set_shape_parameters(shape_parameters_of(fit, model));
+      photo_points = project_parameters(fit_to_parameters(fit, photo_basis), photo_basis);
       basis.set_shape_parameters(o->shape_seed ? random_shape(model, o->shape_seed) : shape_parameters_of(fit, model));
       start = fit_to_parameters(fit, basis);
       (void)motion_ranges(s.motion, start, basis, photo.size());  // the AUs must lie in their ranges
     } catch (const InputError& e) {
       unusable_fit(o->fit, e.what());
     }
-    const Eigen::Matrix2Xd photo_points = project_parameters(start, basis);
     int inside = 0;
     for (int i = 0; i < photo_points.cols(); ++i)
       inside += photo_points(0, i) >= 0 && photo_points(0, i) < photo.cols && photo_points(1, i) >= 0 &&

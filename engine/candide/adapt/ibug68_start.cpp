@@ -20,12 +20,20 @@ const std::vector<double>& ibug68_fit_weights() {
   return w;
 }
 
+double ibug68_shape_pull(double scale) {
+  const double noise = kIbug68PointNoise * scale;
+  return noise * noise / (kShapeUnitSpread * kShapeUnitSpread);
+}
+
 LandmarkFitResult fit_ibug68(const ShapeBasis& basis, const Eigen::Matrix2Xd& points, bool solve_shape) {
   static thread_local Eigen::MatrixXd blend;
   if (blend.cols() != basis.vertex_count()) blend = ibug68_blend_matrix(basis.vertex_count());
-  std::optional<ShapeUnitSolve> shape;
-  if (solve_shape) shape = ShapeUnitSolve{};
-  return fit_blended_landmarks(basis, blend, points, &ibug68_fit_weights(), {}, shape);
+  const LandmarkFitResult pose = fit_blended_landmarks(basis, blend, points, &ibug68_fit_weights());
+  if (!solve_shape) return pose;
+  // σ from the pose fit on: the prior's weight needs the face's scale in pixels.
+  ShapeUnitSolve shape;
+  shape.pull = ibug68_shape_pull(pose.b[5]);
+  return fit_blended_landmarks(basis, blend, points, &ibug68_fit_weights(), pose.b, shape);
 }
 
 Fit fit_from_ibug68(const ShapeBasis& basis, const Eigen::Matrix2Xd& points, bool solve_shape) {

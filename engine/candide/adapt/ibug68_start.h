@@ -19,7 +19,21 @@ namespace candide {
 // they count least (0.5, 0.4, 0.25).
 const std::vector<double>& ibug68_fit_weights();
 
-// Fits 2×68 points. `shape`: also solve σ (see ShapeUnitSolve); the result's σ is then set
+// The weight μ of the shape prior μ‖σ‖² when σ is fitted to a detector's 68 points: the
+// maximum a posteriori weight (noise/spread)², with a weight-1 point off by kIbug68PointNoise
+// model units per image axis (the residual of the start's fit on real photos, about 0.04 of
+// the eye-centre distance as a mean distance, the eye-centre distance being about 0.62 model
+// units) and a person's units spread by kShapeUnitSpread about the mean shape. In pixels²
+// per unit² it grows with the face's scale s (pixels per model unit): μ = (0.025 s / 0.25)².
+// A σ unit moves its points by a few hundredths of a model unit, so a weaker prior (the
+// landmark fit's 1 px²) lets each point's detector bias into σ: σ came out 0.38–0.52 off on
+// average over four rendered faces, further from the truth than the mean shape.
+inline constexpr double kIbug68PointNoise = 0.025;
+inline constexpr double kShapeUnitSpread = 0.25;
+double ibug68_shape_pull(double scale);
+
+// Fits 2×68 points: pose and AUs first, then (with `solve_shape`) σ with them, from there,
+// under the prior above. `shape`: also solve σ (see ShapeUnitSolve); the result's σ is then set
 // on nothing — the caller applies result.sigma (or parameters_to_fit's su) to its basis.
 LandmarkFitResult fit_ibug68(const ShapeBasis& basis, const Eigen::Matrix2Xd& points, bool solve_shape);
 

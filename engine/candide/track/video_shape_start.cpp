@@ -52,6 +52,11 @@ std::optional<VideoShape> shape_from_first_frames(const ShapeBasis& basis, Frame
   ShapeFitSettings settings;
   settings.blend = ibug68_blend_matrix(basis.vertex_count());
   settings.prior = Eigen::VectorXd::Zero(basis.shape_parameters().size());
+  // The one-frame start's prior (adapt/ibug68_start.h) at the frames' mean scale, counted once:
+  // more frames weigh more against it.
+  double scale = 0;
+  for (const LandmarkFrame& lf : points) scale += (*lf.start)[5] / points.size();
+  settings.pull = ibug68_shape_pull(scale);
   const ShapeFitResult r = fit_shape_to_frames(mean_shape, points, settings);
   out.sigma = r.sigma;
   out.units_at_bound = r.units_at_bound;
