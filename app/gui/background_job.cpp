@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "candide/adapt/detected_start.h"
+#include "candide/fit/ibug68_mapping.h"
 #include "candide/geometry/fit.h"
 #include "candide/geometry/record_vertices.h"
 #include "candide/texture/gray_image.h"
@@ -122,11 +123,21 @@ std::string BackgroundJob::detect_one(const JobRequest& req, FrameSource& source
   rec.status = FrameStatus::adapted;
   rec.source = found->source;
   rec.error = std::numeric_limits<double>::quiet_NaN();
+  // The start frame's review distance, as `candide track` records it: the fit against the
+  // 68 points it was made from (the detector gives the same points on the same frame).
+  std::string review;
+  if (found->ibug68.cols() == kIbug68Count) {
+    rec.review = review_distance(record_vertices(rec, basis), found->ibug68);
+    char text[120];
+    std::snprintf(text, sizeof text, "; %.3f outer-eye-corner distances from the landmark detector's points%s", rec.review,
+                  flagged_for_review(rec) ? ", flagged for review" : "");
+    review = text;
+  }
   std::lock_guard<std::mutex> lock(mutex_);
   results_.push_back(std::move(rec));
   done_ = 1;
   return "found the face at " + std::to_string(found->box.x) + "," + std::to_string(found->box.y) + " (" +
-         std::to_string(found->box.width) + " px wide, " + found->source + ")";
+         std::to_string(found->box.width) + " px wide, " + found->source + review + ")";
 }
 
 // The review check of `candide track` (track/review_check.h) on one frame, on demand: the

@@ -201,6 +201,12 @@ if(CHECK STREQUAL "autofit")
   string(JSON tx GET "${p}" frames 0 fit translation_px 0)
   string(JSON ty GET "${p}" frames 0 fit translation_px 1)
   expect("the auto-fit centre (${tx}, ${ty}) is not on the face" tx GREATER 150 AND tx LESS 250 AND ty GREATER 90 AND ty LESS 190)
+  # Auto-fit records the start frame's review distance, as `candide track` does: a fit on
+  # the face, made from the detector's own points, is close to them and not flagged.
+  string(JSON review ERROR_VARIABLE no_review GET "${p}" frames 0 review)
+  expect("auto-fit should record frame 0's review distance in the project (${no_review})" review MATCHES "^[0-9]")
+  to_milli("${review}" review_milli)
+  expect("auto-fit's review distance should be under the 0.08 flag, is ${review}" review_milli LESS 80)
   expect("no screenshot" EXISTS "${OUT}/autofit.png")
 
 elseif(CHECK STREQUAL "drag_vertex")
