@@ -125,7 +125,8 @@ Runner add_synth_command(CLI::App& app) {
   cmd->add_option("--renderer", o->renderer, "gl (the scene renderer, OSMesa) or cpu")->capture_default_str();
   cmd->add_option("--random-shape", o->shape_seed,
                   "Give the person shape units of their own: each of the 14 drawn uniformly from ±[0.05, 0.3] with "
-                  "this seed, replacing the fit's (0: keep the fit's)")
+                  "this seed, replacing the fit's (0: keep the fit's); the face is textured from the photo under the fit's own "
+                  "shape and drawn with these proportions")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--au", o->units, "Free animation units, comma-separated (default: the paper's six)");
   cmd->add_option("--model", o->model, "Candide-3 .wfm file (default: $CANDIDE_MODEL or assets/candide3.wfm)");

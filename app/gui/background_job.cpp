@@ -217,6 +217,13 @@ std::string BackgroundJob::run_track(const JobRequest& req, FrameSource& source,
   std::string outcome = r.last.stop_reason;
   if (r.lost > 0 || r.redetected > 0)
     outcome += " (lost " + std::to_string(r.lost) + ", redetected " + std::to_string(r.redetected) + ")";
+  // What the review check cost this run, as `candide track` reports it.
+  if (track.counts.reviewed > 0) {
+    char text[80];
+    std::snprintf(text, sizeof text, "; review checks: %d, %.1f ms each", track.counts.reviewed,
+                  track.counts.review_ms / track.counts.reviewed);
+    outcome += text;
+  }
   return outcome;
 }
 
