@@ -13,7 +13,8 @@
 //                    the photo's pose): how far what frame 0 shows is from what the photo shows;
 //   the fits         the start's fit (adapt/ibug68_start.h) to the truth's mapped points
 //                    (a perfect detector: the mapping, the weights and σ's observability alone),
-//                    to dlib's points with the mean shape, with the true σ, and with σ fitted
+//                    to dlib's points with the mean shape, with the true σ (and with every
+//                    point weighted 1 instead of the start's weights), and with σ fitted
 //                    (the start before refinement), then the exhaustive refinement as eval runs it.
 // Each fit: mean vertex error over the 113 vertices in d (the eye-centre distance of the true
 // frame 0, eval/face_relative_errors.h), the rotation errors, and σ's mean error.
@@ -167,6 +168,15 @@ void run(const std::string& dir, const Model& model) {
   stages.push_back(fitted("fit to the truth's mapped points, true σ", true_shape, truth68, false, seq, model));
   stages.push_back(fitted("fit to dlib, mean shape (σ = 0)", mean_shape, dlib, false, seq, model));
   stages.push_back(fitted("fit to dlib, true σ", true_shape, dlib, false, seq, model));
+  {  // the per-point weights' share: the same fit with every point weighted 1
+    const std::vector<double> ones(kIbug68Count, 1.0);
+    const LandmarkFitResult r = fit_blended_landmarks(true_shape, ibug68_blend_matrix(113), dlib, &ones);
+    stages.push_back(measure("fit to dlib, true σ, every point weighted 1", r.b, seq.sigma, seq, model));
+    std::vector<double> no_jaw = ibug68_fit_weights();
+    for (int k = 0; k <= 16; ++k) no_jaw[k] = 0;
+    const LandmarkFitResult j = fit_blended_landmarks(true_shape, ibug68_blend_matrix(113), dlib, &no_jaw);
+    stages.push_back(measure("fit to dlib, true σ, the jaw left out", j.b, seq.sigma, seq, model));
+  }
   stages.push_back(fitted("fit to dlib, σ fitted (the start before refinement)", mean_shape, dlib, true, seq, model));
   {
     EvaluationSettings settings;
