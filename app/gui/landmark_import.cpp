@@ -11,7 +11,7 @@
 namespace candide::gui {
 
 void StudioApp::import_landmarks(const std::string& path) {
-  if (job_) return set_status("Wait for the propagation to end (or Esc) before importing landmarks.");
+  if (jobs_.job) return set_status("Wait for the propagation to end (or Esc) before importing landmarks.");
   const int f = session_->current;
   try {
     const LandmarkStart start = start_from_landmark_files(session_->basis(), {path}, ShapeMode::fit);
@@ -19,7 +19,7 @@ void StudioApp::import_landmarks(const std::string& path) {
     const Eigen::VectorXd sigma_before = session_->basis().shape_parameters();
     session_->set_sigma(start.sigma);  // first, so the record is projected with the new σ
     session_->replace(f, session_->make_record(f, fit_to_parameters(start.fits.front(), session_->basis()), FrameStatus::key,
-                                               "landmarks"));
+                                               RecordSource::landmarks));
     push_step("import landmarks " + path, before, &sigma_before);
     session_->dirty = true;
     char rms[64];
@@ -32,7 +32,7 @@ void StudioApp::import_landmarks(const std::string& path) {
 }
 
 void StudioApp::fit_shape_from_key_frames() {
-  if (job_) return set_status("Wait for the propagation to end (or Esc) before fitting the shape.");
+  if (jobs_.job) return set_status("Wait for the propagation to end (or Esc) before fitting the shape.");
   // A key frame's vertices are the person's accepted fit; the vertices they placed (pins)
   // carry the evidence, so with four or more pins only those count, else the whole mesh.
   std::vector<int> keys;
