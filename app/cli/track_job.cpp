@@ -6,7 +6,6 @@
 #include <optional>
 
 #include "candide/adapt/detected_start.h"
-#include "candide/adapt/exhaustive_search.h"
 #include "candide/adapt/landmark_detector.h"
 #include "cli/commands.h"
 #include "cli/track_project.h"
@@ -25,6 +24,7 @@
 #include "candide/track/frame_checks.h"
 #include "candide/track/propagation.h"
 #include "candide/track/recovering_track.h"
+#include "candide/track/refined_start.h"
 #include "candide/track/review_check.h"
 #include "candide/track/tracking_setup.h"
 #include "candide/track/video_shape_start.h"
@@ -33,24 +33,6 @@
 namespace candide::cli {
 
 namespace {
-
-// The start frame's fit, refined by the exhaustive search with Eq. 4 when a trained texture
-// model exists (a detection or landmark fit is only a placement); a person's fit is kept.
-Eigen::VectorXd refine_start(TrackingModels& models, const cv::Mat& gray, const Eigen::VectorXd& b,
-                             RecordSource source, bool have_trained_model, long& evaluations) {
-  evaluations = 0;
-  if (!have_trained_model || source == RecordSource::person) return b;
-  TextureError error(models.basis, models.image, models.texture);
-  ExhaustiveSettings s = models.settings.exhaustive;
-  s.error = ErrorKind::pca;
-  ExhaustiveSearch search(error, s);
-  AdaptInput in;
-  in.gray = &gray;
-  in.start = b;
-  AdaptResult r = search.adapt(in);
-  evaluations = r.evaluations;
-  return r.b;
-}
 
 void write_pts_files(const std::string& dir, const std::vector<FrameRecord>& rows, const ShapeBasis& basis) {
   std::error_code ec;
@@ -231,8 +213,14 @@ TrackReport run_track_job(const TrackJob& job, const TrackSettings& o, bool show
   Eigen::VectorXd b = fit_to_parameters(fit, models.basis);
   const bool trained = !o.tracker.model_dir.empty();
   if (trained) models.load(o.tracker.model_dir);
+  // With a trained texture model a detection or landmark fit, only a placement, is refined
+  // (track/refined_start.h); a person's fit is kept.
   long start_evaluations = 0;
-  b = refine_start(models, gray, b, origin, trained, start_evaluations);
+  if (trained && origin != RecordSource::person) {
+    const AdaptResult refined = refine_start(models, gray, b);
+    b = refined.b;
+    start_evaluations = refined.evaluations;
+  }
 
   std::vector<FrameRecord> frames(range.end);
   for (int f = range.begin; f < range.end; ++f) frames[f].frame = f;

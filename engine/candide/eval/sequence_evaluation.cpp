@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "candide/adapt/exhaustive_search.h"
 #include "candide/geometry/fit.h"
 #include "candide/geometry/record_vertices.h"
 #include "candide/texture/gray_image.h"
+#include "candide/track/refined_start.h"
 #include "candide/track/tracking_setup.h"
 #include "candide/util/input_error.h"
 
@@ -74,16 +74,8 @@ SequenceEvaluation::SequenceEvaluation(const Model& model, const GroundTruthSequ
   start_gray_ = grays.front();
   models_.train(grays, fits, kMaxGradientFrames);
   start_b_ = start.b.size() ? start.b : sequence.truth.rows[0].b;
-  if (start.refine) {  // as `candide track --detect --model-dir` refines a detection
-    TextureError error(models_.basis, models_.image, models_.texture);
-    ExhaustiveSettings es = models_.settings.exhaustive;
-    es.error = ErrorKind::pca;
-    ExhaustiveSearch search(error, es);
-    AdaptInput in;
-    in.gray = &start_gray_;
-    in.start = start_b_;
-    start_b_ = search.adapt(in).b;
-  }
+  // As `candide track --detect --model-dir` refines a detection: the same function.
+  if (start.refine) start_b_ = refine_start(models_, start_gray_, start_b_).b;
 
   training_.frame_count = k;
   training_.texture_modes = models_.texture.mode_count();

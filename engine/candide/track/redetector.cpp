@@ -1,9 +1,9 @@
 #include "candide/track/redetector.h"
 
-#include "candide/adapt/exhaustive_search.h"
 #include "candide/geometry/fit.h"
 #include "candide/texture/gray_image.h"
 #include "candide/track/propagation.h"
+#include "candide/track/refined_start.h"
 #include "candide/util/stopwatch.h"
 
 namespace candide {
@@ -21,13 +21,7 @@ std::optional<FrameRecord> Redetector::attempt(const cv::Mat& frame, int f, std:
   rec.source = found->source;
   rec.b = fit_to_parameters(found->fit, models_.basis);
   // The detection is a placement; the texture model refines it (Eq. 4, as for the start).
-  ExhaustiveSettings s = models_.settings.exhaustive;
-  s.error = ErrorKind::pca;
-  ExhaustiveSearch search(scorer_, s);
-  AdaptInput in;
-  in.gray = &gray;
-  in.start = rec.b;
-  const AdaptResult r = search.adapt(in);
+  const AdaptResult r = refine_placement(scorer_, models_.settings.exhaustive, gray, rec.b);
   rec.b = r.b;
   rec.evaluations = r.evaluations;
   const Eigen::Matrix2Xd vertices = project_parameters(rec.b, models_.basis);
