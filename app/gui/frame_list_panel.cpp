@@ -73,9 +73,9 @@ void click_row(FrameListState& s, int pos, bool shift, bool ctrl) {
 void draw_row(const FrameRecord& r) {
   ImGui::TableSetColumnIndex(1);
   ImGui::TextColored(status_vec(r.status), "%s", to_string(r.status));
-  if (!r.source.empty()) {
+  if (r.source != RecordSource::none) {
     ImGui::SameLine(0, 4);
-    ImGui::TextDisabled("%s", r.source.c_str());
+    ImGui::TextDisabled("%s", to_string(r.source));
   }
   ImGui::TableSetColumnIndex(2);
   const double rel = relative_error(r);
