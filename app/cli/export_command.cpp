@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <opencv2/imgcodecs.hpp>
 #include <set>
 #include <sstream>
@@ -112,101 +113,148 @@ std::vector<std::string> projects_named(const std::string& arg) {
   return paths;
 }
 
-// Exports one project's chosen frames into `folder` (made when missing; inside the stage),
-// which becomes `shown` once the set is committed, naming files in index rows with `prefix`
-// before them and `video` as the first column (both empty for a single project). Returns the
-// frames written; `index` gets their rows and `inputs` the files the project read from.
-size_t export_project(const ExportOptions& opt, const std::string& project_path, const std::string& folder,
-                      const std::string& shown, const std::string& video, const std::string& prefix, std::string& index,
-                      bool allow_empty, std::vector<std::string>& inputs) {
-  const ExportOptions* o = &opt;
-  const Project project = load_project(project_path);
-  std::string model_path = project_model_path(project_path, project, o->model, "");
+// "No frame of … has …": the sentence for an export that finds nothing to write in `what`.
+std::string nothing_to_export(const ExportOptions& o, const std::string& what) {
+  return "No frame of " + what + " has " + (o.status.empty() ? std::string("a fit that is not lost") : "the status " + o.status) +
+         (o.frames.empty() ? "" : " in --frames " + o.frames) + ".";
+}
+
+// What one project's export works from: the project, its model and basis (σ included), and
+// the media the textures are sampled from (empty for the other formats). The model is held
+// on the heap because the basis points to it.
+struct ProjectExport {
+  Project project;
+  std::unique_ptr<const Model> model;
+  ShapeBasis basis;
+  std::string media;
+};
+
+// Loads and checks the project and its model, and refuses `shown` as the output when it is one
+// of the inputs (an image folder filled with textures would be other media) before any frame
+// is exported; `inputs` gets the files read.
+ProjectExport open_project_export(const ExportOptions& o, const std::string& project_path, const std::string& shown,
+                                  std::vector<std::string>& inputs) {
+  Project project = load_project(project_path);
+  std::string model_path = project_model_path(project_path, project, o.model, "");
   if (model_path.empty()) model_path = resolve_model_path("");
   check_project_model(project, project_path, model_path);
-  const Model model = read_model_file(model_path);
-  // The media the textures are sampled from; refused at once as the output (an image folder
-  // filled with textures would be other media), before any frame is exported.
-  const std::string media = o->format != "textures" ? ""
-                            : o->media.empty()      ? path_beside_project(project_path, project.media_path)
-                                                    : o->media;
+  auto model = std::make_unique<const Model>(read_model_file(model_path));
+  std::string media = o.format != "textures" ? ""
+                      : o.media.empty()      ? path_beside_project(project_path, project.media_path)
+                                             : o.media;
   check_output(shown, {project_path, model_path, media}, "-o", OutputKind::folder);
   inputs.insert(inputs.end(), {project_path, model_path, media});
   TrackerSettings settings;
   apply_project_adapter(project.adapter, settings);
-  ShapeBasis basis(model, settings.free_units);
-  basis.set_shape_parameters(shape_parameters_of(project.sigma, model, project_path));
+  ShapeBasis basis(*model, settings.free_units);
+  basis.set_shape_parameters(shape_parameters_of(project.sigma, *model, project_path));
+  return {std::move(project), std::move(model), std::move(basis), std::move(media)};
+}
 
+// The project's frames that --status, --frames and "unflagged" choose, in frame order.
+std::vector<const ProjectFrame*> chosen_frames(const ExportOptions& o, const Project& project) {
   bool unflagged = false;
-  const std::set<FrameStatus> wanted = wanted_statuses(o->status, unflagged);
+  const std::set<FrameStatus> wanted = wanted_statuses(o.status, unflagged);
   FrameRange range;
-  if (!o->frames.empty()) range = clip(parse_frame_range(o->frames), project.media_frame_count > 0 ? project.media_frame_count : -1);
+  if (!o.frames.empty()) range = clip(parse_frame_range(o.frames), project.media_frame_count > 0 ? project.media_frame_count : -1);
   std::vector<const ProjectFrame*> chosen;
   for (const auto& f : project.frames)
     if (wanted.count(f.status) && f.frame >= range.begin && (range.end < 0 || f.frame < range.end) &&
-        !(unflagged && f.review > o->review_flag))
+        !(unflagged && f.review > o.review_flag))
       chosen.push_back(&f);
+  return chosen;
+}
+
+// Where each format's files go and how index.csv names them: `dir` (with its '/'), `video`
+// leading each index row and `prefix` before each file (both empty for a single project).
+struct ExportTarget {
+  std::string dir, video, prefix;
+  std::string& index;
+};
+
+// Frames done per second since `started`, for the progress bar.
+double rate_since(std::chrono::steady_clock::time_point started, int done) {
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return s > 0 ? done / s : 0.0;
+}
+
+void export_csv(const ProjectExport& pe, const std::vector<const ProjectFrame*>& chosen, const ExportTarget& t) {
+  FrameTable table;
+  table.au_codes = pe.basis.unit_codes();
+  for (const ProjectFrame* f : chosen) {
+    table.rows.push_back(record_from_project_frame(*f, pe.basis));
+    t.index += index_row(t.video, *f, t.prefix + "fits.csv");
+  }
+  write_frame_table(t.dir + "fits.csv", table, pe.basis);
+  write_shape_sidecar(t.dir + "fits.csv", pe.basis.shape_parameters(), *pe.model);
+}
+
+// One .pts (`pts`) or LJSON file a frame, of its projected vertices.
+void export_landmark_files(const ProjectExport& pe, const std::vector<const ProjectFrame*>& chosen, bool pts,
+                           const ExportTarget& t) {
+  const auto started = std::chrono::steady_clock::now();
+  ProgressBar bar("exporting");
+  for (size_t k = 0; k < chosen.size(); ++k) {
+    const ProjectFrame& f = *chosen[k];
+    const Eigen::Matrix2Xd vertices = project_parameters(fit_to_parameters(f.fit, pe.basis), pe.basis);
+    const std::string name = frame_file_name(f.frame, pts ? ".pts" : ".ljson");
+    if (pts)
+      write_pts(t.dir + name, vertices);
+    else
+      write_ljson(t.dir + name, candide_ljson(*pe.model, vertices));
+    t.index += index_row(t.video, f, t.prefix + name);
+    bar.update(int(k + 1), int(chosen.size()), rate_since(started, int(k + 1)));
+  }
+}
+
+// The mask once, then per frame its normalised texture (PNG) beside its fit (JSON).
+void export_textures(const ProjectExport& pe, const std::string& project_path,
+                     const std::vector<const ProjectFrame*>& chosen, const ExportTarget& t) {
+  const auto started = std::chrono::steady_clock::now();
+  auto source = open_frame_source(pe.media);
+  check_project_media(pe.project, project_path, pe.media, source->frame_count(), media_content_hash(pe.media));
+  const NormalizedImage image(*pe.model);
+  // The mask once, so a reader knows which pixels of every texture carry the face.
+  Eigen::VectorXf ones = Eigen::VectorXf::Constant(image.pixel_count(), 255.0f);
+  write_png(t.dir + "mask.png", texture_png(image, ones));
+  Eigen::VectorXf raw(image.pixel_count());
+  cv::Mat bgr;
+  ProgressBar bar("exporting textures");
+  for (size_t k = 0; k < chosen.size(); ++k) {
+    const ProjectFrame& f = *chosen[k];
+    if (!source->read(f.frame, bgr)) throw InputError(frame_read_failure(*source, f.frame));
+    const Eigen::VectorXd b = fit_to_parameters(f.fit, pe.basis);
+    image.sample(to_gray(bgr), project_parameters(b, pe.basis), raw.data());
+    const std::string png = frame_file_name(f.frame, ".png"), json = frame_file_name(f.frame, ".json");
+    write_png(t.dir + png, texture_png(image, raw));
+    write_fit_file(t.dir + json, parameters_to_fit(b, pe.basis));
+    t.index += index_row(t.video, f, t.prefix + png + "," + t.prefix + json);
+    bar.update(int(k + 1), int(chosen.size()), rate_since(started, int(k + 1)));
+  }
+}
+
+// Exports one project's chosen frames into `folder` (made when missing; inside the stage),
+// which becomes `shown` once the set is committed, naming files in index rows with `prefix`
+// before them and `video` as the first column (both empty for a single project). Returns the
+// frames written; `index` gets their rows and `inputs` the files the project read from.
+size_t export_project(const ExportOptions& o, const std::string& project_path, const std::string& folder,
+                      const std::string& shown, const std::string& video, const std::string& prefix, std::string& index,
+                      bool allow_empty, std::vector<std::string>& inputs) {
+  const ProjectExport pe = open_project_export(o, project_path, shown, inputs);
+  const std::vector<const ProjectFrame*> chosen = chosen_frames(o, pe.project);
   if (chosen.empty() && allow_empty) return 0;
-  if (chosen.empty())
-    throw InputError("No frame of the project '" + project_path + "' has " +
-                     (o->status.empty() ? std::string("a fit that is not lost") : "the status " + o->status) +
-                     (o->frames.empty() ? "" : " in --frames " + o->frames) + ".");
+  if (chosen.empty()) throw InputError(nothing_to_export(o, "the project '" + project_path + "'"));
 
   std::error_code ec;
   fs::create_directories(folder, ec);
   if (ec || !fs::is_directory(folder)) throw InputError("Cannot create the output folder '" + shown + "'.");
-  const std::string dir = folder + "/";
-  const auto started = std::chrono::steady_clock::now();
-  auto rate = [&](int done) {
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    return s > 0 ? done / s : 0.0;
-  };
-
-  if (o->format == "csv") {
-    FrameTable table;
-    table.au_codes = basis.unit_codes();
-    for (const ProjectFrame* f : chosen) {
-      table.rows.push_back(record_from_project_frame(*f, basis));
-      index += index_row(video, *f, prefix + "fits.csv");
-    }
-    write_frame_table(dir + "fits.csv", table, basis);
-    write_shape_sidecar(dir + "fits.csv", basis.shape_parameters(), model);
-  } else if (o->format == "pts" || o->format == "ljson") {
-    const bool pts = o->format == "pts";
-    ProgressBar bar("exporting");
-    for (size_t k = 0; k < chosen.size(); ++k) {
-      const ProjectFrame& f = *chosen[k];
-      const Eigen::Matrix2Xd vertices = project_parameters(fit_to_parameters(f.fit, basis), basis);
-      const std::string name = frame_file_name(f.frame, pts ? ".pts" : ".ljson");
-      if (pts)
-        write_pts(dir + name, vertices);
-      else
-        write_ljson(dir + name, candide_ljson(model, vertices));
-      index += index_row(video, f, prefix + name);
-      bar.update(int(k + 1), int(chosen.size()), rate(int(k + 1)));
-    }
-  } else {  // textures
-    auto source = open_frame_source(media);
-    check_project_media(project, project_path, media, source->frame_count(), media_content_hash(media));
-    const NormalizedImage image(model);
-    // The mask once, so a reader knows which pixels of every texture carry the face.
-    Eigen::VectorXf ones = Eigen::VectorXf::Constant(image.pixel_count(), 255.0f);
-    write_png(dir + "mask.png", texture_png(image, ones));
-    Eigen::VectorXf raw(image.pixel_count());
-    cv::Mat bgr;
-    ProgressBar bar("exporting textures");
-    for (size_t k = 0; k < chosen.size(); ++k) {
-      const ProjectFrame& f = *chosen[k];
-      if (!source->read(f.frame, bgr)) throw InputError(frame_read_failure(*source, f.frame));
-      const Eigen::VectorXd b = fit_to_parameters(f.fit, basis);
-      image.sample(to_gray(bgr), project_parameters(b, basis), raw.data());
-      const std::string png = frame_file_name(f.frame, ".png"), json = frame_file_name(f.frame, ".json");
-      write_png(dir + png, texture_png(image, raw));
-      write_fit_file(dir + json, parameters_to_fit(b, basis));
-      index += index_row(video, f, prefix + png + "," + prefix + json);
-      bar.update(int(k + 1), int(chosen.size()), rate(int(k + 1)));
-    }
-  }
+  const ExportTarget target{folder + "/", video, prefix, index};
+  if (o.format == "csv")
+    export_csv(pe, chosen, target);
+  else if (o.format == "pts" || o.format == "ljson")
+    export_landmark_files(pe, chosen, o.format == "pts", target);
+  else
+    export_textures(pe, project_path, chosen, target);
   return chosen.size();
 }
 
@@ -254,9 +302,7 @@ Runner add_export_command(CLI::App& app) {
         written += n;
       }
       if (written == 0)
-        throw InputError("No frame of the " + std::to_string(projects.size()) + " projects in '" + o->project + "' has " +
-                         (o->status.empty() ? std::string("a fit that is not lost") : "the status " + o->status) +
-                         (o->frames.empty() ? "" : " in --frames " + o->frames) + ".");
+        throw InputError(nothing_to_export(*o, "the " + std::to_string(projects.size()) + " projects in '" + o->project + "'"));
     }
     write_file_checked(stage.path() + "index.csv", index);
     stage.commit(inputs);  // every place it writes checked against `inputs` first

@@ -97,17 +97,104 @@ double non_negative(double v, const char* option) {
   return v;
 }
 
+struct SynthOptions {
+  std::string image, fit, background, output, model, motion = "smooth", renderer = "gl", units;
+  int frames = 250;
+  uint64_t seed = 1;
+  unsigned shape_seed = 0;
+  double noise = 0, blur = 0, lighting = 0;
+};
+
+// The options as the sequence's settings, each checked with one sentence naming it.
+SynthSettings synth_settings(const SynthOptions& o) {
+  SynthSettings s;
+  s.image = o.image;
+  s.fit = o.fit;
+  s.background = o.background;
+  s.seed = o.seed;
+  s.motion = motion_kind_from_string(o.motion);
+  if (o.frames < 1 || o.frames > 1000000)
+    throw InputError("--frames " + std::to_string(o.frames) + " is not a frame count from 1 to 1000000.");
+  s.frames = o.frames;
+  if (o.renderer != "gl" && o.renderer != "cpu") throw InputError("--renderer '" + o.renderer + "' is not a renderer (gl, cpu).");
+  s.degradation.noise_sigma = non_negative(o.noise, "--noise");
+  s.degradation.blur_sigma = non_negative(o.blur, "--blur");
+  // OpenCV sizes the kernel from σ; past a few hundred pixels it no longer fits an int.
+  if (s.degradation.blur_sigma > 100) throw InputError("--blur must be a sigma from 0 to 100 pixels.");
+  s.degradation.lighting_amplitude = non_negative(o.lighting, "--lighting");
+  if (s.degradation.lighting_amplitude >= 1)
+    throw InputError("--lighting must be below 1, or the gain 1 + A·sin would turn the frame black.");
+  return s;
+}
+
+// Frame 0's b from the photo's fit, σ set in `basis` (the fit's, or drawn with
+// --random-shape); a fit whose AUs leave their ranges under the motion, or that puts most of
+// the mesh outside the photo, cannot start a sequence.
+Eigen::VectorXd sequence_start(const SynthOptions& o, const Fit& fit, const cv::Mat& photo, MotionKind motion,
+                               ShapeBasis& basis) {
+  const Model& model = basis.model();
+  Eigen::VectorXd start;
+  try {
+    basis.set_shape_parameters(o.shape_seed ? random_shape(model, o.shape_seed) : shape_parameters_of(fit, model));
+    start = fit_to_parameters(fit, basis);
+    (void)motion_ranges(motion, start, basis, photo.size());  // the AUs must lie in their ranges
+  } catch (const InputError& e) {
+    unusable_fit(o.fit, e.what());
+  }
+  const Eigen::Matrix2Xd photo_points = project_parameters(start, basis);
+  int inside = 0;
+  for (int i = 0; i < photo_points.cols(); ++i)
+    inside += photo_points(0, i) >= 0 && photo_points(0, i) < photo.cols && photo_points(1, i) >= 0 &&
+              photo_points(1, i) < photo.rows;
+  if (2 * inside < photo_points.cols()) unusable_fit(o.fit, "it puts most of the mesh outside the image '" + o.image + "'");
+  return start;
+}
+
+// --background at the photo's size, or the photo heavily blurred.
+cv::Mat sequence_background(const SynthOptions& o, const cv::Mat& photo) {
+  if (o.background.empty()) return blurred_background(photo);
+  cv::Mat background = read_colour_image(o.background, "background image");
+  if (background.size() != photo.size()) cv::resize(background, background, photo.size(), 0, 0, cv::INTER_AREA);
+  return background;
+}
+
+// The face renderer --renderer names, its texture the photo at `photo_points`.
+std::unique_ptr<FaceRenderer> face_renderer(const std::string& name, const Model& model, const cv::Mat& photo,
+                                            const Eigen::Matrix2Xd& photo_points) {
+  if (name == "cpu") return std::make_unique<CpuFaceRenderer>(model, photo, photo_points);
+  try {
+    pin_deterministic_gl_driver();  // the same frames on every run
+    return std::make_unique<GlFaceRenderer>(model, photo, photo_points);
+  } catch (const RenderError& e) {
+    throw InputError(std::string("Cannot render (try --renderer cpu): ") + e.what());
+  }
+}
+
+// Writes the sequence with a progress bar and prints what it wrote and the time per frame.
+void write_sequence_reporting(const std::string& output, const SynthSettings& s, const ShapeBasis& basis,
+                              const Eigen::VectorXd& start, const cv::Mat& background, FaceRenderer& renderer) {
+  const auto t0 = std::chrono::steady_clock::now();
+  SequenceTimes times;
+  {
+    ProgressBar bar("synth");
+    times = write_synthetic_sequence(output, s, basis, start, background, renderer, nlohmann::json::object(),
+                                     [&](int done, int total) {
+                                       const double sec = std::chrono::duration<double>(
+                                                              std::chrono::steady_clock::now() - t0).count();
+                                       bar.update(done, total, done / std::max(sec, 1e-9));
+                                     });
+  }
+  const double total_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  const double n = s.frames;
+  std::printf("wrote %d frames, truth.csv and synth.json to %s in %.1f s (per frame: render %.2f ms, "
+              "noise/blur/lighting %.2f ms, PNG %.2f ms)\n",
+              s.frames, output.c_str(), total_ms / 1e3, times.render_ms / n, times.degrade_ms / n, times.write_ms / n);
+}
+
 }  // namespace
 
 Runner add_synth_command(CLI::App& app) {
-  struct Options {
-    std::string image, fit, background, output, model, motion = "smooth", renderer = "gl", units;
-    int frames = 250;
-    uint64_t seed = 1;
-    unsigned shape_seed = 0;
-    double noise = 0, blur = 0, lighting = 0;
-  };
-  auto o = std::make_shared<Options>();
+  auto o = std::make_shared<SynthOptions>();
   CLI::App* cmd = app.add_subcommand(
       "synth", "Render a synthetic sequence with known pose and AUs from a photo and its fit (frames, truth.csv, synth.json).");
   cmd->add_option("--image", o->image, "Photo whose face textures the model")->required();
@@ -131,25 +218,7 @@ Runner add_synth_command(CLI::App& app) {
   cmd->add_option("--model", o->model, "Candide-3 .wfm file (default: $CANDIDE_MODEL or assets/candide3.wfm)");
   cmd->add_option("-o,--output", o->output, "Folder to write")->required();
   return [o]() {
-    SynthSettings s;
-    s.image = o->image;
-    s.fit = o->fit;
-    s.background = o->background;
-    s.seed = o->seed;
-    s.motion = motion_kind_from_string(o->motion);
-    if (o->frames < 1 || o->frames > 1000000)
-      throw InputError("--frames " + std::to_string(o->frames) + " is not a frame count from 1 to 1000000.");
-    s.frames = o->frames;
-    if (o->renderer != "gl" && o->renderer != "cpu")
-      throw InputError("--renderer '" + o->renderer + "' is not a renderer (gl, cpu).");
-    s.degradation.noise_sigma = non_negative(o->noise, "--noise");
-    s.degradation.blur_sigma = non_negative(o->blur, "--blur");
-    // OpenCV sizes the kernel from σ; past a few hundred pixels it no longer fits an int.
-    if (s.degradation.blur_sigma > 100) throw InputError("--blur must be a sigma from 0 to 100 pixels.");
-    s.degradation.lighting_amplitude = non_negative(o->lighting, "--lighting");
-    if (s.degradation.lighting_amplitude >= 1)
-      throw InputError("--lighting must be below 1, or the gain 1 + A·sin would turn the frame black.");
-
+    const SynthSettings s = synth_settings(*o);
     const cv::Mat photo = read_colour_image(o->image, "image");
     const Fit fit = read_fit_file(o->fit);
     const std::string model_path = resolve_model_path(o->model);
@@ -158,59 +227,10 @@ Runner add_synth_command(CLI::App& app) {
     TrackerOptions units;  // only for its parsing of --au
     units.units = o->units;
     ShapeBasis basis(model, units.settings().free_units);
-    Eigen::VectorXd start;
-    try {
-      basis.set_shape_parameters(o->shape_seed ? random_shape(model, o->shape_seed) : shape_parameters_of(fit, model));
-      start = fit_to_parameters(fit, basis);
-      (void)motion_ranges(s.motion, start, basis, photo.size());  // the AUs must lie in their ranges
-    } catch (const InputError& e) {
-      unusable_fit(o->fit, e.what());
-    }
-    const Eigen::Matrix2Xd photo_points = project_parameters(start, basis);
-    int inside = 0;
-    for (int i = 0; i < photo_points.cols(); ++i)
-      inside += photo_points(0, i) >= 0 && photo_points(0, i) < photo.cols && photo_points(1, i) >= 0 &&
-                photo_points(1, i) < photo.rows;
-    if (2 * inside < photo_points.cols())
-      unusable_fit(o->fit, "it puts most of the mesh outside the image '" + o->image + "'");
-
-    cv::Mat background;
-    if (o->background.empty()) {
-      background = blurred_background(photo);
-    } else {
-      background = read_colour_image(o->background, "background image");
-      if (background.size() != photo.size()) cv::resize(background, background, photo.size(), 0, 0, cv::INTER_AREA);
-    }
-
-    std::unique_ptr<FaceRenderer> renderer;
-    if (o->renderer == "cpu") {
-      renderer = std::make_unique<CpuFaceRenderer>(model, photo, photo_points);
-    } else {
-      try {
-        pin_deterministic_gl_driver();  // the same frames on every run
-        renderer = std::make_unique<GlFaceRenderer>(model, photo, photo_points);
-      } catch (const RenderError& e) {
-        throw InputError(std::string("Cannot render (try --renderer cpu): ") + e.what());
-      }
-    }
-
-    const auto t0 = std::chrono::steady_clock::now();
-    SequenceTimes times;
-    {
-      ProgressBar bar("synth");
-      times = write_synthetic_sequence(o->output, s, basis, start, background, *renderer, nlohmann::json::object(),
-                                       [&](int done, int total) {
-                                         const double sec = std::chrono::duration<double>(
-                                                                std::chrono::steady_clock::now() - t0).count();
-                                         bar.update(done, total, done / std::max(sec, 1e-9));
-                                       });
-    }
-    const double total_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    const double n = s.frames;
-    std::printf("wrote %d frames, truth.csv and synth.json to %s in %.1f s (per frame: render %.2f ms, "
-                "noise/blur/lighting %.2f ms, PNG %.2f ms)\n",
-                s.frames, o->output.c_str(), total_ms / 1e3, times.render_ms / n, times.degrade_ms / n,
-                times.write_ms / n);
+    const Eigen::VectorXd start = sequence_start(*o, fit, photo, s.motion, basis);
+    const cv::Mat background = sequence_background(*o, photo);
+    const std::unique_ptr<FaceRenderer> renderer = face_renderer(o->renderer, model, photo, project_parameters(start, basis));
+    write_sequence_reporting(o->output, s, basis, start, background, *renderer);
     return 0;
   };
 }
