@@ -7,18 +7,13 @@
 // runs for real, headless on OSMesa through a script.
 #include <gtest/gtest.h>
 
-#include <cstdio>
-#include <filesystem>
-#include <opencv2/imgcodecs.hpp>
 
 #include "candide/io/project_file.h"
-#include "candide/track/frame_source.h"
+#include "black_span_folder.h"
 #include "test_support.h"
 
 namespace candide {
 namespace {
-
-std::string media(const std::string& name) { return std::string(CANDIDE_ASSETS_DIR) + "/media/" + name; }
 
 const ProjectFrame* frame_of(const Project& p, int f) {
   for (const auto& pf : p.frames)
@@ -26,20 +21,6 @@ const ProjectFrame* frame_of(const Project& p, int f) {
   return nullptr;
 }
 
-std::string folder_with_black_span(const std::string& dir) {
-  const std::string frames = dir + "/frames";
-  std::filesystem::create_directories(frames);
-  auto source = open_frame_source(media("franck.mp4"));
-  for (int f = 0; f < 40; ++f) {
-    cv::Mat m;
-    EXPECT_TRUE(source->read(f, m));
-    if (f >= 15 && f < 20) m.setTo(cv::Scalar::all(0));
-    char name[32];
-    std::snprintf(name, sizeof name, "/%06d.png", f);
-    cv::imwrite(frames + name, m);
-  }
-  return frames;
-}
 
 // A project over `frames` holding only the person's key frames `keys`, their fits taken
 // from a command-line track of the whole folder (`tracked`): frame `fit_from[i]`'s fit
@@ -94,7 +75,7 @@ class GuiTrackRecovery : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = test::temp_dir("gui_track_recovery");
-    frames_ = folder_with_black_span(dir_);
+    frames_ = test::folder_with_black_span(dir_);
     auto r = test::run_candide("track " + frames_ + " --detect --project " + dir_ + "/tracked.json");
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }

@@ -3,15 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 
 #include "candide/io/frame_table.h"
 #include "candide/io/project_file.h"
+#include "black_span_folder.h"
 #include "test_support.h"
-#include "candide/track/frame_source.h"
 
 using namespace candide;
 
@@ -19,27 +18,12 @@ namespace {
 
 std::string media(const std::string& name) { return std::string(CANDIDE_ASSETS_DIR) + "/media/" + name; }
 
-// Frames 0–39 of franck.mp4 with frames 15–19 black: the face is gone for five frames.
-std::string folder_with_black_span(const std::string& dir) {
-  const std::string frames = dir + "/frames";
-  std::filesystem::create_directories(frames);
-  auto source = open_frame_source(media("franck.mp4"));
-  for (int f = 0; f < 40; ++f) {
-    cv::Mat m;
-    EXPECT_TRUE(source->read(f, m));
-    if (f >= 15 && f < 20) m.setTo(cv::Scalar::all(0));
-    char name[32];
-    std::snprintf(name, sizeof name, "/%06d.png", f);
-    cv::imwrite(frames + name, m);
-  }
-  return frames;
-}
 
 }  // namespace
 
 TEST(TrackRecovery, BlackSpanIsLostThenRedetectedAndResumed) {
   const std::string dir = test::temp_dir("track_recovery");
-  const std::string frames = folder_with_black_span(dir);
+  const std::string frames = test::folder_with_black_span(dir);
   auto r = test::run_candide("track " + frames + " --detect -o " + dir + "/fits.csv --project " + dir + "/p.json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   // 36: the start, 14 propagated, lost frame 15 (it has the adapter's fit), the restart and 19.
@@ -72,7 +56,7 @@ TEST(TrackRecovery, BlackSpanIsLostThenRedetectedAndResumed) {
 
 TEST(TrackRecovery, StopOnLostKeepsTheOldBehaviour) {
   const std::string dir = test::temp_dir("track_stop_on_lost");
-  const std::string frames = folder_with_black_span(dir);
+  const std::string frames = test::folder_with_black_span(dir);
   auto r = test::run_candide("track " + frames + " --detect --stop-on-lost --frames 0:25 -o " + dir + "/fits.csv");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("frame 15 is lost"), std::string::npos) << r.out;
