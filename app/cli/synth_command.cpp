@@ -127,21 +127,36 @@ SynthSettings synth_settings(const SynthOptions& o) {
   return s;
 }
 
+struct SequenceStart {
+  Eigen::VectorXd b;             // frame 0, under the sequence's σ
+  Eigen::Matrix2Xd photo_points;  // where the texture is taken from the photo
+};
+
 // Frame 0's b from the photo's fit, σ set in `basis` (the fit's, or drawn with
-// --random-shape); a fit whose AUs leave their ranges under the motion, or that puts most of
-// the mesh outside the photo, cannot start a sequence.
-Eigen::VectorXd sequence_start(const SynthOptions& o, const Fit& fit, const cv::Mat& photo, MotionKind motion,
-                               ShapeBasis& basis) {
+// --random-shape), and the mesh on the photo the texture comes from; a fit whose AUs leave
+// their ranges under the motion, or that puts most of the mesh outside the photo, cannot
+// start a sequence.
+SequenceStart sequence_start(const SynthOptions& o, const Fit& fit, const cv::Mat& photo, MotionKind motion,
+                             ShapeBasis& basis) {
   const Model& model = basis.model();
-  Eigen::VectorXd start;
+  SequenceStart start;
+  // The texture is the photo under its own fit (the fit's σ: where the photo's eyes, nose
+  // and mouth are); the sequence's person is drawn with `basis`' σ. With --random-shape the
+  // two differ, and the drawn face takes the random proportions: its eye-corner vertex
+  // carries the photo's eye corner wherever the random σ puts it, so what a frame shows is
+  // what its truth says. (Texturing from the random-σ mesh instead would give frame 0 the
+  // photo's own face under a truth that no image shows.)
   try {
+    ShapeBasis photo_basis = basis;
+    photo_basis.set_shape_parameters(shape_parameters_of(fit, model));
+    start.photo_points = project_parameters(fit_to_parameters(fit, photo_basis), photo_basis);
     basis.set_shape_parameters(o.shape_seed ? random_shape(model, o.shape_seed) : shape_parameters_of(fit, model));
-    start = fit_to_parameters(fit, basis);
-    (void)motion_ranges(motion, start, basis, photo.size());  // the AUs must lie in their ranges
+    start.b = fit_to_parameters(fit, basis);
+    (void)motion_ranges(motion, start.b, basis, photo.size());  // the AUs must lie in their ranges
   } catch (const InputError& e) {
     unusable_fit(o.fit, e.what());
   }
-  const Eigen::Matrix2Xd photo_points = project_parameters(start, basis);
+  const Eigen::Matrix2Xd& photo_points = start.photo_points;
   int inside = 0;
   for (int i = 0; i < photo_points.cols(); ++i)
     inside += photo_points(0, i) >= 0 && photo_points(0, i) < photo.cols && photo_points(1, i) >= 0 &&
@@ -212,7 +227,8 @@ Runner add_synth_command(CLI::App& app) {
   cmd->add_option("--renderer", o->renderer, "gl (the scene renderer, OSMesa) or cpu")->capture_default_str();
   cmd->add_option("--random-shape", o->shape_seed,
                   "Give the person shape units of their own: each of the 14 drawn uniformly from ±[0.05, 0.3] with "
-                  "this seed, replacing the fit's (0: keep the fit's)")
+                  "this seed, replacing the fit's (0: keep the fit's); the face is textured from the photo under the fit's own "
+                  "shape and drawn with these proportions")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--au", o->units, "Free animation units, comma-separated (default: the paper's six)");
   cmd->add_option("--model", o->model, "Candide-3 .wfm file (default: $CANDIDE_MODEL or assets/candide3.wfm)");
@@ -227,10 +243,10 @@ Runner add_synth_command(CLI::App& app) {
     TrackerOptions units;  // only for its parsing of --au
     units.units = o->units;
     ShapeBasis basis(model, units.settings().free_units);
-    const Eigen::VectorXd start = sequence_start(*o, fit, photo, s.motion, basis);
+    const SequenceStart start = sequence_start(*o, fit, photo, s.motion, basis);
     const cv::Mat background = sequence_background(*o, photo);
-    const std::unique_ptr<FaceRenderer> renderer = face_renderer(o->renderer, model, photo, project_parameters(start, basis));
-    write_sequence_reporting(o->output, s, basis, start, background, *renderer);
+    const std::unique_ptr<FaceRenderer> renderer = face_renderer(o->renderer, model, photo, start.photo_points);
+    write_sequence_reporting(o->output, s, basis, start.b, background, *renderer);
     return 0;
   };
 }
