@@ -1,7 +1,10 @@
 #include "gui/gui_style.h"
 
+#include <glad/gl.h>
 #include <GLFW/glfw3.h>
+#include <cstdlib>
 #include <filesystem>
+#include <string>
 #include <imgui.h>
 
 namespace candide::gui {
@@ -67,6 +70,20 @@ void map_glfw_keys() {
   io.KeyMap[ImGuiKey_X] = GLFW_KEY_X;
   io.KeyMap[ImGuiKey_Y] = GLFW_KEY_Y;
   io.KeyMap[ImGuiKey_Z] = GLFW_KEY_Z;
+}
+
+void clear_to_window_background() {
+  const ImVec4 c = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];
+  glClearColor(c.x, c.y, c.z, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+}
+
+bool view_passes_as_before() {
+  static const bool before = [] {
+    const char* v = std::getenv("CANDIDE_GUI_VIEW_PASSES");
+    return v && std::string(v) == "before";
+  }();
+  return before;
 }
 
 }  // namespace candide::gui

@@ -6,6 +6,14 @@ namespace candide::gui {
 // Call after ImGui::CreateContext and before the first frame.
 void apply_studio_style();
 
+// Clears the bound framebuffer to the panels' background colour. The viewport window has no
+// background of its own (the scene covers it), so what shows at its edges is this colour.
+void clear_to_window_background();
+
+// CANDIDE_GUI_VIEW_PASSES=before: the viewport drawn as it was before it lost its window
+// background and its blended copy, for the benchmark that compares the two in one run.
+bool view_passes_as_before();
+
 // ImGui's key map for GLFW key codes, for the headless player (the GLFW backend sets the
 // same map in a window).
 void map_glfw_keys();

@@ -76,8 +76,7 @@ int run_headless(std::unique_ptr<Session> session, const std::string& script_pat
       ImGui::Render();
       glBindFramebuffer(GL_FRAMEBUFFER, 0);
       glViewport(0, 0, size.width, size.height);
-      glClearColor(0.1f, 0.1f, 0.1f, 1.0f);
-      glClear(GL_COLOR_BUFFER_BIT);
+      clear_to_window_background();
       imgui_renderer->render(ImGui::GetDrawData());
       glFinish();
       const bool job = app.job_running();

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "gui/gui_layout.h"
+#include "gui/gui_style.h"
 #include "gui/widget_registry.h"
 
 namespace candide::gui {
@@ -50,7 +51,8 @@ void StudioApp::frame() {
   place(l.viewport);
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
   ImGui::Begin("##viewport", nullptr,
-               fixed | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
+               fixed | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse |
+                   (view_passes_as_before() ? 0 : ImGuiWindowFlags_NoBackground));
   draw_viewport();
   ImGui::End();
   ImGui::PopStyleVar();

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <cstdio>
 
+#include "gui/gui_style.h"
 #include "gui/studio_app.h"
 #include "gui/widget_registry.h"
 #include "candide/fit/drag_fit.h"
@@ -169,7 +170,21 @@ void StudioApp::draw_viewport() {
   render_scene(size);
   ImDrawList* dl = ImGui::GetWindowDrawList();
   const auto tex = reinterpret_cast<ImTextureID>(static_cast<intptr_t>(renderer_->target().color_texture()));
+  // The scene is opaque and fills the view, so it is copied without blending, and the window
+  // has no background under it (studio_app.cpp): under llvmpipe every pixel of a pass costs,
+  // and these two passes over the largest panel were about a fifth of a UI frame during a run
+  // (tests/bench/gui_view_passes.sh measures both ways in one run).
+  if (!view_passes_as_before()) {
+    // The window's outline, which ImGui leaves out with its background.
+    const ImVec2 wp = ImGui::GetWindowPos(), ws = ImGui::GetWindowSize();
+    dl->PushClipRect(wp, ImVec2(wp.x + ws.x, wp.y + ws.y));  // the content's clip leaves the outline out
+    dl->AddRect(wp, ImVec2(wp.x + ws.x, wp.y + ws.y), ImGui::GetColorU32(ImGuiCol_Border),
+                ImGui::GetStyle().WindowRounding, 0, ImGui::GetStyle().WindowBorderSize);
+    dl->PopClipRect();
+    dl->AddCallback([](const ImDrawList*, const ImDrawCmd*) { glDisable(GL_BLEND); }, nullptr);
+  }
   dl->AddImage(tex, origin, ImVec2(origin.x + size.width, origin.y + size.height));
+  if (!view_passes_as_before()) dl->AddCallback(ImDrawCallback_ResetRenderState, nullptr);
   // The ring and the scale handle: faint until the cursor is on them (or they are in use).
   const MeshRing shown_ring = mesh_ring();
   if (shown_ring.valid && !jobs_.job) {

@@ -115,8 +115,7 @@ int run_window(std::unique_ptr<Session> session, cv::Size size, double autosave_
       const cv::Size fb = gl.size();
       glBindFramebuffer(GL_FRAMEBUFFER, 0);
       glViewport(0, 0, fb.width, fb.height);
-      glClearColor(0.1f, 0.1f, 0.1f, 1.0f);
-      glClear(GL_COLOR_BUFFER_BIT);
+      clear_to_window_background();
       imgui_renderer->render(ImGui::GetDrawData());
       if (!frame_times_path.empty()) glFinish();
       const auto t1 = std::chrono::steady_clock::now();
