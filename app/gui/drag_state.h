@@ -35,6 +35,14 @@ struct DragState {
   FrameRecord slider_before;        // the frame when a pose or AU slider began
   Eigen::VectorXd sigma_before;     // σ when a drag or shape-unit slider began
   bool shape_unlocked = false;      // vertex drags also solve the shape units
+
+  // Another media replaces the session: an edit held across it would fit with a basis whose
+  // model is gone and push the old frame into the new session's undo history.
+  void forget() {
+    kind = hovered_handle = DragKind::none;
+    vertex = hovered_vertex = unpin_vertex = -1;
+    basis.reset();
+  }
 };
 
 }  // namespace candide::gui

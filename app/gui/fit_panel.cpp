@@ -8,6 +8,7 @@
 #include "candide/geometry/projection.h"
 #include "candide/fit/drag_fit.h"
 #include "gui/studio_app.h"
+#include "gui/gui_style.h"
 #include "gui/widget_registry.h"
 #include "candide/render/overlay_style.h"
 
@@ -20,11 +21,6 @@ void push_bound_colour() {
   ImGui::PushStyleColor(ImGuiCol_SliderGrab, ImVec4(1.0f, 0.65f, 0.1f, 1.0f));
 }
 void pop_bound_colour() { ImGui::PopStyleColor(2); }
-
-ImVec4 status_vec(FrameStatus s) {
-  const Rgba c = status_colour(s);
-  return ImVec4(c.r, c.g, c.b, 1.0f);
-}
 
 // The View section: what the frame view draws.
 void draw_view_section(ViewState& view) {
@@ -141,7 +137,7 @@ void StudioApp::draw_frame_summary() {
   const FrameRecord& r = session_->record(f);
   ImGui::Text("Frame %d", f);
   ImGui::SameLine(110);
-  ImGui::TextColored(status_vec(r.status), "%s", to_string(r.status));
+  ImGui::TextColored(status_text_colour(r.status), "%s", to_string(r.status));
   if (r.source != RecordSource::none) {
     ImGui::SameLine();
     ImGui::TextDisabled("by %s", to_string(r.source));

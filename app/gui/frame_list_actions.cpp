@@ -58,6 +58,12 @@ void StudioApp::delete_fits(const std::vector<int>& frames) {
     FrameRecord empty;
     empty.frame = f;
     step.changes.push_back(session_->replace(f, std::move(empty)));
+    // A pin holds a vertex of this fit where the person put it; with the fit gone it would
+    // anchor the next drag to a place nobody chose.
+    if (auto it = session_->pins.find(f); it != session_->pins.end()) {
+      for (int v : it->second) step.pins_removed.emplace_back(f, v);
+      session_->pins.erase(it);
+    }
   }
   const int deleted = int(step.changes.size());
   if (deleted) session_->history.push(std::move(step));
@@ -68,6 +74,16 @@ void StudioApp::repropagate(const std::vector<int>& frames) {
   if (refused_during_run("Re-propagating") || frames.empty()) return;
   // From the first selected frame's fit over the rest of the range, as Propagate would.
   const int from = frames.front(), to = frames.back();
+  // A range picked while sorted by error is scattered frames: a run over the span between
+  // them would replace fits nobody selected. Frames without a fit in the span are the hole
+  // the run is meant to fill.
+  for (int g = from + 1, k = 1; g < to; ++g) {
+    const bool chosen = k < int(frames.size()) && frames[size_t(k)] == g;
+    if (chosen) ++k;
+    else if (session_->has_fit(g))
+      return set_status("Re-propagate runs along the video and frame " + std::to_string(g) +
+                        ", between the selected ones, is not selected: sort the list by frame to select a range.");
+  }
   if (!session_->has_fit(from))
     return set_status("Frame " + std::to_string(from) + ", the first selected, has no fit to propagate from.");
   if (from == to) return set_status("Select more than one frame to re-propagate over.");

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <string>
 
+#include "gui/gui_style.h"
 #include "gui/session.h"
 #include "gui/widget_registry.h"
 #include "candide/render/overlay_style.h"
@@ -43,11 +44,6 @@ double sort_value(const FrameRecord& r, FrameListColumn c) {
   return c == FrameListColumn::error ? relative_error(r) : r.review;
 }
 
-ImVec4 status_vec(FrameStatus s) {
-  const Rgba c = status_colour(s);
-  return ImVec4(c.r, c.g, c.b, 1.0f);
-}
-
 // A click on the row at `pos` of the order: Shift extends from the anchor (in the order shown),
 // Ctrl adds or removes one row, a plain click selects only this one.
 void click_row(FrameListState& s, int pos, bool shift, bool ctrl) {
@@ -72,7 +68,7 @@ void click_row(FrameListState& s, int pos, bool shift, bool ctrl) {
 
 void draw_row(const FrameRecord& r) {
   ImGui::TableSetColumnIndex(1);
-  ImGui::TextColored(status_vec(r.status), "%s", to_string(r.status));
+  ImGui::TextColored(status_text_colour(r.status), "%s", to_string(r.status));
   if (r.source != RecordSource::none) {
     ImGui::SameLine(0, 4);
     ImGui::TextDisabled("%s", to_string(r.source));
@@ -81,7 +77,7 @@ void draw_row(const FrameRecord& r) {
   const double rel = relative_error(r);
   if (std::isfinite(rel)) {
     // 1 = lost, as the timeline's red line.
-    if (rel >= 1.0) ImGui::TextColored(status_vec(FrameStatus::lost), "%.3f", rel);
+    if (rel >= 1.0) ImGui::TextColored(status_text_colour(FrameStatus::lost), "%.3f", rel);
     else ImGui::Text("%.3f", rel);
   } else if (std::isfinite(r.error)) {
     ImGui::TextDisabled("(%.1f)", r.error);  // Eq. 4 without a lost threshold: not comparable

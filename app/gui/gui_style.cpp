@@ -7,6 +7,8 @@
 #include <string>
 #include <imgui.h>
 
+#include "candide/render/overlay_style.h"
+
 namespace candide::gui {
 
 void apply_studio_style() {
@@ -84,6 +86,11 @@ bool view_passes_as_before() {
     return v && std::string(v) == "before";
   }();
   return before;
+}
+
+ImVec4 status_text_colour(FrameStatus s) {
+  const Rgba c = status_colour(s);
+  return ImVec4(c.r, c.g, c.b, 1.0f);
 }
 
 }  // namespace candide::gui

@@ -22,6 +22,8 @@ struct RunState {
   void start(std::unique_ptr<BackgroundJob> j, UndoStep s = UndoStep{}) {
     step = std::move(s);
     change_of_frame.clear();
+    kept_earlier = 0;
+    refused.clear();
     job = std::move(j);
   }
 };

@@ -310,6 +310,7 @@ void StudioApp::undo() {
   if (const UndoStep* s = session_->history.undo(session_->mutable_frames())) {
     if (s->sigma_before.size()) session_->set_sigma(s->sigma_before);
     for (const auto& [frame, vertex] : s->pins_added) session_->pins[frame].erase(vertex);
+    for (const auto& [frame, vertex] : s->pins_removed) session_->pins[frame].insert(vertex);
     session_->dirty = true;
     set_status("Undid " + s->label + ".");
   }
@@ -320,6 +321,7 @@ void StudioApp::redo() {
   if (const UndoStep* s = session_->history.redo(session_->mutable_frames())) {
     if (s->sigma_after.size()) session_->set_sigma(s->sigma_after);
     for (const auto& [frame, vertex] : s->pins_added) session_->pins[frame].insert(vertex);
+    for (const auto& [frame, vertex] : s->pins_removed) session_->pins[frame].erase(vertex);
     session_->dirty = true;
     set_status("Redid " + s->label + ".");
   }

@@ -137,6 +137,8 @@ void StudioApp::open_path(const std::string& path) {
     texture_.forget();
     view_.forget_picture();
     frame_list_.forget();
+    drag_.forget();
+    jobs_.refused.clear();
     files_.pts_dir[0] = 0;
     status_.clear();
     adopt_session(std::move(s), path);

@@ -26,6 +26,8 @@ struct UndoStep {
   Eigen::VectorXd sigma_before, sigma_after;
   // Vertices the step pinned (frame, vertex): undo unpins them, redo pins them again.
   std::vector<std::pair<int, int>> pins_added;
+  // Vertices the step unpinned (the pins of a fit it deleted): undo pins them again.
+  std::vector<std::pair<int, int>> pins_removed;
 };
 
 class UndoHistory {

@@ -172,8 +172,8 @@ void StudioApp::draw_viewport() {
   const auto tex = reinterpret_cast<ImTextureID>(static_cast<intptr_t>(renderer_->target().color_texture()));
   // The scene is opaque and fills the view, so it is copied without blending, and the window
   // has no background under it (studio_app.cpp): under llvmpipe every pixel of a pass costs,
-  // and these two passes over the largest panel were about a fifth of a UI frame during a run
-  // (tests/bench/gui_view_passes.sh measures both ways in one run).
+  // and these were two passes over the largest panel (tests/bench/gui_view_passes.sh measures
+  // both ways in one run; the README gives the figures).
   if (!view_passes_as_before()) {
     // The window's outline, which ImGui leaves out with its background.
     const ImVec2 wp = ImGui::GetWindowPos(), ws = ImGui::GetWindowSize();

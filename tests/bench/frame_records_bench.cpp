@@ -1,5 +1,5 @@
 // What the fits of a 100 000-frame video cost to hold in the GUI's session and in `candide
-// track` (one FrameRecord a frame; the target: 100 000 frames in at most 100 MB),
+// track` (one FrameRecord a frame; the target: 100 000 frames in at most 100 MB),
 // against the layout before, in which every record kept its 113 projected vertices, and what
 // deriving one frame's vertices from its fit costs now that they are not kept
 // (geometry/record_vertices.h), against reading the stored ones.

@@ -75,7 +75,6 @@ xdotool key ctrl+b
 row=$(wait_for_runs 10 120) || fail "the first Ctrl+B did not start and finish a run"
 xdotool key ctrl+b  # a tap the moment the run has ended
 wait_for_runs 10 120 "$row" >/dev/null || fail "a Ctrl+B tapped right after a run ended was lost"
-before=$(stat -c %Y.%N "$work/p.json" 2>/dev/null || true)
 xdotool key ctrl+s
 python3 - "$work/p.json" <<'PY' || fail "a Ctrl+S tap did not save both runs' frames"
 import json, sys, time

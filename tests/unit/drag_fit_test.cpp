@@ -26,7 +26,7 @@ Eigen::VectorXd franck_start() {
 
 double face_width(const Eigen::Matrix2Xd& p) { return p.row(0).maxCoeff() - p.row(0).minCoeff(); }
 
-// Vertices farther than a third of the face width from `vertex` (the "far").
+// Vertices farther than a third of the face width from `vertex` (a "far" vertex in the drag targets, README "The annotation GUI").
 std::vector<int> far_vertices(const Eigen::Matrix2Xd& p, int vertex) {
   std::vector<int> far;
   for (int i = 0; i < p.cols(); ++i)
@@ -194,7 +194,11 @@ TEST(DragFit, TheChinMovesWithJawDropSoItsDragIsNotHeld) {
   const DragFitResult r = fit_vertex_drag(basis, b, kChin, cursor, {}, false);
   std::printf("chin 5 px: held %d, miss %.2f px, jaw drop %.3f\n", r.held_by_face, r.dragged_miss, r.b[kPoseParams]);
   EXPECT_FALSE(r.held_by_face);
-  EXPECT_LT(r.b[kPoseParams], 0.2);  // AUV11 is the first default unit
+  // The jaw opens some, but far less than to its limit (AUV11 is the first default unit),
+  // and the chin goes most of the way to the cursor.
+  EXPECT_GT(r.b[kPoseParams], b[kPoseParams] + 0.01);
+  EXPECT_LT(r.b[kPoseParams], 0.2);
+  EXPECT_LT(r.dragged_miss, 2.5);
 }
 
 }  // namespace

@@ -83,6 +83,24 @@ TEST(GuiFrameList, SortJumpDeleteUndoAcceptAndRepropagate) {
 
 // The smallest layout the GUI is made for: the list is reached from the View menu, sorted,
 // and its first row is still the worst frame.
+TEST(GuiFrameList, ReRunningScatteredFramesIsRefusedAndChangesNothing) {
+  // Rows 0–1 while sorted by review distance are frames checked 25 apart: a run from the first
+  // to the last would replace the fits of every frame between them, which nobody selected.
+  // The script fails unless the status line says why; no fit may change.
+  const std::string out = temp_dir("gui_frame_list_scattered");
+  const CommandResult r = run_script("frame_list_scattered.json", out, "1280x800");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto before = by_frame(load_project(out + "/before.json")), after = by_frame(load_project(out + "/after.json"));
+  ASSERT_EQ(before.size(), after.size());
+  ASSERT_GE(before.size(), 40u);
+  for (const auto& [f, pf] : before) {
+    ASSERT_EQ(after.count(f), 1u) << "frame " << f << " lost its fit";
+    EXPECT_EQ(after.at(f).status, pf.status) << "frame " << f;
+    const double e0 = pf.error, e1 = after.at(f).error;  // NaN: a frame no adapter scored
+    EXPECT_TRUE(e1 == e0 || (std::isnan(e0) && std::isnan(e1))) << "frame " << f << "'s fit changed";
+  }
+}
+
 TEST(GuiFrameList, WorksAt800x500) {
   const std::string out = temp_dir("gui_frame_list_small");
   const CommandResult r = run_script("frame_list_small.json", out, "800x500");

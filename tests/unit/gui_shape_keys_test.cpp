@@ -1,7 +1,7 @@
 // A shape change is for the whole video, and a key frame a person approved must not move
 // with it: with key frames 0 and 10 on franck.mp4, setting Mouth width to 0.35 on frame 10
 // re-fits frame 0's pose and AUs to its own vertices under the new σ. Frame 0's 113
-// vertices are projected here from each saved project's fit and σ. The target is a
+// vertices are projected here from each saved project's fit and σ. The target is a
 // move of at most 0.5 px; pose and the six AUs cannot fully undo a mouth-width change: no
 // pose and AUs give frame 0 a largest move below 0.57 px within the AU ranges, 0.54 px with
 // no range (KeyRefit.AMouthWidthChangeIsTakenBackToTheModelsFloor). The re-fit minimises

@@ -58,7 +58,7 @@ TEST(KeyRefit, AMouthWidthChangeIsTakenBackToTheModelsFloor) {
   EXPECT_LE(r.largest_move, r.floor * 1.02);              // and gets to the floor …
   EXPECT_LE(r.floor, r.largest_move);
   EXPECT_DOUBLE_EQ(c.largest_move(r.b), r.largest_move);
-  // … which is above the 0.5 px even with no AU range: pose and six AUs cannot
+  // … which is above the 0.5 px target even with no AU range: pose and six AUs cannot
   // represent this mouth-width change closer than that.
   EXPECT_GT(free.floor, 0.5);
   EXPECT_LE(free.largest_move, r.largest_move + 1e-9);

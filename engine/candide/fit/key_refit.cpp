@@ -65,13 +65,17 @@ KeyRefitResult refit_key_to_vertices(const ShapeBasis& basis, const Eigen::Matri
     }
 
   KeyRefitResult result;
-  result.largest_move = kInf;
   Eigen::VectorXd w = Eigen::VectorXd::Constant(n, 1.0 / n);  // round 1: the plain least squares
   Eigen::VectorXd q = start_b.cwiseMax(lo).cwiseMin(hi);
+  // The frame's own fit is the first candidate, so a re-fit never leaves it worse (or without
+  // a fit, should every round fail).
+  result.b = q;
+  result.largest_move = vertex_moves(basis, q, approved).maxCoeff();
   for (int round = 0; round < std::max(1, settings.max_rounds); ++round) {
     q = weighted_fit(basis, approved, w, q, lo, hi);
     const Eigen::VectorXd moves = vertex_moves(basis, q, approved);
     const double largest = moves.maxCoeff();
+    if (!std::isfinite(largest)) break;
     // Σw = 1, so this is a weighted mean of the squared moves at this weighting's optimum:
     // every b has its largest move at or above it.
     result.floor = std::max(result.floor, std::sqrt((w.array() * moves.array().square()).sum()));

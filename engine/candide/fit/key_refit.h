@@ -7,9 +7,10 @@
 // is about the largest move ("no vertex of an approved frame moves by more than …"), so the
 // re-fit minimises the largest vertex move, not a sum of squares: Lawson's iteration, a
 // sequence of weighted least squares whose weights grow at the vertices that move most.
-// Each round also gives a lower bound on what any pose and AUs can reach (the weighted RMS
-// at that round's optimum: the largest move is never below a weighted mean of the moves),
-// so the result says how far it is from the model's floor.
+// Each round also gives an estimate of the floor, what any pose and AUs can reach: the
+// weighted RMS of the moves at that round's optimum, below which no largest move can be.
+// It is a true lower bound when the round's weighted fit has converged; each is capped at a
+// few tens of Gauss–Newton steps, so read it as the model's floor to within that.
 #include <Eigen/Core>
 
 #include "candide/model/shape_basis.h"
@@ -28,12 +29,12 @@ struct KeyRefitResult {
   Eigen::VectorXd b;              // [θx θy θz tx ty s α…] under the basis' (new) σ
   double largest_move = 0;        // px: the largest distance of a vertex from its approved place with b
   double least_squares_move = 0;  // px: the same for the plain least-squares re-fit (round 1)
-  double floor = 0;               // px: no pose and AUs (in range, when kept) give a largest move below this
+  double floor = 0;               // px: the estimated floor (see above) of pose and AUs (in range, when kept)
   int rounds = 0;
 };
 
 // `approved`: the frame's 113 vertices as the person approved them (under the old σ);
-// `start_b`: its fit then, where the re-fit starts. The basis holds the new σ. Throws
+// `start_b`: its fit then, where the re-fit starts; the result is never worse than it. The basis holds the new σ. Throws
 // InputError for a wrong vertex count, non-finite vertices or a start that is not a pose.
 KeyRefitResult refit_key_to_vertices(const ShapeBasis& basis, const Eigen::Matrix2Xd& approved,
                                      const Eigen::VectorXd& start_b, const KeyRefitSettings& settings = {});
