@@ -102,10 +102,7 @@ void run_checked_track(const TrackSettings& o, TrackingModels& models, TrackingS
         if (project) project->record(frames[p.frame], models.basis);
       },
       cancel);
-  if (project) {
-    if (out.recovery.last.lost_frame >= 0) project->record(frames[out.recovery.last.lost_frame], models.basis);
-    project->save();
-  }
+  if (project) project->save();
 }
 
 }  // namespace

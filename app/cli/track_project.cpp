@@ -59,9 +59,8 @@ void TrackProject::record(const FrameRecord& r, const ShapeBasis& basis) {
   ProjectFrame pf = project_frame_from_record(r, basis);
   const bool in_range = r.frame >= 0 && r.frame < static_cast<int>(is_tracked_.size());
   if (in_range && is_tracked_[r.frame]) {
-    // Recorded once already (the lost frame that ended a propagation, handed over before the
-    // re-detection and again when the track ends there): the newer record replaces it, so the
-    // project lists each frame once. It is one of the last recorded: searched from the back.
+    // Recorded once already: the newer record replaces it, so the project lists each frame
+    // once whatever its caller does. It is one of the last recorded: searched from the back.
     for (auto it = tracked_.rbegin(); it != tracked_.rend(); ++it)
       if (it->frame == r.frame) {
         *it = std::move(pf);

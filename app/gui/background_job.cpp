@@ -208,12 +208,6 @@ std::string BackgroundJob::run_track(const JobRequest& req, FrameSource& source,
       },
       &cancel_);
   const RecoverySummary& r = track.recovery;
-  // A lost frame that ends the run (stop on lost) comes without a progress call: hand it
-  // over too. With re-detection every lost frame was handed over as it came.
-  if (r.last.lost_frame >= 0 && req.stop_on_lost) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    results_.push_back(frames[r.last.lost_frame]);
-  }
   std::string outcome = r.last.stop_reason;
   if (r.lost > 0 || r.redetected > 0)
     outcome += " (lost " + std::to_string(r.lost) + ", redetected " + std::to_string(r.redetected) + ")";

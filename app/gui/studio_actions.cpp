@@ -126,8 +126,11 @@ JobRequest StudioApp::job_request(JobKind kind) const {
   req.model = &session_->model();
   req.settings = session_->settings();
   req.sigma = session_->basis().shape_parameters();
-  for (const FrameRecord& r : session_->frames())
-    if (r.status == FrameStatus::key && r.b.size() > 0) req.key_frames.push_back(r);
+  // Training, propagating and adapting read the key frames; a one-frame detection or check
+  // does not, and a long video's copy of them would be wasted on every C or Auto-fit.
+  if (kind != JobKind::detect && kind != JobKind::review)
+    for (const FrameRecord& r : session_->frames())
+      if (r.status == FrameStatus::key && r.b.size() > 0) req.key_frames.push_back(r);
   req.trained = trained_;
   req.stop_on_lost = session_->stop_on_lost;
   return req;

@@ -166,14 +166,9 @@ TEST(ShapeCli, LandmarksThatGiveNoShapeAreOneSentenceAndABoundIsAWarning) {
 TEST(ShapeCli, EvalStartsFromLandmarksThroughTheRealPathAndStatesIt) {
   // A short sequence of another person (audrey.jpg) with shape units of her own.
   const std::string dir = test::temp_dir("shape_cli_eval");
-  const std::string audrey = std::string(CANDIDE_ASSETS_DIR) + "/media/audrey.jpg";
-  auto r = test::run_candide("fit " + audrey + " --detect -o " + dir + "/fit.json");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  r = test::run_candide("synth --image " + audrey + " --fit " + dir + "/fit.json --frames 6 --random-shape 4 --renderer cpu -o " +
-                        dir + "/seq");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_NO_FATAL_FAILURE(test::make_random_shape_sequence(dir, 6, 4));
   const nlohmann::json synth = nlohmann::json::parse(test::read_text(dir + "/seq/synth.json"));
-  r = test::run_candide("eval " + dir + "/seq --methods exhaustive --train-frames 3 --start landmarks --gnuplot /nonexistent -o " + dir +
+  auto r = test::run_candide("eval " + dir + "/seq --methods exhaustive --train-frames 3 --start landmarks --gnuplot /nonexistent -o " + dir +
                         "/report");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json s = nlohmann::json::parse(test::read_text(dir + "/report/summary.json"));

@@ -47,13 +47,8 @@ TEST(ShapeFromFirstFrames, TrackDetectFitsSigmaToSeveralFramesWhenAsked) {
 
 TEST(ShapeFromFirstFrames, EvalStatesWhichDetectorRanAndOverHowManyFrames) {
   const std::string dir = test::temp_dir("shape_first_frames_eval");
-  const std::string audrey = std::string(CANDIDE_ASSETS_DIR) + "/media/audrey.jpg";
-  auto r = test::run_candide("fit " + audrey + " --detect -o " + dir + "/fit.json");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  r = test::run_candide("synth --image " + audrey + " --fit " + dir + "/fit.json --frames 6 --random-shape 4 --renderer cpu -o " +
-                        dir + "/seq");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  r = test::run_candide("eval " + dir + "/seq --methods exhaustive --train-frames 3 --start detect --shape-frames 3 "
+  ASSERT_NO_FATAL_FAILURE(test::make_random_shape_sequence(dir, 6, 4));
+  auto r = test::run_candide("eval " + dir + "/seq --methods exhaustive --train-frames 3 --start detect --shape-frames 3 "
                         "--gnuplot /nonexistent -o " + dir + "/detect");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json d = nlohmann::json::parse(test::read_text(dir + "/detect/summary.json"));

@@ -41,11 +41,7 @@ double colour_difference(const cv::Mat& a, const Eigen::Matrix2Xd& pa, const cv:
 TEST(SynthRandomShape, EachTrueVertexShowsThePhotosColourAtThatVertexOfThePhotosFit) {
   const std::string dir = test::temp_dir("synth_random_shape");
   const std::string audrey = std::string(CANDIDE_ASSETS_DIR) + "/media/audrey.jpg";
-  auto r = test::run_candide("fit " + audrey + " --detect -o " + dir + "/fit.json");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  r = test::run_candide("synth --image " + audrey + " --fit " + dir + "/fit.json --frames 1 --random-shape 3 --renderer cpu -o " +
-                        dir + "/seq");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_NO_FATAL_FAILURE(test::make_random_shape_sequence(dir, 1, 3));
   const Model& model = test::real_model();
   const GroundTruthSequence seq = read_ground_truth_sequence(dir + "/seq", model);
   const cv::Mat frame0 = cv::imread(dir + "/seq/frames/000000.png", cv::IMREAD_COLOR);

@@ -75,4 +75,13 @@ CommandResult run_candide(const std::string& args) {
   return r;
 }
 
+void make_random_shape_sequence(const std::string& dir, int frames, int seed) {
+  const std::string audrey = std::string(CANDIDE_ASSETS_DIR) + "/media/audrey.jpg";
+  CommandResult r = run_candide("fit " + audrey + " --detect -o " + dir + "/fit.json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = run_candide("synth --image " + audrey + " --fit " + dir + "/fit.json --frames " + std::to_string(frames) +
+                  " --random-shape " + std::to_string(seed) + " --renderer cpu -o " + dir + "/seq");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+}
+
 }  // namespace candide::test

@@ -34,4 +34,10 @@ double printed(double v);
 void expect_input_error(const std::function<void()>& read, const std::string& path, const std::string& expected);
 std::string read_text(const std::string& path);
 
+// The rendered sequence several tests measure on: audrey.jpg fitted from a detection into
+// DIR/fit.json, then `frames` frames of `candide synth --random-shape SEED` (a person with
+// shape units of her own) into DIR/seq. A failed command fails the test (call it inside
+// ASSERT_NO_FATAL_FAILURE).
+void make_random_shape_sequence(const std::string& dir, int frames, int seed);
+
 }  // namespace candide::test

@@ -18,9 +18,9 @@ const char* to_string(FrameStatus s) {
 }
 
 std::optional<FrameStatus> parse_frame_status(std::string_view s) {
-  for (FrameStatus v : {FrameStatus::none, FrameStatus::key, FrameStatus::adapted, FrameStatus::propagated,
-                        FrameStatus::lost, FrameStatus::redetected})
-    if (s == to_string(v)) return v;
+  // Every value in turn (redetected is the enum's last): to_string's switch is the one list.
+  for (int i = 0; i <= int(FrameStatus::redetected); ++i)
+    if (s == to_string(FrameStatus(i))) return FrameStatus(i);
   return std::nullopt;
 }
 
@@ -50,11 +50,9 @@ const char* to_string(RecordSource s) {
 }
 
 std::optional<RecordSource> parse_record_source(std::string_view s) {
-  for (RecordSource v : {RecordSource::none, RecordSource::person, RecordSource::landmarks, RecordSource::dlib68,
-                         RecordSource::haar, RecordSource::detect, RecordSource::truth, RecordSource::synth,
-                         RecordSource::aam, RecordSource::exhaustive, RecordSource::decoupled, RecordSource::redetect,
-                         RecordSource::unreadable, RecordSource::other_size})
-    if (s == to_string(v)) return v;
+  // other_size is the enum's last: a value added after it must move this bound too.
+  for (int i = 0; i <= int(RecordSource::other_size); ++i)
+    if (s == to_string(RecordSource(i))) return RecordSource(i);
   return std::nullopt;
 }
 

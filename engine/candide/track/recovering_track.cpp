@@ -27,12 +27,12 @@ RecoverySummary track_with_recovery(PropagationContext& ctx, Redetector* redetec
     out.last = s;
     out.skipped += s.skipped;
     out.lost += s.skipped;
+    // propagate() makes no progress call for the lost frame that ends it: it is handed over
+    // here like the others (the GUI shows it, a project keeps it), once, whether the track
+    // stops there or goes on past it.
+    if (s.lost_frame >= 0) report(s.lost_frame);
     if (s.lost_frame < 0 || s.cancelled || stop_on_lost || !redetector) break;
     ++out.lost;
-    // propagate() makes no progress call for the frame that ends it; the track goes on past
-    // it here, so its record is handed over like the others (the GUI shows it, a project
-    // keeps it).
-    report(s.lost_frame);
     // Search the following frames for a detection the lost rule accepts.
     int restart = -1;
     std::string why;
