@@ -258,7 +258,11 @@ void StudioApp::handle_view_mouse(bool active, bool activated, bool deactivated)
       drag_.centre = ring.valid ? ring.centre_image : Eigen::Vector2d(pose_of(drag_.start_b).tx, pose_of(drag_.start_b).ty);
     }
   }
-  if (active && drag_.kind != DragKind::none && (io.MousePos.x != drag_.last_mouse.x || io.MousePos.y != drag_.last_mouse.y)) {
+  // The release's own frame moves too: a hand that lets go while still moving sends the last
+  // motion and the release together, the window reads both in one UI frame, and the item is
+  // no longer active in it (the vertex once stopped a step short of where the mouse let go).
+  const bool motion = io.MousePos.x != drag_.last_mouse.x || io.MousePos.y != drag_.last_mouse.y;
+  if ((active || deactivated) && drag_.kind != DragKind::none && motion && ImGui::IsMousePosValid(&io.MousePos)) {
     const ImVec2 d(io.MousePos.x - drag_.start_mouse.x, io.MousePos.y - drag_.start_mouse.y);
     Eigen::VectorXd b = drag_.start_b;
     Pose p = pose_of(b);
