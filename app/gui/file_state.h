@@ -16,6 +16,12 @@ struct SavePrompt {
   std::string open_path;
   bool run_when_opened = false;  // keeps the run's line in place after the run ends
   std::string save_error;        // why the prompt's Save failed; the prompt stays open
+  // The frames the prompt has been drawn in. The window draws on without input only until it
+  // has appeared and its dimming faded in (ImGui's fade takes 1/6 s); a prompt left up for
+  // minutes once redrew at the display's rate, a whole core under llvmpipe.
+  int frames_drawn = 0;
+  static constexpr int kFramesToSettle = 12;
+  bool settling() const { return open && frames_drawn < kFramesToSettle; }
 };
 
 struct FileState {

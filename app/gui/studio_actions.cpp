@@ -383,7 +383,7 @@ void StudioApp::maybe_autosave() {
 
 bool StudioApp::needs_redraw() const {
   return jobs_.job != nullptr || view_.shown_frame != session_->current || !session_->cache().idle() || !autosave_.writer.idle() ||
-         files_.prompt.open;
+         files_.prompt.settling();
 }
 
 double StudioApp::seconds_until_timer() const {
