@@ -100,6 +100,12 @@ if(NOT CANDIDE_SANITIZE AND NOT CANDIDE_FUZZ)
     $<TARGET_FILE:candide> ${CANDIDE_ASSETS_DIR}/media/franck.mp4 ${CMAKE_CURRENT_BINARY_DIR}/gui/window_keys)
   set_tests_properties(gui.window_keys PROPERTIES TIMEOUT 300
     ENVIRONMENT "LP_NUM_THREADS=1;GALLIUM_DRIVER=llvmpipe")
+  # A person's uses of the window: a vertex drag, undo, K after a drag, a drag let go while
+  # moving, and quitting with unsaved work (tests/gui/window_uses_test.sh).
+  add_test(NAME gui.window_uses COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui/window_uses_test.sh
+    $<TARGET_FILE:candide> ${CANDIDE_ASSETS_DIR}/media/franck.mp4 ${CMAKE_CURRENT_BINARY_DIR}/gui/window_uses)
+  set_tests_properties(gui.window_uses PROPERTIES TIMEOUT 300
+    ENVIRONMENT "LP_NUM_THREADS=1;GALLIUM_DRIVER=llvmpipe")
 endif()
 set_tests_properties(gui.autofit gui.drag_vertex gui.propagate50 gui.undo_redo gui.cancel gui.adapt_frame
   gui.help_overlay

@@ -17,14 +17,7 @@ fail() { echo "FAIL: $*" >&2; [[ -f $work/gui.log ]] && sed 's/^/  gui: /' "$wor
 for tool in Xvfb xdotool python3; do command -v "$tool" >/dev/null || fail "$tool is not installed"; done
 
 # The project: frame 0 from the automatic start, the range 20 frames.
-"$candide" track "$media" --detect --frames 0:1 --project "$work/p.json" -o "$work/p.csv" >"$work/track.log" 2>&1 ||
-  fail "could not make the start project: $(cat "$work/track.log")"
-python3 - "$work/p.json" <<'PY'
-import json, sys
-p = json.load(open(sys.argv[1]))
-p["session"] = {"current_frame": 0, "pins": [], "range": "frames", "range_frames": 20}
-json.dump(p, open(sys.argv[1], "w"))
-PY
+bash "$(dirname "${BASH_SOURCE[0]}")/start_project.sh" "$candide" "$media" "$work" 20 || fail "see above"
 
 # Xvfb writes its display number to the pipe once it accepts connections.
 exec 3< <(Xvfb -displayfd 1 -screen 0 1280x800x24 -nolisten tcp 2>"$work/xvfb.log")
