@@ -3,7 +3,8 @@
 the standard library and libX11 (which the GUI itself loads), through ctypes.
 
   x11_probe.py shot FILE             the root window's pixels as a binary PPM
-  x11_probe.py buttons FILE          undimmed button faces in a PPM: "x y w h" per line
+  x11_probe.py buttons FILE          the button faces in a PPM (a modal prompt dims those
+                                     behind it): "x y w h" per line
   x11_probe.py prompt BEFORE NOW     the centres "x y" of the buttons of a prompt that opened
                                      between PPMs BEFORE and NOW, left to right; exit status 1
                                      when none did
