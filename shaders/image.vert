@@ -8,10 +8,13 @@ layout(location = 0) in vec2 position;
 layout(location = 1) in vec2 texcoord;
 
 uniform vec2 target_size;
+// 1 for an off-screen target (its GL row 0 is the image's top row, as above); -1 for a
+// window's framebuffer, whose GL row 0 is its bottom row (SceneRenderer::begin_in_view).
+uniform float y_sign;
 
 out vec2 uv;
 
 void main() {
   uv = texcoord;
-  gl_Position = vec4(position.x / target_size.x * 2.0 - 1.0, position.y / target_size.y * 2.0 - 1.0, 0.0, 1.0);
+  gl_Position = vec4(position.x / target_size.x * 2.0 - 1.0, y_sign * (position.y / target_size.y * 2.0 - 1.0), 0.0, 1.0);
 }

@@ -8,6 +8,7 @@ layout(location = 1) in vec2 corner;  // dots: where in the dot's square, in [-1
 layout(location = 2) in vec4 colour_in;
 
 uniform vec2 target_size;
+uniform float y_sign;  // 1 off-screen, -1 in a window's framebuffer (image.vert)
 uniform float layer_depth;  // one value per layer, so each pixel of a layer blends once
 
 out vec2 local;
@@ -17,5 +18,5 @@ void main() {
   local = corner;
   colour_v = colour_in;
   gl_Position = vec4((position.x + 0.5) / target_size.x * 2.0 - 1.0,
-                     (position.y + 0.5) / target_size.y * 2.0 - 1.0, layer_depth, 1.0);
+                     y_sign * ((position.y + 0.5) / target_size.y * 2.0 - 1.0), layer_depth, 1.0);
 }

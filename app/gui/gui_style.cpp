@@ -80,10 +80,10 @@ void clear_to_window_background() {
   glClear(GL_COLOR_BUFFER_BIT);
 }
 
-bool view_passes_as_before() {
+bool view_drawn_by_copy() {
   static const bool before = [] {
     const char* v = std::getenv("CANDIDE_GUI_VIEW_PASSES");
-    return v && std::string(v) == "before";
+    return v && std::string(v) == "copy";
   }();
   return before;
 }

@@ -17,9 +17,9 @@ ImVec4 status_text_colour(FrameStatus s);
 // background of its own (the scene covers it), so what shows at its edges is this colour.
 void clear_to_window_background();
 
-// CANDIDE_GUI_VIEW_PASSES=before: the viewport drawn as it was before it lost its window
-// background and its blended copy, for the benchmark that compares the two in one run.
-bool view_passes_as_before();
+// CANDIDE_GUI_VIEW_PASSES=copy: the scene drawn the previous way, into the off-screen target
+// and copied into the window (view_scene.h), for the benchmark that compares the two in one run.
+bool view_drawn_by_copy();
 
 // ImGui's key map for GLFW key codes, for the headless player (the GLFW backend sets the
 // same map in a window).

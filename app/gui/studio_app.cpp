@@ -43,6 +43,12 @@ void StudioApp::frame() {
 
   const ImGuiWindowFlags fixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
                                  ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus;
+  // The fixed panels draw no background: the framebuffer is cleared to their background
+  // colour (clear_to_window_background, opaque), so theirs would repaint every pixel it
+  // already has, and under llvmpipe a blended pass over half the window was most of a
+  // frame's cost (tests/bench/gui_view_passes.sh). Popups and the help overlay keep theirs.
+  ImGui::PushStyleColor(ImGuiCol_WindowBg, ImVec4(0, 0, 0, 0));
+  ImGui::PushStyleColor(ImGuiCol_ChildBg, ImVec4(0, 0, 0, 0));
   place(l.toolbar);
   ImGui::Begin("##toolbar", nullptr, fixed | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar);
   draw_toolbar();
@@ -52,7 +58,7 @@ void StudioApp::frame() {
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
   ImGui::Begin("##viewport", nullptr,
                fixed | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse |
-                   (view_passes_as_before() ? 0 : ImGuiWindowFlags_NoBackground));
+                   ImGuiWindowFlags_NoBackground);
   draw_viewport();
   ImGui::End();
   ImGui::PopStyleVar();
@@ -78,6 +84,7 @@ void StudioApp::frame() {
   ImGui::Begin("##status", nullptr, fixed | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar);
   draw_status_bar();
   ImGui::End();
+  ImGui::PopStyleColor(2);
 
   if (show_help_) draw_help_overlay();
   if (autosave_.offer) draw_autosave_offer();

@@ -23,6 +23,7 @@
 #include "gui/session.h"
 #include "gui/texture_panel_state.h"
 #include "gui/timeline_panel.h"
+#include "gui/view_scene.h"
 #include "gui/view_state.h"
 #include "candide/render/scene_renderer.h"
 
@@ -40,8 +41,9 @@ class StudioApp : public ScriptHost {
   StudioApp(std::unique_ptr<Session> session, StudioOptions options);
   ~StudioApp() override;
 
-  // Builds the whole UI for one frame, between ImGui::NewFrame and ImGui::Render. May draw
-  // the scene into its off-screen target; leaves the default framebuffer bound.
+  // Builds the whole UI for one frame, between ImGui::NewFrame and ImGui::Render. The frame
+  // view's scene is drawn when the draw data is rendered (view_scene.h), so the app must
+  // outlive that; leaves the default framebuffer bound.
   void frame();
   bool wants_quit() const { return quit_; }
   // Quit, unless there is unsaved work or a run: then the save prompt asks first (the
@@ -98,7 +100,7 @@ class StudioApp : public ScriptHost {
   void handle_shortcuts();
   // viewport parts
   void update_shown_picture();  // the picture (and so the mesh) the view shows this frame
-  void render_scene(cv::Size view_size);
+  void describe_scene(ImVec2 origin, cv::Size size);  // what the view draws this frame (view_scene.h)
   void handle_view_mouse(bool active, bool activated, bool deactivated);
   // actions
   void go_to(int frame);
@@ -143,6 +145,7 @@ class StudioApp : public ScriptHost {
   std::unique_ptr<Session> session_;
   StudioOptions options_;
   std::unique_ptr<SceneRenderer> renderer_;
+  ViewScene scene_;  // drawn when the frame's draw lists are rendered
   bool quit_ = false;
   bool show_help_ = false;
 

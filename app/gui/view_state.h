@@ -19,11 +19,14 @@ struct ViewState {
   cv::Mat shown_image;
   int shown_frame = -1;
   int mesh_frame = -1;  // the frame whose mesh the view drew: shown_frame's, or none (-1)
+  // Changes whenever shown_image becomes another picture, so the view uploads a picture to
+  // GL once, not at every UI frame it is drawn in (view_scene.h).
+  long picture_serial = 0;
   bool show_mesh = true, show_vertices = true, show_onion = false, show_synth = false;
 
   void reset_zoom() { zoom_factor = 1, pan = ImVec2(0, 0); }
   // Forgets the picture (another media was opened).
-  void forget_picture() { shown_image.release(), shown_frame = -1; }
+  void forget_picture() { shown_image.release(), shown_frame = -1, ++picture_serial; }
 };
 
 }  // namespace candide::gui

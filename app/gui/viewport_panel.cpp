@@ -12,6 +12,7 @@
 
 #include "gui/gui_style.h"
 #include "gui/studio_app.h"
+#include "gui/view_scene.h"
 #include "gui/widget_registry.h"
 #include "candide/fit/drag_fit.h"
 #include "candide/geometry/pose_edit.h"
@@ -57,9 +58,11 @@ void StudioApp::update_shown_picture() {
   const int f = session_->current;
   cv::Mat bgr = session_->cache().peek(f);
   if (!bgr.empty()) {
+    if (view_.shown_frame != f || view_.shown_image.data != bgr.data) ++view_.picture_serial;
     view_.shown_image = bgr;
     view_.shown_frame = f;
   } else if (session_->cache().failed(f)) {
+    if (!view_.shown_image.empty() || view_.shown_frame != f) ++view_.picture_serial;
     view_.shown_image.release();
     view_.shown_frame = f;
   }
@@ -69,42 +72,47 @@ void StudioApp::update_shown_picture() {
   view_.mesh_frame = view_.show_mesh && view_.shown_frame >= 0 && session_->has_fit(view_.shown_frame) ? view_.shown_frame : -1;
 }
 
-void StudioApp::render_scene(cv::Size size) {
+void StudioApp::describe_scene(ImVec2 origin, cv::Size size) {
   const int f = session_->current;
   const int m = view_.mesh_frame;  // f once its picture is shown
-  renderer_->begin_frame(size, kViewBackground);
-  if (!view_.shown_image.empty()) {
-    ImageStyle style;
-    style.smooth = view_.transform.zoom < 3.0f;  // past 3× show pixels as blocks, for precise placement
-    renderer_->draw_image(view_.shown_image, view_.transform.image_rect(view_.shown_image.size()), style);
+  ViewScene& s = scene_;
+  s.origin = origin;
+  s.size = size;
+  s.background = kViewBackground;
+  s.image = view_.shown_image;  // shares the pixels, no copy
+  s.picture_serial = view_.picture_serial;
+  if (!s.image.empty()) s.image_rect = view_.transform.image_rect(s.image.size());
+  s.smooth = view_.transform.zoom < 3.0f;  // past 3× show pixels as blocks, for precise placement
+  s.textured = m >= 0 && view_.show_synth && m == f && texture_.shows(f, session_->record(f).b);
+  s.onion = m >= 0 && view_.show_onion && session_->has_fit(m - 1);
+  s.mesh = m >= 0;
+  if (s.mesh) {
+    s.points = view_.transform.to_view_pixels(session_->vertices(m));
+    s.status = session_->record(m).status;
   }
-  if (m >= 0 && view_.show_synth && m == f && texture_.shows(f, session_->record(f).b)) {
+  if (s.textured) {
     // The texture model's face for this fit, mapped from the normalised frame onto the mesh.
     const FrameRecord& rec = session_->record(f);
     const NormalizedImage& image = trained_ ? trained_->image : *texture_.image;
     const Eigen::VectorXd g = session_->basis().shape(rec.b.tail(session_->basis().free_count()));
-    renderer_->draw_textured_model(texture_.synth_source, image.frontal_vertices(),
-                                   view_.transform.to_view_pixels(session_->vertices(f)),
-                                   vertex_depth(pose_of(rec.b), g));
+    s.synth_source = texture_.synth_source;
+    s.source_points = image.frontal_vertices();
+    s.textured_points = s.points;
+    s.depth = vertex_depth(pose_of(rec.b), g);
   }
-  WireStyle wire;
-  wire.line_width = 1.25f;
-  wire.dot_radius = view_.show_vertices ? 2.0f : 0.0f;
-  wire.highlight_radius = 4.0f;
-  if (m >= 0) {
-    if (view_.show_onion && session_->has_fit(m - 1))
-      renderer_->draw_onion_skin(view_.transform.to_view_pixels(session_->vertices(m - 1)), session_->record(m - 1).status,
-                                 wire);
-    const auto pts = view_.transform.to_view_pixels(session_->vertices(m));
-    renderer_->draw_wireframe(pts, session_->record(m).status, wire);
-    std::vector<int> marked;
-    if (auto it = session_->pins.find(m); it != session_->pins.end()) marked.assign(it->second.begin(), it->second.end());
-    if (m == f && drag_.kind == DragKind::vertex) marked.push_back(drag_.vertex);
-    else if (m == f && drag_.hovered_vertex >= 0) marked.push_back(drag_.hovered_vertex);
-    if (!marked.empty()) renderer_->draw_highlights(pts, marked, wire);
+  if (s.onion) {
+    s.onion_points = view_.transform.to_view_pixels(session_->vertices(m - 1));
+    s.onion_status = session_->record(m - 1).status;
   }
-  // Back to the default framebuffer, where ImGui draws.
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  s.wire.line_width = 1.25f;
+  s.wire.dot_radius = view_.show_vertices ? 2.0f : 0.0f;
+  s.wire.highlight_radius = 4.0f;
+  s.marked.clear();
+  if (s.mesh) {
+    if (auto it = session_->pins.find(m); it != session_->pins.end()) s.marked.assign(it->second.begin(), it->second.end());
+    if (m == f && drag_.kind == DragKind::vertex) s.marked.push_back(drag_.vertex);
+    else if (m == f && drag_.hovered_vertex >= 0) s.marked.push_back(drag_.hovered_vertex);
+  }
 }
 
 void StudioApp::draw_viewport() {
@@ -167,24 +175,29 @@ void StudioApp::draw_viewport() {
   }
   handle_view_mouse(active, activated, deactivated);
 
-  render_scene(size);
+  describe_scene(origin, size);
   ImDrawList* dl = ImGui::GetWindowDrawList();
-  const auto tex = reinterpret_cast<ImTextureID>(static_cast<intptr_t>(renderer_->target().color_texture()));
-  // The scene is opaque and fills the view, so it is copied without blending, and the window
-  // has no background under it (studio_app.cpp): under llvmpipe every pixel of a pass costs,
-  // and these were two passes over the largest panel (tests/bench/gui_view_passes.sh measures
-  // both ways in one run; the README gives the figures).
-  if (!view_passes_as_before()) {
-    // The window's outline, which ImGui leaves out with its background.
-    const ImVec2 wp = ImGui::GetWindowPos(), ws = ImGui::GetWindowSize();
-    dl->PushClipRect(wp, ImVec2(wp.x + ws.x, wp.y + ws.y));  // the content's clip leaves the outline out
-    dl->AddRect(wp, ImVec2(wp.x + ws.x, wp.y + ws.y), ImGui::GetColorU32(ImGuiCol_Border),
-                ImGui::GetStyle().WindowRounding, 0, ImGui::GetStyle().WindowBorderSize);
-    dl->PopClipRect();
+  // The window has no background under the scene (studio_app.cpp), and the scene is drawn
+  // where it is shown (view_scene.h): under llvmpipe every pixel of a pass costs.
+  // CANDIDE_GUI_VIEW_PASSES=copy draws it the previous way, into the off-screen target and
+  // copied without blending, for tests/bench/gui_view_passes.sh to measure both in one run.
+  // The window's outline, which ImGui leaves out with its background.
+  const ImVec2 wp = ImGui::GetWindowPos(), ws = ImGui::GetWindowSize();
+  dl->PushClipRect(wp, ImVec2(wp.x + ws.x, wp.y + ws.y));  // the content's clip leaves the outline out
+  dl->AddRect(wp, ImVec2(wp.x + ws.x, wp.y + ws.y), ImGui::GetColorU32(ImGuiCol_Border), ImGui::GetStyle().WindowRounding, 0,
+              ImGui::GetStyle().WindowBorderSize);
+  dl->PopClipRect();
+  if (view_drawn_by_copy()) {
+    renderer_->begin_frame(size, kViewBackground);
+    draw_view_scene(*renderer_, scene_);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);  // back to the default framebuffer, where ImGui draws
+    const auto tex = reinterpret_cast<ImTextureID>(static_cast<intptr_t>(renderer_->target().color_texture()));
     dl->AddCallback([](const ImDrawList*, const ImDrawCmd*) { glDisable(GL_BLEND); }, nullptr);
+    dl->AddImage(tex, origin, ImVec2(origin.x + size.width, origin.y + size.height));
+    dl->AddCallback(ImDrawCallback_ResetRenderState, nullptr);
+  } else {
+    add_view_scene_callback(dl, scene_, *renderer_);
   }
-  dl->AddImage(tex, origin, ImVec2(origin.x + size.width, origin.y + size.height));
-  if (!view_passes_as_before()) dl->AddCallback(ImDrawCallback_ResetRenderState, nullptr);
   // The ring and the scale handle: faint until the cursor is on them (or they are in use).
   const MeshRing shown_ring = mesh_ring();
   if (shown_ring.valid && !jobs_.job) {

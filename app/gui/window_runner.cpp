@@ -3,7 +3,7 @@
 // backend, the keys through a KeyEventQueue (no tap is lost). The window draws only when
 // something changed: it sleeps in glfwWaitEvents when idle, draws a few frames after each
 // event (ImGui settles hover and popups over two or three), and at the display's rate while
-// a job runs or a picture is being decoded.
+// a job runs or a picture is being decoded, never faster.
 #include <glad/gl.h>
 #include <GLFW/glfw3.h>
 #include <chrono>
@@ -61,6 +61,12 @@ void install_callbacks(GLFWwindow* w) {
   glfwSetWindowRefreshCallback(w, [](GLFWwindow* win) { woke(win); });
 }
 
+// Frames per second the display shows (60 where the monitor does not say).
+double display_rate() {
+  const GLFWvidmode* mode = glfwGetPrimaryMonitor() ? glfwGetVideoMode(glfwGetPrimaryMonitor()) : nullptr;
+  return mode && mode->refreshRate >= 20 ? mode->refreshRate : 60.0;
+}
+
 }  // namespace
 
 int run_window(std::unique_ptr<Session> session, cv::Size size, double autosave_seconds,
@@ -85,6 +91,8 @@ int run_window(std::unique_ptr<Session> session, cv::Size size, double autosave_
     times << "ui_frame,ms,swap_ms,job_running,current_frame" << std::endl;
   }
   int drawn = 0;
+  const double frame_period = 1.0 / display_rate();
+  auto last_start = std::chrono::steady_clock::now() - std::chrono::seconds(1);
   {
     StudioApp app(std::move(session), StudioOptions{false, {}, autosave_seconds});
     while (!app.wants_quit()) {
@@ -96,6 +104,14 @@ int run_window(std::unique_ptr<Session> session, cv::Size size, double autosave_
       }
       if (app.needs_redraw() || !input.keys.empty()) input.frames_to_draw = std::max(input.frames_to_draw, 1);
       if (input.frames_to_draw > 0) {
+        // No faster than the display shows frames (swap intervals are not kept under Xvfb or
+        // by every driver): a faster loop during a run would only take the cores from the
+        // run and from llvmpipe. Events that come meanwhile are queued, not lost.
+        for (;;) {
+          const double left = frame_period - std::chrono::duration<double>(std::chrono::steady_clock::now() - last_start).count();
+          if (left <= 0) break;
+          glfwWaitEventsTimeout(left);
+        }
         glfwPollEvents();
       } else {
         // Idle: sleep until an event, waking only for the minute autosave.
@@ -107,6 +123,7 @@ int run_window(std::unique_ptr<Session> session, cv::Size size, double autosave_
       }
       --input.frames_to_draw;
       const auto t0 = std::chrono::steady_clock::now();
+      last_start = t0;
       input.keys.apply(ImGui::GetIO());
       ImGui_ImplGlfw_NewFrame();
       ImGui::NewFrame();

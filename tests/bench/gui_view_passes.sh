@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # What the viewport's passes cost a UI frame during a run: the headless GUI (OSMesa,
 # llvmpipe on one thread, 1280×800) auto-fits franck.mp4's frame 0 and propagates 400 frames
-# (gui_view_passes.json), alternately as the viewport is drawn now (no window background
-# under the scene, the scene copied without blending) and as it was before
-# (CANDIDE_GUI_VIEW_PASSES=before), RUNS times each. Prints each run's median, p90 and maximum
+# (gui_view_passes.json), alternately as the viewport is drawn now (the scene drawn straight
+# into the window's framebuffer, app/gui/view_scene.h) and the previous way
+# (CANDIDE_GUI_VIEW_PASSES=copy: into the off-screen target, then copied), RUNS times each. Prints each run's median, p90 and maximum
 # UI frame time during the propagation (frame_times.csv), then the medians over the runs and
 # their ratio. A measurement, not a test: quote the load (uptime) beside it.
 #   bash tests/bench/gui_view_passes.sh BUILD_DIR [RUNS]
@@ -16,7 +16,7 @@ trap 'rm -rf "$work"' EXIT
 export LP_NUM_THREADS=1 GALLIUM_DRIVER=llvmpipe
 uptime
 for ((i = 0; i < runs; ++i)); do
-  for way in now before; do
+  for way in now copy; do
     out=$work/$way$i
     CANDIDE_GUI_VIEW_PASSES=$way "$build/candide" gui --headless --size 1280x800 \
       --script "$repo/tests/bench/gui_view_passes.json" --out "$out" "$repo/assets/media/franck.mp4" >/dev/null
@@ -30,11 +30,11 @@ PY
 done | tee "$work/runs.txt"
 python3 - "$work/runs.txt" <<'PY'
 import re, statistics, sys
-by = {"now": [], "before": []}
+by = {"now": [], "copy": []}
 for line in open(sys.argv[1]):
     way, median = line.split()[0], float(re.search(r"median ([0-9.]+)", line).group(1))
     by[way].append(median)
-now, before = statistics.median(by["now"]), statistics.median(by["before"])
-print(f"median of the runs' medians: now {now:.1f} ms, before {before:.1f} ms, now/before {now / before:.2f}")
+now, copy = statistics.median(by["now"]), statistics.median(by["copy"])
+print(f"median of the runs' medians: now {now:.1f} ms, copy {copy:.1f} ms, now/copy {now / copy:.2f}")
 PY
 uptime

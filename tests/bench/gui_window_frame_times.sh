@@ -4,6 +4,7 @@
 # left idle. Prints the median, p90 and maximum UI frame time during the run (from the
 # window's --frame-times CSV) and the CPU the idle window used, in ticks of 10 ms.
 #   bash tests/bench/gui_window_frame_times.sh BUILD_DIR [IDLE_SECONDS]
+# SHOT=F.png keeps a screenshot of the idle window, KEEP_TIMES=F.csv the frame-time log.
 # Needs xvfb, xdotool and imagemagick (Debian packages). A measurement, not a test: the
 # machine's load decides the figures, so quote it (uptime) beside them.
 set -euo pipefail
@@ -50,6 +51,7 @@ while ((quiet < 3)); do
 done
 start=$(ticks); sleep "$idle"; end=$(ticks)
 [[ -n ${SHOT:-} ]] && import -window root "$SHOT"
+[[ -n ${KEEP_TIMES:-} ]] && cp "$work/times.csv" "$KEEP_TIMES"
 kill -9 "$gui"; wait "$gui" 2>/dev/null || true
 python3 - "$work/times.csv" "$((end - start))" "$idle" <<'PY'
 import csv, statistics, sys

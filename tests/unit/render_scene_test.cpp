@@ -174,6 +174,64 @@ TEST(RenderScene, OsmesaBufferOfAnySize) {
   context();  // the shared context again, for the tests after this one
 }
 
+// The GUI draws its frame view straight into the window's framebuffer (begin_in_view), where
+// GL's row 0 is the bottom one, at an offset and inside a clip. The same calls must give the
+// picture they give off-screen, pixel for pixel, and leave every pixel outside the clip alone.
+// The one exception is GL's fill rule, which is not mirror-symmetric: a pixel centre exactly
+// on a triangle's edge goes to one side of it, which flips with the picture. Projected mesh
+// vertices land there with probability zero; integer ones often do, so these are not integers.
+void draw_test_scene(SceneRenderer& r, const cv::Mat& picture) {
+  ImageStyle smooth;
+  smooth.smooth = true;
+  r.draw_image(picture, {3.5f, 2.0f, 50.0f, 33.0f}, smooth);  // scaled, bilinear
+  Eigen::Matrix2Xd p(2, 6);
+  p << 5.31, 40.17, 12.62, 30.44, 55.08, 48.73,  //
+      4.27, 9.91, 30.36, 20.58, 6.13, 36.42;
+  Eigen::VectorXd depth(6);
+  depth << 1, 1, 1, 0, 0, 0;
+  r.draw_textured_model(picture, p, p.array() + 1.5, depth);
+  WireStyle style;
+  style.dot_radius = 2.0f;
+  r.draw_onion_skin(p.array() - 2.0, FrameStatus::adapted, style);  // translucent: blended once
+  r.draw_wireframe(p, FrameStatus::key, style);
+  r.draw_highlights(p, {1, 4}, style);
+}
+
+TEST(RenderScene, AViewInAWindowIsTheOffscreenPicture) {
+  pin_deterministic_gl_driver();
+  const cv::Size window(101, 77), size(60, 41);
+  OsmesaContext c(window);
+  {
+    SceneRenderer r(kTwoTriangles);
+    const cv::Mat picture = noise_image({23, 17}, 3);
+    const Rgba background{0.2f, 0.3f, 0.4f, 1.0f};
+    r.begin_frame(size, background);
+    draw_test_scene(r, picture);
+    const cv::Mat offscreen = r.read_back();
+
+    const cv::Rect view(17, 11, size.width, size.height);
+    for (const cv::Rect clip : {view, cv::Rect(20, 15, 30, 20)}) {
+      glBindFramebuffer(GL_FRAMEBUFFER, 0);
+      glViewport(0, 0, window.width, window.height);
+      glDisable(GL_SCISSOR_TEST);
+      glClearColor(1, 0, 1, 1);
+      glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+      r.begin_in_view(view, clip, window.height, size, background);
+      draw_test_scene(r, picture);
+      glFinish();
+      cv::Mat shown;
+      cv::flip(c.read_buffer(), shown, 0);  // the buffer holds GL row 0 first; the window's top row is its last
+      const cv::Rect in_view(clip.x - view.x, clip.y - view.y, clip.width, clip.height);
+      EXPECT_EQ(compare_images(shown(clip).clone(), offscreen(in_view).clone()).max, 0) << "clip " << clip;
+      cv::Mat outside = shown.clone();
+      outside(clip).setTo(cv::Scalar(255, 0, 255));
+      EXPECT_EQ(cv::countNonZero(cv::Mat(outside.reshape(1) != cv::Mat(window, CV_8UC3, cv::Scalar(255, 0, 255)).reshape(1))), 0)
+          << "pixels drawn outside clip " << clip;
+    }
+  }
+  context();  // the shared context again, for the tests after this one
+}
+
 TEST(RenderScene, BrokenShaderNamesFileLineAndDriverLog) {
   context();
   const std::string dir = test::temp_dir("broken_shader");

@@ -81,9 +81,28 @@ SceneRenderer::~SceneRenderer() = default;
 
 void SceneRenderer::begin_frame(cv::Size size, Rgba background) {
   target_.bind(size);
+  in_target_ = true;
+  glDisable(GL_SCISSOR_TEST);
+  start(size, background, 1.0f);
+}
+
+void SceneRenderer::begin_in_view(cv::Rect view, cv::Rect clip, int framebuffer_height, cv::Size size,
+                                  Rgba background) {
+  if (view.width < 1 || view.height < 1 || size.width < 1 || size.height < 1)
+    throw RenderError("A view to draw in needs a size of at least 1×1.");
+  in_target_ = false;
+  // GL counts the framebuffer's rows from the bottom. The scissor keeps the clear and every
+  // draw inside the clip.
+  glViewport(view.x, framebuffer_height - view.y - view.height, view.width, view.height);
+  clip &= view;
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(clip.x, framebuffer_height - clip.y - clip.height, clip.width, clip.height);
+  start(size, background, -1.0f);
+}
+
+void SceneRenderer::start(cv::Size size, Rgba background, float y_sign) {
   // State another drawer (the GUI's ImGui backend) may have left: reset what affects us.
   glDisable(GL_CULL_FACE);
-  glDisable(GL_SCISSOR_TEST);
   glDisable(GL_STENCIL_TEST);
   glDisable(GL_BLEND);
   glDisable(GL_DITHER);  // dithering is allowed to differ between drivers; keep pixels exact
@@ -92,15 +111,20 @@ void SceneRenderer::begin_frame(cv::Size size, Rgba background) {
   glDepthMask(GL_TRUE);  // else glClear would leave the depth buffer as it was
   glClearColor(background.r, background.g, background.b, background.a);
   glClearDepth(1.0);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  // The depth buffer is cleared by the draws that test depth (the textured model, a
+  // translucent layer), each before it draws; in a window's framebuffer, whose depth shares
+  // its pixels with the stencil, a depth clear here would be one more pass over the view.
+  glClear(in_target_ ? GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT : GL_COLOR_BUFFER_BIT);
   const float w = static_cast<float>(size.width), h = static_cast<float>(size.height);
   for (const ShaderProgram* p : {&image_program_, &wire_program_, &textured_program_}) {
     p->use();
     glUniform2f(p->uniform("target_size"), w, h);
+    glUniform1f(p->uniform("y_sign"), y_sign);
   }
 }
 
 void SceneRenderer::draw_frame(const cv::Mat& image) {
+  if (!in_target_) throw RenderError("draw_frame draws into the off-screen target: begin_frame first.");
   const cv::Size out = target_.size();
   if (image.size() == out && image.type() == CV_8UC3) {
     // Pixel for pixel: upload straight into the picture, which costs a copy where a
@@ -121,10 +145,15 @@ void SceneRenderer::draw_image(const cv::Mat& image, const cv::Rect2f& rect, con
 void SceneRenderer::draw_image_with(GlTexture& tex, const cv::Mat& image, const cv::Rect2f& rect,
                                     const ImageStyle& style) {
   tex.upload(image);
+  draw_image(tex, rect, style);
+}
+
+void SceneRenderer::draw_image(GlTexture& tex, const cv::Rect2f& rect, const ImageStyle& style) {
+  if (!tex.id()) throw RenderError("The renderer was given a texture that holds no image.");
   tex.set_smooth(style.smooth);
   const bool use_mask = !style.mask.empty();
   if (use_mask) {
-    if (style.mask.size() != image.size() || style.mask.type() != CV_8UC1)
+    if (style.mask.size() != tex.size() || style.mask.type() != CV_8UC1)
       throw RenderError("A panel's mask must be an 8-bit one-channel image of the panel's size.");
     mask_texture_.upload(style.mask);
     glActiveTexture(GL_TEXTURE1);
@@ -134,7 +163,7 @@ void SceneRenderer::draw_image_with(GlTexture& tex, const cv::Mat& image, const 
   glBindTexture(GL_TEXTURE_2D, tex.id());
 
   // 8-bit textures sample as value/255, float ones as the value itself: map lo..hi to 0..1.
-  const float unit = image.depth() == CV_8U ? 255.0f : 1.0f;
+  const float unit = CV_MAT_DEPTH(tex.type()) == CV_8U ? 255.0f : 1.0f;
   const float range = style.hi - style.lo;
   float scale = 1, offset = 0;
   if (!(unit == 255.0f && style.lo == 0 && style.hi == 255)) {  // keep 8-bit copies exact
@@ -142,7 +171,7 @@ void SceneRenderer::draw_image_with(GlTexture& tex, const cv::Mat& image, const 
     offset = range != 0 ? -style.lo / range : 0;
   }
   image_program_.use();
-  glUniform1i(image_program_.uniform("grey"), image.channels() == 1);
+  glUniform1i(image_program_.uniform("grey"), CV_MAT_CN(tex.type()) == 1);
   glUniform1i(image_program_.uniform("use_mask"), use_mask);
   glUniform1f(image_program_.uniform("value_scale"), scale);
   glUniform1f(image_program_.uniform("value_offset"), offset);
@@ -173,7 +202,7 @@ void SceneRenderer::draw_wire_vertices(const std::vector<float>& vertices, bool 
   }
   // A translucent layer blends every pixel once: a fresh depth buffer and one depth for the
   // layer, so where quads overlap (at the vertices) the second fragment fails GL_LESS.
-  glClear(GL_DEPTH_BUFFER_BIT);
+  glClear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);  // with the stencil, one clear of a combined buffer
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDepthMask(GL_TRUE);
@@ -270,7 +299,7 @@ void SceneRenderer::draw_textured_model(GlTexture& source, const Eigen::Matrix2X
                       static_cast<float>((mid - depth(i)) / half), static_cast<float>((source_points(0, i) + 0.5) / sw),
                       static_cast<float>((source_points(1, i) + 0.5) / sh)});
   }
-  glClear(GL_DEPTH_BUFFER_BIT);
+  glClear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);  // with the stencil, one clear of a combined buffer
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDepthMask(GL_TRUE);

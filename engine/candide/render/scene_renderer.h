@@ -31,8 +31,17 @@ class SceneRenderer {
   SceneRenderer(const SceneRenderer&) = delete;
   SceneRenderer& operator=(const SceneRenderer&) = delete;
 
-  // Starts a picture of `size`, cleared to `background`.
+  // Starts a picture of `size` in the off-screen target, cleared to `background`.
   void begin_frame(cv::Size size, Rgba background = {0, 0, 0, 1});
+  // Starts a picture of `size` in the rectangle `view` of the framebuffer bound now (a
+  // window's, where the GUI draws, with a depth buffer; rectangles in its pixels from the
+  // top-left, the framebuffer `framebuffer_height` rows high; `view` differs from `size` only
+  // on a display that scales), cleared to `background` and drawn only inside `clip` (the
+  // part of the view its panel shows). The same calls then give the same picture as
+  // off-screen, without the off-screen target and the copy of it into the window: under
+  // llvmpipe each is a pass over every pixel of the view. draw_frame, target() and
+  // read_back() are for the off-screen target only.
+  void begin_in_view(cv::Rect view, cv::Rect clip, int framebuffer_height, cv::Size size, Rgba background);
 
   // The video frame over the whole output: pixel for pixel at the same size (an 8-bit BGR
   // frame is then uploaded straight into the picture), else bilinear.
@@ -40,6 +49,9 @@ class SceneRenderer {
   // Any grey/BGR/BGRA/float image in a rectangle (the normalised texture, its reconstruction,
   // the residual).
   void draw_image(const cv::Mat& image, const cv::Rect2f& rect, const ImageStyle& style = {});
+  // The same for an image already uploaded into `texture` (GlTexture::upload), so a picture
+  // drawn again unchanged is not uploaded again (the GUI's frame view between video frames).
+  void draw_image(GlTexture& texture, const cv::Rect2f& rect, const ImageStyle& style = {});
 
   // The mesh edges and vertex dots at `points` (2×n), coloured by status or by `colour`.
   void draw_wireframe(const Eigen::Matrix2Xd& points, FrameStatus status, const WireStyle& style = {});
@@ -74,6 +86,7 @@ class SceneRenderer {
   void draw_dots(const Eigen::Matrix2Xd& points, const std::vector<int>* which, Rgba colour, float radius);
   void draw_wire_vertices(const std::vector<float>& vertices, bool opaque);
   void check_points(const Eigen::Matrix2Xd& points, const char* what) const;
+  void start(cv::Size size, Rgba background, float y_sign);
 
   std::vector<std::array<int, 3>> triangles_;
   std::vector<std::array<int, 2>> edges_;
@@ -83,6 +96,7 @@ class SceneRenderer {
   GlTexture frame_texture_, panel_texture_, mask_texture_, source_texture_;
   OffscreenTarget target_;
   std::vector<float> scratch_;
+  bool in_target_ = true;  // false after begin_in_view
 };
 
 }  // namespace candide
