@@ -93,7 +93,8 @@ void InitialFitOptions::add_to(CLI::App* cmd, bool detect_is_default) {
   if (detect_is_default) detect = true;
 }
 
-Fit InitialFitOptions::make(const ShapeBasis& basis, const cv::Mat& bgr, RecordSource& source) const {
+Fit InitialFitOptions::make(const ShapeBasis& basis, const cv::Mat& bgr, RecordSource& source,
+                             Eigen::Matrix2Xd* ibug68) const {
   if (!fit_json.empty()) {
     source = RecordSource::person;
     Fit fit = read_fit_file(fit_json);
@@ -122,6 +123,7 @@ Fit InitialFitOptions::make(const ShapeBasis& basis, const cv::Mat& bgr, RecordS
   if (!found)
     throw InputError("No face was found in the first frame (" + why + "); give a fit with --init or --init-landmarks.");
   source = found->source;
+  if (ibug68) *ibug68 = found->ibug68;
   return found->fit;
 }
 

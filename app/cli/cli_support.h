@@ -32,8 +32,9 @@ struct InitialFitOptions {
   bool detect = false;
   std::string detector = "auto";  // --detector landmarks|haar (auto: landmarks when dlib's model is there)
   void add_to(CLI::App* cmd, bool detect_is_default);
-  // The fit for a frame (BGR), and the word that says where it came from.
-  Fit make(const ShapeBasis& basis, const cv::Mat& bgr, RecordSource& source) const;
+  // The fit for a frame (BGR), and the word that says where it came from; `ibug68`, when
+  // given, gets the landmark detector's 68 points when it made the fit (else stays empty).
+  Fit make(const ShapeBasis& basis, const cv::Mat& bgr, RecordSource& source, Eigen::Matrix2Xd* ibug68 = nullptr) const;
 };
 
 // Options shared by fit and track: the model, the method and its error, the model folder.

@@ -195,15 +195,12 @@ TrackReport run_track_job(const TrackJob& job, const TrackSettings& o, bool show
     const bool detection = o.init.fit_json.empty() && o.init.landmarks.empty();
     if (project && !project->existing_sigma().empty() && !detection)
       models.basis.set_shape_parameters(shape_parameters_of(project->existing_sigma(), model, project->path()));
-    fit = o.init.make(models.basis, bgr, origin);
+    Eigen::Matrix2Xd detected;  // the start frame's 68 points, when the landmark detector made the fit
+    fit = o.init.make(models.basis, bgr, origin, &detected);
     // σ from the landmarks of the first frames, not the start frame alone, when asked.
-    if (detection && origin == RecordSource::dlib68 && o.shape_frames > 1) {
-      const std::vector<int> sample = shape_sample_frames(start, o.shape_frames, kShapeSeconds, source->fps(),
-                                                          source->frame_count(), o.backward);
-      if (auto shape = shape_from_first_frames(models.basis, *source, sample); shape && shape->start_b.size() > 0) {
-        models.basis.set_shape_parameters(shape->sigma);
-        fit = parameters_to_fit(shape->start_b, models.basis);
-      }
+    if (auto shape = video_shape_start(models.basis, *source, start, detected, o.shape_frames, o.backward)) {
+      models.basis.set_shape_parameters(shape->sigma);
+      fit = parameters_to_fit(shape->start_b, models.basis);
     }
     models.basis.set_shape_parameters(shape_parameters_of(fit, model));
   }

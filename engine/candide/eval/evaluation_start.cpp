@@ -70,14 +70,10 @@ EvaluationStart make_evaluation_start(StartKind kind, const GroundTruthSequence&
     ShapeBasis person = mean_shape;
     person.set_shape_parameters(start.sigma);
     start.b = fit_to_parameters(found->fit, person);
-    if (choice == DetectorChoice::landmarks && shape_frames > 1) {
-      const std::vector<int> sample =
-          shape_sample_frames(0, shape_frames, kShapeSeconds, source->fps(), source->frame_count(), false);
-      if (auto shape = shape_from_first_frames(mean_shape, *source, sample); shape && shape->start_b.size() > 0) {
-        start.sigma = shape->sigma;
-        start.b = shape->start_b;
-        start.shape_frames = static_cast<int>(shape->frames.size());
-      }
+    if (auto shape = video_shape_start(mean_shape, *source, 0, found->ibug68, shape_frames, false)) {
+      start.sigma = shape->sigma;
+      start.b = shape->start_b;
+      start.shape_frames = static_cast<int>(shape->frames.size());
     }
     start.refine = true;
     return start;

@@ -26,28 +26,34 @@ std::vector<int> shape_sample_frames(int start, int count, double seconds, doubl
   return out;
 }
 
-std::optional<VideoShape> shape_from_first_frames(const ShapeBasis& basis, FrameSource& source,
-                                                  const std::vector<int>& frames, std::string* why) {
+namespace {
+
+// A frame's points as the fit over many frames takes them: each weighted as the one-frame
+// start weights it, its pose and AUs starting from its own one-frame fit under the mean shape.
+LandmarkFrame landmark_frame(const ShapeBasis& mean_shape, const Eigen::Matrix2Xd& points) {
+  LandmarkFrame lf;
+  lf.points = points;
+  lf.weights = ibug68_fit_weights();
+  lf.start = fit_ibug68(mean_shape, points, false).b;
+  return lf;
+}
+
+}  // namespace
+
+VideoShape shape_from_first_frames(const ShapeBasis& basis, FrameSource& source, const std::vector<int>& frames,
+                                   const Eigen::Matrix2Xd& start_points) {
   ShapeBasis mean_shape = basis;
   mean_shape.set_shape_parameters(Eigen::VectorXd::Zero(basis.shape_parameters().size()));
-  std::vector<LandmarkFrame> points;
   VideoShape out;
-  for (int f : frames) {
+  std::vector<LandmarkFrame> points{landmark_frame(mean_shape, start_points)};
+  out.frames.push_back(frames.front());
+  for (size_t i = 1; i < frames.size(); ++i) {
     cv::Mat bgr;
-    if (!source.read(f, bgr) || bgr.empty()) continue;
-    const auto found = shared_landmark_detector().detect(bgr, why);
+    if (!source.read(frames[i], bgr) || bgr.empty()) continue;
+    const auto found = shared_landmark_detector().detect(bgr);
     if (!found) continue;
-    LandmarkFrame lf;
-    lf.points = found->points;
-    lf.weights = ibug68_fit_weights();
-    // Each frame's pose and AUs start from its own one-frame fit under the mean shape.
-    lf.start = fit_ibug68(mean_shape, found->points, false).b;
-    points.push_back(std::move(lf));
-    out.frames.push_back(f);
-  }
-  if (points.empty()) {
-    if (why && why->empty()) *why = "the landmark detector found no face in the frames sampled";
-    return std::nullopt;
+    points.push_back(landmark_frame(mean_shape, found->points));
+    out.frames.push_back(frames[i]);
   }
   ShapeFitSettings settings;
   settings.blend = ibug68_blend_matrix(basis.vertex_count());
@@ -60,8 +66,17 @@ std::optional<VideoShape> shape_from_first_frames(const ShapeBasis& basis, Frame
   const ShapeFitResult r = fit_shape_to_frames(mean_shape, points, settings);
   out.sigma = r.sigma;
   out.units_at_bound = r.units_at_bound;
-  if (!frames.empty() && out.frames.front() == frames.front()) out.start_b = r.b.front();
+  out.start_b = r.b.front();
   return out;
+}
+
+std::optional<VideoShape> video_shape_start(const ShapeBasis& basis, FrameSource& source, int start,
+                                            const Eigen::Matrix2Xd& start_points, int count, bool backward) {
+  if (count <= 1 || start_points.cols() == 0) return std::nullopt;
+  const std::vector<int> frames =
+      shape_sample_frames(start, count, kShapeSeconds, source.fps(), source.frame_count(), backward);
+  if (frames.empty()) return std::nullopt;  // a start outside the media
+  return shape_from_first_frames(basis, source, frames, start_points);
 }
 
 }  // namespace candide

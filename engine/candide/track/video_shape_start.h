@@ -7,7 +7,6 @@
 // weighted as the one-frame start weights it (adapt/ibug68_start.h), from the mean shape.
 #include <Eigen/Core>
 #include <optional>
-#include <string>
 #include <vector>
 
 #include "candide/model/shape_basis.h"
@@ -28,13 +27,23 @@ std::vector<int> shape_sample_frames(int start, int count, double seconds, doubl
 struct VideoShape {
   Eigen::VectorXd sigma;         // all model shape units
   std::vector<int> frames;       // the frames whose points were fitted (the others had no face)
-  Eigen::VectorXd start_b;       // the start frame's pose and AUs under σ, when it had a face
+  Eigen::VectorXd start_b;       // the start frame's pose and AUs under σ
   std::vector<int> units_at_bound;
 };
 
-// The detector on each of `frames` (frames[0] the start), then one σ for all from the mean
-// shape (basis' free units; its σ is ignored). Nothing, with `why`, when no frame has a face.
-std::optional<VideoShape> shape_from_first_frames(const ShapeBasis& basis, FrameSource& source,
-                                                  const std::vector<int>& frames, std::string* why = nullptr);
+// One σ for `frames` (frames[0] the start) from the mean shape (basis' free units; its σ is
+// ignored). The start frame's 68 points are `start_points`, what the caller's own detection
+// gave (so the start frame is neither decoded nor detected again); the detector runs on each
+// other frame, and a frame it finds no face in is left out. `frames` must not be empty.
+VideoShape shape_from_first_frames(const ShapeBasis& basis, FrameSource& source, const std::vector<int>& frames,
+                                   const Eigen::Matrix2Xd& start_points);
+
+// What `track --detect` and `eval --start detect` do with --shape-frames: `count` frames from
+// `start` (shape_sample_frames over kShapeSeconds, at the media's fps and length), then
+// shape_from_first_frames. Nothing when count ≤ 1 or `start_points` is empty (the landmark
+// detector did not make the start, so there are no points to fit σ to): the one-frame start
+// stands.
+std::optional<VideoShape> video_shape_start(const ShapeBasis& basis, FrameSource& source, int start,
+                                            const Eigen::Matrix2Xd& start_points, int count, bool backward);
 
 }  // namespace candide
