@@ -58,33 +58,8 @@ struct TextureSource {
   Eigen::Matrix2Xd points;
 };
 
-TextureSource texture_source(FrameSource& media, const FrameTable& table, int wanted, const std::string& fits) {
-  FitRow pick;
-  for (size_t i = 0; i < table.rows.size(); ++i) {
-    const FitRow r{&table.rows[i], &table.vertices[i]};
-    if (!has_fit(r)) continue;
-    if (wanted >= 0 ? r.rec->frame == wanted : r.rec->status == FrameStatus::key) {
-      pick = r;
-      break;
-    }
-  }
-  if (!pick.rec && wanted < 0)  // no key frame: the first fitted one
-    for (size_t i = 0; i < table.rows.size(); ++i)
-      if (has_fit({&table.rows[i], &table.vertices[i]})) {
-        pick = {&table.rows[i], &table.vertices[i]};
-        break;
-      }
-  if (!pick.rec)
-    throw InputError(wanted >= 0 ? "--texture-frame " + std::to_string(wanted) + " has no fit in " + fits + "."
-                                 : fits + " has no fitted frame to take the texture from.");
-  TextureSource s;
-  if (!media.read(pick.rec->frame, s.image))
-    throw InputError("Frame " + std::to_string(pick.rec->frame) + " of " + media.path() + " cannot be decoded.");
-  s.points = *pick.vertices;
-  return s;
-}
-
-// Every fitted row by its frame, each checked to have the model's vertex count.
+// Every row of the table by its frame (the reader keeps them in increasing frame order), each
+// fitted one checked to have the model's vertex count.
 std::map<int, FitRow> fits_by_frame(const FrameTable& table, const Model& model, const std::string& fits) {
   std::map<int, FitRow> by_frame;
   for (size_t i = 0; i < table.rows.size(); ++i) {
@@ -95,6 +70,34 @@ std::map<int, FitRow> fits_by_frame(const FrameTable& table, const Model& model,
     by_frame[r.rec->frame] = r;
   }
   return by_frame;
+}
+
+// The face the textured style carries: frame `wanted`'s (≥ 0), else the first key frame's,
+// else the first fitted frame's.
+TextureSource texture_source(FrameSource& media, const std::map<int, FitRow>& by_frame, int wanted,
+                             const std::string& fits) {
+  FitRow pick;
+  if (wanted >= 0) {
+    const auto it = by_frame.find(wanted);
+    if (it != by_frame.end() && has_fit(it->second)) pick = it->second;
+  } else {
+    for (const auto& [frame, r] : by_frame) {
+      if (!has_fit(r)) continue;
+      if (!pick.rec) pick = r;  // the first fitted one, should no frame be a key
+      if (r.rec->status == FrameStatus::key) {
+        pick = r;
+        break;
+      }
+    }
+  }
+  if (!pick.rec)
+    throw InputError(wanted >= 0 ? "--texture-frame " + std::to_string(wanted) + " has no fit in " + fits + "."
+                                 : fits + " has no fitted frame to take the texture from.");
+  TextureSource s;
+  if (!media.read(pick.rec->frame, s.image))
+    throw InputError("Frame " + std::to_string(pick.rec->frame) + " of " + media.path() + " cannot be decoded.");
+  s.points = *pick.vertices;
+  return s;
 }
 
 // How a frame's fit is drawn: the styles chosen, the scale to the output, the carried face.
@@ -173,7 +176,7 @@ Runner add_render_command(CLI::App& app) {
       TextureSource face;
       GlTexture face_texture;
       if (textured) {
-        face = texture_source(*media, table, o->texture_frame, o->fits);
+        face = texture_source(*media, by_frame, o->texture_frame, o->fits);
         face_texture.upload(face.image);
       }
       FrameWriter writer(o->output, media->fps(), out_size);
