@@ -7,6 +7,7 @@
 #include "candide/geometry/fit.h"
 #include "candide/geometry/projection.h"
 #include "candide/fit/marquardt_step.h"
+#include "candide/fit/point_normal_equations.h"
 #include "candide/util/input_error.h"
 
 namespace candide {
@@ -127,7 +128,7 @@ DragFitResult fit_vertex_drag(const ShapeBasis& basis, const Eigen::VectorXd& st
                               const DragFitSettings& settings) {
   const DragProblem pr = make_problem(basis, start_b, dragged, cursor, pinned, solve_shape, settings);
   const int np = static_cast<int>(pr.q0.size());
-  const Eigen::VectorXd sqrt_w2 = pr.w.cwiseSqrt().replicate(1, 2).transpose().reshaped();  // per row of J
+  const Eigen::VectorXd sqrt_w2 = point_row_weights(pr.w);
 
   MarquardtProblem problem;
   problem.max_iterations = kMaxIterations;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "candide/fit/marquardt_step.h"
+#include "candide/fit/point_normal_equations.h"
 #include "candide/geometry/fit.h"
 #include "candide/geometry/projection.h"
 #include "candide/util/input_error.h"
@@ -24,15 +25,12 @@ Eigen::VectorXd vertex_moves(const ShapeBasis& basis, const Eigen::VectorXd& b, 
 Eigen::VectorXd weighted_fit(const ShapeBasis& basis, const Eigen::Matrix2Xd& approved, const Eigen::VectorXd& w,
                              const Eigen::VectorXd& start, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi) {
   const int k = basis.free_count();
-  const Eigen::VectorXd sqrt_w2 = w.cwiseSqrt().replicate(1, 2).transpose().reshaped();  // per row of J
+  const Eigen::VectorXd sqrt_w2 = point_row_weights(w);
   MarquardtProblem problem;
   problem.max_iterations = kIterationsPerRound;
   problem.linearise = [&](const Eigen::VectorXd& q) -> DampedStep {
-    const Eigen::VectorXd g = basis.shape(q.tail(k));
-    const Pose pose = pose_of(q);
-    const Eigen::Matrix2Xd misses = project(pose, g) - approved;
     const NormalEquations ne =
-        weighted_normal_equations(projection_jacobian(pose, g, basis.animation_basis()), misses.reshaped(), sqrt_w2);
+        point_normal_equations(pose_of(q), basis.shape(q.tail(k)), basis.animation_basis(), approved, sqrt_w2);
     const BoundedNormalEquations normal(ne.H, ne.g, q, lo, hi);
     return [normal](double lambda) { return normal.step(lambda); };
   };

@@ -7,6 +7,7 @@
 #include "candide/geometry/projection.h"
 #include "candide/fit/ibug68_mapping.h"
 #include "candide/fit/marquardt_step.h"
+#include "candide/fit/point_normal_equations.h"
 #include "candide/io/landmark_file.h"
 #include "candide/util/input_error.h"
 
@@ -52,9 +53,6 @@ struct Problem {
     const double c = ((l - target).colwise().squaredNorm().transpose().array() * w.array()).sum();
     return m ? c + shape->pull * (q.tail(m) - sigma0).squaredNorm() : c;
   }
-
-  // The Jacobian of the stacked landmarks [u0 v0 u1 v1 …] from that of the stacked vertices.
-  Eigen::MatrixXd landmark_jacobian(const Eigen::MatrixXd& J) const { return blend ? blended_jacobian(*blend, J) : J; }
 };
 
 // Eq. 2 read backwards: the 2×4 affine camera M minimising Σ w_i ‖M (P_i, 1) − p_i‖², one
@@ -153,16 +151,13 @@ MarquardtResult minimise(const Problem& pr, const Eigen::VectorXd& b) {
     lo[j] = pr.lo(j);
     hi[j] = pr.hi(j);
   }
-  const Eigen::VectorXd sqrt_w2 = pr.w.cwiseSqrt().replicate(1, 2).transpose().reshaped();  // per row of J
+  const Eigen::VectorXd sqrt_w2 = point_row_weights(pr.w);
   MarquardtProblem problem;
   problem.max_iterations = kMaxIterations;
   problem.linearise = [&](const Eigen::VectorXd& q) -> DampedStep {
     Eigen::VectorXd g;
     pr.shape_into(q, g);
-    const Pose pose = pose_of(q);
-    const Eigen::Matrix2Xd misses = pr.landmarks(project(pose, g)) - pr.target;
-    NormalEquations ne =
-        weighted_normal_equations(pr.landmark_jacobian(projection_jacobian(pose, g, columns)), misses.reshaped(), sqrt_w2);
+    NormalEquations ne = point_normal_equations(pose_of(q), g, columns, pr.target, sqrt_w2, pr.blend);
     if (pr.m) {  // the pull μ‖σ − σ₀‖²: μ on H's σ diagonal, μ(σ − σ₀) in the gradient
       ne.H.bottomRightCorner(pr.m, pr.m).diagonal().array() += pr.shape->pull;
       ne.g.tail(pr.m) += pr.shape->pull * (q.tail(pr.m) - pr.sigma0);
