@@ -150,11 +150,34 @@ bool begin_table(FrameListState& state) {
   return true;
 }
 
-// The rows on screen only (ImGuiListClipper), in the order shown.
+// The place in the order shown of the current frame's row when the current frame changed
+// since the list was last drawn (so its row is to be brought into view), else -1. Only on a
+// change: between changes the person scrolls the list freely. The first list drawn (for this
+// media) opens at its top, where the sorted-by column's first rows are.
+int row_to_reveal(FrameListState& state, const Session& session) {
+  const int listed = state.listed_current;
+  state.listed_current = session.current;
+  if (session.current == listed || listed < 0) return -1;
+  const auto it = std::find(state.order.begin(), state.order.end(), session.current);
+  return it == state.order.end() ? -1 : int(it - state.order.begin());  // not listed: unfitted, filtered out
+}
+
+// True when the last item lies wholly inside the list's visible rows (below the frozen header).
+bool last_row_in_view() {
+  const ImDrawList* draw = ImGui::GetWindowDrawList();
+  return ImGui::GetItemRectMin().y >= draw->GetClipRectMin().y && ImGui::GetItemRectMax().y <= draw->GetClipRectMax().y;
+}
+
+// The rows on screen only (ImGuiListClipper), in the order shown, and the current frame's row
+// when it is to be revealed.
 void draw_rows(FrameListState& state, const Session& session, FrameListActions& out) {
   const bool shift = ImGui::GetIO().KeyShift, ctrl = ImGui::GetIO().KeyCtrl;
+  const int reveal = row_to_reveal(state, session);
   ImGuiListClipper clipper;
   clipper.Begin(int(state.order.size()));
+  // The clipper skips rows off screen; the row to reveal is laid out wherever it is, so the
+  // scroll can be aimed at it.
+  if (reveal >= 0) clipper.ForceDisplayRangeByIndices(reveal, reveal + 1);
   while (clipper.Step()) {
     for (int i = clipper.DisplayStart; i < clipper.DisplayEnd; ++i) {
       const int f = state.order[size_t(i)];
@@ -171,7 +194,11 @@ void draw_rows(FrameListState& state, const Session& session, FrameListActions& 
       if (clicked) {
         click_row(state, i, state.press_shift, state.press_ctrl);
         out.jump = f;
+        state.listed_current = f;  // the person's own click: the row is where they clicked it
       }
+      // Centred when out of view; a row already in view stays put, so stepping with the arrow
+      // keys does not make the list jump at every frame.
+      if (i == reveal && !last_row_in_view()) ImGui::SetScrollHereY(0.5f);
       // For scripts: by its place in the order shown, and by its frame.
       widgets().note(("frames: row " + std::to_string(i)).c_str());
       widgets().note(("frames: frame " + std::to_string(f)).c_str());

@@ -2,7 +2,8 @@
 // The frame list (View → Frame list, Ctrl+L): every frame in a table, sortable by frame, by
 // status and provenance, by the error relative to the lost threshold (1 = lost, as the
 // timeline draws it) and by the review distance; a click jumps to the frame, Shift+click
-// selects the rows between, Ctrl+click adds or removes one; the selection is accepted as key
+// selects the rows between, Ctrl+click adds or removes one; when the current frame changes by
+// other means, the list scrolls to its row; the selection is accepted as key
 // frames, its fits deleted, or the selected adapter re-run over it. Drawn ImGui-style: a free
 // function of its own state and the session, returning what the person asked for; the app
 // carries it out (frame_list_actions.cpp). Built for long videos: only the rows on screen are
@@ -30,11 +31,15 @@ struct FrameListState {
   std::vector<char> selected;  // per frame
   int anchor = -1;             // the frame a Shift+click extends from
   bool press_shift = false, press_ctrl = false;  // held when the row under the mouse was pressed
+  // The current frame when the list was last drawn: when it changes by anything but a click
+  // in the list (the timeline, a key, the frame field, a run the view follows), the list
+  // scrolls its row into view once, and leaves the scrolling to the person otherwise.
+  int listed_current = -1;  // -1: no list drawn yet
 
   // The selected frames, in frame order.
   std::vector<int> selection() const;
   void clear_selection();
-  void forget() { selected.clear(), order.clear(), order_valid = false, anchor = -1; }  // another media opened
+  void forget() { selected.clear(), order.clear(), order_valid = false, anchor = -1, listed_current = -1; }  // another media opened
 };
 
 struct FrameListActions {

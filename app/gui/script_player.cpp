@@ -47,7 +47,8 @@ ScriptPlayer::ScriptPlayer(const nlohmann::json& script, const std::string& wher
   static const char* known[] = {"key",         "tap",          "hurried_tap", "right_click", "click",
                                 "ctrl_click",  "shift_click",  "drag",        "drag_vertex", "drag_mesh",
                                 "type",        "move",         "scroll",      "frames",      "wait_job",
-                                "wait_done",   "screenshot",   "save",        "export",      "expect_status"};
+                                "wait_done",   "screenshot",   "save",        "export",      "expect_status",
+                                "expect_shown", "expect_hidden"};
   for (const auto& s : script.at("steps")) {
     const bool ok = s.is_object() && s.size() == 1 &&
                     std::any_of(std::begin(known), std::end(known), [&](const char* k) { return s.contains(k); });
@@ -294,6 +295,13 @@ bool ScriptPlayer::feed(ImGuiIO& io, ScriptHost& host, KeyEventQueue& keys) {
         const std::string want = s.at("expect_status").get<std::string>();
         if (host.status_line().find(want) == std::string::npos)
           fail("the status bar says \"" + host.status_line() + "\", not \"" + want + "\"");
+        done = true;
+      } else if (s.contains("expect_shown") || s.contains("expect_hidden")) {
+        // What the last frame drew in sight: the widget registry keeps only visible widgets.
+        const bool want = s.contains("expect_shown");
+        const std::string label = s.at(want ? "expect_shown" : "expect_hidden").get<std::string>();
+        if (widgets().centre(label).has_value() != want)
+          fail("the widget '" + label + "' is " + (want ? "not on screen" : "on screen"));
         done = true;
       } else if (s.contains("wait_job")) {
         // One frame first, so a job started by the previous step has been seen to start.

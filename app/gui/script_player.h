@@ -6,6 +6,8 @@
 //   {"tap":"Ctrl+S"}                     press and release within one frame, through the
 //                                        window's key queue (key_event_queue.h)
 //   {"expect_status":"text"}             fails the script unless the status bar holds text
+//   {"expect_shown":"label"} {"expect_hidden":"label"}  fails the script unless the widget
+//                                        so labelled was (or was not) in sight last frame
 //   {"hurried_tap":"Ctrl+B"}             Ctrl down one frame; then B down, Ctrl up and B up
 //                                        within the next (xdotool's order)
 //   {"right_click":[x,y]} {"right_click":{"vertex":7}}  a right click, at a point or a vertex

@@ -81,8 +81,6 @@ TEST(GuiFrameList, SortJumpDeleteUndoAcceptAndRepropagate) {
   EXPECT_EQ(re.at(2).fit.pose.tx, hole.at(2).fit.pose.tx);
 }
 
-// The smallest layout the GUI is made for: the list is reached from the View menu, sorted,
-// and its first row is still the worst frame.
 TEST(GuiFrameList, ReRunningScatteredFramesIsRefusedAndChangesNothing) {
   // Rows 0–1 while sorted by review distance are frames checked 25 apart: a run from the first
   // to the last would replace the fits of every frame between them, which nobody selected.
@@ -101,6 +99,19 @@ TEST(GuiFrameList, ReRunningScatteredFramesIsRefusedAndChangesNothing) {
   }
 }
 
+TEST(GuiFrameList, ScrollsToTheCurrentFrameWhenItChangesElsewhere) {
+  // All 4800 frames listed ("fitted only" unticked), the list at its top. The current frame
+  // moved by the frame field (3000), End (4799), Left (4798) and Home (0): each time the script
+  // (frame_list_reveal.json) fails unless that frame's row is in the list's visible rows; and
+  // unless the list, scrolled away by the wheel between two moves, stays where the person put it.
+  const std::string out = temp_dir("gui_frame_list_reveal");
+  const CommandResult r = run_script("frame_list_reveal.json", out, "1280x800");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(load_project(out + "/end.json").view.current_frame, 0);
+}
+
+// The smallest layout the GUI is made for: the list is reached from the View menu, sorted,
+// and its first row is still the worst frame.
 TEST(GuiFrameList, WorksAt800x500) {
   const std::string out = temp_dir("gui_frame_list_small");
   const CommandResult r = run_script("frame_list_small.json", out, "800x500");
