@@ -29,6 +29,7 @@ struct DragState {
   int unpin_vertex = -1;  // the vertex a right press began on
   ImVec2 start_mouse, last_mouse;
   Eigen::Vector2d grab_offset;
+  Eigen::Vector2d vertex_start;     // the dragged vertex when the drag began (image pixels)
   FrameRecord before;
   Eigen::VectorXd start_b;
   std::optional<ShapeBasis> basis;  // the basis (and σ) when a vertex drag began

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <cstdio>
 
+#include "gui/drag_target.h"
 #include "gui/gui_style.h"
 #include "gui/studio_app.h"
 #include "gui/widget_registry.h"
@@ -250,7 +251,8 @@ void StudioApp::handle_view_mouse(bool active, bool activated, bool deactivated)
       drag_.vertex = drag_.hovered_vertex;
       drag_.basis.emplace(session_->basis());
       // Keep the grab offset, so the vertex does not jump to the cursor's hot spot.
-      drag_.grab_offset = session_->vertices(f).col(drag_.vertex) - view_.transform.to_image(io.MousePos);
+      drag_.vertex_start = session_->vertices(f).col(drag_.vertex);
+      drag_.grab_offset = drag_.vertex_start - view_.transform.to_image(io.MousePos);
     } else {
       // A modifier chooses first; without one the ring and its handle turn and scale.
       drag_.kind = io.KeyShift ? DragKind::scale : io.KeyCtrl ? DragKind::rotate : drag_.hovered_handle != DragKind::none ? drag_.hovered_handle : DragKind::move;
@@ -297,7 +299,9 @@ void StudioApp::handle_view_mouse(bool active, bool activated, bool deactivated)
         // so the result depends on where the cursor is, not on the path it took.
         std::vector<int> pinned;
         if (auto it = session_->pins.find(f); it != session_->pins.end()) pinned.assign(it->second.begin(), it->second.end());
-        const Eigen::Vector2d cursor = view_.transform.to_image(io.MousePos) + drag_.grab_offset;
+        // A point of the picture: past its edge the vertex waits at the edge (drag_target.h).
+        const Eigen::Vector2d cursor = drag_target(view_.transform.to_image(io.MousePos) + drag_.grab_offset,
+                                                   drag_.vertex_start, session_->frame_size());
         const DragFitResult fit = fit_vertex_drag(*drag_.basis, drag_.start_b, drag_.vertex, cursor, pinned, drag_.shape_unlocked);
         if (drag_.shape_unlocked) session_->set_sigma(fit.sigma);  // first, so the record is projected with the new σ
         set_fit(fit.b);

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
 
 #include "candide/geometry/fit.h"
 #include "candide/geometry/pose_edit.h"
@@ -154,12 +155,29 @@ TEST(GuiDrag, BeyondTheImageNeverFoldsNorKeepsAFoldedKey) {
   ASSERT_GT(after.b.size(), 0);
   std::printf("chin dragged 400 px down: pitch %.1f°, yaw %.1f°, status %s\n", after.b[0], after.b[1],
               to_string(after.status));
+  // The target is a point of the picture (app/gui/drag_target.h): the chin goes to the bottom
+  // edge, not 400 px down (it ended 346 px past the edge, at 3.3 times the scale).
+  cv::VideoCapture video(std::string(CANDIDE_ASSETS_DIR) + "/media/franck.mp4", cv::CAP_FFMPEG);
+  ASSERT_TRUE(video.isOpened());
+  const double edge = video.get(cv::CAP_PROP_FRAME_HEIGHT) - 0.5;  // pixel centres at integers
+  const double chin_y0 = before.points(1, kChin), chin_y = after.points(1, kChin);
+  EXPECT_LE(chin_y, edge + 0.5);
+  EXPECT_GE(chin_y, edge - 1.0);
+  // The face grows no more than stretching it from its top, held where it was, down to the
+  // chin's new place would make it: a larger scale would move the top away from the hand too,
+  // which the drag's hold on the far face says not to (fit/drag_fit.h).
+  const double reach = chin_y0 - before.points.row(1).minCoeff();  // the chin's height below the top
+  const double stretch = (reach + (chin_y - chin_y0)) / reach, grown = after.b[5] / before.b[5];
+  std::printf("chin y %.1f → %.1f (bottom edge %.1f); scale %.2f → %.2f (×%.3f, a stretch from the top ×%.3f)\n", chin_y0,
+              chin_y, edge, before.b[5], after.b[5], grown, stretch);
+  EXPECT_LE(grown, stretch);
   EXPECT_LE(std::abs(after.b[0]), kMaxKeyTiltDeg);
   EXPECT_LE(std::abs(after.b[1]), kMaxKeyTiltDeg);
   if (after.status == FrameStatus::key) {
     EXPECT_TRUE(is_plausible_key_pose(pose_of(after.b)));
   }
-  // The drag pushes units onto their bounds, and their sliders turn amber (none before).
+  // The drag still pushes a unit onto its bound (the jaw fully open: one unit now, four when the
+  // chin went past the edge), and its slider turns amber (none before).
   const int amber_before = bound_coloured_pixels(out + "/before.png"), amber_after = bound_coloured_pixels(out + "/after.png");
   std::printf("units on a bound: %d before, %d after; bound-coloured pixels: %d before, %d after\n", units_on_a_bound(before),
               units_on_a_bound(after), amber_before, amber_after);
