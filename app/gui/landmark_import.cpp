@@ -11,7 +11,7 @@
 namespace candide::gui {
 
 void StudioApp::import_landmarks(const std::string& path) {
-  if (jobs_.job) return set_status("Wait for the propagation to end (or Esc) before importing landmarks.");
+  if (refused_during_run("Importing landmarks")) return;
   const int f = session_->current;
   try {
     const LandmarkStart start = start_from_landmark_files(session_->basis(), {path}, ShapeMode::fit);
@@ -32,7 +32,7 @@ void StudioApp::import_landmarks(const std::string& path) {
 }
 
 void StudioApp::fit_shape_from_key_frames() {
-  if (jobs_.job) return set_status("Wait for the propagation to end (or Esc) before fitting the shape.");
+  if (refused_during_run("Fitting the shape")) return;
   // A key frame's vertices are the person's accepted fit; the vertices they placed (pins)
   // carry the evidence, so with four or more pins only those count, else the whole mesh.
   std::vector<int> keys;

@@ -309,7 +309,7 @@ void StudioApp::poll_job() {
 }
 
 void StudioApp::undo() {
-  if (jobs_.job) return set_status("Wait for the propagation to end (or Esc) before undoing.");
+  if (refused_during_run("Undo")) return;
   if (const UndoStep* s = session_->history.undo(session_->mutable_frames())) {
     if (s->sigma_before.size()) session_->set_sigma(s->sigma_before);
     for (const auto& [frame, vertex] : s->pins_added) session_->pins[frame].erase(vertex);

@@ -136,7 +136,8 @@ TEST(GuiNoLoss, AHurriedTapThatLetsGoOfCtrlFirstStillSaves) {
 TEST(GuiNoLoss, AKeyPressedDuringARunSaysWhyItWasRefused) {
   // Ctrl+B while a run to the end of the video goes on cannot start a second one. It used to
   // be dropped without a word, so a press as a run ended looked like a lost key; the script
-  // fails unless the status bar says so at once and again when the run ends.
+  // fails unless the status bar says so at once and again when the run ends. Ctrl+Z during
+  // the run is refused in the same words as every other action.
   const std::string out = temp_dir("gui_no_loss_refused");
   const CommandResult r = run_script("refused_during_run", out);
   EXPECT_EQ(r.exit_code, 0) << r.err;
