@@ -2,6 +2,7 @@
 // Where the panels go: fixed regions computed from the display size each frame, so the
 // layout is the same in every run (scripts and goldens rely on it) and needs no ini file.
 #include <imgui.h>
+#include <initializer_list>
 
 namespace candide::gui {
 
@@ -32,6 +33,15 @@ inline Layout layout_for(ImVec2 display, int toolbar_rows = 1) {
   l.timeline = {{0, bottom}, {display.x, kTimelineHeight}};
   l.status = {{0, display.y - kStatusHeight}, {display.x, kStatusHeight}};
   return l;
+}
+
+// The width a row of buttons with these labels takes (plus `extra` for other widgets), for a
+// panel that wraps or right-aligns a group of them.
+inline float buttons_width(std::initializer_list<const char*> labels, float extra = 0) {
+  const ImGuiStyle& st = ImGui::GetStyle();
+  float w = extra;
+  for (const char* l : labels) w += ImGui::CalcTextSize(l, nullptr, true).x + 2 * st.FramePadding.x + st.ItemSpacing.x;
+  return w;
 }
 
 inline void place(const Region& r) {

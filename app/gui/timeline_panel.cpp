@@ -9,6 +9,7 @@
 #include <cstdio>
 
 #include "gui/background_job.h"
+#include "gui/gui_layout.h"
 #include "gui/session.h"
 #include "gui/timeline_panel.h"
 #include "gui/widget_registry.h"
@@ -84,10 +85,7 @@ void draw_span_label(int first, int span, int n) {
 // window is too narrow for the legend beside them).
 void draw_tools(bool busy, TimelineActions& out) {
   const char* tools[] = {"Check this frame", "Next frame to review", "Jump to worst frame"};
-  const ImGuiStyle& style = ImGui::GetStyle();
-  float tools_width = 0;
-  for (const char* t : tools) tools_width += ImGui::CalcTextSize(t).x + 2 * style.FramePadding.x + style.ItemSpacing.x;
-  const float right = ImGui::GetWindowContentRegionMax().x - tools_width;
+  const float right = ImGui::GetWindowContentRegionMax().x - buttons_width({tools[0], tools[1], tools[2]});
   ImGui::SameLine();
   if (ImGui::GetCursorPosX() > right) ImGui::NewLine();
   else ImGui::SameLine(right);

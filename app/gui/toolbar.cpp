@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "gui/file_picker.h"
+#include "gui/gui_layout.h"
 #include "gui/studio_app.h"
 #include "gui/widget_registry.h"
 #include "candide/util/input_error.h"
@@ -155,16 +156,6 @@ void StudioApp::poll_file_picker() {
     request_open(*chosen);
   }
 }
-
-namespace {
-// The width a row of buttons with these labels takes (plus `extra` for other widgets).
-float buttons_width(std::initializer_list<const char*> labels, float extra = 0) {
-  const ImGuiStyle& st = ImGui::GetStyle();
-  float w = extra;
-  for (const char* l : labels) w += ImGui::CalcTextSize(l, nullptr, true).x + 2 * st.FramePadding.x + st.ItemSpacing.x;
-  return w;
-}
-}  // namespace
 
 void StudioApp::draw_toolbar() {
   const bool busy = jobs_.job != nullptr;
