@@ -87,6 +87,11 @@ add_test(NAME gui.layout_small COMMAND ${CMAKE_COMMAND} -DCANDIDE=$<TARGET_FILE:
   -DSCRIPT=${CANDIDE_ASSETS_DIR}/gui/layout_small.json -DOUT=${CMAKE_CURRENT_BINARY_DIR}/gui/layout_small
   -DMEDIA=${CANDIDE_ASSETS_DIR}/media/franck.mp4 -DCHECK=layout_small -DSIZE=800x500
   -P ${CMAKE_CURRENT_SOURCE_DIR}/gui/run_gui_script.cmake)
+# A long status sentence at 800×500 is not drawn over by the status bar's figures.
+add_test(NAME gui.status_room COMMAND ${CMAKE_COMMAND} -DCANDIDE=$<TARGET_FILE:candide>
+  -DSCRIPT=${CANDIDE_ASSETS_DIR}/gui/status_room.json -DOUT=${CMAKE_CURRENT_BINARY_DIR}/gui/status_room
+  -DMEDIA=${CANDIDE_ASSETS_DIR}/media/franck.mp4 -DCHECK=status_room -DSIZE=800x500
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/gui/run_gui_script.cmake)
 add_test(NAME gui.help_overlay COMMAND ${CMAKE_COMMAND} -DCANDIDE=$<TARGET_FILE:candide>
   -DSCRIPT=${CANDIDE_ASSETS_DIR}/gui/help_overlay.json -DOUT=${CMAKE_CURRENT_BINARY_DIR}/gui/help
   -DMEDIA=${CANDIDE_ASSETS_DIR}/media/franck.mp4 -DCHECK=golden
@@ -108,7 +113,7 @@ if(NOT CANDIDE_SANITIZE AND NOT CANDIDE_FUZZ)
     ENVIRONMENT "LP_NUM_THREADS=1;GALLIUM_DRIVER=llvmpipe")
 endif()
 set_tests_properties(gui.autofit gui.drag_vertex gui.propagate50 gui.undo_redo gui.cancel gui.adapt_frame
-  gui.help_overlay
+  gui.help_overlay gui.status_room
   PROPERTIES ENVIRONMENT "LP_NUM_THREADS=1;GALLIUM_DRIVER=llvmpipe")
 
 # libFuzzer targets of the readers (clang, -DCANDIDE_FUZZ=ON); see fuzz/CMakeLists.txt.

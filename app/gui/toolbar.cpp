@@ -248,7 +248,15 @@ void StudioApp::draw_status_bar() {
     ImGui::ProgressBar(fraction, ImVec2(360, 0), text);
     ImGui::SameLine();
   }
-  ImGui::TextUnformatted(frame_time_.shown ? frame_time_.text().c_str() : status_.c_str());
+  // The status sentence comes first: the model and cache figures on the right are drawn only
+  // where the sentence leaves room for them (a long sentence once ran under them), and a
+  // sentence wider than the bar shows whole in a tooltip.
+  const std::string sentence = frame_time_.shown ? frame_time_.text() : status_;
+  const float sentence_left = ImGui::GetCursorPosX();
+  ImGui::TextUnformatted(sentence.c_str());
+  const float sentence_right = sentence_left + ImGui::GetItemRectSize().x;
+  widgets().note_rect("status text", ImGui::GetItemRectMin(), ImGui::GetItemRectMax());
+  if (sentence_right > ImGui::GetWindowWidth() - 12 && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", sentence.c_str());
   char right[160];
   char model[80] = "texture model: template";
   if (trained_)
@@ -256,8 +264,11 @@ void StudioApp::draw_status_bar() {
                   100.0 * trained_->texture.variance_kept());
   std::snprintf(right, sizeof right, "%s  ·  cache %d frames, %.0f MB", model, session_->cache().cached_count(),
                 session_->cache().bytes() / 1048576.0);
-  ImGui::SameLine(ImGui::GetWindowWidth() - ImGui::CalcTextSize(right).x - 12);
+  const float right_left = ImGui::GetWindowWidth() - ImGui::CalcTextSize(right).x - 12;
+  if (right_left < sentence_right + 24) return;
+  ImGui::SameLine(right_left);
   ImGui::TextDisabled("%s", right);
+  widgets().note_rect("status info", ImGui::GetItemRectMin(), ImGui::GetItemRectMax());
 }
 
 }  // namespace candide::gui

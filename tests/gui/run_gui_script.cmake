@@ -539,6 +539,12 @@ elseif(CHECK STREQUAL "layout_small")
   expect("the view should show frame 120's picture, shows ${shown}" shown EQUAL 120)
   expect("no screenshot" EXISTS "${OUT}/layout_small.png")
 
+elseif(CHECK STREQUAL "status_room")
+  # At 800×500 a long status sentence (a drag that stops short) leaves no room for the model
+  # and cache figures, which are then not drawn rather than drawn under the sentence; with a
+  # short sentence they are there. The script's expect_shown/expect_hidden steps check it.
+  expect("no screenshot" EXISTS "${OUT}/status_room.png")
+
 elseif(CHECK STREQUAL "golden")
   get_filename_component(name "${GOLDEN}" NAME_WE)
   string(REGEX REPLACE "^gui_" "" shot "${name}")
