@@ -38,8 +38,9 @@ void draw_in_place(const ImDrawList*, const ImDrawCmd* cmd) {
                                scene.origin.y + scene.size.height);
   // The panel's clip when the callback was added: its content, inside the window's outline.
   const cv::Rect clip = pixels(cmd->ClipRect.x, cmd->ClipRect.y, cmd->ClipRect.z, cmd->ClipRect.w);
-  scene.renderer->begin_in_view(view, clip, int(std::lround(data->DisplaySize.y * scale.y)), scene.size,
-                                scene.background);
+  // The framebuffer's height rounded as ImGuiGlRenderer rounds it, so both agree on row 0.
+  const int framebuffer_height = int(data->DisplaySize.y * scale.y);
+  scene.renderer->begin_in_view(view, clip, framebuffer_height, scene.size, scene.background);
   draw_view_scene(*scene.renderer, scene);
 }
 }  // namespace
