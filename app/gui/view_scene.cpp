@@ -15,7 +15,7 @@ void draw_view_scene(SceneRenderer& renderer, ViewScene& scene) {
     renderer.draw_image(scene.picture, scene.image_rect, style);
   }
   if (scene.textured)
-    renderer.draw_textured_model(scene.synth_source, scene.source_points, scene.textured_points, scene.depth);
+    renderer.draw_textured_model(scene.synth_source, scene.source_points, scene.points, scene.depth);
   if (scene.onion) renderer.draw_onion_skin(scene.onion_points, scene.onion_status, scene.wire);
   if (scene.mesh) {
     renderer.draw_wireframe(scene.points, scene.status, scene.wire);

@@ -28,7 +28,7 @@ struct ViewScene {
   // The texture model's face mapped onto the mesh (View → Synthesised face).
   bool textured = false;
   cv::Mat synth_source;
-  Eigen::Matrix2Xd source_points, textured_points;
+  Eigen::Matrix2Xd source_points;  // in the normalised frame; drawn at `points`
   Eigen::VectorXd depth;
   // The previous frame's mesh, faint (View → Onion skin), then this picture's own mesh.
   bool onion = false, mesh = false;

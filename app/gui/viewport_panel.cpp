@@ -98,7 +98,6 @@ void StudioApp::describe_scene(ImVec2 origin, cv::Size size) {
     const Eigen::VectorXd g = session_->basis().shape(rec.b.tail(session_->basis().free_count()));
     s.synth_source = texture_.synth_source;
     s.source_points = image.frontal_vertices();
-    s.textured_points = s.points;
     s.depth = vertex_depth(pose_of(rec.b), g);
   }
   if (s.onion) {
@@ -178,16 +177,16 @@ void StudioApp::draw_viewport() {
 
   describe_scene(origin, size);
   ImDrawList* dl = ImGui::GetWindowDrawList();
-  // The window has no background under the scene (studio_app.cpp), and the scene is drawn
-  // where it is shown (view_scene.h): under llvmpipe every pixel of a pass costs.
-  // CANDIDE_GUI_VIEW_PASSES=copy draws it the previous way, into the off-screen target and
-  // copied without blending, for tests/bench/gui_view_passes.sh to measure both in one run.
-  // The window's outline, which ImGui leaves out with its background.
+  // The window has no background under the scene (studio_app.cpp), so its outline, which
+  // ImGui leaves out with the background, is drawn here.
   const ImVec2 wp = ImGui::GetWindowPos(), ws = ImGui::GetWindowSize();
   dl->PushClipRect(wp, ImVec2(wp.x + ws.x, wp.y + ws.y));  // the content's clip leaves the outline out
   dl->AddRect(wp, ImVec2(wp.x + ws.x, wp.y + ws.y), ImGui::GetColorU32(ImGuiCol_Border), ImGui::GetStyle().WindowRounding, 0,
               ImGui::GetStyle().WindowBorderSize);
   dl->PopClipRect();
+  // The scene is drawn where it is shown (view_scene.h): under llvmpipe every pixel of a pass
+  // costs. CANDIDE_GUI_VIEW_PASSES=copy draws it the previous way, into the off-screen target
+  // and copied without blending, for tests/bench/gui_view_passes.sh to measure both in one run.
   if (view_drawn_by_copy()) {
     renderer_->begin_frame(size, kViewBackground);
     draw_view_scene(*renderer_, scene_);

@@ -11,13 +11,8 @@ NormalEquations point_normal_equations(const Pose& pose, const Eigen::VectorXd& 
                                        const Eigen::MatrixXd* blend) {
   const Eigen::Matrix2Xd p = project(pose, g);
   const Eigen::MatrixXd J = projection_jacobian(pose, g, columns);
-  if (!blend) {
-    const Eigen::Matrix2Xd misses = p - target;
-    return weighted_normal_equations(J, misses.reshaped(), row_weights);
-  }
-  const Eigen::Matrix2Xd landmarks = p * blend->transpose();
-  const Eigen::Matrix2Xd misses = landmarks - target;
-  return weighted_normal_equations(blended_jacobian(*blend, J), misses.reshaped(), row_weights);
+  const Eigen::Matrix2Xd misses = (blend ? Eigen::Matrix2Xd(p * blend->transpose()) : p) - target;
+  return weighted_normal_equations(blend ? blended_jacobian(*blend, J) : J, misses.reshaped(), row_weights);
 }
 
 }  // namespace candide

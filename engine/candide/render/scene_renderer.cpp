@@ -83,7 +83,7 @@ void SceneRenderer::begin_frame(cv::Size size, Rgba background) {
   target_.bind(size);
   in_target_ = true;
   glDisable(GL_SCISSOR_TEST);
-  start(size, background, 1.0f);
+  start(size, background);
 }
 
 void SceneRenderer::begin_in_view(cv::Rect view, cv::Rect clip, int framebuffer_height, cv::Size size,
@@ -97,10 +97,10 @@ void SceneRenderer::begin_in_view(cv::Rect view, cv::Rect clip, int framebuffer_
   clip &= view;
   glEnable(GL_SCISSOR_TEST);
   glScissor(clip.x, framebuffer_height - clip.y - clip.height, clip.width, clip.height);
-  start(size, background, -1.0f);
+  start(size, background);
 }
 
-void SceneRenderer::start(cv::Size size, Rgba background, float y_sign) {
+void SceneRenderer::start(cv::Size size, Rgba background) {
   // State another drawer (the GUI's ImGui backend) may have left: reset what affects us.
   glDisable(GL_CULL_FACE);
   glDisable(GL_STENCIL_TEST);
@@ -111,15 +111,16 @@ void SceneRenderer::start(cv::Size size, Rgba background, float y_sign) {
   glDepthMask(GL_TRUE);  // else glClear would leave the depth buffer as it was
   glClearColor(background.r, background.g, background.b, background.a);
   glClearDepth(1.0);
-  // The depth buffer is cleared by the draws that test depth (the textured model, a
-  // translucent layer), each before it draws; in a window's framebuffer, whose depth shares
-  // its pixels with the stencil, a depth clear here would be one more pass over the view.
-  glClear(in_target_ ? GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT : GL_COLOR_BUFFER_BIT);
+  // Colour only: the draws that test depth (the textured model, a translucent layer) clear
+  // the depth buffer themselves, each before it draws, so a clear here would be one more pass
+  // over the picture (in a window's framebuffer, whose depth shares its pixels with the stencil).
+  glClear(GL_COLOR_BUFFER_BIT);
   const float w = static_cast<float>(size.width), h = static_cast<float>(size.height);
   for (const ShaderProgram* p : {&image_program_, &wire_program_, &textured_program_}) {
     p->use();
     glUniform2f(p->uniform("target_size"), w, h);
-    glUniform1f(p->uniform("y_sign"), y_sign);
+    // Off-screen, GL row 0 is the image's top row; in a window's framebuffer it is the bottom.
+    glUniform1f(p->uniform("y_sign"), in_target_ ? 1.0f : -1.0f);
   }
 }
 

@@ -86,7 +86,7 @@ class SceneRenderer {
   void draw_dots(const Eigen::Matrix2Xd& points, const std::vector<int>* which, Rgba colour, float radius);
   void draw_wire_vertices(const std::vector<float>& vertices, bool opaque);
   void check_points(const Eigen::Matrix2Xd& points, const char* what) const;
-  void start(cv::Size size, Rgba background, float y_sign);
+  void start(cv::Size size, Rgba background);  // after in_target_ is set
 
   std::vector<std::array<int, 3>> triangles_;
   std::vector<std::array<int, 2>> edges_;
