@@ -34,6 +34,12 @@ set(CANDIDE_WARNINGS -Wall -Wextra -Wpedantic)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   list(APPEND CANDIDE_WARNINGS -Wshadow=local)  # GCC's spelling; clang has no "=local" form
 endif()
+# CI builds with it on (.ci/setup), so a warning in our code fails the run rather than scroll
+# past; off by default, so a newer compiler's new warning does not stop a user's build.
+option(CANDIDE_WERROR "Treat warnings in Candide Studio's own code as errors" OFF)
+if(CANDIDE_WERROR)
+  list(APPEND CANDIDE_WARNINGS -Werror)
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio video objdetect calib3d features2d)
@@ -44,14 +50,17 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(Threads REQUIRED)
 
-# What to build besides the engine, the renderer and the command line. The tests drive the
-# GUI (scripted sessions, the no-loss tests), so they need it.
-include(CMakeDependentOption)
+# What to build besides the engine, the renderer and the command line. Without the GUI the
+# tests that drive it (scripted sessions, the no-loss tests) are left out, the rest build.
 option(CANDIDE_BUILD_GUI "Build the annotation GUI (Dear ImGui on GLFW) into candide" ON)
-cmake_dependent_option(CANDIDE_BUILD_TESTS "Build the tests (GoogleTest, CTest)" ON "CANDIDE_BUILD_GUI" OFF)
+option(CANDIDE_BUILD_TESTS "Build the tests (GoogleTest, CTest)" ON)
 option(CANDIDE_BUILD_BENCHMARKS "Build the Google Benchmark programs of tests/bench" ON)
 if(CANDIDE_BUILD_GUI)
   pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+  # The GLFW input backend's header sits in a backends/ folder beside imgui.h (Debian's
+  # libimgui-dev): found from pkg-config's include folder, not spelled as a path.
+  find_path(IMGUI_BACKENDS_DIR imgui_impl_glfw.h PATHS ${IMGUI_INCLUDE_DIRS} PATH_SUFFIXES backends
+            NO_DEFAULT_PATH REQUIRED)
 endif()
 if(CANDIDE_BUILD_TESTS)
   find_package(GTest REQUIRED)
@@ -71,9 +80,13 @@ add_subdirectory(app)
 # The CMake package of the installed engine (engine/CMakeLists.txt installs its parts), and the
 # same targets from this build tree for a project that points candide_DIR here.
 include(CMakePackageConfigHelpers)
+# Two export sets, so that a project using the engine alone is never asked for GLFW: the
+# engine's (candide::engine) and the renderer's (candide::render, COMPONENTS render).
 set(CANDIDE_PACKAGE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/candide)
-install(EXPORT candideTargets NAMESPACE candide:: DESTINATION ${CANDIDE_PACKAGE_DIR} COMPONENT engine)
-export(EXPORT candideTargets NAMESPACE candide:: FILE ${CMAKE_BINARY_DIR}/candideTargets.cmake)
+foreach(part Engine Render)
+  install(EXPORT candide${part}Targets NAMESPACE candide:: DESTINATION ${CANDIDE_PACKAGE_DIR} COMPONENT engine)
+  export(EXPORT candide${part}Targets NAMESPACE candide:: FILE ${CMAKE_BINARY_DIR}/candide${part}Targets.cmake)
+endforeach()
 configure_package_config_file(engine/candideConfig.cmake.in ${CMAKE_BINARY_DIR}/candideConfig.cmake
   INSTALL_DESTINATION ${CANDIDE_PACKAGE_DIR})
 write_basic_package_version_file(${CMAKE_BINARY_DIR}/candideConfigVersion.cmake COMPATIBILITY SameMinorVersion)

@@ -29,7 +29,7 @@ endif()
 # drawing is our own GL 3.3 renderer (gui/imgui_gl_renderer.h) through glad's loader.
 if(CANDIDE_BUILD_GUI)
   target_link_libraries(candide PRIVATE PkgConfig::IMGUI)
-  target_include_directories(candide SYSTEM PRIVATE /usr/include/imgui/backends)
+  target_include_directories(candide SYSTEM PRIVATE ${IMGUI_BACKENDS_DIR})
 endif()
 # `cmake --install` (component "app") puts the command line in bin/.
 install(TARGETS candide RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT app)

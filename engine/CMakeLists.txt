@@ -22,23 +22,20 @@ target_link_libraries(candide_engine PUBLIC
 # (OpenCV's imported targets carry their include folder; this makes it a system one here, so
 # its headers' warnings stay out of ours.)
 target_include_directories(candide_engine SYSTEM PUBLIC $<BUILD_INTERFACE:${OpenCV_INCLUDE_DIRS}>)
-# dlib's 68-point landmark detector (Debian libdlib-dev). libdlib, plus LAPACK and BLAS,
-# which Debian's dlib/config.h makes its inline matrix code call from our objects; the
-# SQLite and image libraries its pkg-config file also lists are only libdlib's own and reach
-# the executable through it. None of them is libGL (tests/cli/ldd_check).
-find_library(DLIB_LIBRARY NAMES dlib REQUIRED)
-find_library(DLIB_LAPACK_LIBRARY NAMES lapack REQUIRED)
-find_library(DLIB_BLAS_LIBRARY NAMES blas REQUIRED)
-find_path(DLIB_INCLUDE_DIR dlib/image_processing/shape_predictor.h REQUIRED)
-target_link_libraries(candide_engine PUBLIC ${DLIB_LIBRARY} ${DLIB_LAPACK_LIBRARY} ${DLIB_BLAS_LIBRARY})
-target_include_directories(candide_engine SYSTEM PRIVATE ${DLIB_INCLUDE_DIR})
+# dlib's 68-point landmark detector (Debian libdlib-dev), through dlib's own CMake package:
+# its target carries LAPACK and BLAS, which Debian's dlib/config.h makes its inline matrix code
+# call from our objects. Private: no header of ours includes dlib; an installed engine asks for
+# dlib by find_dependency (candideConfig.cmake), not by this machine's library paths.
+find_package(dlib 19 REQUIRED)
+target_link_libraries(candide_engine PRIVATE dlib::dlib)
 
 add_subdirectory(candide/render)
 
 # Installed for other projects (component "engine"): the libraries, every header under
 # include/candide/<room>/, and the CMake package the root CMakeLists writes (find_package(candide)
 # → candide::engine, candide::render). tests/package builds an outside project against it.
-install(TARGETS candide_engine EXPORT candideTargets
+install(TARGETS candide_engine EXPORT candideEngineTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT engine)
+# (render/asan_default_options.h is our executables' own sanitizer setting, not an interface.)
 install(DIRECTORY candide/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/candide COMPONENT engine
-  FILES_MATCHING PATTERN "*.h")
+  FILES_MATCHING PATTERN "*.h" PATTERN "asan_default_options.h" EXCLUDE)

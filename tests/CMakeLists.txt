@@ -1,7 +1,15 @@
 # Unit and accuracy tests (GoogleTest under CTest). Tests read the real Candide model that
 # set-up copies into assets/, and the sample media in assets/media/.
 file(GLOB UNIT_SOURCES CONFIGURE_DEPENDS unit/*.cpp)
+# Without the GUI, the files that test it are left out and the GUI cases of the others skip
+# (test_support.h, CANDIDE_SKIP_WITHOUT_GUI); only test_support.cpp sees the setting, so the
+# other objects are the same in both builds.
+if(NOT CANDIDE_BUILD_GUI)
+  list(FILTER UNIT_SOURCES EXCLUDE REGEX "/unit/gui_[^/]*_test\\.cpp$")
+endif()
 add_executable(candide_tests ${UNIT_SOURCES})
+set_source_files_properties(unit/test_support.cpp PROPERTIES
+  COMPILE_DEFINITIONS CANDIDE_WITH_GUI=$<BOOL:${CANDIDE_BUILD_GUI}>)
 target_compile_options(candide_tests PRIVATE ${CANDIDE_WARNINGS})
 target_compile_definitions(candide_tests PRIVATE
   CANDIDE_ASSETS_DIR="${CANDIDE_ASSETS_DIR}"
@@ -72,6 +80,7 @@ if(NOT CANDIDE_SANITIZE AND NOT CANDIDE_FUZZ)
   set_tests_properties(package.find_package PROPERTIES TIMEOUT 300)
 endif()
 
+if(CANDIDE_BUILD_GUI)
 # Scripted GUI sessions, run headless on OSMesa; each checks the saved project or compares a
 # screenshot with its golden (tests/gui/run_gui_script.cmake).
 foreach(s autofit drag_vertex propagate50 undo_redo cancel adapt_frame rotate_scale shape_units shape_drag
@@ -115,6 +124,7 @@ endif()
 set_tests_properties(gui.autofit gui.drag_vertex gui.propagate50 gui.undo_redo gui.cancel gui.adapt_frame
   gui.help_overlay gui.status_room
   PROPERTIES ENVIRONMENT "LP_NUM_THREADS=1;GALLIUM_DRIVER=llvmpipe")
+endif()
 
 # libFuzzer targets of the readers (clang, -DCANDIDE_FUZZ=ON); see fuzz/CMakeLists.txt.
 if(CANDIDE_FUZZ)

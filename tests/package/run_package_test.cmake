@@ -23,6 +23,9 @@ list(LENGTH headers count)
 if(count LESS 50)
   message(FATAL_ERROR "Only ${count} headers were installed under ${prefix}/include/candide.")
 endif()
+if(EXISTS "${prefix}/include/candide/render/asan_default_options.h")
+  message(FATAL_ERROR "The executables' own sanitizer setting (render/asan_default_options.h) was installed as an interface.")
+endif()
 foreach(h ${headers})
   file(STRINGS "${h}" includes REGEX "^#include \"")
   foreach(line ${includes})
@@ -39,9 +42,30 @@ if(NOT EXISTS "${prefix}/lib/cmake/candide/candideConfig.cmake" AND NOT EXISTS "
   endif()
 endif()
 
+# The installed package names its dependencies by their own CMake packages (find_dependency),
+# never by this machine's library files: a path such as /usr/lib/…/libdlib.so in the exported
+# targets would break on any other machine.
+file(GLOB target_files "${prefix}/lib*/cmake/candide/candide*Targets*.cmake")
+foreach(f ${target_files})
+  file(STRINGS "${f}" absolute REGEX "INTERFACE_LINK_LIBRARIES.*\"[^\"]*/lib[A-Za-z0-9_+-]*\\.(so|a)")
+  if(absolute)
+    message(FATAL_ERROR "${f} links libraries by absolute path:\n${absolute}")
+  endif()
+endforeach()
+
 set(launcher)
 if(LAUNCHER)
   set(launcher "-DCMAKE_CXX_COMPILER_LAUNCHER=${LAUNCHER}")
+endif()
+# First a project that uses the engine alone, with GLFW made unfindable: the engine must not
+# ask for it. Then the project that uses the renderer too; its output is checked below.
+run("Configuring the engine-only outside project" ${CMAKE_COMMAND} -S "${SOURCE}" -B "${OUT}/engine-only"
+    -G "${GENERATOR}" -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_PREFIX_PATH=${prefix}" -DWITH_RENDER=OFF
+    -DCMAKE_DISABLE_FIND_PACKAGE_glfw3=ON ${launcher})
+run("Building the engine-only outside project" ${CMAKE_COMMAND} --build "${OUT}/engine-only")
+run("Running the engine-only outside program" "${OUT}/engine-only/uses_candide" "${MODEL}")
+if(NOT run_output MATCHES "vertices 113\n")
+  message(FATAL_ERROR "The engine-only outside program did not read Candide-3's 113 vertices:\n${run_output}")
 endif()
 run("Configuring the outside project" ${CMAKE_COMMAND} -S "${SOURCE}" -B "${OUT}/build" -G "${GENERATOR}"
     -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_PREFIX_PATH=${prefix}" ${launcher})

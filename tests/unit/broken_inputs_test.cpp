@@ -336,6 +336,7 @@ class BrokenInputs : public testing::TestWithParam<BrokenInput> {};
 
 TEST_P(BrokenInputs, OneSentenceExitOneNothingWritten) {
   const BrokenInput& c = GetParam();
+  if (std::string(c.command).rfind("gui ", 0) == 0) CANDIDE_SKIP_WITHOUT_GUI();
   const std::string dir = test::temp_dir(std::string("broken_") + c.name);
   const std::string in = dir + "/" + c.file;
   if (c.folder) {
@@ -636,6 +637,7 @@ class Misuses : public testing::TestWithParam<Misuse> {};
 
 TEST_P(Misuses, OneSentenceExitOneEveryFileUnchanged) {
   const Misuse& c = GetParam();
+  if (std::string(c.command).rfind("gui ", 0) == 0) CANDIDE_SKIP_WITHOUT_GUI();
   const std::string dir = test::temp_dir(std::string("misuse_") + c.name);
   c.setup(dir);
   const auto before = snapshot(dir);

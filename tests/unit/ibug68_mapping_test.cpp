@@ -76,7 +76,9 @@ TEST(Ibug68Mapping, EveryPointIsAFaceVertexOrOnAMeshEdge) {
     }
     EXPECT_GE(p.t, 0.0);
     EXPECT_LE(p.t, 1.0);
-    if (p.a != p.b) EXPECT_TRUE(edge_set.count({std::min(p.a, p.b), std::max(p.a, p.b)})) << p.a << "–" << p.b;
+    if (p.a != p.b) {
+      EXPECT_TRUE(edge_set.count({std::min(p.a, p.b), std::max(p.a, p.b)})) << p.a << "–" << p.b;
+    }
   }
 }
 
@@ -143,7 +145,9 @@ TEST(Ibug68Mapping, MirrorPairsAreMirrorImagesOnTheModel) {
     EXPECT_NEAR(g(0, k), -g(0, m), 1e-9);
     EXPECT_NEAR(g(1, k), g(1, m), 1e-9);
     EXPECT_NEAR(g(2, k), g(2, m), 1e-9);
-    if (m == k) EXPECT_NEAR(g(0, k), 0.0, 1e-9) << "a midline point";
+    if (m == k) {
+      EXPECT_NEAR(g(0, k), 0.0, 1e-9) << "a midline point";
+    }
   }
 }
 
@@ -156,8 +160,11 @@ TEST(Ibug68Mapping, PointsSitWhereIbugPutsThem) {
   EXPECT_GT(g(1, 37), g(1, 30));
   EXPECT_GT(g(1, 30), g(1, 51));
   EXPECT_GT(g(1, 51), g(1, 57));
-  for (int k = 0; k < kIbug68Count; ++k)
-    if (k != 8) EXPECT_GT(g(1, k), g(1, 8)) << "point " << k << " is below the chin";
+  for (int k = 0; k < kIbug68Count; ++k) {
+    if (k != 8) {
+      EXPECT_GT(g(1, k), g(1, 8)) << "point " << k << " is below the chin";
+    }
+  }
   // Eye corners: the outer one further out than the inner; the jaw widest at its top.
   EXPECT_LT(g(0, 36), g(0, 39));
   EXPECT_GT(g(0, 45), g(0, 42));

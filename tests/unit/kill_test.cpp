@@ -227,6 +227,7 @@ TEST(KillDuringSave, TrackProjectSurvivesSigkill) {
 constexpr int kGuiFramesPerRun = 50;
 
 TEST(KillDuringSave, GuiPropagationSurvivesSigkill) {
+  CANDIDE_SKIP_WITHOUT_GUI();
   const std::string script = std::string(CANDIDE_ASSETS_DIR) + "/gui/kill_propagate.json";
   auto args = [&](const std::string& out) {
     return std::vector<std::string>{"gui", "--headless", "--script", script, "--out", out, media("franck.mp4")};

@@ -62,6 +62,8 @@ void expect_input_error(const std::function<void()>& read, const std::string& pa
   }
 }
 
+bool gui_built() { return CANDIDE_WITH_GUI; }
+
 CommandResult run_candide(const std::string& args) {
   static int counter = 0;
   const std::string dir = temp_dir("run_" + std::to_string(counter++));

@@ -26,6 +26,14 @@ CommandResult run_candide(const std::string& args);
 
 void write_text(const std::string& path, const std::string& text);
 
+// Whether `candide` was built with the GUI (CANDIDE_BUILD_GUI). The tests that drive
+// `candide gui` skip, saying so, in a build without it.
+bool gui_built();
+#define CANDIDE_SKIP_WITHOUT_GUI() \
+  do {                             \
+    if (!::candide::test::gui_built()) GTEST_SKIP() << "candide was built without the GUI (CANDIDE_BUILD_GUI=OFF)"; \
+  } while (0)
+
 // What a value becomes after the readers' 9-significant-digit printing and reading back.
 double printed(double v);
 

@@ -271,7 +271,7 @@ ShapeFitResult fit_shape_to_frames(const ShapeBasis& basis, const std::vector<La
     weight_sum += w.sum();
     // The frame's own start: the pose and AUs fitted with σ at the prior (a linear start
     // refined), so the joint problem starts near its answer; a given start is refined too.
-    std::optional<Eigen::VectorXd> start = fr.start;
+    const std::optional<Eigen::VectorXd>& start = fr.start;
     if (start && start->size() != jp.nb)
       throw InputError(which + ": the start has " + std::to_string(start->size()) + " parameters, expected " +
                        std::to_string(jp.nb) + ".");

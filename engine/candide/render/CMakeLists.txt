@@ -43,7 +43,7 @@ if(RENDER_SOURCES)
 endif()
 
 if(TARGET candide_render)
-  install(TARGETS candide_render candide_glad EXPORT candideTargets
+  install(TARGETS candide_render candide_glad EXPORT candideRenderTargets
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT engine)
   install(DIRECTORY "${GLAD_OUT}/include/" DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/candide/third_party
     COMPONENT engine)
