@@ -6,7 +6,7 @@
 #include <limits>
 
 #include "candide/adapt/detected_start.h"
-#include "candide/fit/ibug68_mapping.h"
+#include "candide/model/ibug68_mapping.h"
 #include "candide/geometry/fit.h"
 #include "candide/geometry/record_vertices.h"
 #include "candide/texture/gray_image.h"

@@ -11,7 +11,7 @@
 #include "candide/fit/shape_from_landmarks.h"
 #include "candide/geometry/fit.h"
 #include "candide/io/fit_json.h"
-#include "candide/fit/ibug68_mapping.h"
+#include "candide/model/ibug68_mapping.h"
 #include "candide/fit/landmark_fit.h"
 #include "candide/io/ljson_file.h"
 #include "candide/model/mesh_edges.h"

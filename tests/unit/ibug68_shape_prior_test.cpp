@@ -9,7 +9,7 @@
 #include <random>
 
 #include "candide/adapt/ibug68_start.h"
-#include "candide/fit/ibug68_mapping.h"
+#include "candide/model/ibug68_mapping.h"
 #include "candide/fit/landmark_fit.h"
 #include "candide/geometry/fit.h"
 #include "candide/geometry/projection.h"

@@ -8,7 +8,7 @@
 #include "candide/adapt/ibug68_start.h"
 #include "candide/adapt/landmark_detector.h"
 #include "candide/geometry/projection.h"
-#include "candide/fit/ibug68_mapping.h"
+#include "candide/model/ibug68_mapping.h"
 #include "candide/model/shape_basis.h"
 #include "test_support.h"
 #include "candide/track/frame_checks.h"

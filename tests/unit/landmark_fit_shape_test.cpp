@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "candide/geometry/fit.h"
-#include "candide/fit/ibug68_mapping.h"
+#include "candide/model/ibug68_mapping.h"
 #include "candide/fit/landmark_fit.h"
 #include "test_support.h"
 #include "candide/util/input_error.h"

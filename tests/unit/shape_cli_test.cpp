@@ -12,7 +12,7 @@
 #include "candide/fit/shape_from_landmarks.h"
 #include "candide/geometry/fit.h"
 #include "candide/io/fit_json.h"
-#include "candide/fit/ibug68_mapping.h"
+#include "candide/model/ibug68_mapping.h"
 #include "candide/io/project_file.h"
 #include "candide/io/pts_file.h"
 #include "candide/io/shape_sidecar.h"

@@ -10,7 +10,7 @@
 
 #include "candide/adapt/landmark_detector.h"
 #include "candide/eval/ground_truth_sequence.h"
-#include "candide/fit/ibug68_mapping.h"
+#include "candide/model/ibug68_mapping.h"
 #include "candide/geometry/fit.h"
 #include "candide/io/project_file.h"
 #include "candide/track/frame_source.h"

@@ -11,7 +11,7 @@
 #include "candide/fit/shape_from_landmarks.h"
 #include "candide/geometry/fit.h"
 #include "candide/geometry/projection.h"
-#include "candide/fit/ibug68_mapping.h"
+#include "candide/model/ibug68_mapping.h"
 #include "test_support.h"
 #include "candide/util/input_error.h"
 

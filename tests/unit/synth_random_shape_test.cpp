@@ -11,7 +11,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "candide/eval/ground_truth_sequence.h"
-#include "candide/fit/ibug68_mapping.h"
+#include "candide/model/ibug68_mapping.h"
 #include "candide/geometry/fit.h"
 #include "candide/io/fit_json.h"
 #include "test_support.h"

@@ -1,6 +1,6 @@
 #include "candide/adapt/ibug68_start.h"
 
-#include "candide/fit/ibug68_mapping.h"
+#include "candide/model/ibug68_mapping.h"
 
 namespace candide {
 

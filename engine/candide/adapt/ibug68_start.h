@@ -1,6 +1,6 @@
 #pragma once
 // A start fit from the 68 iBUG points a landmark detector found: the pose and the animation
-// units (and, asked to, the shape units σ) whose mesh, through io/ibug68_mapping, comes
+// units (and, asked to, the shape units σ) whose mesh, through model/ibug68_mapping, comes
 // closest to the points, each point weighted by how well it sits on the Candide mesh.
 #include <Eigen/Core>
 #include <vector>

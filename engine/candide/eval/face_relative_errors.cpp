@@ -5,7 +5,7 @@
 namespace candide {
 namespace {
 // The subject's right eye (outer corner, upper lid ×2, inner corner, lower lid ×2), then
-// the left (io/ibug68_mapping.cpp names them).
+// the left (model/ibug68_mapping.cpp names them).
 constexpr std::array<int, 6> kRightEye = {53, 98, 106, 56, 108, 100};
 constexpr std::array<int, 6> kLeftEye = {23, 105, 97, 20, 99, 107};
 

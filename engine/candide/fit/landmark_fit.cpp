@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "candide/geometry/projection.h"
-#include "candide/fit/ibug68_mapping.h"
+#include "candide/model/ibug68_mapping.h"
 #include "candide/fit/marquardt_step.h"
 #include "candide/fit/point_normal_equations.h"
 #include "candide/io/landmark_file.h"

@@ -1,7 +1,7 @@
 #pragma once
 // An initial fit from landmarks: the pose and animation units whose projected vertices come
 // closest, in the least-squares sense, to given image points — the 113 Candide vertices, or
-// the 68 iBUG points through the blends of fit/ibug68_mapping.h, from a .pts or an LJSON file.
+// the 68 iBUG points through the blends of model/ibug68_mapping.h, from a .pts or an LJSON file.
 // The GUI reuses it for dragging vertices: pinned vertices get weight, the others 0, and with
 // "shape" unlocked the same solver also fits the shape units.
 #include <Eigen/Core>

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "candide/fit/ibug68_mapping.h"
+#include "candide/model/ibug68_mapping.h"
 #include "candide/fit/landmark_fit.h"
 #include "candide/io/landmark_file.h"
 #include "candide/util/input_error.h"

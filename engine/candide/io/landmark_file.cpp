@@ -1,6 +1,6 @@
 #include "candide/io/landmark_file.h"
 
-#include "candide/fit/ibug68_mapping.h"
+#include "candide/model/ibug68_mapping.h"
 #include "candide/io/ljson_file.h"
 #include "candide/io/pts_file.h"
 #include "candide/util/input_error.h"

@@ -1,7 +1,7 @@
 #include "candide/track/review_check.h"
 
 #include "candide/adapt/landmark_detector.h"
-#include "candide/fit/ibug68_mapping.h"
+#include "candide/model/ibug68_mapping.h"
 
 namespace candide {
 

@@ -1,6 +1,6 @@
 #pragma once
 // The second opinion on a track: every N frames the landmark detector's 68 points are
-// compared with the fit's mesh at the same iBUG points (io/ibug68_mapping), the mean distance
+// compared with the fit's mesh at the same iBUG points (model/ibug68_mapping), the mean distance
 // given in units of the detector's outer-eye-corner distance. Two independent methods that
 // disagree mark a frame a person should look at (flagged above kReviewFlag); one that
 // disagrees by far more than any fit error (kReviewLost) is the landmarks' verdict that the

@@ -5,7 +5,7 @@
 
 #include "candide/adapt/ibug68_start.h"
 #include "candide/adapt/landmark_detector.h"
-#include "candide/fit/ibug68_mapping.h"
+#include "candide/model/ibug68_mapping.h"
 #include "candide/fit/shape_from_landmarks.h"
 
 namespace candide {

@@ -8,7 +8,7 @@
 //
 // For each sequence (made by `candide synth`), on frame 0:
 //   dlib points      dlib's 68 points against the truth's 68 mapped points (the true vertices
-//                    through fit/ibug68_mapping), mean distance per group of points;
+//                    through model/ibug68_mapping), mean distance per group of points;
 //   photo points     dlib's 68 points on the photo the sequence was textured from (frame 0 has
 //                    the photo's pose): how far what frame 0 shows is from what the photo shows;
 //   the fits         the start's fit (adapt/ibug68_start.h) to the truth's mapped points
@@ -33,7 +33,7 @@
 #include "candide/eval/face_relative_errors.h"
 #include "candide/eval/ground_truth_sequence.h"
 #include "candide/eval/sequence_evaluation.h"
-#include "candide/fit/ibug68_mapping.h"
+#include "candide/model/ibug68_mapping.h"
 #include "candide/geometry/fit.h"
 #include "candide/io/wfm_reader.h"
 #include "candide/track/frame_source.h"

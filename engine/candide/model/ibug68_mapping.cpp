@@ -1,4 +1,4 @@
-#include "candide/fit/ibug68_mapping.h"
+#include "candide/model/ibug68_mapping.h"
 
 #include <string>
 
