@@ -112,8 +112,9 @@ TEST(DirectedSearch, GradientSavesAndLoads) {
   TextureError error(s.basis, s.image, s.texture);
   GradientMatrix G = GradientMatrix::train(error, {s.frame}, {s.truth});
   const std::string path = test::temp_dir("gradient") + "/aam.bin";
-  save_gradient_matrix(path, G);
-  GradientMatrix back = load_gradient_matrix(path);
+  save_gradient_matrix(path, G.G());
+  GradientMatrix back;
+  back.set(load_gradient_matrix(path));
   EXPECT_TRUE(back.G().isApprox(G.G()));
   EXPECT_TRUE(back.pseudo_inverse().isApprox(G.pseudo_inverse(), 1e-4f));
 }

@@ -13,6 +13,7 @@
 #include "candide/io/fit_json.h"
 #include "candide/model/ibug68_mapping.h"
 #include "candide/fit/landmark_fit.h"
+#include "candide/fit/landmark_start.h"
 #include "candide/io/ljson_file.h"
 #include "candide/model/mesh_edges.h"
 #include "candide/io/pts_file.h"
@@ -176,7 +177,7 @@ TEST(Ibug68Mapping, A68PointPtsFileGivesBackTheFit) {
     const std::string path = dir + "/face" + std::to_string(v) + ".pts";
     write_pts(path, points);
     ASSERT_EQ(read_pts(path).cols(), 68);
-    const Eigen::VectorXd b = fit_to_parameters(fit_from_landmark_file(basis(), path), basis());
+    const Eigen::VectorXd b = fit_to_parameters(start_from_landmark_files(basis(), {path}, ShapeMode::fixed).fits.at(0), basis());
     // The file holds 9 significant digits; the pose comes back to well under a hundredth.
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(b[k], truth[k], 1e-3) << "rotation " << k;
     for (int k = 3; k < 5; ++k) EXPECT_NEAR(b[k], truth[k], 1e-3) << "translation " << k;
@@ -212,7 +213,7 @@ TEST(Ibug68Mapping, A68PointLjsonFileGivesBackTheFit) {
   l.labels.push_back({"face", {}});
   for (int k = 0; k < 68; ++k) l.labels[0].mask.push_back(k);
   write_ljson(dir + "/face.ljson", l);
-  const Eigen::VectorXd b = fit_to_parameters(fit_from_landmark_file(basis(), dir + "/face.ljson"), basis());
+  const Eigen::VectorXd b = fit_to_parameters(start_from_landmark_files(basis(), {dir + "/face.ljson"}, ShapeMode::fixed).fits.at(0), basis());
   EXPECT_LT((b.head(6) - truth.head(6)).cwiseAbs().maxCoeff(), 1e-4);  // 17-digit JSON numbers
 }
 
@@ -222,7 +223,7 @@ TEST(Ibug68Mapping, OtherPointCountsAreOneSentence) {
   for (int n : {67, 69, 112, 0}) {
     const std::string path = dir + "/n" + std::to_string(n) + ".pts";
     write_pts(path, points.leftCols(std::min(n, 68)).replicate(1, 2).leftCols(n));
-    test::expect_input_error([&] { fit_from_landmark_file(basis(), path); }, path,
+    test::expect_input_error([&] { start_from_landmark_files(basis(), {path}, ShapeMode::fixed).fits.at(0); }, path,
                              "has " + std::to_string(n) + " points; expected 113 (Candide-3) or 68 (iBUG)");
   }
   EXPECT_THROW(ibug68_blend_matrix(112), InputError);

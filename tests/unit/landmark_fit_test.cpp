@@ -7,6 +7,7 @@
 
 #include "candide/geometry/fit.h"
 #include "candide/fit/landmark_fit.h"
+#include "candide/fit/landmark_start.h"
 #include "candide/io/pts_file.h"
 #include "test_support.h"
 #include "candide/util/input_error.h"
@@ -149,7 +150,7 @@ TEST(LandmarkFit, FromAPtsFile) {
   const std::string dir = test::temp_dir("landmark_fit_pts");
   const Eigen::VectorXd truth = known_b(1);
   write_pts(dir + "/face.pts", project_parameters(truth, basis()));
-  const Fit fit = fit_from_landmark_file(basis(), dir + "/face.pts");
+  const Fit fit = start_from_landmark_files(basis(), {dir + "/face.pts"}, ShapeMode::fixed).fits.at(0);
   // The file holds 9 significant digits, so the answer is as exact as that.
   EXPECT_NEAR(fit.pose.rx, truth[0], 1e-4);
   EXPECT_NEAR(fit.pose.ry, truth[1], 1e-4);
@@ -159,7 +160,7 @@ TEST(LandmarkFit, FromAPtsFile) {
 
   write_pts(dir + "/ibug68.pts", project_parameters(truth, basis()).leftCols(67));
   try {
-    fit_from_landmark_file(basis(), dir + "/ibug68.pts");
+    start_from_landmark_files(basis(), {dir + "/ibug68.pts"}, ShapeMode::fixed).fits.at(0);
     ADD_FAILURE() << "no error";
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()),

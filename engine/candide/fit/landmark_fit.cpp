@@ -5,10 +5,8 @@
 #include <cmath>
 
 #include "candide/geometry/projection.h"
-#include "candide/model/ibug68_mapping.h"
 #include "candide/fit/marquardt_step.h"
 #include "candide/fit/point_normal_equations.h"
-#include "candide/io/landmark_file.h"
 #include "candide/util/input_error.h"
 
 namespace candide {
@@ -221,18 +219,6 @@ LandmarkFitResult fit_blended_landmarks(const ShapeBasis& basis, const Eigen::Ma
 Eigen::VectorXd fit_parameters_to_landmarks(const ShapeBasis& basis, const Eigen::Matrix2Xd& target,
                                             const std::vector<double>* weights, std::optional<Eigen::VectorXd> start) {
   return fit_landmarks(basis, target, weights, std::move(start)).b;
-}
-
-Fit fit_from_landmark_file(const ShapeBasis& basis, const std::string& path) {
-  const Eigen::Matrix2Xd points = read_face_landmarks(path, basis.vertex_count());
-  // Points all at one place fit no face: least squares would return a scale of about 0 and
-  // a rotation that means nothing, written out as if it were a fit.
-  const Eigen::Vector2d extent = points.rowwise().maxCoeff() - points.rowwise().minCoeff();
-  if (extent.minCoeff() < 1.0)
-    throw InputError("The landmark file '" + path + "' has its points all at one place (within a pixel across or down).");
-  if (points.cols() == basis.vertex_count()) return parameters_to_fit(fit_parameters_to_landmarks(basis, points), basis);
-  const Eigen::MatrixXd blend = ibug68_blend_matrix(basis.vertex_count());
-  return parameters_to_fit(fit_blended_landmarks(basis, blend, points).b, basis);
 }
 
 }  // namespace candide

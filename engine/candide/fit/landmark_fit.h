@@ -1,7 +1,8 @@
 #pragma once
 // An initial fit from landmarks: the pose and animation units whose projected vertices come
 // closest, in the least-squares sense, to given image points — the 113 Candide vertices, or
-// the 68 iBUG points through the blends of model/ibug68_mapping.h, from a .pts or an LJSON file.
+// the 68 iBUG points through the blends of model/ibug68_mapping.h (a file's points are read and
+// checked by io/landmark_file.h).
 // The GUI reuses it for dragging vertices: pinned vertices get weight, the others 0, and with
 // "shape" unlocked the same solver also fits the shape units.
 #include <Eigen/Core>
@@ -59,8 +60,5 @@ LandmarkFitResult fit_blended_landmarks(const ShapeBasis& basis, const Eigen::Ma
 Eigen::VectorXd fit_parameters_to_landmarks(const ShapeBasis& basis, const Eigen::Matrix2Xd& target,
                                             const std::vector<double>* weights = nullptr,
                                             std::optional<Eigen::VectorXd> start = {});
-
-// Reads a landmark file (io/landmark_file.h: read_face_landmarks) and fits it: 113 points as the vertices, 68 as the iBUG points.
-Fit fit_from_landmark_file(const ShapeBasis& basis, const std::string& path);
 
 }  // namespace candide

@@ -1,6 +1,5 @@
 #include "candide/fit/landmark_start.h"
 
-#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <cstdio>
 
@@ -17,42 +16,20 @@ ShapeMode shape_mode_from_string(const std::string& text) {
   throw InputError("--shape wants fit or fixed, got '" + text + "'.");
 }
 
-LandmarkFile read_landmark_file(const std::string& path, int vertex_count) {
-  LandmarkFile file;
-  file.path = path;
-  const Eigen::Matrix2Xd points = read_face_landmarks(path, vertex_count);  // the count, named
-  for (Eigen::Index k = 0; k < points.cols(); ++k)
-    if (!points.col(k).allFinite())
-      throw InputError("The landmark file '" + path + "' has point " + std::to_string(k + 1) + " that is not a finite number.");
-  // Points all at one place fit no face: least squares would return a scale of about 0 and
-  // a rotation that means nothing, written out as if it were a fit.
-  const Eigen::Vector2d extent = points.rowwise().maxCoeff() - points.rowwise().minCoeff();
-  if (extent.maxCoeff() < 1.0)
-    throw InputError("The landmark file '" + path + "' has its points all at one place (within a pixel across and down).");
-  // Points on a line (in any direction) leave the face's other axis unknown: the spread
-  // across the line must be at least 2 % of the spread along it (a face's is about 100 %).
-  const Eigen::Matrix2Xd centred = points.colwise() - points.rowwise().mean();
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> spread(centred * centred.transpose() / double(points.cols()));
-  const double across = std::sqrt(std::max(0.0, spread.eigenvalues()[0])), along = std::sqrt(spread.eigenvalues()[1]);
-  if (across < 0.02 * along || across < 0.5)
-    throw InputError("The landmark file '" + path + "' has its points on one line, which gives no face.");
-  file.ibug68 = points.cols() == kIbug68Count && vertex_count != kIbug68Count;
-  file.frame.points = points;
-  return file;
-}
-
 LandmarkStart start_from_landmark_files(const ShapeBasis& basis, const std::vector<std::string>& paths, ShapeMode mode) {
   if (paths.empty()) throw InputError("No landmark file was given.");
   std::vector<LandmarkFrame> frames;
   bool ibug = false;
   for (size_t i = 0; i < paths.size(); ++i) {
-    LandmarkFile f = read_landmark_file(paths[i], basis.vertex_count());
+    const FaceLandmarks f = read_face_landmarks(paths[i], basis.vertex_count());  // read and checked in io
     if (i == 0) ibug = f.ibug68;
     if (f.ibug68 != ibug)
-      throw InputError("The landmark file '" + paths[i] + "' has " + std::to_string(f.frame.points.cols()) + " points, but '" +
+      throw InputError("The landmark file '" + paths[i] + "' has " + std::to_string(f.points.cols()) + " points, but '" +
                        paths[0] + "' has " + std::to_string(frames[0].points.cols()) +
                        "; the files of one shape fit must all be of one kind.");
-    frames.push_back(std::move(f.frame));
+    LandmarkFrame frame;
+    frame.points = f.points;
+    frames.push_back(std::move(frame));
   }
   ShapeFitSettings settings;
   if (ibug) settings.blend = ibug68_blend_matrix(basis.vertex_count());

@@ -18,18 +18,6 @@ enum class ShapeMode { fit, fixed };  // --shape fit (the default) | fixed
 // "fit" / "fixed"; throws InputError naming --shape for other text.
 ShapeMode shape_mode_from_string(const std::string& text);
 
-// One file's points as a frame of a shape fit, with the blend they need: 113 points are the
-// Candide vertices (blend empty), 68 are the iBUG points (ibug68_mapping). Throws one
-// sentence naming the file for a point count that is neither, a point that is not finite,
-// points all at one place, or points on (or within 2 % of their spread from) one line:
-// such points give no face, let alone its proportions.
-struct LandmarkFile {
-  std::string path;
-  LandmarkFrame frame;
-  bool ibug68 = false;
-};
-LandmarkFile read_landmark_file(const std::string& path, int vertex_count);
-
 struct LandmarkStart {
   std::vector<Fit> fits;             // one per file; each fit's `su` is the σ used
   Eigen::VectorXd sigma;             // σ for all of them (the basis' when held)

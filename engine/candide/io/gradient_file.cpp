@@ -11,8 +11,7 @@ namespace {
 const char kMagic[8] = {'C', 'N', 'D', 'A', 'A', 'M', '0', '1'};
 }
 
-void save_gradient_matrix(const std::string& path, const GradientMatrix& gradient) {
-  const Eigen::MatrixXf& G = gradient.G();
+void save_gradient_matrix(const std::string& path, const Eigen::MatrixXf& G) {
   std::string out(kMagic, 8);
   const int32_t rows = static_cast<int32_t>(G.rows()), cols = static_cast<int32_t>(G.cols());
   out.append(reinterpret_cast<const char*>(&rows), 4);
@@ -21,7 +20,7 @@ void save_gradient_matrix(const std::string& path, const GradientMatrix& gradien
   write_file_atomically(path, out);
 }
 
-GradientMatrix load_gradient_matrix(const std::string& path) {
+Eigen::MatrixXf load_gradient_matrix(const std::string& path) {
   const std::string data = read_text_file(path, "AAM gradient file");
   if (data.size() < 16 || std::memcmp(data.data(), kMagic, 8) != 0)
     throw InputError("The file '" + path + "' is not a Candide AAM gradient file.");
@@ -34,9 +33,7 @@ GradientMatrix load_gradient_matrix(const std::string& path) {
   Eigen::MatrixXf G(rows, cols);
   std::memcpy(G.data(), data.data() + 16, sizeof(float) * G.size());
   if (!G.allFinite()) throw InputError("The AAM gradient file '" + path + "' holds a non-finite value.");
-  GradientMatrix gm;
-  gm.set(G);
-  return gm;
+  return G;
 }
 
 }  // namespace candide

@@ -51,7 +51,7 @@ void TrackingModels::save(const std::string& dir) const {
   std::filesystem::create_directories(dir, ec);
   if (ec) throw InputError("Cannot create the model folder '" + dir + "': " + ec.message() + ".");
   save_texture_model(dir + "/texture.bin", texture);
-  save_gradient_matrix(dir + "/aam.bin", gradient);
+  save_gradient_matrix(dir + "/aam.bin", gradient.G());
   nlohmann::json j = {{"format", "candide-tracking-models"},
                       {"version", 1},
                       {"free_units", basis.unit_codes()},
@@ -88,13 +88,14 @@ void TrackingModels::load(const std::string& dir) {
   if (t.size() != image.pixel_count() || t.settings.width != image.settings().width ||
       t.settings.height != image.settings().height)
     throw InputError("The texture model in '" + dir + "' was trained for another normalised-image size.");
-  GradientMatrix g = load_gradient_matrix(dir + "/aam.bin");
-  if (g.G().rows() != t.size() || g.G().cols() != kPoseParams + basis.free_count())
+  const Eigen::MatrixXf G = load_gradient_matrix(dir + "/aam.bin");
+  if (G.rows() != t.size() || G.cols() != kPoseParams + basis.free_count())
     throw InputError("The AAM gradient in '" + dir + "' does not match its texture model.");
-  Eigen::MatrixXf reordered = g.G();
+  Eigen::MatrixXf reordered = G;
   for (size_t i = 0; i < column_of.size(); ++i)
-    reordered.col(kPoseParams + static_cast<int>(i)) = g.G().col(kPoseParams + column_of[i]);
-  if (reordered != g.G()) g.set(reordered);
+    reordered.col(kPoseParams + static_cast<int>(i)) = G.col(kPoseParams + column_of[i]);
+  GradientMatrix g;
+  g.set(reordered);
   texture = std::move(t);
   gradient = std::move(g);
 }
