@@ -2,7 +2,7 @@
 # Every room of engine/candide/ but render/ (the GL side, its own library below). The include
 # root is engine/, so code inside and outside the project writes "candide/<room>/<file>.h",
 # the same spelling an installed copy (include/candide/...) answers to.
-set(CANDIDE_ENGINE_ROOMS adapt batch core eval fit geometry io model project synth texture track util)
+set(CANDIDE_ENGINE_ROOMS adapt batch core eval export fit geometry io model project synth texture track util)
 set(CANDIDE_ENGINE_SOURCE_GLOBS)
 foreach(room ${CANDIDE_ENGINE_ROOMS})
   list(APPEND CANDIDE_ENGINE_SOURCE_GLOBS candide/${room}/*.cpp)

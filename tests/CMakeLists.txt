@@ -72,6 +72,18 @@ if(NOT CANDIDE_SANITIZE AND NOT CANDIDE_FUZZ)
   set_tests_properties(package.find_package PROPERTIES TIMEOUT 300)
 endif()
 
+# An exported training set read as menpo reads it, from outside: tests/export/menpo_reading.py
+# reads the files as menpo's importers do (plain Python), and candide_dlib_points, dlib and
+# OpenCV alone, gives dlib's points on franck.mp4's frame 0 (tests/export/menpo_reading_test.sh).
+add_executable(candide_dlib_points export/dlib_points.cpp)
+target_link_libraries(candide_dlib_points PRIVATE ${DLIB_LIBRARY} ${DLIB_LAPACK_LIBRARY} ${DLIB_BLAS_LIBRARY}
+  opencv_core opencv_imgcodecs opencv_videoio)
+target_include_directories(candide_dlib_points SYSTEM PRIVATE ${DLIB_INCLUDE_DIR} ${OpenCV_INCLUDE_DIRS})
+add_test(NAME export.menpo_reading COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/export/menpo_reading_test.sh
+  $<TARGET_FILE:candide> $<TARGET_FILE:candide_dlib_points> ${CANDIDE_ASSETS_DIR}/media/franck.mp4
+  /usr/share/dlib/shape_predictor_68_face_landmarks.dat ${CMAKE_CURRENT_BINARY_DIR}/export/menpo_reading)
+set_tests_properties(export.menpo_reading PROPERTIES TIMEOUT 300 ENVIRONMENT "LP_NUM_THREADS=1;GALLIUM_DRIVER=llvmpipe")
+
 # Scripted GUI sessions, run headless on OSMesa; each checks the saved project or compares a
 # screenshot with its golden (tests/gui/run_gui_script.cmake).
 foreach(s autofit drag_vertex propagate50 undo_redo cancel adapt_frame rotate_scale shape_units shape_drag

@@ -13,7 +13,7 @@
 #include "candide/geometry/record_vertices.h"
 #include "candide/io/frame_table.h"
 #include "candide/io/output_guard.h"
-#include "candide/io/pts_file.h"
+#include "candide/export/set_landmarks.h"
 #include "candide/io/shape_sidecar.h"
 #include "candide/track/prefetching_frame_source.h"
 #include "candide/project/project_frames.h"
@@ -34,12 +34,15 @@ namespace candide::cli {
 
 namespace {
 
+// The 113 vertices of each fitted frame, by the export's one landmark writer (export/set_landmarks.h).
 void write_pts_files(const std::string& dir, const std::vector<FrameRecord>& rows, const ShapeBasis& basis) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw InputError("Cannot create the folder '" + dir + "' (--pts-dir): " + ec.message() + ".");
+  const PointSet vertices = make_point_set(basis.model(), PointSetKind::all);
   for (const auto& row : rows)
-    if (row.b.size() > 0) write_pts(dir + "/" + frame_file_name(row.frame, ".pts"), record_vertices(row, basis));
+    if (row.b.size() > 0)
+      write_set_landmarks(dir + "/" + frame_file_name(row.frame, ".pts"), vertices, record_vertices(row, basis), LandmarkFormat::pts);
 }
 
 // Puts the saved frames [first, last] (either order) of an earlier run into `frames`, as
@@ -53,16 +56,14 @@ void seed_saved_frames(std::vector<FrameRecord>& frames, const std::vector<Proje
   }
 }
 
-void write_outputs(const TrackJob& job, std::vector<FrameRecord>& frames, int begin, const ShapeBasis& basis,
-                   const Model& model) {
+void write_outputs(const TrackJob& job, std::vector<FrameRecord>& frames, int begin, const ShapeBasis& basis) {
   if (!job.csv.empty()) {
     FrameTable table;
     table.au_codes = basis.unit_codes();
     // Moved, not copied: a long video's records need not be held twice.
     table.rows.assign(std::make_move_iterator(frames.begin() + begin), std::make_move_iterator(frames.end()));
     frames = {};
-    write_frame_table(job.csv, table, basis);
-    write_shape_sidecar(job.csv, basis.shape_parameters(), model);
+    write_frame_table_with_shape(job.csv, table, basis);
     if (!job.pts_dir.empty()) write_pts_files(job.pts_dir, table.rows, basis);
   } else if (!job.pts_dir.empty()) {
     write_pts_files(job.pts_dir, {frames.begin() + begin, frames.end()}, basis);
@@ -169,7 +170,7 @@ TrackReport run_track_job(const TrackJob& job, const TrackSettings& o, bool show
       summary = track.recovery.last;
       summary.adapted = track.recovery.adapted;
     }
-    write_outputs(job, frames, range.begin, models.basis, model);
+    write_outputs(job, frames, range.begin, models.basis);
     TrackReport report = report_of(summary, setup, models, range, project->saves());
     report.tracked = summary.adapted + std::abs(saved.frame - start) + 1;  // the saved frames count
     report.resumed_from = saved.kind == ResumePoint::resume ? saved.frame : -1;
@@ -253,7 +254,7 @@ TrackReport run_track_job(const TrackJob& job, const TrackSettings& o, bool show
   int flagged = 0;
   for (int f = range.begin; f < range.end; ++f) flagged += flagged_for_review(frames[f], o.review_flag);
 
-  write_outputs(job, frames, range.begin, models.basis, model);
+  write_outputs(job, frames, range.begin, models.basis);
   TrackReport report = report_of(summary, setup, models, range, project ? project->saves() : 0);
   report.tracked = recovery.adapted + 1;
   report.mean_ms = recovery.mean_ms;

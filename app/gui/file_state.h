@@ -29,7 +29,6 @@ struct FileState {
   RecentFiles recent{RecentFiles::default_path()};
   FilePicker picker;
   char path_field[1024] = {};      // File → Open
-  char pts_dir[1024] = {};         // File → Export .pts
   char landmarks_path[1024] = {};  // File → Import landmarks
 };
 

@@ -15,7 +15,8 @@ void StudioApp::handle_shortcuts() {
   const int f = session_->current;
 
   if (pressed(GLFW_KEY_ESCAPE)) {
-    if (jobs_.job) jobs_.job->cancel(), set_status("Cancelling the propagation…");
+    if (export_.take_escape()) {}  // the Export dialog first: its run cancelled, else it closes
+    else if (jobs_.job) jobs_.job->cancel(), set_status("Cancelling the propagation…");
     else show_help_ = false;
   }
   bool question = false;

@@ -8,7 +8,6 @@
 #include "candide/geometry/pose_edit.h"
 #include "gui/studio_app.h"
 #include "candide/track/better_fit.h"
-#include "candide/io/pts_file.h"
 #include "candide/project/project_frames.h"
 #include "candide/track/review_check.h"
 #include "candide/util/input_error.h"
@@ -208,23 +207,6 @@ void StudioApp::train_from_keys() {
   set_status("Training the texture model and AAM on " + std::to_string(keys) + " key frames…");
 }
 
-void StudioApp::export_pts() {
-  const fs::path dir = files_.pts_dir;
-  if (dir.empty()) return set_status("Type the folder to export the .pts files into.");
-  int written = 0;
-  try {
-    fs::create_directories(dir);
-    for (const auto& r : session_->frames())
-      if (r.b.size() > 0) {
-        write_pts((dir / frame_file_name(r.frame, ".pts")).string(), session_->vertices(r.frame));
-        ++written;
-      }
-  } catch (const std::exception& e) {
-    return set_status(std::string("Export .pts failed: ") + e.what());
-  }
-  set_status("Wrote " + std::to_string(written) + " .pts files into " + dir.string() + ".");
-}
-
 void StudioApp::poll_job() {
   if (!jobs_.job) return;
   const bool finished = jobs_.job->finished();  // read before taking, so no result is left behind
@@ -382,7 +364,7 @@ void StudioApp::maybe_autosave() {
 }
 
 bool StudioApp::needs_redraw() const {
-  return jobs_.job != nullptr || view_.shown_frame != session_->current || !session_->cache().idle() || !autosave_.writer.idle() ||
+  return jobs_.job != nullptr || export_.running() || view_.shown_frame != session_->current || !session_->cache().idle() || !autosave_.writer.idle() ||
          files_.prompt.settling();
 }
 

@@ -7,6 +7,7 @@
 #include "gui/gui_layout.h"
 #include "gui/gui_style.h"
 #include "gui/widget_registry.h"
+#include "candide/io/shape_sidecar.h"
 
 namespace candide::gui {
 
@@ -86,6 +87,7 @@ void StudioApp::frame() {
   ImGui::End();
   ImGui::PopStyleColor(2);
 
+  if (auto said = export_.draw(*session_)) set_status(*said);
   if (show_help_) draw_help_overlay();
   if (autosave_.offer) draw_autosave_offer();
   else if (files_.prompt.open) draw_save_prompt();
@@ -141,7 +143,7 @@ void StudioApp::export_frame_table(const std::string& name) {
   FrameTable table;
   table.au_codes = session_->basis().unit_codes();
   table.rows = session_->frames();
-  write_frame_table(p.string(), table, session_->basis());
+  write_frame_table_with_shape(p.string(), table, session_->basis());
 }
 
 std::vector<std::string> StudioApp::take_screenshot_requests() {

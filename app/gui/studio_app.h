@@ -15,6 +15,7 @@
 
 #include "gui/autosave_state.h"
 #include "gui/drag_state.h"
+#include "gui/export_dialog.h"
 #include "gui/file_state.h"
 #include "gui/frame_list_panel.h"
 #include "gui/frame_time_stats.h"
@@ -59,7 +60,7 @@ class StudioApp : public ScriptHost {
   void shutdown();
 
   // ---- ScriptHost
-  bool job_running() const override { return jobs_.job != nullptr; }
+  bool job_running() const override { return jobs_.job != nullptr || export_.running(); }
   std::optional<ImVec2> vertex_on_screen(int vertex) const override;
   std::optional<ImVec2> vertex_in_image(int vertex) const override;
   std::optional<ImVec2> image_to_screen(double x, double y) const override;
@@ -117,7 +118,6 @@ class StudioApp : public ScriptHost {
   void next_frame_to_review();  // the next flagged frame after the current one, wrapping round (R)
   void apply_review(const std::vector<FrameRecord>& results);  // a finished review job's distance
   void train_from_keys();    // "Train from accepted frames"
-  void export_pts();         // one .pts per fitted frame into pts_dir_
   void import_landmarks(const std::string& path);  // the current frame and σ from a .pts/.ljson (landmark_import.cpp)
   void fit_shape_from_key_frames();                // σ from every key frame at once (landmark_import.cpp)
   JobRequest job_request(JobKind kind) const;
@@ -175,6 +175,7 @@ class StudioApp : public ScriptHost {
   void draw_save_prompt();
   void poll_file_picker();
   FileState files_;
+  ExportDialog export_;  // File → Export…
   AutosaveState autosave_;
 
   // The rows the toolbar took when last drawn: it wraps its groups of buttons in a narrow

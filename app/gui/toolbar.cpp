@@ -57,29 +57,9 @@ void StudioApp::draw_menu_bar() {
     if (ImGui::MenuItem("Save project", "Ctrl+S")) save();
     ImGui::TextDisabled("  %s", session_->project_path.c_str());
     ImGui::Separator();
-    if (ImGui::MenuItem("Export per-frame CSV")) {
-      FrameTable table;
-      table.au_codes = session_->basis().unit_codes();
-      table.rows = session_->frames();
-      const std::string path = fs::path(session_->project_path).replace_extension(".csv").string();
-      try {
-        write_frame_table(path, table, session_->basis());
-        set_status("Wrote " + path + ".");
-      } catch (const InputError& e) {
-        set_status(e.what());
-      }
-    }
-    ImGui::Separator();
-    ImGui::TextDisabled("Folder for one .pts per fitted frame:");
-    if (files_.pts_dir[0] == 0)
-      std::snprintf(files_.pts_dir, sizeof files_.pts_dir, "%s",
-                    (fs::path(session_->project_path).parent_path() / (fs::path(session_->project_path).stem().string() +
-                                                                       "_pts")).string().c_str());
-    ImGui::SetNextItemWidth(420);
-    ImGui::InputText("##pts_dir", files_.pts_dir, sizeof files_.pts_dir);
-    const bool export_clicked = ImGui::MenuItem("Export .pts…");
-    widgets().note("Export .pts…");
-    if (export_clicked) export_pts();
+    const bool export_clicked = ImGui::MenuItem("Export…");  // the Export dialog (export_dialog.h)
+    widgets().note("Export…");
+    if (export_clicked) export_.open(*session_);
     ImGui::Separator();
     ImGui::TextDisabled("Landmarks of this frame (.pts/.ljson, 113 vertices or 68 iBUG points):");
     ImGui::SetNextItemWidth(420);
@@ -140,7 +120,6 @@ void StudioApp::open_path(const std::string& path) {
     frame_list_.forget();
     drag_.forget();
     jobs_.refused.clear();
-    files_.pts_dir[0] = 0;
     status_.clear();
     adopt_session(std::move(s), path);
     std::snprintf(files_.path_field, sizeof files_.path_field, "%s", path.c_str());

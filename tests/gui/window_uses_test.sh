@@ -37,7 +37,7 @@ env -u DISPLAY "$candide" render "$media" --fits "$work/p.csv" --frames 0:1 -o "
   fail "could not render frame 0"
 picture=$(ls "$work"/picture/*.png | head -1)
 cp "$work/p.json" "$work/start.json"
-vertices() { "$candide" export "$1" --format pts -o "$2" >/dev/null && echo "$2/frame_000000.pts"; }
+vertices() { "$candide" export "$1" --format pts --points all --no-images -o "$2" >/dev/null && echo "$2/frame_000000.pts"; }
 start_pts=$(vertices "$work/start.json" "$work/start_pts") || fail "could not export the start project"
 
 exec 3< <(Xvfb -displayfd 1 -screen 0 "${size[0]}x${size[1]}x24" -nolisten tcp 2>"$work/xvfb.log")

@@ -6,6 +6,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <algorithm>
+#include <array>
 #include <set>
 #include <sstream>
 
@@ -16,11 +18,14 @@
 #include "candide/model/mesh_edges.h"
 #include "candide/io/project_file.h"
 #include "candide/io/pts_file.h"
+#include "candide/io/shape_sidecar.h"
+#include "candide/model/ibug68_mapping.h"
 #include "synthetic_scene.h"
 #include "test_support.h"
 #include "candide/texture/normalized_image.h"
 #include "candide/texture/gray_image.h"
 #include "candide/track/frame_source.h"
+#include "candide/project/project_frames.h"
 #include "candide/util/text.h"
 
 using namespace candide;
@@ -116,10 +121,11 @@ std::set<std::string> files_in(const std::string& dir) {
 
 TEST(ExportCommand, PtsAreOneBasedProjectedVerticesOfTheDefaultFrames) {
   const std::string out = test::temp_dir("export_pts");
-  const std::vector<int> frames = run_export("--format pts", out);
+  const std::vector<int> frames = run_export("--format pts --points all --no-images", out);
   EXPECT_EQ(frames, (std::vector<int>{0, 1, 2, 4, 5}));  // every fitted frame but the lost one
-  EXPECT_EQ(files_in(out), (std::set<std::string>{"index.csv", "frame_000000.pts", "frame_000001.pts", "frame_000002.pts",
-                                                   "frame_000004.pts", "frame_000005.pts"}));
+  EXPECT_EQ(files_in(out), (std::set<std::string>{"index.csv", "points.csv", "triangles.txt", "frame_000000.pts",
+                                                   "frame_000001.pts", "frame_000002.pts", "frame_000004.pts",
+                                                   "frame_000005.pts"}));
   for (int f : frames) {
     SCOPED_TRACE(f);
     char name[40];
@@ -139,13 +145,83 @@ TEST(ExportCommand, PtsAreOneBasedProjectedVerticesOfTheDefaultFrames) {
   }
 }
 
+// The default: the 104 vertices some triangle uses (points.csv says which vertex each is),
+// their triangles renumbered (triangles.txt), and each frame's image beside its .pts under the
+// same stem: the media's frame of that number, counted from 0, pixel for pixel (PNG).
+TEST(ExportCommand, DefaultIsTheMeshedVerticesBesideEachFramesImage) {
+  const std::string out = test::temp_dir("export_default");
+  const std::vector<int> frames = run_export("--format pts", out);
+  EXPECT_EQ(frames, (std::vector<int>{0, 1, 2, 4, 5}));
+  const Model& model = test::real_model();
+  std::vector<int> vertex;  // point k of the set is vertex[k]
+  std::istringstream table(test::read_text(out + "/points.csv"));
+  std::string line;
+  std::getline(table, line);
+  EXPECT_EQ(line, "point,vertex_a,vertex_b,weight_b");
+  while (std::getline(table, line)) {
+    int k, a, b;
+    double t;
+    ASSERT_EQ(std::sscanf(line.c_str(), "%d,%d,%d,%lf", &k, &a, &b, &t), 4) << line;
+    EXPECT_EQ(k, int(vertex.size()));
+    EXPECT_EQ(a, b);
+    EXPECT_EQ(t, 0.0);
+    vertex.push_back(a);
+  }
+  ASSERT_EQ(vertex.size(), 104u);
+  for (int twin : {4, 35, 36, 37, 38, 39, 41, 42, 43})
+    EXPECT_EQ(std::count(vertex.begin(), vertex.end(), twin), 0) << "vertex " << twin << " is on no triangle";
+  // Every model triangle, in the set's numbering.
+  std::istringstream tri(test::read_text(out + "/triangles.txt"));
+  std::set<std::array<int, 3>> back, want(model.triangles.begin(), model.triangles.end());
+  for (int i, j, k; tri >> i >> j >> k;) back.insert({vertex.at(i), vertex.at(j), vertex.at(k)});
+  EXPECT_EQ(back, want);
+  auto media = open_frame_source(scene().media);
+  cv::Mat bgr;
+  for (int f : frames) {
+    SCOPED_TRACE(f);
+    const std::string stem = out + "/" + frame_file_name(f, "");
+    const Eigen::Matrix2Xd pts = read_pts(stem + ".pts");
+    ASSERT_EQ(pts.cols(), 104);
+    for (int k = 0; k < 104; ++k) EXPECT_LT((pts.col(k) - projected(f).col(vertex[k])).cwiseAbs().maxCoeff(), 1e-5);
+    ASSERT_TRUE(media->read(f, bgr));
+    const cv::Mat image = cv::imread(stem + ".png", cv::IMREAD_UNCHANGED);
+    ASSERT_EQ(image.size(), bgr.size());
+    EXPECT_EQ(cv::norm(image, bgr, cv::NORM_INF), 0.0) << "not the media's frame " << f;
+  }
+}
+
+// --points ibug68: the engine's mapping's 68 points, in iBUG order, menpo's group "ibug68";
+// no triangles of its own (menpo's face_ibug_68_to_face_ibug_68_trimesh labeller has them).
+// --jpeg-quality: the images as JPEG.
+TEST(ExportCommand, Ibug68IsTheMappingsPointsAndJpegImagesAreTheFrames) {
+  const std::string out = test::temp_dir("export_ibug68");
+  EXPECT_EQ(run_export("--format ljson --points ibug68 --jpeg-quality 90 --status key", out), (std::vector<int>{0, 5}));
+  EXPECT_FALSE(fs::exists(out + "/triangles.txt"));
+  auto media = open_frame_source(scene().media);
+  cv::Mat bgr;
+  for (int f : {0, 5}) {
+    SCOPED_TRACE(f);
+    const std::string stem = out + "/" + frame_file_name(f, "");
+    const LjsonLandmarks l = read_ljson(stem + ".ljson");
+    EXPECT_EQ(l.group, "ibug68");
+    EXPECT_LT((l.points - ibug68_from_vertices(projected(f))).cwiseAbs().maxCoeff(), 1e-9);
+    ASSERT_TRUE(media->read(f, bgr));
+    const cv::Mat image = cv::imread(stem + ".jpg", cv::IMREAD_COLOR);
+    ASSERT_EQ(image.size(), bgr.size());
+    EXPECT_LT(cv::norm(image, bgr, cv::NORM_L1) / double(bgr.total() * 3), 4.0) << "not the media's frame " << f;
+  }
+  EXPECT_NE(test::read_text(out + "/index.csv").find("frame_000005.ljson,frame_000005.jpg"), std::string::npos);
+}
+
 TEST(ExportCommand, StatusAndFramesSelectExactlyThoseFrames) {
   const std::string out = test::temp_dir("export_filters");
   EXPECT_EQ(run_export("--format pts --status key,adapted", out + "/a"), (std::vector<int>{0, 1, 5}));
   EXPECT_EQ(run_export("--format pts --status lost", out + "/b"), (std::vector<int>{3}));
   EXPECT_EQ(run_export("--format pts --frames 1:3", out + "/c"), (std::vector<int>{1, 2}));
   EXPECT_EQ(run_export("--format pts --status propagated,lost --frames 3:", out + "/d"), (std::vector<int>{3, 4}));
-  EXPECT_EQ(files_in(out + "/a"), (std::set<std::string>{"index.csv", "frame_000000.pts", "frame_000001.pts", "frame_000005.pts"}));
+  EXPECT_EQ(files_in(out + "/a"), (std::set<std::string>{"index.csv", "points.csv", "triangles.txt", "frame_000000.pts",
+                                                        "frame_000000.png", "frame_000001.pts", "frame_000001.png",
+                                                        "frame_000005.pts", "frame_000005.png"}));
 }
 
 TEST(ExportCommand, CsvHoldsTheChosenFramesFits) {
@@ -166,22 +242,26 @@ TEST(ExportCommand, CsvHoldsTheChosenFramesFits) {
   EXPECT_EQ(t.rows[0].source, RecordSource::person);
   EXPECT_TRUE(std::isnan(t.rows[0].error));
   EXPECT_NEAR(t.rows[1].error, 102.0, 1e-9);
+  // The σ the vertices were projected under, beside the CSV, so `train --fits` rebuilds them.
+  const auto sigma = read_shape_sidecar(out + "/fits.csv", test::real_model());
+  ASSERT_TRUE(sigma.has_value());
+  EXPECT_DOUBLE_EQ((*sigma)[*test::real_model().find_shape_unit("Head height")], kHeadHeight);
 }
 
 TEST(ExportCommand, LjsonFilesAreTheMeshInMenposOrder) {
   const std::string out = test::temp_dir("export_ljson");
-  const std::vector<int> frames = run_export("--format ljson --status adapted,propagated", out);
+  const std::vector<int> frames = run_export("--format ljson --status adapted,propagated --points all --no-images", out);
   EXPECT_EQ(frames, (std::vector<int>{1, 2, 4}));
   for (int f : frames) {
     SCOPED_TRACE(f);
     char name[40];
     std::snprintf(name, sizeof name, "/frame_%06d.ljson", f);
-    const LjsonLandmarks l = read_ljson(out + name);  // checks version 2 and every index
+    const LjsonLandmarks l = read_ljson(out + name);  // checks the version and every index
     EXPECT_LT((l.points - projected(f)).cwiseAbs().maxCoeff(), 1e-9);
     EXPECT_EQ(l.connectivity, mesh_edges(test::real_model().triangles));
     const nlohmann::json j = nlohmann::json::parse(test::read_text(out + name));
-    EXPECT_EQ(j.at("version"), 2);
-    EXPECT_DOUBLE_EQ(j["landmarks"]["points"][0][0].get<double>(), projected(f)(1, 0));  // y first
+    EXPECT_EQ(j.at("version"), 3);  // the only version menpo writes, and reads without a warning
+    EXPECT_DOUBLE_EQ(j["groups"]["candide3"]["landmarks"]["points"][0][0].get<double>(), projected(f)(1, 0));  // y first
   }
 }
 
@@ -191,6 +271,11 @@ TEST(ExportCommand, TexturesAreTheNormalisedImagesWithTheirFits) {
   EXPECT_EQ(frames, (std::vector<int>{0, 1, 2, 4, 5}));
   const Model& model = test::real_model();
   const NormalizedImage image(model);
+  // textures/ holds one picture a frame and nothing else (a folder import finds as many
+  // images as frames); the mask, the fits and the index are beside it.
+  EXPECT_EQ(files_in(out), (std::set<std::string>{"index.csv", "mask.png", "textures", "fits"}));
+  EXPECT_EQ(files_in(out + "/textures"), (std::set<std::string>{"frame_000000.png", "frame_000001.png", "frame_000002.png",
+                                                               "frame_000004.png", "frame_000005.png"}));
   const cv::Mat mask = cv::imread(out + "/mask.png", cv::IMREAD_UNCHANGED);
   ASSERT_EQ(mask.type(), CV_8UC1);
   ASSERT_EQ(mask.cols, image.settings().width);
@@ -201,8 +286,8 @@ TEST(ExportCommand, TexturesAreTheNormalisedImagesWithTheirFits) {
   for (int f : frames) {
     SCOPED_TRACE(f);
     char png[40], json[40];
-    std::snprintf(png, sizeof png, "/frame_%06d.png", f);
-    std::snprintf(json, sizeof json, "/frame_%06d.json", f);
+    std::snprintf(png, sizeof png, "/textures/frame_%06d.png", f);
+    std::snprintf(json, sizeof json, "/fits/frame_%06d.json", f);
     const cv::Mat t = cv::imread(out + png, cv::IMREAD_UNCHANGED);
     ASSERT_EQ(t.type(), CV_8UC1);
     ASSERT_EQ(t.cols, 40);

@@ -40,13 +40,16 @@ TEST(ExportSet, AFolderOfProjectsIsOneTrainingSet) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto index = lines_of(dir + "/set/index.csv");
   ASSERT_EQ(index.size(), 1u + 12 + 12) << "one row a frame of both projects (the .bak files are not projects)";
-  EXPECT_EQ(index[0], "video,frame,status,source,error,file");
+  EXPECT_EQ(index[0], "video,frame,status,source,error,file,image");
   EXPECT_EQ(index[1].rfind("alpha,0,", 0), 0u) << index[1];
   EXPECT_EQ(index[13].rfind("beta,0,", 0), 0u) << index[13];
   for (size_t i = 1; i < index.size(); ++i) {
-    const std::string file = index[i].substr(index[i].rfind(',') + 1);
+    const size_t image_at = index[i].rfind(','), file_at = index[i].rfind(',', image_at - 1);
+    const std::string file = index[i].substr(file_at + 1, image_at - file_at - 1), image = index[i].substr(image_at + 1);
     EXPECT_TRUE(fs::exists(dir + "/set/" + file)) << file;
+    EXPECT_TRUE(fs::exists(dir + "/set/" + image)) << image;
   }
+  EXPECT_TRUE(fs::exists(dir + "/set/points.csv")) << "the point set's vertices, once for the whole set";
   // Each video's files are what exporting its project alone writes.
   for (const char* stem : {"alpha", "beta"}) {
     r = test::run_candide("export " + dir + "/proj/" + stem + ".json --format pts -o " + dir + "/alone_" + stem);

@@ -1,6 +1,7 @@
-// menpo's LJSON v2: what we write has the structure menpo's importer reads ([y, x] points,
-// in-range connectivity, every point labelled), reads back exactly, works as an initial fit,
-// and broken files are refused with one sentence naming the file.
+// menpo's LJSON: what we write is version 3 with the structure menpo's importer reads (one
+// named group, [y, x] points, in-range connectivity, every point labelled), reads back
+// exactly, works as an initial fit; version 2 and menpo's own version-3 files read too; and
+// broken files are refused with one sentence naming the file.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,8 +9,11 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "candide/export/set_landmarks.h"
 #include "candide/geometry/fit.h"
+#include "candide/io/fit_json.h"
 #include "candide/fit/landmark_fit.h"
+#include "candide/fit/landmark_start.h"
 #include "candide/io/ljson_file.h"
 #include "test_support.h"
 #include "candide/util/input_error.h"
@@ -21,6 +25,11 @@ namespace {
 const ShapeBasis& basis() {
   static const ShapeBasis b(test::real_model(), default_animation_units());
   return b;
+}
+
+// The 113 vertices as an export writes them (--points all).
+LjsonLandmarks vertex_ljson(const Eigen::Matrix2Xd& vertices) {
+  return set_ljson(make_point_set(test::real_model(), PointSetKind::all), vertices);
 }
 
 Eigen::VectorXd known_b() {
@@ -35,9 +44,11 @@ TEST(LjsonFile, HasTheStructureMenpoReads) {
   const Model& model = test::real_model();
   const Eigen::Matrix2Xd v = project_parameters(known_b(), basis());
   const std::string path = test::temp_dir("ljson_structure") + "/face.ljson";
-  write_ljson(path, candide_ljson(model, v));
-  const nlohmann::json j = nlohmann::json::parse(test::read_text(path));
-  EXPECT_EQ(j.at("version"), 2);
+  write_ljson(path, vertex_ljson(v));
+  const nlohmann::json file = nlohmann::json::parse(test::read_text(path));
+  EXPECT_EQ(file.at("version"), 3);
+  ASSERT_EQ(file.at("groups").size(), 1u);
+  const nlohmann::json& j = file["groups"].at("candide3");
   const auto& points = j.at("landmarks").at("points");
   ASSERT_EQ(points.size(), 113u);
   for (int k = 0; k < 113; ++k) {
@@ -71,7 +82,7 @@ TEST(LjsonFile, HasTheStructureMenpoReads) {
 
 TEST(LjsonFile, RoundTripIsExact) {
   const Model& model = test::real_model();
-  const LjsonLandmarks written = candide_ljson(model, project_parameters(known_b(), basis()));
+  const LjsonLandmarks written = vertex_ljson(project_parameters(known_b(), basis()));
   const std::string path = test::temp_dir("ljson_round_trip") + "/face.ljson";
   write_ljson(path, written);
   const LjsonLandmarks back = read_ljson(path);
@@ -84,13 +95,51 @@ TEST(LjsonFile, RoundTripIsExact) {
 
 TEST(LjsonFile, IsAnInitialFit) {
   const std::string path = test::temp_dir("ljson_init") + "/face.ljson";
-  write_ljson(path, candide_ljson(test::real_model(), project_parameters(known_b(), basis())));
-  const Eigen::VectorXd b = fit_to_parameters(fit_from_landmark_file(basis(), path), basis());
+  write_ljson(path, vertex_ljson(project_parameters(known_b(), basis())));
+  const Eigen::VectorXd b = fit_to_parameters(start_from_landmark_files(basis(), {path}, ShapeMode::fixed).fits.at(0), basis());
   EXPECT_LT((b - known_b()).cwiseAbs().maxCoeff(), 1e-5);
 }
 
+// A version-3 file as menpo 0.11's exporter writes one shape (indented, keys sorted, the
+// group "LJSON", no labels), and a version-2 file as earlier Candide exports wrote: both are
+// the initial fit, by the path --init-landmarks takes (fit/landmark_start.h, io/landmark_file.h).
+std::string menpo_text(const Eigen::Matrix2Xd& v, int version) {
+  nlohmann::json points = nlohmann::json::array();
+  for (int k = 0; k < v.cols(); ++k) points.push_back({v(1, k), v(0, k)});
+  nlohmann::json group = {{"landmarks", {{"points", points}}}, {"labels", nlohmann::json::array()}};
+  nlohmann::json j = version == 3 ? nlohmann::json{{"version", 3}, {"groups", {{"LJSON", group}}}} : group;
+  if (version == 2) j["version"] = 2;
+  return j.dump(4);
+}
+
+TEST(LjsonFile, MenposVersion3AndTheOldVersion2AreInitialFits) {
+  const std::string dir = test::temp_dir("ljson_versions");
+  const Eigen::Matrix2Xd v = project_parameters(known_b(), basis());
+  for (int version : {2, 3}) {
+    SCOPED_TRACE(version);
+    const std::string path = dir + "/v" + std::to_string(version) + ".ljson";
+    test::write_text(path, menpo_text(v, version));
+    EXPECT_EQ(read_ljson(path).group, version == 3 ? "LJSON" : "");
+    const Eigen::VectorXd b =
+        fit_to_parameters(start_from_landmark_files(basis(), {path}, ShapeMode::fixed).fits.at(0), basis());
+    EXPECT_LT((b - known_b()).cwiseAbs().maxCoeff(), 1e-5);
+  }
+}
+
+// The report: `candide fit f.png --init-landmarks v3.ljson` said "has version 3; expected 2".
+TEST(LjsonFile, FitTakesAVersion3File) {
+  const std::string dir = test::temp_dir("ljson_v3_cli");
+  Eigen::VectorXd b = known_b();
+  b[3] = 360, b[4] = 290, b[5] = 200;  // a face in the middle of the 720×576 still
+  test::write_text(dir + "/face.ljson", menpo_text(project_parameters(b, basis()), 3));
+  const auto r = test::run_candide("fit " + std::string(CANDIDE_ASSETS_DIR) + "/media/franck_02045.jpg --init-landmarks " +
+                                   dir + "/face.ljson -o " + dir + "/fit.json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NEAR(read_fit_file(dir + "/fit.json").pose.tx, 360, 0.5);
+}
+
 TEST(LjsonFile, WritingRefusesNonFinitePoints) {
-  LjsonLandmarks l = candide_ljson(test::real_model(), project_parameters(known_b(), basis()));
+  LjsonLandmarks l = vertex_ljson(project_parameters(known_b(), basis()));
   l.points(1, 40) = std::nan("");
   const std::string path = test::temp_dir("ljson_nan") + "/x.ljson";
   test::expect_input_error([&] { write_ljson(path, l); }, path, "not finite");
@@ -110,9 +159,18 @@ TEST(LjsonFile, BrokenFilesGiveOneSentence) {
       {"nan_literal", R"({"version": 2, "landmarks": {"points": [[NaN, 2]]}, "labels": []})", "is not valid JSON"},
       {"array", "[1, 2]", "is not a JSON object"},
       {"no_version", R"({"landmarks": {)" + ok_points + "}}", "has no 'version'"},
-      {"version_1", R"({"version": 1, "groups": []})", "has version 1; expected 2 (menpo's LJSON version 2)"},
-      {"version_3", R"({"version": 3, "groups": {}})", "has version 3; expected 2"},
-      {"version_text", R"({"version": "2", "landmarks": {)" + ok_points + "}}", "has version \"2\"; expected 2"},
+      {"version_1", R"({"version": 1, "groups": []})", "has version 1; expected 2 or 3 (menpo's LJSON)"},
+      {"version_4", R"({"version": 4, "groups": {}})", "has version 4; expected 2 or 3"},
+      {"version_text", R"({"version": "2", "landmarks": {)" + ok_points + "}}", "has version \"2\"; expected 2 or 3"},
+      {"v3_no_groups", R"({"version": 3, "landmarks": {)" + ok_points + "}}", "has no 'groups' object (LJSON version 3)"},
+      {"v3_empty", R"({"version": 3, "groups": {}})", "has no landmark group"},
+      {"v3_two_groups",
+       R"({"version": 3, "groups": {"a": {"landmarks": {)" + ok_points + R"(}, "labels": []}, "b": {"landmarks": {)" + ok_points +
+           R"(}, "labels": []}}})",
+       "has 2 landmark groups ('a', 'b'); a fit takes a file of one face's points, one group"},
+      {"v3_group_not_object", R"({"version": 3, "groups": {"LJSON": [1, 2]}})", "has a group 'LJSON' that is not an object"},
+      {"v3_null_point", R"({"version": 3, "groups": {"LJSON": {"landmarks": {"points": [[1, 2], [null, null]]}, "labels": []}}})",
+       "has a missing (null) point 1"},
       {"no_landmarks", R"({"version": 2, "labels": []})", "has no 'landmarks' object"},
       {"no_points", R"({"version": 2, "landmarks": {"connectivity": []}})", "has no 'landmarks.points' array"},
       {"null_point", R"({"version": 2, "landmarks": {"points": [[1, 2], [null, null]]}})", "has a missing (null) point 1"},
@@ -141,7 +199,7 @@ TEST(LjsonFile, BrokenFilesGiveOneSentence) {
   const std::string three = dir + "/three.ljson";
   test::write_text(three, R"({"version": 2, "landmarks": {)" + ok_points + "}}");
   EXPECT_EQ(read_ljson(three).points.cols(), 3);
-  test::expect_input_error([&] { fit_from_landmark_file(basis(), three); }, three,
+  test::expect_input_error([&] { start_from_landmark_files(basis(), {three}, ShapeMode::fixed).fits.at(0); }, three,
                            "has 3 points; expected 113 (Candide-3) or 68 (iBUG)");
   test::expect_input_error([&] { read_ljson(dir + "/missing.ljson"); }, dir + "/missing.ljson", "Cannot open");
 }

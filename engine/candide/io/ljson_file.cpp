@@ -6,13 +6,12 @@
 #include <nlohmann/json.hpp>
 
 #include "candide/io/atomic_file.h"
-#include "candide/model/mesh_edges.h"
 #include "candide/util/input_error.h"
 
 namespace candide {
 namespace {
 
-constexpr int kLjsonVersion = 2;
+constexpr int kWrittenVersion = 3;
 
 using nlohmann::json;
 
@@ -30,16 +29,36 @@ class LjsonReader {
       fail("is not valid JSON (a number is too large)");
     }
     if (!j.is_object()) fail("is not a JSON object");
-    if (!j.contains("version")) fail("has no 'version' (menpo's LJSON version 2 is expected)");
+    if (!j.contains("version")) fail("has no 'version' (menpo's LJSON version 2 or 3 is expected)");
     const json& v = j["version"];
-    if (!v.is_number_integer() || v.get<long>() != kLjsonVersion)
-      fail("has version " + v.dump().substr(0, 20) + "; expected 2 (menpo's LJSON version 2)");
-    if (!j.contains("landmarks") || !j["landmarks"].is_object()) fail("has no 'landmarks' object");
-    const json& lm = j["landmarks"];
-    if (!lm.contains("points") || !lm["points"].is_array()) fail("has no 'landmarks.points' array");
+    const bool v2 = v.is_number_integer() && v.get<long>() == 2, v3 = v.is_number_integer() && v.get<long>() == 3;
+    if (!v2 && !v3) fail("has version " + v.dump().substr(0, 20) + "; expected 2 or 3 (menpo's LJSON)");
+    if (v2) return group(j, "");
+    if (!j.contains("groups") || !j["groups"].is_object()) fail("has no 'groups' object (LJSON version 3)");
+    const json& groups = j["groups"];
+    if (groups.size() != 1) {
+      std::string names;
+      for (auto it = groups.begin(); it != groups.end(); ++it) names += (names.empty() ? "'" : ", '") + it.key() + "'";
+      fail(groups.empty() ? std::string("has no landmark group")
+                          : "has " + std::to_string(groups.size()) + " landmark groups (" + names +
+                                "); a fit takes a file of one face's points, one group");
+    }
+    if (!groups.begin().value().is_object()) fail("has a group '" + groups.begin().key() + "' that is not an object");
+    return group(groups.begin().value(), groups.begin().key());
+  }
+
+ private:
+  [[noreturn]] void fail(const std::string& what) const { throw InputError("The LJSON file '" + where_ + "' " + what + "."); }
+
+  // One group: version 2's whole file, or one entry of version 3's "groups".
+  LjsonLandmarks group(const json& g, const std::string& name) {
+    if (!g.contains("landmarks") || !g.at("landmarks").is_object()) fail("has no 'landmarks' object");
+    const json& lm = g.at("landmarks");
+    if (!lm.contains("points") || !lm.at("points").is_array()) fail("has no 'landmarks.points' array");
 
     LjsonLandmarks out;
-    const json& pts = lm["points"];
+    out.group = name;
+    const json& pts = lm.at("points");
     const int n = static_cast<int>(pts.size());
     out.points.resize(2, n);
     for (int k = 0; k < n; ++k) {
@@ -53,8 +72,8 @@ class LjsonReader {
       out.points(0, k) = x;  // menpo's [y, x] to Candide's (x, y)
       out.points(1, k) = y;
     }
-    if (lm.contains("connectivity") && !lm["connectivity"].is_null()) {
-      const json& c = lm["connectivity"];
+    if (lm.contains("connectivity") && !lm.at("connectivity").is_null()) {
+      const json& c = lm.at("connectivity");
       if (!c.is_array()) fail("has a 'connectivity' that is not an array of [i, j] pairs");
       for (size_t e = 0; e < c.size(); ++e) {
         const json& pair = c[e];
@@ -64,8 +83,8 @@ class LjsonReader {
                                     index(pair[1], n, "connectivity entry " + std::to_string(e))});
       }
     }
-    if (j.contains("labels")) {
-      const json& labels = j["labels"];
+    if (g.contains("labels")) {
+      const json& labels = g.at("labels");
       if (!labels.is_array()) fail("has 'labels' that is not an array");
       for (size_t l = 0; l < labels.size(); ++l) {
         const json& lab = labels[l];
@@ -80,9 +99,6 @@ class LjsonReader {
     }
     return out;
   }
-
- private:
-  [[noreturn]] void fail(const std::string& what) const { throw InputError("The LJSON file '" + where_ + "' " + what + "."); }
 
   int index(const json& i, int n, const std::string& what) const {
     if (!i.is_number_integer()) fail("has " + what + " that is not a point index");
@@ -106,8 +122,12 @@ std::string ljson_to_text(const LjsonLandmarks& landmarks) {
     if (i < 0 || i >= n) throw InputError("Cannot write an LJSON file: point index " + std::to_string(i) + " is out of range.");
     return i;
   };
-  json edges = json::array();
-  for (const auto& e : landmarks.connectivity) edges.push_back({check(e[0]), check(e[1])});
+  json group_landmarks = {{"points", points}};
+  if (!landmarks.connectivity.empty()) {
+    json edges = json::array();
+    for (const auto& e : landmarks.connectivity) edges.push_back({check(e[0]), check(e[1])});
+    group_landmarks["connectivity"] = edges;
+  }
   json labels = json::array();
   for (const auto& l : landmarks.labels) {
     json mask = json::array();
@@ -115,9 +135,8 @@ std::string ljson_to_text(const LjsonLandmarks& landmarks) {
     labels.push_back({{"label", l.label}, {"mask", mask}});
   }
   json j;
-  j["version"] = kLjsonVersion;
-  j["landmarks"] = {{"points", points}, {"connectivity", edges}};
-  j["labels"] = labels;
+  j["version"] = kWrittenVersion;
+  j["groups"][landmarks.group] = {{"landmarks", group_landmarks}, {"labels", labels}};
   return j.dump() + "\n";
 }
 
@@ -140,16 +159,6 @@ bool is_ljson_path(const std::string& path) {
   std::string tail = path.substr(path.size() - 6);
   std::transform(tail.begin(), tail.end(), tail.begin(), [](unsigned char c) { return char(std::tolower(c)); });
   return tail == ".ljson";
-}
-
-LjsonLandmarks candide_ljson(const Model& model, const Eigen::Matrix2Xd& vertices) {
-  LjsonLandmarks l;
-  l.points = vertices;
-  l.connectivity = mesh_edges(model.triangles);
-  LjsonLabel all{"candide3", {}};
-  for (int i = 0; i < vertices.cols(); ++i) all.mask.push_back(i);
-  l.labels.push_back(std::move(all));
-  return l;
 }
 
 }  // namespace candide

@@ -30,6 +30,11 @@ void write_shape_sidecar(const std::string& csv_path, const Eigen::VectorXd& sig
   write_file_atomically(path, j.dump(2) + "\n");
 }
 
+void write_frame_table_with_shape(const std::string& csv_path, const FrameTable& table, const ShapeBasis& basis) {
+  write_frame_table(csv_path, table, basis);
+  write_shape_sidecar(csv_path, basis.shape_parameters(), basis.model());
+}
+
 std::optional<Eigen::VectorXd> read_shape_sidecar(const std::string& csv_path, const Model& model) {
   const std::string path = shape_sidecar_path(csv_path);
   if (!std::filesystem::exists(path)) return std::nullopt;

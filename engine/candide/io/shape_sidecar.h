@@ -8,7 +8,9 @@
 #include <optional>
 #include <string>
 
+#include "candide/io/frame_table.h"
 #include "candide/model/model.h"
+#include "candide/model/shape_basis.h"
 
 namespace candide {
 
@@ -17,6 +19,10 @@ std::string shape_sidecar_path(const std::string& csv_path);
 
 // Writes σ (all model units, model order) atomically; refuses values that are not finite.
 void write_shape_sidecar(const std::string& csv_path, const Eigen::VectorXd& sigma, const Model& model);
+
+// The per-frame CSV of fits over `basis` (io/frame_table.h) and beside it the basis' σ: what
+// every CSV of fits a tool writes (track, export, the GUI) consists of.
+void write_frame_table_with_shape(const std::string& csv_path, const FrameTable& table, const ShapeBasis& basis);
 
 // σ from the sidecar of `csv_path`, or none when there is no sidecar. A sidecar that is not
 // such a file, or names a unit the model lacks, is one sentence naming it.
