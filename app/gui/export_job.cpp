@@ -1,5 +1,9 @@
 #include "gui/export_job.h"
 
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
 #include "candide/util/input_error.h"
 
 namespace candide::gui {
@@ -17,6 +21,10 @@ std::string ExportJob::outcome() const {
 }
 
 void ExportJob::run() {
+  // The export is background work and the window's frames have a deadline: this thread (on
+  // Linux a thread has its own nice value) yields the cores to the UI thread whenever both
+  // want them, so encoding thousands of images never starves a frame.
+  setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 19);
   std::string said;
   try {
     const ExportRequest& r = request_;
