@@ -49,6 +49,8 @@ find_package(glfw3 3.3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(Threads REQUIRED)
+# dlib's 68-point landmark detector (Debian libdlib-dev), by dlib's own CMake package (dlib::dlib).
+find_package(dlib 19 REQUIRED)
 
 # What to build besides the engine, the renderer and the command line. Without the GUI the
 # tests that drive it (scripted sessions, the no-loss tests) are left out, the rest build.

@@ -2,7 +2,7 @@
 # Every room of engine/candide/ but render/ (the GL side, its own library below). The include
 # root is engine/, so code inside and outside the project writes "candide/<room>/<file>.h",
 # the same spelling an installed copy (include/candide/...) answers to.
-set(CANDIDE_ENGINE_ROOMS adapt batch core eval fit geometry io model project synth texture track util)
+set(CANDIDE_ENGINE_ROOMS adapt batch core eval export fit geometry io model project synth texture track util)
 set(CANDIDE_ENGINE_SOURCE_GLOBS)
 foreach(room ${CANDIDE_ENGINE_ROOMS})
   list(APPEND CANDIDE_ENGINE_SOURCE_GLOBS candide/${room}/*.cpp)
@@ -22,11 +22,10 @@ target_link_libraries(candide_engine PUBLIC
 # (OpenCV's imported targets carry their include folder; this makes it a system one here, so
 # its headers' warnings stay out of ours.)
 target_include_directories(candide_engine SYSTEM PUBLIC $<BUILD_INTERFACE:${OpenCV_INCLUDE_DIRS}>)
-# dlib's 68-point landmark detector (Debian libdlib-dev), through dlib's own CMake package:
+# dlib's 68-point landmark detector (dlib::dlib, found by the root CMakeLists):
 # its target carries LAPACK and BLAS, which Debian's dlib/config.h makes its inline matrix code
 # call from our objects. Private: no header of ours includes dlib; an installed engine asks for
 # dlib by find_dependency (candideConfig.cmake), not by this machine's library paths.
-find_package(dlib 19 REQUIRED)
 target_link_libraries(candide_engine PRIVATE dlib::dlib)
 
 add_subdirectory(candide/render)
