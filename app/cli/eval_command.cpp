@@ -14,6 +14,7 @@
 #include "candide/eval/error_plot.h"
 #include "candide/eval/evaluation_report.h"
 #include "candide/eval/sequence_evaluation.h"
+#include "candide/eval/start_errors.h"
 #include "candide/io/wfm_reader.h"
 #include "candide/util/input_error.h"
 #include "candide/util/text.h"
@@ -90,6 +91,9 @@ Runner add_eval_command(CLI::App& app) {
     std::cerr << "eval: " << n << " frames in " << o->dir << "; training on frames 0-" << o->train_frames - 1 << "\n";
     SequenceEvaluation evaluation(model, sequence, settings);
     std::cerr << "eval: " << evaluation.training().text() << "\n";
+    std::cerr << "eval: start " << o->start << ", frame 0 as made: "
+              << start_error_text(start_error(sequence, model, settings.start.b, settings.start.sigma), sequence.truth.au_codes)
+              << "\n";
     if (settings.start.kind != StartKind::truth) {
       const Eigen::VectorXd sigma_error = (evaluation.start_sigma() - sequence.sigma).cwiseAbs();
       std::fprintf(stderr, "eval: start %s: shape units off by %.4f on average (max %.4f; depth-only units included)\n",

@@ -13,7 +13,12 @@
 #include <sstream>
 
 #include "candide/adapt/exhaustive_search.h"
+#include "candide/eval/evaluation_report.h"
+#include "candide/eval/face_relative_errors.h"
+#include "candide/eval/sequence_evaluation.h"
+#include "candide/eval/start_errors.h"
 #include "candide/eval/tracking_errors.h"
+#include "candide/geometry/fit.h"
 #include "candide/geometry/projection.h"
 #include "candide/synth/synthetic_sequence.h"
 #include "synthetic_scene.h"
@@ -136,8 +141,24 @@ TEST(EvalCli, WritesAReportThatAgreesWithItself) {
       EXPECT_NEAR(js["max"].get<double>(), s.max, 1e-5 * (1 + s.max)) << name;
     }
   }
+  // The start's own errors: from the truth, none, as made and as tracked from.
+  for (const char* which : {"as_made", "tracked_from"}) {
+    SCOPED_TRACE(which);
+    const auto& s = j["start_errors"][which];
+    ASSERT_TRUE(s.is_object()) << j["start_errors"].dump();
+    for (const auto& name : names) EXPECT_EQ(s["errors"][name].get<double>(), 0.0) << name;
+    EXPECT_NEAR(s["vertex_fraction_of_eye_distance"].get<double>(), 0.0, 1e-5);
+  }
+  // The worst frame of each statistic is the frame whose row holds its max.
+  for (const auto& m : methods) {
+    const auto& ry = j["methods"][m]["errors"]["ry"];
+    const int worst = ry["worst_frame"];
+    ASSERT_GE(worst, 1);
+    EXPECT_NEAR(values[m][worst - 1][2], ry["max"].get<double>(), 1e-5 * (1 + ry["max"].get<double>())) << m;
+  }
   const std::string md = test::read_text(out + "/summary.md");
   EXPECT_NE(md.find("frames 0–3"), std::string::npos) << md;
+  EXPECT_NE(md.find("## The start's errors at frame 0"), std::string::npos) << md;
   EXPECT_NE(md.find("| exhaustive |"), std::string::npos) << md;
   EXPECT_NE(md.find("![figure6.png](figure6.png)"), std::string::npos) << md;
 
@@ -151,6 +172,62 @@ TEST(EvalCli, WritesAReportThatAgreesWithItself) {
   const cv::Mat vertex = cv::imread(out + "/vertex_error.png", cv::IMREAD_COLOR);
   ASSERT_FALSE(vertex.empty());
   EXPECT_EQ(vertex.size(), cv::Size(1000, 420));
+}
+
+// A start that is the truth moved by known amounts (2° of pitch, 0.1 of one AU, 3 px right):
+// the report's start errors at frame 0, as made and as tracked from (nothing refines it), are
+// those amounts, and the vertex error is the distance of the moved mesh from the true one.
+TEST(EvalStartErrors, AKnownPerturbationIsReportedAsItsOffset) {
+  const std::string seq_dir = make_tiny_sequence("eval_start_offset_seq");
+  const Model& model = test::real_model();
+  const GroundTruthSequence seq = read_ground_truth_sequence(seq_dir, model);
+  EvaluationSettings settings;
+  settings.methods = {Method::exhaustive};
+  settings.train_frames = 3;
+  settings.start.kind = StartKind::landmarks;  // any start path but the truth's
+  settings.start.b = seq.truth.rows[0].b;
+  settings.start.b[0] += 2;
+  settings.start.b[kPoseParams + 1] += 0.1;
+  settings.start.b[3] += 3;
+  SequenceEvaluation evaluation(model, seq, settings);
+  EvaluationReport report;
+  report.sequence = &seq;
+  report.settings = &evaluation.settings();
+  report.training = &evaluation.training();
+  report.model = &model;
+  report.runs.push_back(evaluation.run(Method::exhaustive));
+
+  ShapeBasis basis(model, seq.truth.au_codes);
+  basis.set_shape_parameters(seq.sigma);
+  const double moved_px =
+      (project_parameters(settings.start.b, basis) - seq.truth.vertices[0]).colwise().norm().mean();
+  ASSERT_GT(moved_px, 2.0);
+  const nlohmann::json j = nlohmann::json::parse(summary_json(report));
+  const std::vector<std::string> names = parameter_names(seq.truth.au_codes);
+  for (const char* which : {"as_made", "tracked_from"}) {
+    SCOPED_TRACE(which);
+    const auto& s = j["start_errors"][which];
+    for (size_t i = 0; i < names.size(); ++i) {
+      const double expected = i == 0 ? 2.0 : i == 3 ? 3.0 : i == kPoseParams + 1 ? 0.1 : 0.0;
+      EXPECT_NEAR(s["errors"][names[i]].get<double>(), expected, 1e-9) << names[i];
+    }
+    EXPECT_NEAR(s["vertex_px"].get<double>(), moved_px, 1e-4);
+    EXPECT_NEAR(s["vertex_fraction_of_eye_distance"].get<double>(), moved_px / eye_centre_distance(seq.truth.vertices[0]), 1e-6);
+  }
+}
+
+// A pure translation of the start by (3, 4) px moves every vertex 5 px: that is its error.
+TEST(EvalStartErrors, ATranslatedStartIsFivePixelsOffAtEveryVertex) {
+  const std::string seq_dir = make_tiny_sequence("eval_start_shift_seq");
+  const Model& model = test::real_model();
+  const GroundTruthSequence seq = read_ground_truth_sequence(seq_dir, model);
+  Eigen::VectorXd b = seq.truth.rows[0].b;
+  b[3] += 3;
+  b[4] -= 4;
+  const StartError e = start_error(seq, model, b, Eigen::VectorXd());
+  EXPECT_NEAR(e.errors.vertex_px, 5.0, 1e-4);  // truth.csv's vertices are printed to 1e-6 px
+  EXPECT_NEAR(e.vertex_fraction, 5.0 / eye_centre_distance(seq.truth.vertices[0]), 1e-5);
+  EXPECT_NEAR(start_error(seq, model, Eigen::VectorXd(), Eigen::VectorXd()).errors.vertex_px, 0.0, 1e-4);
 }
 
 TEST(EvalCli, SearchPaperRunsSection51AsWritten) {

@@ -130,6 +130,11 @@ TEST(EvalErrors, SummaryLeavesOutTheStartAndCountsLostFrames) {
   EXPECT_NEAR(m.vertex_px.mean, 2.5, 1e-12);       // shifted 1 … 4 px
   EXPECT_NEAR(m.vertex_px.median, 2.5, 1e-12);
   EXPECT_NEAR(m.vertex_px.max, 4.0, 1e-12);
+  EXPECT_EQ(m.parameters[1].worst_frame, 4);  // ry off by 6 at frame 4
+  EXPECT_EQ(m.vertex_px.worst_frame, 4);
+  EXPECT_EQ(m.parameters[6].worst_frame, 4);
+  EXPECT_EQ(statistics({2, 9, 9, 1}, {5, 6, 7, 8}).worst_frame, 6);  // the first of a tie
+  EXPECT_EQ(statistics({2, 9}).worst_frame, -1);                    // no frames given
   EXPECT_EQ(m.lost_frames, (std::vector<int>{2, 4}));
   EXPECT_DOUBLE_EQ(m.evaluations_per_frame, 250.0);  // (100 + 200 + 300 + 400) / 4
   EXPECT_DOUBLE_EQ(m.ms_per_frame, 5.0);

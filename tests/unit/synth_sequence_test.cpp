@@ -14,6 +14,7 @@
 #include "candide/io/fit_json.h"
 #include "candide/io/frame_table.h"
 #include "candide/synth/synthetic_sequence.h"
+#include "candide/texture/gray_image.h"
 #include "test_support.h"
 #include "candide/texture/normalized_image.h"
 #include "candide/track/frame_source.h"
@@ -37,20 +38,6 @@ std::string write_still_fit(const std::string& dir) {
   return path;
 }
 
-cv::Mat gray(const cv::Mat& bgr) {
-  cv::Mat g;
-  cv::cvtColor(bgr, g, cv::COLOR_BGR2GRAY);
-  return g;
-}
-
-// Correlation of two normalised textures (zero mean, unit variance): 1 when identical.
-double correlation(const NormalizedImage& ni, const cv::Mat& a, const Eigen::Matrix2Xd& pa, const cv::Mat& b,
-                   const Eigen::Matrix2Xd& pb) {
-  Eigen::VectorXf xa, xb;
-  EXPECT_TRUE(ni.warp(a, pa, xa));
-  EXPECT_TRUE(ni.warp(b, pb, xb));
-  return xa.dot(xb) / xa.size();
-}
 
 }  // namespace
 
@@ -122,24 +109,24 @@ TEST(SynthCli, FramesAreTexturedWhereTheTruthPutsTheFace) {
   const Model& model = test::real_model();
   ShapeBasis basis(model, t.au_codes);
   const NormalizedImage ni(model);
-  const cv::Mat photo = gray(cv::imread(still(), cv::IMREAD_COLOR));
+  const cv::Mat photo = to_gray(cv::imread(still(), cv::IMREAD_COLOR));
   const Eigen::Matrix2Xd photo_points = project_parameters(fit_to_parameters(still_fit(), basis), basis);
   // The frame whose head is turned furthest from the photo's pose: the hardest for the texture.
   int far = 1;
   for (const auto& row : t.rows)
     if (row.b.head<3>().norm() > t.rows[far].b.head<3>().norm()) far = row.frame;
   ASSERT_GT(t.rows[far].b.head<3>().norm(), 15.0);
-  const cv::Mat frame = gray(cv::imread(dir + "/seq/frames/" + synthetic_frame_name(far)));
+  const cv::Mat frame = to_gray(cv::imread(dir + "/seq/frames/" + synthetic_frame_name(far)));
   const Eigen::Matrix2Xd truth = t.vertices[far];
   // Warped at its truth, the frame gives back the photo's face texture...
-  const double at_truth = correlation(ni, frame, truth, photo, photo_points);
+  const double at_truth = test::shape_free_correlation(ni, frame, truth, photo, photo_points);
   EXPECT_GT(at_truth, 0.9) << "frame " << far;
   // ...and not when the fit is off by a fifth of the face's width, nor at another frame's truth.
   Eigen::Matrix2Xd shifted = truth;
   shifted.row(0).array() += 0.2 * (truth.row(0).maxCoeff() - truth.row(0).minCoeff());
-  EXPECT_LT(correlation(ni, frame, shifted, photo, photo_points), at_truth - 0.3);
+  EXPECT_LT(test::shape_free_correlation(ni, frame, shifted, photo, photo_points), at_truth - 0.3);
   const int other = far > 20 ? far - 20 : far + 20;
-  EXPECT_LT(correlation(ni, frame, t.vertices[other], photo, photo_points), at_truth - 0.2);
+  EXPECT_LT(test::shape_free_correlation(ni, frame, t.vertices[other], photo, photo_points), at_truth - 0.2);
 }
 
 TEST(SynthCli, NoiseBlurAndLightingChangeTheFramesNotTheTruth) {
@@ -181,7 +168,7 @@ TEST(SynthDegradation, EachEffectDoesWhatItSays) {
   blur.blur_sigma = 2;
   auto detail = [](const cv::Mat& bgr) {
     cv::Mat lap;
-    cv::Laplacian(gray(bgr), lap, CV_32F);
+    cv::Laplacian(to_gray(bgr), lap, CV_32F);
     cv::Scalar mean, sd;
     cv::meanStdDev(lap, mean, sd);
     return sd[0];

@@ -84,4 +84,12 @@ void make_random_shape_sequence(const std::string& dir, int frames, int seed) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
 }
 
+double shape_free_correlation(const NormalizedImage& ni, const cv::Mat& a, const Eigen::Matrix2Xd& pa, const cv::Mat& b,
+                              const Eigen::Matrix2Xd& pb) {
+  Eigen::VectorXf xa, xb;
+  EXPECT_TRUE(ni.warp(a, pa, xa));
+  EXPECT_TRUE(ni.warp(b, pb, xb));
+  return xa.dot(xb) / xa.size();
+}
+
 }  // namespace candide::test

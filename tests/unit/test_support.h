@@ -6,6 +6,7 @@
 #include <string>
 
 #include "candide/model/model.h"
+#include "candide/texture/normalized_image.h"
 
 namespace candide::test {
 
@@ -39,5 +40,10 @@ std::string read_text(const std::string& path);
 // shape units of her own) into DIR/seq. A failed command fails the test (call it inside
 // ASSERT_NO_FATAL_FAILURE).
 void make_random_shape_sequence(const std::string& dir, int frames, int seed);
+
+// Correlation of image `a` warped shape-free at points `pa` with `b` at `pb` (each texture
+// zero mean, unit variance): 1 when the two show the same texture at the same mesh places.
+double shape_free_correlation(const NormalizedImage& ni, const cv::Mat& a, const Eigen::Matrix2Xd& pa, const cv::Mat& b,
+                              const Eigen::Matrix2Xd& pb);
 
 }  // namespace candide::test

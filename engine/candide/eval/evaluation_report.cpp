@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "candide/eval/start_errors.h"
 #include "candide/fit/shape_from_landmarks.h"
 #include "candide/io/atomic_file.h"
 #include "candide/util/input_error.h"
@@ -24,7 +25,33 @@ std::string number(double v, const char* format = "%.6g") {
 }
 
 nlohmann::json stats_json(const Statistics& s) {
-  return {{"mean", s.mean}, {"median", s.median}, {"max", s.max}};
+  return {{"mean", s.mean}, {"median", s.median}, {"max", s.max}, {"worst_frame", s.worst_frame}};
+}
+
+// The start's errors at frame 0: as its path made it (when the model is known) and as the
+// tracks start from it (when a method ran), each with what it is.
+struct NamedStartError {
+  std::string key, label, statement;
+  StartError error;
+};
+std::vector<NamedStartError> start_errors_of(const EvaluationReport& r) {
+  std::vector<NamedStartError> out;
+  const EvaluationStart& start = r.settings->start;
+  if (r.model)
+    out.push_back({"as_made", "as made", "the start as its path made it, before any refinement (track --detect without a trained model)",
+                   start_error(*r.sequence, *r.model, start.b, start.sigma)});
+  if (!r.runs.empty())
+    out.push_back({"tracked_from", "tracked from",
+                   start.refine ? "the fit every track starts from: the start refined by the exhaustive search (Eq. 4) "
+                                  "against the texture model trained at the true fits"
+                                : "the fit every track starts from (the start itself: nothing refines it)",
+                   start_error(*r.sequence, r.runs.front().errors[0])});
+  return out;
+}
+
+// "max (frame N)" of a statistic.
+std::string max_at(const Statistics& s, const char* format) {
+  return number(s.max, format) + (s.worst_frame >= 0 ? " (frame " + std::to_string(s.worst_frame) + ")" : "");
 }
 
 std::vector<std::string> names_of(const EvaluationReport& r) { return parameter_names(r.sequence->truth.au_codes); }
@@ -126,6 +153,16 @@ std::string summary_json(const EvaluationReport& report) {
     j["start_shape_unit_error"] = {{"mean", count ? sum / count : 0.0}, {"max", max}, {"over", "the units that move points in the image plane"},
                                    {"depth_only_units", depth_errors}};
   }
+  j["start_errors"] = nlohmann::json::object();
+  for (const NamedStartError& s : start_errors_of(report)) {
+    nlohmann::json errors = nlohmann::json::object();
+    for (size_t i = 0; i < names.size(); ++i) errors[names[i]] = s.error.errors.abs_error[i];
+    j["start_errors"][s.key] = {{"frame", 0},
+                                {"statement", s.statement},
+                                {"errors", errors},
+                                {"vertex_px", s.error.errors.vertex_px},
+                                {"vertex_fraction_of_eye_distance", s.error.vertex_fraction}};
+  }
   j["method_order"] = nlohmann::json::array();
   j["methods"] = nlohmann::json::object();
   for (const MethodRun& run : report.runs) {
@@ -159,6 +196,23 @@ std::string summary_markdown(const EvaluationReport& report) {
         (report.settings->tracker.error == ErrorKind::pca ? std::string("Eq. 4") : std::string("Eq. 7")) + " (" +
         search_text(report.settings->tracker.exhaustive) + "); a lost frame is counted and the track goes on from its fit.\n\n";
   md += "## Training\n\n" + report.training->text() + "\n\n";
+  const std::vector<NamedStartError> starts = start_errors_of(report);
+  if (!starts.empty()) {
+    md += "## The start's errors at frame 0\n\n";
+    for (const NamedStartError& s : starts) md += "- " + s.label + ": " + s.statement + ".\n";
+    md += "\n| start |";
+    for (const auto& name : names) md += " " + name + " |";
+    md += " vertices (px) | vertices (d) |\n| --- |";
+    for (size_t i = 0; i < names.size() + 2; ++i) md += " --- |";
+    md += "\n";
+    for (const NamedStartError& s : starts) {
+      md += "| " + s.label + " |";
+      for (int i = 0; i < s.error.errors.abs_error.size(); ++i) md += " " + number(s.error.errors.abs_error[i], "%.3f") + " |";
+      md += " " + number(s.error.errors.vertex_px, "%.3f") + " | " + number(s.error.vertex_fraction, "%.4f") + " |\n";
+    }
+    md += "\n(Absolute errors: rotations in degrees, translations in px, the scale in px per model unit, AUs in "
+          "their own units; d: frame 0's eye-centre distance.)\n\n";
+  }
   md += "## Per method\n\n| method | frames fitted | lost frames | evaluations per frame | ms per frame | mean vertex error (px) |\n"
         "| --- | --- | --- | --- | --- | --- |\n";
   for (const MethodRun& run : report.runs) {
@@ -168,15 +222,16 @@ std::string summary_markdown(const EvaluationReport& report) {
           number(m.vertex_px.mean, "%.3f") + " |\n";
   }
   md += "\n## Vertex errors from the start, against the eye-centre distance d (the mean of each eye's vertices)\n\n"
-        "| method | frame 0 (px) | frame 0 (d) | mean (px) | mean (d) | median (d) | max (d) | frames above 0.1 d |\n"
-        "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
+        "| method | frame 0 (px) | frame 0 (d) | mean (px) | mean (d) | median (d) | max (d) | worst frame | frames above 0.1 d |\n"
+        "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
   for (const MethodRun& run : report.runs) {
     const RelativeErrors& r = run.relative;
     md += std::string("| ") + to_string(run.method) + " | " + number(r.frame0_px, "%.3f") + " | " + number(r.frame0_fraction, "%.4f") + " | " +
           number(r.px.mean, "%.3f") + " | " + number(r.fraction.mean, "%.4f") + " | " + number(r.fraction.median, "%.4f") +
-          " | " + number(r.fraction.max, "%.4f") + " | " + number(100 * r.share_above, "%.1f") + " % |\n";
+          " | " + number(r.fraction.max, "%.4f") + " | " + std::to_string(r.fraction.worst_frame) + " | " +
+          number(100 * r.share_above, "%.1f") + " % |\n";
   }
-  md += "\n## Absolute error per parameter: mean / median / max\n\n| parameter | unit |";
+  md += "\n## Absolute error per parameter: mean / median / max (its frame)\n\n| parameter | unit |";
   for (const MethodRun& run : report.runs) md += std::string(" ") + to_string(run.method) + " |";
   md += "\n| --- | --- |";
   for (size_t k = 0; k < report.runs.size(); ++k) md += " --- |";
@@ -185,7 +240,7 @@ std::string summary_markdown(const EvaluationReport& report) {
     md += "| " + name + " | " + unit + " |";
     for (const MethodRun& run : report.runs) {
       const Statistics& s = stats_of(run.summary);
-      md += " " + number(s.mean, "%.3f") + " / " + number(s.median, "%.3f") + " / " + number(s.max, "%.3f") + " |";
+      md += " " + number(s.mean, "%.3f") + " / " + number(s.median, "%.3f") + " / " + max_at(s, "%.3f") + " |";
     }
     md += "\n";
   };

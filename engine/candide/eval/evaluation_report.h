@@ -1,8 +1,9 @@
 #pragma once
 // The files of an evaluation report (`candide eval -o REPORT/`): errors.csv (per frame, method and
-// parameter the absolute error against the truth), summary.json and summary.md (mean / median / max
-// per parameter and method, lost frames, evaluations and ms per frame, and how the models were
-// trained).
+// parameter the absolute error against the truth), summary.json and summary.md (the start's own
+// errors at frame 0, as made and as the tracks start from it (eval/start_errors.h); mean / median
+// / max and the worst frame per parameter and method, lost frames, evaluations and ms per frame,
+// and how the models were trained).
 #include <string>
 #include <vector>
 

@@ -28,16 +28,18 @@ RelativeErrors relative_errors(const std::vector<Eigen::Matrix2Xd>& truth, const
   r.frame0_px = errors[0].vertex_px;
   r.frame0_fraction = errors[0].vertex_px / eye_centre_distance(truth[0]);
   std::vector<double> px, fraction;
+  std::vector<int> frames;
   int above = 0;
   for (size_t f = 1; f < errors.size(); ++f) {
     const double d = eye_centre_distance(truth[f]);
+    frames.push_back(static_cast<int>(f));
     px.push_back(errors[f].vertex_px);
     fraction.push_back(errors[f].vertex_px / d);
     if (fraction.back() > threshold) ++above;
   }
   if (!px.empty()) r.share_above = double(above) / px.size();
-  r.px = statistics(std::move(px));
-  r.fraction = statistics(std::move(fraction));
+  r.px = statistics(std::move(px), frames);
+  r.fraction = statistics(std::move(fraction), frames);
   return r;
 }
 

@@ -33,10 +33,12 @@ FrameErrors frame_errors(const FrameRecord& truth, const Eigen::Matrix2Xd& truth
   return e;
 }
 
-Statistics statistics(std::vector<double> values) {
+Statistics statistics(std::vector<double> values, const std::vector<int>& frames) {
   Statistics s;
   s.count = static_cast<int>(values.size());
   if (values.empty()) return s;
+  if (frames.size() == values.size())
+    s.worst_frame = frames[std::max_element(values.begin(), values.end()) - values.begin()];
   double sum = 0;
   for (double v : values) sum += v;
   s.mean = sum / s.count;
@@ -52,18 +54,20 @@ MethodSummary summarize(const std::vector<FrameErrors>& errors) {
   const int dim = errors.empty() ? 0 : static_cast<int>(errors.front().abs_error.size());
   std::vector<std::vector<double>> per_parameter(dim);
   std::vector<double> vertex;
+  std::vector<int> frames;
   double evaluations = 0, ms = 0;
   for (const FrameErrors& e : errors) {
     if (e.status == FrameStatus::key) continue;
     ++m.frames;
+    frames.push_back(e.frame);
     for (int i = 0; i < dim; ++i) per_parameter[i].push_back(e.abs_error[i]);
     vertex.push_back(e.vertex_px);
     evaluations += double(e.evaluations);
     ms += e.ms;
     if (e.status == FrameStatus::lost) m.lost_frames.push_back(e.frame);
   }
-  for (auto& values : per_parameter) m.parameters.push_back(statistics(std::move(values)));
-  m.vertex_px = statistics(std::move(vertex));
+  for (auto& values : per_parameter) m.parameters.push_back(statistics(std::move(values), frames));
+  m.vertex_px = statistics(std::move(vertex), frames);
   if (m.frames > 0) {
     m.evaluations_per_frame = evaluations / m.frames;
     m.ms_per_frame = ms / m.frames;

@@ -29,9 +29,11 @@ FrameErrors frame_errors(const FrameRecord& truth, const Eigen::Matrix2Xd& truth
 struct Statistics {
   double mean = 0, median = 0, max = 0;  // all 0 for no values
   int count = 0;
+  int worst_frame = -1;  // the frame of the max (the first, on a tie); -1 for no values or no frames given
 };
-// The median of an even count is the mean of the two middle values.
-Statistics statistics(std::vector<double> values);
+// The median of an even count is the mean of the two middle values. `frames`, when given, is
+// the frame of each value (the same length), for worst_frame.
+Statistics statistics(std::vector<double> values, const std::vector<int>& frames = {});
 
 // The adapter it summarises is its MethodRun's (sequence_evaluation.h).
 struct MethodSummary {

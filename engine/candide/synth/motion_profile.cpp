@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <random>
 
 #include "candide/geometry/fit.h"
 #include "candide/geometry/projection.h"
+#include "candide/synth/portable_random.h"
 #include "candide/util/input_error.h"
 
 namespace candide {
@@ -14,20 +14,6 @@ namespace candide {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-// Uniform numbers in [lo, hi) from a fixed generator. std::uniform_real_distribution may
-// differ between standard libraries; the 53 top bits of mt19937_64 do not.
-class Uniform {
- public:
-  explicit Uniform(uint64_t seed) : engine_(seed) {}
-  double operator()(double lo, double hi) {
-    const double unit = static_cast<double>(engine_() >> 11) * (1.0 / 9007199254740992.0);
-    return lo + (hi - lo) * unit;
-  }
-
- private:
-  std::mt19937_64 engine_;
-};
 
 // Per-parameter speed of the smooth profile, as the period (frames) of ω₁: the head turns
 // in about 100–170 frames, the face moves and scales more slowly (drift), the units faster.
@@ -50,7 +36,8 @@ MotionKind motion_kind_from_string(const std::string& word) {
   throw InputError("--motion '" + word + "' is not a motion profile (smooth, fast).");
 }
 
-MotionRanges motion_ranges(MotionKind kind, const Eigen::VectorXd& start, const ShapeBasis& basis, cv::Size image_size) {
+MotionRanges motion_ranges(MotionKind kind, const Eigen::VectorXd& start, const ShapeBasis& basis, cv::Size image_size,
+                           const RotationRanges& rotation) {
   const int k = basis.free_count();
   if (start.size() != kPoseParams + k)
     throw InputError("The start fit has " + std::to_string(start.size()) + " parameters; the model's free units need " +
@@ -60,10 +47,11 @@ MotionRanges motion_ranges(MotionKind kind, const Eigen::VectorXd& start, const 
   r.hi.resize(start.size());
   r.max_step = Eigen::VectorXd::Constant(start.size(), std::numeric_limits<double>::infinity());
 
-  const double rotation_half[3] = {20, 30, 15};  // pitch θx, yaw θy, roll θz
+  const Eigen::Vector3d centre = rotation.centre.value_or(Eigen::Vector3d(start.head<3>()));
   for (int j = 0; j < 3; ++j) {
-    r.lo[j] = start[j] - rotation_half[j];
-    r.hi[j] = start[j] + rotation_half[j];
+    if (!(rotation.half[j] >= 0)) throw InputError("A rotation's half range must be a number ≥ 0.");
+    r.lo[j] = std::min(centre[j] - rotation.half[j], start[j]);
+    r.hi[j] = std::max(centre[j] + rotation.half[j], start[j]);
   }
 
   // Translation drift: up to 8 % of the image, but no further than the room between the
@@ -111,7 +99,7 @@ std::vector<Eigen::VectorXd> make_trajectory(MotionKind kind, const Eigen::Vecto
                                              int frames, uint64_t seed) {
   if (frames < 1) throw InputError("A synthetic sequence needs at least one frame.");
   const int n = static_cast<int>(start.size());
-  Uniform uniform(seed);
+  PortableRandom uniform(seed);
   std::vector<ParameterPath> paths(n);
   for (int j = 0; j < n; ++j) {
     ParameterPath& p = paths[j];

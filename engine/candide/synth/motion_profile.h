@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <opencv2/core.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,19 +29,31 @@ const char* to_string(MotionKind kind);
 // Throws InputError: "--motion 'x' is not a motion profile (smooth, fast)."
 MotionKind motion_kind_from_string(const std::string& word);
 
+// Where the head turns: each rotation (pitch θx, yaw θy, roll θz, degrees) moves over
+// centre ± half. Without a centre the start's own rotation is the centre (a sequence started
+// at a photo's fit turns about that fit). With one (a truth placed at a set pose, synth
+// --truth-pose: the upright head, 0 0 0), the head turns about it as a person looks about the
+// camera, whatever pose it started in; a start outside centre ± half widens the range to
+// reach it, so frame 0 is always in range (it then starts at one end).
+struct RotationRanges {
+  std::optional<Eigen::Vector3d> centre;
+  Eigen::Vector3d half = Eigen::Vector3d(20, 30, 15);
+};
+
 // The range and speed limit of each parameter b = [θx θy θz tx ty s α…].
 struct MotionRanges {
   Eigen::VectorXd lo, hi;      // every frame's value lies in [lo, hi]
   Eigen::VectorXd max_step;    // |b_j(f+1) − b_j(f)| ≤ max_step_j (infinite: no bound stated)
 };
 
-// Rotation ranges around the start (pitch θx ±20°, yaw θy ±30°, roll θz ±15°); translation
+// Rotation ranges as `rotation` says (by default pitch θx ±20°, yaw θy ±30°, roll θz ±15°
+// around the start); translation
 // drift up to 8 % of the image size each way, less where the face would meet the border
 // (never below 2 %); scale ±10 %; each free AU over its ShapeBasis range. `start` must lie
 // in its AU ranges (InputError otherwise). The fast profile bounds steps to 5° for the
 // rotations, 4 px for translations, 2 % of the start scale and 0.1 for an AU.
 MotionRanges motion_ranges(MotionKind kind, const Eigen::VectorXd& start, const ShapeBasis& basis,
-                           cv::Size image_size);
+                           cv::Size image_size, const RotationRanges& rotation = {});
 
 // One parameter's path (the formula at the top).
 struct ParameterPath {

@@ -81,7 +81,7 @@ SequenceTimes write_synthetic_sequence(const std::string& dir, const SynthSettin
                                        const std::function<void(int, int)>& progress) {
   if (settings.frames < 1)
     throw InputError("--frames " + std::to_string(settings.frames) + " makes no sequence: give at least 1 frame.");
-  const MotionRanges ranges = motion_ranges(settings.motion, start, basis, background.size());
+  const MotionRanges ranges = motion_ranges(settings.motion, start, basis, background.size(), settings.rotation);
   const std::vector<Eigen::VectorXd> trajectory =
       make_trajectory(settings.motion, start, ranges, settings.frames, settings.seed);
   const FrameTable truth = truth_table(trajectory, basis);
@@ -119,6 +119,10 @@ SequenceTimes write_synthetic_sequence(const std::string& dir, const SynthSettin
   j["frames"] = settings.frames;
   j["seed"] = settings.seed;
   j["motion"] = to_string(settings.motion);
+  j["rotation_centre"] = settings.rotation.centre
+                             ? nlohmann::json(std::vector<double>(settings.rotation.centre->data(), settings.rotation.centre->data() + 3))
+                             : nlohmann::json("frame 0's rotation");
+  j["rotation_half_range"] = std::vector<double>(settings.rotation.half.data(), settings.rotation.half.data() + 3);
   j["noise"] = settings.degradation.noise_sigma;
   j["blur"] = settings.degradation.blur_sigma;
   j["lighting"] = settings.degradation.lighting_amplitude;

@@ -31,6 +31,7 @@ struct SynthSettings {
   int frames = 250;
   uint64_t seed = 1;
   MotionKind motion = MotionKind::smooth;
+  RotationRanges rotation;  // where the head turns (default: ±20°, ±30°, ±15° about frame 0)
   Degradation degradation;
 };
 
