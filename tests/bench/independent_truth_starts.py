@@ -14,7 +14,7 @@ then `candide eval --methods exhaustive --start S` for each start, and one table
     the texture model trained at the true fits of frames 0-19);
   - the track: the mean vertex error over frames 1..n-1, its worst frame, lost frames.
 
-    python3 tests/bench/independent_truth_starts.py build/candide [--full] [--work DIR] [--starts detect,truth]
+    python3 tests/bench/independent_truth_starts.py build/candide [--full] [--frames N] [--work DIR] [--starts detect,truth]
 
 The default is short (4 portraits, 3 poses, one sigma seed, 100 frames: a few minutes on 2
 cores); --full takes every portrait, 6 poses, 3 seeds on the upright pose and 250 frames.
@@ -70,9 +70,9 @@ def evaluate(candide, seq, start):
 
 def start_cells(s, names):
     e = s["errors"]
-    aus = [n for n in names[6:]]
+    aus = names[6:]
     worst = max(aus, key=lambda n: e[n]) if aus else None
-    return ["%.1f" % e["rx"], "%.1f" % e["ry"], "%.1f" % e["rz"],
+    return ["%.1f" % e["rx"], "%.1f" % e["ry"], "%.1f" % e["rz"], "%.2f" % e["AUV11"] if "AUV11" in e else "",
             ("%.2f %s" % (e[worst], worst)) if worst else "", "%.3f" % s["vertex_fraction_of_eye_distance"]]
 
 
@@ -82,13 +82,16 @@ def main():
     ap.add_argument("--full", action="store_true")
     ap.add_argument("--work", default="/tmp/independent_truth")
     ap.add_argument("--starts", default=",".join(STARTS))
+    ap.add_argument("--frames", type=int, help="frames per sequence (default: 100, or 250 with --full)")
     a = ap.parse_args()
-    plan = FULL if a.full else SHORT
+    plan = dict(FULL if a.full else SHORT)
+    if a.frames:
+        plan["frames"] = a.frames
     candide = os.path.abspath(a.candide)
     os.makedirs(a.work, exist_ok=True)
-    print("| portrait | truth pose | σ seed | start | as made: Δrx ° | Δry ° | Δrz ° | worst AU | vertices (d) "
+    print("| portrait | truth pose | σ seed | start | as made: Δrx ° | Δry ° | Δrz ° | Δjaw | worst AU | vertices (d) "
           "| tracked from: vertices (d) | worst Δrot ° | track: mean (d) | max (d) | worst frame | lost |")
-    print("| --- |" * 1 + " --- |" * 14)
+    print("| --- |" * 1 + " --- |" * 15)
     for face in plan["faces"]:
         for pose in plan["poses"]:
             for seed in plan["seeds"].get(pose, [1]):
@@ -96,11 +99,11 @@ def main():
                 for start in a.starts.split(","):
                     head = "| %s | %s | %d | %s |" % (face, pose, seed, start)
                     if seq is None:
-                        print(head + " %s |" % why + " |" * 13)
+                        print(head + " %s |" % why + " |" * 14)
                         break
                     j, why = evaluate(candide, seq, start)
                     if j is None:
-                        print(head + " %s |" % why + " |" * 13)
+                        print(head + " %s |" % why + " |" * 14)
                         continue
                     names = j["parameters"]
                     made = start_cells(j["start_errors"]["as_made"], names)
