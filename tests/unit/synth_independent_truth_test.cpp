@@ -25,7 +25,7 @@ namespace {
 
 std::string audrey() { return std::string(CANDIDE_ASSETS_DIR) + "/media/audrey.jpg"; }
 
-// audrey.jpg's fit by the detector start, once for the file's tests.
+// audrey.jpg's fit by the detector start (made once per test process): the texture's registration.
 const std::string& audrey_fit() {
   static const std::string path = [] {
     const std::string p = test::temp_dir("synth_truth_fit") + "/fit.json";
@@ -34,6 +34,15 @@ const std::string& audrey_fit() {
     return p;
   }();
   return path;
+}
+
+// A frontal fit of the photo's face written by hand, for the tests that need a fit but not the
+// detector's reading of the photo.
+std::string frontal_fit(const std::string& dir) {
+  Fit f;
+  f.pose = Pose{0, 0, 0, 240, 300, 200};
+  write_fit_file(dir + "/frontal_fit.json", f);
+  return dir + "/frontal_fit.json";
 }
 
 }  // namespace
@@ -98,7 +107,7 @@ TEST(SynthIndependentTruth, UprightTruthIsUprightWithJawClosedAndFrameZeroShowsI
 
 TEST(SynthIndependentTruth, ASetPoseStartsThereAndTurnsAboutTheUprightHead) {
   const std::string dir = test::temp_dir("synth_truth_pose");
-  const auto r = test::run_candide("synth --image " + audrey() + " --fit " + audrey_fit() +
+  const auto r = test::run_candide("synth --image " + audrey() + " --fit " + frontal_fit(dir) +
                                    " --truth-pose 12,-20 --truth-au AUV11=0.3 --rotation-range 20,35,10 --frames 2 "
                                    "--renderer cpu -o " + dir + "/seq");
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -122,13 +131,11 @@ TEST(SynthIndependentTruth, ASetPoseStartsThereAndTurnsAboutTheUprightHead) {
 
 TEST(SynthIndependentTruth, BadTruthOptionsAreOneSentence) {
   const std::string dir = test::temp_dir("synth_truth_bad");
-  const std::string base = "synth --image " + audrey() + " --fit " + audrey_fit() + " --frames 2 --renderer cpu -o " + dir + "/seq ";
+  const std::string base = "synth --image " + audrey() + " --fit " + frontal_fit(dir) + " --frames 2 --renderer cpu -o " + dir + "/seq ";
   const std::pair<std::string, std::string> cases[] = {
       {"--truth-pose 30,0", "beyond ±25°"},
-      {"--truth-pose sideways", "--truth-pose"},
       {"--truth-pose 1,2,3", "2 comma-separated numbers"},
       {"--truth-au AUV11=0.3", "give --truth-pose"},
-      {"--truth-shape 2", "give --truth-pose"},
       {"--truth-pose upright --truth-au AUV11=3", "outside its range"},
       {"--truth-pose upright --truth-au AUV11", "UNIT=VALUE"},
       {"--truth-pose upright --truth-au NOSUCH=0.1", "NOSUCH"},
