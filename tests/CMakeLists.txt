@@ -59,6 +59,10 @@ if(CANDIDE_BUILD_BENCHMARKS AND NOT CANDIDE_SANITIZE AND NOT CANDIDE_FUZZ)
   target_compile_options(candide_start_budget PRIVATE ${CANDIDE_WARNINGS})
   target_link_libraries(candide_start_budget PRIVATE candide_engine)
   target_compile_definitions(candide_start_budget PRIVATE CANDIDE_MODEL_FILE="${CANDIDE_ASSETS_DIR}/candide3.wfm")
+  add_executable(candide_start_terms bench/start_terms/start_terms.cpp)
+  target_compile_options(candide_start_terms PRIVATE ${CANDIDE_WARNINGS})
+  target_link_libraries(candide_start_terms PRIVATE candide_engine)
+  target_compile_definitions(candide_start_terms PRIVATE CANDIDE_MODEL_FILE="${CANDIDE_ASSETS_DIR}/candide3.wfm")
 endif()
 
 # The installed engine used from an outside project (tests/package): install, find_package,

@@ -24,6 +24,7 @@ struct Problem {
   double weight_sum = 0;
   // The parameters are q = [b | σ]; σ only when the shape units are solved.
   const ShapeUnitSolve* shape = nullptr;  // null: σ stays the basis'
+  RotationPrior rotation = {};            // 0, 0: no prior on pitch and yaw
   Eigen::VectorXd sigma0 = {};            // the σ folded into basis.base()
   int k = 0, m = 0;                       // free AUs, shape units solved (0 without `shape`)
 
@@ -45,12 +46,13 @@ struct Problem {
     for (int j = kPoseParams; j < q.size(); ++j) q[j] = std::clamp(q[j], lo(j), hi(j));
   }
 
-  // Σ_k w_k ‖l_k(q) − target_k‖², plus μ‖σ − σ₀‖² when σ is solved.
+  // Σ_k w_k ‖l_k(q) − target_k‖², plus μ‖σ − σ₀‖² when σ is solved, plus the rotation prior.
   double cost(const Eigen::VectorXd& q) const {
     Eigen::VectorXd g;
     shape_into(q, g);
     const Eigen::Matrix2Xd l = landmarks(project(pose_of(q), g));
-    const double c = ((l - target).colwise().squaredNorm().transpose().array() * w.array()).sum();
+    double c = ((l - target).colwise().squaredNorm().transpose().array() * w.array()).sum();
+    c += rotation.pitch_pull * q[0] * q[0] + rotation.yaw_pull * q[1] * q[1];
     return m ? c + shape->pull * (q.tail(m) - sigma0).squaredNorm() : c;
   }
 };
@@ -82,10 +84,17 @@ Eigen::VectorXd linear_start(const Problem& pr) {
 
 // The problem's weights and targets, checked: one sentence per kind of bad input.
 Problem make_problem(const ShapeBasis& basis, const Eigen::MatrixXd* blend, const Eigen::Matrix2Xd& target,
-                     const std::vector<double>* weights, const std::optional<ShapeUnitSolve>& shape) {
+                     const std::vector<double>* weights, const std::optional<ShapeUnitSolve>& shape,
+                     const std::optional<RotationPrior>& rotation) {
   const int n = static_cast<int>(target.cols());  // landmarks
   Problem pr{basis, blend, target, Eigen::VectorXd::Ones(n)};
   pr.k = basis.free_count();
+  if (rotation) {
+    if (!std::isfinite(rotation->pitch_pull) || !std::isfinite(rotation->yaw_pull) || rotation->pitch_pull < 0 ||
+        rotation->yaw_pull < 0)
+      throw InputError("The rotation prior of a landmark fit is not a pair of finite numbers ≥ 0.");
+    pr.rotation = *rotation;
+  }
   if (shape) {
     if (!(shape->lo <= shape->hi) || !std::isfinite(shape->pull) || shape->pull < 0)
       throw InputError("The shape-unit range of a landmark fit is empty or its pull is not a finite number ≥ 0.");
@@ -162,6 +171,11 @@ MarquardtResult minimise(const Problem& pr, const Eigen::VectorXd& b) {
       ne.H.bottomRightCorner(pr.m, pr.m).diagonal().array() += pr.shape->pull;
       ne.g.tail(pr.m) += pr.shape->pull * (q.tail(pr.m) - pr.sigma0);
     }
+    // The rotation prior μ θ²: μ on H's pitch and yaw diagonal, μ θ in the gradient.
+    ne.H(0, 0) += pr.rotation.pitch_pull;
+    ne.H(1, 1) += pr.rotation.yaw_pull;
+    ne.g[0] += pr.rotation.pitch_pull * q[0];
+    ne.g[1] += pr.rotation.yaw_pull * q[1];
     // A unit held at a bound that the gradient pushes further out stays put this step.
     const BoundedNormalEquations normal(ne.H, ne.g, q, lo, hi);
     return [normal](double lambda) { return normal.step(lambda); };
@@ -179,8 +193,8 @@ MarquardtResult minimise(const Problem& pr, const Eigen::VectorXd& b) {
 // vertices (blend null) or blends of them: the checked problem, its start, the iterations.
 LandmarkFitResult solve(const ShapeBasis& basis, const Eigen::MatrixXd* blend, const Eigen::Matrix2Xd& target,
                         const std::vector<double>* weights, std::optional<Eigen::VectorXd> start,
-                        const std::optional<ShapeUnitSolve>& shape) {
-  const Problem pr = make_problem(basis, blend, target, weights, shape);
+                        const std::optional<ShapeUnitSolve>& shape, const std::optional<RotationPrior>& rotation = {}) {
+  const Problem pr = make_problem(basis, blend, target, weights, shape, rotation);
   const MarquardtResult run = minimise(pr, starting_point(pr, start));
   Eigen::VectorXd b = run.q;
   const int nb = kPoseParams + pr.k;
@@ -208,14 +222,15 @@ LandmarkFitResult fit_landmarks(const ShapeBasis& basis, const Eigen::Matrix2Xd&
 
 LandmarkFitResult fit_blended_landmarks(const ShapeBasis& basis, const Eigen::MatrixXd& blend,
                                         const Eigen::Matrix2Xd& target, const std::vector<double>* weights,
-                                        std::optional<Eigen::VectorXd> start, std::optional<ShapeUnitSolve> shape) {
+                                        std::optional<Eigen::VectorXd> start, std::optional<ShapeUnitSolve> shape,
+                                        std::optional<RotationPrior> rotation) {
   if (blend.cols() != basis.vertex_count())
     throw InputError("The landmark blend has " + std::to_string(blend.cols()) + " columns, but the Candide model has " +
                      std::to_string(basis.vertex_count()) + " vertices.");
   if (target.cols() != blend.rows())
     throw InputError("There are " + std::to_string(target.cols()) + " landmarks for a blend of " +
                      std::to_string(blend.rows()) + " points.");
-  return solve(basis, &blend, target, weights, std::move(start), shape);
+  return solve(basis, &blend, target, weights, std::move(start), shape, rotation);
 }
 
 Eigen::VectorXd fit_parameters_to_landmarks(const ShapeBasis& basis, const Eigen::Matrix2Xd& target,

@@ -32,6 +32,16 @@ struct ShapeUnitSolve {
   double pull = 1.0;           // μ
 };
 
+// A prior on the head's out-of-plane rotations: the cost gains μx θx² + μy θy² (pitch and
+// yaw in degrees, μ in pixels² per degree²), a Gaussian prior about the upright frontal view.
+// A single view's 2D points leave the pitch of a near-frontal face weakly pinned against the
+// person's proportions (a short nose reads as a head tipped back), so without it every
+// proportion the shape units do not take goes into the pose.
+struct RotationPrior {
+  double pitch_pull = 0;  // μx
+  double yaw_pull = 0;    // μy
+};
+
 // Minimises Σ_i w_i ‖p_i(b) − target_i‖² over b by Levenberg–Marquardt on the analytic
 // Jacobian (projection_jacobian), keeping each α_j inside basis.range(j) (a bound that is
 // active drops out of the step). Without `start`, the pose starts from a linear estimate:
@@ -50,10 +60,12 @@ LandmarkFitResult fit_landmarks(const ShapeBasis& basis, const Eigen::Matrix2Xd&
 // The same for landmarks that are blends of vertices: target column k is matched by
 // Σ_i blend(k, i)·p_i(b) (blend: m×n, n the model's vertices; weights one per landmark).
 // Exact for any blend, since the projection is affine. Throws InputError like fit_landmarks.
+// `rotation`: a prior on pitch and yaw (see RotationPrior).
 LandmarkFitResult fit_blended_landmarks(const ShapeBasis& basis, const Eigen::MatrixXd& blend,
                                         const Eigen::Matrix2Xd& target, const std::vector<double>* weights = nullptr,
                                         std::optional<Eigen::VectorXd> start = {},
-                                        std::optional<ShapeUnitSolve> shape = {});
+                                        std::optional<ShapeUnitSolve> shape = {},
+                                        std::optional<RotationPrior> rotation = {});
 
 // fit_landmarks(…).b.
 Eigen::VectorXd fit_parameters_to_landmarks(const ShapeBasis& basis, const Eigen::Matrix2Xd& target,

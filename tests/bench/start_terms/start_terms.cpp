@@ -1,0 +1,433 @@
+// Exploration of the landmark start's terms on real faces (work in progress).
+//   candide_start_terms detect OUT.txt INPUT…   INPUT: an image, or VIDEO@F, or VIDEO@A:B
+//   candide_start_terms stages PTS.txt          the fit's stages per face
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+#include <algorithm>
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+#include <map>
+#include <numeric>
+#include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "candide/adapt/ibug68_start.h"
+#include "candide/adapt/landmark_detector.h"
+#include "candide/fit/ibug68_mapping.h"
+#include "candide/fit/landmark_fit.h"
+#include "candide/geometry/fit.h"
+#include "candide/geometry/projection.h"
+#include "candide/io/wfm_reader.h"
+#include "candide/model/shape_basis.h"
+#include "candide/track/frame_source.h"
+#include "candide/util/input_error.h"
+
+using namespace candide;
+
+struct Face {
+  std::string name;
+  Eigen::Matrix2Xd p;
+};
+
+static std::vector<Face> read_points(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<Face> out;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream s(line);
+    Face f;
+    s >> f.name;
+    f.p.resize(2, 68);
+    for (int k = 0; k < 68; ++k) s >> f.p(0, k) >> f.p(1, k);
+    if (s) out.push_back(f);
+  }
+  return out;
+}
+
+static int detect(const std::string& out_path, int argc, char** argv) {
+  std::ofstream out(out_path);
+  for (int i = 0; i < argc; ++i) {
+    std::string in = argv[i];
+    auto at = in.rfind('@');
+    std::vector<std::pair<std::string, cv::Mat>> frames;
+    if (at == std::string::npos) {
+      frames.push_back({std::filesystem::path(in).stem().string(), read_image(in)});
+    } else {
+      const std::string media = in.substr(0, at), range = in.substr(at + 1);
+      int a = 0, b = 0;
+      if (auto c = range.find(':'); c != std::string::npos) { a = std::stoi(range.substr(0, c)); b = std::stoi(range.substr(c + 1)); }
+      else { a = std::stoi(range); b = a + 1; }
+      auto src = open_frame_source(media);
+      for (int f = a; f < b; ++f) {
+        cv::Mat m;
+        if (!src->read(f, m)) break;
+        frames.push_back({std::filesystem::path(media).stem().string() + "@" + std::to_string(f), m});
+      }
+    }
+    for (auto& [name, m] : frames) {
+      auto d = shared_landmark_detector().detect(m);
+      if (!d) { std::fprintf(stderr, "%s: no face\n", name.c_str()); continue; }
+      out << name;
+      for (int k = 0; k < 68; ++k) out << ' ' << d->points(0, k) << ' ' << d->points(1, k);
+      out << '\n';
+    }
+  }
+  return 0;
+}
+
+struct Result {
+  Eigen::VectorXd b, sigma;
+  double resid = 0;  // mean distance of the 68 mapped points to the targets / outer eye distance
+  int at_bound = 0;
+  std::string bound_names;
+};
+
+static Result evaluate(const ShapeBasis& mean, const Eigen::MatrixXd& blend, const Eigen::Matrix2Xd& pts,
+                       const LandmarkFitResult& r) {
+  Result out;
+  out.b = r.b;
+  out.sigma = r.sigma;
+  ShapeBasis b = mean;
+  if (r.sigma.size()) b.set_shape_parameters(r.sigma);
+  const Eigen::Matrix2Xd v = project_parameters(r.b, b);
+  const Eigen::Matrix2Xd l = v * blend.transpose();
+  out.resid = (l - pts).colwise().norm().mean() / outer_eye_corner_distance(pts);
+  for (int j = 0; j < mean.free_count(); ++j) {
+    const double a = r.b[kPoseParams + j];
+    if (a <= mean.range(j).lo + 1e-6 || a >= mean.range(j).hi - 1e-6) {
+      ++out.at_bound;
+      out.bound_names += mean.unit_codes()[j] + " ";
+    }
+  }
+  for (int j = 0; j < r.sigma.size(); ++j)
+    if (std::abs(r.sigma[j]) >= 1 - 1e-6) { ++out.at_bound; out.bound_names += "SU" + std::to_string(j) + " "; }
+  return out;
+}
+
+struct Variant {
+  std::string name;
+  std::vector<double> w;
+  bool shape = false;
+  double pull_scale = 1;  // × ibug68_shape_pull
+  bool pose_only = false;
+  double pitch_sd = 0, yaw_sd = 0;  // degrees; 0: no prior. μ = (noise px / sd)²
+};
+
+static std::vector<double> weights_with(std::vector<std::pair<int, int>> zero_ranges) {
+  std::vector<double> w = ibug68_fit_weights();
+  for (auto [a, b] : zero_ranges)
+    for (int k = a; k <= b; ++k) w[k] = 0;
+  return w;
+}
+
+static double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? NAN : (v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]));
+}
+
+static Eigen::MatrixXd read_blend(const char* path) {
+  if (!path) return ibug68_blend_matrix(113);
+  std::ifstream in(path);
+  Eigen::MatrixXd B(68, 113);
+  for (int k = 0; k < 68; ++k)
+    for (int i = 0; i < 113; ++i) in >> B(k, i);
+  if (!in) throw InputError(std::string("bad blend file ") + path);
+  return B;
+}
+
+static int stages(const std::string& pts_path, const char* blend_path) {
+  const Model model = read_model_file(CANDIDE_MODEL_FILE);
+  const std::vector<Face> faces = read_points(pts_path);
+  ShapeBasis mean(model, default_animation_units());
+  ShapeBasis rigid(model, {});
+  const Eigen::MatrixXd blend = read_blend(blend_path);
+  std::vector<Variant> variants = {
+      {"σ=0", ibug68_fit_weights()},
+      {"σ fitted (the start)", ibug68_fit_weights(), true},
+      {"σ fitted, pull/100", ibug68_fit_weights(), true, 0.01},
+      {"σ fitted, pitch sd 10°", ibug68_fit_weights(), true, 1, false, 10},
+      {"σ fitted, pitch sd 3°", ibug68_fit_weights(), true, 1, false, 3},
+      {"σ fitted, pitch sd 1°", ibug68_fit_weights(), true, 1, false, 1},
+      {"σ fitted, pitch sd 0.5°", ibug68_fit_weights(), true, 1, false, 0.5},
+      {"σ fitted pull/10, pitch sd 1°", ibug68_fit_weights(), true, 0.1, false, 1},
+      {"σ fitted pull/10, pitch sd 0.5°", ibug68_fit_weights(), true, 0.1, false, 0.5},
+      {"σ=0, jaw out", weights_with({{0, 16}})},
+      {"σ=0, inner lips out", weights_with({{60, 67}})},
+      {"σ=0, brows out", weights_with({{17, 26}})},
+      {"σ=0, nose ridge out", weights_with({{27, 29}})},
+      {"σ=0, all w=1", std::vector<double>(68, 1.0)},
+      {"σ=0, pose only (no AUs)", ibug68_fit_weights(), false, 1, true},
+      {"σ=0, eyes+nose base+mouth corners", weights_with({{0, 29}, {37, 38}, {40, 41}, {43, 44}, {46, 47}, {49, 53}, {55, 67}})},
+  };
+  std::printf("| variant | median rx | median |rx| | >12° | median ry | median jaw | bound | resid/d |\n|---|---|---|---|---|---|---|---|\n");
+  for (const Variant& v : variants) {
+    std::vector<double> rx, arx, ry, jaw, res;
+    int beyond = 0, bound = 0;
+    std::string per;
+    for (const Face& f : faces) {
+      const ShapeBasis& basis = v.pose_only ? rigid : mean;
+      LandmarkFitResult r = fit_blended_landmarks(basis, blend, f.p, &v.w);
+      RotationPrior prior;
+      const double noise = kIbug68PointNoise * r.b[5];
+      if (v.pitch_sd > 0) prior.pitch_pull = noise * noise / (v.pitch_sd * v.pitch_sd);
+      if (v.yaw_sd > 0) prior.yaw_pull = noise * noise / (v.yaw_sd * v.yaw_sd);
+      if (v.pitch_sd > 0 || v.yaw_sd > 0) r = fit_blended_landmarks(basis, blend, f.p, &v.w, r.b, {}, prior);
+      if (v.shape) {
+        ShapeUnitSolve s;
+        s.pull = ibug68_shape_pull(r.b[5]) * v.pull_scale;
+        r = fit_blended_landmarks(basis, blend, f.p, &v.w, r.b, s, prior);
+      }
+      Result e = evaluate(basis, blend, f.p, r);
+      rx.push_back(r.b[0]);
+      arx.push_back(std::abs(r.b[0]));
+      ry.push_back(r.b[1]);
+      jaw.push_back(v.pose_only ? 0 : r.b[6]);
+      res.push_back(e.resid);
+      beyond += std::abs(r.b[0]) > 12;
+      bound += e.at_bound > 0;
+      char buf[256];
+      std::snprintf(buf, sizeof buf, "  %-28s rx %6.1f ry %6.1f rz %6.1f jaw %5.2f res %.3f %s\n", f.name.c_str(), r.b[0], r.b[1],
+                    r.b[2], v.pose_only ? 0.0 : r.b[6], e.resid, e.bound_names.c_str());
+      per += buf;
+    }
+    std::printf("| %s | %.1f | %.1f | %d/%zu | %.1f | %.2f | %d | %.4f |\n", v.name.c_str(), median(rx), median(arx), beyond,
+                faces.size(), median(ry), median(jaw), bound, median(res));
+    if (std::getenv("PER_FACE")) std::printf("%s", per.c_str());
+  }
+  return 0;
+}
+
+// An image as PNG, scaled to at most 400 px a side, with dlib's points (red) when in PTS.
+static int show(const std::string& in, const std::string& out, const char* pts_path, const char* name) {
+  cv::Mat m;
+  if (auto at = in.rfind('@'); at != std::string::npos) {
+    auto src = open_frame_source(in.substr(0, at));
+    src->read(std::stoi(in.substr(at + 1)), m);
+  } else {
+    m = read_image(in);
+  }
+  if (pts_path)
+    for (const Face& f : read_points(pts_path))
+      if (f.name == name)
+        for (int k = 0; k < 68; ++k) cv::circle(m, cv::Point2d(f.p(0, k), f.p(1, k)), 2, cv::Scalar(0, 0, 255), -1);
+  const double s = 400.0 / std::max(m.cols, m.rows);
+  if (s < 1) cv::resize(m, m, cv::Size(), s, s, cv::INTER_AREA);
+  cv::imwrite(out, m);
+  return 0;
+}
+
+// Images tiled 6 a row, 160 px cells, each named.
+static int sheet(const std::string& out, int argc, char** argv) {
+  const int cell = 160, cols = 6, rows = (argc + cols - 1) / cols;
+  cv::Mat canvas(rows * (cell + 14), cols * cell, CV_8UC3, cv::Scalar(40, 40, 40));
+  for (int i = 0; i < argc; ++i) {
+    cv::Mat m = read_image(argv[i]);
+    const double s = double(cell) / std::max(m.cols, m.rows);
+    cv::resize(m, m, cv::Size(), s, s, cv::INTER_AREA);
+    const int x = (i % cols) * cell, y = (i / cols) * (cell + 14);
+    m.copyTo(canvas(cv::Rect(x, y, m.cols, m.rows)));
+    cv::putText(canvas, std::filesystem::path(argv[i]).stem().string().substr(0, 22), cv::Point(x + 2, y + cell + 11),
+                cv::FONT_HERSHEY_PLAIN, 0.8, cv::Scalar(255, 255, 255));
+  }
+  cv::imwrite(out, canvas);
+  return 0;
+}
+
+// Vertical positions below the eye-centre line, in eye-centre distances, of a face's 68
+// points (rolled upright by the eye line): what the mean shape must match at pitch 0.
+struct Proportions {
+  double brow, nose_top, nose_tip, nose_base, mouth_corner, upper_lip, lower_lip, chin, jaw0, jaw3, jaw5, jaw7, width0, width3, width5, mouth_w, eye_w;
+};
+static Proportions proportions(const Eigen::Matrix2Xd& p) {
+  auto c = [&](int a, int b) { Eigen::Vector2d m = Eigen::Vector2d::Zero(); for (int k = a; k <= b; ++k) m += p.col(k); return Eigen::Vector2d(m / (b - a + 1)); };
+  const Eigen::Vector2d r = c(36, 41), l = c(42, 47), o = 0.5 * (r + l);
+  const Eigen::Vector2d ex = (l - r).normalized(), ey(-ex.y(), ex.x());  // ey points down in the image
+  const double d = (l - r).norm();
+  auto down = [&](const Eigen::Vector2d& q) { return (q - o).dot(ey) / d; };
+  auto across = [&](const Eigen::Vector2d& q) { return (q - o).dot(ex) / d; };
+  auto pt = [&](int k) { return Eigen::Vector2d(p.col(k)); };
+  Proportions s;
+  s.brow = 0.5 * (down(pt(19)) + down(pt(24)));
+  s.nose_top = down(pt(27));
+  s.nose_tip = down(pt(30));
+  s.nose_base = down(pt(33));
+  s.mouth_corner = 0.5 * (down(pt(48)) + down(pt(54)));
+  s.upper_lip = down(pt(51));
+  s.lower_lip = down(pt(57));
+  s.chin = down(pt(8));
+  s.jaw0 = 0.5 * (down(pt(0)) + down(pt(16)));
+  s.jaw3 = 0.5 * (down(pt(3)) + down(pt(13)));
+  s.jaw5 = 0.5 * (down(pt(5)) + down(pt(11)));
+  s.jaw7 = 0.5 * (down(pt(7)) + down(pt(9)));
+  s.width0 = across(pt(16)) - across(pt(0));
+  s.width3 = across(pt(13)) - across(pt(3));
+  s.width5 = across(pt(11)) - across(pt(5));
+  s.mouth_w = across(pt(54)) - across(pt(48));
+  s.eye_w = 0.5 * (across(pt(39)) - across(pt(36)) + across(pt(45)) - across(pt(42)));
+  return s;
+}
+static void print_proportions(const char* name, const Proportions& s) {
+  std::printf("| %s | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f |\n", name, s.brow, s.nose_top,
+              s.nose_tip, s.nose_base, s.upper_lip, s.mouth_corner, s.lower_lip, s.chin, s.jaw0, s.jaw3, s.jaw5, s.jaw7, s.width0, s.width3,
+              s.width5, s.mouth_w, s.eye_w);
+}
+static int proportions_table(const std::string& pts_path) {
+  const Model model = read_model_file(CANDIDE_MODEL_FILE);
+  ShapeBasis mean(model, default_animation_units());
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(kPoseParams + mean.free_count());
+  b[5] = 100;
+  std::printf("| face | brow | nose top | nose tip | nose base | upper lip | mouth corner | lower lip | chin | jaw0 | jaw3 | jaw5 | jaw7 | width0 | width3 | width5 | mouth w | eye w |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  print_proportions("Candide mean, frontal", proportions(ibug68_from_vertices(project_parameters(b, mean))));
+  std::vector<Proportions> all;
+  for (const Face& f : read_points(pts_path)) {
+    all.push_back(proportions(f.p));
+    if (std::getenv("PER_FACE")) print_proportions(f.name.c_str(), all.back());
+  }
+  Proportions m{};
+  double* mp = &m.brow;
+  for (const Proportions& p : all)
+    for (int k = 0; k < 17; ++k) mp[k] += (&p.brow)[k] / all.size();
+  print_proportions("mean of the faces", m);
+  return 0;
+}
+
+constexpr int kMirror[68] = {16, 15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0, 26, 25, 24, 23, 22, 21, 20, 19, 18,
+                              17, 27, 28, 29, 30, 35, 34, 33, 32, 31, 45, 44, 43, 42, 47, 46, 39, 38, 37, 36, 41, 40,
+                              54, 53, 52, 51, 50, 49, 48, 59, 58, 57, 56, 55, 64, 63, 62, 61, 60, 67, 66, 65};
+
+static std::string person_of(const std::string& name) {
+  const auto cut = name.find_first_of("_@");
+  return cut == std::string::npos ? name : name.substr(0, cut);
+}
+
+// The weighted similarity (scale·rotation, translation) taking model points X (2×m, y up) to
+// image points Y (2×m, y down), and its inverse applied to Y: Y in the model's frame.
+static Eigen::Matrix2Xd to_model_frame(const Eigen::Matrix2Xd& X, const Eigen::Matrix2Xd& Yimg, const std::vector<double>& w) {
+  Eigen::Matrix2Xd Y = Yimg;
+  Y.row(1) *= -1;
+  const double W = std::accumulate(w.begin(), w.end(), 0.0);
+  Eigen::Vector2d mx = Eigen::Vector2d::Zero(), my = Eigen::Vector2d::Zero();
+  for (int k = 0; k < X.cols(); ++k) { mx += w[k] * X.col(k) / W; my += w[k] * Y.col(k) / W; }
+  double a = 0, b = 0, xx = 0;
+  for (int k = 0; k < X.cols(); ++k) {
+    const Eigen::Vector2d x = X.col(k) - mx, y = Y.col(k) - my;
+    a += w[k] * (x.dot(y));
+    b += w[k] * (x.x() * y.y() - x.y() * y.x());
+    xx += w[k] * x.squaredNorm();
+  }
+  // Y ≈ S X + t with S = [a −b; b a]/xx; invert.
+  Eigen::Matrix2d S;
+  S << a, -b, b, a;
+  S /= xx;
+  Eigen::Matrix2Xd out = S.inverse() * (Y.colwise() - my);
+  out.colwise() += mx;
+  return out;
+}
+
+static std::vector<std::vector<int>> neighbours(const Model& model) {
+  std::vector<std::vector<int>> n(model.vertex_count());
+  for (const auto& t : model.triangles)
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b)
+        if (a != b && std::find(n[t[a]].begin(), n[t[a]].end(), t[b]) == n[t[a]].end()) n[t[a]].push_back(t[b]);
+  return n;
+}
+
+// The mean dlib face, per person then over persons, in the mean shape's frontal frame (model
+// units, y up), by generalised Procrustes against the mapped mean shape; mirrored pairs
+// averaged, the inner lips met at jaw 0. Writes the calibrated blend: each point the
+// minimum-norm change of its blend over its vertices and their mesh neighbours that puts it
+// at the mean face's (x, y), at its old depth.
+static int calibrate(const std::string& pts_path, const std::string& out_path) {
+  const Model model = read_model_file(CANDIDE_MODEL_FILE);
+  const std::vector<Face> faces = read_points(pts_path);
+  const Eigen::MatrixXd B0 = ibug68_blend_matrix(113);
+  const Eigen::Matrix3Xd V = Eigen::Map<const Eigen::Matrix3Xd>(model.mean.data(), 3, 113);
+  const Eigen::Matrix3Xd P0 = V * B0.transpose();
+  const Eigen::Matrix2Xd M = P0.topRows(2);
+  Eigen::Matrix2Xd T = M;
+  const std::vector<double>& w = ibug68_fit_weights();
+  for (int it = 0; it < 20; ++it) {
+    std::map<std::string, std::pair<Eigen::Matrix2Xd, int>> per;
+    for (const Face& f : faces) {
+      auto& e = per[person_of(f.name)];
+      if (e.second == 0) e.first = Eigen::Matrix2Xd::Zero(2, 68);
+      e.first += to_model_frame(T, f.p, w);
+      ++e.second;
+    }
+    Eigen::Matrix2Xd mean_face = Eigen::Matrix2Xd::Zero(2, 68);
+    for (auto& [name, e] : per) mean_face += e.first / e.second / per.size();
+    Eigen::Matrix2Xd sym = mean_face;
+    for (int k = 0; k < 68; ++k) {
+      sym(0, k) = 0.5 * (mean_face(0, k) - mean_face(0, kMirror[k]));
+      sym(1, k) = 0.5 * (mean_face(1, k) + mean_face(1, kMirror[k]));
+    }
+    for (auto [up, low] : {std::pair{61, 67}, {62, 66}, {63, 65}}) {
+      const Eigen::Vector2d m = 0.5 * (sym.col(up) + sym.col(low));
+      sym.col(up) = m;
+      sym.col(low) = m;
+    }
+    // Keep the template's scale and place: align the mean face back onto the mean shape.
+    std::vector<double> ones(68, 1.0);
+    Eigen::Matrix2Xd img = sym;
+    img.row(1) *= -1;
+    T = to_model_frame(M, img, ones);
+    if (std::getenv("VERBOSE")) std::printf("iteration %d: persons %zu, mean move %.5f\n", it, per.size(), (T - M).colwise().norm().mean());
+  }
+  const double ecd = 0.6;
+  std::printf("| point | what | dx (ecd) | dy (ecd) |\n|---|---|---|---|\n");
+  for (int k = 0; k < 68; ++k)
+    std::printf("| %d | %s | %+.3f | %+.3f |\n", k, ibug68_points()[k].what, (T(0, k) - M(0, k)) / ecd, (T(1, k) - M(1, k)) / ecd);
+  const auto nb = neighbours(model);
+  Eigen::MatrixXd B = B0;
+  for (int k = 0; k < 68; ++k) {
+    std::vector<int> support;
+    for (int i = 0; i < 113; ++i)
+      if (B0(k, i) != 0) {
+        support.push_back(i);
+        for (int j : nb[i]) support.push_back(j);
+      }
+    std::sort(support.begin(), support.end());
+    support.erase(std::unique(support.begin(), support.end()), support.end());
+    const int n = static_cast<int>(support.size());
+    Eigen::MatrixXd A(4, n);
+    Eigen::VectorXd b0(n);
+    for (int j = 0; j < n; ++j) {
+      A.col(j) << 1.0, V.col(support[j]);
+      b0[j] = B0(k, support[j]);
+    }
+    Eigen::Vector4d c(1.0, T(0, k), T(1, k), P0(2, k));
+    const Eigen::VectorXd beta = b0 + A.transpose() * (A * A.transpose()).ldlt().solve(c - A * b0);
+    B.row(k).setZero();
+    for (int j = 0; j < n; ++j) B(k, support[j]) = beta[j];
+  }
+  std::ofstream out(out_path);
+  out.precision(10);
+  for (int k = 0; k < 68; ++k) {
+    for (int i = 0; i < 113; ++i) out << B(k, i) << (i + 1 < 113 ? ' ' : '\n');
+  }
+  return 0;
+}
+
+int main(int argc, char** argv) {
+  try {
+    if (argc == 3 && std::string(argv[1]) == "proportions") return proportions_table(argv[2]);
+    if (argc >= 3 && std::string(argv[1]) == "sheet") return sheet(argv[2], argc - 3, argv + 3);
+    if (argc >= 4 && std::string(argv[1]) == "show") return show(argv[2], argv[3], argc > 5 ? argv[4] : nullptr, argc > 5 ? argv[5] : nullptr);
+    if (argc >= 3 && std::string(argv[1]) == "detect") return detect(argv[2], argc - 3, argv + 3);
+    if ((argc == 3 || argc == 4) && std::string(argv[1]) == "stages") return stages(argv[2], argc == 4 ? argv[3] : nullptr);
+    if (argc == 4 && std::string(argv[1]) == "calibrate") return calibrate(argv[2], argv[3]);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 1;
+  }
+  std::fprintf(stderr, "usage: see the file\n");
+  return 2;
+}
