@@ -141,6 +141,22 @@ static Eigen::MatrixXd read_blend(const char* path) {
   return B;
 }
 
+static LandmarkFitResult fit_variant(const Variant& v, const ShapeBasis& basis, const Eigen::MatrixXd& blend,
+                                     const Eigen::Matrix2Xd& p) {
+  LandmarkFitResult r = fit_blended_landmarks(basis, blend, p, &v.w);
+  RotationPrior prior;
+  const double noise = kIbug68PointNoise * r.b[5];
+  if (v.pitch_sd > 0) prior.pitch_pull = noise * noise / (v.pitch_sd * v.pitch_sd);
+  if (v.yaw_sd > 0) prior.yaw_pull = noise * noise / (v.yaw_sd * v.yaw_sd);
+  if (v.pitch_sd > 0 || v.yaw_sd > 0) r = fit_blended_landmarks(basis, blend, p, &v.w, r.b, {}, prior);
+  if (v.shape) {
+    ShapeUnitSolve s;
+    s.pull = ibug68_shape_pull(r.b[5]) * v.pull_scale;
+    r = fit_blended_landmarks(basis, blend, p, &v.w, r.b, s, prior);
+  }
+  return r;
+}
+
 static int stages(const std::string& pts_path, const char* blend_path) {
   const Model model = read_model_file(CANDIDE_MODEL_FILE);
   const std::vector<Face> faces = read_points(pts_path);
@@ -152,7 +168,10 @@ static int stages(const std::string& pts_path, const char* blend_path) {
       {"σ fitted (the start)", ibug68_fit_weights(), true},
       {"σ fitted, pull/100", ibug68_fit_weights(), true, 0.01},
       {"σ fitted, pitch sd 10°", ibug68_fit_weights(), true, 1, false, 10},
+      {"σ fitted, pitch sd 5°", ibug68_fit_weights(), true, 1, false, 5},
       {"σ fitted, pitch sd 3°", ibug68_fit_weights(), true, 1, false, 3},
+      {"σ fitted, pitch sd 2°", ibug68_fit_weights(), true, 1, false, 2},
+      {"σ fitted, pitch sd 3°, yaw sd 3°", ibug68_fit_weights(), true, 1, false, 3, 3},
       {"σ fitted, pitch sd 1°", ibug68_fit_weights(), true, 1, false, 1},
       {"σ fitted, pitch sd 0.5°", ibug68_fit_weights(), true, 1, false, 0.5},
       {"σ fitted pull/10, pitch sd 1°", ibug68_fit_weights(), true, 0.1, false, 1},
@@ -172,17 +191,7 @@ static int stages(const std::string& pts_path, const char* blend_path) {
     std::string per;
     for (const Face& f : faces) {
       const ShapeBasis& basis = v.pose_only ? rigid : mean;
-      LandmarkFitResult r = fit_blended_landmarks(basis, blend, f.p, &v.w);
-      RotationPrior prior;
-      const double noise = kIbug68PointNoise * r.b[5];
-      if (v.pitch_sd > 0) prior.pitch_pull = noise * noise / (v.pitch_sd * v.pitch_sd);
-      if (v.yaw_sd > 0) prior.yaw_pull = noise * noise / (v.yaw_sd * v.yaw_sd);
-      if (v.pitch_sd > 0 || v.yaw_sd > 0) r = fit_blended_landmarks(basis, blend, f.p, &v.w, r.b, {}, prior);
-      if (v.shape) {
-        ShapeUnitSolve s;
-        s.pull = ibug68_shape_pull(r.b[5]) * v.pull_scale;
-        r = fit_blended_landmarks(basis, blend, f.p, &v.w, r.b, s, prior);
-      }
+      const LandmarkFitResult r = fit_variant(v, basis, blend, f.p);
       Result e = evaluate(basis, blend, f.p, r);
       rx.push_back(r.b[0]);
       arx.push_back(std::abs(r.b[0]));
@@ -416,8 +425,114 @@ static int calibrate(const std::string& pts_path, const std::string& out_path) {
   return 0;
 }
 
+// Pitch from independent cues: the rigid mean shape (no AUs, σ = 0) fitted to the eyes and
+// one other group at a time. A real pitch moves every group by its depth, so the readings
+// agree; a proportion the mean shape lacks moves one group, so they disagree.
+static int cues(const std::string& pts_path, const char* blend_path) {
+  const Model model = read_model_file(CANDIDE_MODEL_FILE);
+  ShapeBasis rigid(model, {});
+  const Eigen::MatrixXd blend = read_blend(blend_path);
+  struct Cue { const char* name; std::vector<std::pair<int, int>> ranges; };
+  const std::vector<Cue> list = {{"eyes+jaw", {{36, 47}, {0, 16}}},
+                                 {"eyes+brows", {{36, 47}, {17, 26}}},
+                                 {"eyes+nose", {{36, 47}, {27, 35}}},
+                                 {"eyes+mouth", {{36, 47}, {48, 59}}},
+                                 {"all", {{0, 67}}}};
+  std::printf("| face |");
+  for (const Cue& c : list) std::printf(" %s |", c.name);
+  std::printf("\n|---|---|---|---|---|---|\n");
+  for (const Face& f : read_points(pts_path)) {
+    std::printf("| %s |", f.name.c_str());
+    for (const Cue& c : list) {
+      std::vector<double> w(68, 0.0);
+      for (auto [a, b] : c.ranges)
+        for (int k = a; k <= b; ++k) w[k] = 1;
+      const LandmarkFitResult r = fit_blended_landmarks(rigid, blend, f.p, &w);
+      std::printf(" %.1f (%.1f) |", r.b[0], r.b[1]);
+    }
+    std::printf("\n");
+  }
+  return 0;
+}
+
+// The start against a known pose: PTS of rendered frames (candide synth) and TRUTH lines
+// "name rx ry jaw". Per variant: the pitch and yaw errors, and the slope of the reading on
+// the truth (1: the turn is read whole; a prior on the rotation lowers it).
+static int turned(const std::string& pts_path, const std::string& truth_path, const char* blend_path) {
+  const Model model = read_model_file(CANDIDE_MODEL_FILE);
+  ShapeBasis mean(model, default_animation_units());
+  const Eigen::MatrixXd blend = read_blend(blend_path);
+  std::map<std::string, Eigen::Vector3d> truth;
+  {
+    std::ifstream in(truth_path);
+    std::string name;
+    double a, b, c;
+    while (in >> name >> a >> b >> c) truth[name] = {a, b, c};
+  }
+  const std::vector<Face> faces = read_points(pts_path);
+  std::vector<Variant> variants;
+  for (double sd : {0.0, 10.0, 5.0, 3.0, 2.0, 1.0})
+    variants.push_back({"σ fitted, pitch sd " + std::to_string(sd), ibug68_fit_weights(), true, 1, false, sd});
+  variants.push_back({"σ fitted, pitch sd 3, yaw sd 3", ibug68_fit_weights(), true, 1, false, 3, 3});
+  variants.push_back({"σ = 0", ibug68_fit_weights()});
+  variants.push_back({"σ = 0, jaw out", weights_with({{0, 16}})});
+  variants.push_back({"σ = 0, all w 1", std::vector<double>(68, 1.0)});
+  variants.push_back({"σ fitted, pull/100", ibug68_fit_weights(), true, 0.01});
+  std::printf("| variant | mean |Δrx| | mean |Δrx| where |rx| > 10° | slope rx | mean |Δry| | mean |Δry| where |ry| > 15° | slope ry | frames |\n|---|---|---|---|---|---|---|---|\n");
+  for (const Variant& v : variants) {
+    double ex = 0, ey = 0, exb = 0, eyb = 0;
+    int n = 0, nxb = 0, nyb = 0;
+    double sx = 0, sxx = 0, sxr = 0, sr = 0, sy = 0, syy = 0, syr = 0, sry = 0;
+    for (const Face& f : faces) {
+      auto t = truth.find(f.name);
+      if (t == truth.end()) continue;
+      const LandmarkFitResult r = fit_variant(v, mean, blend, f.p);
+      if (std::getenv("PER_FACE") && v.pitch_sd == 0 && v.shape && v.pull_scale == 1)
+        std::printf("  %s truth %.1f %.1f read %.1f %.1f jaw %.2f\n", f.name.c_str(), t->second[0], t->second[1], r.b[0], r.b[1], r.b[6]);
+      const double tx = t->second[0], ty = t->second[1];
+      ex += std::abs(r.b[0] - tx);
+      ey += std::abs(r.b[1] - ty);
+      if (std::abs(tx) > 10) { exb += std::abs(r.b[0] - tx); ++nxb; }
+      if (std::abs(ty) > 15) { eyb += std::abs(r.b[1] - ty); ++nyb; }
+      sx += tx; sxx += tx * tx; sxr += tx * r.b[0]; sr += r.b[0];
+      sy += ty; syy += ty * ty; syr += ty * r.b[1]; sry += r.b[1];
+      ++n;
+    }
+    const double slope_x = (sxr - sx * sr / n) / (sxx - sx * sx / n), slope_y = (syr - sy * sry / n) / (syy - sy * sy / n);
+    std::printf("| %s | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %d |\n", v.name.c_str(), ex / n, exb / std::max(nxb, 1), slope_x, ey / n,
+                eyb / std::max(nyb, 1), slope_y, n);
+  }
+  return 0;
+}
+
+// The start as the engine runs it (fit_ibug68, σ fitted) on every face of PTS: the mean
+// distance of its 68 mapped points to dlib's, in pixels and in outer-eye-corner distances,
+// with its pitch and jaw drop: the 2D figure that must not get worse.
+static int twod(const std::string& pts_path) {
+  const Model model = read_model_file(CANDIDE_MODEL_FILE);
+  const ShapeBasis mean(model, default_animation_units());
+  std::vector<double> px, rel, pitch, jaw;
+  for (const Face& f : read_points(pts_path)) {
+    const LandmarkFitResult r = fit_ibug68(mean, f.p, true);
+    ShapeBasis person = mean;
+    person.set_shape_parameters(r.sigma);
+    const Eigen::VectorXd d = (ibug68_from_vertices(project_parameters(r.b, person)) - f.p).colwise().norm().transpose();
+    px.push_back(d.mean());
+    rel.push_back(d.mean() / outer_eye_corner_distance(f.p));
+    pitch.push_back(r.b[0]);
+    jaw.push_back(r.b[6]);
+  }
+  auto mean_of = [](const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0) / v.size(); };
+  std::printf("faces %zu: mean distance %.3f px (median %.3f), %.4f of the outer-eye-corner distance; pitch median %.1f°, jaw drop median %.2f\n",
+              px.size(), mean_of(px), median(px), mean_of(rel), median(pitch), median(jaw));
+  return 0;
+}
+
 int main(int argc, char** argv) {
   try {
+    if (argc == 3 && std::string(argv[1]) == "twod") return twod(argv[2]);
+    if ((argc == 4 || argc == 5) && std::string(argv[1]) == "turned") return turned(argv[2], argv[3], argc == 5 ? argv[4] : nullptr);
+    if ((argc == 3 || argc == 4) && std::string(argv[1]) == "cues") return cues(argv[2], argc == 4 ? argv[3] : nullptr);
     if (argc == 3 && std::string(argv[1]) == "proportions") return proportions_table(argv[2]);
     if (argc >= 3 && std::string(argv[1]) == "sheet") return sheet(argv[2], argc - 3, argv + 3);
     if (argc >= 4 && std::string(argv[1]) == "show") return show(argv[2], argv[3], argc > 5 ? argv[4] : nullptr, argc > 5 ? argv[5] : nullptr);
