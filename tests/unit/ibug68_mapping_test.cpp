@@ -61,22 +61,39 @@ Eigen::VectorXd known_b(int variant) {
 
 }  // namespace
 
-TEST(Ibug68Mapping, EveryPointIsAFaceVertexOrOnAMeshEdge) {
+TEST(Ibug68Mapping, EveryPointIsAnAffineBlendOfNearbyFaceVertices) {
+  // Each point: its anchor and two vertices within two mesh rings of its anatomical vertices
+  // (so within three of the anchor: the far end of an edge it lay on is one), all on triangles,
+  // weights summing to 1 (else a blend would not follow a translation) and none so large
+  // that a unit's small move of one vertex would throw the point far.
   const Model& model = test::real_model();
   const std::vector<int> unused = model.unused_vertices();
-  const auto edges = mesh_edges(model.triangles);
-  const std::set<std::array<int, 2>> edge_set(edges.begin(), edges.end());
+  std::vector<std::set<int>> ring(model.vertex_count());
+  for (const auto& [a, b] : mesh_edges(model.triangles)) {
+    ring[a].insert(b);
+    ring[b].insert(a);
+  }
   for (int k = 0; k < kIbug68Count; ++k) {
     SCOPED_TRACE(ibug68_points()[k].what);
     const Ibug68Point& p = ibug68_points()[k];
-    for (int v : {p.a, p.b}) {
+    double sum = 0;
+    for (int j = 0; j < 3; ++j) {
+      const int v = p.v[j];
       ASSERT_GE(v, 0);
       ASSERT_LT(v, model.vertex_count());
       EXPECT_TRUE(std::find(unused.begin(), unused.end(), v) == unused.end()) << v << " belongs to no triangle";
+      EXPECT_LE(std::abs(p.w[j]), 1.5) << v;
+      sum += p.w[j];
+      if (j == 0 || v == p.v[0]) continue;
+      std::set<int> reach{p.v[0]};
+      for (int step = 0; step < 3; ++step) {
+        std::set<int> next = reach;
+        for (int r : reach) next.insert(ring[r].begin(), ring[r].end());
+        reach = next;
+      }
+      EXPECT_TRUE(reach.count(v)) << v << " is not within three rings of the anchor " << p.v[0];
     }
-    EXPECT_GE(p.t, 0.0);
-    EXPECT_LE(p.t, 1.0);
-    if (p.a != p.b) EXPECT_TRUE(edge_set.count({std::min(p.a, p.b), std::max(p.a, p.b)})) << p.a << "–" << p.b;
+    EXPECT_NEAR(sum, 1.0, 1e-5);
   }
 }
 

@@ -6,6 +6,8 @@
 // (dlib's points on frame 0 agreed with the photo's, not with the truth).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -55,11 +57,11 @@ TEST(SynthRandomShape, EachTrueVertexShowsThePhotosColourAtThatVertexOfThePhotos
   const Eigen::Matrix2Xd photo_points = project_parameters(fit_to_parameters(fit, photo_basis), photo_basis);
   const Eigen::Matrix2Xd& truth = seq.truth.vertices[0];
 
-  // The inner face's vertices that are iBUG points (eyes, nose, mouth), away from the outline
-  // where the background shows.
+  // The inner face's vertices that anchor iBUG points (eyes, nose, mouth), away from the
+  // outline where the background shows.
   std::vector<int> inner;
   for (int k = 27; k < kIbug68Count; ++k)
-    if (ibug68_points()[k].a == ibug68_points()[k].b) inner.push_back(ibug68_points()[k].a);
+    if (std::find(inner.begin(), inner.end(), ibug68_points()[k].v[0]) == inner.end()) inner.push_back(ibug68_points()[k].v[0]);
   // The random σ moves these vertices: the test means something only if it does.
   double moved = 0;
   for (int v : inner) moved += (truth.col(v) - photo_points.col(v)).norm() / inner.size();

@@ -25,15 +25,27 @@ double ibug68_shape_pull(double scale) {
   return noise * noise / (kShapeUnitSpread * kShapeUnitSpread);
 }
 
+LandmarkPrior ibug68_start_prior(double scale) {
+  const double noise = kIbug68PointNoise * scale;
+  LandmarkPrior prior;
+  prior.pitch_pull = noise * noise / (kIbug68PitchSpread * kIbug68PitchSpread);
+  prior.unit_pull = noise * noise / (kIbug68UnitSpread * kIbug68UnitSpread);
+  return prior;
+}
+
 LandmarkFitResult fit_ibug68(const ShapeBasis& basis, const Eigen::Matrix2Xd& points, bool solve_shape) {
   static thread_local Eigen::MatrixXd blend;
   if (blend.cols() != basis.vertex_count()) blend = ibug68_blend_matrix(basis.vertex_count());
-  const LandmarkFitResult pose = fit_blended_landmarks(basis, blend, points, &ibug68_fit_weights());
-  if (!solve_shape) return pose;
-  // σ from the pose fit on: the prior's weight needs the face's scale in pixels.
-  ShapeUnitSolve shape;
-  shape.pull = ibug68_shape_pull(pose.b[5]);
-  return fit_blended_landmarks(basis, blend, points, &ibug68_fit_weights(), pose.b, shape);
+  // A first fit without the priors gives the face's scale in pixels, which their weights need;
+  // the priors' fit (with σ, when asked) goes on from it.
+  const LandmarkFitResult first = fit_blended_landmarks(basis, blend, points, &ibug68_fit_weights());
+  const LandmarkPrior prior = ibug68_start_prior(first.b[5]);
+  std::optional<ShapeUnitSolve> shape;
+  if (solve_shape) {
+    shape.emplace();
+    shape->pull = ibug68_shape_pull(first.b[5]);
+  }
+  return fit_blended_landmarks(basis, blend, points, &ibug68_fit_weights(), first.b, shape, prior);
 }
 
 Fit fit_from_ibug68(const ShapeBasis& basis, const Eigen::Matrix2Xd& points, bool solve_shape) {

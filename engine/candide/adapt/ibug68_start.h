@@ -32,8 +32,23 @@ inline constexpr double kIbug68PointNoise = 0.025;
 inline constexpr double kShapeUnitSpread = 0.25;
 double ibug68_shape_pull(double scale);
 
+// The start's prior on the pose and the AUs (fit/landmark_fit.h, LandmarkPrior), the same
+// maximum a posteriori weight as σ's: μ = (noise / spread)² with the point noise above, a
+// pitch spread of kIbug68PitchSpread degrees about the upright view and an AU spread of
+// kIbug68UnitSpread about the neutral face. One view cannot tell a short nose or chin from
+// a head tipped back, nor a short chin from a closed jaw: with a prior on σ only, those
+// proportions went into the pitch (upright faces read −10° to −25°) and the AUs (closed mouths
+// opened, units on their bounds). Measured on real frontal portraits (tests/bench/start_terms):
+// the pitch spread trades the upright reading against a turned one (3°: the pitch of rendered
+// heads turned by a known ±20° is read 0.25 of the way instead of 0.41: `candide_start_terms
+// turned`); no yaw prior, since the 2D points pin the yaw (its reading follows a known turn
+// with slope 1.0) and a prior only cost turned faces.
+inline constexpr double kIbug68PitchSpread = 3.0;
+inline constexpr double kIbug68UnitSpread = 0.5;
+LandmarkPrior ibug68_start_prior(double scale);
+
 // Fits 2×68 points: pose and AUs first, then (with `solve_shape`) σ with them, from there,
-// under the prior above. `shape`: also solve σ (see ShapeUnitSolve); the result's σ is then set
+// under the priors above. `shape`: also solve σ (see ShapeUnitSolve); the result's σ is then set
 // on nothing — the caller applies result.sigma (or parameters_to_fit's su) to its basis.
 LandmarkFitResult fit_ibug68(const ShapeBasis& basis, const Eigen::Matrix2Xd& points, bool solve_shape);
 

@@ -9,115 +9,106 @@ namespace {
 
 constexpr int kCandideVertices = 113;
 
-// A point that is a model vertex, and one on the edge a → b at fraction t.
-constexpr Ibug68Point at(int v, const char* what) { return {v, v, 0.0, what}; }
-constexpr Ibug68Point on_edge(int a, int b, double t, const char* what) { return {a, b, t, what}; }
-
-// Found by reading the vertex coordinates of assets/candide3.wfm (x: the face's left, y up)
-// and the vertices its MPEG-4 FAP units move, whose names say what a vertex is: FAP 6/7
-// stretch_{l,r}_cornerlip move 88/89 (inner lip corners), FAP 53/54 the outer corners 31/64,
-// FAP 4 lower_t_midlip 87, FAP 5 raise_b_midlip 40, FAP 51/52 the outer mid-lips 7/8, FAP 8–11
-// and 55–58 the lip points 81–86 and 79/80/85/86, FAP 19–22 the eyelids (21/97/105 upper
-// left, 22/99/107 lower left, mirrored 54/98/106, 55/100/108), FAP 31–36 the brows (inner
-// 17/50, middle 16/49, outer 15/48), FAP 61/62 the nostril wings 26/59 with 111/112, FAP 63
-// the nose tip 5, FAP 18 the chin boss 9. A left-side vertex i (x > 0) below 34 mirrors to
-// i + 33, and above 66 to its neighbour (67↔69, 75↔76, …, 111↔112); the tests check that
-// every pair of mirrored iBUG points lands on mirrored model points.
+// The anchors, found by reading the vertex coordinates of assets/candide3.wfm (x: the face's
+// left, y up) and the vertices its MPEG-4 FAP units move, whose names say what a vertex is:
+// FAP 6/7 stretch_{l,r}_cornerlip move 88/89 (inner lip corners), FAP 53/54 the outer corners
+// 31/64, FAP 4 lower_t_midlip 87, FAP 5 raise_b_midlip 40, FAP 51/52 the outer mid-lips 7/8,
+// FAP 8–11 and 55–58 the lip points 81–86 and 79/80/85/86, FAP 19–22 the eyelids (21/97/105
+// upper left, 22/99/107 lower left, mirrored 54/98/106, 55/100/108), FAP 31–36 the brows
+// (inner 17/50, middle 16/49, outer 15/48), FAP 61/62 the nostril wings 26/59 with 111/112,
+// FAP 63 the nose tip 5, FAP 18 the chin boss 9. The jaw contour runs over the outline
+// vertices 62/29 (temple, eye height), 61/28 (cheek), 63/30 (jaw angle), 65/32 (beside the
+// chin) and 10 (chin); the nose ridge from the bridge 77–78 over 94 to the tip 5; the inner
+// lips close on one place at jaw 0 (upper 82, 87, 81 over lower 84, 40, 83), as iBUG's do on a
+// closed mouth. A left-side vertex i (x > 0) below 34 mirrors to i + 33, and above 66 to its
+// neighbour (67↔69, 75↔76, …, 111↔112).
+//
+// Where the anchors alone put the points, the mean shape disagrees with where dlib puts them
+// on real frontal faces by up to 0.16 eye-centre distances (d): dlib's eye corners sit 0.16 d
+// (outer) and 0.06 d (inner) nearer the eye's middle, its jaw points 3 and 13 0.10 d lower
+// (iBUG spaces its 17 jaw points evenly from ear to chin, below the cheek vertex 61),
+// its nose tip 0.08 d higher, its brows' middle 0.1 d nearer the nose, its lower lip 0.04 d
+// lower. A fit then bends the pose and the units to reach them: upright faces read pitched by
+// −10° to −25°, closed mouths open (jaw drop 0.2–0.5) and the upper lip raiser sits on its
+// bound. So each point is moved, on the rest shape, to dlib's mean face and written as the
+// blend of its anchor and two vertices within two mesh rings of it that reaches that place
+// with the smallest weights, at the depth of that blend's plane; the blend's vertices move with
+// the jaw drop as the anchor does (an upper lip point never takes a lower lip vertex), and
+// none is the cheek vertex 27/60 (so the 68 points still leave "Cheeks z" unseen).
+// dlib's mean face: its 68 points on the 14 frontal stills franck_*.jpg, audrey.jpg, cage.jpg
+// and SeanConnery.jpg of assets/media, each aligned to the mean shape's mapped points by a
+// similarity (the start's weights), averaged per person then over the four people, mirrored
+// pairs averaged and each upper inner lip point met with its lower one. Made by
+// `candide_start_terms calibrate` (tests/bench/start_terms), which prints these rows.
 constexpr std::array<Ibug68Point, kIbug68Count> kTable = {{
-    // Jaw, 0–16, from the subject's right ear round the chin to the left ear. Candide's outline
-    // has five vertices a side at the jaw: 62/29 (temple, at eye height), 61/28 (cheek, nose
-    // height), 63/30 (jaw angle, below the mouth), 65/32 (beside the chin), 10 (chin). iBUG
-    // spaces 17 points evenly along the same curve, so the points between two outline vertices
-    // lie on the mesh edge joining them (62–61 in thirds, 61–63 and 63–65 halved). A turned
-    // face's iBUG jaw is its silhouette while these are fixed flesh points, so under a large
-    // yaw the jaw residuals are the least exact; they still pin the face's lower extent.
-    at(62, "jaw 0: right ear, eye height"),
-    on_edge(62, 61, 1.0 / 3, "jaw 1"),
-    on_edge(62, 61, 2.0 / 3, "jaw 2"),
-    at(61, "jaw 3: right cheek, nose height"),
-    on_edge(61, 63, 0.5, "jaw 4"),
-    at(63, "jaw 5: right jaw angle"),
-    on_edge(63, 65, 0.5, "jaw 6"),
-    at(65, "jaw 7: right of the chin"),
-    at(10, "jaw 8: chin (menton)"),
-    at(32, "jaw 9: left of the chin"),
-    on_edge(32, 30, 0.5, "jaw 10"),
-    at(30, "jaw 11: left jaw angle"),
-    on_edge(30, 28, 0.5, "jaw 12"),
-    at(28, "jaw 13: left cheek, nose height"),
-    on_edge(28, 29, 1.0 / 3, "jaw 14"),
-    on_edge(28, 29, 2.0 / 3, "jaw 15"),
-    at(29, "jaw 16: left ear, eye height"),
-    // Brows, 17–21 right (outer to inner), 22–26 left (inner to outer). Candide has three
-    // upper-brow vertices a side (outer 48/15, middle 49/16, inner 50/17); iBUG's second and
-    // fourth points are the midpoints of the two edges between them.
-    at(48, "right brow outer end"),
-    on_edge(48, 49, 0.5, "right brow, outer half"),
-    at(49, "right brow middle (top)"),
-    on_edge(49, 50, 0.5, "right brow, inner half"),
-    at(50, "right brow inner end"),
-    at(17, "left brow inner end"),
-    on_edge(17, 16, 0.5, "left brow, inner half"),
-    at(16, "left brow middle (top)"),
-    on_edge(16, 15, 0.5, "left brow, outer half"),
-    at(15, "left brow outer end"),
-    // Nose ridge, 27–30, from between the eyes to the tip: the top is the midpoint of the edge
-    // 77–78 (the bridge at upper-eyelid height), 28 is vertex 94 (one third down the ridge),
-    // 29 the midpoint of the edge 94–5, 30 the tip 5.
-    on_edge(77, 78, 0.5, "nose bridge top, between the eyes"),
-    at(94, "nose ridge, upper"),
-    on_edge(94, 5, 0.5, "nose ridge, lower"),
-    at(5, "nose tip"),
-    // Nose base, 31–35, right to left: the nostril wings 59/26, the nostril bottoms 112/111,
-    // the subnasale 6.
-    at(59, "right nostril wing"),
-    at(112, "right nostril bottom"),
-    at(6, "subnasale (below the tip)"),
-    at(111, "left nostril bottom"),
-    at(26, "left nostril wing"),
-    // Right eye, 36–41: outer corner 53, upper lid 98 (outer) and 106 (inner), inner corner 56,
-    // lower lid 108 (inner) and 100 (outer): iBUG goes round the eye from the outer corner.
-    at(53, "right eye outer corner"),
-    at(98, "right upper lid, outer"),
-    at(106, "right upper lid, inner"),
-    at(56, "right eye inner corner"),
-    at(108, "right lower lid, inner"),
-    at(100, "right lower lid, outer"),
-    // Left eye, 42–47: inner corner 23, upper lid 105 then 97, outer corner 20, lower lid 99
-    // then 107.
-    at(23, "left eye inner corner"),
-    at(105, "left upper lid, inner"),
-    at(97, "left upper lid, outer"),
-    at(20, "left eye outer corner"),
-    at(99, "left lower lid, outer"),
-    at(107, "left lower lid, inner"),
-    // Outer lips, 48–59, from the right corner over the upper lip and back under the lower:
-    // corners 64/31, upper 80 and 66 (cupid's bow) right, 7 the middle, 33 and 79 left. The
-    // lower lip has one vertex a side (86/85) and the middle 8, so iBUG's 56 and 58 are the
-    // midpoints of the edges 85–8 and 86–8.
-    at(64, "right mouth corner (outer)"),
-    at(80, "upper lip, right"),
-    at(66, "upper lip, right peak of the cupid's bow"),
-    at(7, "upper lip middle (outer)"),
-    at(33, "upper lip, left peak of the cupid's bow"),
-    at(79, "upper lip, left"),
-    at(31, "left mouth corner (outer)"),
-    at(85, "lower lip, left"),
-    on_edge(85, 8, 0.5, "lower lip, left of the middle"),
-    at(8, "lower lip middle (outer)"),
-    on_edge(86, 8, 0.5, "lower lip, right of the middle"),
-    at(86, "lower lip, right"),
-    // Inner lips, 60–67: corners 89/88, upper 82, 87, 81, lower 83, 40, 84. The closed mouth
-    // of the rest shape puts the upper and lower inner points on the same spot (81/83, 82/84,
-    // 87/40), as iBUG does for a closed mouth; the jaw drop separates them.
-    at(89, "right mouth corner (inner)"),
-    at(82, "upper inner lip, right"),
-    at(87, "upper inner lip, middle"),
-    at(81, "upper inner lip, left"),
-    at(88, "left mouth corner (inner)"),
-    at(83, "lower inner lip, left"),
-    at(40, "lower inner lip, middle"),
-    at(84, "lower inner lip, right"),
+    {{62, 59, 63}, {1.068619, -0.016463, -0.052155}, "jaw 0: right ear, eye height"},
+    {{62, 45, 63}, {1.019627, -0.092556, 0.072930}, "jaw 1"},
+    {{61, 45, 64}, {1.088473, 0.063378, -0.151851}, "jaw 2"},
+    {{61, 47, 57}, {1.117372, -0.048198, -0.069174}, "jaw 3: right cheek, nose height"},
+    {{63, 47, 59}, {0.949631, 0.137776, -0.087407}, "jaw 4"},
+    {{63, 59, 62}, {0.965469, 0.114823, -0.080292}, "jaw 5: right jaw angle"},
+    {{65, 63, 85}, {0.669438, 0.387409, -0.056847}, "jaw 6"},
+    {{65, 32, 89}, {1.075517, 0.019290, -0.094807}, "jaw 7: right of the chin"},
+    {{10, 8, 8}, {1.057282, -0.057282, 0.000000}, "jaw 8: chin (menton)"},
+    {{32, 65, 88}, {1.075517, 0.019290, -0.094807}, "jaw 9: left of the chin"},
+    {{32, 30, 86}, {0.669438, 0.387409, -0.056847}, "jaw 10"},
+    {{30, 26, 29}, {0.965469, 0.114823, -0.080292}, "jaw 11: left jaw angle"},
+    {{30, 14, 26}, {0.949631, 0.137776, -0.087407}, "jaw 12"},
+    {{28, 14, 24}, {1.117372, -0.048198, -0.069174}, "jaw 13: left cheek, nose height"},
+    {{28, 12, 31}, {1.088473, 0.063378, -0.151851}, "jaw 14"},
+    {{29, 12, 30}, {1.019627, -0.092556, 0.072930}, "jaw 15"},
+    {{29, 26, 30}, {1.068619, -0.016463, -0.052155}, "jaw 16: left ear, eye height"},
+    {{48, 45, 50}, {1.010503, -0.018796, 0.008293}, "right brow outer end"},
+    {{49, 1, 13}, {1.078896, -0.048599, -0.030297}, "right brow, outer half"},
+    {{49, 16, 45}, {0.928830, 0.080757, -0.009587}, "right brow middle (top)"},
+    {{50, 45, 47}, {0.812927, 0.067740, 0.119333}, "right brow, inner half"},
+    {{50, 1, 13}, {0.924621, 0.023469, 0.051910}, "right brow inner end"},
+    {{17, 34, 46}, {0.924621, 0.023469, 0.051910}, "left brow inner end"},
+    {{17, 12, 14}, {0.812927, 0.067740, 0.119333}, "left brow, inner half"},
+    {{16, 49, 12}, {0.928830, 0.080757, -0.009587}, "left brow middle (top)"},
+    {{16, 34, 46}, {1.078896, -0.048599, -0.030297}, "left brow, outer half"},
+    {{15, 12, 17}, {1.010503, -0.018796, 0.008293}, "left brow outer end"},
+    {{78, 77, 5}, {0.466005, 0.466005, 0.067990}, "nose bridge top, between the eyes"},
+    {{94, 6, 6}, {0.996852, 0.003148, 0.000000}, "nose ridge, upper"},
+    {{94, 7, 7}, {0.749294, 0.250706, 0.000000}, "nose ridge, lower"},
+    {{5, 94, 94}, {0.837264, 0.162736, 0.000000}, "nose tip"},
+    {{59, 61, 63}, {1.145265, -0.117155, -0.028109}, "right nostril wing"},
+    {{112, 91, 111}, {0.819569, -0.028535, 0.208965}, "right nostril bottom"},
+    {{6, 94, 94}, {1.048043, -0.048043, 0.000000}, "subnasale (below the tip)"},
+    {{111, 90, 112}, {0.819569, -0.028535, 0.208965}, "left nostril bottom"},
+    {{26, 28, 30}, {1.145265, -0.117155, -0.028109}, "left nostril wing"},
+    {{53, 59, 73}, {0.536996, 0.004981, 0.458023}, "right eye outer corner"},
+    {{98, 48, 62}, {1.319216, 0.057189, -0.376405}, "right upper lid, outer"},
+    {{106, 78, 93}, {1.103411, -0.000292, -0.103119}, "right upper lid, inner"},
+    {{56, 51, 70}, {0.860880, 0.058573, 0.080547}, "right eye inner corner"},
+    {{108, 78, 93}, {1.130517, -0.007675, -0.122843}, "right lower lid, inner"},
+    {{100, 62, 73}, {0.968483, -0.197869, 0.229385}, "right lower lid, outer"},
+    {{23, 18, 68}, {0.860880, 0.058573, 0.080547}, "left eye inner corner"},
+    {{105, 77, 92}, {1.103411, -0.000292, -0.103119}, "left upper lid, inner"},
+    {{97, 15, 29}, {1.319216, 0.057189, -0.376405}, "left upper lid, outer"},
+    {{20, 26, 71}, {0.536996, 0.004981, 0.458023}, "left eye outer corner"},
+    {{99, 29, 71}, {0.968483, -0.197869, 0.229385}, "left lower lid, outer"},
+    {{107, 77, 92}, {1.130517, -0.007675, -0.122843}, "left lower lid, inner"},
+    {{64, 58, 63}, {0.927564, 0.077435, -0.004999}, "right mouth corner (outer)"},
+    {{80, 79, 91}, {1.076791, -0.096776, 0.019985}, "upper lip, right"},
+    {{66, 57, 91}, {0.915898, 0.004245, 0.079857}, "upper lip, right peak of the cupid's bow"},
+    {{7, 5, 5}, {1.011964, -0.011964, 0.000000}, "upper lip middle (outer)"},
+    {{33, 24, 90}, {0.915898, 0.004245, 0.079857}, "upper lip, left peak of the cupid's bow"},
+    {{79, 80, 90}, {1.076791, -0.096776, 0.019985}, "upper lip, left"},
+    {{31, 25, 30}, {0.927564, 0.077435, -0.004999}, "left mouth corner (outer)"},
+    {{85, 65, 86}, {1.130193, -0.006543, -0.123650}, "lower lip, left"},
+    {{85, 65, 89}, {0.841868, 0.118307, 0.039824}, "lower lip, left of the middle"},
+    {{8, 10, 10}, {0.926113, 0.073887, 0.000000}, "lower lip middle (outer)"},
+    {{86, 32, 88}, {0.841868, 0.118307, 0.039824}, "lower lip, right of the middle"},
+    {{86, 32, 85}, {1.130193, -0.006543, -0.123650}, "lower lip, right"},
+    {{89, 40, 65}, {1.035956, 0.017546, -0.053502}, "right mouth corner (inner)"},
+    {{82, 79, 81}, {0.873964, 0.124483, 0.001552}, "upper inner lip, right"},
+    {{87, 6, 6}, {1.020462, -0.020462, 0.000000}, "upper inner lip, middle"},
+    {{81, 80, 82}, {0.873964, 0.124483, 0.001552}, "upper inner lip, left"},
+    {{88, 40, 32}, {1.035956, 0.017546, -0.053502}, "left mouth corner (inner)"},
+    {{83, 32, 86}, {0.919050, -0.033732, 0.114682}, "lower inner lip, left"},
+    {{40, 9, 9}, {0.969150, 0.030850, 0.000000}, "lower inner lip, middle"},
+    {{84, 65, 85}, {0.919050, -0.033732, 0.114682}, "lower inner lip, right"},
 }};
 
 }  // namespace
@@ -129,10 +120,8 @@ Eigen::MatrixXd ibug68_blend_matrix(int vertex_count) {
     throw InputError("The iBUG-68 mapping is made for the Candide-3 model's 113 vertices, but this model has " +
                      std::to_string(vertex_count) + ".");
   Eigen::MatrixXd B = Eigen::MatrixXd::Zero(kIbug68Count, vertex_count);
-  for (int k = 0; k < kIbug68Count; ++k) {
-    B(k, kTable[k].a) += 1.0 - kTable[k].t;
-    B(k, kTable[k].b) += kTable[k].t;
-  }
+  for (int k = 0; k < kIbug68Count; ++k)
+    for (int j = 0; j < 3; ++j) B(k, kTable[k].v[j]) += kTable[k].w[j];
   return B;
 }
 

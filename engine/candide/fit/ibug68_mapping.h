@@ -2,23 +2,22 @@
 // The 68 iBUG (300-W / Multi-PIE) face landmarks in terms of Candide-3 vertices, so a .pts of
 // 68 points — what dlib, menpo and most face-alignment tools write — can start a fit.
 //
-// Each iBUG point is a fixed blend (1 − t)·v_a + t·v_b of two model vertices (t = 0: the vertex
-// v_a itself). A blend of vertices projects to the same blend of their image points, since
-// the weak-perspective projection is affine (Eq. 2), so a landmark fit to the 68 points is
-// the vertex fit with each residual taken on a blend. Where iBUG marks more points than
-// Candide has vertices (the jaw contour, the brows, the lower lip, the nose ridge) the extra
-// points are placed on the mesh edge between the two neighbouring vertices, at the fraction
-// of the way iBUG spaces them; no point is left out. The table is documented point by point
-// in ibug68_mapping.cpp.
+// Each iBUG point is a fixed affine blend w₀·v_a + w₁·v_b + w₂·v_c of three nearby model
+// vertices (the weights sum to 1). A blend of vertices projects to the same blend of their
+// image points, since the weak-perspective projection is affine (Eq. 2), so a landmark fit to
+// the 68 points is the vertex fit with each residual taken on a blend. The first vertex is
+// the point's anatomical anchor (the vertex iBUG's point names, or one end of the mesh edge it
+// lies on); the blend places the point where dlib puts it on real frontal faces, on average,
+// relative to the mean shape (ibug68_mapping.cpp says how it was measured).
 #include <Eigen/Core>
 #include <array>
 
 namespace candide {
 
 struct Ibug68Point {
-  int a = 0, b = 0;   // Candide-3 vertices (b == a when the point is a vertex)
-  double t = 0;       // weight of b
-  const char* what;   // the iBUG point, in words
+  std::array<int, 3> v;     // Candide-3 vertices, the anchor first
+  std::array<double, 3> w;  // their weights, summing to 1
+  const char* what;         // the iBUG point, in words
 };
 
 constexpr int kIbug68Count = 68;

@@ -24,7 +24,7 @@ struct Problem {
   double weight_sum = 0;
   // The parameters are q = [b | σ]; σ only when the shape units are solved.
   const ShapeUnitSolve* shape = nullptr;  // null: σ stays the basis'
-  RotationPrior rotation = {};            // 0, 0: no prior on pitch and yaw
+  LandmarkPrior prior = {};               // all 0: no prior on pitch, yaw and the AUs
   Eigen::VectorXd sigma0 = {};            // the σ folded into basis.base()
   int k = 0, m = 0;                       // free AUs, shape units solved (0 without `shape`)
 
@@ -52,7 +52,8 @@ struct Problem {
     shape_into(q, g);
     const Eigen::Matrix2Xd l = landmarks(project(pose_of(q), g));
     double c = ((l - target).colwise().squaredNorm().transpose().array() * w.array()).sum();
-    c += rotation.pitch_pull * q[0] * q[0] + rotation.yaw_pull * q[1] * q[1];
+    c += prior.pitch_pull * q[0] * q[0] + prior.yaw_pull * q[1] * q[1];
+    c += prior.unit_pull * q.segment(kPoseParams, k).squaredNorm();
     return m ? c + shape->pull * (q.tail(m) - sigma0).squaredNorm() : c;
   }
 };
@@ -85,15 +86,14 @@ Eigen::VectorXd linear_start(const Problem& pr) {
 // The problem's weights and targets, checked: one sentence per kind of bad input.
 Problem make_problem(const ShapeBasis& basis, const Eigen::MatrixXd* blend, const Eigen::Matrix2Xd& target,
                      const std::vector<double>* weights, const std::optional<ShapeUnitSolve>& shape,
-                     const std::optional<RotationPrior>& rotation) {
+                     const std::optional<LandmarkPrior>& prior) {
   const int n = static_cast<int>(target.cols());  // landmarks
   Problem pr{basis, blend, target, Eigen::VectorXd::Ones(n)};
   pr.k = basis.free_count();
-  if (rotation) {
-    if (!std::isfinite(rotation->pitch_pull) || !std::isfinite(rotation->yaw_pull) || rotation->pitch_pull < 0 ||
-        rotation->yaw_pull < 0)
-      throw InputError("The rotation prior of a landmark fit is not a pair of finite numbers ≥ 0.");
-    pr.rotation = *rotation;
+  if (prior) {
+    for (double pull : {prior->pitch_pull, prior->yaw_pull, prior->unit_pull})
+      if (!std::isfinite(pull) || pull < 0) throw InputError("A prior weight of a landmark fit is not a finite number ≥ 0.");
+    pr.prior = *prior;
   }
   if (shape) {
     if (!(shape->lo <= shape->hi) || !std::isfinite(shape->pull) || shape->pull < 0)
@@ -171,11 +171,13 @@ MarquardtResult minimise(const Problem& pr, const Eigen::VectorXd& b) {
       ne.H.bottomRightCorner(pr.m, pr.m).diagonal().array() += pr.shape->pull;
       ne.g.tail(pr.m) += pr.shape->pull * (q.tail(pr.m) - pr.sigma0);
     }
-    // The rotation prior μ θ²: μ on H's pitch and yaw diagonal, μ θ in the gradient.
-    ne.H(0, 0) += pr.rotation.pitch_pull;
-    ne.H(1, 1) += pr.rotation.yaw_pull;
-    ne.g[0] += pr.rotation.pitch_pull * q[0];
-    ne.g[1] += pr.rotation.yaw_pull * q[1];
+    // The prior μ θ² and μα‖α‖²: μ on H's diagonal, μ times the value in the gradient.
+    ne.H(0, 0) += pr.prior.pitch_pull;
+    ne.H(1, 1) += pr.prior.yaw_pull;
+    ne.g[0] += pr.prior.pitch_pull * q[0];
+    ne.g[1] += pr.prior.yaw_pull * q[1];
+    ne.H.diagonal().segment(kPoseParams, pr.k).array() += pr.prior.unit_pull;
+    ne.g.segment(kPoseParams, pr.k) += pr.prior.unit_pull * q.segment(kPoseParams, pr.k);
     // A unit held at a bound that the gradient pushes further out stays put this step.
     const BoundedNormalEquations normal(ne.H, ne.g, q, lo, hi);
     return [normal](double lambda) { return normal.step(lambda); };
@@ -193,8 +195,8 @@ MarquardtResult minimise(const Problem& pr, const Eigen::VectorXd& b) {
 // vertices (blend null) or blends of them: the checked problem, its start, the iterations.
 LandmarkFitResult solve(const ShapeBasis& basis, const Eigen::MatrixXd* blend, const Eigen::Matrix2Xd& target,
                         const std::vector<double>* weights, std::optional<Eigen::VectorXd> start,
-                        const std::optional<ShapeUnitSolve>& shape, const std::optional<RotationPrior>& rotation = {}) {
-  const Problem pr = make_problem(basis, blend, target, weights, shape, rotation);
+                        const std::optional<ShapeUnitSolve>& shape, const std::optional<LandmarkPrior>& prior) {
+  const Problem pr = make_problem(basis, blend, target, weights, shape, prior);
   const MarquardtResult run = minimise(pr, starting_point(pr, start));
   Eigen::VectorXd b = run.q;
   const int nb = kPoseParams + pr.k;
@@ -213,24 +215,24 @@ LandmarkFitResult solve(const ShapeBasis& basis, const Eigen::MatrixXd* blend, c
 
 LandmarkFitResult fit_landmarks(const ShapeBasis& basis, const Eigen::Matrix2Xd& target,
                                 const std::vector<double>* weights, std::optional<Eigen::VectorXd> start,
-                                std::optional<ShapeUnitSolve> shape) {
+                                std::optional<ShapeUnitSolve> shape, std::optional<LandmarkPrior> prior) {
   if (target.cols() != basis.vertex_count())
     throw InputError("The landmarks have " + std::to_string(target.cols()) + " points, but the Candide model has " +
                      std::to_string(basis.vertex_count()) + " vertices.");
-  return solve(basis, nullptr, target, weights, std::move(start), shape);
+  return solve(basis, nullptr, target, weights, std::move(start), shape, prior);
 }
 
 LandmarkFitResult fit_blended_landmarks(const ShapeBasis& basis, const Eigen::MatrixXd& blend,
                                         const Eigen::Matrix2Xd& target, const std::vector<double>* weights,
                                         std::optional<Eigen::VectorXd> start, std::optional<ShapeUnitSolve> shape,
-                                        std::optional<RotationPrior> rotation) {
+                                        std::optional<LandmarkPrior> prior) {
   if (blend.cols() != basis.vertex_count())
     throw InputError("The landmark blend has " + std::to_string(blend.cols()) + " columns, but the Candide model has " +
                      std::to_string(basis.vertex_count()) + " vertices.");
   if (target.cols() != blend.rows())
     throw InputError("There are " + std::to_string(target.cols()) + " landmarks for a blend of " +
                      std::to_string(blend.rows()) + " points.");
-  return solve(basis, &blend, target, weights, std::move(start), shape, rotation);
+  return solve(basis, &blend, target, weights, std::move(start), shape, prior);
 }
 
 Eigen::VectorXd fit_parameters_to_landmarks(const ShapeBasis& basis, const Eigen::Matrix2Xd& target,

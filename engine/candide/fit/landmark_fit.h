@@ -32,14 +32,16 @@ struct ShapeUnitSolve {
   double pull = 1.0;           // μ
 };
 
-// A prior on the head's out-of-plane rotations: the cost gains μx θx² + μy θy² (pitch and
-// yaw in degrees, μ in pixels² per degree²), a Gaussian prior about the upright frontal view.
-// A single view's 2D points leave the pitch of a near-frontal face weakly pinned against the
-// person's proportions (a short nose reads as a head tipped back), so without it every
-// proportion the shape units do not take goes into the pose.
-struct RotationPrior {
+// A Gaussian prior about the upright, frontal, neutral face: the cost gains μx θx² + μy θy²
+// (pitch and yaw in degrees, μ in pixels² per degree²) and μα ‖α‖² (the free animation
+// units). A single view's 2D points pin the pitch of a near-frontal face only weakly against
+// the person's proportions (a short nose reads as a head tipped back, a short chin as a
+// closed jaw), and the shape units carry a prior while these had none, so every proportion
+// the shape units did not take went into the pose and the units.
+struct LandmarkPrior {
   double pitch_pull = 0;  // μx
   double yaw_pull = 0;    // μy
+  double unit_pull = 0;   // μα
 };
 
 // Minimises Σ_i w_i ‖p_i(b) − target_i‖² over b by Levenberg–Marquardt on the analytic
@@ -52,20 +54,21 @@ struct RotationPrior {
 // `weights`: one per vertex, ≥ 0 (0 ignores the vertex); null means all 1. Without `start`
 // at least four vertices must have weight. Throws InputError for a wrong point count,
 // invalid weights, or targets that are not finite.
+// `prior`: a prior on pitch, yaw and the AUs (see LandmarkPrior).
 LandmarkFitResult fit_landmarks(const ShapeBasis& basis, const Eigen::Matrix2Xd& target,
                                 const std::vector<double>* weights = nullptr,
                                 std::optional<Eigen::VectorXd> start = {},
-                                std::optional<ShapeUnitSolve> shape = {});
+                                std::optional<ShapeUnitSolve> shape = {},
+                                std::optional<LandmarkPrior> prior = {});
 
 // The same for landmarks that are blends of vertices: target column k is matched by
 // Σ_i blend(k, i)·p_i(b) (blend: m×n, n the model's vertices; weights one per landmark).
 // Exact for any blend, since the projection is affine. Throws InputError like fit_landmarks.
-// `rotation`: a prior on pitch and yaw (see RotationPrior).
 LandmarkFitResult fit_blended_landmarks(const ShapeBasis& basis, const Eigen::MatrixXd& blend,
                                         const Eigen::Matrix2Xd& target, const std::vector<double>* weights = nullptr,
                                         std::optional<Eigen::VectorXd> start = {},
                                         std::optional<ShapeUnitSolve> shape = {},
-                                        std::optional<RotationPrior> rotation = {});
+                                        std::optional<LandmarkPrior> prior = {});
 
 // fit_landmarks(…).b.
 Eigen::VectorXd fit_parameters_to_landmarks(const ShapeBasis& basis, const Eigen::Matrix2Xd& target,

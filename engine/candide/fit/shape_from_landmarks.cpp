@@ -27,6 +27,7 @@ struct Joint {
   Eigen::VectorXd basis_sigma_u;         // the basis' σ on U (already folded into basis.base())
   Eigen::VectorXd base_shift;            // S(σ0_all − basis σ) on the unsolved units: added to every shape
   double lo = -1, hi = 1, pull = 1;
+  LandmarkPrior frame_prior = {};        // on each frame's pitch, yaw and AUs
   int u = 0, nb = 0, K = 0;
 
   int size() const { return u + K * nb; }
@@ -45,12 +46,22 @@ struct Joint {
     const Eigen::Matrix2Xd l = landmarks(project(pose_of(q.segment(frame_offset(f), nb)), g));
     return ((l - target[f]).colwise().squaredNorm().transpose().array() * w[f].array()).sum();
   }
+  // μx θx² + μy θy² + μα‖α‖² of frame f.
+  double frame_prior_cost(const Eigen::VectorXd& q, int f) const {
+    const auto b = q.segment(frame_offset(f), nb);
+    return frame_prior.pitch_pull * b[0] * b[0] + frame_prior.yaw_pull * b[1] * b[1] +
+           frame_prior.unit_pull * b.tail(nb - kPoseParams).squaredNorm();
+  }
   double data_cost(const Eigen::VectorXd& q) const {
     double c = 0;
     for (int f = 0; f < K; ++f) c += frame_cost(q, f);
     return c;
   }
-  double cost(const Eigen::VectorXd& q) const { return data_cost(q) + pull * (q.head(u) - sigma0).squaredNorm(); }
+  double cost(const Eigen::VectorXd& q) const {
+    double c = data_cost(q) + pull * (q.head(u) - sigma0).squaredNorm();
+    for (int f = 0; f < K; ++f) c += frame_prior_cost(q, f);
+    return c;
+  }
 
   // Bounds: σ_U in [lo, hi]; a frame's AUs in the basis' ranges; the pose is free.
   bool bounded(int j, double& l, double& h) const {
@@ -100,6 +111,13 @@ Normal normal_equations(const Joint& jp, const Eigen::VectorXd& q, const Eigen::
     ne.ff.push_back(Jb.transpose() * Jb);
     ne.fs.push_back(Jb.transpose() * Js);
     ne.gf.push_back(Jb.transpose() * r);
+    // The frame prior: μ on the frame block's diagonal, μ times the value in its gradient.
+    Eigen::VectorXd mu = Eigen::VectorXd::Zero(jp.nb);
+    mu[0] = jp.frame_prior.pitch_pull;
+    mu[1] = jp.frame_prior.yaw_pull;
+    mu.tail(jp.nb - kPoseParams).setConstant(jp.frame_prior.unit_pull);
+    ne.ff.back().diagonal() += mu;
+    ne.gf.back() += mu.cwiseProduct(bf);
     ne.ss.noalias() += Js.transpose() * Js;
     ne.gs.noalias() += Js.transpose() * r;
   }
@@ -224,6 +242,11 @@ ShapeFitResult fit_shape_to_frames(const ShapeBasis& basis, const std::vector<La
   jp.lo = s.lo;
   jp.hi = s.hi;
   jp.pull = s.pull;
+  if (s.frame_prior) {
+    for (double pull : {s.frame_prior->pitch_pull, s.frame_prior->yaw_pull, s.frame_prior->unit_pull})
+      if (!std::isfinite(pull) || pull < 0) throw InputError("A frame prior weight of a shape fit is not a finite number ≥ 0.");
+    jp.frame_prior = *s.frame_prior;
+  }
   jp.sigma0_all = sigma0_all;
   jp.SU.resize(basis.shape_basis().rows(), jp.u);
   jp.sigma0.resize(jp.u);
@@ -277,7 +300,8 @@ ShapeFitResult fit_shape_to_frames(const ShapeBasis& basis, const std::vector<La
                        std::to_string(jp.nb) + ".");
     const std::vector<double> wv(w.data(), w.data() + m);
     q.segment(jp.frame_offset(f), jp.nb) =
-        blend ? fit_blended_landmarks(prior_basis, *blend, t, &wv, start).b : fit_landmarks(prior_basis, t, &wv, start).b;
+        blend ? fit_blended_landmarks(prior_basis, *blend, t, &wv, start, {}, s.frame_prior).b
+              : fit_landmarks(prior_basis, t, &wv, start, {}, s.frame_prior).b;
     jp.target.push_back(t);
     jp.row_w.push_back(w.cwiseSqrt().replicate(1, 2).transpose().reshaped());
     jp.w.push_back(std::move(w));

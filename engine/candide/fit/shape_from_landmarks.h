@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "candide/fit/landmark_fit.h"
 #include "candide/model/shape_basis.h"
 
 namespace candide {
@@ -40,6 +41,9 @@ struct ShapeFitSettings {
   double lo = -1.0, hi = 1.0;            // the bound of every solved σ_j
   double pull = 1.0;                     // μ, pixels² per unit²
   std::optional<Eigen::VectorXd> prior;  // σ0 (all model units); none: the basis' σ
+  // A prior on every frame's pitch, yaw and AUs (LandmarkPrior: e.g. the landmark start's,
+  // adapt/ibug68_start.h), each frame's own start fitted under it too; none: no such prior.
+  std::optional<LandmarkPrior> frame_prior;
   int max_iterations = 200;
 };
 

@@ -9,8 +9,10 @@
 #include <string>
 #include <vector>
 #include <algorithm>
+#include <array>
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
+#include <Eigen/SVD>
 #include <map>
 #include <numeric>
 #include <filesystem>
@@ -21,6 +23,7 @@
 #include "candide/adapt/landmark_detector.h"
 #include "candide/fit/ibug68_mapping.h"
 #include "candide/fit/landmark_fit.h"
+#include "candide/fit/shape_from_landmarks.h"
 #include "candide/geometry/fit.h"
 #include "candide/geometry/projection.h"
 #include "candide/io/wfm_reader.h"
@@ -117,6 +120,7 @@ struct Variant {
   double pull_scale = 1;  // × ibug68_shape_pull
   bool pose_only = false;
   double pitch_sd = 0, yaw_sd = 0;  // degrees; 0: no prior. μ = (noise px / sd)²
+  double au_sd = 0;                 // the AUs' spread; 0: no prior
 };
 
 static std::vector<double> weights_with(std::vector<std::pair<int, int>> zero_ranges) {
@@ -144,11 +148,12 @@ static Eigen::MatrixXd read_blend(const char* path) {
 static LandmarkFitResult fit_variant(const Variant& v, const ShapeBasis& basis, const Eigen::MatrixXd& blend,
                                      const Eigen::Matrix2Xd& p) {
   LandmarkFitResult r = fit_blended_landmarks(basis, blend, p, &v.w);
-  RotationPrior prior;
+  LandmarkPrior prior;
   const double noise = kIbug68PointNoise * r.b[5];
   if (v.pitch_sd > 0) prior.pitch_pull = noise * noise / (v.pitch_sd * v.pitch_sd);
   if (v.yaw_sd > 0) prior.yaw_pull = noise * noise / (v.yaw_sd * v.yaw_sd);
-  if (v.pitch_sd > 0 || v.yaw_sd > 0) r = fit_blended_landmarks(basis, blend, p, &v.w, r.b, {}, prior);
+  if (v.au_sd > 0) prior.unit_pull = noise * noise / (v.au_sd * v.au_sd);
+  if (v.pitch_sd > 0 || v.yaw_sd > 0 || v.au_sd > 0) r = fit_blended_landmarks(basis, blend, p, &v.w, r.b, {}, prior);
   if (v.shape) {
     ShapeUnitSolve s;
     s.pull = ibug68_shape_pull(r.b[5]) * v.pull_scale;
@@ -172,6 +177,12 @@ static int stages(const std::string& pts_path, const char* blend_path) {
       {"σ fitted, pitch sd 3°", ibug68_fit_weights(), true, 1, false, 3},
       {"σ fitted, pitch sd 2°", ibug68_fit_weights(), true, 1, false, 2},
       {"σ fitted, pitch sd 3°, yaw sd 3°", ibug68_fit_weights(), true, 1, false, 3, 3},
+      {"σ fitted, AU sd 0.5", ibug68_fit_weights(), true, 1, false, 0, 0, 0.5},
+      {"σ fitted, AU sd 0.25", ibug68_fit_weights(), true, 1, false, 0, 0, 0.25},
+      {"σ fitted, pitch sd 5°, AU sd 0.5", ibug68_fit_weights(), true, 1, false, 5, 0, 0.5},
+      {"σ fitted, pitch sd 5°, AU sd 0.25", ibug68_fit_weights(), true, 1, false, 5, 0, 0.25},
+      {"σ fitted, pitch sd 3°, AU sd 0.5", ibug68_fit_weights(), true, 1, false, 3, 0, 0.5},
+      {"σ fitted, pitch sd 3°, AU sd 0.25", ibug68_fit_weights(), true, 1, false, 3, 0, 0.25},
       {"σ fitted, pitch sd 1°", ibug68_fit_weights(), true, 1, false, 1},
       {"σ fitted, pitch sd 0.5°", ibug68_fit_weights(), true, 1, false, 0.5},
       {"σ fitted pull/10, pitch sd 1°", ibug68_fit_weights(), true, 0.1, false, 1},
@@ -395,28 +406,104 @@ static int calibrate(const std::string& pts_path, const std::string& out_path) {
   for (int k = 0; k < 68; ++k)
     std::printf("| %d | %s | %+.3f | %+.3f |\n", k, ibug68_points()[k].what, (T(0, k) - M(0, k)) / ecd, (T(1, k) - M(1, k)) / ecd);
   const auto nb = neighbours(model);
-  Eigen::MatrixXd B = B0;
-  for (int k = 0; k < 68; ++k) {
-    std::vector<int> support;
-    for (int i = 0; i < 113; ++i)
-      if (B0(k, i) != 0) {
-        support.push_back(i);
-        for (int j : nb[i]) support.push_back(j);
-      }
-    std::sort(support.begin(), support.end());
-    support.erase(std::unique(support.begin(), support.end()), support.end());
-    const int n = static_cast<int>(support.size());
-    Eigen::MatrixXd A(4, n);
-    Eigen::VectorXd b0(n);
-    for (int j = 0; j < n; ++j) {
-      A.col(j) << 1.0, V.col(support[j]);
-      b0[j] = B0(k, support[j]);
-    }
-    Eigen::Vector4d c(1.0, T(0, k), T(1, k), P0(2, k));
-    const Eigen::VectorXd beta = b0 + A.transpose() * (A * A.transpose()).ldlt().solve(c - A * b0);
-    B.row(k).setZero();
-    for (int j = 0; j < n; ++j) B(k, support[j]) = beta[j];
+  // Each vertex's mirror image (−x, y, z) on the rest shape.
+  // (Vertices of no triangle are left out: some sit on others, e.g. 38 on the nose tip 5.)
+  std::vector<int> mirror(113, -1);
+  const std::vector<int> unused = model.unused_vertices();
+  auto used = [&](int v) { return std::find(unused.begin(), unused.end(), v) == unused.end(); };
+  // Which vertices the jaw drop moves: a calibrated point moves with the jaw as its anchor does
+  // (and a mirror image is of the same lip: 81 and 83 sit on one place, upper and lower).
+  const Eigen::VectorXd& jaw = model.animation_units[*model.find_animation_unit("AUV11")].delta;
+  auto jaw_moves = [&](int v) { return jaw.segment<3>(3 * v).norm() > 1e-9; };
+  for (int i = 0; i < 113; ++i) {
+    if (std::abs(V(0, i)) < 1e-9) { mirror[i] = i; continue; }
+    for (int j = 0; j < 113; ++j)
+      if (used(j) && jaw_moves(j) == jaw_moves(i) && (V.col(j) - Eigen::Vector3d(-V(0, i), V(1, i), V(2, i))).norm() < 1e-6)
+        mirror[i] = j;
   }
+  struct Entry { std::array<int, 3> v; std::array<double, 3> w; };
+  std::vector<Entry> table(68);
+  std::vector<bool> done(68, false);
+  for (int k = 0; k < 68; ++k) {
+    if (done[k]) continue;
+    const Eigen::Vector2d t = T.col(k);
+    // The anchor and the table's other vertices (weight, vertex), the anchor first.
+    const Ibug68Point& now = ibug68_points()[k];
+    std::vector<std::pair<double, int>> row{{now.w[0], now.v[0]}};
+    for (int j = 1; j < 3; ++j)
+      if (now.v[j] != now.v[0] && now.w[j] != 0) row.push_back({now.w[j], now.v[j]});
+    std::sort(row.begin() + 1, row.end(), [](auto x, auto y) { return std::abs(x.first) > std::abs(y.first); });
+    const int a = row[0].second;
+    const bool midline = kMirror[k] == k;
+    if (!midline && P0(0, k) > 0) continue;  // the left side is mirrored from the right below
+    std::vector<int> cand;
+    // Candidates: the anchors' neighbours and theirs, moved by the jaw as the anchor is, never
+    // the cheek vertices 27/60 (which only "Cheeks z" moves: the 68 points keep it unseen).
+    auto consider = [&](int j) {
+      if (used(j) && j != 27 && j != 60 && jaw_moves(j) == jaw_moves(a) && std::find(cand.begin(), cand.end(), j) == cand.end())
+        cand.push_back(j);
+    };
+    for (auto [w, i] : row)
+      for (int j : nb[i]) {
+        consider(j);
+        for (int l : nb[j]) consider(l);
+      }
+    Entry best{};
+    double best_cost = HUGE_VAL;
+    if (midline) {
+      // (1 − w)·(v_a + v_a′)/2 + w·v_c with c on the midline: moves the point up or down only.
+      const int am = mirror[a];
+      const double ya = V(1, a);
+      for (int c : cand) {
+        if (std::abs(V(0, c)) > 1e-9 || c == a || std::abs(V(1, c) - ya) < 1e-6) continue;
+        const double w = (t.y() - ya) / (V(1, c) - ya);
+        if (std::abs(w) < best_cost) {
+          best_cost = std::abs(w);
+          best = am == a ? Entry{{a, c, c}, {1 - w, w, 0}} : Entry{{a, am, c}, {(1 - w) / 2, (1 - w) / 2, w}};
+        }
+      }
+    } else {
+      // (1 − w1 − w2)·v_a + w1·v_b + w2·v_c = t in x and y, over pairs (b, c) of the anchors'
+      // neighbours and the anchors' own second vertex; the pair nearest the old blend wins.
+      std::vector<int> pool = cand;
+      if (row.size() > 1 && std::find(pool.begin(), pool.end(), row[1].second) == pool.end()) pool.push_back(row[1].second);
+      const double old_b = row.size() > 1 ? row[1].first : 0;
+      for (int b : pool)
+        for (int c : pool) {
+          if (b == a || c == a || b >= c) continue;
+          Eigen::Matrix2d M;
+          M.col(0) = (V.col(b) - V.col(a)).head<2>();
+          M.col(1) = (V.col(c) - V.col(a)).head<2>();
+          // A thin triangle would need large weights, which AUs and σ would then amplify.
+          if (std::abs(M.determinant()) < 0.1 * M.col(0).norm() * M.col(1).norm()) continue;
+          const Eigen::Vector2d w = M.inverse() * (t - V.col(a).head<2>());
+          const int second = row.size() > 1 ? row[1].second : -1;
+          const double cost = std::abs(w[0]) + std::abs(w[1]) + std::abs(1 - w[0] - w[1] - (1 - old_b)) * 0 +
+                              std::abs(w[0] - (b == second ? old_b : 0)) + std::abs(w[1] - (c == second ? old_b : 0));
+          if (cost < best_cost) {
+            best_cost = cost;
+            best = Entry{{a, b, c}, {1 - w[0] - w[1], w[0], w[1]}};
+          }
+        }
+    }
+    if (!(best_cost < HUGE_VAL)) throw InputError("no blend found for point " + std::to_string(k));
+    table[k] = best;
+    done[k] = true;
+    if (!midline) {
+      const int m = kMirror[k];
+      table[m] = Entry{{mirror[best.v[0]], mirror[best.v[1]], mirror[best.v[2]]}, best.w};
+      done[m] = true;
+    }
+  }
+  // The C++ rows of the calibrated table (fit/ibug68_mapping.cpp).
+  for (int k = 0; k < 68; ++k) {
+    const Entry& e = table[k];
+    std::printf("    {{%d, %d, %d}, {%.6f, %.6f, %.6f}, \"%s\"},\n", e.v[0], e.v[1], e.v[2], e.w[0], e.w[1], e.w[2],
+                ibug68_points()[k].what);
+  }
+  Eigen::MatrixXd B = Eigen::MatrixXd::Zero(68, 113);
+  for (int k = 0; k < 68; ++k)
+    for (int j = 0; j < 3; ++j) B(k, table[k].v[j]) += table[k].w[j];
   std::ofstream out(out_path);
   out.precision(10);
   for (int k = 0; k < 68; ++k) {
@@ -528,8 +615,47 @@ static int twod(const std::string& pts_path) {
   return 0;
 }
 
+// Exact points of a known fit: σ, pose and AUs solved back (as fit --init-landmarks does).
+static int exact() {
+  const Model model = read_model_file(CANDIDE_MODEL_FILE);
+  const ShapeBasis basis(model, default_animation_units());
+  Eigen::VectorXd truth(12);
+  truth << 6, -12, 4, 170, 140, 100, 0.3, -0.2, 0.2, 0.1, -0.25, 0.3;
+  const Eigen::Matrix2Xd pts = ibug68_from_vertices(project_parameters(truth, basis));
+  const Eigen::MatrixXd blend = ibug68_blend_matrix(113);
+  for (int from_truth = 0; from_truth < 2; ++from_truth) {
+    ShapeUnitSolve s;
+    const LandmarkFitResult r = fit_blended_landmarks(basis, blend, pts, nullptr, from_truth ? std::optional<Eigen::VectorXd>(truth) : std::nullopt, s);
+    std::printf("from %s: rms %.3g px, b", from_truth ? "truth" : "linear start", r.rms);
+    for (int k = 0; k < r.b.size(); ++k) std::printf(" %.3f", r.b[k]);
+    std::printf("\n");
+  }
+  ShapeFitSettings settings;
+  settings.blend = blend;
+  LandmarkFrame frame;
+  frame.points = pts;
+  const ShapeFitResult j = fit_shape_to_frames(basis, {frame}, settings);
+  {
+    Eigen::MatrixXd cols(basis.animation_basis().rows(), basis.free_count() + basis.shape_basis().cols());
+    cols << basis.animation_basis(), basis.shape_basis();
+    for (const char* which : {"old", "new"}) {
+      Eigen::MatrixXd B = std::string(which) == "new" ? blend : read_blend(std::getenv("OLD_BLEND"));
+      const Eigen::MatrixXd J = blended_jacobian(B, projection_jacobian(pose_of(truth), basis.shape(truth.tail(6)), cols));
+      Eigen::JacobiSVD<Eigen::MatrixXd> svd(J);
+      std::printf("%s blend: smallest singular values", which);
+      for (int k = 0; k < 4; ++k) std::printf(" %.3g", svd.singularValues()[svd.singularValues().size() - 1 - k]);
+      std::printf("\n");
+    }
+  }
+  std::printf("fit_shape_to_frames: rms %.3g px, iterations %d, b", j.rms, j.iterations);
+  for (int k = 0; k < j.b[0].size(); ++k) std::printf(" %.3f", j.b[0][k]);
+  std::printf("\n");
+  return 0;
+}
+
 int main(int argc, char** argv) {
   try {
+    if (argc == 2 && std::string(argv[1]) == "exact") return exact();
     if (argc == 3 && std::string(argv[1]) == "twod") return twod(argv[2]);
     if ((argc == 4 || argc == 5) && std::string(argv[1]) == "turned") return turned(argv[2], argv[3], argc == 5 ? argv[4] : nullptr);
     if ((argc == 3 || argc == 4) && std::string(argv[1]) == "cues") return cues(argv[2], argc == 4 ? argv[3] : nullptr);
