@@ -373,13 +373,13 @@ static int calibrate(const std::string& pts_path, const std::string& out_path) {
   const Eigen::Matrix3Xd P0 = V * B0.transpose();
   const Eigen::Matrix2Xd M = P0.topRows(2);
   Eigen::Matrix2Xd T = M;
-  const std::vector<double>& w = ibug68_fit_weights();
+  const std::vector<double>& fit_weights = ibug68_fit_weights();
   for (int it = 0; it < 20; ++it) {
     std::map<std::string, std::pair<Eigen::Matrix2Xd, int>> per;
     for (const Face& f : faces) {
       auto& e = per[person_of(f.name)];
       if (e.second == 0) e.first = Eigen::Matrix2Xd::Zero(2, 68);
-      e.first += to_model_frame(T, f.p, w);
+      e.first += to_model_frame(T, f.p, fit_weights);
       ++e.second;
     }
     Eigen::Matrix2Xd mean_face = Eigen::Matrix2Xd::Zero(2, 68);
@@ -443,8 +443,8 @@ static int calibrate(const std::string& pts_path, const std::string& out_path) {
       if (used(j) && j != 27 && j != 60 && jaw_moves(j) == jaw_moves(a) && std::find(cand.begin(), cand.end(), j) == cand.end())
         cand.push_back(j);
     };
-    for (auto [w, i] : row)
-      for (int j : nb[i]) {
+    for (const auto& entry : row)
+      for (int j : nb[entry.second]) {
         consider(j);
         for (int l : nb[j]) consider(l);
       }
@@ -456,10 +456,10 @@ static int calibrate(const std::string& pts_path, const std::string& out_path) {
       const double ya = V(1, a);
       for (int c : cand) {
         if (std::abs(V(0, c)) > 1e-9 || c == a || std::abs(V(1, c) - ya) < 1e-6) continue;
-        const double w = (t.y() - ya) / (V(1, c) - ya);
-        if (std::abs(w) < best_cost) {
-          best_cost = std::abs(w);
-          best = am == a ? Entry{{a, c, c}, {1 - w, w, 0}} : Entry{{a, am, c}, {(1 - w) / 2, (1 - w) / 2, w}};
+        const double wc = (t.y() - ya) / (V(1, c) - ya);
+        if (std::abs(wc) < best_cost) {
+          best_cost = std::abs(wc);
+          best = am == a ? Entry{{a, c, c}, {1 - wc, wc, 0}} : Entry{{a, am, c}, {(1 - wc) / 2, (1 - wc) / 2, wc}};
         }
       }
     } else {
@@ -471,15 +471,14 @@ static int calibrate(const std::string& pts_path, const std::string& out_path) {
       for (int b : pool)
         for (int c : pool) {
           if (b == a || c == a || b >= c) continue;
-          Eigen::Matrix2d M;
-          M.col(0) = (V.col(b) - V.col(a)).head<2>();
-          M.col(1) = (V.col(c) - V.col(a)).head<2>();
+          Eigen::Matrix2d E;
+          E.col(0) = (V.col(b) - V.col(a)).head<2>();
+          E.col(1) = (V.col(c) - V.col(a)).head<2>();
           // A thin triangle would need large weights, which AUs and σ would then amplify.
-          if (std::abs(M.determinant()) < 0.1 * M.col(0).norm() * M.col(1).norm()) continue;
-          const Eigen::Vector2d w = M.inverse() * (t - V.col(a).head<2>());
+          if (std::abs(E.determinant()) < 0.1 * E.col(0).norm() * E.col(1).norm()) continue;
+          const Eigen::Vector2d w = E.inverse() * (t - V.col(a).head<2>());
           const int second = row.size() > 1 ? row[1].second : -1;
-          const double cost = std::abs(w[0]) + std::abs(w[1]) + std::abs(1 - w[0] - w[1] - (1 - old_b)) * 0 +
-                              std::abs(w[0] - (b == second ? old_b : 0)) + std::abs(w[1] - (c == second ? old_b : 0));
+          const double cost = std::abs(w[0]) + std::abs(w[1]) + std::abs(w[0] - (b == second ? old_b : 0)) + std::abs(w[1] - (c == second ? old_b : 0));
           if (cost < best_cost) {
             best_cost = cost;
             best = Entry{{a, b, c}, {1 - w[0] - w[1], w[0], w[1]}};
@@ -560,6 +559,7 @@ static int turned(const std::string& pts_path, const std::string& truth_path, co
   std::vector<Variant> variants;
   for (double sd : {0.0, 10.0, 5.0, 3.0, 2.0, 1.0})
     variants.push_back({"σ fitted, pitch sd " + std::to_string(sd), ibug68_fit_weights(), true, 1, false, sd});
+  variants.push_back({"σ fitted, pitch sd 3, AU sd 0.5 (the start)", ibug68_fit_weights(), true, 1, false, 3, 0, 0.5});
   variants.push_back({"σ fitted, pitch sd 3, yaw sd 3", ibug68_fit_weights(), true, 1, false, 3, 3});
   variants.push_back({"σ = 0", ibug68_fit_weights()});
   variants.push_back({"σ = 0, jaw out", weights_with({{0, 16}})});
@@ -598,64 +598,69 @@ static int turned(const std::string& pts_path, const std::string& truth_path, co
 static int twod(const std::string& pts_path) {
   const Model model = read_model_file(CANDIDE_MODEL_FILE);
   const ShapeBasis mean(model, default_animation_units());
-  std::vector<double> px, rel, pitch, jaw;
+  std::vector<double> px, rel, pitch, abs_pitch, jaw;
+  int beyond = 0, bound = 0;
   for (const Face& f : read_points(pts_path)) {
     const LandmarkFitResult r = fit_ibug68(mean, f.p, true);
     ShapeBasis person = mean;
     person.set_shape_parameters(r.sigma);
     const Eigen::VectorXd d = (ibug68_from_vertices(project_parameters(r.b, person)) - f.p).colwise().norm().transpose();
+    const Result e = evaluate(mean, ibug68_blend_matrix(113), f.p, r);
     px.push_back(d.mean());
     rel.push_back(d.mean() / outer_eye_corner_distance(f.p));
     pitch.push_back(r.b[0]);
+    abs_pitch.push_back(std::abs(r.b[0]));
     jaw.push_back(r.b[6]);
+    beyond += std::abs(r.b[0]) > 12;
+    bound += e.at_bound > 0;
+    if (std::getenv("PER_FACE"))
+      std::printf("  %-28s pitch %6.1f yaw %6.1f jaw %5.2f 2D %.4f %s\n", f.name.c_str(), r.b[0], r.b[1], r.b[6], rel.back(),
+                  e.bound_names.c_str());
   }
   auto mean_of = [](const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0) / v.size(); };
-  std::printf("faces %zu: mean distance %.3f px (median %.3f), %.4f of the outer-eye-corner distance; pitch median %.1f°, jaw drop median %.2f\n",
-              px.size(), mean_of(px), median(px), mean_of(rel), median(pitch), median(jaw));
+  std::printf("faces %zu: mean distance %.3f px (median %.3f), %.4f of the outer-eye-corner distance; pitch median %.1f° "
+              "(|pitch| %.1f°), beyond ±12° %d, a unit on its bound %d; jaw drop median %.2f\n",
+              px.size(), mean_of(px), median(px), mean_of(rel), median(pitch), median(abs_pitch), beyond, bound, median(jaw));
   return 0;
 }
 
-// Exact points of a known fit: σ, pose and AUs solved back (as fit --init-landmarks does).
-static int exact() {
+// σ from several frames (fit_shape_to_frames, as track/video_shape_start does it) on the
+// faces of PTS taken as frames of one person: frame 0's pitch, jaw drop and the units held
+// on a bound, with and without the start's prior on every frame.
+static int frames(const std::string& pts_path) {
   const Model model = read_model_file(CANDIDE_MODEL_FILE);
-  const ShapeBasis basis(model, default_animation_units());
-  Eigen::VectorXd truth(12);
-  truth << 6, -12, 4, 170, 140, 100, 0.3, -0.2, 0.2, 0.1, -0.25, 0.3;
-  const Eigen::Matrix2Xd pts = ibug68_from_vertices(project_parameters(truth, basis));
-  const Eigen::MatrixXd blend = ibug68_blend_matrix(113);
-  for (int from_truth = 0; from_truth < 2; ++from_truth) {
-    ShapeUnitSolve s;
-    const LandmarkFitResult r = fit_blended_landmarks(basis, blend, pts, nullptr, from_truth ? std::optional<Eigen::VectorXd>(truth) : std::nullopt, s);
-    std::printf("from %s: rms %.3g px, b", from_truth ? "truth" : "linear start", r.rms);
-    for (int k = 0; k < r.b.size(); ++k) std::printf(" %.3f", r.b[k]);
-    std::printf("\n");
+  ShapeBasis mean(model, default_animation_units());
+  mean.set_shape_parameters(Eigen::VectorXd::Zero(model.shape_units.size()));
+  std::vector<LandmarkFrame> lf;
+  double scale = 0;
+  for (const Face& f : read_points(pts_path)) {
+    LandmarkFrame l;
+    l.points = f.p;
+    l.weights = ibug68_fit_weights();
+    l.start = fit_ibug68(mean, f.p, false).b;
+    scale += (*l.start)[5];
+    lf.push_back(l);
   }
-  ShapeFitSettings settings;
-  settings.blend = blend;
-  LandmarkFrame frame;
-  frame.points = pts;
-  const ShapeFitResult j = fit_shape_to_frames(basis, {frame}, settings);
-  {
-    Eigen::MatrixXd cols(basis.animation_basis().rows(), basis.free_count() + basis.shape_basis().cols());
-    cols << basis.animation_basis(), basis.shape_basis();
-    for (const char* which : {"old", "new"}) {
-      Eigen::MatrixXd B = std::string(which) == "new" ? blend : read_blend(std::getenv("OLD_BLEND"));
-      const Eigen::MatrixXd J = blended_jacobian(B, projection_jacobian(pose_of(truth), basis.shape(truth.tail(6)), cols));
-      Eigen::JacobiSVD<Eigen::MatrixXd> svd(J);
-      std::printf("%s blend: smallest singular values", which);
-      for (int k = 0; k < 4; ++k) std::printf(" %.3g", svd.singularValues()[svd.singularValues().size() - 1 - k]);
-      std::printf("\n");
-    }
+  scale /= lf.size();
+  for (int with_prior = 0; with_prior < 2; ++with_prior) {
+    ShapeFitSettings s;
+    s.blend = ibug68_blend_matrix(113);
+    s.prior = Eigen::VectorXd::Zero(model.shape_units.size());
+    s.pull = ibug68_shape_pull(scale);
+    if (with_prior) s.frame_prior = ibug68_start_prior(scale);
+    const ShapeFitResult r = fit_shape_to_frames(mean, lf, s);
+    std::vector<double> pitch;
+    for (const auto& b : r.b) pitch.push_back(b[0]);
+    std::printf("%s: frames %zu, frame 0 pitch %.1f° jaw %.2f, median pitch %.1f°, σ units on a bound %zu, rms %.2f px\n",
+                with_prior ? "with the start's prior on every frame" : "without a frame prior", lf.size(), r.b[0][0], r.b[0][6],
+                median(pitch), r.units_at_bound.size(), r.rms);
   }
-  std::printf("fit_shape_to_frames: rms %.3g px, iterations %d, b", j.rms, j.iterations);
-  for (int k = 0; k < j.b[0].size(); ++k) std::printf(" %.3f", j.b[0][k]);
-  std::printf("\n");
   return 0;
 }
 
 int main(int argc, char** argv) {
   try {
-    if (argc == 2 && std::string(argv[1]) == "exact") return exact();
+    if (argc == 3 && std::string(argv[1]) == "frames") return frames(argv[2]);
     if (argc == 3 && std::string(argv[1]) == "twod") return twod(argv[2]);
     if ((argc == 4 || argc == 5) && std::string(argv[1]) == "turned") return turned(argv[2], argv[3], argc == 5 ? argv[4] : nullptr);
     if ((argc == 3 || argc == 4) && std::string(argv[1]) == "cues") return cues(argv[2], argc == 4 ? argv[3] : nullptr);
