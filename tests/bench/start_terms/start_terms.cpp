@@ -1,6 +1,18 @@
-// Exploration of the landmark start's terms on real faces (work in progress).
-//   candide_start_terms detect OUT.txt INPUT…   INPUT: an image, or VIDEO@F, or VIDEO@A:B
-//   candide_start_terms stages PTS.txt          the fit's stages per face
+// The landmark start's terms on real faces (issue 23): where an upright frontal face's pitch,
+// jaw drop and units on their bounds come from, stage by stage, and what each remedy does.
+// A measuring tool, not a test. The faces are dlib's 68 points, found once and kept in a text
+// file (one face a line: name, then x y for each point):
+//   candide_start_terms detect OUT.txt INPUT…     INPUT: an image, VIDEO@F or VIDEO@A:B (a folder too)
+//   candide_start_terms stages PTS [BLEND]        each variant of the fit (σ, weights, priors), medians
+//                                                 of pitch, yaw and jaw drop, units on a bound, 2D residual
+//   candide_start_terms cues PTS [BLEND]          pitch from the eyes with one other group of points at a time
+//   candide_start_terms proportions PTS           the faces' proportions against the mean shape's
+//   candide_start_terms calibrate PTS OUT_BLEND   dlib's mean face as the mapping's rows (fit/ibug68_mapping.cpp)
+//   candide_start_terms turned PTS TRUTH [BLEND]  the pitch and yaw read on frames of a known turn (candide synth)
+//   candide_start_terms twod PTS                  the engine's start: 2D distance, pitch, jaw drop, bounds
+//   candide_start_terms frames PTS                σ from several frames, with and without the frame prior
+//   candide_start_terms show|sheet …              the images as PNG, to look at them
+// BLEND: a 68×113 text matrix (calibrate writes one); none: the engine's mapping.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
