@@ -39,7 +39,9 @@ constexpr int kCandideVertices = 113;
 // and SeanConnery.jpg of assets/media, each aligned to the mean shape's mapped points by a
 // similarity (the start's weights), averaged per person then over the four people, mirrored
 // pairs averaged and each upper inner lip point met with its lower one. Made by
-// `candide_start_terms calibrate` (tests/bench/start_terms), which prints these rows.
+// `candide_start_terms calibrate` (tests/bench/start_terms) from the anchors alone (this
+// table before the calibration); run on this table it puts every point at the same x and y,
+// through other vertices at a depth up to 0.04 model units apart.
 constexpr std::array<Ibug68Point, kIbug68Count> kTable = {{
     {{62, 59, 63}, {1.068619, -0.016463, -0.052155}, "jaw 0: right ear, eye height"},
     {{62, 45, 63}, {1.019627, -0.092556, 0.072930}, "jaw 1"},
