@@ -157,14 +157,17 @@ TEST(ExportCommand, DefaultIsTheMeshedVerticesBesideEachFramesImage) {
   std::istringstream table(test::read_text(out + "/points.csv"));
   std::string line;
   std::getline(table, line);
-  EXPECT_EQ(line, "point,vertex_a,vertex_b,weight_b");
+  EXPECT_EQ(line, "point,vertex_a,weight_a,vertex_b,weight_b,vertex_c,weight_c");
   while (std::getline(table, line)) {
-    int k, a, b;
-    double t;
-    ASSERT_EQ(std::sscanf(line.c_str(), "%d,%d,%d,%lf", &k, &a, &b, &t), 4) << line;
+    int k, a, b, c;
+    double wa, wb, wc;
+    ASSERT_EQ(std::sscanf(line.c_str(), "%d,%d,%lf,%d,%lf,%d,%lf", &k, &a, &wa, &b, &wb, &c, &wc), 7) << line;
     EXPECT_EQ(k, int(vertex.size()));
     EXPECT_EQ(a, b);
-    EXPECT_EQ(t, 0.0);
+    EXPECT_EQ(a, c);
+    EXPECT_EQ(wa, 1.0);
+    EXPECT_EQ(wb, 0.0);
+    EXPECT_EQ(wc, 0.0);
     vertex.push_back(a);
   }
   ASSERT_EQ(vertex.size(), 104u);

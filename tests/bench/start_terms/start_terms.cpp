@@ -1,0 +1,691 @@
+// The landmark start's terms on real faces (issue 23): where an upright frontal face's pitch,
+// jaw drop and units on their bounds come from, stage by stage, and what each remedy does.
+// A measuring tool, not a test. The faces are dlib's 68 points, found once and kept in a text
+// file (one face a line: name, then x y for each point):
+//   candide_start_terms detect OUT.txt INPUT…     INPUT: an image, VIDEO@F or VIDEO@A:B (a folder too)
+//   candide_start_terms stages PTS [BLEND]        each variant of the fit (σ, weights, priors), medians
+//                                                 of pitch, yaw and jaw drop, units on a bound, 2D residual
+//   candide_start_terms cues PTS [BLEND]          pitch from the eyes with one other group of points at a time
+//   candide_start_terms proportions PTS           the faces' proportions against the mean shape's
+//   candide_start_terms calibrate PTS OUT_BLEND   dlib's mean face as the mapping's rows (model/ibug68_mapping.cpp)
+//   candide_start_terms turned PTS TRUTH [BLEND]  the pitch and yaw read on frames of a known turn (candide synth)
+//   candide_start_terms twod PTS                  the engine's start: 2D distance, pitch, jaw drop, bounds
+//   candide_start_terms frames PTS                σ from several frames, with and without the frame prior
+//   candide_start_terms show|sheet …              the images as PNG, to look at them
+// BLEND: a 68×113 text matrix (calibrate writes one); none: the engine's mapping.
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+#include <algorithm>
+#include <array>
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+#include <Eigen/SVD>
+#include <map>
+#include <numeric>
+#include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "candide/adapt/ibug68_start.h"
+#include "candide/adapt/landmark_detector.h"
+#include "candide/model/ibug68_mapping.h"
+#include "candide/fit/landmark_fit.h"
+#include "candide/fit/shape_from_landmarks.h"
+#include "candide/geometry/fit.h"
+#include "candide/geometry/projection.h"
+#include "candide/io/wfm_reader.h"
+#include "candide/model/shape_basis.h"
+#include "candide/track/frame_source.h"
+#include "candide/util/input_error.h"
+
+using namespace candide;
+
+struct Face {
+  std::string name;
+  Eigen::Matrix2Xd p;
+};
+
+static std::vector<Face> read_points(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<Face> out;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream s(line);
+    Face f;
+    s >> f.name;
+    f.p.resize(2, 68);
+    for (int k = 0; k < 68; ++k) s >> f.p(0, k) >> f.p(1, k);
+    if (s) out.push_back(f);
+  }
+  return out;
+}
+
+static int detect(const std::string& out_path, int argc, char** argv) {
+  std::ofstream out(out_path);
+  for (int i = 0; i < argc; ++i) {
+    std::string in = argv[i];
+    auto at = in.rfind('@');
+    std::vector<std::pair<std::string, cv::Mat>> frames;
+    if (at == std::string::npos) {
+      frames.push_back({std::filesystem::path(in).stem().string(), read_image(in)});
+    } else {
+      const std::string media = in.substr(0, at), range = in.substr(at + 1);
+      int a = 0, b = 0;
+      if (auto c = range.find(':'); c != std::string::npos) { a = std::stoi(range.substr(0, c)); b = std::stoi(range.substr(c + 1)); }
+      else { a = std::stoi(range); b = a + 1; }
+      auto src = open_frame_source(media);
+      for (int f = a; f < b; ++f) {
+        cv::Mat m;
+        if (!src->read(f, m)) break;
+        frames.push_back({std::filesystem::path(media).stem().string() + "@" + std::to_string(f), m});
+      }
+    }
+    for (auto& [name, m] : frames) {
+      auto d = shared_landmark_detector().detect(m);
+      if (!d) { std::fprintf(stderr, "%s: no face\n", name.c_str()); continue; }
+      out << name;
+      for (int k = 0; k < 68; ++k) out << ' ' << d->points(0, k) << ' ' << d->points(1, k);
+      out << '\n';
+    }
+  }
+  return 0;
+}
+
+struct Result {
+  Eigen::VectorXd b, sigma;
+  double resid = 0;  // mean distance of the 68 mapped points to the targets / outer eye distance
+  int at_bound = 0;
+  std::string bound_names;
+};
+
+static Result evaluate(const ShapeBasis& mean, const Eigen::MatrixXd& blend, const Eigen::Matrix2Xd& pts,
+                       const LandmarkFitResult& r) {
+  Result out;
+  out.b = r.b;
+  out.sigma = r.sigma;
+  ShapeBasis b = mean;
+  if (r.sigma.size()) b.set_shape_parameters(r.sigma);
+  const Eigen::Matrix2Xd v = project_parameters(r.b, b);
+  const Eigen::Matrix2Xd l = v * blend.transpose();
+  out.resid = (l - pts).colwise().norm().mean() / outer_eye_corner_distance(pts);
+  for (int j = 0; j < mean.free_count(); ++j) {
+    const double a = r.b[kPoseParams + j];
+    if (a <= mean.range(j).lo + 1e-6 || a >= mean.range(j).hi - 1e-6) {
+      ++out.at_bound;
+      out.bound_names += mean.unit_codes()[j] + " ";
+    }
+  }
+  for (int j = 0; j < r.sigma.size(); ++j)
+    if (std::abs(r.sigma[j]) >= 1 - 1e-6) { ++out.at_bound; out.bound_names += "SU" + std::to_string(j) + " "; }
+  return out;
+}
+
+struct Variant {
+  std::string name;
+  std::vector<double> w;
+  bool shape = false;
+  double pull_scale = 1;  // × ibug68_shape_pull
+  bool pose_only = false;
+  double pitch_sd = 0, yaw_sd = 0;  // degrees; 0: no prior. μ = (noise px / sd)²
+  double au_sd = 0;                 // the AUs' spread; 0: no prior
+};
+
+static std::vector<double> weights_with(std::vector<std::pair<int, int>> zero_ranges) {
+  std::vector<double> w = ibug68_fit_weights();
+  for (auto [a, b] : zero_ranges)
+    for (int k = a; k <= b; ++k) w[k] = 0;
+  return w;
+}
+
+static double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? NAN : (v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]));
+}
+
+static Eigen::MatrixXd read_blend(const char* path) {
+  if (!path) return ibug68_blend_matrix(113);
+  std::ifstream in(path);
+  Eigen::MatrixXd B(68, 113);
+  for (int k = 0; k < 68; ++k)
+    for (int i = 0; i < 113; ++i) in >> B(k, i);
+  if (!in) throw InputError(std::string("bad blend file ") + path);
+  return B;
+}
+
+static LandmarkFitResult fit_variant(const Variant& v, const ShapeBasis& basis, const Eigen::MatrixXd& blend,
+                                     const Eigen::Matrix2Xd& p) {
+  LandmarkFitResult r = fit_blended_landmarks(basis, blend, p, &v.w);
+  LandmarkPrior prior;
+  const double noise = kIbug68PointNoise * r.b[5];
+  if (v.pitch_sd > 0) prior.pitch_pull = noise * noise / (v.pitch_sd * v.pitch_sd);
+  if (v.yaw_sd > 0) prior.yaw_pull = noise * noise / (v.yaw_sd * v.yaw_sd);
+  if (v.au_sd > 0) prior.unit_pull = noise * noise / (v.au_sd * v.au_sd);
+  if (v.pitch_sd > 0 || v.yaw_sd > 0 || v.au_sd > 0) r = fit_blended_landmarks(basis, blend, p, &v.w, r.b, {}, prior);
+  if (v.shape) {
+    ShapeUnitSolve s;
+    s.pull = ibug68_shape_pull(r.b[5]) * v.pull_scale;
+    r = fit_blended_landmarks(basis, blend, p, &v.w, r.b, s, prior);
+  }
+  return r;
+}
+
+static int stages(const std::string& pts_path, const char* blend_path) {
+  const Model model = read_model_file(CANDIDE_MODEL_FILE);
+  const std::vector<Face> faces = read_points(pts_path);
+  ShapeBasis mean(model, default_animation_units());
+  ShapeBasis rigid(model, {});
+  const Eigen::MatrixXd blend = read_blend(blend_path);
+  std::vector<Variant> variants = {
+      {"σ=0", ibug68_fit_weights()},
+      {"σ fitted (the start)", ibug68_fit_weights(), true},
+      {"σ fitted, pull/100", ibug68_fit_weights(), true, 0.01},
+      {"σ fitted, pitch sd 10°", ibug68_fit_weights(), true, 1, false, 10},
+      {"σ fitted, pitch sd 5°", ibug68_fit_weights(), true, 1, false, 5},
+      {"σ fitted, pitch sd 3°", ibug68_fit_weights(), true, 1, false, 3},
+      {"σ fitted, pitch sd 2°", ibug68_fit_weights(), true, 1, false, 2},
+      {"σ fitted, pitch sd 3°, yaw sd 3°", ibug68_fit_weights(), true, 1, false, 3, 3},
+      {"σ fitted, AU sd 0.5", ibug68_fit_weights(), true, 1, false, 0, 0, 0.5},
+      {"σ fitted, AU sd 0.25", ibug68_fit_weights(), true, 1, false, 0, 0, 0.25},
+      {"σ fitted, pitch sd 5°, AU sd 0.5", ibug68_fit_weights(), true, 1, false, 5, 0, 0.5},
+      {"σ fitted, pitch sd 5°, AU sd 0.25", ibug68_fit_weights(), true, 1, false, 5, 0, 0.25},
+      {"σ fitted, pitch sd 3°, AU sd 0.5", ibug68_fit_weights(), true, 1, false, 3, 0, 0.5},
+      {"σ fitted, pitch sd 3°, AU sd 0.25", ibug68_fit_weights(), true, 1, false, 3, 0, 0.25},
+      {"σ fitted, pitch sd 1°", ibug68_fit_weights(), true, 1, false, 1},
+      {"σ fitted, pitch sd 0.5°", ibug68_fit_weights(), true, 1, false, 0.5},
+      {"σ fitted pull/10, pitch sd 1°", ibug68_fit_weights(), true, 0.1, false, 1},
+      {"σ fitted pull/10, pitch sd 0.5°", ibug68_fit_weights(), true, 0.1, false, 0.5},
+      {"σ=0, jaw out", weights_with({{0, 16}})},
+      {"σ=0, inner lips out", weights_with({{60, 67}})},
+      {"σ=0, brows out", weights_with({{17, 26}})},
+      {"σ=0, nose ridge out", weights_with({{27, 29}})},
+      {"σ=0, all w=1", std::vector<double>(68, 1.0)},
+      {"σ=0, pose only (no AUs)", ibug68_fit_weights(), false, 1, true},
+      {"σ=0, eyes+nose base+mouth corners", weights_with({{0, 29}, {37, 38}, {40, 41}, {43, 44}, {46, 47}, {49, 53}, {55, 67}})},
+  };
+  std::printf("| variant | median rx | median |rx| | >12° | median ry | median jaw | bound | resid/d |\n|---|---|---|---|---|---|---|---|\n");
+  for (const Variant& v : variants) {
+    std::vector<double> rx, arx, ry, jaw, res;
+    int beyond = 0, bound = 0;
+    std::string per;
+    for (const Face& f : faces) {
+      const ShapeBasis& basis = v.pose_only ? rigid : mean;
+      const LandmarkFitResult r = fit_variant(v, basis, blend, f.p);
+      Result e = evaluate(basis, blend, f.p, r);
+      rx.push_back(r.b[0]);
+      arx.push_back(std::abs(r.b[0]));
+      ry.push_back(r.b[1]);
+      jaw.push_back(v.pose_only ? 0 : r.b[6]);
+      res.push_back(e.resid);
+      beyond += std::abs(r.b[0]) > 12;
+      bound += e.at_bound > 0;
+      char buf[256];
+      std::snprintf(buf, sizeof buf, "  %-28s rx %6.1f ry %6.1f rz %6.1f jaw %5.2f res %.3f %s\n", f.name.c_str(), r.b[0], r.b[1],
+                    r.b[2], v.pose_only ? 0.0 : r.b[6], e.resid, e.bound_names.c_str());
+      per += buf;
+    }
+    std::printf("| %s | %.1f | %.1f | %d/%zu | %.1f | %.2f | %d | %.4f |\n", v.name.c_str(), median(rx), median(arx), beyond,
+                faces.size(), median(ry), median(jaw), bound, median(res));
+    if (std::getenv("PER_FACE")) std::printf("%s", per.c_str());
+  }
+  return 0;
+}
+
+// An image as PNG, scaled to at most 400 px a side, with dlib's points (red) when in PTS.
+static int show(const std::string& in, const std::string& out, const char* pts_path, const char* name) {
+  cv::Mat m;
+  if (auto at = in.rfind('@'); at != std::string::npos) {
+    auto src = open_frame_source(in.substr(0, at));
+    src->read(std::stoi(in.substr(at + 1)), m);
+  } else {
+    m = read_image(in);
+  }
+  if (pts_path)
+    for (const Face& f : read_points(pts_path))
+      if (f.name == name)
+        for (int k = 0; k < 68; ++k) cv::circle(m, cv::Point2d(f.p(0, k), f.p(1, k)), 2, cv::Scalar(0, 0, 255), -1);
+  const double s = 400.0 / std::max(m.cols, m.rows);
+  if (s < 1) cv::resize(m, m, cv::Size(), s, s, cv::INTER_AREA);
+  cv::imwrite(out, m);
+  return 0;
+}
+
+// Images tiled 6 a row, 160 px cells, each named.
+static int sheet(const std::string& out, int argc, char** argv) {
+  const int cell = 160, cols = 6, rows = (argc + cols - 1) / cols;
+  cv::Mat canvas(rows * (cell + 14), cols * cell, CV_8UC3, cv::Scalar(40, 40, 40));
+  for (int i = 0; i < argc; ++i) {
+    cv::Mat m = read_image(argv[i]);
+    const double s = double(cell) / std::max(m.cols, m.rows);
+    cv::resize(m, m, cv::Size(), s, s, cv::INTER_AREA);
+    const int x = (i % cols) * cell, y = (i / cols) * (cell + 14);
+    m.copyTo(canvas(cv::Rect(x, y, m.cols, m.rows)));
+    cv::putText(canvas, std::filesystem::path(argv[i]).stem().string().substr(0, 22), cv::Point(x + 2, y + cell + 11),
+                cv::FONT_HERSHEY_PLAIN, 0.8, cv::Scalar(255, 255, 255));
+  }
+  cv::imwrite(out, canvas);
+  return 0;
+}
+
+// Vertical positions below the eye-centre line, in eye-centre distances, of a face's 68
+// points (rolled upright by the eye line): what the mean shape must match at pitch 0.
+struct Proportions {
+  double brow, nose_top, nose_tip, nose_base, mouth_corner, upper_lip, lower_lip, chin, jaw0, jaw3, jaw5, jaw7, width0, width3, width5, mouth_w, eye_w;
+};
+static Proportions proportions(const Eigen::Matrix2Xd& p) {
+  auto c = [&](int a, int b) { Eigen::Vector2d m = Eigen::Vector2d::Zero(); for (int k = a; k <= b; ++k) m += p.col(k); return Eigen::Vector2d(m / (b - a + 1)); };
+  const Eigen::Vector2d r = c(36, 41), l = c(42, 47), o = 0.5 * (r + l);
+  const Eigen::Vector2d ex = (l - r).normalized(), ey(-ex.y(), ex.x());  // ey points down in the image
+  const double d = (l - r).norm();
+  auto down = [&](const Eigen::Vector2d& q) { return (q - o).dot(ey) / d; };
+  auto across = [&](const Eigen::Vector2d& q) { return (q - o).dot(ex) / d; };
+  auto pt = [&](int k) { return Eigen::Vector2d(p.col(k)); };
+  Proportions s;
+  s.brow = 0.5 * (down(pt(19)) + down(pt(24)));
+  s.nose_top = down(pt(27));
+  s.nose_tip = down(pt(30));
+  s.nose_base = down(pt(33));
+  s.mouth_corner = 0.5 * (down(pt(48)) + down(pt(54)));
+  s.upper_lip = down(pt(51));
+  s.lower_lip = down(pt(57));
+  s.chin = down(pt(8));
+  s.jaw0 = 0.5 * (down(pt(0)) + down(pt(16)));
+  s.jaw3 = 0.5 * (down(pt(3)) + down(pt(13)));
+  s.jaw5 = 0.5 * (down(pt(5)) + down(pt(11)));
+  s.jaw7 = 0.5 * (down(pt(7)) + down(pt(9)));
+  s.width0 = across(pt(16)) - across(pt(0));
+  s.width3 = across(pt(13)) - across(pt(3));
+  s.width5 = across(pt(11)) - across(pt(5));
+  s.mouth_w = across(pt(54)) - across(pt(48));
+  s.eye_w = 0.5 * (across(pt(39)) - across(pt(36)) + across(pt(45)) - across(pt(42)));
+  return s;
+}
+static void print_proportions(const char* name, const Proportions& s) {
+  std::printf("| %s | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f |\n", name, s.brow, s.nose_top,
+              s.nose_tip, s.nose_base, s.upper_lip, s.mouth_corner, s.lower_lip, s.chin, s.jaw0, s.jaw3, s.jaw5, s.jaw7, s.width0, s.width3,
+              s.width5, s.mouth_w, s.eye_w);
+}
+static int proportions_table(const std::string& pts_path) {
+  const Model model = read_model_file(CANDIDE_MODEL_FILE);
+  ShapeBasis mean(model, default_animation_units());
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(kPoseParams + mean.free_count());
+  b[5] = 100;
+  std::printf("| face | brow | nose top | nose tip | nose base | upper lip | mouth corner | lower lip | chin | jaw0 | jaw3 | jaw5 | jaw7 | width0 | width3 | width5 | mouth w | eye w |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  print_proportions("Candide mean, frontal", proportions(ibug68_from_vertices(project_parameters(b, mean))));
+  std::vector<Proportions> all;
+  for (const Face& f : read_points(pts_path)) {
+    all.push_back(proportions(f.p));
+    if (std::getenv("PER_FACE")) print_proportions(f.name.c_str(), all.back());
+  }
+  Proportions m{};
+  double* mp = &m.brow;
+  for (const Proportions& p : all)
+    for (int k = 0; k < 17; ++k) mp[k] += (&p.brow)[k] / all.size();
+  print_proportions("mean of the faces", m);
+  return 0;
+}
+
+constexpr int kMirror[68] = {16, 15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0, 26, 25, 24, 23, 22, 21, 20, 19, 18,
+                              17, 27, 28, 29, 30, 35, 34, 33, 32, 31, 45, 44, 43, 42, 47, 46, 39, 38, 37, 36, 41, 40,
+                              54, 53, 52, 51, 50, 49, 48, 59, 58, 57, 56, 55, 64, 63, 62, 61, 60, 67, 66, 65};
+
+static std::string person_of(const std::string& name) {
+  const auto cut = name.find_first_of("_@");
+  return cut == std::string::npos ? name : name.substr(0, cut);
+}
+
+// The weighted similarity (scale·rotation, translation) taking model points X (2×m, y up) to
+// image points Y (2×m, y down), and its inverse applied to Y: Y in the model's frame.
+static Eigen::Matrix2Xd to_model_frame(const Eigen::Matrix2Xd& X, const Eigen::Matrix2Xd& Yimg, const std::vector<double>& w) {
+  Eigen::Matrix2Xd Y = Yimg;
+  Y.row(1) *= -1;
+  const double W = std::accumulate(w.begin(), w.end(), 0.0);
+  Eigen::Vector2d mx = Eigen::Vector2d::Zero(), my = Eigen::Vector2d::Zero();
+  for (int k = 0; k < X.cols(); ++k) { mx += w[k] * X.col(k) / W; my += w[k] * Y.col(k) / W; }
+  double a = 0, b = 0, xx = 0;
+  for (int k = 0; k < X.cols(); ++k) {
+    const Eigen::Vector2d x = X.col(k) - mx, y = Y.col(k) - my;
+    a += w[k] * (x.dot(y));
+    b += w[k] * (x.x() * y.y() - x.y() * y.x());
+    xx += w[k] * x.squaredNorm();
+  }
+  // Y ≈ S X + t with S = [a −b; b a]/xx; invert.
+  Eigen::Matrix2d S;
+  S << a, -b, b, a;
+  S /= xx;
+  Eigen::Matrix2Xd out = S.inverse() * (Y.colwise() - my);
+  out.colwise() += mx;
+  return out;
+}
+
+static std::vector<std::vector<int>> neighbours(const Model& model) {
+  std::vector<std::vector<int>> n(model.vertex_count());
+  for (const auto& t : model.triangles)
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b)
+        if (a != b && std::find(n[t[a]].begin(), n[t[a]].end(), t[b]) == n[t[a]].end()) n[t[a]].push_back(t[b]);
+  return n;
+}
+
+// The mean dlib face, per person then over persons, in the mean shape's frontal frame (model
+// units, y up), by generalised Procrustes against the mapped mean shape; mirrored pairs
+// averaged, the inner lips met at jaw 0. Writes the calibrated blend: each point the
+// minimum-norm change of its blend over its vertices and their mesh neighbours that puts it
+// at the mean face's (x, y), at its old depth.
+static int calibrate(const std::string& pts_path, const std::string& out_path) {
+  const Model model = read_model_file(CANDIDE_MODEL_FILE);
+  const std::vector<Face> faces = read_points(pts_path);
+  const Eigen::MatrixXd B0 = ibug68_blend_matrix(113);
+  const Eigen::Matrix3Xd V = Eigen::Map<const Eigen::Matrix3Xd>(model.mean.data(), 3, 113);
+  const Eigen::Matrix3Xd P0 = V * B0.transpose();
+  const Eigen::Matrix2Xd M = P0.topRows(2);
+  Eigen::Matrix2Xd T = M;
+  const std::vector<double>& fit_weights = ibug68_fit_weights();
+  for (int it = 0; it < 20; ++it) {
+    std::map<std::string, std::pair<Eigen::Matrix2Xd, int>> per;
+    for (const Face& f : faces) {
+      auto& e = per[person_of(f.name)];
+      if (e.second == 0) e.first = Eigen::Matrix2Xd::Zero(2, 68);
+      e.first += to_model_frame(T, f.p, fit_weights);
+      ++e.second;
+    }
+    Eigen::Matrix2Xd mean_face = Eigen::Matrix2Xd::Zero(2, 68);
+    for (auto& [name, e] : per) mean_face += e.first / e.second / per.size();
+    Eigen::Matrix2Xd sym = mean_face;
+    for (int k = 0; k < 68; ++k) {
+      sym(0, k) = 0.5 * (mean_face(0, k) - mean_face(0, kMirror[k]));
+      sym(1, k) = 0.5 * (mean_face(1, k) + mean_face(1, kMirror[k]));
+    }
+    for (auto [up, low] : {std::pair{61, 67}, {62, 66}, {63, 65}}) {
+      const Eigen::Vector2d m = 0.5 * (sym.col(up) + sym.col(low));
+      sym.col(up) = m;
+      sym.col(low) = m;
+    }
+    // Keep the template's scale and place: align the mean face back onto the mean shape.
+    std::vector<double> ones(68, 1.0);
+    Eigen::Matrix2Xd img = sym;
+    img.row(1) *= -1;
+    T = to_model_frame(M, img, ones);
+    if (std::getenv("VERBOSE")) std::printf("iteration %d: persons %zu, mean move %.5f\n", it, per.size(), (T - M).colwise().norm().mean());
+  }
+  const double ecd = 0.6;
+  std::printf("| point | what | dx (ecd) | dy (ecd) |\n|---|---|---|---|\n");
+  for (int k = 0; k < 68; ++k)
+    std::printf("| %d | %s | %+.3f | %+.3f |\n", k, ibug68_points()[k].what, (T(0, k) - M(0, k)) / ecd, (T(1, k) - M(1, k)) / ecd);
+  const auto nb = neighbours(model);
+  // Each vertex's mirror image (−x, y, z) on the rest shape.
+  // (Vertices of no triangle are left out: some sit on others, e.g. 38 on the nose tip 5.)
+  std::vector<int> mirror(113, -1);
+  const std::vector<int> unused = model.unused_vertices();
+  auto used = [&](int v) { return std::find(unused.begin(), unused.end(), v) == unused.end(); };
+  // Which vertices the jaw drop moves: a calibrated point moves with the jaw as its anchor does
+  // (and a mirror image is of the same lip: 81 and 83 sit on one place, upper and lower).
+  const Eigen::VectorXd& jaw = model.animation_units[*model.find_animation_unit("AUV11")].delta;
+  auto jaw_moves = [&](int v) { return jaw.segment<3>(3 * v).norm() > 1e-9; };
+  for (int i = 0; i < 113; ++i) {
+    if (std::abs(V(0, i)) < 1e-9) { mirror[i] = i; continue; }
+    for (int j = 0; j < 113; ++j)
+      if (used(j) && jaw_moves(j) == jaw_moves(i) && (V.col(j) - Eigen::Vector3d(-V(0, i), V(1, i), V(2, i))).norm() < 1e-6)
+        mirror[i] = j;
+  }
+  struct Entry { std::array<int, 3> v; std::array<double, 3> w; };
+  std::vector<Entry> table(68);
+  std::vector<bool> done(68, false);
+  for (int k = 0; k < 68; ++k) {
+    if (done[k]) continue;
+    const Eigen::Vector2d t = T.col(k);
+    // The anchor and the table's other vertices (weight, vertex), the anchor first.
+    const Ibug68Point& now = ibug68_points()[k];
+    std::vector<std::pair<double, int>> row{{now.w[0], now.v[0]}};
+    for (int j = 1; j < 3; ++j)
+      if (now.v[j] != now.v[0] && now.w[j] != 0) row.push_back({now.w[j], now.v[j]});
+    std::sort(row.begin() + 1, row.end(), [](auto x, auto y) { return std::abs(x.first) > std::abs(y.first); });
+    const int a = row[0].second;
+    const bool midline = kMirror[k] == k;
+    if (!midline && P0(0, k) > 0) continue;  // the left side is mirrored from the right below
+    std::vector<int> cand;
+    // Candidates: the anchors' neighbours and theirs, moved by the jaw as the anchor is, never
+    // the cheek vertices 27/60 (which only "Cheeks z" moves: the 68 points keep it unseen).
+    auto consider = [&](int j) {
+      if (used(j) && j != 27 && j != 60 && jaw_moves(j) == jaw_moves(a) && std::find(cand.begin(), cand.end(), j) == cand.end())
+        cand.push_back(j);
+    };
+    for (const auto& entry : row)
+      for (int j : nb[entry.second]) {
+        consider(j);
+        for (int l : nb[j]) consider(l);
+      }
+    Entry best{};
+    double best_cost = HUGE_VAL;
+    if (midline) {
+      // (1 − w)·(v_a + v_a′)/2 + w·v_c with c on the midline: moves the point up or down only.
+      const int am = mirror[a];
+      const double ya = V(1, a);
+      for (int c : cand) {
+        if (std::abs(V(0, c)) > 1e-9 || c == a || std::abs(V(1, c) - ya) < 1e-6) continue;
+        const double wc = (t.y() - ya) / (V(1, c) - ya);
+        if (std::abs(wc) < best_cost) {
+          best_cost = std::abs(wc);
+          best = am == a ? Entry{{a, c, c}, {1 - wc, wc, 0}} : Entry{{a, am, c}, {(1 - wc) / 2, (1 - wc) / 2, wc}};
+        }
+      }
+    } else {
+      // (1 − w1 − w2)·v_a + w1·v_b + w2·v_c = t in x and y, over pairs (b, c) of the anchors'
+      // neighbours and the anchors' own second vertex; the pair nearest the old blend wins.
+      std::vector<int> pool = cand;
+      if (row.size() > 1 && std::find(pool.begin(), pool.end(), row[1].second) == pool.end()) pool.push_back(row[1].second);
+      const double old_b = row.size() > 1 ? row[1].first : 0;
+      for (int b : pool)
+        for (int c : pool) {
+          if (b == a || c == a || b >= c) continue;
+          Eigen::Matrix2d E;
+          E.col(0) = (V.col(b) - V.col(a)).head<2>();
+          E.col(1) = (V.col(c) - V.col(a)).head<2>();
+          // A thin triangle would need large weights, which AUs and σ would then amplify.
+          if (std::abs(E.determinant()) < 0.1 * E.col(0).norm() * E.col(1).norm()) continue;
+          const Eigen::Vector2d w = E.inverse() * (t - V.col(a).head<2>());
+          const int second = row.size() > 1 ? row[1].second : -1;
+          const double cost = std::abs(w[0]) + std::abs(w[1]) + std::abs(w[0] - (b == second ? old_b : 0)) + std::abs(w[1] - (c == second ? old_b : 0));
+          if (cost < best_cost) {
+            best_cost = cost;
+            best = Entry{{a, b, c}, {1 - w[0] - w[1], w[0], w[1]}};
+          }
+        }
+    }
+    if (!(best_cost < HUGE_VAL)) throw InputError("no blend found for point " + std::to_string(k));
+    table[k] = best;
+    done[k] = true;
+    if (!midline) {
+      const int m = kMirror[k];
+      table[m] = Entry{{mirror[best.v[0]], mirror[best.v[1]], mirror[best.v[2]]}, best.w};
+      done[m] = true;
+    }
+  }
+  // The C++ rows of the calibrated table (model/ibug68_mapping.cpp).
+  for (int k = 0; k < 68; ++k) {
+    const Entry& e = table[k];
+    std::printf("    {{%d, %d, %d}, {%.6f, %.6f, %.6f}, \"%s\"},\n", e.v[0], e.v[1], e.v[2], e.w[0], e.w[1], e.w[2],
+                ibug68_points()[k].what);
+  }
+  Eigen::MatrixXd B = Eigen::MatrixXd::Zero(68, 113);
+  for (int k = 0; k < 68; ++k)
+    for (int j = 0; j < 3; ++j) B(k, table[k].v[j]) += table[k].w[j];
+  std::ofstream out(out_path);
+  out.precision(10);
+  for (int k = 0; k < 68; ++k) {
+    for (int i = 0; i < 113; ++i) out << B(k, i) << (i + 1 < 113 ? ' ' : '\n');
+  }
+  return 0;
+}
+
+// Pitch from independent cues: the rigid mean shape (no AUs, σ = 0) fitted to the eyes and
+// one other group at a time. A real pitch moves every group by its depth, so the readings
+// agree; a proportion the mean shape lacks moves one group, so they disagree.
+static int cues(const std::string& pts_path, const char* blend_path) {
+  const Model model = read_model_file(CANDIDE_MODEL_FILE);
+  ShapeBasis rigid(model, {});
+  const Eigen::MatrixXd blend = read_blend(blend_path);
+  struct Cue { const char* name; std::vector<std::pair<int, int>> ranges; };
+  const std::vector<Cue> list = {{"eyes+jaw", {{36, 47}, {0, 16}}},
+                                 {"eyes+brows", {{36, 47}, {17, 26}}},
+                                 {"eyes+nose", {{36, 47}, {27, 35}}},
+                                 {"eyes+mouth", {{36, 47}, {48, 59}}},
+                                 {"all", {{0, 67}}}};
+  std::printf("| face |");
+  for (const Cue& c : list) std::printf(" %s |", c.name);
+  std::printf("\n|---|---|---|---|---|---|\n");
+  for (const Face& f : read_points(pts_path)) {
+    std::printf("| %s |", f.name.c_str());
+    for (const Cue& c : list) {
+      std::vector<double> w(68, 0.0);
+      for (auto [a, b] : c.ranges)
+        for (int k = a; k <= b; ++k) w[k] = 1;
+      const LandmarkFitResult r = fit_blended_landmarks(rigid, blend, f.p, &w);
+      std::printf(" %.1f (%.1f) |", r.b[0], r.b[1]);
+    }
+    std::printf("\n");
+  }
+  return 0;
+}
+
+// The start against a known pose: PTS of rendered frames (candide synth) and TRUTH lines
+// "name rx ry jaw". Per variant: the pitch and yaw errors, and the slope of the reading on
+// the truth (1: the turn is read whole; a prior on the rotation lowers it).
+static int turned(const std::string& pts_path, const std::string& truth_path, const char* blend_path) {
+  const Model model = read_model_file(CANDIDE_MODEL_FILE);
+  ShapeBasis mean(model, default_animation_units());
+  const Eigen::MatrixXd blend = read_blend(blend_path);
+  std::map<std::string, Eigen::Vector3d> truth;
+  {
+    std::ifstream in(truth_path);
+    std::string name;
+    double a, b, c;
+    while (in >> name >> a >> b >> c) truth[name] = {a, b, c};
+  }
+  const std::vector<Face> faces = read_points(pts_path);
+  std::vector<Variant> variants;
+  for (double sd : {0.0, 10.0, 5.0, 3.0, 2.0, 1.0})
+    variants.push_back({"σ fitted, pitch sd " + std::to_string(sd), ibug68_fit_weights(), true, 1, false, sd});
+  variants.push_back({"σ fitted, pitch sd 3, AU sd 0.5 (the start)", ibug68_fit_weights(), true, 1, false, 3, 0, 0.5});
+  variants.push_back({"σ fitted, pitch sd 3, yaw sd 3", ibug68_fit_weights(), true, 1, false, 3, 3});
+  variants.push_back({"σ = 0", ibug68_fit_weights()});
+  variants.push_back({"σ = 0, jaw out", weights_with({{0, 16}})});
+  variants.push_back({"σ = 0, all w 1", std::vector<double>(68, 1.0)});
+  variants.push_back({"σ fitted, pull/100", ibug68_fit_weights(), true, 0.01});
+  std::printf("| variant | mean |Δrx| | mean |Δrx| where |rx| > 10° | slope rx | mean |Δry| | mean |Δry| where |ry| > 15° | slope ry | frames |\n|---|---|---|---|---|---|---|---|\n");
+  for (const Variant& v : variants) {
+    double ex = 0, ey = 0, exb = 0, eyb = 0;
+    int n = 0, nxb = 0, nyb = 0;
+    double sx = 0, sxx = 0, sxr = 0, sr = 0, sy = 0, syy = 0, syr = 0, sry = 0;
+    for (const Face& f : faces) {
+      auto t = truth.find(f.name);
+      if (t == truth.end()) continue;
+      const LandmarkFitResult r = fit_variant(v, mean, blend, f.p);
+      if (std::getenv("PER_FACE") && v.pitch_sd == 0 && v.shape && v.pull_scale == 1)
+        std::printf("  %s truth %.1f %.1f read %.1f %.1f jaw %.2f\n", f.name.c_str(), t->second[0], t->second[1], r.b[0], r.b[1], r.b[6]);
+      const double tx = t->second[0], ty = t->second[1];
+      ex += std::abs(r.b[0] - tx);
+      ey += std::abs(r.b[1] - ty);
+      if (std::abs(tx) > 10) { exb += std::abs(r.b[0] - tx); ++nxb; }
+      if (std::abs(ty) > 15) { eyb += std::abs(r.b[1] - ty); ++nyb; }
+      sx += tx; sxx += tx * tx; sxr += tx * r.b[0]; sr += r.b[0];
+      sy += ty; syy += ty * ty; syr += ty * r.b[1]; sry += r.b[1];
+      ++n;
+    }
+    const double slope_x = (sxr - sx * sr / n) / (sxx - sx * sx / n), slope_y = (syr - sy * sry / n) / (syy - sy * sy / n);
+    std::printf("| %s | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %d |\n", v.name.c_str(), ex / n, exb / std::max(nxb, 1), slope_x, ey / n,
+                eyb / std::max(nyb, 1), slope_y, n);
+  }
+  return 0;
+}
+
+// The start as the engine runs it (fit_ibug68, σ fitted) on every face of PTS: the mean
+// distance of its 68 mapped points to dlib's, in pixels and in outer-eye-corner distances,
+// with its pitch and jaw drop: the 2D figure that must not get worse.
+static int twod(const std::string& pts_path) {
+  const Model model = read_model_file(CANDIDE_MODEL_FILE);
+  const ShapeBasis mean(model, default_animation_units());
+  std::vector<double> px, rel, pitch, abs_pitch, jaw;
+  int beyond = 0, bound = 0;
+  for (const Face& f : read_points(pts_path)) {
+    const LandmarkFitResult r = fit_ibug68(mean, f.p, true);
+    ShapeBasis person = mean;
+    person.set_shape_parameters(r.sigma);
+    const Eigen::VectorXd d = (ibug68_from_vertices(project_parameters(r.b, person)) - f.p).colwise().norm().transpose();
+    const Result e = evaluate(mean, ibug68_blend_matrix(113), f.p, r);
+    px.push_back(d.mean());
+    rel.push_back(d.mean() / outer_eye_corner_distance(f.p));
+    pitch.push_back(r.b[0]);
+    abs_pitch.push_back(std::abs(r.b[0]));
+    jaw.push_back(r.b[6]);
+    beyond += std::abs(r.b[0]) > 12;
+    bound += e.at_bound > 0;
+    if (std::getenv("PER_FACE"))
+      std::printf("  %-28s pitch %6.1f yaw %6.1f jaw %5.2f 2D %.4f %s\n", f.name.c_str(), r.b[0], r.b[1], r.b[6], rel.back(),
+                  e.bound_names.c_str());
+  }
+  auto mean_of = [](const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0) / v.size(); };
+  std::printf("faces %zu: mean distance %.3f px (median %.3f), %.4f of the outer-eye-corner distance; pitch median %.1f° "
+              "(|pitch| %.1f°), beyond ±12° %d, a unit on its bound %d; jaw drop median %.2f\n",
+              px.size(), mean_of(px), median(px), mean_of(rel), median(pitch), median(abs_pitch), beyond, bound, median(jaw));
+  return 0;
+}
+
+// σ from several frames (fit_shape_to_frames, as track/video_shape_start does it) on the
+// faces of PTS taken as frames of one person: frame 0's pitch, jaw drop and the units held
+// on a bound, with and without the start's prior on every frame.
+static int frames(const std::string& pts_path) {
+  const Model model = read_model_file(CANDIDE_MODEL_FILE);
+  ShapeBasis mean(model, default_animation_units());
+  mean.set_shape_parameters(Eigen::VectorXd::Zero(model.shape_units.size()));
+  std::vector<LandmarkFrame> lf;
+  double scale = 0;
+  for (const Face& f : read_points(pts_path)) {
+    LandmarkFrame l;
+    l.points = f.p;
+    l.weights = ibug68_fit_weights();
+    l.start = fit_ibug68(mean, f.p, false).b;
+    scale += (*l.start)[5];
+    lf.push_back(l);
+  }
+  scale /= lf.size();
+  for (int with_prior = 0; with_prior < 2; ++with_prior) {
+    ShapeFitSettings s;
+    s.blend = ibug68_blend_matrix(113);
+    s.prior = Eigen::VectorXd::Zero(model.shape_units.size());
+    s.pull = ibug68_shape_pull(scale);
+    if (with_prior) s.frame_prior = ibug68_start_prior(scale);
+    const ShapeFitResult r = fit_shape_to_frames(mean, lf, s);
+    std::vector<double> pitch;
+    for (const auto& b : r.b) pitch.push_back(b[0]);
+    std::printf("%s: frames %zu, frame 0 pitch %.1f° jaw %.2f, median pitch %.1f°, σ units on a bound %zu, rms %.2f px\n",
+                with_prior ? "with the start's prior on every frame" : "without a frame prior", lf.size(), r.b[0][0], r.b[0][6],
+                median(pitch), r.units_at_bound.size(), r.rms);
+  }
+  return 0;
+}
+
+int main(int argc, char** argv) {
+  try {
+    if (argc == 3 && std::string(argv[1]) == "frames") return frames(argv[2]);
+    if (argc == 3 && std::string(argv[1]) == "twod") return twod(argv[2]);
+    if ((argc == 4 || argc == 5) && std::string(argv[1]) == "turned") return turned(argv[2], argv[3], argc == 5 ? argv[4] : nullptr);
+    if ((argc == 3 || argc == 4) && std::string(argv[1]) == "cues") return cues(argv[2], argc == 4 ? argv[3] : nullptr);
+    if (argc == 3 && std::string(argv[1]) == "proportions") return proportions_table(argv[2]);
+    if (argc >= 3 && std::string(argv[1]) == "sheet") return sheet(argv[2], argc - 3, argv + 3);
+    if (argc >= 4 && std::string(argv[1]) == "show") return show(argv[2], argv[3], argc > 5 ? argv[4] : nullptr, argc > 5 ? argv[5] : nullptr);
+    if (argc >= 3 && std::string(argv[1]) == "detect") return detect(argv[2], argc - 3, argv + 3);
+    if ((argc == 3 || argc == 4) && std::string(argv[1]) == "stages") return stages(argv[2], argc == 4 ? argv[3] : nullptr);
+    if (argc == 4 && std::string(argv[1]) == "calibrate") return calibrate(argv[2], argv[3]);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 1;
+  }
+  std::fprintf(stderr, "usage: see the file\n");
+  return 2;
+}
