@@ -159,7 +159,7 @@ std::vector<const ProjectFrame*> chosen_frames(const ExportOptions& o, const Pro
   if (!o.frames.empty()) range = clip(parse_frame_range(o.frames), project.media_frame_count > 0 ? project.media_frame_count : -1);
   std::vector<const ProjectFrame*> chosen;
   for (const auto& f : project.frames)
-    if (wanted.count(f.status) && f.frame >= range.begin && (range.end < 0 || f.frame < range.end) &&
+    if (f.has_fit && wanted.count(f.status) && f.frame >= range.begin && (range.end < 0 || f.frame < range.end) &&
         !(unflagged && f.review > o.review_flag))
       chosen.push_back(&f);
   return chosen;

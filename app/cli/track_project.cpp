@@ -48,7 +48,7 @@ const ProjectFrame* TrackProject::key_frame(int f) const {
 }
 
 void TrackProject::record(const FrameRecord& r, const ShapeBasis& basis) {
-  if (r.b.size() == 0) return;
+  if (r.b.size() == 0 && r.status != FrameStatus::lost) return;  // a lost frame is kept, fit or none
   if (r.status == FrameStatus::key && key_frame(r.frame)) return;  // the project's own key frame stays as it was
   if (!sigma_set_) {
     // σ is the sequence's (paper Eq. 1's S σ, one per person): the track's start fit sets it

@@ -96,8 +96,9 @@ Project Session::to_project(const std::string& destination) const {
   p.model_sha256 = sha256_of_file(model_path_);
   p.sigma = project_sigma(*basis_);
   p.adapter = project_adapter(settings_);
+  // Every frame with a fit, and every lost one without (a project keeps what a track decided).
   for (const auto& r : frames_)
-    if (r.b.size() > 0) p.frames.push_back(project_frame_from_record(r, *basis_));
+    if (r.b.size() > 0 || r.status == FrameStatus::lost) p.frames.push_back(project_frame_from_record(r, *basis_));
   // Where the person was, so reopening puts them back (ProjectView).
   p.view.present = true;
   p.view.current_frame = current;

@@ -7,7 +7,6 @@
 // runs for real, headless on OSMesa through a script.
 #include <gtest/gtest.h>
 
-
 #include "candide/io/project_file.h"
 #include "black_span_folder.h"
 #include "test_support.h"
@@ -15,48 +14,17 @@
 namespace candide {
 namespace {
 
-const ProjectFrame* frame_of(const Project& p, int f) {
-  for (const auto& pf : p.frames)
-    if (pf.frame == f) return &pf;
-  return nullptr;
-}
-
-
-// A project over `frames` holding only the person's key frames `keys`, their fits taken
-// from a command-line track of the whole folder (`tracked`): frame `fit_from[i]`'s fit
-// becomes key frame keys[i].
-Project keys_project(const Project& tracked, const std::vector<int>& keys, const std::vector<int>& fit_from) {
-  Project p = tracked;
-  p.frames.clear();
-  for (size_t i = 0; i < keys.size(); ++i) {
-    const ProjectFrame* src = frame_of(tracked, fit_from[i]);
-    EXPECT_NE(src, nullptr) << "the seed track has no fit on frame " << fit_from[i];
-    if (!src) continue;
-    ProjectFrame k = *src;
-    k.frame = keys[i];
-    k.status = FrameStatus::key;
-    k.source = RecordSource::person;
-    k.error = k.review = k.lost_threshold = std::numeric_limits<double>::quiet_NaN();
-    p.frames.push_back(k);
-  }
-  return p;
-}
-
+// The seed project opened in the GUI, its propagation run from frame 0 (re-detecting after a
+// lost frame, or with "Stop at a lost frame" ticked), and the project it saved.
 Project propagate_in_gui(const std::string& dir, const std::string& name, const Project& seed, bool stop_on_lost) {
-  save_project(dir + "/" + name + ".json", seed);
-  const std::string script = dir + "/" + name + "_script.json";
-  test::write_text(script, std::string("{\"steps\":[{\"frames\":2},") +
-                               // The adapter settings are below the fit's sections: those are folded first.
-                               (stop_on_lost ? "{\"click\":\"Texture\"},{\"frames\":2},{\"click\":\"Pose\"},{\"frames\":2},"
-                                               "{\"click\":\"Animation units\"},{\"frames\":2},"
-                                               "{\"click\":\"Stop at a lost frame\"},{\"frames\":2},"
-                                             : "") +
-                               "{\"click\":\"Propagate →\"},{\"wait_job\":true},{\"frames\":2},"
-                               "{\"save\":\"project.json\"}]}");
-  auto r = test::run_candide("gui --headless --script " + script + " --out " + dir + "/" + name + "_out " + dir + "/" +
-                             name + ".json");
-  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
-  return load_project(dir + "/" + name + "_out/project.json");
+  return test::project_after_gui_steps(
+      dir, name, seed,
+      // The adapter settings are below the fit's sections: those are folded first.
+      std::string(stop_on_lost ? "{\"click\":\"Texture\"},{\"frames\":2},{\"click\":\"Pose\"},{\"frames\":2},"
+                                 "{\"click\":\"Animation units\"},{\"frames\":2},"
+                                 "{\"click\":\"Stop at a lost frame\"},{\"frames\":2},"
+                               : "") +
+          "{\"click\":\"Propagate →\"},{\"wait_job\":true}");
 }
 
 void expect_same_fit(const ProjectFrame& a, const ProjectFrame& b, int f) {
@@ -85,7 +53,7 @@ std::string GuiTrackRecovery::dir_, GuiTrackRecovery::frames_;
 
 TEST_F(GuiTrackRecovery, ResumesAfterTheLostSpanAndStopsAtTheKeyFrameBeyond) {
   const Project tracked = load_project(dir_ + "/tracked.json");
-  const Project seed = keys_project(tracked, {0, 30}, {0, 30});
+  const Project seed = test::key_frames_project(tracked, {0, 30}, {0, 30});
   const Project gui = propagate_in_gui(dir_, "resume", seed, false);
   // The command line from the same key frames, for the agreement frame by frame.
   save_project(dir_ + "/cli.json", seed);
@@ -95,33 +63,39 @@ TEST_F(GuiTrackRecovery, ResumesAfterTheLostSpanAndStopsAtTheKeyFrameBeyond) {
   const Project cli = load_project(dir_ + "/cli.json");
 
   for (int f = 1; f < 15; ++f) {
-    ASSERT_NE(frame_of(gui, f), nullptr) << "frame " << f;
-    EXPECT_EQ(frame_of(gui, f)->status, FrameStatus::propagated) << "frame " << f;
+    ASSERT_NE(test::project_frame(gui, f), nullptr) << "frame " << f;
+    EXPECT_EQ(test::project_frame(gui, f)->status, FrameStatus::propagated) << "frame " << f;
   }
   // 15: the propagation's fit on the first black frame, lost; 16–19: no face, lost with no fit
-  // (a project keeps fitted frames only); 20: the restart; on to the key frame.
-  ASSERT_NE(frame_of(gui, 15), nullptr);
-  EXPECT_EQ(frame_of(gui, 15)->status, FrameStatus::lost);
-  for (int f = 16; f < 20; ++f) EXPECT_EQ(frame_of(gui, f), nullptr) << "frame " << f << " should have no fit";
-  ASSERT_NE(frame_of(gui, 20), nullptr) << "the run did not resume after the black frames";
-  EXPECT_EQ(frame_of(gui, 20)->status, FrameStatus::redetected);
-  EXPECT_EQ(frame_of(gui, 20)->source, RecordSource::dlib68);
+  // (kept in the project as such); 20: the restart; on to the key frame.
+  ASSERT_NE(test::project_frame(gui, 15), nullptr);
+  EXPECT_EQ(test::project_frame(gui, 15)->status, FrameStatus::lost);
+  for (int f = 16; f < 20; ++f) {
+    ASSERT_NE(test::project_frame(gui, f), nullptr) << "frame " << f;
+    EXPECT_EQ(test::project_frame(gui, f)->status, FrameStatus::lost) << "frame " << f;
+    EXPECT_FALSE(test::project_frame(gui, f)->has_fit) << "frame " << f << " should have no fit";
+  }
+  ASSERT_NE(test::project_frame(gui, 20), nullptr) << "the run did not resume after the black frames";
+  EXPECT_EQ(test::project_frame(gui, 20)->status, FrameStatus::redetected);
+  EXPECT_EQ(test::project_frame(gui, 20)->source, RecordSource::dlib68);
   for (int f = 21; f < 30; ++f) {
-    ASSERT_NE(frame_of(gui, f), nullptr) << "frame " << f;
-    EXPECT_EQ(frame_of(gui, f)->status, FrameStatus::propagated) << "frame " << f;
+    ASSERT_NE(test::project_frame(gui, f), nullptr) << "frame " << f;
+    EXPECT_EQ(test::project_frame(gui, f)->status, FrameStatus::propagated) << "frame " << f;
   }
   // The key frame is the person's, exactly as it was; nothing past it is touched.
-  ASSERT_NE(frame_of(gui, 30), nullptr);
-  expect_same_fit(*frame_of(gui, 30), *frame_of(seed, 30), 30);
-  for (int f = 31; f < 40; ++f) EXPECT_EQ(frame_of(gui, f), nullptr) << "the run went past key frame 30 to " << f;
+  ASSERT_NE(test::project_frame(gui, 30), nullptr);
+  expect_same_fit(*test::project_frame(gui, 30), *test::project_frame(seed, 30), 30);
+  for (int f = 31; f < 40; ++f) EXPECT_EQ(test::project_frame(gui, f), nullptr) << "the run went past key frame 30 to " << f;
   // The review check ran where `track` runs it (every 25 frames from the start).
-  EXPECT_TRUE(frame_of(gui, 25)->review == frame_of(gui, 25)->review) << "frame 25 has no review distance";
+  EXPECT_TRUE(test::project_frame(gui, 25)->review == test::project_frame(gui, 25)->review) << "frame 25 has no review distance";
   // One engine path: the command line gives the same frames, statuses and fits.
   for (int f = 0; f < 40; ++f) {
-    const ProjectFrame* g = frame_of(gui, f);
-    const ProjectFrame* c = frame_of(cli, f);
-    ASSERT_EQ(g != nullptr, c != nullptr) << "frame " << f << " is fitted by only one of them";
-    if (g) expect_same_fit(*g, *c, f);
+    const ProjectFrame* g = test::project_frame(gui, f);
+    const ProjectFrame* c = test::project_frame(cli, f);
+    ASSERT_EQ(g != nullptr, c != nullptr) << "frame " << f << " is decided by only one of them";
+    if (!g) continue;
+    EXPECT_EQ(g->has_fit, c->has_fit) << "frame " << f;
+    expect_same_fit(*g, *c, f);
   }
 }
 
@@ -129,26 +103,26 @@ TEST_F(GuiTrackRecovery, KeyFrameInsideTheLostSpanStopsTheReDetectionUntouched) 
   // A person's fit on black frame 18 (frame 14's): re-detection after lost frame 15 finds no
   // face on 16 and 17, then meets the key frame and stops there, leaving it as it was.
   const Project tracked = load_project(dir_ + "/tracked.json");
-  const Project seed = keys_project(tracked, {0, 18}, {0, 14});
+  const Project seed = test::key_frames_project(tracked, {0, 18}, {0, 14});
   const Project gui = propagate_in_gui(dir_, "key_inside", seed, false);
-  ASSERT_NE(frame_of(gui, 15), nullptr);
-  EXPECT_EQ(frame_of(gui, 15)->status, FrameStatus::lost);
-  ASSERT_NE(frame_of(gui, 18), nullptr);
-  expect_same_fit(*frame_of(gui, 18), *frame_of(seed, 18), 18);
-  for (int f = 19; f < 40; ++f) EXPECT_EQ(frame_of(gui, f), nullptr) << "the run went past key frame 18 to " << f;
+  ASSERT_NE(test::project_frame(gui, 15), nullptr);
+  EXPECT_EQ(test::project_frame(gui, 15)->status, FrameStatus::lost);
+  ASSERT_NE(test::project_frame(gui, 18), nullptr);
+  expect_same_fit(*test::project_frame(gui, 18), *test::project_frame(seed, 18), 18);
+  for (int f = 19; f < 40; ++f) EXPECT_EQ(test::project_frame(gui, f), nullptr) << "the run went past key frame 18 to " << f;
 }
 
 TEST_F(GuiTrackRecovery, StopAtALostFrameEndsTheRunThere) {
   const Project tracked = load_project(dir_ + "/tracked.json");
-  const Project seed = keys_project(tracked, {0}, {0});
+  const Project seed = test::key_frames_project(tracked, {0}, {0});
   const Project gui = propagate_in_gui(dir_, "stop", seed, true);
   for (int f = 1; f < 15; ++f) {
-    ASSERT_NE(frame_of(gui, f), nullptr) << "frame " << f;
-    EXPECT_EQ(frame_of(gui, f)->status, FrameStatus::propagated) << "frame " << f;
+    ASSERT_NE(test::project_frame(gui, f), nullptr) << "frame " << f;
+    EXPECT_EQ(test::project_frame(gui, f)->status, FrameStatus::propagated) << "frame " << f;
   }
-  ASSERT_NE(frame_of(gui, 15), nullptr);
-  EXPECT_EQ(frame_of(gui, 15)->status, FrameStatus::lost);
-  for (int f = 16; f < 40; ++f) EXPECT_EQ(frame_of(gui, f), nullptr) << "the run went on past lost frame 15 to " << f;
+  ASSERT_NE(test::project_frame(gui, 15), nullptr);
+  EXPECT_EQ(test::project_frame(gui, 15)->status, FrameStatus::lost);
+  for (int f = 16; f < 40; ++f) EXPECT_EQ(test::project_frame(gui, f), nullptr) << "the run went on past lost frame 15 to " << f;
   // The choice is saved with the project …
   ASSERT_TRUE(gui.view.present);
   EXPECT_TRUE(gui.view.stop_on_lost);
@@ -158,13 +132,13 @@ TEST_F(GuiTrackRecovery, AProjectSavedWithStopAtALostFrameReopensWithIt) {
   // … and comes back: a project saved with the box ticked stops at the lost frame without
   // anyone ticking it again, and saves it ticked.
   const Project tracked = load_project(dir_ + "/tracked.json");
-  Project seed = keys_project(tracked, {0}, {0});
+  Project seed = test::key_frames_project(tracked, {0}, {0});
   seed.view.present = true;
   seed.view.stop_on_lost = true;
   const Project gui = propagate_in_gui(dir_, "stop_reopened", seed, false);
-  ASSERT_NE(frame_of(gui, 15), nullptr);
-  EXPECT_EQ(frame_of(gui, 15)->status, FrameStatus::lost);
-  for (int f = 16; f < 40; ++f) EXPECT_EQ(frame_of(gui, f), nullptr) << "the run went on past lost frame 15 to " << f;
+  ASSERT_NE(test::project_frame(gui, 15), nullptr);
+  EXPECT_EQ(test::project_frame(gui, 15)->status, FrameStatus::lost);
+  for (int f = 16; f < 40; ++f) EXPECT_EQ(test::project_frame(gui, f), nullptr) << "the run went on past lost frame 15 to " << f;
   EXPECT_TRUE(gui.view.stop_on_lost);
 }
 

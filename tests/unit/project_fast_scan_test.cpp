@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "candide/io/project_fast_scan.h"
 #include "candide/io/project_file.h"
@@ -126,6 +127,42 @@ TEST(ProjectFastScan, BrokenTextsGetTheCheckedReadersSentences) {
   // A fit value beyond any fit: fit_from_json's sentence, through the checked parse.
   const std::string huge = replaced(text, "\"scale\": 95.0", "\"scale\": 1e300");
   EXPECT_NE(refused(huge).find("beyond any fit"), std::string::npos) << refused(huge);
+}
+
+// A lost frame the track gave no fit (re-detection found no face there) is kept, with
+// "fit": null, and both readers give it back without one; any other frame must have a fit.
+TEST(ProjectFastScan, ALostFrameWithoutAFitIsKeptAndOnlyALostOne) {
+  Project p = tracked_project();
+  ProjectFrame& gap = p.frames[39];  // lost
+  gap.has_fit = false;
+  gap.fit = Fit();
+  gap.source = RecordSource::redetect;
+  gap.error = gap.lost_threshold = std::numeric_limits<double>::quiet_NaN();
+  const std::string text = project_to_json_text(p);
+  EXPECT_NE(text.find("\"fit\": null, \"frame\": 39"), std::string::npos);
+  nlohmann::json header;
+  std::vector<ProjectFrame> frames;
+  ASSERT_TRUE(scan_project_text(text, header, frames)) << "the writer's own output takes the fast path";
+  EXPECT_FALSE(frames[39].has_fit);
+  EXPECT_TRUE(frames[38].has_fit);
+  const Project back = project_from_json_text(text, "p.json");
+  expect_same(back, p);
+  EXPECT_FALSE(back.frames[39].has_fit);
+  // The checked parse (an escape sends the text there) reads it alike.
+  const std::string escaped = replaced(text, "\"person\"", "\"p\\u0065rson\"");
+  EXPECT_FALSE(scan_project_text(escaped, header, frames));
+  EXPECT_FALSE(project_from_json_text(escaped, "p.json").frames[39].has_fit);
+  // A propagated frame with no fit is refused, in the checked reader's sentence.
+  const std::string unfitted = replaced(text, "\"fit\": null, \"frame\": 39, \"source\": \"redetect\", \"status\": \"lost\"",
+                                        "\"fit\": null, \"frame\": 39, \"source\": \"redetect\", \"status\": \"propagated\"");
+  EXPECT_FALSE(scan_project_text(unfitted, header, frames));
+  try {
+    project_from_json_text(unfitted, "p.json");
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("gives frame 39 no fit, but only a lost frame may have none"), std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "candide/io/wfm_reader.h"
@@ -82,6 +83,40 @@ void make_random_shape_sequence(const std::string& dir, int frames, int seed) {
   r = run_candide("synth --image " + audrey + " --fit " + dir + "/fit.json --frames " + std::to_string(frames) +
                   " --random-shape " + std::to_string(seed) + " --renderer cpu -o " + dir + "/seq");
   ASSERT_EQ(r.exit_code, 0) << r.err;
+}
+
+const ProjectFrame* project_frame(const Project& p, int f) {
+  for (const auto& pf : p.frames)
+    if (pf.frame == f) return &pf;
+  return nullptr;
+}
+
+Project key_frames_project(const Project& tracked, const std::vector<int>& keys, const std::vector<int>& fit_from) {
+  Project p = tracked;
+  p.frames.clear();
+  for (size_t i = 0; i < keys.size(); ++i) {
+    const ProjectFrame* src = project_frame(tracked, fit_from[i]);
+    EXPECT_TRUE(src && src->has_fit) << "the seed track has no fit on frame " << fit_from[i];
+    if (!src || !src->has_fit) continue;
+    ProjectFrame k = *src;
+    k.frame = keys[i];
+    k.status = FrameStatus::key;
+    k.source = RecordSource::person;
+    k.error = k.review = k.lost_threshold = std::numeric_limits<double>::quiet_NaN();
+    p.frames.push_back(k);
+  }
+  return p;
+}
+
+Project project_after_gui_steps(const std::string& dir, const std::string& name, const Project& project,
+                                const std::string& steps) {
+  save_project(dir + "/" + name + ".json", project);
+  const std::string script = dir + "/" + name + "_script.json";
+  write_text(script, "{\"steps\":[{\"frames\":2}," + steps + ",{\"frames\":2},{\"save\":\"project.json\"}]}");
+  const CommandResult r = run_candide("gui --headless --script " + script + " --out " + dir + "/" + name + "_out " + dir +
+                                      "/" + name + ".json");
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  return load_project(dir + "/" + name + "_out/project.json");
 }
 
 }  // namespace candide::test

@@ -4,7 +4,9 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
+#include "candide/io/project_file.h"
 #include "candide/model/model.h"
 
 namespace candide::test {
@@ -39,5 +41,17 @@ std::string read_text(const std::string& path);
 // shape units of her own) into DIR/seq. A failed command fails the test (call it inside
 // ASSERT_NO_FATAL_FAILURE).
 void make_random_shape_sequence(const std::string& dir, int frames, int seed);
+
+// `tracked`'s project (its media, model, settings) holding only a person's key frames: the fit
+// of frame fit_from[i] of a track becomes key frame keys[i], its source person, unscored.
+Project key_frames_project(const Project& tracked, const std::vector<int>& keys, const std::vector<int>& fit_from);
+// Frame f of a project, or null.
+const ProjectFrame* project_frame(const Project& p, int f);
+
+// Opens `project` (saved as DIR/NAME.json) in the headless GUI, runs the script's `steps` (its
+// step objects, comma-separated, between waiting for the window and saving), and returns the
+// project the GUI saved (DIR/NAME_out/project.json). A GUI that fails fails the test.
+Project project_after_gui_steps(const std::string& dir, const std::string& name, const Project& project,
+                                const std::string& steps);
 
 }  // namespace candide::test

@@ -9,7 +9,6 @@
 #include <map>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
-#include <set>
 
 #include "candide/io/frame_table.h"
 #include "candide/io/project_file.h"
@@ -107,11 +106,21 @@ TEST(TrackSkipUnreadable, BadFramesBecomeLostWithTheirReasonAndTheTrackGoesOn) {
   EXPECT_EQ(rows.at(8)->status, FrameStatus::redetected);
   EXPECT_NEAR(rows.at(8)->b[3], rows.at(1)->b[3], 3.0) << "the restart finds the same face";
 
-  // The project holds the fitted frames on both sides of each bad one, and no fit for those.
-  std::set<int> in_project;
-  for (const auto& f : load_project(dir + "/p.json").frames) in_project.insert(f.frame);
-  for (int f : {0, 1, 3, 5, 8}) EXPECT_TRUE(in_project.count(f)) << f;
-  for (int f : {2, 4, 7}) EXPECT_FALSE(in_project.count(f)) << f;
+  // The project holds the fitted frames on both sides of each bad one, and the bad ones as
+  // the CSV has them: lost, no fit, their reason as the source.
+  std::map<int, const ProjectFrame*> in_project;
+  const Project project = load_project(dir + "/p.json");
+  for (const auto& f : project.frames) in_project[f.frame] = &f;
+  for (int f : {0, 1, 3, 5, 8}) {
+    ASSERT_TRUE(in_project.count(f)) << f;
+    EXPECT_TRUE(in_project.at(f)->has_fit) << f;
+  }
+  for (const auto& [f, reason] : reasons) {
+    ASSERT_TRUE(in_project.count(f)) << f;
+    EXPECT_EQ(in_project.at(f)->status, FrameStatus::lost) << f;
+    EXPECT_EQ(in_project.at(f)->source, reason) << f;
+    EXPECT_FALSE(in_project.at(f)->has_fit) << f;
+  }
 }
 
 TEST(TrackSkipUnreadable, BackwardSkipsTheSameFrames) {

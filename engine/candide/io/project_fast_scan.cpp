@@ -221,13 +221,15 @@ bool frame(Scanner& s, ProjectFrame& pf) {
           return false;
         threshold = true;
       } else if (key == "fit" && !has_fit) {
-        if (!fit(s, pf.fit)) return false;
+        if (s.literal("null")) pf.has_fit = false;  // a lost frame without a fit
+        else if (!fit(s, pf.fit)) return false;
         has_fit = true;
       } else {
         return false;
       }
     } while (s.eat(','));
-  return s.eat('}') && number && status && source && error && has_fit;
+  // A frame without a fit that is not lost: the checked reader says so.
+  return s.eat('}') && number && status && source && error && has_fit && (pf.has_fit || pf.status == FrameStatus::lost);
 }
 
 }  // namespace

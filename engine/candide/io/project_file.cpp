@@ -271,8 +271,15 @@ bool read_frame(const Reader& r, const json& f, ProjectFrame& pf, FrameProblem& 
       if (!(pf.lost_threshold > 0) || !std::isfinite(pf.lost_threshold))
         r.fail("gives " + at + " a lost threshold that is not a positive finite number");
     }
-    // fit_from_json's own sentence, naming the project and the frame.
-    pf.fit = fit_from_json(r.field(f, "fit", at_dot), r.where + " " + at);
+    // fit_from_json's own sentence, naming the project and the frame. Only a lost frame may
+    // have none (null): the track decided it but found nothing to fit.
+    const json& fit = r.field(f, "fit", at_dot);
+    if (fit.is_null()) {
+      if (pf.status != FrameStatus::lost) r.fail("gives " + at + " no fit, but only a lost frame may have none");
+      pf.has_fit = false;
+    } else {
+      pf.fit = fit_from_json(fit, r.where + " " + at);
+    }
     return true;
   } catch (...) {  // rethrown when its turn comes, after the header's checks
     problem.error = std::current_exception();

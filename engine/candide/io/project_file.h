@@ -1,7 +1,7 @@
 #pragma once
 // The project file (engine/README.md, "The project file"): everything needed to reopen an
 // annotation session — the media (path, frame count, content hash), the model (path, sha256), σ,
-// the adapter settings, and per fitted frame its fit, status, source and error. Saved atomically
+// the adapter settings, and per frame a track or a person decided its fit, status, source and error. Saved atomically
 // with a backup, so a crash mid-save never loses the previous version; loading checks every field
 // and says in one sentence what is wrong.
 #include <limits>
@@ -25,6 +25,10 @@ struct ProjectFrame {
   // FrameRecord::lost_threshold; NaN: not scored by a run.
   double lost_threshold = std::numeric_limits<double>::quiet_NaN();
   Fit fit;             // pose and AUs; the shape units are project-wide (Project::sigma)
+  // false: a lost frame the track gave no fit (re-detection found no face there, or the image
+  // could not be read), kept so the project holds every frame the track decided; `fit` is
+  // then empty, written as null.
+  bool has_fit = true;
 };
 
 // Every setting a track ran with, so that reopening the project runs the same thing.
@@ -61,7 +65,7 @@ struct Project {
   std::string model_sha256;
   std::map<std::string, double> sigma;  // shape unit name → value
   ProjectAdapter adapter;
-  std::vector<ProjectFrame> frames;  // frames that have a fit, in increasing frame order
+  std::vector<ProjectFrame> frames;  // frames with a fit, and lost ones without, in increasing frame order
   // Texture model + AAM folder, empty when not trained; a relative path is relative to the
   // project's own folder (the GUI keeps its trained models beside the project).
   std::string trained_models_dir;

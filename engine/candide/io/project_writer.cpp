@@ -140,12 +140,16 @@ std::string project_to_json_text(const Project& p) {
     } else {
       w.number(f.error, n, "error");
     }
-    w.raw(", \"fit\": {\"au\": ").units(f.fit.au, n);
-    w.raw(", \"rotation_deg\": [").number(f.fit.pose.rx, n, "rotation").raw(", ");
-    w.number(f.fit.pose.ry, n, "rotation").raw(", ").number(f.fit.pose.rz, n, "rotation");
-    w.raw("], \"scale\": ").number(f.fit.pose.scale, n, "scale");
-    w.raw(", \"translation_px\": [").number(f.fit.pose.tx, n, "translation").raw(", ");
-    w.number(f.fit.pose.ty, n, "translation").raw("]}");
+    if (!f.has_fit) {
+      w.raw(", \"fit\": null");  // a lost frame the track gave no fit
+    } else {
+      w.raw(", \"fit\": {\"au\": ").units(f.fit.au, n);
+      w.raw(", \"rotation_deg\": [").number(f.fit.pose.rx, n, "rotation").raw(", ");
+      w.number(f.fit.pose.ry, n, "rotation").raw(", ").number(f.fit.pose.rz, n, "rotation");
+      w.raw("], \"scale\": ").number(f.fit.pose.scale, n, "scale");
+      w.raw(", \"translation_px\": [").number(f.fit.pose.tx, n, "translation").raw(", ");
+      w.number(f.fit.pose.ty, n, "translation").raw("]}");
+    }
     w.raw(", \"frame\": ").integer(f.frame);
     if (!std::isnan(f.lost_threshold)) w.raw(", \"lost_threshold\": ").number(f.lost_threshold, n, "lost threshold");
     if (!std::isnan(f.review)) w.raw(", \"review\": ").number(f.review, n, "review");  // only where checked

@@ -15,7 +15,7 @@ FrameRecord record_from_project_frame(const ProjectFrame& pf, const ShapeBasis& 
   r.error = pf.error;
   r.review = pf.review;
   r.lost_threshold = pf.lost_threshold;
-  r.b = fit_to_parameters(pf.fit, basis);
+  if (pf.has_fit) r.b = fit_to_parameters(pf.fit, basis);
   return r;
 }
 
@@ -27,6 +27,8 @@ ProjectFrame project_frame_from_record(const FrameRecord& r, const ShapeBasis& b
   pf.error = r.error;
   pf.review = r.review;
   pf.lost_threshold = r.lost_threshold;
+  pf.has_fit = r.b.size() > 0;
+  if (!pf.has_fit) return pf;  // a lost frame the track gave no fit
   pf.fit = parameters_to_fit(r.b, basis);
   pf.fit.su.clear();  // project-wide (Project::sigma)
   return pf;

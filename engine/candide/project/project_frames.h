@@ -16,7 +16,8 @@ namespace candide {
 // The record of a project frame over `basis`: its b (σ is the basis', since a project keeps
 // the shape units project-wide, and so are the vertices record_vertices derives from b).
 FrameRecord record_from_project_frame(const ProjectFrame& frame, const ShapeBasis& basis);
-// The project frame of a fitted record (r.b not empty); the fit carries no σ.
+// The project frame of a record: its fit, which carries no σ, or none for a lost frame
+// without one (r.b empty).
 ProjectFrame project_frame_from_record(const FrameRecord& r, const ShapeBasis& basis);
 
 // The basis' non-zero shape units by name, as Project::sigma holds them.

@@ -19,7 +19,8 @@ CheckedTrack run_checked_track(const CheckedTrackSettings& settings, TrackingMod
   PropagationContext ctx = setup.context(source);
   ctx.check = &check;
   ctx.skip_unreadable = settings.skip_unreadable;
-  out.recovery = track_with_recovery(ctx, &redetector, settings.stop_on_lost, frames, from, to, progress, cancel);
+  out.recovery = track_with_recovery(ctx, &redetector, settings.stop_on_lost, frames, from, to, progress, cancel,
+                                     settings.redetect_first);
   return out;
 }
 

@@ -19,6 +19,9 @@ struct CheckedTrackSettings {
   bool stop_on_lost = false;  // true: a lost frame ends the track (no re-detection)
   bool skip_unreadable = false;
   DetectorChoice detector = DetectorChoice::automatic;  // for the restarts; resolved here
+  // frames[from] is a lost frame a resumed run saved (the loss, or a frame of the re-detection
+  // after it): the re-detection goes on from the next frame, as the run it resumes would have.
+  bool redetect_first = false;
 };
 
 struct CheckedTrack {

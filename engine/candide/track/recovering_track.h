@@ -23,9 +23,11 @@ struct RecoverySummary {
 };
 
 // As propagate(), plus `redetector` (null, or stop_on_lost: no recovery). `progress` is
-// also called for the lost and redetected frames of a recovery.
+// also called for the lost and redetected frames of a recovery. `redetect_first`: frames[from]
+// is lost (a resumed run's last saved frame), so the track starts by re-detecting after it.
 RecoverySummary track_with_recovery(PropagationContext& ctx, Redetector* redetector, bool stop_on_lost,
                                     std::vector<FrameRecord>& frames, int from, int to,
-                                    const ProgressCallback& progress = {}, const CancelToken* cancel = nullptr);
+                                    const ProgressCallback& progress = {}, const CancelToken* cancel = nullptr,
+                                    bool redetect_first = false);
 
 }  // namespace candide
