@@ -22,7 +22,7 @@ BenchmarkScene::BenchmarkScene(const BenchmarkSceneSettings& s)
     if (gray.empty()) first_bgr = bgr.clone();
     gray.push_back(to_gray(bgr));
   }
-  // The first fit as `candide track --detect` makes it.
+  // The first fit as `candide track --detect --detector haar` places it (the mean shape in the box).
   const auto face = detect_face(first_bgr);
   if (!face)
     throw InputError("No face was found in frame " + std::to_string(s.first_frame) + " of '" + s.media_path + "'.");

@@ -10,10 +10,8 @@
 
 #include "candide/adapt/exhaustive_search_names.h"
 #include "candide/adapt/detected_start.h"
-#include "candide/adapt/face_detector.h"
 #include "candide/adapt/landmark_detector.h"
 #include "candide/io/fit_json.h"
-#include "candide/fit/landmark_start.h"
 #include "candide/io/frame_table.h"
 #include "candide/util/input_error.h"
 #include "candide/util/text.h"
@@ -71,6 +69,22 @@ void check_fits_match_media(const FrameTable& table, const std::string& fits, in
   }
 }
 
+std::set<FrameStatus> parse_statuses(const std::string& text, const char* extra, bool* extra_given) {
+  std::set<FrameStatus> wanted;
+  bool named_extra = false;
+  std::stringstream in(text);
+  for (std::string w; std::getline(in, w, ',');) {
+    const std::string word(trim(w));
+    if (extra && word == extra) named_extra = true;
+    else if (!word.empty()) wanted.insert(frame_status_from_string(word));
+  }
+  if (extra_given) *extra_given = named_extra;
+  if (wanted.empty() && !named_extra)
+    throw InputError(std::string("--status wants a comma-separated list of key, adapted, propagated, redetected, lost, none") +
+                     (extra ? std::string(" (and ") + extra + ")" : std::string()) + ".");
+  return wanted;
+}
+
 void InitialFitOptions::add_to(CLI::App* cmd, bool detect_is_default) {
   auto* init = cmd->add_option("--init", fit_json, "Initial fit (JSON: rotation_deg, translation_px, scale, au, su)");
   auto* lm = cmd->add_option("--init-landmarks", landmarks,
@@ -78,8 +92,8 @@ void InitialFitOptions::add_to(CLI::App* cmd, bool detect_is_default) {
   auto* det = cmd->add_flag("--detect", detect,
                             std::string("Initial fit from a face detector (see --detector)") + (detect_is_default ? " (default)" : ""));
   cmd->add_option("--shape", shape,
-                  "With --init-landmarks: fit the person's shape units with the pose and AUs (fit), or keep the "
-                  "current ones (fixed: --init's, the project's, else the mean shape). 113 vertices fit all 14 units; "
+                  "With --init-landmarks or --detect: fit the person's shape units with the pose and AUs (fit), or keep the "
+                  "current ones (fixed: the project's, else the mean shape). 113 vertices fit all 14 units; "
                   "68 iBUG points fit all but 'Cheeks z' (its vertices 27/60 are none of the 68), which keeps its "
                   "value, and see the depth unit 'Nose z-extension' only when the head is turned")
       ->check(CLI::IsMember({"fit", "fixed"}))
@@ -93,50 +107,58 @@ void InitialFitOptions::add_to(CLI::App* cmd, bool detect_is_default) {
   if (detect_is_default) detect = true;
 }
 
-Fit InitialFitOptions::make(const ShapeBasis& basis, const cv::Mat& bgr, RecordSource& source,
-                             Eigen::Matrix2Xd* ibug68) const {
+StartRequest InitialFitOptions::request(const ShapeBasis& basis) const {
+  StartRequest r;
+  r.shape = shape_mode_from_string(shape);
   if (!fit_json.empty()) {
-    source = RecordSource::person;
-    Fit fit = read_fit_file(fit_json);
+    r.choice = StartChoice::given_fit;
+    r.source = RecordSource::person;
+    r.fit = read_fit_file(fit_json);
     try {  // a unit the model lacks: say which file names it
-      check_given_units(fit, basis);
-      fit_to_parameters(fit, basis);
-      shape_parameters_of(fit, basis.model());
+      check_given_units(r.fit, basis);
+      fit_to_parameters(r.fit, basis);
+      shape_parameters_of(r.fit, basis.model());
     } catch (const InputError& e) {
       std::string why = e.what();
       why[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(why[0])));
       throw InputError("In '" + fit_json + "', " + why);
     }
-    return fit;
+    return r;
   }
   if (!landmarks.empty()) {
-    source = RecordSource::landmarks;
-    const LandmarkStart start = start_from_landmark_files(basis, {landmarks}, shape_mode_from_string(shape));
-    for (const std::string& w : start.warnings) std::cerr << "candide: warning: " << w << "\n";
-    return start.fits.front();
+    r.choice = StartChoice::landmark_files;
+    r.landmark_files = {landmarks};
+    return r;
   }
   if (!detect) throw InputError("Say where the first fit comes from: --init FIT.json, --init-landmarks F.pts or --detect.");
-  std::string notice, why;
-  const DetectorChoice choice = resolve_detector(detector_choice_from_string(detector), &notice);
-  if (!notice.empty()) std::cerr << "candide: " << notice << "\n";
-  auto found = detect_fit(basis, bgr, choice, /*solve_shape=*/true, &why);
-  if (!found)
-    throw InputError("No face was found in the first frame (" + why + "); give a fit with --init or --init-landmarks.");
-  source = found->source;
-  if (ibug68) *ibug68 = found->ibug68;
-  return found->fit;
+  r.choice = detector_choice_from_string(detector) == DetectorChoice::haar ? StartChoice::detect_haar : StartChoice::detect_landmarks;
+  return r;
+}
+
+InputError no_face_at_start(const NoFaceFound& e) {
+  return InputError("No face was found in the first frame (" + e.why + "); give a fit with --init or --init-landmarks.");
+}
+
+void tell_start(const TrackStart& start) {
+  if (!start.notice.empty()) std::cerr << "candide: " << start.notice << "\n";
+  for (const std::string& w : start.warnings) std::cerr << "candide: warning: " << w << "\n";
+}
+
+void TrackerOptions::add_model_options(CLI::App* cmd) {
+  cmd->add_option("--model", model, "Candide-3 .wfm file (default: $CANDIDE_MODEL or assets/candide3.wfm)");
+  add_search_option(cmd, search);
+  cmd->add_option("--model-dir", model_dir, "Texture model and AAM trained by `candide train` (default: a template of the first frame)");
+  cmd->add_option("--au", units, "Free animation units, comma-separated codes or names (default: the paper's six)");
 }
 
 void TrackerOptions::add_to(CLI::App* cmd) {
-  cmd->add_option("--model", model, "Candide-3 .wfm file (default: $CANDIDE_MODEL or assets/candide3.wfm)");
+  add_model_options(cmd);
   cmd->add_option("--method", method, "Adapter: aam (§4), exhaustive (§5.1) or decoupled (§5.2)")
       ->check(CLI::IsMember(adapter_names()))
       ->capture_default_str();
   cmd->add_option("--error", error, "Error function: pca (Eq. 4) or previous (Eq. 7)")
       ->check(CLI::IsMember({"pca", "previous"}))
       ->capture_default_str();
-  add_search_option(cmd, search);
-  cmd->add_option("--model-dir", model_dir, "Texture model and AAM trained by `candide train` (default: a template of the first frame)");
   cmd->add_option("--features", decoupled.features, "decoupled: Shi–Tomasi corners tracked per frame")
       ->check(CLI::Range(4, 2000))->capture_default_str();
   cmd->add_option("--ransac-iterations", decoupled.ransac_iterations, "decoupled: RANSAC samples per frame")
@@ -144,7 +166,6 @@ void TrackerOptions::add_to(CLI::App* cmd) {
   cmd->add_option("--ransac-threshold", decoupled.threshold_px, "decoupled: RANSAC inlier distance in pixels")
       ->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_flag("--no-texture-term", no_texture_term, "decoupled: pose from RANSAC alone, without the Eq. 4 check (drifts)");
-  cmd->add_option("--au", units, "Free animation units, comma-separated codes or names (default: the paper's six)");
 }
 
 void add_search_option(CLI::App* cmd, std::string& search) {
@@ -154,15 +175,11 @@ void add_search_option(CLI::App* cmd, std::string& search) {
       ->capture_default_str();
 }
 
-ExhaustiveSettings exhaustive_settings_named(const std::string& search) {
-  return candide::exhaustive_settings_named(search);
-}
-
 TrackerSettings TrackerOptions::settings() const {
   TrackerSettings s;
   s.method = method_from_string(method, "--method");
   s.error = error_kind_from_string(error);
-  s.exhaustive = exhaustive_settings_named(search);
+  s.exhaustive = candide::exhaustive_settings_named(search);
   s.decoupled = decoupled;
   s.decoupled.texture_term = !no_texture_term;
   if (!units.empty()) {

@@ -3,11 +3,13 @@
 #include <CLI/CLI.hpp>
 #include <Eigen/Core>
 #include <memory>
+#include <set>
 #include <string>
 
 #include "candide/geometry/fit.h"
 #include "candide/io/frame_table.h"
 #include "candide/track/tracking_models.h"
+#include "candide/track/track_start.h"
 
 namespace candide::cli {
 
@@ -24,32 +26,45 @@ FrameRange clip(FrameRange r, int frame_count);
 void check_fits_match_media(const FrameTable& table, const std::string& fits, int frame_count, const std::string& media);
 
 // --init FIT.json | --init-landmarks F.pts|F.ljson (113 Candide vertices or 68 iBUG points) | --detect
-// --shape fit|fixed: whether a landmark start fits the person's shape units σ (the default)
-// or keeps the σ of --init / the project.
+// --shape fit|fixed: whether a landmark or detection start fits the person's shape units σ
+// (the default) or keeps the project's.
 // [--detector landmarks|haar]
 struct InitialFitOptions {
   std::string fit_json, landmarks, shape = "fit";
   bool detect = false;
   std::string detector = "auto";  // --detector landmarks|haar (auto: landmarks when dlib's model is there)
   void add_to(CLI::App* cmd, bool detect_is_default);
-  // The fit for a frame (BGR), and the word that says where it came from; `ibug68`, when
-  // given, gets the landmark detector's 68 points when it made the fit (else stays empty).
-  Fit make(const ShapeBasis& basis, const cv::Mat& bgr, RecordSource& source, Eigen::Matrix2Xd* ibug68 = nullptr) const;
+  // The engine's start request these options name (track/track_start.h). A --init file is
+  // read and checked here against `basis`' units, so its problems name the file.
+  StartRequest request(const ShapeBasis& basis) const;
 };
 
-// Options shared by fit and track: the model, the method and its error, the model folder.
+// The command line's sentence for a start that found no face: what the detector saw, and
+// how else to start.
+InputError no_face_at_start(const NoFaceFound& e);
+// Prints the start's notice and warnings to stderr, as the commands say them.
+void tell_start(const TrackStart& start);
+
+// --status A,B,… (train, export): the frame statuses a comma-separated list names, spaces
+// around each word ignored. `extra`, when given, is one more word the caller takes (export's
+// "unflagged"); *extra_given says whether it was there. Throws InputError for an unknown word
+// and for a list that names nothing.
+std::set<FrameStatus> parse_statuses(const std::string& text, const char* extra = nullptr, bool* extra_given = nullptr);
+
+// Options shared by fit and track: the model, the model folder, the exhaustive search and the
+// free units (both); the adapter and its error and the decoupled adapter's settings (track).
 struct TrackerOptions {
   std::string model, model_dir, method = "exhaustive", error = "previous", units;
   std::string search = "default";  // the exhaustive search: default | paper (§5.1 as written)
   DecoupledSettings decoupled;  // --features, --ransac-iterations, --ransac-threshold, --no-texture-term
   bool no_texture_term = false;
-  void add_to(CLI::App* cmd);
+  void add_to(CLI::App* cmd);             // all of them
+  void add_model_options(CLI::App* cmd);  // --model, --model-dir, --search, --au
   TrackerSettings settings() const;
 };
 
 // --search default|paper: the exhaustive search's settings it names (track and eval).
 void add_search_option(CLI::App* cmd, std::string& search);
-ExhaustiveSettings exhaustive_settings_named(const std::string& search);
 
 // A one-line progress bar on stderr, drawn only when stderr is a terminal.
 class ProgressBar {

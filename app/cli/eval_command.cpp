@@ -1,22 +1,24 @@
 // `candide eval DIR`: the paper's synthetic-sequence experiment (its Figure 6) for our
 // adapters. Trains the texture model and the AAM on the sequence's first K frames at their
-// true fits, tracks the whole sequence with each method from the true fit of frame 0, and
-// writes the per-frame errors, the summary tables and the figures into REPORT/.
-#include "candide/track/video_shape_start.h"
+// true fits, tracks the whole sequence with each method from the --start (by default the true
+// fit of frame 0) as `candide track` tracks, and writes the per-frame errors, the summary
+// tables and the figures into REPORT/.
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <set>
 #include <sstream>
 
-#include "cli/cli_support.h"
-#include "cli/commands.h"
+#include "candide/adapt/exhaustive_search_names.h"
 #include "candide/eval/error_plot.h"
 #include "candide/eval/evaluation_report.h"
 #include "candide/eval/sequence_evaluation.h"
 #include "candide/io/wfm_reader.h"
+#include "candide/track/video_shape_start.h"
 #include "candide/util/input_error.h"
 #include "candide/util/text.h"
+#include "cli/cli_support.h"
+#include "cli/commands.h"
 
 namespace candide::cli {
 

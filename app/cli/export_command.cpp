@@ -12,7 +12,6 @@
 #include <memory>
 #include <opencv2/imgcodecs.hpp>
 #include <set>
-#include <sstream>
 
 #include "cli/cli_support.h"
 #include "cli/commands.h"
@@ -46,21 +45,10 @@ namespace fs = std::filesystem;
 std::set<FrameStatus> wanted_statuses(const std::string& text, bool& unflagged) {
   const std::set<FrameStatus> fitted = {FrameStatus::none, FrameStatus::key, FrameStatus::adapted,
                                         FrameStatus::propagated, FrameStatus::redetected};
-  std::set<FrameStatus> wanted;
   unflagged = false;
   if (text.empty()) return fitted;
-  std::stringstream in(text);
-  for (std::string w; std::getline(in, w, ',');) {
-    if (trim(w) == "unflagged") {
-      unflagged = true;
-    } else if (!trim(w).empty()) {
-      wanted.insert(frame_status_from_string(std::string(trim(w))));
-    }
-  }
-  if (wanted.empty() && unflagged) return fitted;
-  if (wanted.empty())
-    throw InputError("--status wants a comma-separated list of key, adapted, propagated, redetected, lost, none (and unflagged).");
-  return wanted;
+  const std::set<FrameStatus> wanted = parse_statuses(text, "unflagged", &unflagged);
+  return wanted.empty() ? fitted : wanted;  // "unflagged" alone: every fitted status
 }
 
 // One row of index.csv; `error` empty when the frame was not scored. `video` (a set made of

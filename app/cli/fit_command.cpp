@@ -1,6 +1,7 @@
-// `candide fit`: one image. The initial fit (a detection, landmarks, or a given fit) is
-// refined by the chosen adapter with Eq. 4 against a trained texture model; without one
-// there is nothing to score a fit by, so the initial fit is written as it is, and said so.
+// `candide fit`: one image. The initial fit (a detection, landmarks, or a given fit) is the
+// start a track of it would make (track/track_start.h), refined by the exhaustive search with
+// Eq. 4 against a trained texture model; without one there is nothing to score a fit by, so
+// the initial fit is written as it is, and said so.
 #include <iostream>
 #include <opencv2/imgcodecs.hpp>
 
@@ -11,7 +12,7 @@
 #include "candide/io/output_guard.h"
 #include "candide/io/wfm_reader.h"
 #include "candide/track/frame_source.h"
-#include "candide/texture/gray_image.h"
+#include "candide/track/track_start.h"
 #include "candide/util/input_error.h"
 
 namespace candide::cli {
@@ -26,7 +27,7 @@ Runner add_fit_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("fit", "Fit the Candide-3 model to one image and write the fit as JSON.");
   cmd->add_option("IMAGE", o->image, "Image file")->required();
   o->init.add_to(cmd, true);
-  o->tracker.add_to(cmd);
+  o->tracker.add_model_options(cmd);
   cmd->add_option("-o,--output", o->output, "Fit JSON to write")->required();
   cmd->add_option("--overlay", o->overlay, "Also write the image with the fitted wireframe (PNG)");
   return [o]() {
@@ -39,27 +40,27 @@ Runner add_fit_command(CLI::App& app) {
       check_output(o->overlay, inputs, "--overlay");
       check_image_extension(o->overlay, "the overlay");
     }
-    TrackerSettings settings = o->tracker.settings();
-    settings.error = ErrorKind::pca;  // one image: no previous frame for Eq. 7
-    TrackingModels models(model, settings);
-    RecordSource origin = RecordSource::none;
-    Fit fit = o->init.make(models.basis, bgr, origin);
-    models.basis.set_shape_parameters(shape_parameters_of(fit, model));
-    Eigen::VectorXd b = fit_to_parameters(fit, models.basis);
-    if (!o->tracker.model_dir.empty()) {
-      models.load(o->tracker.model_dir);
-      const cv::Mat gray = to_gray(bgr);
-      TextureError error(models.basis, models.image, models.texture);
-      auto adapter = models.make_adapter(error);
-      AdaptInput in;
-      in.gray = &gray;
-      in.start = b;
-      AdaptResult r = adapter->adapt(in);
-      b = r.b;
-      std::printf("%s: error %.1f after %ld evaluations, %.1f ms\n", adapter->name().c_str(), r.error, r.evaluations, r.ms);
-    } else {
-      std::cerr << "candide: no --model-dir, so the " << to_string(origin) << " fit is written unrefined.\n";
+    // The start of a track on this one image (track/track_start.h): the same fit and σ as
+    // `track --detect` gives its first frame; a given fit is refined too, as `fit` is asked to.
+    TrackingModels models(model, o->tracker.settings());
+    StartRequest request = o->init.request(models.basis);
+    request.refine_given = true;
+    request.review = false;
+    const ModelSource trained =
+        o->tracker.model_dir.empty() ? ModelSource{} : ModelSource::from_folder(o->tracker.model_dir);
+    TrackStart start;
+    try {
+      start = make_track_start(request, bgr, 0, models, trained);
+    } catch (const NoFaceFound& e) {
+      throw no_face_at_start(e);
     }
+    tell_start(start);
+    const Eigen::VectorXd& b = start.b;
+    if (start.refined)
+      std::printf("exhaustive: error %.1f after %ld evaluations, %.1f ms\n", start.refinement.error,
+                  start.refinement.evaluations, start.refinement.ms);
+    else
+      std::cerr << "candide: no --model-dir, so the " << to_string(start.source) << " fit is written unrefined.\n";
     // The overlay first: if it cannot be written, neither is the fit (all or nothing).
     if (!o->overlay.empty()) write_overlay_png(o->overlay, bgr, model, project_parameters(b, models.basis));
     write_fit_file(o->output, parameters_to_fit(b, models.basis));

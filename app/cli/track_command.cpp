@@ -51,23 +51,24 @@ std::string failure_sentence(const std::string& media, const std::string& what) 
   return "Tracking '" + media + "' failed: " + one_line;
 }
 
-void print_report(std::ostream& out, const TrackReport& r, const TrackJob& job, const std::string& prefix) {
+void print_report(std::ostream& out, const TrackJobReport& r, const TrackJob& job, const std::string& prefix) {
   if (r.skipped) {
     out << prefix << "skipped: already tracked (" << (job.project.empty() ? job.csv : job.project) << ")\n";
     return;
   }
+  const TrackReport& t = r.track;
   if (r.resumed_from >= 0) out << prefix << "resumed from saved frame " << r.resumed_from << "\n";
   char mean[96];
-  std::snprintf(mean, sizeof mean, "mean %.2f ms per frame, %.0f evaluations per frame", r.mean_ms, r.mean_evaluations);
-  out << prefix << "tracked " << r.tracked << " of " << r.range << " frames with " << r.adapter << ": " << r.stop_reason
+  std::snprintf(mean, sizeof mean, "mean %.2f ms per frame, %.0f evaluations per frame", t.mean_ms, t.mean_evaluations);
+  out << prefix << "tracked " << t.tracked << " of " << r.range << " frames with " << r.adapter << ": " << t.stop_reason
       << "\n";
   out << prefix << mean << "\n";
   char counts[200];
   std::snprintf(counts, sizeof counts, "lost %d, redetected %d, flagged for review %d (review checks: %d, %.1f ms each)",
-                r.lost, r.redetected, r.flagged, r.reviewed, r.review_ms);
+                t.lost, t.redetected, t.flagged, t.reviewed, t.review_ms);
   out << prefix << counts << "\n";
-  if (r.unreadable > 0)
-    out << prefix << "of the lost frames, " << r.unreadable << " could not be read and were skipped (their source says why)\n";
+  if (t.unreadable > 0)
+    out << prefix << "of the lost frames, " << t.unreadable << " could not be read and were skipped (their source says why)\n";
   if (!job.csv.empty()) out << prefix << "wrote " << job.csv << "\n";
   if (!job.project.empty()) out << prefix << "wrote " << job.project << " (saved " << r.project_saves << " times)\n";
 }
@@ -171,9 +172,9 @@ Runner add_track_command(CLI::App& app) {
     } restore;
 
     if (!several && !o->settings.resume) {  // the single-file form: errors end the command as one sentence (main.cpp)
-      const TrackReport r = run_track_job(jobs[0], o->settings, /*show_progress=*/true, &g_interrupt);
+      const TrackJobReport r = run_track_job(jobs[0], o->settings, /*show_progress=*/true, &g_interrupt);
       print_report(std::cout, r, jobs[0], "");
-      return r.cancelled ? 130 : 0;
+      return r.track.cancelled ? 130 : 0;
     }
 
     for (const auto& j : jobs)  // a folder that cannot be made fails that file's job, in its own sentence
@@ -191,10 +192,10 @@ Runner add_track_command(CLI::App& app) {
         const TrackJob& j = jobs[i];
         const std::string prefix = fs::path(j.media).filename().string() + ": ";
         try {
-          const TrackReport r = run_track_job(j, o->settings, /*show_progress=*/false, &g_interrupt);
+          const TrackJobReport r = run_track_job(j, o->settings, /*show_progress=*/false, &g_interrupt);
           std::lock_guard<std::mutex> lock(print);
           print_report(std::cout, r, j, prefix);
-          any_cancelled = any_cancelled || r.cancelled;
+          any_cancelled = any_cancelled || r.track.cancelled;
           skipped += r.skipped ? 1 : 0;
           resumed += r.resumed_from >= 0 ? 1 : 0;
         } catch (const std::exception& e) {  // InputError, or a decoder's exception on a damaged file

@@ -1,34 +1,22 @@
 #include "cli/track_job.h"
 
-#include <cstdio>
 #include <filesystem>
 #include <iterator>
 #include <optional>
 
 #include "candide/adapt/detected_start.h"
-#include "candide/adapt/landmark_detector.h"
-#include "cli/commands.h"
-#include "cli/track_project.h"
 #include "candide/batch/resume_point.h"
 #include "candide/geometry/record_vertices.h"
 #include "candide/io/frame_table.h"
 #include "candide/io/output_guard.h"
 #include "candide/io/pts_file.h"
 #include "candide/io/shape_sidecar.h"
-#include "candide/track/prefetching_frame_source.h"
-#include "candide/project/project_frames.h"
 #include "candide/io/wfm_reader.h"
 #include "candide/project/project_frames.h"
-#include "candide/texture/gray_image.h"
-#include "candide/track/checked_track.h"
-#include "candide/track/frame_checks.h"
-#include "candide/track/propagation.h"
-#include "candide/track/recovering_track.h"
-#include "candide/track/refined_start.h"
-#include "candide/track/review_check.h"
-#include "candide/track/tracking_setup.h"
-#include "candide/track/video_shape_start.h"
+#include "candide/track/prefetching_frame_source.h"
 #include "candide/util/input_error.h"
+#include "cli/commands.h"
+#include "cli/track_project.h"
 
 namespace candide::cli {
 
@@ -40,17 +28,6 @@ void write_pts_files(const std::string& dir, const std::vector<FrameRecord>& row
   if (ec) throw InputError("Cannot create the folder '" + dir + "' (--pts-dir): " + ec.message() + ".");
   for (const auto& row : rows)
     if (row.b.size() > 0) write_pts(dir + "/" + frame_file_name(row.frame, ".pts"), record_vertices(row, basis));
-}
-
-// Puts the saved frames [first, last] (either order) of an earlier run into `frames`, as
-// records over `basis`: the part of a resumed track that is not tracked again.
-void seed_saved_frames(std::vector<FrameRecord>& frames, const std::vector<ProjectFrame>& saved, int first, int last,
-                       const ShapeBasis& basis) {
-  const int lo = std::min(first, last), hi = std::max(first, last);
-  for (const ProjectFrame& pf : saved) {
-    if (pf.frame < lo || pf.frame > hi || pf.frame >= static_cast<int>(frames.size())) continue;
-    frames[pf.frame] = record_from_project_frame(pf, basis);  // the vertices derived from the fit
-  }
 }
 
 void write_outputs(const TrackJob& job, std::vector<FrameRecord>& frames, int begin, const ShapeBasis& basis,
@@ -69,45 +46,45 @@ void write_outputs(const TrackJob& job, std::vector<FrameRecord>& frames, int be
   }
 }
 
-TrackReport report_of(const PropagationSummary& summary, const TrackingSetup& setup, const TrackingModels& models,
-                      const FrameRange& range, int project_saves) {
-  TrackReport report;
-  report.tracked = summary.adapted + 1;
-  report.range = range.end - range.begin;
-  report.adapter = setup.adapter->name() + std::string(" (error ") + to_string(models.settings.error) + ")";
-  report.stop_reason = summary.stop_reason;
-  report.mean_ms = summary.mean_ms;
-  report.mean_evaluations = summary.mean_evaluations;
-  report.project_saves = project_saves;
-  report.cancelled = summary.cancelled;
-  return report;
+TrackJobReport skipped_report(const FrameRange& range) {
+  TrackJobReport skipped;
+  skipped.skipped = true;
+  skipped.range = range.end - range.begin;
+  return skipped;
 }
 
-// The track itself, fresh or resumed alike: the engine's checked track (the one the GUI's
-// propagation runs too: track/checked_track.h), every fitted frame recorded in the project as
-// it comes.
-void run_checked_track(const TrackSettings& o, TrackingModels& models, TrackingSetup& setup, FrameSource& source,
-                       std::vector<FrameRecord>& frames, int from, int stop, std::optional<TrackProject>& project,
-                       bool show_progress, const CancelToken* cancel, CheckedTrack& out) {
-  CheckedTrackSettings settings;
-  settings.review_every = o.review_every;
-  settings.stop_on_lost = o.stop_on_lost;
-  settings.skip_unreadable = o.skip_unreadable;
-  settings.detector = detector_choice_from_string(o.init.detector);
-  ProgressBar bar(show_progress ? "tracking" : "");
-  out = candide::run_checked_track(
-      settings, models, setup, source, frames, from, stop,
-      [&](const PropagationProgress& p) {
-        if (show_progress) bar.update(p.done, p.total, p.frames_per_second);
-        if (project) project->record(frames[p.frame], models.basis);
-      },
-      cancel);
-  if (project) project->save();
+// What the project adds to the request: its σ (the person's), its key frames (a person's
+// fits: the track stops at them and learns from the nearest), a key frame at the start as
+// the start, and what a part-saved run of the same range had done. Returns whether the
+// start is the project's (its key frame, or the saved run's start).
+bool add_project(TrackRequest& q, const TrackProject& project, const ShapeBasis& basis, const TrackSettings& o) {
+  const Model& model = basis.model();
+  if (!project.existing_sigma().empty()) q.sigma = shape_parameters_of(project.existing_sigma(), model, project.path());
+  ShapeBasis person = basis;
+  if (q.sigma.size() > 0) person.set_shape_parameters(q.sigma);
+  for (const ProjectFrame& pf : project.existing().frames)
+    if (pf.status == FrameStatus::key) q.key_frames.push_back(record_from_project_frame(pf, person));
+  const ProjectFrame* key = project.key_frame(q.start);
+  if (key) {  // a person's fit: the track starts from it
+    q.first.choice = StartChoice::given_fit;
+    q.first.fit = parameters_to_fit(record_from_project_frame(*key, person).b, person);
+    q.first.source = RecordSource::person;
+  }
+  if (!o.resume) return key;
+  const ResumePoint saved = resume_point(project.existing().frames, q.start, q.stop, o.stop_on_lost);
+  if (saved.kind == ResumePoint::fresh) return key;
+  // The earlier run's frames from its start to its last save: kept, and tracked on from there.
+  q.resume.frame = saved.frame;
+  q.resume.complete = saved.kind == ResumePoint::complete;
+  const int lo = std::min(q.start, saved.frame), hi = std::max(q.start, saved.frame);
+  for (const ProjectFrame& pf : project.existing().frames)
+    if (pf.frame >= lo && pf.frame <= hi) q.resume.records.push_back(record_from_project_frame(pf, person));
+  return true;  // the saved start (track_video takes it from the records)
 }
 
 }  // namespace
 
-TrackReport run_track_job(const TrackJob& job, const TrackSettings& o, bool show_progress, const CancelToken* cancel) {
+TrackJobReport run_track_job(const TrackJob& job, const TrackSettings& o, bool show_progress, const CancelToken* cancel) {
   std::unique_ptr<FrameSource> source = open_frame_source(job.media);
   // Forward, the next frames are decoded on their own thread while the tracker works
   // (backward, propagate() already decodes blocks ahead and hands them out in reverse).
@@ -119,152 +96,66 @@ TrackReport run_track_job(const TrackJob& job, const TrackSettings& o, bool show
   check_outputs({{job.csv, "-o"}, {job.project, "--project"}}, inputs);
   if (!job.pts_dir.empty()) check_output(job.pts_dir, inputs, "--pts-dir", OutputKind::folder);
   // Resuming without a project: the CSV, written once at the end (atomically), says done.
-  if (o.resume && job.project.empty() && !job.csv.empty() && std::filesystem::exists(job.csv)) {
-    TrackReport skipped;
-    skipped.skipped = true;
-    skipped.range = range.end - range.begin;
-    return skipped;
-  }
+  if (o.resume && job.project.empty() && !job.csv.empty() && std::filesystem::exists(job.csv)) return skipped_report(range);
   const Model model = read_model_file(model_path);
-  TrackingModels models(model, o.tracker.settings());
-  const int start = o.backward ? range.end - 1 : range.begin;
-  const int stop = o.backward ? range.begin : range.end - 1;
-  cv::Mat bgr;
-  if (!source->read(start, bgr)) throw InputError(frame_read_failure(*source, start));  // no fit to go on from
-  const cv::Mat gray = to_gray(bgr);
+
+  TrackRequest q;
+  q.model = &model;
+  q.source = source.get();
+  q.start = o.backward ? range.end - 1 : range.begin;
+  q.stop = o.backward ? range.begin : range.end - 1;
+  q.tracker = o.tracker.settings();
+  ShapeBasis basis(model, q.tracker.free_units);
+  if (!o.tracker.model_dir.empty()) q.models = ModelSource::from_folder(o.tracker.model_dir);
+  q.checks.review_every = o.review_every;
+  q.checks.stop_on_lost = o.stop_on_lost;
+  q.checks.skip_unreadable = o.skip_unreadable;
+  q.checks.detector = detector_choice_from_string(o.init.detector);
+  q.review_flag = o.review_flag;
 
   std::optional<TrackProject> project;
+  bool project_start = false;
   if (!job.project.empty()) {
-    project.emplace(job.project, job.media, source->frame_count(), model_path, models.settings, o.tracker.model_dir);
+    project.emplace(job.project, job.media, source->frame_count(), model_path, q.tracker, o.tracker.model_dir);
     project->save_every = o.save_every;
+    project_start = add_project(q, *project, basis, o);
   }
-  ResumePoint saved;
-  if (o.resume && project) saved = resume_point(project->existing().frames, start, stop);
-  if (saved.kind == ResumePoint::complete && (job.csv.empty() || std::filesystem::exists(job.csv))) {
-    TrackReport skipped;
-    skipped.skipped = true;
-    skipped.range = range.end - range.begin;
-    return skipped;
+  if (!project_start) {  // the options say where the start comes from
+    q.first = o.init.request(basis);
+    q.first.shape_frames = o.shape_frames;
+    q.first.backward = o.backward;
   }
-  if (saved.kind != ResumePoint::fresh) {
-    // The earlier run's start fit, σ and template, as it had them (its start frame's fit was
-    // already refined when saved); then its saved frames, and on from the last one.
-    models.basis.set_shape_parameters(shape_parameters_of(project->existing_sigma(), model, project->path()));
-    Eigen::VectorXd b;
-    for (const ProjectFrame& pf : project->existing().frames)
-      if (pf.frame == start) b = fit_to_parameters(pf.fit, models.basis);
-    const bool trained = !o.tracker.model_dir.empty();
-    if (trained) models.load(o.tracker.model_dir);
-    else models.train({gray}, {b});
-    TrackingSetup setup(models, gray, b);
-    std::vector<FrameRecord> frames(range.end);
-    for (int f = range.begin; f < range.end; ++f) frames[f].frame = f;
-    project->seed_key_frames(frames, models.basis);
-    seed_saved_frames(frames, project->existing().frames, start, saved.frame, models.basis);
-    PropagationSummary summary;
-    summary.stop_reason = "the saved track was complete; its CSV was written from the project";
-    CheckedTrack track;
-    if (saved.kind == ResumePoint::resume && saved.frame != stop) {
-      run_checked_track(o, models, setup, *source, frames, saved.frame, stop, project, show_progress, cancel, track);
-      summary = track.recovery.last;
-      summary.adapted = track.recovery.adapted;
-    }
-    write_outputs(job, frames, range.begin, models.basis, model);
-    TrackReport report = report_of(summary, setup, models, range, project->saves());
-    report.tracked = summary.adapted + std::abs(saved.frame - start) + 1;  // the saved frames count
-    report.resumed_from = saved.kind == ResumePoint::resume ? saved.frame : -1;
-    report.lost = track.recovery.lost;
-    report.unreadable = track.recovery.skipped;
-    report.redetected = track.recovery.redetected;
-    report.reviewed = track.counts.reviewed;
-    report.review_ms = track.counts.reviewed ? track.counts.review_ms / track.counts.reviewed : 0;
-    return report;
-  }
+  if (q.resume.complete && (job.csv.empty() || std::filesystem::exists(job.csv))) return skipped_report(range);
 
-  // A key frame of the project at the start is a person's fit: the track starts from it.
-  RecordSource origin = RecordSource::none;
-  Fit fit;
-  if (const ProjectFrame* key = project ? project->key_frame(start) : nullptr) {
-    fit = key->fit;
-    origin = RecordSource::person;
-    models.basis.set_shape_parameters(shape_parameters_of(project->existing_sigma(), model, project->path()));
-  } else {
-    // A project's σ is the person's: a landmark start refits it from there (--shape fit) or
-    // keeps it (--shape fixed). A detection measures σ afresh from the frame, from the mean
-    // shape, so that a re-run onto a saved project fits frame 0 exactly as a fresh run does.
-    const bool detection = o.init.fit_json.empty() && o.init.landmarks.empty();
-    if (project && !project->existing_sigma().empty() && !detection)
-      models.basis.set_shape_parameters(shape_parameters_of(project->existing_sigma(), model, project->path()));
-    Eigen::Matrix2Xd detected;  // the start frame's 68 points, when the landmark detector made the fit
-    fit = o.init.make(models.basis, bgr, origin, &detected);
-    // σ from the landmarks of the first frames, not the start frame alone, when asked.
-    if (auto shape = video_shape_start(models.basis, *source, start, detected, o.shape_frames, o.backward)) {
-      models.basis.set_shape_parameters(shape->sigma);
-      fit = parameters_to_fit(shape->start_b, models.basis);
-    }
-    models.basis.set_shape_parameters(shape_parameters_of(fit, model));
-  }
-  Eigen::VectorXd b = fit_to_parameters(fit, models.basis);
-  const bool trained = !o.tracker.model_dir.empty();
-  if (trained) models.load(o.tracker.model_dir);
-  // With a trained texture model a detection or landmark fit, only a placement, is refined
-  // (track/refined_start.h); a person's fit is kept.
-  long start_evaluations = 0;
-  if (trained && origin != RecordSource::person) {
-    const AdaptResult refined = refine_start(models, gray, b);
-    b = refined.b;
-    start_evaluations = refined.evaluations;
-  }
-
-  std::vector<FrameRecord> frames(range.end);
-  for (int f = range.begin; f < range.end; ++f) frames[f].frame = f;
-  if (project) project->seed_key_frames(frames, models.basis);
-  // Without trained models the accepted frames' textures are the template (the paper's
-  // starting point for a new sequence: the start frame, and the person's key frames nearest
-  // it), and the AAM gradient is learnt there; the lost rule learns from the same frames,
-  // exactly as the GUI's propagation does.
-  std::vector<FrameRecord> keys;
-  for (const FrameRecord& r : frames)
-    if (r.status == FrameStatus::key && r.b.size() > 0) keys.push_back(r);
-  const AcceptedFrames accepted = gather_accepted_frames(*source, start, gray, b, keys);
-  train_if_untrained(models, accepted);
-  TrackingSetup setup(models, accepted);
-  FrameRecord& first = frames[start];
-  setup.record_start(first);
-  first.status = origin == RecordSource::person ? FrameStatus::key : FrameStatus::adapted;
-  first.source = origin;
-  first.evaluations = start_evaluations;
-  // The start frame's review distance before it is saved, so a resumed run's CSV has it too.
-  if (shape_predictor_available() && first.b.size() > 0) {
-    if (auto d = review_frame(gray, record_vertices(first, models.basis))) first.review = *d;
-  }
-  if (project) {
-    project->record(first, models.basis);
+  ProgressBar bar(show_progress ? "tracking" : "");
+  TrackCallbacks callbacks;
+  callbacks.on_start = [&](const FrameRecord& first, const TrackStart& start, const ShapeBasis& b) {
+    tell_start(start);
+    if (!project) return;
+    project->record(first, b);
     project->save();  // at once, so the GUI can open the project while the track runs
+  };
+  callbacks.on_frame = [&](const FrameRecord& r, const ShapeBasis& b, const PropagationProgress& p) {
+    if (show_progress) bar.update(p.done, p.total, p.frames_per_second);
+    if (project) project->record(r, b);
+  };
+  TrackResult result;
+  try {
+    result = track_video(q, callbacks, cancel);
+  } catch (const NoFaceFound& e) {
+    throw no_face_at_start(e);
   }
+  if (project) project->save();
 
-  std::string notice;
-  resolve_detector(detector_choice_from_string(o.init.detector), &notice);
-  CheckedTrack track;
-  run_checked_track(o, models, setup, *source, frames, start, stop, project, show_progress, cancel, track);
-  const RecoverySummary& recovery = track.recovery;
-  const PropagationSummary& summary = recovery.last;
-  const FrameCheckCounts& check_counts = track.counts;
-  int flagged = 0;
-  for (int f = range.begin; f < range.end; ++f) flagged += flagged_for_review(frames[f], o.review_flag);
-
-  write_outputs(job, frames, range.begin, models.basis, model);
-  TrackReport report = report_of(summary, setup, models, range, project ? project->saves() : 0);
-  report.tracked = recovery.adapted + 1;
-  report.mean_ms = recovery.mean_ms;
-  report.mean_evaluations = recovery.mean_evaluations;
-  report.lost = recovery.lost;
-  report.unreadable = recovery.skipped;
-  report.redetected = recovery.redetected;
-  report.flagged = flagged;
-  report.reviewed = check_counts.reviewed;
-  report.review_ms = check_counts.reviewed ? check_counts.review_ms / check_counts.reviewed : 0;
-  report.detector_notice = notice;
+  basis.set_shape_parameters(result.sigma);
+  write_outputs(job, result.frames, range.begin, basis, model);
+  TrackJobReport report;
+  report.track = std::move(result.report);
+  if (q.resume.complete) report.track.stop_reason += "; its CSV was written from the project";
+  report.adapter = report.track.adapter + " (error " + to_string(q.tracker.error) + ")";
+  report.range = range.end - range.begin;
+  report.project_saves = project ? project->saves() : 0;
+  report.resumed_from = q.resume.frame >= 0 && !q.resume.complete ? q.resume.frame : -1;
   return report;
 }
 

@@ -1,11 +1,13 @@
 #pragma once
-// One `candide track` run on one media file: fit the first frame of the range, propagate frame by
-// frame (engine/README.md, "Tracking"), write the per-frame CSV, the .pts files and the project.
+// One `candide track` run on one media file: the options made into one request of the engine's
+// track call (track/video_track.h: the start, the propagation, the checks, a resume), and its
+// records written as the per-frame CSV, the .pts files and the project.
 // The batch form runs several of these at once, one per file, each writing its own outputs.
 #include <string>
 
 #include "cli/cli_support.h"
 #include "candide/track/video_shape_start.h"
+#include "candide/track/video_track.h"
 #include "candide/util/cancel.h"
 
 namespace candide::cli {
@@ -17,7 +19,7 @@ struct TrackSettings {
   InitialFitOptions init;
   TrackerOptions tracker;
   int save_every = 100;  // frames between project saves
-  // Resume (track_resume.h): a finished video is skipped, a part-saved project goes on from
+  // Resume (batch/resume_point.h): a finished video is skipped, a part-saved project goes on from
   // its last save. Set by --list and --resume.
   bool resume = false;
   bool stop_on_lost = false;  // true: a lost frame ends the track (no re-detection)
@@ -36,23 +38,19 @@ struct TrackJob {
   std::string media, csv, project, pts_dir;
 };
 
-struct TrackReport {
-  int tracked = 0, range = 0;
-  std::string adapter, stop_reason;
-  double mean_ms = 0, mean_evaluations = 0;
+// The engine's report of the track (track/video_track.h) and what the command adds.
+struct TrackJobReport {
+  candide::TrackReport track;
+  std::string adapter;    // the adapter and its error, as printed
+  int range = 0;          // frames in --frames
   int project_saves = 0;
-  bool cancelled = false;
   bool skipped = false;   // resume: the earlier run had finished, nothing was done
   int resumed_from = -1;  // resume: the saved frame the track went on from, or -1
-  int lost = 0, redetected = 0, flagged = 0, reviewed = 0;
-  int unreadable = 0;  // of the lost frames, those skipped as unreadable (--skip-unreadable)
-  double review_ms = 0;  // mean time of one review check
-  std::string detector_notice;  // why the Haar box ran instead of the landmarks, if it did
 };
 
 // Throws InputError (one sentence) for bad input. `show_progress` draws the progress bar;
 // `cancel` stops the propagation, after which what was tracked is still written.
-TrackReport run_track_job(const TrackJob& job, const TrackSettings& settings, bool show_progress,
-                          const CancelToken* cancel);
+TrackJobReport run_track_job(const TrackJob& job, const TrackSettings& settings, bool show_progress,
+                             const CancelToken* cancel);
 
 }  // namespace candide::cli

@@ -2,7 +2,6 @@
 // a per-frame table, written into a model folder for `track --model-dir`.
 #include <iostream>
 #include <set>
-#include <sstream>
 
 #include "cli/cli_support.h"
 #include "cli/commands.h"
@@ -32,9 +31,7 @@ Runner add_train_command(CLI::App& app) {
   cmd->add_option("--model", o->model, "Candide-3 .wfm file");
   cmd->add_option("-o,--output", o->output, "Model folder to write")->required();
   return [o]() {
-    std::set<FrameStatus> wanted;
-    std::stringstream in(o->status);
-    for (std::string w; std::getline(in, w, ',');) wanted.insert(frame_status_from_string(w));
+    const std::set<FrameStatus> wanted = parse_statuses(o->status);
     const FrameTable table = read_frame_table(o->fits);
     const Model model = read_model_file(resolve_model_path(o->model));
     TrackerSettings settings;

@@ -1,18 +1,17 @@
 #include "gui/background_job.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
 
-#include "candide/adapt/detected_start.h"
-#include "candide/fit/ibug68_mapping.h"
 #include "candide/geometry/fit.h"
 #include "candide/geometry/record_vertices.h"
 #include "candide/texture/gray_image.h"
-#include "candide/track/checked_track.h"
 #include "candide/track/review_check.h"
 #include "candide/track/tracking_setup.h"
+#include "candide/track/video_track.h"
 
 namespace candide::gui {
 
@@ -44,6 +43,11 @@ std::vector<FrameRecord> BackgroundJob::take_results() {
 std::shared_ptr<const TrackingModels> BackgroundJob::take_trained() {
   std::lock_guard<std::mutex> lock(mutex_);
   return std::move(trained_);
+}
+
+Eigen::VectorXd BackgroundJob::take_sigma() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return std::move(sigma_);
 }
 
 // Every key frame decoded (one at a time, so Esc is heard between them), then trained.
@@ -108,26 +112,34 @@ ShapeBasis request_basis(const JobRequest& req) {
 
 }  // namespace
 
-// The start of `candide track --detect` (adapt/detected_start.h): dlib's 68 landmarks fitted
-// when its model file is there, else the mean shape in the Haar box; σ stays the project's.
-// Off the UI thread, as a detector over a whole frame takes long enough to be seen.
+// "Auto-fit": the start `candide track --detect` makes on a frame (track/track_start.h), the
+// same call, so the same frame gives the same fit and σ (the landmark detector's 68 points
+// fitted, the Haar box when its model file is missing; refined by the trained models, when
+// there are, as `track --model-dir` refines it). σ is fitted as a track's start fits it, unless
+// the request keeps the session's. Off the UI thread, as a detector over a whole frame takes
+// long enough to be seen.
 std::string BackgroundJob::detect_one(const JobRequest& req, FrameSource& source) {
   const cv::Mat bgr = decoded_frame(req, source);
-  const ShapeBasis basis = request_basis(req);
-  std::string why;
-  const auto found = detect_fit(basis, bgr, resolve_detector(DetectorChoice::automatic), false, &why);
-  if (!found) return "found no face (" + why + ")";
+  TrackingModels models(*req.model, req.settings);
+  models.basis.set_shape_parameters(req.sigma);
+  StartRequest request;
+  request.shape = req.keep_sigma ? ShapeMode::fixed : ShapeMode::fit;
+  TrackStart start;
+  try {
+    start = make_track_start(request, bgr, req.to, models, ModelSource::from_trained(req.trained), &source);
+  } catch (const NoFaceFound& e) {
+    return "found no face (" + e.why + ")";
+  }
   FrameRecord rec;
   rec.frame = req.to;
-  rec.b = fit_to_parameters(found->fit, basis);
-  rec.status = FrameStatus::adapted;
-  rec.source = found->source;
+  rec.b = start.b;
+  rec.status = start.status;
+  rec.source = start.source;
+  rec.evaluations = start.refined ? start.refinement.evaluations : 0;
   rec.error = std::numeric_limits<double>::quiet_NaN();
-  // The start frame's review distance, as `candide track` records it: the fit against the
-  // 68 points it was made from (the detector gives the same points on the same frame).
+  rec.review = start.review;
   std::string review;
-  if (found->ibug68.cols() == kIbug68Count) {
-    rec.review = review_distance(record_vertices(rec, basis), found->ibug68);
+  if (!std::isnan(rec.review)) {
     char text[120];
     std::snprintf(text, sizeof text, "; %.3f outer-eye-corner distances from the landmark detector's points%s", rec.review,
                   flagged_for_review(rec) ? ", flagged for review" : "");
@@ -135,9 +147,10 @@ std::string BackgroundJob::detect_one(const JobRequest& req, FrameSource& source
   }
   std::lock_guard<std::mutex> lock(mutex_);
   results_.push_back(std::move(rec));
+  if (!req.keep_sigma) sigma_ = models.basis.shape_parameters();
   done_ = 1;
-  return "found the face at " + std::to_string(found->box.x) + "," + std::to_string(found->box.y) + " (" +
-         std::to_string(found->box.width) + " px wide, " + to_string(found->source) + review + ")";
+  return "found the face at " + std::to_string(start.box.x) + "," + std::to_string(start.box.y) + " (" +
+         std::to_string(start.box.width) + " px wide, " + to_string(start.source) + review + ")";
 }
 
 // The review check of `candide track` (track/review_check.h) on one frame, on demand: the
@@ -161,61 +174,63 @@ std::string BackgroundJob::review_one(const JobRequest& req, FrameSource& source
   return "checked";
 }
 
-// Propagation and "Adapt this frame", through the engine calls `candide track` makes: the
-// accepted frames gathered around the start, the models trained on them unless trained
-// models were given, one TrackingSetup, then propagate() or its one-frame form.
-std::string BackgroundJob::run_track(const JobRequest& req, FrameSource& source, TrackingModels& models) {
+// "Adapt this frame": the models readied and set up as the track call readies them (the
+// accepted frames gathered around the fit adapted from, the template trained on them unless
+// trained models were given), then the one-frame form of the propagation's adaptation.
+std::string BackgroundJob::adapt_one(const JobRequest& req, FrameSource& source, TrackingModels& models) {
   cv::Mat bgr;
   if (!source.read(req.from, bgr)) throw std::runtime_error("frame " + std::to_string(req.from) + " cannot be decoded");
   const cv::Mat start_gray = to_gray(bgr);
   const AcceptedFrames accepted = gather_accepted_frames(source, req.from, start_gray, req.start.b, req.key_frames);
-  if (req.trained) {
-    models.texture = req.trained->texture;
-    models.gradient = req.trained->gradient;
-  }
+  ready_models(models, ModelSource::from_trained(req.trained));
   train_if_untrained(models, accepted);
   if (cancel_.requested()) throw std::runtime_error("cancelled");
   TrackingSetup setup(models, accepted);
-  if (req.kind == JobKind::adapt) {
-    if (!source.read(req.to, bgr)) throw std::runtime_error("frame " + std::to_string(req.to) + " cannot be decoded");
-    std::optional<FrameRecord> rec = setup.adapt_one(req.to, to_gray(bgr), start_gray, req.start.b, &cancel_);
-    if (!rec) throw std::runtime_error("cancelled");
-    const std::string outcome = std::to_string(rec->evaluations) + " evaluations";
+  if (!source.read(req.to, bgr)) throw std::runtime_error("frame " + std::to_string(req.to) + " cannot be decoded");
+  std::optional<FrameRecord> rec = setup.adapt_one(req.to, to_gray(bgr), start_gray, req.start.b, &cancel_);
+  if (!rec) throw std::runtime_error("cancelled");
+  const std::string outcome = std::to_string(rec->evaluations) + " evaluations";
+  std::lock_guard<std::mutex> lock(mutex_);
+  results_.push_back(std::move(*rec));
+  done_ = 1;
+  return outcome;
+}
+
+// A propagation is the engine's track call (track/video_track.h) from the frame's fit, as
+// given, with the person's key frames and the models trained from them, if any: the same
+// accepted frames, checks, lost decisions and restarts as `candide track`. Each frame's record
+// is handed to the UI as it comes.
+std::string BackgroundJob::run_propagation(const JobRequest& req, FrameSource& source) {
+  TrackRequest q;
+  q.model = req.model;
+  q.source = &source;
+  q.start = req.from;
+  q.stop = req.to;
+  q.sigma = req.sigma;
+  q.first.choice = StartChoice::given_fit;
+  q.first.fit = parameters_to_fit(req.start.b, request_basis(req));
+  q.first.source = req.start.source;
+  q.first.review = false;  // the frame's record stays the session's
+  q.key_frames = req.key_frames;
+  q.tracker = req.settings;
+  q.models = ModelSource::from_trained(req.trained);
+  q.checks.review_every = kReviewEvery;
+  q.checks.stop_on_lost = req.stop_on_lost;
+  TrackCallbacks callbacks;
+  callbacks.on_frame = [&](const FrameRecord& r, const ShapeBasis&, const PropagationProgress& p) {
     std::lock_guard<std::mutex> lock(mutex_);
-    results_.push_back(std::move(*rec));
-    done_ = 1;
-    return outcome;
-  }
-  // The records propagate() works on: the range, holding only the start and the key frames.
-  std::vector<FrameRecord> frames(std::max(req.from, req.to) + 1);
-  for (int f = 0; f < static_cast<int>(frames.size()); ++f) frames[f].frame = f;
-  for (const FrameRecord& k : req.key_frames)
-    if (k.frame < static_cast<int>(frames.size())) frames[k.frame] = k;
-  frames[req.from] = req.start;
-  // The checked track of `candide track` (track/checked_track.h): the review check every
-  // kReviewEvery frames, the runaway bounds, and re-detection after a lost frame unless the
-  // person chose to stop there.
-  CheckedTrackSettings settings;
-  settings.review_every = kReviewEvery;
-  settings.stop_on_lost = req.stop_on_lost;
-  const CheckedTrack track = run_checked_track(
-      settings, models, setup, source, frames, req.from, req.to,
-      [&](const PropagationProgress& p) {
-        std::lock_guard<std::mutex> lock(mutex_);
-        results_.push_back(frames[p.frame]);
-        done_ = p.done;
-        if (p.frames_per_second > 0) fps_ = p.frames_per_second;
-      },
-      &cancel_);
-  const RecoverySummary& r = track.recovery;
-  std::string outcome = r.last.stop_reason;
+    results_.push_back(r);
+    done_ = p.done;
+    if (p.frames_per_second > 0) fps_ = p.frames_per_second;
+  };
+  const TrackReport r = track_video(q, callbacks, &cancel_).report;
+  std::string outcome = r.stop_reason;
   if (r.lost > 0 || r.redetected > 0)
     outcome += " (lost " + std::to_string(r.lost) + ", redetected " + std::to_string(r.redetected) + ")";
   // What the review check cost this run, as `candide track` reports it.
-  if (track.counts.reviewed > 0) {
+  if (r.reviewed > 0) {
     char text[80];
-    std::snprintf(text, sizeof text, "; review checks: %d, %.1f ms each", track.counts.reviewed,
-                  track.counts.review_ms / track.counts.reviewed);
+    std::snprintf(text, sizeof text, "; review checks: %d, %.1f ms each", r.reviewed, r.review_ms);
     outcome += text;
   }
   return outcome;
@@ -225,10 +240,11 @@ std::string BackgroundJob::work(JobRequest& req) {
   auto source = open_frame_source(req.media_path);
   if (req.kind == JobKind::detect) return detect_one(req, *source);
   if (req.kind == JobKind::review) return review_one(req, *source);
+  if (req.kind == JobKind::propagate) return run_propagation(req, *source);
   TrackingModels models(*req.model, req.settings);
   models.basis.set_shape_parameters(req.sigma);
   if (req.kind == JobKind::train) return run_train(req, *source, models);
-  return run_track(req, *source, models);
+  return adapt_one(req, *source, models);
 }
 
 }  // namespace candide::gui

@@ -1,9 +1,10 @@
 #pragma once
 // A background job on a worker thread: a propagation run, the adaptation of one frame
 // ("Adapt this frame"), training the tracking models from the key frames, or the face
-// detection of "Auto-fit" — each on a worker thread, so the UI keeps drawing. The job only
-// schedules engine work and hands results over: the tracking itself is the engine's
-// (track/tracking_setup.h, the same calls `candide track` makes). The worker owns what it
+// start of "Auto-fit" — each on a worker thread, so the UI keeps drawing. The job only
+// schedules engine work and hands results over: a propagation is the engine's track call and
+// Auto-fit its start call (track/video_track.h, track/track_start.h: what `candide track`
+// runs). The worker owns what it
 // touches — its own frame source, tracking models, the start frame's record and the key
 // frames (never a copy of every record) — and hands each finished frame to the UI thread
 // through a mutex-guarded queue; the UI applies them (and so the view can follow). A review
@@ -28,7 +29,7 @@ enum class JobKind {
   propagate,  // from `from` toward `to`
   adapt,      // frame `to` only, starting from frames[from]'s fit (from == to: its own fit)
   train,      // TrackingModels::train on every key frame; take_trained() afterwards
-  detect,     // "Auto-fit": the face detector on frame `to`, the mean mesh placed on the face
+  detect,     // "Auto-fit": the start of `track --detect` on frame `to` (track/track_start.h)
   review,     // "Check this frame": the review distance of frame `to`'s fit (`start`) to the landmarks
 };
 
@@ -49,6 +50,9 @@ struct JobRequest {
   // propagate: after a lost frame, re-detect and resume (the default, as `candide track`),
   // or end the run there.
   bool stop_on_lost = false;
+  // detect: keep the session's σ (other frames have fits under it) instead of fitting it to
+  // the detection, as a track's start fits it.
+  bool keep_sigma = false;
 };
 
 class BackgroundJob {
@@ -66,6 +70,8 @@ class BackgroundJob {
   JobKind kind() const { return kind_; }
   // After finished() of a train job: the trained models (null when training failed).
   std::shared_ptr<const TrackingModels> take_trained();
+  // After finished() of a detect job that fitted σ: the σ its fit goes with (else empty).
+  Eigen::VectorXd take_sigma();
 
   int from() const { return from_; }
   int to() const { return to_; }
@@ -80,7 +86,8 @@ class BackgroundJob {
   void run(JobRequest request);
   std::string work(JobRequest& req);  // the outcome; throws on failure
   std::string run_train(const JobRequest& req, FrameSource& source, TrackingModels& models);
-  std::string run_track(const JobRequest& req, FrameSource& source, TrackingModels& models);
+  std::string run_propagation(const JobRequest& req, FrameSource& source);
+  std::string adapt_one(const JobRequest& req, FrameSource& source, TrackingModels& models);
   std::string detect_one(const JobRequest& req, FrameSource& source);
   std::string review_one(const JobRequest& req, FrameSource& source);
 
@@ -94,6 +101,7 @@ class BackgroundJob {
   std::vector<FrameRecord> results_;
   std::string outcome_;
   std::shared_ptr<const TrackingModels> trained_;
+  Eigen::VectorXd sigma_;
   std::thread thread_;
 };
 

@@ -75,7 +75,6 @@ Eigen::VectorXd Session::starting_fit(int f) const {
   return b;
 }
 
-Eigen::Matrix2Xd Session::projected_vertices(const Eigen::VectorXd& b) const { return project_parameters(b, *basis_); }
 
 Eigen::Matrix2Xd Session::vertices(int f) const {
   if (!has_fit(f)) return Eigen::Matrix2Xd(2, 0);

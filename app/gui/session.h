@@ -53,8 +53,6 @@ class Session {
   // The fit an edit of frame f starts from: its own, else the nearest fitted frame's, else
   // a frontal mean face in the middle of the image.
   Eigen::VectorXd starting_fit(int f) const;
-  // The projected vertices of b under the current σ (2×n image points).
-  Eigen::Matrix2Xd projected_vertices(const Eigen::VectorXd& b) const;
   // Sets the project-wide shape units σ (one per model shape unit); every frame's vertices
   // follow, being derived from its fit.
   void set_sigma(const Eigen::VectorXd& sigma);

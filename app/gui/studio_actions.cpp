@@ -66,6 +66,9 @@ void StudioApp::auto_fit() {
   const int f = session_->current;
   JobRequest req = job_request(JobKind::detect);
   req.from = req.to = f;
+  // The start of a track fits σ; once other frames have fits under it, it is the person's and
+  // kept, so an Auto-fit never moves the other frames' meshes.
+  for (const FrameRecord& r : session_->frames()) req.keep_sigma = req.keep_sigma || (r.frame != f && r.b.size() > 0);
   jobs_.start(std::make_unique<BackgroundJob>(std::move(req)), UndoStep{"auto-fit frame " + std::to_string(f), {}});
   set_status("Looking for a face on frame " + std::to_string(f) + "…");
 }
@@ -239,6 +242,16 @@ void StudioApp::poll_job() {
   }
   const bool run = jobs_.job->kind() == JobKind::propagate;
   if (run) autosave_.run_frames_unsaved += static_cast<int>(results.size());
+  // Auto-fit's σ (handed over with its record) first, so the record is drawn under the σ it
+  // was fitted with; undone with it.
+  if (jobs_.job->kind() == JobKind::detect) {
+    const Eigen::VectorXd sigma = jobs_.job->take_sigma();
+    if (sigma.size() > 0 && sigma != session_->basis().shape_parameters()) {
+      jobs_.step.sigma_before = session_->basis().shape_parameters();
+      jobs_.step.sigma_after = sigma;
+      session_->set_sigma(sigma);
+    }
+  }
   for (FrameRecord& r : results) {
     const int f = r.frame;
     // A frame an earlier run fitted better keeps that fit (track/better_fit.h); the run goes

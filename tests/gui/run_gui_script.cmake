@@ -403,13 +403,14 @@ elseif(CHECK STREQUAL "landmark_import")
 elseif(CHECK STREQUAL "shape_units")
   # Ctrl+click on the "Mouth width" shape unit slider, type 0.35, Enter: the project's σ
   # holds 0.35 for it, frame 0's pose and AUs stay as they were, its projected vertices
-  # (the exported table) move. Undo takes σ back to 0, redo to 0.35 again.
+  # (the exported table) move. Undo takes σ back to the auto-fit's, redo to 0.35 again.
+  project_sigma("${OUT}/su_before.json" "Mouth width" before)
   project_sigma("${OUT}/su_set.json" "Mouth width" set)
   project_sigma("${OUT}/su_undone.json" "Mouth width" undone)
   project_sigma("${OUT}/su_redone.json" "Mouth width" redone)
   # (0.35 may be stored as 0.34999…, which truncates to 349 thousandths)
   expect("typing 0.35 into the Mouth width slider should set σ to 0.35, is ${set}/1000" set GREATER_EQUAL 349 AND set LESS_EQUAL 350)
-  expect("undo should take Mouth width back to 0, is ${undone}/1000" undone EQUAL 0)
+  expect("undo should take Mouth width back to the auto-fit's ${before}/1000, is ${undone}/1000" undone EQUAL before)
   expect("redo should set Mouth width to 0.35 again, is ${redone}/1000" redone EQUAL set)
   read_project("${OUT}/su_before.json" bj)
   read_project("${OUT}/su_set.json" sj)
@@ -424,15 +425,17 @@ elseif(CHECK STREQUAL "shape_units")
 
 elseif(CHECK STREQUAL "shape_drag")
   # With "shape" unlocked, dragging vertex 65 to (186, 239) solves pose, AUs and shape units
-  # together: the vertex lands within 1 px, σ is no longer all zero, and one Ctrl+Z takes
-  # both the fit and σ back.
+  # together: the vertex lands within 1 px, σ is no longer the auto-fit's, and one Ctrl+Z
+  # takes both the fit and σ back.
+  read_project("${OUT}/autofit.json" a)
   read_project("${OUT}/project.json" p)
-  string(JSON n LENGTH "${p}" sigma)
-  expect("the drag with shape unlocked should have moved some shape unit, σ is empty" n GREATER 0)
+  string(JSON a_sigma GET "${a}" sigma)
+  string(JSON p_sigma GET "${p}" sigma)
+  expect("the drag with shape unlocked should have moved some shape unit, σ is the auto-fit's" NOT p_sigma STREQUAL a_sigma)
   expect_vertex_near("${OUT}/frames.csv" 65 186 239)
   read_project("${OUT}/undone.json" u)
-  string(JSON un LENGTH "${u}" sigma)
-  expect("undo should take the shape units back to 0, σ has ${un} entries" un EQUAL 0)
+  string(JSON u_sigma GET "${u}" sigma)
+  expect("undo should take the shape units back to the auto-fit's" u_sigma STREQUAL a_sigma)
   project_frames("${u}" uf)
   expect("undo should give back the auto-fit, frame 0 is ${uf_0_status} by ${uf_0_source}"
          uf_0_status STREQUAL "adapted" AND uf_0_source STREQUAL "dlib68")

@@ -16,12 +16,6 @@ namespace fs = std::filesystem;
 
 std::string media(const std::string& name) { return std::string(CANDIDE_ASSETS_DIR) + "/media/" + name; }
 
-const ProjectFrame* frame_of(const Project& p, int f) {
-  for (const auto& pf : p.frames)
-    if (pf.frame == f) return &pf;
-  return nullptr;
-}
-
 TEST(GuiTrackAgreement, SameKeyFramesGiveSameFitsAndLostDecisions) {
   const std::string dir = test::temp_dir("gui_track_agreement");
   const std::string video = media("franck.mp4");
@@ -29,36 +23,21 @@ TEST(GuiTrackAgreement, SameKeyFramesGiveSameFitsAndLostDecisions) {
   // propagation must stop at; both are learnt from (template and lost threshold).
   auto r = test::run_candide("track '" + video + "' --detect --frames 0:41 --project " + dir + "/seed.json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  Project seed = load_project(dir + "/seed.json");
-  std::vector<ProjectFrame> keys;
-  for (const auto& pf : seed.frames)
-    if (pf.frame == 0 || pf.frame == 40) {
-      ProjectFrame k = pf;
-      k.status = FrameStatus::key;
-      k.source = RecordSource::person;
-      keys.push_back(k);
-    }
-  ASSERT_EQ(keys.size(), 2u);
-  seed.frames = keys;
+  const Project seed = test::key_frames_project(load_project(dir + "/seed.json"), {0, 40}, {0, 40});
+  ASSERT_EQ(seed.frames.size(), 2u);
   save_project(dir + "/cli.json", seed);
-  save_project(dir + "/gui.json", seed);
 
   r = test::run_candide("track '" + video + "' --frames 0:51 --project " + dir + "/cli.json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("reached key frame 40"), std::string::npos) << r.out;
 
-  test::write_text(dir + "/propagate.json",
-                   "{\"steps\":[{\"frames\":2},{\"click\":\"Propagate →\"},{\"wait_job\":true},{\"frames\":2},"
-                   "{\"save\":\"project.json\"}]}");
-  r = test::run_candide("gui --headless --script " + dir + "/propagate.json --out " + dir + "/gui " + dir + "/gui.json");
-  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  const Project gui = test::project_after_gui_steps(dir, "gui", seed, "{\"click\":\"Propagate →\"},{\"wait_job\":true}");
 
   const Project cli = load_project(dir + "/cli.json");
-  const Project gui = load_project(dir + "/gui/project.json");
   int compared = 0;
   for (int f = 0; f <= 41; ++f) {
-    const ProjectFrame* c = frame_of(cli, f);
-    const ProjectFrame* g = frame_of(gui, f);
+    const ProjectFrame* c = test::project_frame(cli, f);
+    const ProjectFrame* g = test::project_frame(gui, f);
     // A frame lost on one side only would stop one run early: presence must agree too.
     ASSERT_EQ(g != nullptr, c != nullptr) << "frame " << f << " is fitted by only one of them";
     if (!c) continue;
@@ -80,12 +59,12 @@ TEST(GuiTrackAgreement, SameKeyFramesGiveSameFitsAndLostDecisions) {
       if (c->status == FrameStatus::propagated) {
         EXPECT_LT(c->error / c->lost_threshold, 1.0) << "frame " << f;
       }
-      EXPECT_EQ(c->lost_threshold, frame_of(cli, 1)->lost_threshold) << "one run, one threshold: frame " << f;
+      EXPECT_EQ(c->lost_threshold, test::project_frame(cli, 1)->lost_threshold) << "one run, one threshold: frame " << f;
     }
   }
   EXPECT_GE(compared, 12) << "too few frames were propagated to compare";
-  EXPECT_EQ(frame_of(gui, 41), nullptr) << "the propagation went past the key frame";
-  EXPECT_EQ(frame_of(gui, 40)->status, FrameStatus::key);
+  EXPECT_EQ(test::project_frame(gui, 41), nullptr) << "the propagation went past the key frame";
+  EXPECT_EQ(test::project_frame(gui, 40)->status, FrameStatus::key);
 }
 
 }  // namespace

@@ -38,25 +38,34 @@ std::vector<ProjectFrame> saved(std::initializer_list<std::pair<int, FrameStatus
 TEST(TrackResume, WhereASavedTrackGoesOn) {
   using S = FrameStatus;
   // Nothing saved, or not the start frame: from the start.
-  EXPECT_EQ(resume_point({}, 0, 9).kind, ResumePoint::fresh);
-  EXPECT_EQ(resume_point(saved({{3, S::key}}), 0, 9).kind, ResumePoint::fresh);
+  EXPECT_EQ(resume_point({}, 0, 9, false).kind, ResumePoint::fresh);
+  EXPECT_EQ(resume_point(saved({{3, S::key}}), 0, 9, false).kind, ResumePoint::fresh);
   // Saved 0–4 (not sorted): on from 4.
   ResumePoint p = resume_point(saved({{2, S::propagated}, {0, S::adapted}, {1, S::propagated}, {4, S::propagated},
                                       {3, S::propagated}, {8, S::key}}),
-                               0, 9);
+                               0, 9, false);
   EXPECT_EQ(p.kind, ResumePoint::resume);
   EXPECT_EQ(p.frame, 4);
-  // Reached the range's end, a lost frame, or a key frame after the start: complete.
-  EXPECT_EQ(resume_point(saved({{0, S::adapted}, {1, S::propagated}, {2, S::propagated}}), 0, 2).kind,
+  // Reached the range's end, a key frame after the start, or (--stop-on-lost) a lost frame: complete.
+  EXPECT_EQ(resume_point(saved({{0, S::adapted}, {1, S::propagated}, {2, S::propagated}}), 0, 2, false).kind,
             ResumePoint::complete);
-  p = resume_point(saved({{0, S::adapted}, {1, S::lost}}), 0, 9);
+  p = resume_point(saved({{0, S::adapted}, {1, S::lost}}), 0, 9, true);
   EXPECT_EQ(p.kind, ResumePoint::complete);
   EXPECT_EQ(p.frame, 1);
-  EXPECT_EQ(resume_point(saved({{0, S::key}, {1, S::propagated}, {2, S::key}}), 0, 9).kind, ResumePoint::complete);
+  EXPECT_EQ(resume_point(saved({{0, S::key}, {1, S::propagated}, {2, S::key}}), 0, 9, false).kind, ResumePoint::complete);
+  // Re-detecting after a loss, the track went on: the lost frames are walked over, and a run
+  // killed inside the re-detection goes on from its last saved lost frame.
+  p = resume_point(saved({{0, S::adapted}, {1, S::lost}, {2, S::lost}, {3, S::redetected}, {4, S::propagated}}), 0, 9,
+                   false);
+  EXPECT_EQ(p.kind, ResumePoint::resume);
+  EXPECT_EQ(p.frame, 4);
+  p = resume_point(saved({{0, S::adapted}, {1, S::lost}, {2, S::lost}}), 0, 9, false);
+  EXPECT_EQ(p.kind, ResumePoint::resume);
+  EXPECT_EQ(p.frame, 2);
   // A key frame at the start is where the track began, not where it stopped.
-  EXPECT_EQ(resume_point(saved({{0, S::key}, {1, S::propagated}}), 0, 9).frame, 1);
+  EXPECT_EQ(resume_point(saved({{0, S::key}, {1, S::propagated}}), 0, 9, false).frame, 1);
   // Backward: from 9 down.
-  p = resume_point(saved({{9, S::adapted}, {8, S::propagated}, {7, S::propagated}}), 9, 0);
+  p = resume_point(saved({{9, S::adapted}, {8, S::propagated}, {7, S::propagated}}), 9, 0, false);
   EXPECT_EQ(p.kind, ResumePoint::resume);
   EXPECT_EQ(p.frame, 7);
 }

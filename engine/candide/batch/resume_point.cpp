@@ -4,7 +4,7 @@
 
 namespace candide {
 
-ResumePoint resume_point(const std::vector<ProjectFrame>& frames, int start, int stop) {
+ResumePoint resume_point(const std::vector<ProjectFrame>& frames, int start, int stop, bool lost_ends_track) {
   std::unordered_map<int, FrameStatus> saved;
   saved.reserve(frames.size());
   for (const ProjectFrame& f : frames)
@@ -19,7 +19,8 @@ ResumePoint resume_point(const std::vector<ProjectFrame>& frames, int start, int
       p.frame = f - step;
       return p;
     }
-    const bool stopped_here = it->second == FrameStatus::lost || (f != start && it->second == FrameStatus::key);
+    const bool stopped_here =
+        (lost_ends_track && it->second == FrameStatus::lost) || (f != start && it->second == FrameStatus::key);
     if (stopped_here || f == stop) {
       p.kind = ResumePoint::complete;
       p.frame = f;

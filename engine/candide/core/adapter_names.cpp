@@ -38,6 +38,4 @@ const std::vector<std::string>& adapter_names() {
   return names;
 }
 
-bool is_adapter_name(const std::string& name) { return parse_method(name).has_value(); }
-
 }  // namespace candide

@@ -20,6 +20,5 @@ Method method_from_string(const std::string& name, const std::string& what);
 // In the order help texts and `candide eval` list them.
 const std::vector<Method>& all_methods();
 const std::vector<std::string>& adapter_names();
-bool is_adapter_name(const std::string& name);
 
 }  // namespace candide

@@ -61,7 +61,8 @@ std::string start_text(const EvaluationStart& s) {
     case StartKind::truth: return "truth: every method starts from the true fit of frame 0, under the true shape units";
     case StartKind::landmarks:
       return "landmarks: frame 0's true 113 vertices written as '" + s.landmark_file +
-             "' and read back through --init-landmarks, which fits the shape units with the pose and the AUs";
+             "' and read back through --init-landmarks, which fits the shape units with the pose and the AUs, "
+             "refined by the exhaustive search with Eq. 4 against the trained texture model";
     case StartKind::detect:
       return "detect: the start of track --detect (" + std::string(to_string(s.detector)) + ") on frame 0 fits the pose, the AUs and the shape "
              "units (to the landmarks of " + std::to_string(s.shape_frames) + " frame" + (s.shape_frames == 1 ? "" : "s") +
@@ -157,7 +158,8 @@ std::string summary_markdown(const EvaluationReport& report) {
   md += std::to_string(n) + " frames. Start: " + start_text(report.settings->start) + "; every method tracks frames 1–" +
         std::to_string(n - 1) + " and the statistics are over those frames. The exhaustive search minimises " +
         (report.settings->tracker.error == ErrorKind::pca ? std::string("Eq. 4") : std::string("Eq. 7")) + " (" +
-        search_text(report.settings->tracker.exhaustive) + "); a lost frame is counted and the track goes on from its fit.\n\n";
+        search_text(report.settings->tracker.exhaustive) + "); a lost frame is counted, and the track re-detects on the next frames and goes on from the first "
+        "accepted detection, as `candide track` does (the frames between are lost with no fit, not measured).\n\n";
   md += "## Training\n\n" + report.training->text() + "\n\n";
   md += "## Per method\n\n| method | frames fitted | lost frames | evaluations per frame | ms per frame | mean vertex error (px) |\n"
         "| --- | --- | --- | --- | --- | --- |\n";

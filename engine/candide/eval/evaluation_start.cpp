@@ -2,13 +2,8 @@
 
 #include <filesystem>
 
-#include "candide/adapt/detected_start.h"
-#include "candide/adapt/face_detector.h"
-#include "candide/fit/landmark_start.h"
 #include "candide/geometry/fit.h"
 #include "candide/io/pts_file.h"
-#include "candide/track/frame_source.h"
-#include "candide/track/video_shape_start.h"
 #include "candide/util/input_error.h"
 
 namespace candide {
@@ -43,47 +38,30 @@ EvaluationStart make_evaluation_start(StartKind kind, const GroundTruthSequence&
                                       const std::string& work_dir, int shape_frames) {
   EvaluationStart start;
   start.kind = kind;
-  if (kind == StartKind::truth) return start;
-  const ShapeBasis mean_shape(model, sequence.truth.au_codes);  // σ = 0: what a new user starts from
-  if (kind == StartKind::landmarks) {
-    std::filesystem::create_directories(work_dir);
-    start.landmark_file = (std::filesystem::path(work_dir) / "frame0_true_vertices.pts").string();
-    write_pts(start.landmark_file, sequence.truth.vertices[0]);
-    const LandmarkStart fitted = start_from_landmark_files(mean_shape, {start.landmark_file}, ShapeMode::fit);
-    start.sigma = fitted.sigma;
-    ShapeBasis person = mean_shape;
-    person.set_shape_parameters(start.sigma);
-    start.b = fit_to_parameters(fitted.fits.front(), person);
-    return start;
-  }
-  auto source = open_frame_source(sequence.frames_dir);
-  cv::Mat bgr;
-  if (!source->read(0, bgr)) throw InputError("Frame 0 of '" + sequence.frames_dir + "' cannot be decoded.");
-  if (kind == StartKind::detect) {
-    const DetectorChoice choice = resolve_detector(DetectorChoice::automatic);
-    std::string why;
-    const auto found = detect_fit(mean_shape, bgr, choice, /*solve_shape=*/true, &why);
-    if (!found)
-      throw InputError("No face was found in frame 0 of '" + sequence.frames_dir + "' for --start detect (" + why + ").");
-    start.detector = found->source;
-    start.sigma = shape_parameters_of(found->fit, model);
-    ShapeBasis person = mean_shape;
-    person.set_shape_parameters(start.sigma);
-    start.b = fit_to_parameters(found->fit, person);
-    if (auto shape = video_shape_start(mean_shape, *source, 0, found->ibug68, shape_frames, false)) {
-      start.sigma = shape->sigma;
-      start.b = shape->start_b;
-      start.shape_frames = static_cast<int>(shape->frames.size());
+  StartRequest& r = start.request;
+  r.review = false;  // the report measures the start against the truth, not the detector
+  switch (kind) {
+    case StartKind::truth: {
+      ShapeBasis truth(model, sequence.truth.au_codes);
+      truth.set_shape_parameters(sequence.sigma);
+      r.choice = StartChoice::given_fit;
+      r.fit = parameters_to_fit(sequence.truth.rows[0].b, truth);
+      r.source = RecordSource::truth;
+      break;
     }
-    start.refine = true;
-    return start;
+    case StartKind::landmarks:
+      std::filesystem::create_directories(work_dir);
+      start.landmark_file = (std::filesystem::path(work_dir) / "frame0_true_vertices.pts").string();
+      write_pts(start.landmark_file, sequence.truth.vertices[0]);
+      r.choice = StartChoice::landmark_files;
+      r.landmark_files = {start.landmark_file};
+      break;
+    case StartKind::detect:
+      r.choice = StartChoice::detect_landmarks;
+      r.shape_frames = shape_frames;
+      break;
+    case StartKind::haar: r.choice = StartChoice::detect_haar; break;
   }
-  const auto face = detect_face(bgr);
-  if (!face) throw InputError("No face was found in frame 0 of '" + sequence.frames_dir + "' for --start haar.");
-  start.detector = RecordSource::haar;
-  start.sigma = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(model.shape_units.size()));
-  start.b = fit_to_parameters(initial_fit_from_detection(model, *face), mean_shape);
-  start.refine = true;
   return start;
 }
 

@@ -1,22 +1,24 @@
 #pragma once
-// Where an evaluation's track starts (`candide eval --start`): every start path a user has,
-// run through the same code the commands run, so the report measures what a user gets.
-//   truth      frame 0's true fit and the true σ (the paper's experiment);
+// Where an evaluation's track starts (`candide eval --start`): every start path a user has, made
+// by the start call the commands make (track/track_start.h), so the report measures what a
+// user gets. The models are the evaluation's (trained on the sequence's first frames at their
+// true fits, under the start's σ), and a placement is refined by them as `track --model-dir`
+// refines it.
+//   truth      frame 0's true fit and the true σ (the paper's experiment), as a given fit;
 //   landmarks  frame 0's true 113 vertices written as a .pts and read back through the
 //              --init-landmarks path (fit/landmark_start.h), which fits σ with the pose and AUs;
-//   detect     the automatic start of `candide track --detect --model-dir`: dlib's 68 landmarks
-//              (adapt/detected_start.h; the Haar box when its model file is missing) fit the
-//              pose, AUs and σ — σ from frame 0 alone, or with shape_frames > 1 from the points
-//              of that many frames over the first seconds (track/video_shape_start.h) — then
-//              the exhaustive search with Eq. 4 against the trained texture model refines it;
-//   haar       the start before the landmarks: OpenCV's Haar box places the mean shape (σ = 0),
-//              refined the same way (`track --detect --detector haar --model-dir`).
+//   detect     the automatic start of `candide track --detect`: dlib's 68 landmarks fit the
+//              pose, AUs and σ (σ from frame 0 alone, or with shape_frames > 1 from the points
+//              of that many frames over the first seconds; the Haar box when dlib's model file
+//              is missing);
+//   haar       the start before the landmarks: OpenCV's Haar box places the mean shape (σ = 0).
 #include <Eigen/Core>
 #include <string>
 
 #include "candide/core/frame_record.h"
 #include "candide/eval/ground_truth_sequence.h"
 #include "candide/model/model.h"
+#include "candide/track/track_start.h"
 
 namespace candide {
 
@@ -28,16 +30,15 @@ StartKind start_kind_from_string(const std::string& text);  // throws InputError
 
 struct EvaluationStart {
   StartKind kind = StartKind::truth;
-  Eigen::VectorXd b;         // frame 0's start over the truth's AUs; empty: the true fit
-  Eigen::VectorXd sigma;     // the σ the track runs with; empty: the true σ
-  bool refine = false;       // refine b by the exhaustive search (Eq. 4) once the models are trained
+  StartRequest request;      // what the start call is asked (truth: made by SequenceEvaluation from the sequence)
   std::string landmark_file; // landmarks: the .pts written and read back
+  // Known once the start is made (SequenceEvaluation):
+  Eigen::VectorXd sigma;     // the σ the start fitted, the track runs with (truth: empty, the true σ)
   RecordSource detector = RecordSource::none;  // detect, haar: the detector that ran (dlib68 | haar)
   int shape_frames = 1;      // detect: the frames σ was fitted to
 };
 
-// Makes the start. `work_dir` (created) receives the landmarks start's .pts. Throws
-// InputError when the detector finds no face in frame 0.
+// The request for `kind` on `sequence`. `work_dir` (created) receives the landmarks start's .pts.
 EvaluationStart make_evaluation_start(StartKind kind, const GroundTruthSequence& sequence, const Model& model,
                                       const std::string& work_dir, int shape_frames = 1);
 

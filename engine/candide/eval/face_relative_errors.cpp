@@ -1,6 +1,7 @@
 #include "candide/eval/face_relative_errors.h"
 
 #include <array>
+#include <cmath>
 
 namespace candide {
 namespace {
@@ -30,6 +31,7 @@ RelativeErrors relative_errors(const std::vector<Eigen::Matrix2Xd>& truth, const
   std::vector<double> px, fraction;
   int above = 0;
   for (size_t f = 1; f < errors.size(); ++f) {
+    if (std::isnan(errors[f].vertex_px)) continue;  // lost with no fit: not measured
     const double d = eye_centre_distance(truth[f]);
     px.push_back(errors[f].vertex_px);
     fraction.push_back(errors[f].vertex_px / d);

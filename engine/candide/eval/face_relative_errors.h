@@ -15,7 +15,7 @@ double eye_centre_distance(const Eigen::Matrix2Xd& vertices);
 
 struct RelativeErrors {
   double frame0_px = 0, frame0_fraction = 0;  // the start's mean vertex error
-  Statistics px, fraction;                    // over the frames tracked (1 … n−1)
+  Statistics px, fraction;                    // over the frames tracked (1 … n−1) given a fit
   double threshold = 0.1;                     // a frame "above" has a mean vertex error > threshold · its eye distance
   double share_above = 0;                     // of the frames tracked
 };

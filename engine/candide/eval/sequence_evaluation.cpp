@@ -6,8 +6,7 @@
 #include "candide/geometry/fit.h"
 #include "candide/geometry/record_vertices.h"
 #include "candide/texture/gray_image.h"
-#include "candide/track/refined_start.h"
-#include "candide/track/tracking_setup.h"
+#include "candide/track/video_track.h"
 #include "candide/util/input_error.h"
 
 namespace candide {
@@ -18,12 +17,6 @@ TrackerSettings tracker_settings(const GroundTruthSequence& s, const EvaluationS
   TrackerSettings t = e.tracker;
   t.free_units = s.truth.au_codes;
   return t;
-}
-
-cv::Mat read_gray(FrameSource& source, int f) {
-  cv::Mat bgr;
-  if (!source.read(f, bgr)) throw InputError("Frame " + std::to_string(f) + " of '" + source.path() + "' cannot be decoded.");
-  return to_gray(bgr);
 }
 
 // The AAM's training frames: TrackingModels::train spreads at most this many evenly.
@@ -52,35 +45,49 @@ std::string TrainingStatement::text() const {
 }
 
 SequenceEvaluation::SequenceEvaluation(const Model& model, const GroundTruthSequence& sequence, EvaluationSettings settings)
-    : sequence_(sequence), settings_(std::move(settings)), models_(model, tracker_settings(sequence, settings_)) {
+    : sequence_(sequence),
+      settings_(std::move(settings)),
+      models_(std::make_shared<TrackingModels>(model, tracker_settings(sequence, settings_))) {
   const int n = sequence.frame_count();
   const int k = settings_.train_frames;
   if (k < 1 || k > n)
     throw InputError("--train-frames " + std::to_string(k) + " is not within 1 and the " + std::to_string(n) +
                      " frames of the sequence '" + sequence.dir + "'.");
-  // The track runs under the start's σ (a landmark start fits its own; detection has none);
-  // the models are trained at the true fits of frames 0 … K−1 under that σ, as a user's
-  // models would be trained on fits made with it.
-  const EvaluationStart& start = settings_.start;
-  models_.basis.set_shape_parameters(start.sigma.size() ? start.sigma : sequence.sigma);
   source_ = open_frame_source(sequence.frames_dir);
-
+  cv::Mat start_bgr;
   std::vector<cv::Mat> grays;
   std::vector<Eigen::VectorXd> fits;
   for (int f = 0; f < k; ++f) {
-    grays.push_back(read_gray(*source_, f));
+    cv::Mat bgr;
+    if (!source_->read(f, bgr))
+      throw InputError("Frame " + std::to_string(f) + " of '" + source_->path() + "' cannot be decoded.");
+    if (f == 0) start_bgr = bgr;
+    grays.push_back(to_gray(bgr));
     fits.push_back(sequence.truth.rows[f].b);
   }
-  start_gray_ = grays.front();
-  models_.train(grays, fits, kMaxGradientFrames);
-  start_b_ = start.b.size() ? start.b : sequence.truth.rows[0].b;
-  // As `candide track --detect --model-dir` refines a detection: the same function.
-  if (start.refine) start_b_ = refine_start(models_, start_gray_, start_b_).b;
+  // The start by the start call `candide track` makes, from the mean shape (what a new user
+  // starts from); the models trained at the true fits of frames 0 … K−1 under the start's σ,
+  // as a user's models would be trained on fits made with it; a placement refined by them.
+  EvaluationStart& start = settings_.start;
+  // The truth is the sequence's own: a default EvaluationStart asks for it.
+  if (start.kind == StartKind::truth) start = make_evaluation_start(StartKind::truth, sequence, model, "");
+  TrackStart made;
+  try {
+    made = make_track_start(start.request, start_bgr, 0, *models_,
+                            ModelSource::from_training_set(grays, fits, kMaxGradientFrames), source_.get());
+  } catch (const NoFaceFound& e) {
+    throw InputError("No face was found in frame 0 of '" + sequence.frames_dir + "' for --start " + to_string(start.kind) +
+                     " (" + e.why + ").");
+  }
+  start_b_ = made.b;
+  if (start.kind != StartKind::truth) start.sigma = models_->basis.shape_parameters();  // the truth's is the sequence's
+  if (start.kind == StartKind::detect || start.kind == StartKind::haar) start.detector = made.source;
+  if (!made.shape_frames.empty()) start.shape_frames = static_cast<int>(made.shape_frames.size());
 
   training_.frame_count = k;
-  training_.texture_modes = models_.texture.mode_count();
-  training_.variance_fraction = models_.settings.variance_fraction;
-  training_.variance_kept = models_.texture.variance_kept();
+  training_.texture_modes = models_->texture.mode_count();
+  training_.variance_fraction = models_->settings.variance_fraction;
+  training_.variance_kept = models_->texture.variance_kept();
   const int m = std::min(k, kMaxGradientFrames);
   for (int j = 0; j < m; ++j) training_.gradient_frames.push_back(j * k / m);  // as TrackingModels::train picks them
   for (int i = 0; i < sequence.sigma.size(); ++i)
@@ -92,39 +99,38 @@ SequenceEvaluation::SequenceEvaluation(const Model& model, const GroundTruthSequ
 
 MethodRun SequenceEvaluation::run(Method method, const ProgressCallback& progress) {
   const int n = sequence_.frame_count();
-  models_.settings.method = method;
-  // Set up as `candide track` does, from the true start fit.
-  TrackingSetup setup(models_, start_gray_, start_b_);
+  // A user's track with the evaluation's start and models (track/video_track.h); the checks
+  // and the recovery are `candide track`'s defaults.
+  TrackRequest q;
+  q.model = &models_->basis.model();
+  q.source = source_.get();
+  q.start = 0;
+  q.stop = n - 1;
+  q.tracker = models_->settings;
+  q.tracker.method = method;
+  q.first.choice = StartChoice::given_fit;
+  q.first.fit = parameters_to_fit(start_b_, models_->basis);
+  q.first.source = record_source_of(settings_.start.kind);
+  q.first.review = false;
+  q.models = ModelSource::from_trained(models_);
+  TrackCallbacks callbacks;
+  callbacks.on_frame = [&](const FrameRecord&, const ShapeBasis&, const PropagationProgress& p) {
+    if (progress) progress({p.frame, n - 1, p.frame, p.frames_per_second});
+  };
+  TrackResult track = track_video(q, callbacks);
+  if (track.frames.back().status == FrameStatus::none)
+    throw InputError("Tracking '" + sequence_.frames_dir + "' with " + to_string(method) + " stopped: " +
+                     track.report.stop_reason + ".");
+  if (progress) progress({n - 1, n - 1, n - 1, 0});
 
   MethodRun run;
   run.method = method;
-  run.frames.resize(n);
-  for (int f = 0; f < n; ++f) run.frames[f].frame = f;
-  FrameRecord& first = run.frames[0];
-  setup.record_start(first);
-  first.status = FrameStatus::key;
-  first.source = record_source_of(settings_.start.kind);
-
-  PropagationContext ctx = setup.context(*source_);
-  int from = 0;
-  while (from < n - 1) {
-    const PropagationSummary s = propagate(ctx, run.frames, from, n - 1, [&](const PropagationProgress& p) {
-      if (progress) progress({p.frame, n - 1, p.frame, p.frames_per_second});
-    });
-    run.stops.push_back(s.stop_reason);
-    if (s.lost_frame < 0 && s.last_frame < n - 1)
-      throw InputError("Tracking '" + sequence_.frames_dir + "' with " + to_string(method) + " stopped: " + s.stop_reason + ".");
-    // A fit that is not a number cannot be measured or tracked from: the lost frame keeps
-    // its predecessor's fit instead (still marked lost), so no NaN reaches the report.
-    FrameRecord& last = run.frames[s.last_frame];
-    if (!last.b.allFinite()) last.b = run.frames[s.last_frame - 1].b;
-    from = s.last_frame;
-  }
-  if (progress) progress({n - 1, n - 1, n - 1, 0});
+  run.frames = std::move(track.frames);
+  run.stops = {track.report.stop_reason};
   // The estimates' vertices under the run's σ, as the track projected them.
   for (int f = 0; f < n; ++f)
     run.errors.push_back(frame_errors(sequence_.truth.rows[f], sequence_.truth.vertices[f], run.frames[f],
-                                      record_vertices(run.frames[f], models_.basis)));
+                                      record_vertices(run.frames[f], models_->basis)));
   run.summary = summarize(run.errors);
   run.relative = relative_errors(sequence_.truth.vertices, run.errors);
   return run;

@@ -1,9 +1,11 @@
 #pragma once
 // An evaluation run on a synthetic sequence (the paper's Figure 6 experiment): train what the
 // adapters need from the first K frames at their true fits, then track the whole sequence with each
-// method from the true fit of frame 0, the way `candide track` does (TrackingModels, propagate, the
-// lost rule from the start frame, every frame scored with Eq. 4), and measure every frame against
-// the truth.
+// method from the start (by default the true fit of frame 0) by the engine's one track call, as
+// `candide track --model-dir` runs it (track/video_track.h: the lost rule from the start frame,
+// every frame scored with Eq. 4, the frame checks, re-detection after a lost frame), and measure
+// every frame against the truth. What differs from a user's track is in the request: the models
+// (trained on the truth) and the start (made once, then given to every method's track).
 #include <memory>
 #include <string>
 #include <vector>
@@ -64,20 +66,19 @@ class SequenceEvaluation {
 
   // The fit every run starts from (the start's, refined when it asks to be) and its σ.
   const Eigen::VectorXd& start_b() const { return start_b_; }
-  const Eigen::VectorXd& start_sigma() const { return models_.basis.shape_parameters(); }
+  const Eigen::VectorXd& start_sigma() const { return models_->basis.shape_parameters(); }
 
-  // Tracks frames 1 … n−1 with `method` from the start (by default the true fit of frame 0). A frame the lost rule
-  // marks keeps its status, and the track goes on from its fit (as a person pressing
-  // Propagate again would), so every frame has an error and a lost track shows as a curve
-  // that stays high. `progress` receives frames done of n−1.
+  // Tracks frames 1 … n−1 with `method` from the start (by default the true fit of frame 0),
+  // as `candide track` does: a lost frame keeps its status and fit, the track re-detects on
+  // the following frames and resumes from the first accepted detection; the frames between are
+  // lost with no fit, counted lost and not measured. `progress` receives frames done of n−1.
   MethodRun run(Method method, const ProgressCallback& progress = {});
 
  private:
   const GroundTruthSequence& sequence_;
   EvaluationSettings settings_;
-  TrackingModels models_;
+  std::shared_ptr<TrackingModels> models_;  // trained once, shared by every method's track
   std::unique_ptr<FrameSource> source_;
-  cv::Mat start_gray_;
   Eigen::VectorXd start_b_;
   TrainingStatement training_;
 };

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "candide/geometry/projection.h"
@@ -18,14 +19,19 @@ double angle_difference(double a, double b) {
 
 FrameErrors frame_errors(const FrameRecord& truth, const Eigen::Matrix2Xd& truth_vertices, const FrameRecord& estimate,
                          const Eigen::Matrix2Xd& estimate_vertices) {
-  if (estimate.b.size() != truth.b.size() || estimate_vertices.cols() != truth_vertices.cols() ||
-      truth.b.size() < kPoseParams)
-    throw std::invalid_argument("frame_errors: the estimate and the truth have different sizes");
   FrameErrors e;
   e.frame = estimate.frame;
   e.status = estimate.status;
   e.evaluations = estimate.evaluations;
   e.ms = estimate.ms;
+  if (estimate.b.size() == 0 && estimate.status == FrameStatus::lost) {  // lost with no fit: nothing to measure
+    e.abs_error = Eigen::VectorXd::Constant(truth.b.size(), std::numeric_limits<double>::quiet_NaN());
+    e.vertex_px = std::numeric_limits<double>::quiet_NaN();
+    return e;
+  }
+  if (estimate.b.size() != truth.b.size() || estimate_vertices.cols() != truth_vertices.cols() ||
+      truth.b.size() < kPoseParams)
+    throw std::invalid_argument("frame_errors: the estimate and the truth have different sizes");
   e.abs_error = (estimate.b - truth.b).cwiseAbs();
   for (int i = 0; i < 3; ++i) e.abs_error[i] = angle_difference(estimate.b[i], truth.b[i]);
   e.vertex_px =
@@ -55,12 +61,13 @@ MethodSummary summarize(const std::vector<FrameErrors>& errors) {
   double evaluations = 0, ms = 0;
   for (const FrameErrors& e : errors) {
     if (e.status == FrameStatus::key) continue;
+    if (e.status == FrameStatus::lost) m.lost_frames.push_back(e.frame);
+    if (std::isnan(e.vertex_px)) continue;  // lost with no fit: counted lost, not measured
     ++m.frames;
     for (int i = 0; i < dim; ++i) per_parameter[i].push_back(e.abs_error[i]);
     vertex.push_back(e.vertex_px);
     evaluations += double(e.evaluations);
     ms += e.ms;
-    if (e.status == FrameStatus::lost) m.lost_frames.push_back(e.frame);
   }
   for (auto& values : per_parameter) m.parameters.push_back(statistics(std::move(values)));
   m.vertex_px = statistics(std::move(vertex));

@@ -22,7 +22,8 @@ struct FrameErrors {
 };
 
 // `estimate` and its projected vertices must be of the truth's sizes (throws
-// std::invalid_argument).
+// std::invalid_argument), unless it is a lost frame with no fit (re-detection found no face
+// there): its errors are then NaN, and summaries count it lost without measuring it.
 FrameErrors frame_errors(const FrameRecord& truth, const Eigen::Matrix2Xd& truth_vertices, const FrameRecord& estimate,
                          const Eigen::Matrix2Xd& estimate_vertices);
 
@@ -35,14 +36,15 @@ Statistics statistics(std::vector<double> values);
 
 // The adapter it summarises is its MethodRun's (sequence_evaluation.h).
 struct MethodSummary {
-  int frames = 0;                      // frames the adapter fitted (the start is given, not counted)
+  int frames = 0;                      // frames given a fit (the start is given, not counted)
   std::vector<Statistics> parameters;  // per parameter of b
   Statistics vertex_px;
-  std::vector<int> lost_frames;        // frames the lost rule marked
+  std::vector<int> lost_frames;        // frames marked lost, with a fit or without
   double evaluations_per_frame = 0, ms_per_frame = 0;
 };
 
-// Over the frames the adapter fitted: every row but key frames (the start, given its truth).
+// Over the frames the track fitted: every row but key frames (the start, given its truth)
+// and lost frames without a fit.
 MethodSummary summarize(const std::vector<FrameErrors>& errors);
 
 }  // namespace candide
