@@ -63,6 +63,9 @@ VideoShape shape_from_first_frames(const ShapeBasis& basis, FrameSource& source,
   double scale = 0;
   for (const LandmarkFrame& lf : points) scale += (*lf.start)[5] / points.size();
   settings.pull = ibug68_shape_pull(scale);
+  // Each frame's pose and AUs under the one-frame start's own prior (pitch and units near an
+  // upright, closed face: adapt/ibug68_start.h), so σ does not trade with a pitched reading.
+  settings.frame_prior = ibug68_start_prior(scale);
   const ShapeFitResult r = fit_shape_to_frames(mean_shape, points, settings);
   out.sigma = r.sigma;
   out.units_at_bound = r.units_at_bound;
