@@ -62,6 +62,7 @@ int run_headless(std::unique_ptr<Session> session, const std::string& script_pat
     int mesh;
   };
   std::vector<Row> rows;
+  std::string quit_early;  // why the run fails: the session quit with steps unplayed
   {
     StudioApp app(std::move(session), StudioOptions{true, out_dir, autosave_seconds});
     KeyEventQueue keys;  // a script's "tap" goes through it, as a window's keys do
@@ -89,7 +90,15 @@ int run_headless(std::unique_ptr<Session> session, const std::string& script_pat
         cv::flip(gl.read_buffer(), shot, 0);
         write_image_file(path, shot, "the screenshot");
       }
-      if (app.wants_quit()) break;  // File → Quit (after the save prompt, if it asked)
+      if (app.wants_quit()) {
+        // File → Quit (after the save prompt, if it asked). A script ends by playing all its
+        // steps or by a quit at its last step; a quit before that would skip the checks left.
+        if (!player.may_quit())
+          quit_early = "The script '" + script_path + "' ended early: the session quit at UI frame " +
+                       std::to_string(index) + " (video frame " + std::to_string(app.session().current) + ") with " +
+                       player.first_unplayed() + " unplayed.";
+        break;
+      }
       if (index > 2000000) throw InputError("The script '" + script_path + "' did not finish.");
     }
     app.shutdown();
@@ -103,6 +112,7 @@ int run_headless(std::unique_ptr<Session> session, const std::string& script_pat
   log << "ui_frame,ms,job_running,current_frame,shown_frame,mesh_frame\n";
   for (const Row& r : rows)
     log << r.index << "," << r.ms << "," << (r.job ? 1 : 0) << "," << r.frame << "," << r.shown << "," << r.mesh << "\n";
+  if (!quit_early.empty()) throw InputError(quit_early);  // after the log, which shows where
   return 0;
 }
 

@@ -17,6 +17,9 @@ constexpr int kDragMoves = 8;
 constexpr int kMaxWaitFrames = 60000;
 // A screenshot waits at most this many frames for the current frame to be decoded.
 constexpr int kMaxDecodeWaitFrames = 600;
+// expect_quit gives the session this many frames to quit (a prompt closing, the last
+// autosave): a quit that a click asked for comes within a frame or two.
+constexpr int kMaxQuitWaitFrames = 120;
 
 int key_code(const std::string& name) {
   static const std::map<std::string, int> named = {
@@ -48,7 +51,7 @@ ScriptPlayer::ScriptPlayer(const nlohmann::json& script, const std::string& wher
                                 "ctrl_click",  "shift_click",  "drag",        "drag_vertex", "drag_mesh",
                                 "type",        "move",         "scroll",      "frames",      "wait_job",
                                 "wait_done",   "screenshot",   "save",        "export",      "expect_status",
-                                "expect_shown", "expect_hidden"};
+                                "expect_shown", "expect_hidden", "expect_quit"};
   for (const auto& s : script.at("steps")) {
     const bool ok = s.is_object() && s.size() == 1 &&
                     std::any_of(std::begin(known), std::end(known), [&](const char* k) { return s.contains(k); });
@@ -67,6 +70,21 @@ ScriptPlayer::ScriptPlayer(const nlohmann::json& script, const std::string& wher
               "vertex (the model has " + std::to_string(vertex_count) + " vertices)");
     steps_.push_back(s);
   }
+  for (size_t i = 0; i + 1 < steps_.size(); ++i)
+    if (steps_[i].contains("expect_quit"))
+      throw InputError("The script '" + where + "' has expect_quit as step " + std::to_string(i + 1) +
+                       ", but a session that quits plays no later step: it must be the last.");
+}
+
+bool ScriptPlayer::may_quit() const {
+  return step_ >= steps_.size() || (step_ + 1 == steps_.size() && steps_[step_].contains("expect_quit"));
+}
+
+std::string ScriptPlayer::first_unplayed() const {
+  if (step_ >= steps_.size()) return "no step";
+  const size_t after = steps_.size() - step_ - 1;
+  return "step " + std::to_string(step_ + 1) + " " + steps_[step_].dump() +
+         (after ? " and " + std::to_string(after) + " after it" : "");
 }
 
 void ScriptPlayer::fail(const std::string& why) const {
@@ -303,6 +321,10 @@ bool ScriptPlayer::feed(ImGuiIO& io, ScriptHost& host, KeyEventQueue& keys) {
         if (widgets().centre(label).has_value() != want)
           fail("the widget '" + label + "' is " + (want ? "not on screen" : "on screen"));
         done = true;
+      } else if (s.contains("expect_quit")) {
+        // Played by the quit itself (the runner ends the loop); never done here.
+        if (phase_ > kMaxQuitWaitFrames)
+          fail("the session did not quit within " + std::to_string(kMaxQuitWaitFrames) + " frames");
       } else if (s.contains("wait_job")) {
         // One frame first, so a job started by the previous step has been seen to start.
         if (phase_ > kMaxWaitFrames) fail("the background job did not end");

@@ -23,6 +23,9 @@
 //   {"move":[x,y]} {"scroll":1} {"frames":N} {"wait_job":true}
 //   {"wait_done":N}                      until the running job has finished N frames
 //   {"screenshot":"name"} {"save":"project.json"} {"export":"frames.csv"}
+//   {"expect_quit":true}                 the last step only: fails unless the session quits
+//                                        within a few frames (a quit before a script's last
+//                                        step fails the run: headless_runner.cpp)
 // A screenshot waits (a few frames at most) until the view shows the current frame's
 // picture, since frames are decoded in the background.
 #include <imgui.h>
@@ -61,7 +64,10 @@ class ScriptPlayer {
 
   // Sets this frame's input; returns false once every step has been played.
   bool feed(ImGuiIO& io, ScriptHost& host, KeyEventQueue& keys);
-  int step_index() const { return step_; }
+  // Whether the session may quit now: every step played, or the one left is expect_quit.
+  bool may_quit() const;
+  // The first step not yet played, as "step N {…}" (and how many follow it).
+  std::string first_unplayed() const;
 
  private:
   [[noreturn]] void fail(const std::string& why) const;

@@ -64,10 +64,17 @@ sys.exit(1)
 PY
 }
 
+# As a headless script (headless_runner.cpp): a window that quits before the last step fails
+# the test, naming the step it did not get to.
+step() { kill -0 "$gui" 2>/dev/null || fail "the window quit before step '$1'"; }
+
+step "the first Ctrl+B"
 xdotool key ctrl+b
 row=$(wait_for_runs 10 120) || fail "the first Ctrl+B did not start and finish a run"
+step "the second Ctrl+B"
 xdotool key ctrl+b  # a tap the moment the run has ended
 wait_for_runs 10 120 "$row" >/dev/null || fail "a Ctrl+B tapped right after a run ended was lost"
+step "Ctrl+S"
 xdotool key ctrl+s
 python3 - "$work/p.json" <<'PY' || fail "a Ctrl+S tap did not save both runs' frames"
 import json, sys, time
@@ -83,4 +90,5 @@ while time.time() < deadline:
     time.sleep(0.1)
 sys.exit(1)
 PY
+step "the end (the window must still be up)"
 echo "PASS: two runs and a save from three key taps"

@@ -28,6 +28,10 @@ fail() { echo "FAIL: $*" >&2; [[ -n ${DISPLAY:-} ]] && probe shot "$work/failed.
 for tool in Xvfb xdotool python3; do command -v "$tool" >/dev/null || fail "$tool is not installed"; done
 check() { python3 "$here/window_uses_check.py" "$@" || fail "see above"; }
 probe() { python3 "$here/x11_probe.py" "$@"; }
+# As a headless script (headless_runner.cpp): the window may quit only at the last step (the
+# prompt's Save); one that quits before a step fails the test, naming the step.
+alive() { kill -0 "$gui" 2>/dev/null; }
+step() { alive || fail "the window quit before step $1"; }
 size=(1280 800)
 eye_corner=53  # the outer eye corner: no animation unit moves it, so the drag holds the face
 
@@ -105,6 +109,7 @@ xdotool mousemove --window "$win" "${rest[@]}"
 settle
 
 # a. The drag.
+step a
 read -r px py zoom < <(check press "$picture" "$start_pts" "$eye_corner" "${size[@]}") || fail "see above"
 drag_vertex "$px" "$py" 0 14 5 stop
 saved_as dragged.json
@@ -113,12 +118,14 @@ check dragged "$work/start.json" "$start_pts" "$work/dragged.json" "$dragged_pts
 echo "a. drag: frame 0 a key, vertex $eye_corner its pin"
 
 # b. Undo.
+step b
 xdotool key ctrl+z
 saved_as undone.json
 check same "$work/start.json" "$work/undone.json" 0
 echo "b. undo: frame 0 and its pins as before the drag"
 
 # d. K after a drag; Shift+K.
+step d
 drag_vertex "$px" "$py" 0 14 5 stop
 xdotool key k
 saved_as keyed.json
@@ -132,6 +139,7 @@ echo "d. K after a drag leaves frame 0 a key; Shift+K unmarks it"
 # e. A drag let go while the mouse still moves ends where the mouse let go: the chin, which
 # the jaw drop moves, down 12 px in two steps, so the last step alone is 3 image px.
 chin=10
+step e
 read -r px py zoom < <(check press "$picture" "$unkeyed_pts" "$chin" "${size[@]}") || fail "see above"
 drag_vertex "$px" "$py" 0 12 2 flick
 saved_as flicked.json
@@ -142,7 +150,6 @@ echo "e. a drag let go while moving ends at the cursor"
 # c. Quitting with unsaved work. Only the screen shows the prompt: a row of buttons that were
 # not there before it (x11_probe.py). Once it is up the window must go quiet again (settle):
 # a prompt left waiting once redrew at the display's rate.
-alive() { kill -0 "$gui" 2>/dev/null; }
 prompt_buttons() {  # since screenshot $1: the prompt's button centres "x y", left to right
   for _ in $(seq 40); do
     probe shot "$work/screen.ppm" && probe prompt "$1" "$work/screen.ppm" && return
@@ -155,6 +162,7 @@ click() {
   sleep 0.3
   xdotool click 1
 }
+step c
 xdotool key shift+k  # frame 0 unmarked, not saved
 settle
 probe shot "$work/before_quit.ppm"
