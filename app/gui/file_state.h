@@ -2,10 +2,12 @@
 // What the File menu and the save prompt hold between frames: the fields a person types
 // paths into, the recent files, the system file picker, and the open "Unsaved changes"
 // prompt (session_files.cpp).
+#include <memory>
 #include <string>
 
 #include "gui/file_picker.h"
 #include "gui/recent_files.h"
+#include "gui/session.h"
 
 namespace candide::gui {
 
@@ -14,6 +16,9 @@ struct SavePrompt {
   bool open = false;
   bool quit = false;  // else: open open_path
   std::string open_path;
+  // open_path, already opened and checked: a file that cannot be opened is refused before
+  // the prompt, which would otherwise have the person discard work for nothing.
+  std::unique_ptr<Session> opened;
   bool run_when_opened = false;  // keeps the run's line in place after the run ends
   std::string save_error;        // why the prompt's Save failed; the prompt stays open
   // The frames the prompt has been drawn in. The window draws on without input only until it
@@ -26,6 +31,9 @@ struct SavePrompt {
 
 struct FileState {
   SavePrompt prompt;
+  // Discard at the quit prompt: the session ends as it is, without the autosave on the way
+  // out (its unsaved mark stays until then: it clears only by a save or a replacement).
+  bool discarded = false;
   RecentFiles recent{RecentFiles::default_path()};
   FilePicker picker;
   char path_field[1024] = {};      // File → Open

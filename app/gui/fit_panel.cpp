@@ -55,7 +55,7 @@ void draw_range_settings(Session& session) {
     for (int i = 0; i < 3; ++i) {
       if (ImGui::Selectable(ranges[i], shown == i) && session.range != range_of[i]) {
         session.range = range_of[i];
-        session.dirty = true;
+        session.mark_unsaved();
       }
       widgets().note(ranges[i]);
     }
@@ -65,7 +65,7 @@ void draw_range_settings(Session& session) {
     int span = session.range_frames;
     ImGui::InputInt("frames", &span, 10, 100);
     span = std::max(1, span);
-    if (span != session.range_frames) session.range_frames = span, session.dirty = true;
+    if (span != session.range_frames) session.range_frames = span, session.mark_unsaved();
   }
 }
 
@@ -100,7 +100,7 @@ void draw_adapter_section(Session& session, bool locked, bool& follow) {
     }
     draw_range_settings(session);
     ImGui::PopItemWidth();
-    if (ImGui::Checkbox("Stop at a lost frame", &session.stop_on_lost)) session.dirty = true;
+    if (ImGui::Checkbox("Stop at a lost frame", &session.stop_on_lost)) session.mark_unsaved();
     widgets().note("Stop at a lost frame");
     if (ImGui::IsItemHovered())
       ImGui::SetTooltip("Unticked (the default, as candide track): after a lost frame the run re-detects the face on the "

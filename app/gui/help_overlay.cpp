@@ -1,5 +1,6 @@
 // The help overlay (F1 or ?): every key, in one place, over the tool. And the offer to
 // restore an autosave found beside a project that was not saved when the last session ended.
+#include <GLFW/glfw3.h>
 #include <filesystem>
 
 #include "gui/studio_app.h"
@@ -23,7 +24,7 @@ const KeyHelp kKeys[] = {
     {"C / R", "check this frame against the landmarks / next frame to review"},
     {"Ctrl+B", "propagate forward from this frame"},
     {"Ctrl+Shift+B", "propagate backward from this frame"},
-    {"Esc", "cancel the running propagation; close this help"},
+    {"Esc", "close what is on top (a prompt, a menu, this help); else cancel the run"},
     {"Ctrl+Z / Ctrl+Y", "undo / redo (one drag, one edit, one run)"},
     {"Ctrl+S", "save the project"},
     {"L", "mesh on / off"},
@@ -84,7 +85,7 @@ void StudioApp::draw_autosave_offer() {
     ImGui::CloseCurrentPopup();
   }
   ImGui::SameLine();
-  if (tracked_button("Not now")) {
+  if (tracked_button("Not now") || ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false)) {  // Esc: not now
     autosave_.offer = false;
     ImGui::CloseCurrentPopup();
   }

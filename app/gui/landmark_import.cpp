@@ -21,7 +21,7 @@ void StudioApp::import_landmarks(const std::string& path) {
     session_->replace(f, session_->make_record(f, fit_to_parameters(start.fits.front(), session_->basis()), FrameStatus::key,
                                                RecordSource::landmarks));
     push_step("import landmarks " + path, before, &sigma_before);
-    session_->dirty = true;
+    session_->mark_unsaved();
     char rms[64];
     std::snprintf(rms, sizeof rms, " (RMS %.2f px)", start.rms);
     set_status("Fitted frame " + std::to_string(f) + " and the shape units to " + path + rms +
@@ -63,7 +63,7 @@ void StudioApp::fit_shape_from_key_frames() {
     }
     step.sigma_after = r.sigma;
     session_->history.push(std::move(step));
-    session_->dirty = true;
+    session_->mark_unsaved();
     char rms[64];
     std::snprintf(rms, sizeof rms, " (RMS %.2f px).", r.rms);
     set_status("Fitted the shape units to " + std::to_string(keys.size()) + " key frames" + rms);

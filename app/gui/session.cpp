@@ -56,7 +56,7 @@ FrameChange Session::replace(int f, FrameRecord r) {
   FrameChange c{frames_[f], std::move(r)};
   c.after.frame = f;
   frames_[f] = c.after;
-  dirty = true;
+  unsaved_ = true;
   return c;
 }
 
@@ -84,7 +84,7 @@ Eigen::Matrix2Xd Session::vertices(int f) const {
 
 void Session::set_sigma(const Eigen::VectorXd& sigma) {
   basis_->set_shape_parameters(sigma);
-  dirty = true;
+  unsaved_ = true;
 }
 
 Project Session::to_project(const std::string& destination) const {
@@ -142,14 +142,14 @@ void Session::apply_project(const Project& p, const std::string& path) {
   }
   trained_models_dir = trained_models_path(p, path);
   history = UndoHistory();
-  dirty = false;
+  unsaved_ = false;  // what the file holds; restore_autosave marks it again
 }
 
 void Session::save(const std::string& path) {
   const ProjectLock lock(path);  // refused, in one sentence, while a track is writing the project
   save_project_keeping_fuller_backup(path, to_project(path));
   project_path = path;
-  dirty = false;
+  unsaved_ = false;
 }
 
 std::string Session::autosave_path_for(const std::string& project_path) {

@@ -70,14 +70,18 @@ class Session {
   // The folder holding the texture model and AAM trained in this session (or reopened with
   // the project), absolute; empty when none. Kept beside the project by save_trained_models.
   std::string trained_models_dir;
-  bool dirty = false;                 // changed since the last save
+  // The unsaved mark: set by every change, cleared only by save() (a session opened from a
+  // file starts clean, and one replacing this session replaces its mark with it). Nothing
+  // else clears it, so no order of prompts can drop unsaved work unnoticed.
+  bool unsaved() const { return unsaved_; }
+  void mark_unsaved() { unsaved_ = true; }
   std::string notice;                 // a warning from opening (e.g. the media changed)
 
   // ---- the project file
   // The project as it is to be written at `destination` (paths beside it are named relatively).
   Project to_project(const std::string& destination) const;
   void apply_project(const Project& p, const std::string& path);  // frames, σ, settings; throws on a model mismatch
-  void save(const std::string& path);    // atomic; clears dirty
+  void save(const std::string& path);    // atomic; clears the unsaved mark
   static std::string autosave_path_for(const std::string& project_path);
 
  private:
@@ -89,6 +93,7 @@ class Session {
   std::unique_ptr<FrameCache> cache_;
   cv::Size frame_size_;
   std::vector<FrameRecord> frames_;
+  bool unsaved_ = false;
 };
 
 }  // namespace candide::gui

@@ -3,6 +3,7 @@
 // newer autosave is offered, and quitting or opening something else with unsaved work or a
 // run in progress asks first (Save / Discard / Cancel), cancelling the run but keeping the
 // frames it fitted.
+#include <GLFW/glfw3.h>
 #include <algorithm>
 #include <filesystem>
 #include <thread>
@@ -67,7 +68,7 @@ void StudioApp::restore_autosave() {
   const std::string a = Session::autosave_path_for(session_->project_path);
   try {
     session_->apply_project(load_project(a), a);
-    session_->dirty = true;  // restored work is not in the project file yet
+    session_->mark_unsaved();  // restored work is not in the project file yet
     autosave_.session_began_with = fitted_count(*session_);
     reopen_trained_models();
     set_status("Restored the autosave (" + std::to_string(autosave_.session_began_with) + " fitted frames); Ctrl+S keeps it.");
@@ -76,19 +77,42 @@ void StudioApp::restore_autosave() {
   }
 }
 
-bool StudioApp::has_unsaved_work() const { return session_->dirty || jobs_.job != nullptr; }
+bool StudioApp::has_unsaved_work() const { return session_->unsaved() || jobs_.job != nullptr; }
 
 void StudioApp::request_quit() {
   if (!has_unsaved_work()) {
     quit_ = true;
     return;
   }
-  files_.prompt = SavePrompt{true, true, {}, jobs_.job != nullptr, {}};
+  files_.prompt = SavePrompt{true, true, {}, nullptr, jobs_.job != nullptr, {}};
 }
 
 void StudioApp::request_open(const std::string& path) {
-  if (!has_unsaved_work()) return open_path(path);
-  files_.prompt = SavePrompt{true, false, path, jobs_.job != nullptr, {}};
+  // Opened (and so checked) first: only a file that opens may cost the person a prompt.
+  std::unique_ptr<Session> opened;
+  try {
+    opened = Session::open(path, session_->model_path(), session_->cache().max_bytes());
+  } catch (const std::exception& e) {
+    return set_status(e.what());
+  }
+  if (!has_unsaved_work()) return replace_session(std::move(opened), path);
+  files_.prompt = SavePrompt{true, false, path, std::move(opened), jobs_.job != nullptr, {}};
+}
+
+void StudioApp::replace_session(std::unique_ptr<Session> s, const std::string& path) {
+  // Models trained on the other media do not carry over (the new project's own are
+  // reopened by adopt_session); neither do the view's pictures.
+  trained_.reset();
+  texture_.forget();
+  view_.forget_picture();
+  frame_list_.forget();
+  drag_.forget();
+  jobs_.refused.clear();
+  files_.pts_dir[0] = 0;
+  status_.clear();
+  adopt_session(std::move(s), path);
+  std::snprintf(files_.path_field, sizeof files_.path_field, "%s", path.c_str());
+  if (status_.empty()) set_status("Opened " + path + " (" + std::to_string(session_->frame_count()) + " frames).");
 }
 
 void StudioApp::finish_run_for_prompt() {
@@ -136,7 +160,8 @@ void StudioApp::draw_save_prompt() {
   ImGui::SameLine();
   const bool discard_clicked = button("Discard");
   ImGui::SameLine();
-  const bool cancel_clicked = button("Cancel");
+  // Esc is Cancel, unless a text field has the keyboard (Esc then leaves the field).
+  const bool cancel_clicked = button("Cancel") || (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false) && !ImGui::GetIO().WantTextInput);
   if (save_clicked || discard_clicked) {
     finish_run_for_prompt();
     // A save that failed (a full disk, a track holding the project) leaves the prompt open,
@@ -146,13 +171,17 @@ void StudioApp::draw_save_prompt() {
       ImGui::EndPopup();
       return;
     }
-    if (discard_clicked) session_->dirty = false;  // the person chose to drop it: no autosave on the way out
-    const SavePrompt done = files_.prompt;
+    SavePrompt done = std::move(files_.prompt);
     files_.prompt = SavePrompt{};
     ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
-    if (done.quit) quit_ = true;
-    else open_path(done.open_path);
+    if (done.quit) {
+      files_.discarded = discard_clicked;  // the person chose to drop it: no autosave on the way out
+      quit_ = true;
+    } else {
+      // The work is saved, or replaced by the checked file the person chose to open.
+      replace_session(std::move(done.opened), done.open_path);
+    }
     return;
   }
   if (cancel_clicked) {

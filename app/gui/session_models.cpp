@@ -28,7 +28,7 @@ void StudioApp::keep_trained_models() {
     if (fs::exists(kept, ec)) fs::remove_all(partial, ec);  // the same models, kept before
     else fs::rename(partial, kept);
     session_->trained_models_dir = kept.string();
-    session_->dirty = true;
+    session_->mark_unsaved();
   } catch (const std::exception& e) {
     fs::remove_all(partial, ec);
     set_status(std::string("The trained models are used in this session only: they could not be kept beside the "

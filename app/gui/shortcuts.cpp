@@ -2,6 +2,7 @@
 // GLFW key codes, which Dear ImGui 1.86 indexes io.KeysDown[] with in both the window and
 // the headless script player. Ignored while a text field has the keyboard.
 #include <GLFW/glfw3.h>
+#include <imgui_internal.h>  // ClosePopupToLevel: Esc closes the topmost popup only
 
 #include "gui/studio_app.h"
 
@@ -14,9 +15,17 @@ void StudioApp::handle_shortcuts() {
   auto pressed = [](int key, bool repeat = false) { return ImGui::IsKeyPressed(key, repeat); };
   const int f = session_->current;
 
+  // A prompt on top takes the keys: Esc is its Cancel (draw_save_prompt, draw_autosave_offer),
+  // and no other key may change the work behind it.
+  if (files_.prompt.open || autosave_.offer) return;
+  // Esc closes the topmost thing open, one a press: a menu or popup, then the help overlay;
+  // only when nothing else takes it does it cancel the run (it once cancelled a run under
+  // the help overlay, which stayed up).
   if (pressed(GLFW_KEY_ESCAPE)) {
-    if (jobs_.job) jobs_.job->cancel(), set_status("Cancelling the propagation…");
-    else show_help_ = false;
+    const ImGuiContext& g = *ImGui::GetCurrentContext();
+    if (!g.OpenPopupStack.empty()) ImGui::ClosePopupToLevel(g.OpenPopupStack.Size - 1, true);
+    else if (show_help_) show_help_ = false;
+    else if (jobs_.job) jobs_.job->cancel(), set_status("Cancelling the run…");
   }
   bool question = false;
   for (ImWchar c : io.InputQueueCharacters) question |= c == '?';

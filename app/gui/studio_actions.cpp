@@ -1,5 +1,6 @@
 // What the buttons and keys do: navigation, auto-fit, key frames, propagation runs, undo,
 // saving. Every change to the fits goes through an undo step here.
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -53,9 +54,13 @@ void StudioApp::push_step(const std::string& label, const FrameRecord& before, c
 
 bool StudioApp::refused_during_run(const char* action) {
   if (!jobs_.job) return false;
-  // Said, not silently dropped: a key pressed as a run ends looked lost. The run's own
-  // closing line repeats it (frame()), since the run's progress overwrites this one.
-  set_status(std::string("A run is in progress: ") + action + " waits until it ends (Esc cancels the run).");
+  // Said, not silently dropped: a key pressed as a run ends looked lost. Not queued either:
+  // the run may change the very fit the action was meant for, so it is refused, in words
+  // that say so. The run's own closing line repeats it (frame()), since the run's progress
+  // overwrites this one.
+  std::string what = action;
+  what[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(what[0])));
+  set_status("A run is in progress, so " + what + " was not done: do it again when the run ends (Esc cancels the run).");
   jobs_.refused = action;
   return true;
 }
@@ -154,7 +159,7 @@ void StudioApp::apply_review(const std::vector<FrameRecord>& results) {
   for (const FrameRecord& r : results) {
     if (!session_->has_fit(r.frame) || session_->record(r.frame).b != r.b) continue;
     session_->mutable_frames()[r.frame].review = r.review;
-    session_->dirty = true;
+    session_->mark_unsaved();
     char text[200];
     std::snprintf(text, sizeof text, "Frame %d: the fit is %.3f outer-eye-corner distances from the landmark detector's points%s.",
                   r.frame, r.review, flagged_for_review(r) ? ", flagged for review" : "");
@@ -314,7 +319,7 @@ void StudioApp::undo() {
     if (s->sigma_before.size()) session_->set_sigma(s->sigma_before);
     for (const auto& [frame, vertex] : s->pins_added) session_->pins[frame].erase(vertex);
     for (const auto& [frame, vertex] : s->pins_removed) session_->pins[frame].insert(vertex);
-    session_->dirty = true;
+    session_->mark_unsaved();
     set_status("Undid " + s->label + ".");
   }
 }
@@ -325,7 +330,7 @@ void StudioApp::redo() {
     if (s->sigma_after.size()) session_->set_sigma(s->sigma_after);
     for (const auto& [frame, vertex] : s->pins_added) session_->pins[frame].insert(vertex);
     for (const auto& [frame, vertex] : s->pins_removed) session_->pins[frame].erase(vertex);
-    session_->dirty = true;
+    session_->mark_unsaved();
     set_status("Redid " + s->label + ".");
   }
 }
@@ -376,7 +381,7 @@ void StudioApp::maybe_autosave_during_run() {
 
 void StudioApp::maybe_autosave() {
   // Every minute while there is unsaved work; a crash then loses at most a minute.
-  if (!session_->dirty) return;
+  if (!session_->unsaved()) return;
   if (std::chrono::steady_clock::now() - autosave_.last >= std::chrono::duration<double>(options_.autosave_seconds))
     autosave();
 }
@@ -387,7 +392,7 @@ bool StudioApp::needs_redraw() const {
 }
 
 double StudioApp::seconds_until_timer() const {
-  if (!session_->dirty) return 60.0;
+  if (!session_->unsaved()) return 60.0;
   const double since = std::chrono::duration<double>(std::chrono::steady_clock::now() - autosave_.last).count();
   const double left = options_.autosave_seconds - since;
   return std::clamp(left, 0.05, 60.0);
@@ -418,7 +423,7 @@ void StudioApp::shutdown() {
     while (!jobs_.job->finished()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
     poll_job();
   }
-  if (session_->dirty) autosave();
+  if (session_->unsaved() && !files_.discarded) autosave();
   autosave_.writer.wait_idle();
 }
 

@@ -32,7 +32,7 @@ void StudioApp::frame() {
   widgets().begin_frame();
   poll_job();
   if (!jobs_.job && !jobs_.refused.empty()) {
-    status_ += "  (" + jobs_.refused + " was refused while the run went on; do it again now.)";
+    status_ += "  (" + jobs_.refused + " was not done while the run went on; do it again now.)";
     jobs_.refused.clear();
   }
   poll_autosave();

@@ -164,8 +164,10 @@ class StudioApp : public ScriptHost {
   TexturePanelState texture_;
 
   // files (session_files.cpp)
-  void open_path(const std::string& path);     // a media or project, replacing this session
-  void request_open(const std::string& path);  // open_path, after the save prompt when needed
+  // A media or project, opened and checked, then replacing this session (after the save
+  // prompt when there is unsaved work); a file that does not open is refused with no prompt.
+  void request_open(const std::string& path);
+  void replace_session(std::unique_ptr<Session> s, const std::string& path);
   // Makes `s` the session: its project found (for a video) or named, the autosave offered.
   void adopt_session(std::unique_ptr<Session> s, const std::string& opened);
   std::string default_project_path(const std::string& media) const;

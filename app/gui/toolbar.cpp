@@ -46,7 +46,7 @@ void StudioApp::draw_menu_bar() {
                             ImGui::GetItemRectMax());
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", item.c_str());
         if (chosen) {
-          const std::string path = item;  // open_path() reorders the list
+          const std::string path = item;  // opening reorders the list
           request_open(path);
           break;
         }
@@ -121,33 +121,11 @@ void StudioApp::draw_menu_bar() {
     ImGui::MenuItem("Keys", "F1", &show_help_);
     ImGui::EndMenu();
   }
-  const std::string title = fs::path(session_->project_path).filename().string() + (session_->dirty ? " •" : "");
+  const std::string title = fs::path(session_->project_path).filename().string() + (session_->unsaved() ? " •" : "");
   ImGui::SameLine(ImGui::GetWindowWidth() - ImGui::CalcTextSize(title.c_str()).x - 16);
   ImGui::TextDisabled("%s", title.c_str());
+  if (session_->unsaved()) widgets().note_rect("unsaved mark", ImGui::GetItemRectMin(), ImGui::GetItemRectMax());
   ImGui::EndMainMenuBar();
-}
-
-void StudioApp::open_path(const std::string& path) {
-  if (jobs_.job) return set_status("Cancel the propagation before opening something else.");
-  try {
-    auto s = Session::open(path, session_->model_path(), session_->cache().max_bytes());
-    if (session_->dirty) autosave();
-    // Models trained on the other media do not carry over (the new project's own are
-    // reopened by adopt_session); neither do the view's pictures.
-    trained_.reset();
-    texture_.forget();
-    view_.forget_picture();
-    frame_list_.forget();
-    drag_.forget();
-    jobs_.refused.clear();
-    files_.pts_dir[0] = 0;
-    status_.clear();
-    adopt_session(std::move(s), path);
-    std::snprintf(files_.path_field, sizeof files_.path_field, "%s", path.c_str());
-    if (status_.empty()) set_status("Opened " + path + " (" + std::to_string(session_->frame_count()) + " frames).");
-  } catch (const std::exception& e) {
-    set_status(e.what());
-  }
 }
 
 void StudioApp::poll_file_picker() {

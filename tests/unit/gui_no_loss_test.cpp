@@ -79,12 +79,11 @@ TEST(GuiNoLoss, RestoringTheAutosaveKeepsEveryFrame) {
 
 TEST(GuiNoLoss, QuitWithUnsavedChangesAsks) {
   // File → Quit after an auto-fit: the prompt appears; Cancel keeps the session running,
-  // the second Quit's Save writes the project and quits (the step after it never runs).
+  // the second Quit's Save writes the project and quits (the script's expect_quit).
   const std::string out = temp_dir("gui_no_loss_quit");
   const CommandResult r = run_script("quit_prompt", out);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(frames_in(out + "/project.json"), 1);
-  EXPECT_FALSE(fs::exists(out + "/never.json"));
 }
 
 TEST(GuiNoLoss, QuitDuringARunCancelsItAndKeepsItsFrames) {
@@ -99,19 +98,41 @@ TEST(GuiNoLoss, QuitDuringARunCancelsItAndKeepsItsFrames) {
   EXPECT_GE(static_cast<int>(p.frames.size()), 11);  // frame 0 and the ≥ 10 the run had fitted
   EXPECT_LT(static_cast<int>(p.frames.size()), 4800);  // the run was stopped, not finished
   for (size_t i = 0; i < p.frames.size(); ++i) EXPECT_EQ(p.frames[i].frame, static_cast<int>(i));
-  EXPECT_FALSE(fs::exists(out + "/never.json"));
 }
 
 TEST(GuiNoLoss, AFailedSaveAtQuitKeepsTheSessionOpen) {
   // While another writer (here this test) holds the project's lock, the prompt's Save is
-  // refused: the session must not quit, so the script's next step still runs and saves
-  // everything elsewhere.
+  // refused: the session must not quit (the runner fails a script whose session quits
+  // before its last step), the prompt stays up, and the script's last step saves everything
+  // elsewhere.
   const std::string out = temp_dir("gui_no_loss_quit_refused");
   const ProjectLock held(out + "/project.json");
-  const CommandResult r = run_script("quit_during_run", out);
+  const CommandResult r = run_script("quit_refused_save", out);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_FALSE(fs::exists(out + "/project.json"));
-  EXPECT_GE(frames_in(out + "/never.json"), 11);
+  EXPECT_GE(frames_in(out + "/kept.json"), 11);
+}
+
+TEST(GuiNoLoss, AFileThatCannotBeOpenedIsRefusedBeforeThePromptAndTheWorkStaysUnsaved) {
+  // The report: 51 unsaved frames, File → Open of a .txt asked "Save before opening
+  // notes.txt?"; after Discard the open failed, the fits stayed on screen but the unsaved
+  // mark was gone, and Quit then closed with no prompt and wrote nothing. Now the file is
+  // opened before any prompt: it is refused in one sentence, the mark stays, and Quit asks.
+  const std::string dir = temp_dir("gui_no_loss_open_txt");
+  write_text(dir + "/notes.txt", "not a video\n");
+  write_text(dir + "/s.json", R"({"steps":[
+    {"click":"Auto-fit"}, {"wait_job":true}, {"frames":2},
+    {"click":"Propagate →"}, {"wait_job":true}, {"frames":2},
+    {"expect_shown":"unsaved mark"},
+    {"click":"File"}, {"click":"open path"}, {"frames":1}, {"key":"Ctrl+A"}, {"type":")" + dir + R"(/notes.txt"}, {"click":"Open"}, {"frames":3},
+    {"expect_hidden":"prompt: Discard"},
+    {"expect_status":"neither a video that can be decoded nor an image"},
+    {"expect_shown":"unsaved mark"},
+    {"click":"File"}, {"click":"Quit"}, {"frames":2},
+    {"expect_shown":"prompt: Save"}, {"click":"prompt: Save"}, {"expect_quit":true}]})");
+  const CommandResult r = run_candide("gui --headless --script " + dir + "/s.json --out " + dir + "/out " + kMedia);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(frames_in(dir + "/out/project.json"), 51);  // the auto-fit and the 50 frames propagated
 }
 
 TEST(GuiNoLoss, AKeyTapWithinOneFrameStillSaves) {
@@ -133,11 +154,23 @@ TEST(GuiNoLoss, AHurriedTapThatLetsGoOfCtrlFirstStillSaves) {
   EXPECT_EQ(frames_in(out + "/project.json"), 1);
 }
 
+TEST(GuiNoLoss, EscClosesTheTopmostOverlayBeforeItCancelsARun) {
+  // The report: Esc with the help overlay open during a run cancelled the run ("fitted 1079
+  // frames: cancelled") and left the overlay up. During a run to the end of the video, Esc
+  // closes the help overlay, then the File menu, then the quit prompt (as its Cancel), the
+  // run going on after each (the script's wait_done fails if it ended); only the next Esc
+  // cancels it.
+  const std::string out = temp_dir("gui_no_loss_escape");
+  const CommandResult r = run_script("escape_order", out);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+}
+
 TEST(GuiNoLoss, AKeyPressedDuringARunSaysWhyItWasRefused) {
   // Ctrl+B while a run to the end of the video goes on cannot start a second one. It used to
   // be dropped without a word, so a press as a run ended looked like a lost key; the script
-  // fails unless the status bar says so at once and again when the run ends. Ctrl+Z during
-  // the run is refused in the same words as every other action.
+  // fails unless the status bar says so at once and again when the run ends. Ctrl+Z and K
+  // during the run are refused in the same words as every other action: "was not done" (K
+  // once said it "waits until the run ends", and nothing was queued).
   const std::string out = temp_dir("gui_no_loss_refused");
   const CommandResult r = run_script("refused_during_run", out);
   EXPECT_EQ(r.exit_code, 0) << r.err;
