@@ -8,6 +8,7 @@ target_compile_definitions(candide_tests PRIVATE
   CANDIDE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   CANDIDE_BINARY="$<TARGET_FILE:candide>"
   CANDIDE_BUILD_DIR="${CMAKE_BINARY_DIR}"
+  CANDIDE_TEST_HOMES="${CMAKE_CURRENT_BINARY_DIR}/home"
   CANDIDE_SHADERS_DIR="${CANDIDE_SHADERS_DIR}")
 target_include_directories(candide_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(candide_tests PRIVATE candide_engine GTest::gtest GTest::gtest_main)
@@ -115,6 +116,16 @@ endif()
 set_tests_properties(gui.autofit gui.drag_vertex gui.propagate50 gui.undo_redo gui.cancel gui.adapt_frame
   gui.help_overlay gui.status_room
   PROPERTIES ENVIRONMENT "LP_NUM_THREADS=1;GALLIUM_DRIVER=llvmpipe")
+
+# Tests never touch the user's configuration (the GUI's recent files list once filled with
+# their projects): each test has a home of its own, home/<test name> in the build tree (a GUI
+# session makes its config folder itself). Each unit test sets its own as it starts
+# (unit/test_home.cpp), so they also hold when candide_tests runs by hand.
+get_property(candide_named_tests DIRECTORY PROPERTY TESTS)
+foreach(t ${candide_named_tests})
+  set_property(TEST ${t} APPEND PROPERTY ENVIRONMENT_MODIFICATION
+    "HOME=set:${CMAKE_CURRENT_BINARY_DIR}/home/${t}" "XDG_CONFIG_HOME=set:${CMAKE_CURRENT_BINARY_DIR}/home/${t}/config")
+endforeach()
 
 # libFuzzer targets of the readers (clang, -DCANDIDE_FUZZ=ON); see fuzz/CMakeLists.txt.
 if(CANDIDE_FUZZ)

@@ -25,7 +25,7 @@ xvfb=$!
 trap 'kill "${gui:-}" 2>/dev/null || true; kill "$xvfb" 2>/dev/null || true' EXIT
 read -r -t 20 display <&3 || fail "Xvfb did not start: $(cat "$work/xvfb.log")"
 export DISPLAY=:$display
-HOME=$work "$candide" gui "$work/p.json" --size 1280x800 --frame-times "$work/times.csv" --autosave-seconds 600 \
+HOME=$work XDG_CONFIG_HOME=$work/config "$candide" gui "$work/p.json" --size 1280x800 --frame-times "$work/times.csv" --autosave-seconds 600 \
   >"$work/gui.log" 2>&1 &
 gui=$!
 # The window mapped and its first frames drawn; a key sent before it has the focus goes to

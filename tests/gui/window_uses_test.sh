@@ -49,7 +49,7 @@ xvfb=$!
 trap 'kill "${gui:-}" 2>/dev/null || true; kill "$xvfb" 2>/dev/null || true' EXIT
 read -r -t 20 display <&3 || fail "Xvfb did not start: $(cat "$work/xvfb.log")"
 export DISPLAY=:$display
-HOME=$work "$candide" gui "$work/p.json" --size "${size[0]}x${size[1]}" --frame-times "$work/times.csv" \
+HOME=$work XDG_CONFIG_HOME=$work/config "$candide" gui "$work/p.json" --size "${size[0]}x${size[1]}" --frame-times "$work/times.csv" \
   --autosave-seconds 600 >"$work/gui.log" 2>&1 &
 gui=$!
 win=$(timeout 30 xdotool search --sync --onlyvisible --name "Candide Studio" 2>/dev/null | head -1) ||
