@@ -17,6 +17,9 @@
 namespace candide::gui {
 
 namespace {
+// How a job's work stops once cancelled: caught in run(), the outcome's kind is cancelled.
+struct JobCancelled {};
+
 int total_of(const JobRequest& r) {
   if (r.kind == JobKind::adapt || r.kind == JobKind::detect || r.kind == JobKind::review) return 1;
   if (r.kind == JobKind::train) return static_cast<int>(r.key_frames.size());
@@ -46,12 +49,16 @@ std::shared_ptr<const TrackingModels> BackgroundJob::take_trained() {
   return std::move(trained_);
 }
 
+void BackgroundJob::stop_if_cancelled() const {
+  if (cancel_.requested()) throw JobCancelled{};
+}
+
 // Every key frame decoded (one at a time, so Esc is heard between them), then trained.
-std::string BackgroundJob::run_train(const JobRequest& req, FrameSource& source, TrackingModels& models) {
+JobOutcome BackgroundJob::run_train(const JobRequest& req, FrameSource& source, TrackingModels& models) {
   std::vector<cv::Mat> grays;
   std::vector<Eigen::VectorXd> fits;
   for (const auto& r : req.key_frames) {
-    if (cancel_.requested()) throw std::runtime_error("cancelled");
+    stop_if_cancelled();
     cv::Mat bgr;
     if (!source.read(r.frame, bgr)) continue;
     grays.push_back(to_gray(bgr));
@@ -60,27 +67,30 @@ std::string BackgroundJob::run_train(const JobRequest& req, FrameSource& source,
   }
   if (grays.empty()) throw std::runtime_error("no key frame could be decoded");
   models.train(grays, fits);
-  if (cancel_.requested()) throw std::runtime_error("cancelled");
+  stop_if_cancelled();
   char text[128];
   std::snprintf(text, sizeof text, "trained on %d key frames: %d texture modes, %.1f%% variance kept", int(grays.size()),
                 models.texture.mode_count(), 100.0 * models.texture.variance_kept());
   auto trained = std::make_shared<TrackingModels>(std::move(models));
   std::lock_guard<std::mutex> lock(mutex_);
   trained_ = std::move(trained);
-  return text;
+  return JobOutcome::done(text);
 }
 
-std::string BackgroundJob::outcome() const {
+JobOutcome BackgroundJob::outcome() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return outcome_;
 }
 
 void BackgroundJob::run(JobRequest req) {
-  std::string outcome;
+  JobOutcome outcome;
   try {
     outcome = work(req);
+  } catch (const JobCancelled&) {
+    outcome = JobOutcome::cancelled();
   } catch (const std::exception& e) {
-    outcome = cancel_.requested() ? "cancelled" : std::string("failed: ") + e.what();
+    // An engine call stopped by the cancel token may end in an exception of its own.
+    outcome = cancel_.requested() ? JobOutcome::cancelled() : JobOutcome::failed(e.what());
   }
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -111,12 +121,12 @@ ShapeBasis request_basis(const JobRequest& req) {
 // The start of `candide track --detect` (adapt/detected_start.h): dlib's 68 landmarks fitted
 // when its model file is there, else the mean shape in the Haar box; σ stays the project's.
 // Off the UI thread, as a detector over a whole frame takes long enough to be seen.
-std::string BackgroundJob::detect_one(const JobRequest& req, FrameSource& source) {
+JobOutcome BackgroundJob::detect_one(const JobRequest& req, FrameSource& source) {
   const cv::Mat bgr = decoded_frame(req, source);
   const ShapeBasis basis = request_basis(req);
   std::string why;
   const auto found = detect_fit(basis, bgr, resolve_detector(DetectorChoice::automatic), false, &why);
-  if (!found) return "found no face (" + why + ")";
+  if (!found) return JobOutcome::no_face(why);
   FrameRecord rec;
   rec.frame = req.to;
   rec.b = fit_to_parameters(found->fit, basis);
@@ -136,21 +146,21 @@ std::string BackgroundJob::detect_one(const JobRequest& req, FrameSource& source
   std::lock_guard<std::mutex> lock(mutex_);
   results_.push_back(std::move(rec));
   done_ = 1;
-  return "found the face at " + std::to_string(found->box.x) + "," + std::to_string(found->box.y) + " (" +
-         std::to_string(found->box.width) + " px wide, " + to_string(found->source) + review + ")";
+  return JobOutcome::done("found the face at " + std::to_string(found->box.x) + "," + std::to_string(found->box.y) + " (" +
+                          std::to_string(found->box.width) + " px wide, " + to_string(found->source) + review + ")");
 }
 
 // The review check of `candide track` (track/review_check.h) on one frame, on demand: the
 // detector's 68 points against the fit's mesh at the same iBUG points, in outer-eye-corner
 // distances. Off the UI thread, as the detector takes a good fraction of a second.
-std::string BackgroundJob::review_one(const JobRequest& req, FrameSource& source) {
+JobOutcome BackgroundJob::review_one(const JobRequest& req, FrameSource& source) {
   if (req.start.b.size() == 0) throw std::runtime_error("frame " + std::to_string(req.to) + " has no fit to check");
   const cv::Mat bgr = decoded_frame(req, source);
   const ShapeBasis basis = request_basis(req);
   std::string why;
   const auto d = review_frame(to_gray(bgr), record_vertices(req.start, basis), &why);
-  if (cancel_.requested()) throw std::runtime_error("cancelled");
-  if (!d) return "found no face (" + why + ")";
+  stop_if_cancelled();
+  if (!d) return JobOutcome::no_face(why);
   FrameRecord rec;
   rec.frame = req.to;
   rec.b = req.start.b;  // the fit the distance is of: the UI keeps it only for that fit
@@ -158,13 +168,13 @@ std::string BackgroundJob::review_one(const JobRequest& req, FrameSource& source
   std::lock_guard<std::mutex> lock(mutex_);
   results_.push_back(std::move(rec));
   done_ = 1;
-  return "checked";
+  return JobOutcome::done("checked");
 }
 
 // Propagation and "Adapt this frame", through the engine calls `candide track` makes: the
 // accepted frames gathered around the start, the models trained on them unless trained
 // models were given, one TrackingSetup, then propagate() or its one-frame form.
-std::string BackgroundJob::run_track(const JobRequest& req, FrameSource& source, TrackingModels& models) {
+JobOutcome BackgroundJob::run_track(const JobRequest& req, FrameSource& source, TrackingModels& models) {
   cv::Mat bgr;
   if (!source.read(req.from, bgr)) throw std::runtime_error("frame " + std::to_string(req.from) + " cannot be decoded");
   const cv::Mat start_gray = to_gray(bgr);
@@ -174,17 +184,17 @@ std::string BackgroundJob::run_track(const JobRequest& req, FrameSource& source,
     models.gradient = req.trained->gradient;
   }
   train_if_untrained(models, accepted);
-  if (cancel_.requested()) throw std::runtime_error("cancelled");
+  stop_if_cancelled();
   TrackingSetup setup(models, accepted);
   if (req.kind == JobKind::adapt) {
     if (!source.read(req.to, bgr)) throw std::runtime_error("frame " + std::to_string(req.to) + " cannot be decoded");
     std::optional<FrameRecord> rec = setup.adapt_one(req.to, to_gray(bgr), start_gray, req.start.b, &cancel_);
-    if (!rec) throw std::runtime_error("cancelled");
+    if (!rec) throw JobCancelled{};
     const std::string outcome = std::to_string(rec->evaluations) + " evaluations";
     std::lock_guard<std::mutex> lock(mutex_);
     results_.push_back(std::move(*rec));
     done_ = 1;
-    return outcome;
+    return JobOutcome::done(outcome);
   }
   // The records propagate() works on: the range, holding only the start and the key frames.
   std::vector<FrameRecord> frames(std::max(req.from, req.to) + 1);
@@ -218,10 +228,11 @@ std::string BackgroundJob::run_track(const JobRequest& req, FrameSource& source,
                   track.counts.review_ms / track.counts.reviewed);
     outcome += text;
   }
-  return outcome;
+  // A cancelled run hands back what it fitted, and the counts above with it.
+  return {cancel_.requested() ? JobOutcome::Kind::cancelled : JobOutcome::Kind::done, outcome};
 }
 
-std::string BackgroundJob::work(JobRequest& req) {
+JobOutcome BackgroundJob::work(JobRequest& req) {
   auto source = open_frame_source(req.media_path);
   if (req.kind == JobKind::detect) return detect_one(req, *source);
   if (req.kind == JobKind::review) return review_one(req, *source);

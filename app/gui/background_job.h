@@ -16,6 +16,7 @@
 #include <thread>
 #include <vector>
 
+#include "gui/job_outcome.h"
 #include "candide/core/frame_record.h"
 #include "candide/model/model.h"
 #include "candide/track/frame_source.h"
@@ -72,17 +73,19 @@ class BackgroundJob {
   int done() const { return done_.load(); }
   int total() const { return total_; }
   double frames_per_second() const { return fps_.load(); }
-  // After finished(): why it stopped ("reached key frame 80", "cancelled", an error).
-  std::string outcome() const;
+  // After finished(): how it ended, and why ("reached key frame 80", an error).
+  JobOutcome outcome() const;
   bool was_cancelled() const { return cancel_.requested(); }
 
  private:
   void run(JobRequest request);
-  std::string work(JobRequest& req);  // the outcome; throws on failure
-  std::string run_train(const JobRequest& req, FrameSource& source, TrackingModels& models);
-  std::string run_track(const JobRequest& req, FrameSource& source, TrackingModels& models);
-  std::string detect_one(const JobRequest& req, FrameSource& source);
-  std::string review_one(const JobRequest& req, FrameSource& source);
+  // The outcome; throws on failure, and JobCancelled (background_job.cpp) once cancelled.
+  JobOutcome work(JobRequest& req);
+  JobOutcome run_train(const JobRequest& req, FrameSource& source, TrackingModels& models);
+  JobOutcome run_track(const JobRequest& req, FrameSource& source, TrackingModels& models);
+  JobOutcome detect_one(const JobRequest& req, FrameSource& source);
+  JobOutcome review_one(const JobRequest& req, FrameSource& source);
+  void stop_if_cancelled() const;  // throws JobCancelled when Esc was pressed
 
   const JobKind kind_;
   const int from_, to_, total_;
@@ -92,7 +95,7 @@ class BackgroundJob {
   std::atomic<double> fps_{0};
   mutable std::mutex mutex_;
   std::vector<FrameRecord> results_;
-  std::string outcome_;
+  JobOutcome outcome_;
   std::shared_ptr<const TrackingModels> trained_;
   std::thread thread_;
 };

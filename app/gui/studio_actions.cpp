@@ -237,8 +237,12 @@ void StudioApp::poll_job() {
   if (jobs_.job->kind() == JobKind::review) {
     apply_review(results);
     if (!finished) return;
-    const std::string outcome = jobs_.job->outcome();
-    if (outcome != "checked") set_status("Checking frame " + std::to_string(jobs_.job->to()) + ": " + outcome + ".");
+    // A check that measured has said so (apply_review); else its outcome says why not.
+    const JobOutcome outcome = jobs_.job->outcome();
+    const std::string frame = std::to_string(jobs_.job->to());
+    if (outcome.kind == JobOutcome::Kind::no_face)
+      set_status("Checking frame " + frame + ": the landmark detector found no face (" + outcome.text + ").");
+    else if (outcome.kind != JobOutcome::Kind::done) set_status("Checking frame " + frame + ": " + outcome.text + ".");
     jobs_.job.reset();
     return;
   }
@@ -265,7 +269,8 @@ void StudioApp::poll_job() {
     if (jobs_.follow) session_->current = f;
   }
   if (!finished) return maybe_autosave_during_run();
-  const std::string outcome = jobs_.job->outcome();
+  const JobOutcome ended = jobs_.job->outcome();
+  const std::string& outcome = ended.text;
   const JobKind kind = jobs_.job->kind();
   const int adapted = static_cast<int>(jobs_.step.changes.size());
   if (kind == JobKind::train) {
@@ -285,8 +290,8 @@ void StudioApp::poll_job() {
   jobs_.job.reset();
   if (kind == JobKind::detect) {
     if (adapted) set_status("Auto-fit " + outcome + " on frame " + std::to_string(to) + " and placed the mesh there.");
-    else if (outcome == "found no face")
-      set_status("No face found on frame " + std::to_string(to) + "; place the mesh by dragging it.");
+    else if (ended.kind == JobOutcome::Kind::no_face)
+      set_status("No face found on frame " + std::to_string(to) + " (" + outcome + "); place the mesh by dragging it.");
     else set_status("Auto-fit " + outcome + ".");
     return;
   }
