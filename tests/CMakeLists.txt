@@ -112,6 +112,11 @@ if(NOT CANDIDE_SANITIZE AND NOT CANDIDE_FUZZ)
     $<TARGET_FILE:candide> ${CANDIDE_ASSETS_DIR}/media/franck.mp4 ${CMAKE_CURRENT_BINARY_DIR}/gui/window_uses)
   set_tests_properties(gui.window_uses PROPERTIES TIMEOUT 300
     ENVIRONMENT "LP_NUM_THREADS=1;GALLIUM_DRIVER=llvmpipe")
+  # The first save in a window asks, proposing a place beside the video (window_save_test.sh).
+  add_test(NAME gui.window_save COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui/window_save_test.sh
+    $<TARGET_FILE:candide> ${CANDIDE_ASSETS_DIR}/media/franck.mp4 ${CMAKE_CURRENT_BINARY_DIR}/gui/window_save)
+  set_tests_properties(gui.window_save PROPERTIES TIMEOUT 300
+    ENVIRONMENT "LP_NUM_THREADS=1;GALLIUM_DRIVER=llvmpipe")
 endif()
 set_tests_properties(gui.autofit gui.drag_vertex gui.propagate50 gui.undo_redo gui.cancel gui.adapt_frame
   gui.help_overlay gui.status_room

@@ -3,6 +3,8 @@
 // it last ran, what it cost the UI thread, and the offer of an autosave found on opening.
 // The writing itself is the writer's thread (autosave_writer.h).
 #include <chrono>
+#include <set>
+#include <string>
 
 #include "gui/autosave_writer.h"
 
@@ -22,6 +24,7 @@ struct AutosaveState {
   static constexpr int kRunFrames = 25;
   static constexpr int kRunSpacing = 20;
   int run_frames_unsaved = 0;  // frames the running propagation handed back since the last autosave
+  std::set<std::string> written;  // where this session's autosaves went since its last save
 };
 
 }  // namespace candide::gui

@@ -21,6 +21,9 @@ struct SavePrompt {
   std::unique_ptr<Session> opened;
   bool run_when_opened = false;  // keeps the run's line in place after the run ends
   std::string save_error;        // why the prompt's Save failed; the prompt stays open
+  // Where the prompt's Save writes a project never saved yet (its proposed place, editable).
+  char save_path[1024] = {};
+  std::string confirmed;  // an existing file the next Save replaces
   // The frames the prompt has been drawn in. The window draws on without input only until it
   // has appeared and its dimming faded in (ImGui's fade takes 1/6 s); a prompt left up for
   // minutes once redrew at the display's rate, a whole core under llvmpipe.
@@ -29,7 +32,17 @@ struct SavePrompt {
   bool settling() const { return open && frames_drawn < kFramesToSettle; }
 };
 
+// File → Save project as…, and the first save of a project never saved (save_as.cpp).
+struct SaveAsPrompt {
+  bool open = false;
+  char path[1024] = {};
+  std::string error;      // why the last Save did not write; the prompt stays open
+  std::string confirmed;  // an existing file the next Save replaces (asked once)
+  bool focused = false;   // the path field took the keyboard when the prompt opened
+};
+
 struct FileState {
+  SaveAsPrompt save_as;
   SavePrompt prompt;
   // Discard at the quit prompt: the session ends as it is, without the autosave on the way
   // out (its unsaved mark stays until then: it clears only by a save or a replacement).

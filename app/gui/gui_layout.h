@@ -44,6 +44,17 @@ inline float buttons_width(std::initializer_list<const char*> labels, float extr
   return w;
 }
 
+// A modal prompt in the middle of the display, `width_em` font heights wide at most, that
+// keeps its size and place while open (a button must not move under a pointer on its way).
+inline bool begin_centred_modal(const char* title, float width_em) {
+  ImGui::OpenPopup(title);
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  const float em = ImGui::GetFontSize();
+  ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.5f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+  ImGui::SetNextWindowSize(ImVec2(display.x - 2 * em < width_em * em ? display.x - 2 * em : width_em * em, 0), ImGuiCond_Always);
+  return ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove);
+}
+
 inline void place(const Region& r) {
   ImGui::SetNextWindowPos(r.pos);
   ImGui::SetNextWindowSize(r.size);

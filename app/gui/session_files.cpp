@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <thread>
 
+#include "gui/gui_layout.h"
 #include "gui/project_safekeeping.h"
 #include "gui/studio_app.h"
 #include "gui/widget_registry.h"
@@ -26,10 +27,13 @@ int fitted_count(const Session& s) {
 }  // namespace
 
 std::string StudioApp::default_project_path(const std::string& media) const {
-  // Headless sessions keep everything in the output folder; a window saves beside the
-  // working directory, named after the media.
+  // Headless sessions keep everything in the output folder; a window proposes a place
+  // beside the video (or image folder), named after it: not the working directory, which
+  // is wherever the tool happened to be started.
+  const fs::path m = fs::absolute(media).lexically_normal();
+  const fs::path named = m.filename().empty() ? m.parent_path() : m;  // "frames/" names the folder
   return options_.headless ? (fs::path(options_.out_dir) / "project.json").string()
-                           : (fs::current_path() / (fs::path(media).stem().string() + ".candide.json")).string();
+                           : (named.parent_path() / (named.stem().string() + ".candide.json")).string();
 }
 
 void StudioApp::adopt_session(std::unique_ptr<Session> s, const std::string& opened) {
@@ -40,7 +44,9 @@ void StudioApp::adopt_session(std::unique_ptr<Session> s, const std::string& ope
     const std::string media = session_->media_path();
     const std::string beside =
         (fs::path(media).parent_path() / (fs::path(media).stem().string() + ".candide.json")).string();
-    for (const std::string& candidate : {default_project_path(media), beside}) {
+    // A window's first saves once went into the working directory: such a project is found too.
+    const std::string older = options_.headless ? beside : (fs::current_path() / fs::path(beside).filename()).string();
+    for (const std::string& candidate : {default_project_path(media), beside, older}) {
       if (!fs::exists(candidate, ec)) continue;
       try {
         auto p = Session::open(candidate, session_->model_path(), session_->cache().max_bytes());
@@ -84,7 +90,7 @@ void StudioApp::request_quit() {
     quit_ = true;
     return;
   }
-  files_.prompt = SavePrompt{true, true, {}, nullptr, jobs_.job != nullptr, {}};
+  open_save_prompt(true, {}, nullptr);
 }
 
 void StudioApp::request_open(const std::string& path) {
@@ -96,7 +102,7 @@ void StudioApp::request_open(const std::string& path) {
     return set_status(e.what());
   }
   if (!has_unsaved_work()) return replace_session(std::move(opened), path);
-  files_.prompt = SavePrompt{true, false, path, std::move(opened), jobs_.job != nullptr, {}};
+  open_save_prompt(false, path, std::move(opened));
 }
 
 void StudioApp::replace_session(std::unique_ptr<Session> s, const std::string& path) {
@@ -115,6 +121,15 @@ void StudioApp::replace_session(std::unique_ptr<Session> s, const std::string& p
   if (status_.empty()) set_status("Opened " + path + " (" + std::to_string(session_->frame_count()) + " frames).");
 }
 
+void StudioApp::open_save_prompt(bool quit, const std::string& open_path, std::unique_ptr<Session> opened) {
+  files_.prompt = SavePrompt{};
+  files_.prompt.open = true;
+  files_.prompt.quit = quit;
+  files_.prompt.open_path = open_path;
+  files_.prompt.opened = std::move(opened);
+  files_.prompt.run_when_opened = jobs_.job != nullptr;
+}
+
 void StudioApp::finish_run_for_prompt() {
   if (!jobs_.job) return;
   // The run stops; what it fitted so far stays in the session (and so in what is saved).
@@ -124,16 +139,10 @@ void StudioApp::finish_run_for_prompt() {
 }
 
 void StudioApp::draw_save_prompt() {
-  const char* title = "Unsaved changes";
-  ImGui::OpenPopup(title);
   // The prompt keeps one size and place while it is open: a run that ends, or a fitted count
   // that gains a digit, must not move the buttons under a pointer on its way to one of them
   // (a click meant for Save landed beside it and the session quit unsaved).
-  const ImVec2 display = ImGui::GetIO().DisplaySize;
-  const float em = ImGui::GetFontSize();
-  ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.5f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
-  ImGui::SetNextWindowSize(ImVec2(std::min(display.x - 2 * em, 34 * em), 0), ImGuiCond_Always);
-  if (!ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove)) return;
+  if (!begin_centred_modal("Unsaved changes", 34)) return;
   ++files_.prompt.frames_drawn;
   widgets().note_rect("save prompt", ImGui::GetWindowPos(),
                       ImVec2(ImGui::GetWindowPos().x + ImGui::GetWindowSize().x,
@@ -145,6 +154,18 @@ void StudioApp::draw_save_prompt() {
   else if (files_.prompt.run_when_opened) ImGui::TextUnformatted("The run has ended; the frames it fitted are kept.");
   if (files_.prompt.quit) ImGui::TextUnformatted("Save before quitting?");
   else ImGui::Text("Save before opening %s?", fs::path(files_.prompt.open_path).filename().string().c_str());
+  // A project never saved is not written without showing where: its proposed place, which
+  // the person may change.
+  const bool first = first_save();
+  if (first) {
+    SavePrompt& p = files_.prompt;
+    if (p.save_path[0] == 0) std::snprintf(p.save_path, sizeof p.save_path, "%s", session_->project_path.c_str());
+    ImGui::TextUnformatted("Save to:");
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(-1);
+    ImGui::InputText("##prompt_save_path", p.save_path, sizeof p.save_path);
+    widgets().note_rect("prompt: path", ImGui::GetItemRectMin(), ImGui::GetItemRectMax());
+  }
   if (!files_.prompt.save_error.empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.4f, 1.0f));
     ImGui::TextWrapped("Not saved: %s", files_.prompt.save_error.c_str());
@@ -160,16 +181,20 @@ void StudioApp::draw_save_prompt() {
   ImGui::SameLine();
   const bool discard_clicked = button("Discard");
   ImGui::SameLine();
-  // Esc is Cancel, unless a text field has the keyboard (Esc then leaves the field).
-  const bool cancel_clicked = button("Cancel") || (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false) && !ImGui::GetIO().WantTextInput);
+  // Esc is Cancel, also while the path field has the keyboard: the field is the prompt's own.
+  const bool cancel_clicked = button("Cancel") || ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false);
   if (save_clicked || discard_clicked) {
     finish_run_for_prompt();
     // A save that failed (a full disk, a track holding the project) leaves the prompt open,
     // with the reason in the status line: quitting then would lose the session.
-    if (save_clicked && !save()) {
-      files_.prompt.save_error = status_;
-      ImGui::EndPopup();
-      return;
+    if (save_clicked) {
+      const std::string to = first ? std::string(files_.prompt.save_path) : session_->project_path;
+      const auto refused = refuse_save_target(to, files_.prompt.confirmed);
+      if (refused || !save_to(to)) {
+        files_.prompt.save_error = refused ? *refused : status_;
+        ImGui::EndPopup();
+        return;
+      }
     }
     SavePrompt done = std::move(files_.prompt);
     files_.prompt = SavePrompt{};

@@ -15,9 +15,10 @@ void StudioApp::handle_shortcuts() {
   auto pressed = [](int key, bool repeat = false) { return ImGui::IsKeyPressed(key, repeat); };
   const int f = session_->current;
 
-  // A prompt on top takes the keys: Esc is its Cancel (draw_save_prompt, draw_autosave_offer),
+  // A prompt on top takes the keys: Esc is its Cancel (draw_save_prompt, draw_save_as,
+  // draw_autosave_offer),
   // and no other key may change the work behind it.
-  if (files_.prompt.open || autosave_.offer) return;
+  if (files_.prompt.open || autosave_.offer || files_.save_as.open) return;
   // Esc closes the topmost thing open, one a press: a menu or popup, then the help overlay;
   // only when nothing else takes it does it cancel the run (it once cancelled a run under
   // the help overlay, which stayed up).

@@ -340,20 +340,6 @@ void StudioApp::redo() {
   }
 }
 
-bool StudioApp::save() {
-  try {
-    autosave_.writer.wait_idle();  // a write still going must not land after this save
-    session_->save(session_->project_path);
-    std::error_code ec;
-    fs::remove(Session::autosave_path_for(session_->project_path), ec);  // superseded
-    set_status("Saved " + session_->project_path + ".");
-    return true;
-  } catch (const InputError& e) {
-    set_status(e.what());
-    return false;
-  }
-}
-
 void StudioApp::autosave() {
   // The UI thread only takes the snapshot; the writer's thread makes the JSON and writes it
   // (project_safekeeping.h: never over a fuller file from a session that began emptier).
@@ -370,6 +356,7 @@ void StudioApp::poll_autosave() {
   auto o = autosave_.writer.take_outcome();
   if (!o) return;
   if (!o->error.empty()) return set_status("Autosave failed: " + o->error);
+  autosave_.written.insert(o->written);  // superseded by the next save (project_tidying.h)
   if (o->written != o->requested)
     set_status("Autosaved " + std::to_string(o->frames) + " frames to " + fs::path(o->written).filename().string() + ": " +
                fs::path(o->requested).filename().string() + " holds more fitted frames and is kept as it was.");

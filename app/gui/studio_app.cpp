@@ -89,6 +89,7 @@ void StudioApp::frame() {
   if (show_help_) draw_help_overlay();
   if (autosave_.offer) draw_autosave_offer();
   else if (files_.prompt.open) draw_save_prompt();
+  else if (files_.save_as.open) draw_save_as();
   maybe_autosave();
   frame_time_.note(frame_start);
 }

@@ -127,7 +127,18 @@ class StudioApp : public ScriptHost {
   // The trained models beside the project (session_models.cpp).
   void keep_trained_models();
   void reopen_trained_models();
-  bool save();  // false (and the reason in the status line) when the project could not be written
+  // Saving (save_as.cpp). save(): to the project's file, or for a project never saved the
+  // Save As prompt with its proposed place; true when it wrote. save_to(): writes there,
+  // says where, and removes what the save supersedes beside it; false (and the reason in
+  // the status line) when it could not be written.
+  bool save();
+  bool save_to(const std::string& path);
+  bool first_save() const;  // the project's file does not exist yet
+  void open_save_as();
+  void draw_save_as();
+  // Why `path` is not (yet) a place to save to: not a .json, or another file that exists
+  // (the first time; `confirmed` then remembers it, so a second Save replaces it).
+  std::optional<std::string> refuse_save_target(const std::string& path, std::string& confirmed) const;
   void autosave();  // to PROJECT.autosave.json, never over the project itself
   void maybe_autosave();
   void poll_autosave();  // reports what the writer's thread did
@@ -173,6 +184,8 @@ class StudioApp : public ScriptHost {
   std::string default_project_path(const std::string& media) const;
   void restore_autosave();
   bool has_unsaved_work() const;
+  // The Unsaved changes prompt, before quitting or before replacing this session by `opened`.
+  void open_save_prompt(bool quit, const std::string& open_path, std::unique_ptr<Session> opened);
   void finish_run_for_prompt();  // cancels a run, keeping what it fitted
   void draw_save_prompt();
   void poll_file_picker();

@@ -55,7 +55,10 @@ void StudioApp::draw_menu_bar() {
     if (!files_.recent.problem().empty()) ImGui::TextDisabled("%s", files_.recent.problem().c_str());
     ImGui::Separator();
     if (ImGui::MenuItem("Save project", "Ctrl+S")) save();
-    ImGui::TextDisabled("  %s", session_->project_path.c_str());
+    const bool save_as_clicked = ImGui::MenuItem("Save project as…");
+    widgets().note("Save project as…");
+    if (save_as_clicked) open_save_as();
+    ImGui::TextDisabled("  %s%s", session_->project_path.c_str(), first_save() ? "  (not saved yet)" : "");
     ImGui::Separator();
     if (ImGui::MenuItem("Export per-frame CSV")) {
       FrameTable table;

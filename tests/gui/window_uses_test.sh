@@ -57,18 +57,7 @@ win=$(timeout 30 xdotool search --sync --onlyvisible --name "Candide Studio" 2>/
 xdotool windowfocus --sync "$win"
 rest=(600 788)  # on the status line, away from every control
 
-# Until the window has drawn what the last input asked for: it draws a few frames after each
-# event (and on while a picture decodes), then sleeps, so its frame-time log stops growing.
-settle() {
-  local before after=-1
-  for _ in $(seq 120); do
-    before=$after
-    after=$(wc -l <"$work/times.csv" 2>/dev/null || echo 0)
-    ((after > 3)) && [[ $after == "$before" ]] && return
-    sleep 0.25
-  done
-  fail "the window kept drawing for 30 s after the last input"
-}
+source "$here/window_settle.sh"
 # Ctrl+S, and wait for the save: the project is written whole and renamed into place, so its
 # inode changes; the saved copy is kept as $1.
 saved_as() {

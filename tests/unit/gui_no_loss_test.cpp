@@ -66,6 +66,21 @@ TEST(GuiNoLoss, ReopeningTheVideoAndAutoFittingKeepsTheFullerAutosave) {
   EXPECT_EQ(frames_in(out + "/project.autosave-2.json"), 1);
 }
 
+TEST(GuiNoLoss, ASaveNeverRemovesAFullerAutosaveItDidNotWrite) {
+  // The person declines the 3207-frame autosave, auto-fits one frame and saves: the save
+  // supersedes this session's own autosaves only, never the fuller one it declined (a save
+  // once removed PROJECT.autosave.json whatever it held).
+  const std::string out = temp_dir("gui_no_loss_save_beside_fuller");
+  save_project(out + "/project.autosave.json", franck_autosave(kFitted));
+  write_text(out + "/s.json", R"({"steps":[{"frames":3}, {"click":"Not now"}, {"frames":2},
+    {"click":"Auto-fit"}, {"wait_job":true}, {"frames":2},
+    {"key":"Ctrl+S"}, {"frames":2}, {"click":"save as: Save"}, {"frames":2}]})");
+  const CommandResult r = run_candide("gui --headless --script " + out + "/s.json --out " + out + " " + kMedia);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(frames_in(out + "/project.json"), 1);
+  EXPECT_EQ(frames_in(out + "/project.autosave.json"), kFitted);
+}
+
 TEST(GuiNoLoss, RestoringTheAutosaveKeepsEveryFrame) {
   const std::string out = temp_dir("gui_no_loss_restore");
   save_project(out + "/project.autosave.json", franck_autosave(kFitted));
