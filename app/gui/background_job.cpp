@@ -28,7 +28,11 @@ int total_of(const JobRequest& r) {
 }  // namespace
 
 BackgroundJob::BackgroundJob(JobRequest request)
-    : kind_(request.kind), from_(request.from), to_(request.to), total_(total_of(request)) {
+    : kind_(request.kind),
+      from_(request.from),
+      to_(request.to),
+      total_(total_of(request)),
+      previous_count_(static_cast<int>(request.previous.size())) {
   thread_ = std::thread([this, r = std::move(request)]() mutable { run(std::move(r)); });
 }
 
@@ -42,6 +46,11 @@ std::vector<FrameRecord> BackgroundJob::take_results() {
   std::vector<FrameRecord> out;
   out.swap(results_);
   return out;
+}
+
+std::vector<PreviousFitScore> BackgroundJob::take_previous_scores() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return std::move(previous_scores_);
 }
 
 std::shared_ptr<const TrackingModels> BackgroundJob::take_trained() {
@@ -239,7 +248,17 @@ JobOutcome BackgroundJob::work(JobRequest& req) {
   TrackingModels models(*req.model, req.settings);
   models.basis.set_shape_parameters(req.sigma);
   if (req.kind == JobKind::train) return run_train(req, *source, models);
-  return run_track(req, *source, models);
+  JobOutcome outcome = run_track(req, *source, models);
+  if (req.kind == JobKind::propagate && !req.previous.empty()) {
+    // The fits the range had before, on this run's scale (its models are still these).
+    done_ = 0;
+    scoring_previous_ = true;
+    std::vector<PreviousFitScore> scores =
+        score_previous_fits(models, *source, req.previous, cancel_, [&](int n) { done_ = n; });
+    std::lock_guard<std::mutex> lock(mutex_);
+    previous_scores_ = std::move(scores);
+  }
+  return outcome;
 }
 
 }  // namespace candide::gui

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "gui/job_outcome.h"
+#include "gui/previous_fit_scores.h"
 #include "candide/core/frame_record.h"
 #include "candide/model/model.h"
 #include "candide/track/frame_source.h"
@@ -50,6 +51,9 @@ struct JobRequest {
   // propagate: after a lost frame, re-detect and resume (the default, as `candide track`),
   // or end the run there.
   bool stop_on_lost = false;
+  // propagate: the range's frames fitted before the run (not key frames), in frame order;
+  // once the run ends their fits are scored on its scale (previous_fit_scores.h).
+  std::vector<FrameRecord> previous;
 };
 
 class BackgroundJob {
@@ -71,7 +75,12 @@ class BackgroundJob {
   int from() const { return from_; }
   int to() const { return to_; }
   int done() const { return done_.load(); }
-  int total() const { return total_; }
+  // A propagation that ended and now scores the range's previous fits on its scale: done()
+  // and total() then count those.
+  bool scoring_previous() const { return scoring_previous_.load(); }
+  int total() const { return scoring_previous_ ? previous_count_ : total_; }
+  // After finished() of a propagation: its previous fits' scores (previous_fit_scores.h).
+  std::vector<PreviousFitScore> take_previous_scores();
   double frames_per_second() const { return fps_.load(); }
   // After finished(): how it ended, and why ("reached key frame 80", an error).
   JobOutcome outcome() const;
@@ -89,6 +98,9 @@ class BackgroundJob {
 
   const JobKind kind_;
   const int from_, to_, total_;
+  const int previous_count_;
+  std::atomic<bool> scoring_previous_{false};
+  std::vector<PreviousFitScore> previous_scores_;
   CancelToken cancel_;
   std::atomic<bool> finished_{false};
   std::atomic<int> done_{0};

@@ -147,6 +147,14 @@ void StudioApp::draw_frame_summary() {
     ImGui::TextDisabled("error %.2f of lost  (Eq. 4: %.2f of %.2f)", relative_error(r), r.error, r.lost_threshold);
   else if (std::isfinite(r.error)) ImGui::TextDisabled("texture error (Eq. 4) %.2f, no lost threshold", r.error);
   else ImGui::TextDisabled("texture error: not scored");
+  // What the last run did to this frame's earlier fit, both errors on that run's scale.
+  if (const FitChange* c = last_run_.of(*session_, f)) {
+    if (c->kept_earlier) ImGui::TextDisabled("%s kept its earlier fit", last_run_.run.c_str());
+    else ImGui::TextDisabled("%s moved its fit %.1f px", last_run_.run.c_str(), c->moved_px);
+    widgets().note_rect("last run change", ImGui::GetItemRectMin(), ImGui::GetItemRectMax());
+    if (!c->kept_earlier && std::isfinite(c->before) && std::isfinite(c->after))
+      ImGui::TextDisabled("error %.3f → %.3f of lost on its scale (%s)", c->before, c->after, c->better() ? "better" : "worse");
+  }
 }
 
 void StudioApp::fit_slider(const char* label, Eigen::VectorXd& b, int index, double lo, double hi, const char* format,

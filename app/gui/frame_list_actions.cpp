@@ -12,7 +12,7 @@ std::string frames_text(int n) { return std::to_string(n) + (n == 1 ? " frame" :
 }  // namespace
 
 void StudioApp::draw_frame_list_panel() {
-  const FrameListActions asked = draw_frame_list(frame_list_, *session_, jobs_.job != nullptr);
+  const FrameListActions asked = draw_frame_list(frame_list_, *session_, jobs_.job != nullptr, last_run_);
   if (asked.jump) go_to(*asked.jump);
   if (asked.close) frame_list_.shown = false;
   if (asked.accept) accept_frames(frame_list_.selection());

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "gui/gui_style.h"
+#include "gui/run_comparison.h"
 #include "gui/session.h"
 #include "gui/widget_registry.h"
 #include "candide/render/overlay_style.h"
@@ -66,7 +67,7 @@ void click_row(FrameListState& s, int pos, bool shift, bool ctrl) {
   s.anchor = f;
 }
 
-void draw_row(const FrameRecord& r) {
+void draw_row(const FrameRecord& r, const FitChange* change) {
   ImGui::TableSetColumnIndex(1);
   ImGui::TextColored(status_text_colour(r.status), "%s", to_string(r.status));
   if (r.source != RecordSource::none) {
@@ -90,6 +91,21 @@ void draw_row(const FrameRecord& r) {
     else ImGui::Text("%.3f", r.review);
   } else {
     ImGui::TextDisabled("-");
+  }
+  ImGui::TableSetColumnIndex(4);
+  if (!change) {
+    ImGui::TextDisabled("-");
+  } else if (change->kept_earlier || change->moved_px == 0) {
+    ImGui::TextDisabled("kept");
+  } else {
+    const bool compared = std::isfinite(change->before) && std::isfinite(change->after);
+    const ImVec4 colour = !compared ? ImGui::GetStyleColorVec4(ImGuiCol_Text)
+                          : change->better() ? ImVec4(0.45f, 0.85f, 0.45f, 1.0f)
+                                             : ImVec4(0.95f, 0.45f, 0.40f, 1.0f);
+    ImGui::TextColored(colour, "%.1f", change->moved_px);
+    if (compared && ImGui::IsItemHovered())
+      ImGui::SetTooltip("moved %.1f px; error %.3f → %.3f of lost on the last run's scale", change->moved_px, change->before,
+                        change->after);
   }
 }
 
@@ -130,7 +146,7 @@ void read_sort(FrameListState& state) {
 bool begin_table(FrameListState& state) {
   const ImGuiTableFlags flags = ImGuiTableFlags_Sortable | ImGuiTableFlags_ScrollY | ImGuiTableFlags_RowBg |
                                 ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingFixedFit;
-  if (!ImGui::BeginTable("frames", 4, flags, ImVec2(0, ImGui::GetContentRegionAvail().y))) return false;
+  if (!ImGui::BeginTable("frames", 5, flags, ImVec2(0, ImGui::GetContentRegionAvail().y))) return false;
   ImGui::TableSetupScrollFreeze(0, 1);
   ImGui::TableSetupColumn("frame", ImGuiTableColumnFlags_DefaultSort | ImGuiTableColumnFlags_WidthFixed, 58,
                           ImGuiID(FrameListColumn::frame));
@@ -139,9 +155,11 @@ bool begin_table(FrameListState& state) {
                           ImGuiID(FrameListColumn::error));
   ImGui::TableSetupColumn("review", ImGuiTableColumnFlags_PreferSortDescending | ImGuiTableColumnFlags_WidthFixed, 56,
                           ImGuiID(FrameListColumn::review));
+  // Px the last run moved the fit; the run's, so not a sort of the project's frames.
+  ImGui::TableSetupColumn("moved", ImGuiTableColumnFlags_NoSort | ImGuiTableColumnFlags_WidthFixed, 46);
   read_sort(state);
   ImGui::TableNextRow(ImGuiTableRowFlags_Headers);
-  for (int c = 0; c < 4; ++c) {
+  for (int c = 0; c < 5; ++c) {
     ImGui::TableSetColumnIndex(c);
     const char* name = ImGui::TableGetColumnName(c);
     ImGui::TableHeader(name);
@@ -170,7 +188,7 @@ bool last_row_in_view() {
 
 // The rows on screen only (ImGuiListClipper), in the order shown, and the current frame's row
 // when it is to be revealed.
-void draw_rows(FrameListState& state, const Session& session, FrameListActions& out) {
+void draw_rows(FrameListState& state, const Session& session, const RunComparison& last_run, FrameListActions& out) {
   const bool shift = ImGui::GetIO().KeyShift, ctrl = ImGui::GetIO().KeyCtrl;
   const int reveal = row_to_reveal(state, session);
   ImGuiListClipper clipper;
@@ -202,7 +220,7 @@ void draw_rows(FrameListState& state, const Session& session, FrameListActions& 
       // For scripts: by its place in the order shown, and by its frame.
       widgets().note(("frames: row " + std::to_string(i)).c_str());
       widgets().note(("frames: frame " + std::to_string(f)).c_str());
-      draw_row(r);
+      draw_row(r, last_run.of(session, f));
     }
   }
 }
@@ -264,7 +282,7 @@ std::vector<int> sorted_frames(const FrameListState& state, const Session& sessi
   return order;
 }
 
-FrameListActions draw_frame_list(FrameListState& state, const Session& session, bool busy) {
+FrameListActions draw_frame_list(FrameListState& state, const Session& session, bool busy, const RunComparison& last_run) {
   FrameListActions out;
   if (state.selected.size() != size_t(session.frame_count())) {
     state.selected.assign(size_t(session.frame_count()), 0);
@@ -279,7 +297,7 @@ FrameListActions draw_frame_list(FrameListState& state, const Session& session, 
     state.order_of = signature;
     state.order_valid = true;
   }
-  draw_rows(state, session, out);
+  draw_rows(state, session, last_run, out);
   ImGui::EndTable();
   return out;
 }

@@ -1,7 +1,8 @@
 #pragma once
 // The frame list (View → Frame list, Ctrl+L): every frame in a table, sortable by frame, by
 // status and provenance, by the error relative to the lost threshold (1 = lost, as the
-// timeline draws it) and by the review distance; a click jumps to the frame, Shift+click
+// timeline draws it) and by the review distance, with how far the last run moved each
+// earlier fit (green: better on the run's scale, red: worse); a click jumps to the frame, Shift+click
 // selects the rows between, Ctrl+click adds or removes one; when the current frame changes by
 // other means, the list scrolls to its row; the selection is accepted as key
 // frames, its fits deleted, or the selected adapter re-run over it. Drawn ImGui-style: a free
@@ -16,6 +17,7 @@
 namespace candide::gui {
 
 class Session;
+struct RunComparison;
 
 enum class FrameListColumn { frame, status, error, review };
 
@@ -48,8 +50,9 @@ struct FrameListActions {
   bool close = false;  // back to the Fit panel
 };
 
-// `busy`: a job runs (the actions are off until it ends).
-FrameListActions draw_frame_list(FrameListState& state, const Session& session, bool busy);
+// `busy`: a job runs (the actions are off until it ends). `last_run`: what the last run did
+// to the frames fitted before it (the "moved" column).
+FrameListActions draw_frame_list(FrameListState& state, const Session& session, bool busy, const RunComparison& last_run);
 
 // What the order depends on: the frame count, each frame's fit presence, status, error, lost
 // threshold and review distance, the filter and the sort. O(frames), with no allocation, so

@@ -4,6 +4,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "gui/background_job.h"
 #include "gui/undo_history.h"
@@ -14,7 +15,7 @@ struct RunState {
   std::unique_ptr<BackgroundJob> job;  // null when none runs
   UndoStep step;
   std::map<int, size_t> change_of_frame;  // frame → its change in `step` (a frame changed twice keeps one)
-  int kept_earlier = 0;  // frames of the running propagation that kept an earlier run's better fit
+  std::vector<int> kept_earlier;  // frames of the running propagation that kept an earlier run's better fit
   bool follow = true;    // "View follows the run"
   std::string refused;   // an action refused while the run went on, named again when it ends
 
@@ -22,7 +23,7 @@ struct RunState {
   void start(std::unique_ptr<BackgroundJob> j, UndoStep s = UndoStep{}) {
     step = std::move(s);
     change_of_frame.clear();
-    kept_earlier = 0;
+    kept_earlier.clear();
     refused.clear();
     job = std::move(j);
   }

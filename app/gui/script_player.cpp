@@ -51,7 +51,7 @@ ScriptPlayer::ScriptPlayer(const nlohmann::json& script, const std::string& wher
                                 "ctrl_click",  "shift_click",  "drag",        "drag_vertex", "drag_mesh",
                                 "type",        "move",         "scroll",      "frames",      "wait_job",
                                 "wait_done",   "screenshot",   "save",        "export",      "expect_status",
-                                "expect_shown", "expect_hidden", "expect_quit"};
+                                "expect_shown", "expect_hidden", "expect_quit", "save_status"};
   for (const auto& s : script.at("steps")) {
     const bool ok = s.is_object() && s.size() == 1 &&
                     std::any_of(std::begin(known), std::end(known), [&](const char* k) { return s.contains(k); });
@@ -339,6 +339,10 @@ bool ScriptPlayer::feed(ImGuiIO& io, ScriptHost& host, KeyEventQueue& keys) {
         continue;  // costs no frame: taken after the frame this input goes into
       } else if (s.contains("export")) {
         host.export_frame_table(s.at("export").get<std::string>());
+        next_step();
+        continue;
+      } else if (s.contains("save_status")) {
+        host.save_status(s.at("save_status").get<std::string>());
         next_step();
         continue;
       } else if (s.contains("save")) {

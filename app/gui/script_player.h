@@ -23,6 +23,8 @@
 //   {"move":[x,y]} {"scroll":1} {"frames":N} {"wait_job":true}
 //   {"wait_done":N}                      until the running job has finished N frames
 //   {"screenshot":"name"} {"save":"project.json"} {"export":"frames.csv"}
+//   {"save_status":"status.txt"}         what the status bar says now, into a file (for a
+//                                        test to check its figures against the files)
 //   {"expect_quit":true}                 the last step only: fails unless the session quits
 //                                        within a few frames (a quit before a script's last
 //                                        step fails the run: headless_runner.cpp)
@@ -53,6 +55,7 @@ class ScriptHost {
   virtual void save_project_as(const std::string& name) = 0;
   virtual void export_frame_table(const std::string& name) = 0;  // the per-frame CSV
   virtual std::string status_line() const = 0;  // what the status bar says now
+  virtual void save_status(const std::string& name) = 0;  // status_line() into a file
 };
 
 class ScriptPlayer {

@@ -114,6 +114,7 @@ void StudioApp::replace_session(std::unique_ptr<Session> s, const std::string& p
   frame_list_.forget();
   drag_.forget();
   jobs_.refused.clear();
+  last_run_ = RunComparison{};
   files_.pts_dir[0] = 0;
   status_.clear();
   adopt_session(std::move(s), path);

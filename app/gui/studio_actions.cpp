@@ -119,6 +119,10 @@ void StudioApp::start_run(int from, int to) {
   req.from = from;
   req.to = to;
   req.start = session_->record(from);
+  // The range's earlier fits, to be scored on the run's scale when it ends (run_comparison.h).
+  for (int f = std::min(from, to); f <= std::max(from, to); ++f)
+    if (f != from && session_->has_fit(f) && session_->record(f).status != FrameStatus::key)
+      req.previous.push_back(session_->record(f));
   jobs_.start(std::make_unique<BackgroundJob>(std::move(req)),
               UndoStep{"propagate " + std::to_string(from) + "→" + std::to_string(to), {}});
   set_status("Propagating from frame " + std::to_string(from) + " toward " + std::to_string(to) + " (Esc cancels).");
@@ -253,7 +257,7 @@ void StudioApp::poll_job() {
     // A frame an earlier run fitted better keeps that fit (track/better_fit.h); the run goes
     // on from its own fit, and the status line counts the frames kept.
     if (run && !jobs_.change_of_frame.count(f) && keeps_existing_fit(session_->record(f), r)) {
-      ++jobs_.kept_earlier;
+      jobs_.kept_earlier.push_back(f);
       if (jobs_.follow) session_->current = f;
       continue;
     }
@@ -276,7 +280,7 @@ void StudioApp::poll_job() {
   if (kind == JobKind::train) {
     if (auto t = jobs_.job->take_trained()) {
       trained_ = std::move(t);
-      set_status("Texture model " + outcome + "; adapts and propagations use it now.");
+      set_status("Texture model " + outcome + "; adapts and propagations use it now." + too_few_keys_warning(trained_->texture));
       keep_trained_models();  // its own status line when it cannot
     } else {
       set_status("Training " + outcome + ".");
@@ -285,6 +289,7 @@ void StudioApp::poll_job() {
     return;
   }
   const int to = jobs_.job->to();
+  if (kind == JobKind::propagate) compare_with_earlier_fits();
   session_->history.push(std::move(jobs_.step));
   jobs_.step = UndoStep{};
   jobs_.job.reset();
@@ -309,13 +314,48 @@ void StudioApp::poll_job() {
     return;
   }
   std::string kept;
-  if (jobs_.kept_earlier > 0)
-    kept = "; " + std::to_string(jobs_.kept_earlier) + " frame" + (jobs_.kept_earlier == 1 ? "" : "s") +
-           " kept an earlier run's better fit";
-  jobs_.kept_earlier = 0;
+  const int n_kept = static_cast<int>(jobs_.kept_earlier.size());
+  if (n_kept > 0) kept = "; " + std::to_string(n_kept) + " frame" + (n_kept == 1 ? "" : "s") + " kept an earlier run's better fit";
+  jobs_.kept_earlier.clear();
   set_status("Propagation " + std::string(adapted ? "fitted " + std::to_string(adapted) + " frames" : "fitted nothing") +
-             kept + ": " + outcome + ".");
+             kept + ": " + outcome + last_run_.summary() + ".");
   if (adapted) autosave();
+}
+
+std::string too_few_keys_warning(const TextureModel& texture) {
+  // PCA of n key frames gives at most n − 1 modes. A model that needed every one of them to
+  // reach its variance target (2 keys: 1 mode, "100% variance") holds the appearance of
+  // those frames and nothing between them: more key frames are what it lacks.
+  const int n = texture.training_size();
+  if (texture.mode_count() < n - 1) return {};
+  return " Too few key frames to be useful: " + std::to_string(texture.mode_count()) + " texture mode" +
+         (texture.mode_count() == 1 ? "" : "s") + " from " + std::to_string(n) +
+         " frames, all the model could take from them; mark more key frames, of other poses and expressions, and "
+         "train again.";
+}
+
+std::string StudioApp::describe_worst(int f) const {
+  const FrameRecord& r = session_->record(f);
+  char text[200];
+  if (std::isfinite(relative_error(r)))
+    std::snprintf(text, sizeof text, "Frame %d has the worst error of the tracked frames: %.3f of lost (Eq. 4 %.2f over its run's lost threshold %.2f).",
+                  f, relative_error(r), r.error, r.lost_threshold);
+  else std::snprintf(text, sizeof text, "Frame %d has the worst error of the tracked frames: Eq. 4 %.2f (scored without a lost threshold).", f, r.error);
+  return text;
+}
+
+void StudioApp::compare_with_earlier_fits() {
+  last_run_ = compare_run(*session_, jobs_.step, jobs_.kept_earlier, jobs_.job->take_previous_scores());
+  // The frames that kept an earlier fit take its error on this run's scale, so every frame
+  // the run went over is scored on one scale (not an undo step: the fits stay as they are).
+  for (int f : jobs_.kept_earlier) {
+    const FitChange& c = last_run_.frames.at(f);
+    if (!std::isfinite(c.after)) continue;
+    FrameRecord& r = session_->mutable_frames()[f];
+    r.lost_threshold = last_run_.lost_threshold;
+    r.error = c.after * last_run_.lost_threshold;
+    session_->mark_unsaved();
+  }
 }
 
 void StudioApp::undo() {

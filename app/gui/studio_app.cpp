@@ -7,6 +7,7 @@
 #include "gui/gui_layout.h"
 #include "gui/gui_style.h"
 #include "gui/widget_registry.h"
+#include "candide/io/atomic_file.h"
 
 namespace candide::gui {
 
@@ -101,7 +102,7 @@ void StudioApp::draw_timeline_panel() {
   if (asked.next_to_review) next_frame_to_review();
   if (asked.jump_to_worst) {
     const int w = worst_frame();
-    if (w >= 0) go_to(w);
+    if (w >= 0) go_to(w), set_status(describe_worst(w));
     else set_status("No scored frame to jump to yet.");
   }
 }
@@ -135,6 +136,11 @@ void StudioApp::save_project_as(const std::string& name) {
   const fs::path p = fs::path(name).is_absolute() ? fs::path(name) : fs::path(options_.out_dir) / name;
   session_->save(p.string());
   set_status("Saved " + p.filename().string() + ".");
+}
+
+void StudioApp::save_status(const std::string& name) {
+  const fs::path p = fs::path(name).is_absolute() ? fs::path(name) : fs::path(options_.out_dir) / name;
+  write_file_atomically(p.string(), status_ + "\n");
 }
 
 void StudioApp::export_frame_table(const std::string& name) {

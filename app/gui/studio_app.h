@@ -18,6 +18,7 @@
 #include "gui/file_state.h"
 #include "gui/frame_list_panel.h"
 #include "gui/frame_time_stats.h"
+#include "gui/run_comparison.h"
 #include "gui/run_state.h"
 #include "gui/script_player.h"
 #include "gui/session.h"
@@ -34,6 +35,9 @@ struct StudioOptions {
   std::string out_dir;  // headless: screenshots, saved projects
   double autosave_seconds = 60;  // the autosave of unsaved work, this often
 };
+
+// The Train status line's warning for a model its key frames are too few for; empty if not.
+std::string too_few_keys_warning(const TextureModel& texture);
 
 class StudioApp : public ScriptHost {
  public:
@@ -70,6 +74,7 @@ class StudioApp : public ScriptHost {
   void save_project_as(const std::string& name) override;
   void export_frame_table(const std::string& name) override;
   std::string status_line() const override { return status_; }
+  void save_status(const std::string& name) override;
   // Screenshot names requested for the frame just drawn (the runner writes them).
   std::vector<std::string> take_screenshot_requests();
 
@@ -122,6 +127,8 @@ class StudioApp : public ScriptHost {
   void fit_shape_from_key_frames();                // σ from every key frame at once (landmark_import.cpp)
   JobRequest job_request(JobKind kind) const;
   void poll_job();
+  // When a propagation ends: last_run_ from its step and the earlier fits' scores on its scale.
+  void compare_with_earlier_fits();
   void undo();
   void redo();
   // The trained models beside the project (session_models.cpp).
@@ -152,6 +159,7 @@ class StudioApp : public ScriptHost {
   // start; the run's closing status names it again.
   bool refused_during_run(const char* action);
   int worst_frame() const;
+  std::string describe_worst(int frame) const;  // which frame "Jump to worst frame" went to, and how bad
 
   std::unique_ptr<Session> session_;
   StudioOptions options_;
@@ -170,6 +178,7 @@ class StudioApp : public ScriptHost {
   void refit_other_keys(const ShapeBasis& old_basis, int except, UndoStep& step);
 
   RunState jobs_;
+  RunComparison last_run_;  // what the last propagation did to the frames fitted before it
   // Trained from accepted frames (null until then); jobs get their own copy.
   std::shared_ptr<const TrackingModels> trained_;
   TexturePanelState texture_;

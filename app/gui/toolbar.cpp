@@ -215,7 +215,9 @@ void StudioApp::draw_status_bar() {
   if (jobs_.job) {
     const float fraction = jobs_.job->total() > 0 ? float(jobs_.job->done()) / float(jobs_.job->total()) : 0.0f;
     char text[96];
-    if (jobs_.job->kind() == JobKind::propagate)
+    if (jobs_.job->kind() == JobKind::propagate && jobs_.job->scoring_previous())
+      std::snprintf(text, sizeof text, "comparing with the earlier fits %d / %d", jobs_.job->done(), jobs_.job->total());
+    else if (jobs_.job->kind() == JobKind::propagate)
       std::snprintf(text, sizeof text, "propagating %d / %d  ·  %.1f frames/s", jobs_.job->done(), jobs_.job->total(),
                     jobs_.job->frames_per_second());
     else if (jobs_.job->kind() == JobKind::adapt)
