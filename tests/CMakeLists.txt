@@ -73,31 +73,9 @@ if(NOT CANDIDE_SANITIZE AND NOT CANDIDE_FUZZ)
   set_tests_properties(package.find_package PROPERTIES TIMEOUT 300)
 endif()
 
-# Scripted GUI sessions, run headless on OSMesa; each checks the saved project or compares a
-# screenshot with its golden (tests/gui/run_gui_script.cmake).
-foreach(s autofit drag_vertex propagate50 undo_redo cancel adapt_frame rotate_scale shape_units shape_drag
-    recent_files scrub propagate_key landmark_import follow_stop review_queue)
-  add_test(NAME gui.${s} COMMAND ${CMAKE_COMMAND} -DCANDIDE=$<TARGET_FILE:candide>
-    -DSCRIPT=${CANDIDE_ASSETS_DIR}/gui/${s}.json -DOUT=${CMAKE_CURRENT_BINARY_DIR}/gui/${s}
-    -DMEDIA=${CANDIDE_ASSETS_DIR}/media/franck.mp4 -DCHECK=${s}
-    -P ${CMAKE_CURRENT_SOURCE_DIR}/gui/run_gui_script.cmake)
-endforeach()
-# The layout at the smallest size it is made for (800×500): the toolbar's Save and frame field
-# are reachable.
-add_test(NAME gui.layout_small COMMAND ${CMAKE_COMMAND} -DCANDIDE=$<TARGET_FILE:candide>
-  -DSCRIPT=${CANDIDE_ASSETS_DIR}/gui/layout_small.json -DOUT=${CMAKE_CURRENT_BINARY_DIR}/gui/layout_small
-  -DMEDIA=${CANDIDE_ASSETS_DIR}/media/franck.mp4 -DCHECK=layout_small -DSIZE=800x500
-  -P ${CMAKE_CURRENT_SOURCE_DIR}/gui/run_gui_script.cmake)
-# A long status sentence at 800×500 is not drawn over by the status bar's figures.
-add_test(NAME gui.status_room COMMAND ${CMAKE_COMMAND} -DCANDIDE=$<TARGET_FILE:candide>
-  -DSCRIPT=${CANDIDE_ASSETS_DIR}/gui/status_room.json -DOUT=${CMAKE_CURRENT_BINARY_DIR}/gui/status_room
-  -DMEDIA=${CANDIDE_ASSETS_DIR}/media/franck.mp4 -DCHECK=status_room -DSIZE=800x500
-  -P ${CMAKE_CURRENT_SOURCE_DIR}/gui/run_gui_script.cmake)
-add_test(NAME gui.help_overlay COMMAND ${CMAKE_COMMAND} -DCANDIDE=$<TARGET_FILE:candide>
-  -DSCRIPT=${CANDIDE_ASSETS_DIR}/gui/help_overlay.json -DOUT=${CMAKE_CURRENT_BINARY_DIR}/gui/help
-  -DMEDIA=${CANDIDE_ASSETS_DIR}/media/franck.mp4 -DCHECK=golden
-  -DGOLDEN=${CANDIDE_ASSETS_DIR}/golden/gui_help_overlay.png
-  -P ${CMAKE_CURRENT_SOURCE_DIR}/gui/run_gui_script.cmake)
+# Scripted GUI sessions (assets/gui/*.json) run headless on OSMesa are unit tests: GuiScript
+# (unit/gui_scripts_test.cpp) and the others that play scripts through unit/gui_script_run.h.
+
 # Quick key taps in a real GLFW window under Xvfb, sent by xdotool as a person's keyboard
 # would (tests/gui/window_keys_test.sh). Not in the sanitizer tree: the headless GUI tests
 # run the same StudioApp there, and X11's libraries would need their own leak suppressions.
@@ -118,9 +96,6 @@ if(NOT CANDIDE_SANITIZE AND NOT CANDIDE_FUZZ)
   set_tests_properties(gui.window_save PROPERTIES TIMEOUT 300
     ENVIRONMENT "LP_NUM_THREADS=1;GALLIUM_DRIVER=llvmpipe")
 endif()
-set_tests_properties(gui.autofit gui.drag_vertex gui.propagate50 gui.undo_redo gui.cancel gui.adapt_frame
-  gui.help_overlay gui.status_room
-  PROPERTIES ENVIRONMENT "LP_NUM_THREADS=1;GALLIUM_DRIVER=llvmpipe")
 
 # Tests never touch the user's configuration (the GUI's recent files list once filled with
 # their projects): each test has a home of its own, home/<test name> in the build tree (a GUI

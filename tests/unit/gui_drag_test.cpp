@@ -15,6 +15,7 @@
 #include "candide/geometry/projection.h"
 #include "candide/io/project_file.h"
 #include "candide/model/shape_basis.h"
+#include "gui_script_run.h"
 #include "test_support.h"
 
 namespace candide::test {
@@ -56,8 +57,7 @@ std::pair<SavedFrame, SavedFrame> run_drag(const std::string& script, std::strin
   if (out_dir) *out_dir = out;
   setenv("CANDIDE_SHAPE_PREDICTOR", (out + "/no_landmark_model.dat").c_str(), 1);
   const CommandResult r =
-      run_candide("gui --headless --script " + std::string(CANDIDE_ASSETS_DIR) + "/gui/" + script + ".json --out " + out +
-                  " " + std::string(CANDIDE_ASSETS_DIR) + "/media/franck.mp4");
+      play_gui_script(gui_script(script, out), out);
   unsetenv("CANDIDE_SHAPE_PREDICTOR");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   return {saved_frame(out + "/before.json", 0), saved_frame(out + "/after.json", 0)};

@@ -10,6 +10,7 @@
 #include <map>
 
 #include "candide/io/project_file.h"
+#include "gui_script_run.h"
 #include "test_support.h"
 
 namespace candide::test {
@@ -33,13 +34,14 @@ int worst_frame(const Project& p) {
 }
 
 CommandResult run_script(const std::string& script, const std::string& out, const std::string& size) {
-  return run_candide("gui --headless --size " + size + " --script " + std::string(CANDIDE_ASSETS_DIR) + "/gui/" + script +
-                     " --out " + out + " " + std::string(CANDIDE_ASSETS_DIR) + "/media/franck.mp4");
+  GuiRunOptions o;
+  o.size = size;
+  return play_gui_script(gui_script(script, out), out, o);
 }
 
 TEST(GuiFrameList, SortJumpDeleteUndoAcceptAndRepropagate) {
   const std::string out = temp_dir("gui_frame_list");
-  const CommandResult r = run_script("frame_list.json", out, "1280x800");
+  const CommandResult r = run_script("frame_list", out, "1280x800");
   ASSERT_EQ(r.exit_code, 0) << r.err;
 
   // Sorted by error (worst first), the first row is the worst frame, and a click shows it.
@@ -86,7 +88,7 @@ TEST(GuiFrameList, ReRunningScatteredFramesIsRefusedAndChangesNothing) {
   // to the last would replace the fits of every frame between them, which nobody selected.
   // The script fails unless the status line says why; no fit may change.
   const std::string out = temp_dir("gui_frame_list_scattered");
-  const CommandResult r = run_script("frame_list_scattered.json", out, "1280x800");
+  const CommandResult r = run_script("frame_list_scattered", out, "1280x800");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto before = by_frame(load_project(out + "/before.json")), after = by_frame(load_project(out + "/after.json"));
   ASSERT_EQ(before.size(), after.size());
@@ -105,7 +107,7 @@ TEST(GuiFrameList, ScrollsToTheCurrentFrameWhenItChangesElsewhere) {
   // (frame_list_reveal.json) fails unless that frame's row is in the list's visible rows; and
   // unless the list, scrolled away by the wheel between two moves, stays where the person put it.
   const std::string out = temp_dir("gui_frame_list_reveal");
-  const CommandResult r = run_script("frame_list_reveal.json", out, "1280x800");
+  const CommandResult r = run_script("frame_list_reveal", out, "1280x800");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(load_project(out + "/end.json").view.current_frame, 0);
 }
@@ -114,7 +116,7 @@ TEST(GuiFrameList, ScrollsToTheCurrentFrameWhenItChangesElsewhere) {
 // and its first row is still the worst frame.
 TEST(GuiFrameList, WorksAt800x500) {
   const std::string out = temp_dir("gui_frame_list_small");
-  const CommandResult r = run_script("frame_list_small.json", out, "800x500");
+  const CommandResult r = run_script("frame_list_small", out, "800x500");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const Project worst = load_project(out + "/worst.json");
   const int w = worst_frame(worst);

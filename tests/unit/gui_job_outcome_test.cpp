@@ -6,6 +6,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "gui_script_run.h"
 #include "test_support.h"
 
 namespace candide::test {
@@ -20,7 +21,9 @@ TEST(GuiJobOutcome, AnAutoFitThatFindsNoFaceSaysToPlaceTheMeshByHand) {
   ASSERT_TRUE(cv::imwrite(dir + "/wall.png", picture));
   write_text(dir + "/s.json", R"({"steps":[{"click":"Auto-fit"}, {"wait_job":true}, {"frames":2},
     {"expect_status":"No face found on frame 0"}, {"expect_status":"; place the mesh by dragging it."}]})");
-  const CommandResult r = run_candide("gui --headless --script " + dir + "/s.json --out " + dir + "/out " + dir + "/wall.png");
+  GuiRunOptions o;
+  o.media = dir + "/wall.png";
+  const CommandResult r = play_gui_script(dir + "/s.json", dir + "/out", o);
   EXPECT_EQ(r.exit_code, 0) << r.err;
 }
 

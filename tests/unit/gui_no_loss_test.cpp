@@ -8,6 +8,7 @@
 
 #include "candide/io/project_file.h"
 #include "candide/io/project_lock.h"
+#include "gui_script_run.h"
 #include "test_support.h"
 
 namespace candide::test {
@@ -15,11 +16,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kMedia = std::string(CANDIDE_ASSETS_DIR) + "/media/franck.mp4";
-
 CommandResult run_script(const std::string& script, const std::string& out, const std::string& extra = "") {
-  return run_candide("gui --headless --script " + std::string(CANDIDE_ASSETS_DIR) + "/gui/" + script + ".json --out " +
-                     out + " " + extra + " " + kMedia);
+  GuiRunOptions o;
+  o.extra = extra;
+  return play_gui_script(gui_script(script, out), out, o);
 }
 
 int frames_in(const std::string& path) {
@@ -75,7 +75,7 @@ TEST(GuiNoLoss, ASaveNeverRemovesAFullerAutosaveItDidNotWrite) {
   write_text(out + "/s.json", R"({"steps":[{"frames":3}, {"click":"Not now"}, {"frames":2},
     {"click":"Auto-fit"}, {"wait_job":true}, {"frames":2},
     {"key":"Ctrl+S"}, {"frames":2}, {"click":"save as: Save"}, {"frames":2}]})");
-  const CommandResult r = run_candide("gui --headless --script " + out + "/s.json --out " + out + " " + kMedia);
+  const CommandResult r = play_gui_script(out + "/s.json", out);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(frames_in(out + "/project.json"), 1);
   EXPECT_EQ(frames_in(out + "/project.autosave.json"), kFitted);
@@ -145,7 +145,7 @@ TEST(GuiNoLoss, AFileThatCannotBeOpenedIsRefusedBeforeThePromptAndTheWorkStaysUn
     {"expect_shown":"unsaved mark"},
     {"click":"File"}, {"click":"Quit"}, {"frames":2},
     {"expect_shown":"prompt: Save"}, {"click":"prompt: Save"}, {"expect_quit":true}]})");
-  const CommandResult r = run_candide("gui --headless --script " + dir + "/s.json --out " + dir + "/out " + kMedia);
+  const CommandResult r = play_gui_script(dir + "/s.json", dir + "/out");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(frames_in(dir + "/out/project.json"), 51);  // the auto-fit and the 50 frames propagated
 }

@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "candide/io/project_file.h"
+#include "gui_script_run.h"
 #include "test_support.h"
 
 namespace candide::test {
@@ -17,8 +18,9 @@ namespace fs = std::filesystem;
 const std::string kMedia = std::string(CANDIDE_ASSETS_DIR) + "/media/franck.mp4";
 
 CommandResult run_gui(const std::string& script, const std::string& out, const std::string& open) {
-  return run_candide("gui --headless --script " + std::string(CANDIDE_ASSETS_DIR) + "/gui/" + script + ".json --out " +
-                     out + " " + open);
+  GuiRunOptions o;
+  o.media = open;
+  return play_gui_script(gui_script(script, out), out, o);
 }
 
 TEST(GuiProjectState, TrainedModelsRangePinsAndFrameComeBackOnReopen) {

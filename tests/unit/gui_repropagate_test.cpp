@@ -10,12 +10,11 @@
 
 #include "candide/io/frame_table.h"
 #include "candide/io/project_file.h"
+#include "gui_script_run.h"
 #include "test_support.h"
 
 namespace candide::test {
 namespace {
-
-const std::string kMedia = std::string(CANDIDE_ASSETS_DIR) + "/media/franck.mp4";
 
 const char* kSteps = R"({"steps":[
   {"click":"Auto-fit"}, {"wait_job":true}, {"frames":2}, {"key":"K"}, {"frames":1},
@@ -32,7 +31,7 @@ const char* kSteps = R"({"steps":[
 TEST(GuiRepropagate, SaysPerFrameHowFarEachEarlierFitMovedOnOneScaleAndNamesTheWorstFrame) {
   const std::string dir = temp_dir("gui_repropagate");
   write_text(dir + "/s.json", kSteps);
-  const CommandResult r = run_candide("gui --headless --script " + dir + "/s.json --out " + dir + "/out " + kMedia);
+  const CommandResult r = play_gui_script(dir + "/s.json", dir + "/out");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string out = dir + "/out";
 

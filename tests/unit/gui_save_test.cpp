@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "candide/io/project_file.h"
+#include "gui_script_run.h"
 #include "test_support.h"
 
 namespace candide::test {
@@ -14,11 +15,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kMedia = std::string(CANDIDE_ASSETS_DIR) + "/media/franck.mp4";
-
 CommandResult play(const std::string& dir, const std::string& steps) {
   write_text(dir + "/s.json", "{\"steps\":[" + steps + "]}");
-  return run_candide("gui --headless --script " + dir + "/s.json --out " + dir + "/out " + kMedia);
+  return play_gui_script(dir + "/s.json", dir + "/out");
 }
 
 const std::string kAutoFit = R"({"click":"Auto-fit"}, {"wait_job":true}, {"frames":2})";

@@ -5,6 +5,7 @@
 // without a prompt (nothing to save).
 #include <gtest/gtest.h>
 
+#include "gui_script_run.h"
 #include "test_support.h"
 
 namespace candide::test {
@@ -15,8 +16,7 @@ const std::string kQuit = R"({"frames":2},{"click":"File"},{"click":"Quit"})";
 CommandResult play(const std::string& name, const std::string& steps) {
   const std::string dir = temp_dir("gui_script_runner_" + name);
   write_text(dir + "/s.json", "{\"steps\":[" + steps + "]}");
-  return run_candide("gui --headless --script " + dir + "/s.json --out " + dir + "/out " + std::string(CANDIDE_ASSETS_DIR) +
-                     "/media/franck.mp4");
+  return play_gui_script(dir + "/s.json", dir + "/out");
 }
 
 TEST(GuiScriptRunner, AQuitWithAStepLeftFailsNamingTheStepAndTheFrame) {

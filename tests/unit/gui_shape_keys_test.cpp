@@ -16,6 +16,7 @@
 #include "candide/geometry/projection.h"
 #include "candide/io/project_file.h"
 #include "candide/model/shape_basis.h"
+#include "gui_script_run.h"
 #include "test_support.h"
 
 namespace candide::test {
@@ -36,9 +37,7 @@ Eigen::Matrix2Xd vertices(const ProjectFrame& frame, const std::map<std::string,
 
 TEST(GuiShapeKeys, AShapeChangeReFitsAnotherKeyFrameToItsOwnVertices) {
   const std::string out = temp_dir("gui_shape_keys");
-  const CommandResult r = run_candide("gui --headless --script " + std::string(CANDIDE_ASSETS_DIR) +
-                                      "/gui/shape_keys.json --out " + out + " " + std::string(CANDIDE_ASSETS_DIR) +
-                                      "/media/franck.mp4");
+  const CommandResult r = play_gui_script(gui_script("shape_keys", out), out);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const Project before = load_project(out + "/before.json");
   const Project after = load_project(out + "/after.json");

@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "candide/io/project_file.h"
+#include "gui_script_run.h"
 #include "test_support.h"
 
 namespace candide {
@@ -50,7 +51,9 @@ TEST(GuiTrackAgreement, SameKeyFramesGiveSameFitsAndLostDecisions) {
   test::write_text(dir + "/propagate.json",
                    "{\"steps\":[{\"frames\":2},{\"click\":\"Propagate →\"},{\"wait_job\":true},{\"frames\":2},"
                    "{\"save\":\"project.json\"}]}");
-  r = test::run_candide("gui --headless --script " + dir + "/propagate.json --out " + dir + "/gui " + dir + "/gui.json");
+  test::GuiRunOptions o;
+  o.media = dir + "/gui.json";
+  r = test::play_gui_script(dir + "/propagate.json", dir + "/gui", o);
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
 
   const Project cli = load_project(dir + "/cli.json");

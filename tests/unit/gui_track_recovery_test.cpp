@@ -10,6 +10,7 @@
 
 #include "candide/io/project_file.h"
 #include "black_span_folder.h"
+#include "gui_script_run.h"
 #include "test_support.h"
 
 namespace candide {
@@ -53,8 +54,9 @@ Project propagate_in_gui(const std::string& dir, const std::string& name, const 
                                              : "") +
                                "{\"click\":\"Propagate →\"},{\"wait_job\":true},{\"frames\":2},"
                                "{\"save\":\"project.json\"}]}");
-  auto r = test::run_candide("gui --headless --script " + script + " --out " + dir + "/" + name + "_out " + dir + "/" +
-                             name + ".json");
+  test::GuiRunOptions o;
+  o.media = dir + "/" + name + ".json";
+  auto r = test::play_gui_script(script, dir + "/" + name + "_out", o);
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   return load_project(dir + "/" + name + "_out/project.json");
 }

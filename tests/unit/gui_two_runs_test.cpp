@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "candide/io/project_file.h"
+#include "gui_script_run.h"
 #include "test_support.h"
 
 namespace candide::test {
@@ -18,9 +19,7 @@ double relative(const ProjectFrame& f) { return f.error / f.lost_threshold; }
 
 TEST(GuiTwoRuns, EachFrameBetweenTwoKeysKeepsTheBetterOfTheTwoRunsFits) {
   const std::string out = temp_dir("gui_two_runs");
-  const CommandResult r = run_candide("gui --headless --script " + std::string(CANDIDE_ASSETS_DIR) +
-                                      "/gui/two_runs.json --out " + out + " " + std::string(CANDIDE_ASSETS_DIR) +
-                                      "/media/franck.mp4");
+  const CommandResult r = play_gui_script(gui_script("two_runs", out), out);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const Project forward = load_project(out + "/forward.json");
   const Project both = load_project(out + "/both.json");

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "gui_script_run.h"
 #include "test_support.h"
 
 namespace candide::test {
@@ -43,8 +44,7 @@ TEST(TestHome, AGuiSessionWritesItsRecentFilesIntoTheTestsOwnHome) {
   EXPECT_EQ(std::string(std::getenv("HOME")), home_of(me));
   const std::string dir = temp_dir("test_home");
   write_text(dir + "/s.json", R"({"steps":[{"frames":2}]})");
-  const CommandResult r = run_candide("gui --headless --script " + dir + "/s.json --out " + dir + "/out " +
-                                      std::string(CANDIDE_ASSETS_DIR) + "/media/franck.mp4");
+  const CommandResult r = play_gui_script(dir + "/s.json", dir + "/out");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string recent = read_text(std::string(config) + "/candide-studio/recent.json");
   EXPECT_NE(recent.find("franck.mp4"), std::string::npos) << recent;
