@@ -126,7 +126,8 @@ class StudioApp : public ScriptHost {
   void import_landmarks(const std::string& path);  // the current frame and σ from a .pts/.ljson (landmark_import.cpp)
   void fit_shape_from_key_frames();                // σ from every key frame at once (landmark_import.cpp)
   JobRequest job_request(JobKind kind) const;
-  void poll_job();
+  void poll_job();    // applies what the job handed back (job_results.cpp)
+  void finish_job();  // the ended job's outcome and what follows from it
   // When a propagation ends: last_run_ from its step and the earlier fits' scores on its scale.
   void compare_with_earlier_fits();
   void undo();
