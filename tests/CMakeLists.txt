@@ -16,6 +16,7 @@ target_compile_definitions(candide_tests PRIVATE
   CANDIDE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   CANDIDE_BINARY="$<TARGET_FILE:candide>"
   CANDIDE_BUILD_DIR="${CMAKE_BINARY_DIR}"
+  CANDIDE_TEST_HOMES="${CMAKE_CURRENT_BINARY_DIR}/home"
   CANDIDE_SHADERS_DIR="${CANDIDE_SHADERS_DIR}")
 target_include_directories(candide_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(candide_tests PRIVATE candide_engine GTest::gtest GTest::gtest_main)
@@ -97,31 +98,9 @@ add_test(NAME export.menpo_reading COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/expo
 set_tests_properties(export.menpo_reading PROPERTIES TIMEOUT 300 ENVIRONMENT "LP_NUM_THREADS=1;GALLIUM_DRIVER=llvmpipe")
 
 if(CANDIDE_BUILD_GUI)
-# Scripted GUI sessions, run headless on OSMesa; each checks the saved project or compares a
-# screenshot with its golden (tests/gui/run_gui_script.cmake).
-foreach(s autofit drag_vertex propagate50 undo_redo cancel adapt_frame rotate_scale shape_units shape_drag
-    recent_files scrub propagate_key landmark_import follow_stop review_queue)
-  add_test(NAME gui.${s} COMMAND ${CMAKE_COMMAND} -DCANDIDE=$<TARGET_FILE:candide>
-    -DSCRIPT=${CANDIDE_ASSETS_DIR}/gui/${s}.json -DOUT=${CMAKE_CURRENT_BINARY_DIR}/gui/${s}
-    -DMEDIA=${CANDIDE_ASSETS_DIR}/media/franck.mp4 -DCHECK=${s}
-    -P ${CMAKE_CURRENT_SOURCE_DIR}/gui/run_gui_script.cmake)
-endforeach()
-# The layout at the smallest size it is made for (800×500): the toolbar's Save and frame field
-# are reachable.
-add_test(NAME gui.layout_small COMMAND ${CMAKE_COMMAND} -DCANDIDE=$<TARGET_FILE:candide>
-  -DSCRIPT=${CANDIDE_ASSETS_DIR}/gui/layout_small.json -DOUT=${CMAKE_CURRENT_BINARY_DIR}/gui/layout_small
-  -DMEDIA=${CANDIDE_ASSETS_DIR}/media/franck.mp4 -DCHECK=layout_small -DSIZE=800x500
-  -P ${CMAKE_CURRENT_SOURCE_DIR}/gui/run_gui_script.cmake)
-# A long status sentence at 800×500 is not drawn over by the status bar's figures.
-add_test(NAME gui.status_room COMMAND ${CMAKE_COMMAND} -DCANDIDE=$<TARGET_FILE:candide>
-  -DSCRIPT=${CANDIDE_ASSETS_DIR}/gui/status_room.json -DOUT=${CMAKE_CURRENT_BINARY_DIR}/gui/status_room
-  -DMEDIA=${CANDIDE_ASSETS_DIR}/media/franck.mp4 -DCHECK=status_room -DSIZE=800x500
-  -P ${CMAKE_CURRENT_SOURCE_DIR}/gui/run_gui_script.cmake)
-add_test(NAME gui.help_overlay COMMAND ${CMAKE_COMMAND} -DCANDIDE=$<TARGET_FILE:candide>
-  -DSCRIPT=${CANDIDE_ASSETS_DIR}/gui/help_overlay.json -DOUT=${CMAKE_CURRENT_BINARY_DIR}/gui/help
-  -DMEDIA=${CANDIDE_ASSETS_DIR}/media/franck.mp4 -DCHECK=golden
-  -DGOLDEN=${CANDIDE_ASSETS_DIR}/golden/gui_help_overlay.png
-  -P ${CMAKE_CURRENT_SOURCE_DIR}/gui/run_gui_script.cmake)
+# Scripted GUI sessions (assets/gui/*.json) run headless on OSMesa are unit tests: GuiScript
+# (unit/gui_scripts_test.cpp) and the others that play scripts through unit/gui_script_run.h.
+
 # Quick key taps in a real GLFW window under Xvfb, sent by xdotool as a person's keyboard
 # would (tests/gui/window_keys_test.sh). Not in the sanitizer tree: the headless GUI tests
 # run the same StudioApp there, and X11's libraries would need their own leak suppressions.
@@ -136,11 +115,23 @@ if(NOT CANDIDE_SANITIZE AND NOT CANDIDE_FUZZ)
     $<TARGET_FILE:candide> ${CANDIDE_ASSETS_DIR}/media/franck.mp4 ${CMAKE_CURRENT_BINARY_DIR}/gui/window_uses)
   set_tests_properties(gui.window_uses PROPERTIES TIMEOUT 300
     ENVIRONMENT "LP_NUM_THREADS=1;GALLIUM_DRIVER=llvmpipe")
+  # The first save in a window asks, proposing a place beside the video (window_save_test.sh).
+  add_test(NAME gui.window_save COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui/window_save_test.sh
+    $<TARGET_FILE:candide> ${CANDIDE_ASSETS_DIR}/media/franck.mp4 ${CMAKE_CURRENT_BINARY_DIR}/gui/window_save)
+  set_tests_properties(gui.window_save PROPERTIES TIMEOUT 300
+    ENVIRONMENT "LP_NUM_THREADS=1;GALLIUM_DRIVER=llvmpipe")
 endif()
-set_tests_properties(gui.autofit gui.drag_vertex gui.propagate50 gui.undo_redo gui.cancel gui.adapt_frame
-  gui.help_overlay gui.status_room
-  PROPERTIES ENVIRONMENT "LP_NUM_THREADS=1;GALLIUM_DRIVER=llvmpipe")
 endif()
+
+# Tests never touch the user's configuration (the GUI's recent files list once filled with
+# their projects): each test has a home of its own, home/<test name> in the build tree (a GUI
+# session makes its config folder itself). Each unit test sets its own as it starts
+# (unit/test_home.cpp), so they also hold when candide_tests runs by hand.
+get_property(candide_named_tests DIRECTORY PROPERTY TESTS)
+foreach(t ${candide_named_tests})
+  set_property(TEST ${t} APPEND PROPERTY ENVIRONMENT_MODIFICATION
+    "HOME=set:${CMAKE_CURRENT_BINARY_DIR}/home/${t}" "XDG_CONFIG_HOME=set:${CMAKE_CURRENT_BINARY_DIR}/home/${t}/config")
+endforeach()
 
 # libFuzzer targets of the readers (clang, -DCANDIDE_FUZZ=ON); see fuzz/CMakeLists.txt.
 if(CANDIDE_FUZZ)

@@ -16,6 +16,9 @@
 namespace candide::gui {
 
 namespace {
+// How a job's work stops once cancelled: caught in run(), the outcome's kind is cancelled.
+struct JobCancelled {};
+
 int total_of(const JobRequest& r) {
   if (r.kind == JobKind::adapt || r.kind == JobKind::detect || r.kind == JobKind::review) return 1;
   if (r.kind == JobKind::train) return static_cast<int>(r.key_frames.size());
@@ -24,7 +27,11 @@ int total_of(const JobRequest& r) {
 }  // namespace
 
 BackgroundJob::BackgroundJob(JobRequest request)
-    : kind_(request.kind), from_(request.from), to_(request.to), total_(total_of(request)) {
+    : kind_(request.kind),
+      from_(request.from),
+      to_(request.to),
+      total_(total_of(request)),
+      previous_count_(static_cast<int>(request.previous.size())) {
   thread_ = std::thread([this, r = std::move(request)]() mutable { run(std::move(r)); });
 }
 
@@ -40,6 +47,11 @@ std::vector<FrameRecord> BackgroundJob::take_results() {
   return out;
 }
 
+std::vector<PreviousFitScore> BackgroundJob::take_previous_scores() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return std::move(previous_scores_);
+}
+
 std::shared_ptr<const TrackingModels> BackgroundJob::take_trained() {
   std::lock_guard<std::mutex> lock(mutex_);
   return std::move(trained_);
@@ -50,12 +62,16 @@ Eigen::VectorXd BackgroundJob::take_sigma() {
   return std::move(sigma_);
 }
 
+void BackgroundJob::stop_if_cancelled() const {
+  if (cancel_.requested()) throw JobCancelled{};
+}
+
 // Every key frame decoded (one at a time, so Esc is heard between them), then trained.
-std::string BackgroundJob::run_train(const JobRequest& req, FrameSource& source, TrackingModels& models) {
+JobOutcome BackgroundJob::run_train(const JobRequest& req, FrameSource& source, TrackingModels& models) {
   std::vector<cv::Mat> grays;
   std::vector<Eigen::VectorXd> fits;
   for (const auto& r : req.key_frames) {
-    if (cancel_.requested()) throw std::runtime_error("cancelled");
+    stop_if_cancelled();
     cv::Mat bgr;
     if (!source.read(r.frame, bgr)) continue;
     grays.push_back(to_gray(bgr));
@@ -64,27 +80,30 @@ std::string BackgroundJob::run_train(const JobRequest& req, FrameSource& source,
   }
   if (grays.empty()) throw std::runtime_error("no key frame could be decoded");
   models.train(grays, fits);
-  if (cancel_.requested()) throw std::runtime_error("cancelled");
+  stop_if_cancelled();
   char text[128];
   std::snprintf(text, sizeof text, "trained on %d key frames: %d texture modes, %.1f%% variance kept", int(grays.size()),
                 models.texture.mode_count(), 100.0 * models.texture.variance_kept());
   auto trained = std::make_shared<TrackingModels>(std::move(models));
   std::lock_guard<std::mutex> lock(mutex_);
   trained_ = std::move(trained);
-  return text;
+  return JobOutcome::done(text);
 }
 
-std::string BackgroundJob::outcome() const {
+JobOutcome BackgroundJob::outcome() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return outcome_;
 }
 
 void BackgroundJob::run(JobRequest req) {
-  std::string outcome;
+  JobOutcome outcome;
   try {
     outcome = work(req);
+  } catch (const JobCancelled&) {
+    outcome = JobOutcome::cancelled();
   } catch (const std::exception& e) {
-    outcome = cancel_.requested() ? "cancelled" : std::string("failed: ") + e.what();
+    // An engine call stopped by the cancel token may end in an exception of its own.
+    outcome = cancel_.requested() ? JobOutcome::cancelled() : JobOutcome::failed(e.what());
   }
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -118,7 +137,7 @@ ShapeBasis request_basis(const JobRequest& req) {
 // there are, as `track --model-dir` refines it). σ is fitted as a track's start fits it, unless
 // the request keeps the session's. Off the UI thread, as a detector over a whole frame takes
 // long enough to be seen.
-std::string BackgroundJob::detect_one(const JobRequest& req, FrameSource& source) {
+JobOutcome BackgroundJob::detect_one(const JobRequest& req, FrameSource& source) {
   const cv::Mat bgr = decoded_frame(req, source);
   TrackingModels models(*req.model, req.settings);
   models.basis.set_shape_parameters(req.sigma);
@@ -128,7 +147,7 @@ std::string BackgroundJob::detect_one(const JobRequest& req, FrameSource& source
   try {
     start = make_track_start(request, bgr, req.to, models, ModelSource::from_trained(req.trained), &source);
   } catch (const NoFaceFound& e) {
-    return "found no face (" + e.why + ")";
+    return JobOutcome::no_face(e.why);
   }
   FrameRecord rec;
   rec.frame = req.to;
@@ -149,21 +168,21 @@ std::string BackgroundJob::detect_one(const JobRequest& req, FrameSource& source
   results_.push_back(std::move(rec));
   if (!req.keep_sigma) sigma_ = models.basis.shape_parameters();
   done_ = 1;
-  return "found the face at " + std::to_string(start.box.x) + "," + std::to_string(start.box.y) + " (" +
-         std::to_string(start.box.width) + " px wide, " + to_string(start.source) + review + ")";
+  return JobOutcome::done("found the face at " + std::to_string(start.box.x) + "," + std::to_string(start.box.y) + " (" +
+                           std::to_string(start.box.width) + " px wide, " + to_string(start.source) + review + ")");
 }
 
 // The review check of `candide track` (track/review_check.h) on one frame, on demand: the
 // detector's 68 points against the fit's mesh at the same iBUG points, in outer-eye-corner
 // distances. Off the UI thread, as the detector takes a good fraction of a second.
-std::string BackgroundJob::review_one(const JobRequest& req, FrameSource& source) {
+JobOutcome BackgroundJob::review_one(const JobRequest& req, FrameSource& source) {
   if (req.start.b.size() == 0) throw std::runtime_error("frame " + std::to_string(req.to) + " has no fit to check");
   const cv::Mat bgr = decoded_frame(req, source);
   const ShapeBasis basis = request_basis(req);
   std::string why;
   const auto d = review_frame(to_gray(bgr), record_vertices(req.start, basis), &why);
-  if (cancel_.requested()) throw std::runtime_error("cancelled");
-  if (!d) return "found no face (" + why + ")";
+  stop_if_cancelled();
+  if (!d) return JobOutcome::no_face(why);
   FrameRecord rec;
   rec.frame = req.to;
   rec.b = req.start.b;  // the fit the distance is of: the UI keeps it only for that fit
@@ -171,36 +190,36 @@ std::string BackgroundJob::review_one(const JobRequest& req, FrameSource& source
   std::lock_guard<std::mutex> lock(mutex_);
   results_.push_back(std::move(rec));
   done_ = 1;
-  return "checked";
+  return JobOutcome::done("checked");
 }
 
 // "Adapt this frame": the models readied and set up as the track call readies them (the
 // accepted frames gathered around the fit adapted from, the template trained on them unless
 // trained models were given), then the one-frame form of the propagation's adaptation.
-std::string BackgroundJob::adapt_one(const JobRequest& req, FrameSource& source, TrackingModels& models) {
+JobOutcome BackgroundJob::adapt_one(const JobRequest& req, FrameSource& source, TrackingModels& models) {
   cv::Mat bgr;
   if (!source.read(req.from, bgr)) throw std::runtime_error("frame " + std::to_string(req.from) + " cannot be decoded");
   const cv::Mat start_gray = to_gray(bgr);
   const AcceptedFrames accepted = gather_accepted_frames(source, req.from, start_gray, req.start.b, req.key_frames);
   ready_models(models, ModelSource::from_trained(req.trained));
   train_if_untrained(models, accepted);
-  if (cancel_.requested()) throw std::runtime_error("cancelled");
+  stop_if_cancelled();
   TrackingSetup setup(models, accepted);
   if (!source.read(req.to, bgr)) throw std::runtime_error("frame " + std::to_string(req.to) + " cannot be decoded");
   std::optional<FrameRecord> rec = setup.adapt_one(req.to, to_gray(bgr), start_gray, req.start.b, &cancel_);
-  if (!rec) throw std::runtime_error("cancelled");
+  if (!rec) throw JobCancelled{};
   const std::string outcome = std::to_string(rec->evaluations) + " evaluations";
   std::lock_guard<std::mutex> lock(mutex_);
   results_.push_back(std::move(*rec));
   done_ = 1;
-  return outcome;
+  return JobOutcome::done(outcome);
 }
 
 // A propagation is the engine's track call (track/video_track.h) from the frame's fit, as
 // given, with the person's key frames and the models trained from them, if any: the same
 // accepted frames, checks, lost decisions and restarts as `candide track`. Each frame's record
 // is handed to the UI as it comes.
-std::string BackgroundJob::run_propagation(const JobRequest& req, FrameSource& source) {
+JobOutcome BackgroundJob::run_propagation(const JobRequest& req, FrameSource& source) {
   TrackRequest q;
   q.model = req.model;
   q.source = &source;
@@ -223,7 +242,8 @@ std::string BackgroundJob::run_propagation(const JobRequest& req, FrameSource& s
     done_ = p.done;
     if (p.frames_per_second > 0) fps_ = p.frames_per_second;
   };
-  const TrackReport r = track_video(q, callbacks, &cancel_).report;
+  const TrackResult track = track_video(q, callbacks, &cancel_);
+  const TrackReport& r = track.report;
   std::string outcome = r.stop_reason;
   if (r.lost > 0 || r.redetected > 0)
     outcome += " (lost " + std::to_string(r.lost) + ", redetected " + std::to_string(r.redetected) + ")";
@@ -233,10 +253,20 @@ std::string BackgroundJob::run_propagation(const JobRequest& req, FrameSource& s
     std::snprintf(text, sizeof text, "; review checks: %d, %.1f ms each", r.reviewed, r.review_ms);
     outcome += text;
   }
-  return outcome;
+  if (!req.previous.empty() && track.models && !cancel_.requested()) {
+    // The fits the range had before, on this run's scale: the models the track ran with.
+    done_ = 0;
+    scoring_previous_ = true;
+    std::vector<PreviousFitScore> scores =
+        score_previous_fits(*track.models, source, req.previous, cancel_, [&](int n) { done_ = n; });
+    std::lock_guard<std::mutex> lock(mutex_);
+    previous_scores_ = std::move(scores);
+  }
+  // A cancelled run hands back what it fitted, and the counts above with it.
+  return {cancel_.requested() ? JobOutcome::Kind::cancelled : JobOutcome::Kind::done, outcome};
 }
 
-std::string BackgroundJob::work(JobRequest& req) {
+JobOutcome BackgroundJob::work(JobRequest& req) {
   auto source = open_frame_source(req.media_path);
   if (req.kind == JobKind::detect) return detect_one(req, *source);
   if (req.kind == JobKind::review) return review_one(req, *source);

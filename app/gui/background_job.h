@@ -17,6 +17,8 @@
 #include <thread>
 #include <vector>
 
+#include "gui/job_outcome.h"
+#include "gui/previous_fit_scores.h"
 #include "candide/core/frame_record.h"
 #include "candide/model/model.h"
 #include "candide/track/frame_source.h"
@@ -53,6 +55,9 @@ struct JobRequest {
   // detect: keep the session's σ (other frames have fits under it) instead of fitting it to
   // the detection, as a track's start fits it.
   bool keep_sigma = false;
+  // propagate: the range's frames fitted before the run (not key frames), in frame order;
+  // once the run ends their fits are scored on its scale (previous_fit_scores.h).
+  std::vector<FrameRecord> previous;
 };
 
 class BackgroundJob {
@@ -76,30 +81,40 @@ class BackgroundJob {
   int from() const { return from_; }
   int to() const { return to_; }
   int done() const { return done_.load(); }
-  int total() const { return total_; }
+  // A propagation that ended and now scores the range's previous fits on its scale: done()
+  // and total() then count those.
+  bool scoring_previous() const { return scoring_previous_.load(); }
+  int total() const { return scoring_previous_ ? previous_count_ : total_; }
+  // After finished() of a propagation: its previous fits' scores (previous_fit_scores.h).
+  std::vector<PreviousFitScore> take_previous_scores();
   double frames_per_second() const { return fps_.load(); }
-  // After finished(): why it stopped ("reached key frame 80", "cancelled", an error).
-  std::string outcome() const;
+  // After finished(): how it ended, and why ("reached key frame 80", an error).
+  JobOutcome outcome() const;
   bool was_cancelled() const { return cancel_.requested(); }
 
  private:
   void run(JobRequest request);
-  std::string work(JobRequest& req);  // the outcome; throws on failure
-  std::string run_train(const JobRequest& req, FrameSource& source, TrackingModels& models);
-  std::string run_propagation(const JobRequest& req, FrameSource& source);
-  std::string adapt_one(const JobRequest& req, FrameSource& source, TrackingModels& models);
-  std::string detect_one(const JobRequest& req, FrameSource& source);
-  std::string review_one(const JobRequest& req, FrameSource& source);
+  // The outcome; throws on failure, and JobCancelled (background_job.cpp) once cancelled.
+  JobOutcome work(JobRequest& req);
+  JobOutcome run_train(const JobRequest& req, FrameSource& source, TrackingModels& models);
+  JobOutcome run_propagation(const JobRequest& req, FrameSource& source);
+  JobOutcome adapt_one(const JobRequest& req, FrameSource& source, TrackingModels& models);
+  JobOutcome detect_one(const JobRequest& req, FrameSource& source);
+  JobOutcome review_one(const JobRequest& req, FrameSource& source);
+  void stop_if_cancelled() const;  // throws JobCancelled when Esc was pressed
 
   const JobKind kind_;
   const int from_, to_, total_;
+  const int previous_count_;
+  std::atomic<bool> scoring_previous_{false};
+  std::vector<PreviousFitScore> previous_scores_;
   CancelToken cancel_;
   std::atomic<bool> finished_{false};
   std::atomic<int> done_{0};
   std::atomic<double> fps_{0};
   mutable std::mutex mutex_;
   std::vector<FrameRecord> results_;
-  std::string outcome_;
+  JobOutcome outcome_;
   std::shared_ptr<const TrackingModels> trained_;
   Eigen::VectorXd sigma_;
   std::thread thread_;

@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "candide/io/project_file.h"
+#include "gui_script_run.h"
 #include "test_support.h"
 
 namespace candide {

@@ -9,6 +9,7 @@
 
 #include "candide/io/project_file.h"
 #include "black_span_folder.h"
+#include "gui_script_run.h"
 #include "test_support.h"
 
 namespace candide {

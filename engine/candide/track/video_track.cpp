@@ -48,7 +48,8 @@ TrackResult track_video(const TrackRequest& q, const TrackCallbacks& callbacks, 
   FrameSource& source = *q.source;
   const int lo = std::min(q.start, q.stop), hi = std::max(q.start, q.stop);
   if (lo < 0) throw InputError("The track's frames " + std::to_string(lo) + "–" + std::to_string(hi) + " start before frame 0.");
-  TrackingModels models(*q.model, q.tracker);
+  auto held = std::make_shared<TrackingModels>(*q.model, q.tracker);
+  TrackingModels& models = *held;
   if (q.sigma.size() > 0) models.basis.set_shape_parameters(q.sigma);
   const bool resuming = q.resume.frame >= 0;
   cv::Mat bgr;
@@ -114,6 +115,7 @@ TrackResult track_video(const TrackRequest& q, const TrackCallbacks& callbacks, 
   report.cancelled = track.recovery.last.cancelled;
   resolve_detector(q.checks.detector, &report.detector_notice);
   out.sigma = models.basis.shape_parameters();
+  out.models = std::move(held);
   return out;
 }
 

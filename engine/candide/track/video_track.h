@@ -14,6 +14,7 @@
 // run it resumes, and the track goes on from the last saved frame; the report counts the whole
 // run's frames.
 #include <functional>
+#include <memory>
 #include <vector>
 
 #include "candide/core/frame_record.h"
@@ -76,6 +77,9 @@ struct TrackResult {
   Eigen::VectorXd sigma;  // the track's σ (the start's)
   TrackStart start;
   TrackReport report;
+  // The models the track ran with (its template trained on the accepted frames, or the ones
+  // given), so a caller can score other fits on the track's own scale.
+  std::shared_ptr<const TrackingModels> models;
 };
 
 struct TrackCallbacks {
