@@ -32,6 +32,18 @@ find_library(DLIB_BLAS_LIBRARY NAMES blas REQUIRED)
 find_path(DLIB_INCLUDE_DIR dlib/image_processing/shape_predictor.h REQUIRED)
 target_link_libraries(candide_engine PUBLIC ${DLIB_LIBRARY} ${DLIB_LAPACK_LIBRARY} ${DLIB_BLAS_LIBRARY})
 target_include_directories(candide_engine SYSTEM PRIVATE ${DLIB_INCLUDE_DIR})
+# dlib's frontal HOG face detector, decompressed from dlib's header once at build time
+# (engine/tools/face_detector_source.cpp) rather than in every process (0.45 s of CPU each).
+add_executable(candide_face_detector_source tools/face_detector_source.cpp)
+target_include_directories(candide_face_detector_source SYSTEM PRIVATE ${DLIB_INCLUDE_DIR})
+target_link_libraries(candide_face_detector_source PRIVATE ${DLIB_LIBRARY} ${DLIB_LAPACK_LIBRARY} ${DLIB_BLAS_LIBRARY})
+set(CANDIDE_HOG_DATA ${CMAKE_CURRENT_BINARY_DIR}/generated/hog_face_detector_data.cpp)
+add_custom_command(OUTPUT ${CANDIDE_HOG_DATA}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/generated
+  COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0 $<TARGET_FILE:candide_face_detector_source> ${CANDIDE_HOG_DATA}
+  DEPENDS candide_face_detector_source
+  COMMENT "Decompressing dlib's frontal face detector")
+target_sources(candide_engine PRIVATE ${CANDIDE_HOG_DATA})
 
 add_subdirectory(candide/render)
 

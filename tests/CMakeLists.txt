@@ -59,6 +59,13 @@ if(CANDIDE_BUILD_BENCHMARKS AND NOT CANDIDE_SANITIZE AND NOT CANDIDE_FUZZ)
   target_compile_options(candide_start_budget PRIVATE ${CANDIDE_WARNINGS})
   target_link_libraries(candide_start_budget PRIVATE candide_engine)
   target_compile_definitions(candide_start_budget PRIVATE CANDIDE_MODEL_FILE="${CANDIDE_ASSETS_DIR}/candide3.wfm")
+  # dlib's own 68-point tracker over a video, the baseline of tests/bench/dlib_ratio.sh, built
+  # from the libdlib the engine links (not the engine itself: dlib and OpenCV alone).
+  add_executable(candide_dlib_tracker bench/dlib_tracker/dlib_tracker.cpp)
+  target_compile_options(candide_dlib_tracker PRIVATE ${CANDIDE_WARNINGS})
+  target_include_directories(candide_dlib_tracker SYSTEM PRIVATE ${DLIB_INCLUDE_DIR} ${OpenCV_INCLUDE_DIRS})
+  target_link_libraries(candide_dlib_tracker PRIVATE ${DLIB_LIBRARY} ${DLIB_LAPACK_LIBRARY} ${DLIB_BLAS_LIBRARY}
+    opencv_core opencv_imgproc opencv_videoio)
 endif()
 
 # The installed engine used from an outside project (tests/package): install, find_package,

@@ -3,12 +3,15 @@
 #include <algorithm>
 #include <cstdlib>
 #include <dlib/image_processing/frontal_face_detector.h>
-#include <dlib/image_processing/shape_predictor.h>
 #include <dlib/opencv/cv_image.h>
 #include <filesystem>
+#include <future>
 #include <mutex>
 #include <opencv2/imgproc.hpp>
+#include <sstream>
 
+#include "candide/adapt/hog_face_detector_data.h"
+#include "candide/adapt/landmark_cascade_file.h"
 #include "candide/util/input_error.h"
 
 namespace candide {
@@ -36,10 +39,22 @@ std::string install_hint() {
 }  // namespace
 
 struct LandmarkDetector::Impl {
-  dlib::frontal_face_detector hog = dlib::get_frontal_face_detector();
-  dlib::shape_predictor predictor;
-  // The HOG detector keeps scratch images inside itself; the predictor is read-only.
+  explicit Impl(LandmarkCascade c) : predictor(std::move(c)) {}
+  LandmarkCascade predictor;  // read-only once read
+  // The HOG detector, read on the first detection (the review check and the fits in a given
+  // box never need it) from the copy the build decompressed. It keeps scratch images inside
+  // itself, hence the mutex.
+  std::once_flag hog_read;
+  dlib::frontal_face_detector hog;
   std::mutex hog_mutex;
+
+  dlib::frontal_face_detector& face_detector() {
+    std::call_once(hog_read, [this] {
+      std::istringstream in(std::string(reinterpret_cast<const char*>(kHogFaceDetector), kHogFaceDetectorSize));
+      dlib::deserialize(hog, in);
+    });
+    return hog;
+  }
 };
 
 std::string shape_predictor_path() {
@@ -52,31 +67,22 @@ bool shape_predictor_available() {
   return std::filesystem::is_regular_file(shape_predictor_path(), ec);
 }
 
-LandmarkDetector::LandmarkDetector(const std::string& file) : impl_(std::make_shared<Impl>()) {
+LandmarkDetector::LandmarkDetector(const std::string& file) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec))
     throw InputError("The landmark detector's model '" + file + "' is missing; " + install_hint() + ".");
-  try {
-    dlib::deserialize(file) >> impl_->predictor;
-  } catch (const std::exception&) {  // dlib::serialization_error on a damaged or foreign file
-    throw InputError("The landmark detector's model '" + file + "' cannot be read; " + install_hint() + ".");
-  }
-  if (impl_->predictor.num_parts() != 68)
-    throw InputError("The landmark detector's model '" + file + "' has " + std::to_string(impl_->predictor.num_parts()) +
+  std::string why;
+  std::optional<LandmarkCascade> cascade = read_landmark_cascade(file, &why);
+  if (!cascade)
+    throw InputError("The landmark detector's model '" + file + "' cannot be read (" + why + "); " + install_hint() + ".");
+  if (cascade->parts() != 68)
+    throw InputError("The landmark detector's model '" + file + "' has " + std::to_string(cascade->parts()) +
                      " points, not the 68 iBUG points; " + install_hint() + ".");
+  impl_ = std::make_shared<Impl>(std::move(*cascade));
 }
 
 Eigen::Matrix2Xd LandmarkDetector::landmarks_in(const cv::Mat& frame, const cv::Rect& box) const {
-  const cv::Mat grey = grey_of(frame);
-  dlib::cv_image<unsigned char> img(grey);
-  const dlib::rectangle r(box.x, box.y, box.x + box.width - 1, box.y + box.height - 1);
-  const dlib::full_object_detection shape = impl_->predictor(img, r);
-  Eigen::Matrix2Xd points(2, 68);
-  for (int k = 0; k < 68; ++k) {
-    points(0, k) = shape.part(k).x();
-    points(1, k) = shape.part(k).y();
-  }
-  return points;
+  return impl_->predictor.predict(grey_of(frame), box);
 }
 
 std::optional<LandmarkDetection> LandmarkDetector::detect(const cv::Mat& frame, std::string* why) const {
@@ -99,7 +105,7 @@ std::optional<LandmarkDetection> LandmarkDetector::detect(const cv::Mat& frame, 
   {
     dlib::cv_image<unsigned char> img(small);
     std::lock_guard<std::mutex> lock(impl_->hog_mutex);
-    faces = impl_->hog(img);
+    faces = impl_->face_detector()(img);
   }
   if (faces.empty()) {
     if (why) *why = "the HOG face detector found no face";
@@ -114,10 +120,26 @@ std::optional<LandmarkDetection> LandmarkDetector::detect(const cv::Mat& frame, 
   return d;
 }
 
-const LandmarkDetector& shared_landmark_detector() {
-  static const LandmarkDetector detector(shape_predictor_path());
+namespace {
+
+// The shared detector, being read or read: started by load_landmark_detector_ahead() on its
+// own thread, or by the first shared_landmark_detector() on the caller's.
+std::shared_future<std::shared_ptr<const LandmarkDetector>> shared_detector(std::launch how) {
+  static std::mutex mutex;
+  static std::shared_future<std::shared_ptr<const LandmarkDetector>> detector;
+  std::lock_guard<std::mutex> lock(mutex);
+  if (!detector.valid())
+    detector = std::async(how, [] { return std::make_shared<const LandmarkDetector>(shape_predictor_path()); }).share();
   return detector;
 }
+
+}  // namespace
+
+void load_landmark_detector_ahead() {
+  if (shape_predictor_available()) shared_detector(std::launch::async);
+}
+
+const LandmarkDetector& shared_landmark_detector() { return *shared_detector(std::launch::deferred).get(); }
 
 double outer_eye_corner_distance(const Eigen::Matrix2Xd& p) { return (p.col(36) - p.col(45)).norm(); }
 

@@ -1,8 +1,9 @@
 #pragma once
 // The 68 iBUG face landmarks of a frame from dlib: its frontal HOG face detector gives the box
 // the shape predictor was trained with, and the predictor's regression-tree cascade places the
-// 68 points in it. The model file ships in Debian's libdlib-data (CC0 there; its upstream
-// notes that the 300-W training images carry academic-use terms).
+// 68 points in it (adapt/landmark_cascade.h: dlib's predictor, read fast). The model file ships
+// in Debian's libdlib-data (CC0 there; its upstream notes that the 300-W training images carry
+// academic-use terms).
 #include <Eigen/Core>
 #include <memory>
 #include <opencv2/core.hpp>
@@ -47,9 +48,15 @@ class LandmarkDetector {
 // True when the shape predictor file exists (then --detect uses landmarks by default).
 bool shape_predictor_available();
 
-// One detector shared by the whole process, read on first use (about a second: the file is
-// 95 MB). Throws like the constructor.
+// One detector shared by the whole process, read on first use (the file is 95 MB; about 45 ms
+// of CPU), or waited for when load_landmark_detector_ahead() started reading it. Throws like
+// the constructor (every call, once it failed).
 const LandmarkDetector& shared_landmark_detector();
+
+// Starts reading the shared detector on its own thread, so that a start that will need it
+// (a track's first frame: opening the video, decoding and detecting the face) does its other
+// work meanwhile. Does nothing when the model file is missing or the reading already began.
+void load_landmark_detector_ahead();
 
 // The distance between the outer eye corners (iBUG 36 and 45) of 68 points: the unit that
 // landmark errors are given in.

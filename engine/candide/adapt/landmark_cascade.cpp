@@ -1,0 +1,62 @@
+#include "candide/adapt/landmark_cascade.h"
+
+#include <dlib/image_processing/shape_predictor.h>
+#include <stdexcept>
+
+namespace candide {
+
+LandmarkCascade::LandmarkCascade(int parts, std::vector<float> initial_shape, std::vector<Level> levels,
+                                 std::vector<Tree> trees, std::vector<Split> splits, int depth,
+                                 std::shared_ptr<const float> leaf_values, uint64_t leaf_floats)
+    : parts_(parts), depth_(depth), initial_(std::move(initial_shape)), levels_(std::move(levels)),
+      trees_(std::move(trees)), splits_(std::move(splits)), leaves_(std::move(leaf_values)), leaf_floats_(leaf_floats) {
+  // The reader checked every index against these sizes; a cascade made otherwise is a bug.
+  if (parts_ < 1 || initial_.size() != size_t(2 * parts_) || depth_ < 1 || !leaves_)
+    throw std::invalid_argument("LandmarkCascade: inconsistent sizes");
+}
+
+Eigen::Matrix2Xd LandmarkCascade::predict(const cv::Mat& grey, const cv::Rect& box) const {
+  CV_Assert(grey.type() == CV_8UC1);
+  // dlib's own helpers and types for every transform, so that each product and sum is the
+  // one dlib::shape_predictor computes (its points are then the same, to the pixel).
+  const int n = 2 * parts_;
+  dlib::matrix<float, 0, 1> initial(n), shape(n);
+  for (int j = 0; j < n; ++j) initial(j) = shape(j) = initial_[j];
+  const dlib::rectangle rect(box.x, box.y, box.x + box.width - 1, box.y + box.height - 1);
+  const dlib::point_transform_affine to_image = dlib::impl::unnormalizing_tform(rect);
+  const int splits_per_tree = (1 << depth_) - 1;
+  std::vector<float> feature;
+  for (const Level& level : levels_) {
+    // The feature pixels: each anchor's place in the current shape plus its offset, turned
+    // by the similarity that takes the initial shape to the current one, in the frame's pixels.
+    const dlib::matrix<float, 2, 2> turn =
+        dlib::matrix_cast<float>(dlib::impl::find_tform_between_shapes(initial, shape).get_m());
+    feature.resize(level.anchor.size());
+    for (size_t i = 0; i < feature.size(); ++i) {
+      const dlib::vector<float, 2> offset(level.dx[i], level.dy[i]);
+      const dlib::point p = to_image(turn * offset + dlib::impl::location(shape, level.anchor[i]));
+      const bool inside = p.x() >= 0 && p.y() >= 0 && p.x() < grey.cols && p.y() < grey.rows;
+      feature[i] = inside ? float(grey.ptr<uint8_t>(int(p.y()))[p.x()]) : 0.0f;
+    }
+    // Every tree of the level adds the leaf its comparisons lead to.
+    float* s = shape.begin();
+    for (uint32_t t = level.tree_begin; t < level.tree_begin + level.tree_count; ++t) {
+      const Split* split = splits_.data() + trees_[t].split_begin;
+      int node = 0;
+      while (node < splits_per_tree)
+        node = feature[split[node].first] - feature[split[node].second] > split[node].threshold ? 2 * node + 1
+                                                                                              : 2 * node + 2;
+      const float* leaf = leaves_.get() + trees_[t].leaf_begin + uint64_t(node - splits_per_tree) * n;
+      for (int j = 0; j < n; ++j) s[j] += leaf[j];
+    }
+  }
+  Eigen::Matrix2Xd points(2, parts_);
+  for (int k = 0; k < parts_; ++k) {
+    const dlib::point p = to_image(dlib::impl::location(shape, k));
+    points(0, k) = double(p.x());
+    points(1, k) = double(p.y());
+  }
+  return points;
+}
+
+}  // namespace candide
