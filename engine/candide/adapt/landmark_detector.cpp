@@ -1,6 +1,7 @@
 #include "candide/adapt/landmark_detector.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <dlib/image_processing/frontal_face_detector.h>
 #include <dlib/opencv/cv_image.h>
@@ -140,6 +141,15 @@ void load_landmark_detector_ahead() {
 }
 
 const LandmarkDetector& shared_landmark_detector() { return *shared_detector(std::launch::deferred).get(); }
+
+cv::Rect face_box_around(const Eigen::Matrix2Xd& ibug68) {
+  const Eigen::Matrix2Xd inner = ibug68.rightCols(68 - 17);  // without the jaw line, 0–16
+  const Eigen::Vector2d centre = inner.rowwise().mean();
+  const double spread = std::sqrt((inner.colwise() - centre).colwise().squaredNorm().mean());
+  const double side = kBoxPerSpread * spread, x = centre.x(), y = centre.y() + kBoxCentreDown * spread;
+  return cv::Rect(int(std::lround(x - 0.5 * (side - 1))), int(std::lround(y - 0.5 * (side - 1))), int(std::lround(side)),
+                  int(std::lround(side)));
+}
 
 double outer_eye_corner_distance(const Eigen::Matrix2Xd& p) { return (p.col(36) - p.col(45)).norm(); }
 

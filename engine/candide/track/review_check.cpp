@@ -13,9 +13,21 @@ double review_distance(const Eigen::Matrix2Xd& fit_vertices, const Eigen::Matrix
 }
 
 std::optional<double> review_frame(const cv::Mat& gray, const Eigen::Matrix2Xd& fit_vertices, std::string* why) {
-  const auto d = shared_landmark_detector().detect(gray, why);
-  if (!d) return std::nullopt;
-  return review_distance(fit_vertices, d->points);
+  const LandmarkDetector& detector = shared_landmark_detector();
+  // The predictor alone, in the box the HOG detector would draw around the fit's face: from
+  // there it finds the face's features by itself (with the fit moved by up to 0.3 outer-eye-
+  // corner distances, or scaled by 15–20 %, or turned 10°, the distance it gives is a full
+  // detection's to 0.003 on franck.mp4's review frames), at a tenth of a detection's cost.
+  const cv::Rect box = face_box_around(ibug68_from_vertices(fit_vertices));
+  if (box.width >= kSmallestBox) {
+    const double near = review_distance(fit_vertices, detector.landmarks_in(gray, box));
+    if (near <= kReviewFlag) return near;
+  }
+  // A disagreement is the detector's to judge from where it finds the face itself: a fit half
+  // a face off pulls the predictor with its box (0.21 against the detection's 0.52).
+  const auto found = detector.detect(gray, why);
+  if (!found) return std::nullopt;
+  return review_distance(fit_vertices, found->points);
 }
 
 }  // namespace candide

@@ -25,8 +25,11 @@ inline constexpr double kReviewLost = 0.35;
 // the detector's 2×68, over the detector's outer-eye-corner distance.
 double review_distance(const Eigen::Matrix2Xd& fit_vertices, const Eigen::Matrix2Xd& detected68);
 
-// Runs the shared landmark detector on `gray` and returns review_distance, or nothing (with
-// `why`) when it finds no face.
+// review_distance of the fit against the shared landmark detector on `gray`: its points
+// placed in the box around the fit's face (adapt/landmark_detector.h, face_box_around), and
+// where they disagree by more than kReviewFlag (or the box is under kSmallestBox pixels) its
+// points in the face it detects itself; nothing (with `why`) when that detection finds no face.
+inline constexpr int kSmallestBox = 16;
 std::optional<double> review_frame(const cv::Mat& gray, const Eigen::Matrix2Xd& fit_vertices, std::string* why = nullptr);
 
 inline bool flagged_for_review(const FrameRecord& r, double threshold = kReviewFlag) {
