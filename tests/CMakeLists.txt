@@ -72,6 +72,12 @@ if(CANDIDE_BUILD_BENCHMARKS AND NOT CANDIDE_SANITIZE AND NOT CANDIDE_FUZZ)
   target_compile_options(candide_start_terms PRIVATE ${CANDIDE_WARNINGS})
   target_link_libraries(candide_start_terms PRIVATE candide_engine)
   target_compile_definitions(candide_start_terms PRIVATE CANDIDE_MODEL_FILE="${CANDIDE_ASSETS_DIR}/candide3.wfm")
+  # dlib's own 68-point tracker over a video, the baseline of tests/bench/dlib_ratio.sh, built
+  # from the libdlib the engine links (not the engine itself: dlib and OpenCV alone).
+  add_executable(candide_dlib_tracker bench/dlib_tracker/dlib_tracker.cpp)
+  target_compile_options(candide_dlib_tracker PRIVATE ${CANDIDE_WARNINGS})
+  target_include_directories(candide_dlib_tracker SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+  target_link_libraries(candide_dlib_tracker PRIVATE dlib::dlib opencv_core opencv_imgproc opencv_videoio)
 endif()
 
 # The installed engine used from an outside project (tests/package): install, find_package,
