@@ -184,11 +184,18 @@ TEST(EvalStartErrors, AKnownPerturbationIsReportedAsItsOffset) {
   EvaluationSettings settings;
   settings.methods = {Method::exhaustive};
   settings.train_frames = 3;
-  settings.start.kind = StartKind::landmarks;  // any start path but the truth's
-  settings.start.b = seq.truth.rows[0].b;
-  settings.start.b[0] += 2;
-  settings.start.b[kPoseParams + 1] += 0.1;
-  settings.start.b[3] += 3;
+  ShapeBasis basis(model, seq.truth.au_codes);
+  basis.set_shape_parameters(seq.sigma);
+  // Any start path but the truth's, given the moved fit under the true σ (a given fit is not
+  // refined, so as made and as tracked from are the same).
+  settings.start.kind = StartKind::landmarks;
+  Eigen::VectorXd moved = seq.truth.rows[0].b;
+  moved[0] += 2;
+  moved[kPoseParams + 1] += 0.1;
+  moved[3] += 3;
+  settings.start.request.choice = StartChoice::given_fit;
+  settings.start.request.fit = parameters_to_fit(moved, basis);
+  settings.start.request.review = false;
   SequenceEvaluation evaluation(model, seq, settings);
   EvaluationReport report;
   report.sequence = &seq;
@@ -197,10 +204,8 @@ TEST(EvalStartErrors, AKnownPerturbationIsReportedAsItsOffset) {
   report.model = &model;
   report.runs.push_back(evaluation.run(Method::exhaustive));
 
-  ShapeBasis basis(model, seq.truth.au_codes);
-  basis.set_shape_parameters(seq.sigma);
   const double moved_px =
-      (project_parameters(settings.start.b, basis) - seq.truth.vertices[0]).colwise().norm().mean();
+      (project_parameters(moved, basis) - seq.truth.vertices[0]).colwise().norm().mean();
   ASSERT_GT(moved_px, 2.0);
   const nlohmann::json j = nlohmann::json::parse(summary_json(report));
   const std::vector<std::string> names = parameter_names(seq.truth.au_codes);
