@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The detect start's figures on synthetic sequences (README, "An automatic start"): for each
+"""The detect start's figures on synthetic sequences (tests/bench/RESULTS.md, "Every start path on the sequences made again"): for each
 sequence folder made by `candide synth`, track its frames from --detect and compare with
 truth.csv. Errors are the mean distance of the 113 vertices over the eye-centre distance
 (the centres of the two eye rings, the vertices iBUG 36-41 and 42-47 stand on).

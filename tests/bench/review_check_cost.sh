@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# What the review check (README, "The review queue") costs a tracked frame: the whole
+# What the review check (README, "`track`: lost frames, review, outputs"; figures in tests/bench/RESULTS.md) costs a tracked frame: the whole
 # `candide track` process on franck.mp4, timed from outside, per frame, as the median of
 # REPS runs of each setting:
 #   baseline   the start before the landmark detector (--detector haar), no review check

@@ -73,7 +73,7 @@ MethodSummary evaluate(Method method, const TrackerSettings& tracker = {}) {
 }
 
 // The bounds, per rotation (mean absolute error over frames 1-59). The project's targets on the
-// 250-frame smooth profile (README.md, "The paper's experiments, reproduced") are 1° for the
+// 250-frame smooth profile (tests/bench/RESULTS.md, "The paper's Figure 6 experiment") are 1° for the
 // exhaustive search and 1.5° for the decoupled one, and 0.05 per AU for the exhaustive search; each
 // adapter is held to them here (measured on this sequence: exhaustive 0.39 / 0.51 / 0.28°, AUs up
 // to 0.022, with its coarse-to-fine default; the paper's variant alone measured 1.33 / 1.14 /

@@ -1,8 +1,8 @@
 // σ for a video from the landmarks of its first frames (track/video_shape_start.h): which
 // frames are sampled, and the two commands that take it (`track --detect --shape-frames K`,
 // `eval --start detect --shape-frames K`), run for real on real frames. Whether it makes a
-// better start than frame 0 alone is measured, not asserted (README, "Every start path
-// measured").
+// better start than frame 0 alone is measured, not asserted (tests/bench/RESULTS.md, "Every start path
+// on the sequences made again").
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -43,8 +43,8 @@ TEST(ShapeSampleFrames, SpreadOverTheFirstSecondsInsideTheMedia) {
 // (not detected again), and the other frames' detected points are fitted with them. The
 // wrong start is frame 0's pose and AUs drawn with −σ, another person's proportions; the
 // video's own σ is the one its frames give from frame 0's detected points, as `track` runs it
-// (how near the truth that comes is measured, not asserted: README, "The landmark start,
-// where its error comes from, and σ from the first frames").
+// (how near the truth that comes is measured, not asserted: tests/bench/RESULTS.md, "The landmark
+// start's error budget" and "σ from many views").
 TEST(ShapeFromFirstFrames, TheGivenStartPointsAndTheOtherFramesAreFitted) {
   const std::string dir = test::temp_dir("shape_first_frames_truth");
   constexpr int kFrames = 6;

@@ -159,8 +159,8 @@ AdaptResult ExhaustiveSearch::adapt(const AdaptInput& input, const CancelToken* 
   const int Nf = settings_.fine_values;
   double spacing = 1.0 / (N - 1);  // as a fraction of Δ_i
   // With the pose held (the decoupled adapter's AU step) the levels do not run: with them
-  // that adapter tracked worse on the smooth synthetic profile, at more evaluations (README.md,
-  // "The paper's experiments, reproduced"), presumably because a finer α fitted to a pose that
+  // that adapter tracked worse on the smooth synthetic profile, at more evaluations (tests/bench/RESULTS.md,
+  // "The paper's Figure 6 experiment"), presumably because a finer α fitted to a pose that
   // is a little off bends the mesh toward that pose, and its next frame starts from the mesh.
   const int levels = settings_.pose_free ? settings_.fine_levels : 0;
   for (int level = 0; level < levels && result.status != AdaptStatus::cancelled; ++level) {

@@ -1,8 +1,8 @@
 #pragma once
 // A FrameSource that decodes ahead on its own thread: while the tracker adapts frame f, the
 // next few frames are being decoded, so a batch's tracking no longer waits for the decoder
-// (about a fifth of a frame's time for the exhaustive search on the sample video; see the
-// README's figures and tests/bench/decode_ahead_bench.cpp). Reads in increasing order are
+// (about a fifth of a frame's time for the exhaustive search on the sample video; see
+// tests/bench/RESULTS.md and tests/bench/decode_ahead_bench.cpp). Reads in increasing order are
 // served from the queue; any other read (backwards, or a jump far ahead) restarts the
 // decoding there. Frames come out exactly as the wrapped source decodes them.
 #include <condition_variable>
