@@ -80,7 +80,7 @@ void draw_texture_panel(const TexturePanelState& panel, const Session& session, 
   const float avail = ImGui::GetContentRegionAvail().x;
   const float scale = std::max(1.0f, std::floor((avail - 2 * kSpacing) / (3.0f * float(size.width))));
   const ImVec2 shown(float(size.width) * scale, float(size.height) * scale);
-  const char* labels[] = {"x(b)", "recon.", "residual \xc3\x97" "2"};
+  const char* labels[] = {"x(b)", "recon.", "residual \u00d72"};
   const int panels = models ? 3 : 1;
   for (int i = 0; i < panels; ++i) {
     if (i > 0) ImGui::SameLine(0, kSpacing);

@@ -1,4 +1,4 @@
-// libFuzzer target: bytes → the .wfm reader (engine/candide/model/wfm_reader), in memory. An
+// libFuzzer target: bytes → the .wfm reader (engine/candide/io/wfm_reader), in memory. An
 // InputError is the reader's answer to bad bytes; anything else (a crash, another exception,
 // a sanitizer report, a hang) is a finding. A model that reads must also be usable by what
 // every command does next: build the shape basis of its units and deform the mean shape.

@@ -146,7 +146,7 @@ struct BrokenInput {
 std::vector<BrokenInput> cases() {
   const auto text = [](std::string s) { return [s] { return s; }; };
   return {
-      // .wfm model (engine/candide/model/wfm_reader)
+      // .wfm model (engine/candide/io/wfm_reader)
       {"wfm_empty", "m.wfm", text(""), "model --model {in}", "", "is empty"},
       {"wfm_garbage", "m.wfm", [] { return garbage(3000); }, "fit {still} --detect --model {in} -o {out}", "out.json",
        "binary data"},
@@ -263,7 +263,7 @@ std::vector<BrokenInput> cases() {
        },
        "render {video} --fits {in} --frames 0:2 -o {out}", "out.mp4", "1 landmarks per frame, but the model has 113"},
 
-      // .pts landmarks (engine/candide/io/pts_file, engine/candide/io/landmark_fit)
+      // .pts landmarks (engine/candide/io/pts_file, engine/candide/io/landmark_file)
       {"pts_empty", "l.pts", text(""), "fit {still} --init-landmarks {in} -o {out}", "out.json", "is empty"},
       {"pts_no_closing_brace", "l.pts", [] { return replaced(pts_text(113), "}\n", ""); },
        "track {video} --init-landmarks {in} --frames 0:2 -o {out}", "out.csv", "without the closing '}'"},
