@@ -1,12 +1,11 @@
-// Time per frame of the adapters on the real scene (franck.mp4 frames, each adapted from the
-// fit of the frame before): the decoupled adapter (paper §5.2; the paper: 100 ms on a
-// 1.5 GHz PC, our target ≤ 3 ms on one core) beside the exhaustive search (§5.1) with Eq. 7
-// and Eq. 4; and the decoupled adapter's two feature stages alone.
-// Run: build/tests/candide_bench --benchmark_filter='Adapt|Decoupled'
+// What `candide bench` does not time (its frame_* cases are the one source of the adapters'
+// per-frame figures): on the real scene (franck.mp4 frames, each adapted from the fit of the
+// frame before), the decoupled adapter (paper §5.2) without its texture term, and its two
+// feature stages alone.
+// Run: build/tests/candide_bench --benchmark_filter='Decoupled'
 #include <benchmark/benchmark.h>
 
 #include "candide/adapt/decoupled_adapter.h"
-#include "candide/adapt/exhaustive_search.h"
 #include "candide/adapt/mesh_backprojection.h"
 #include "bench_scene.h"
 #include "candide/geometry/fit.h"
@@ -37,25 +36,17 @@ void run_adapter(benchmark::State& state, Adapter& adapter) {
   state.counters["inliers"] = double(inliers) / std::max(1L, count);
 }
 
-void BM_AdaptDecoupled(benchmark::State& state) {
+// The decoupled adapter without its texture term (no Eq. 4 choice or pose refinement, the
+// anti-drift); with it is `candide bench --filter frame_decoupled`.
+void BM_DecoupledWithoutTextureTerm(benchmark::State& state) {
   const BenchmarkScene& s = bench::scene();
   TextureError error(s.models.basis, s.models.image, s.models.texture);
   DecoupledSettings settings;
-  settings.texture_term = state.range(0) != 0;
+  settings.texture_term = false;
   DecoupledAdapter adapter(error, settings);
   run_adapter(state, adapter);
 }
-BENCHMARK(BM_AdaptDecoupled)->ArgName("texture_term")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
-
-void BM_AdaptExhaustive(benchmark::State& state) {
-  const BenchmarkScene& s = bench::scene();
-  TextureError error(s.models.basis, s.models.image, s.models.texture);
-  ExhaustiveSettings settings;
-  settings.error = state.range(0) == 7 ? ErrorKind::previous : ErrorKind::pca;
-  ExhaustiveSearch adapter(error, settings);
-  run_adapter(state, adapter);
-}
-BENCHMARK(BM_AdaptExhaustive)->ArgName("eq")->Arg(7)->Arg(4)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DecoupledWithoutTextureTerm)->Unit(benchmark::kMillisecond);
 
 // The decoupled adapter's first stage alone: corners, LK forward and backward.
 void BM_DecoupledFeatureTracking(benchmark::State& state) {
