@@ -47,13 +47,17 @@ std::optional<RecordSource> parse_record_source(std::string_view s);
 // The source word of frames that the adapter `m` fitted.
 RecordSource record_source_of(Method m);
 
-struct FrameRecord {
+// What a frame's record and its entry in a project file share: all the project keeps of a
+// frame besides its fit. FrameRecord and ProjectFrame (io/project_file.h) are each one, so
+// converting between them copies these whole (project/project_frames.h), and the project
+// format's codecs read and write each member by its line in io/project_frame_fields.h; a
+// member added here needs that line too (tests/unit/project_frame_fields_test.cpp counts them).
+struct FrameFields {
   int frame = 0;
   FrameStatus status = FrameStatus::none;
   RecordSource source = RecordSource::none;
+  // The fit's Eq. 4 error, whatever the adapter minimised (track/propagation.h); NaN: not scored.
   double error = std::numeric_limits<double>::quiet_NaN();
-  long evaluations = 0;
-  double ms = 0;
   // The review check's distance between the fit's iBUG points and the landmark detector's,
   // over the detector's outer-eye-corner distance (track/review_check.h); NaN: not checked.
   double review = std::numeric_limits<double>::quiet_NaN();
@@ -61,6 +65,12 @@ struct FrameRecord {
   // error / lost_threshold is the error relative to being lost (1 = lost), which compares
   // across runs, whose texture models and so error scales differ. NaN: not scored by a run.
   double lost_threshold = std::numeric_limits<double>::quiet_NaN();
+};
+
+struct FrameRecord : FrameFields {
+  // The adapter's work on this frame (the CSV's columns; a project does not keep them).
+  long evaluations = 0;
+  double ms = 0;
   Eigen::VectorXd b;  // [θx θy θz tx ty s α…] for the basis' free units; empty: no fit
 };
 

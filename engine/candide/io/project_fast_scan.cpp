@@ -5,6 +5,8 @@
 #include <cstring>
 #include <optional>
 
+#include "candide/io/project_frame_fields.h"
+
 namespace candide {
 namespace {
 
@@ -183,51 +185,52 @@ bool fit(Scanner& s, Fit& f) {
   return true;
 }
 
+// ---- a frame's fields (io/project_frame_fields.h), one function a kind; false sends the
+// text to the checked reader, which names what is wrong.
+
+bool scan_field(Scanner& s, const frame_fields::FrameNumber& field, ProjectFrame& pf) {
+  double v = 0;
+  bool integral = false;
+  if (!s.number(v, &integral) || !integral || v < -2147483648.0 || v > 2147483647.0) return false;
+  pf.*field.member = static_cast<int>(v);
+  return true;
+}
+
+template <class Enum>
+bool scan_field(Scanner& s, const frame_fields::Word<Enum>& field, ProjectFrame& pf) {
+  std::string_view word;
+  if (!s.string(word)) return false;
+  const std::optional<Enum> parsed = field.parse(word);
+  if (!parsed) return false;
+  pf.*field.member = *parsed;
+  return true;
+}
+
+bool scan_field(Scanner& s, const frame_fields::Measure& field, ProjectFrame& pf) {
+  if (s.literal("null")) return true;  // unknown: NaN
+  double v = 0;
+  if (!s.number(v) || !frame_fields::in_range(field, v)) return false;
+  pf.*field.member = v;
+  return true;
+}
+
+bool scan_field(Scanner& s, const frame_fields::FitField& field, ProjectFrame& pf) { return fit(s, pf.*field.member); }
+
 bool frame(Scanner& s, ProjectFrame& pf) {
   if (!s.eat('{')) return false;
-  bool number = false, status = false, source = false, error = false, has_fit = false, review = false,
-       threshold = false;
+  unsigned seen = 0;  // one bit a field, by its place in kFields
   if (!s.at('}')) do {
       std::string_view key;
       if (!s.string(key) || !s.eat(':')) return false;
-      if (key == "frame" && !number) {
-        double v = 0;
-        bool integral = false;
-        if (!s.number(v, &integral) || !integral || v < -2147483648.0 || v > 2147483647.0) return false;
-        pf.frame = static_cast<int>(v);
-        number = true;
-      } else if (key == "status" && !status) {
-        std::string_view word;
-        if (!s.string(word)) return false;
-        const std::optional<FrameStatus> parsed = parse_frame_status(word);
-        if (!parsed) return false;  // the checked reader names the unknown status
-        pf.status = *parsed;
-        status = true;
-      } else if (key == "source" && !source) {
-        std::string_view word;
-        if (!s.string(word)) return false;
-        const std::optional<RecordSource> parsed = parse_record_source(word);
-        if (!parsed) return false;  // the checked reader names the unknown source
-        pf.source = *parsed;
-        source = true;
-      } else if (key == "error" && !error) {
-        if (!s.literal("null") && !s.number(pf.error)) return false;
-        error = true;
-      } else if (key == "review" && !review) {  // written only where the review check ran
-        if (!s.literal("null") && (!s.number(pf.review) || pf.review < 0)) return false;
-        review = true;
-      } else if (key == "lost_threshold" && !threshold) {  // written only where a run scored the fit
-        if (!s.literal("null") && (!s.number(pf.lost_threshold) || !(pf.lost_threshold > 0) || !std::isfinite(pf.lost_threshold)))
-          return false;
-        threshold = true;
-      } else if (key == "fit" && !has_fit) {
-        if (!fit(s, pf.fit)) return false;
-        has_fit = true;
-      } else {
-        return false;
-      }
+      const bool taken = frame_fields::with_key(key, [&](const auto& field, size_t place) {
+        const unsigned bit = 1u << place;
+        if (seen & bit) return false;  // repeated: the checked reader's
+        seen |= bit;
+        return scan_field(s, field, pf);
+      });
+      if (!taken) return false;  // a key we do not know, or its value not plain
     } while (s.eat(','));
-  return s.eat('}') && number && status && source && error && has_fit;
+  return s.eat('}') && (seen & frame_fields::required_mask()) == frame_fields::required_mask();
 }
 
 }  // namespace

@@ -22,6 +22,7 @@
 #include "candide/io/atomic_file.h"
 #include "candide/io/fit_json.h"
 #include "candide/io/project_fast_scan.h"
+#include "candide/io/project_frame_fields.h"
 #include "candide/util/input_error.h"
 #include "candide/util/text.h"
 
@@ -241,38 +242,61 @@ struct FrameProblem {
   std::exception_ptr error;
 };
 
+// One element of "frames" being checked into `pf`, and how its messages name it.
+struct FrameReading {
+  const Reader& r;
+  const json& f;
+  ProjectFrame& pf;
+  FrameProblem& problem;
+  std::string at = "frames[]";  // "frame 12" once its number is read
+};
+
+// ---- a frame's fields (io/project_frame_fields.h), one function a kind
+
+void read_field(FrameReading& c, const frame_fields::FrameNumber& field) {
+  c.pf.*field.member = c.r.integer(c.f, field.key, c.at + ".");
+  c.problem.has_number = true;
+  c.at = "frame " + std::to_string(c.pf.*field.member);
+}
+
+template <class Enum>
+void read_field(FrameReading& c, const frame_fields::Word<Enum>& field) {
+  const std::string word = c.r.text(c.f, field.key, c.at + ".");
+  const std::optional<Enum> parsed = field.parse(word);
+  if (!parsed) c.r.fail("gives " + c.at + " an unknown " + field.key + " '" + to_utf8(word.substr(0, 40)) + "'");
+  c.pf.*field.member = *parsed;
+}
+
+void read_field(FrameReading& c, const frame_fields::Measure& field) {
+  const json* v = nullptr;
+  if (frame_fields::required(field)) {
+    v = &c.r.field(c.f, field.key, c.at + ".");
+  } else if (const auto it = c.f.find(field.key); it != c.f.end()) {
+    v = &*it;
+  }
+  if (!v || v->is_null()) return;  // unknown: NaN
+  const double d = c.r.number(*v, c.at + "." + field.key);
+  if (!frame_fields::in_range(field, d)) {
+    const std::string name = field.name;
+    c.r.fail("gives " + c.at + (field.range == frame_fields::Range::non_negative
+                                    ? " a negative " + name
+                                    : " a " + name + " that is not a positive finite number"));
+  }
+  c.pf.*field.member = d;
+}
+
+void read_field(FrameReading& c, const frame_fields::FitField& field) {
+  // fit_from_json's own sentence, naming the project and the frame.
+  c.pf.*field.member = fit_from_json(c.r.field(c.f, field.key, c.at + "."), c.r.where + " " + c.at);
+}
+
 // One element of "frames", checked field by field into `pf`; its number's range and
 // repetition are checked later, once the media's frame count is known (it comes after
 // "frames" in the file). Returns false, filling `problem`, when refused.
 bool read_frame(const Reader& r, const json& f, ProjectFrame& pf, FrameProblem& problem) {
   try {
-    pf.frame = r.integer(f, "frame", "frames[].");
-    problem.has_number = true;
-    const std::string at = "frame " + std::to_string(pf.frame);
-    const std::string at_dot = at + ".";
-    const std::string status = r.text(f, "status", at_dot);
-    try {
-      pf.status = frame_status_from_string(status);
-    } catch (const InputError&) {
-      r.fail("gives " + at + " an unknown status '" + status + "'");
-    }
-    const std::string source = r.text(f, "source", at_dot);
-    const std::optional<RecordSource> parsed = parse_record_source(source);
-    if (!parsed) r.fail("gives " + at + " an unknown source '" + to_utf8(source.substr(0, 40)) + "'");
-    pf.source = *parsed;
-    const json& e = r.field(f, "error", at_dot);
-    if (!e.is_null()) pf.error = r.number(e, at + ".error");
-    if (const auto it = f.find("review"); it != f.end() && !it->is_null()) {
-      pf.review = r.number(*it, at + ".review");
-      if (pf.review < 0) r.fail("gives " + at + " a negative review distance");
-    }
-    if (const auto it = f.find("lost_threshold"); it != f.end() && !it->is_null()) {
-      pf.lost_threshold = r.number(*it, at + ".lost_threshold");
-      if (!(pf.lost_threshold > 0) || !std::isfinite(pf.lost_threshold))
-        r.fail("gives " + at + " a lost threshold that is not a positive finite number");
-    }
-    // fit_from_json's own sentence, naming the project and the frame.
-    pf.fit = fit_from_json(r.field(f, "fit", at_dot), r.where + " " + at);
+    FrameReading reading{r, f, pf, problem};
+    frame_fields::for_each([&](const auto& field) { read_field(reading, field); });
     return true;
   } catch (...) {  // rethrown when its turn comes, after the header's checks
     problem.error = std::current_exception();

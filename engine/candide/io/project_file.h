@@ -15,16 +15,10 @@
 
 namespace candide {
 
-struct ProjectFrame {
-  int frame = 0;
-  FrameStatus status = FrameStatus::none;
-  RecordSource source = RecordSource::none;
-  double error = std::numeric_limits<double>::quiet_NaN();  // NaN: not scored
-  // The review check's distance (FrameRecord::review); NaN: not checked.
-  double review = std::numeric_limits<double>::quiet_NaN();
-  // FrameRecord::lost_threshold; NaN: not scored by a run.
-  double lost_threshold = std::numeric_limits<double>::quiet_NaN();
-  Fit fit;             // pose and AUs; the shape units are project-wide (Project::sigma)
+// A fitted frame as the project keeps it: the fields it shares with a FrameRecord
+// (core/frame_record.h; their keys and kinds in the file: io/project_frame_fields.h) and the fit.
+struct ProjectFrame : FrameFields {
+  Fit fit;  // pose and AUs; the shape units are project-wide (Project::sigma)
 };
 
 // Every setting a track ran with, so that reopening the project runs the same thing.

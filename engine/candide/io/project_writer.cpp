@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "candide/io/project_file.h"
+#include "candide/io/project_frame_fields.h"
 #include "candide/util/input_error.h"
 
 namespace candide {
@@ -76,6 +77,15 @@ class ProjectWriter {
     return *this;
   }
 
+  // `"name": ` of an object's member, after a comma unless it is the object's first.
+  ProjectWriter& key(const char* name, bool& first) {
+    out_.append(first ? "\"" : ", \"");
+    first = false;
+    out_.append(name);
+    out_.append("\": ");
+    return *this;
+  }
+
   ProjectWriter& integer(long v) {
     char buf[24];
     const auto r = std::to_chars(buf, buf + sizeof buf, v);
@@ -118,6 +128,39 @@ class ProjectWriter {
   std::string out_;
 };
 
+// ---- a frame's fields (io/project_frame_fields.h), one function a kind
+
+void write_field(ProjectWriter& w, const frame_fields::FrameNumber& field, const ProjectFrame& f, bool& first) {
+  w.key(field.key, first).integer(f.*field.member);
+}
+
+template <class Enum>
+void write_field(ProjectWriter& w, const frame_fields::Word<Enum>& field, const ProjectFrame& f, bool& first) {
+  w.key(field.key, first).string(field.word(f.*field.member));
+}
+
+void write_field(ProjectWriter& w, const frame_fields::Measure& field, const ProjectFrame& f, bool& first) {
+  const double v = f.*field.member;
+  if (std::isnan(v) && field.unknown == frame_fields::Unknown::left_out) return;
+  w.key(field.key, first);
+  if (std::isnan(v)) {
+    w.raw("null");
+  } else {
+    w.number(v, f.frame, field.name);
+  }
+}
+
+void write_field(ProjectWriter& w, const frame_fields::FitField& field, const ProjectFrame& f, bool& first) {
+  const Fit& fit = f.*field.member;
+  const int n = f.frame;
+  w.key(field.key, first).raw("{\"au\": ").units(fit.au, n);
+  w.raw(", \"rotation_deg\": [").number(fit.pose.rx, n, "rotation").raw(", ");
+  w.number(fit.pose.ry, n, "rotation").raw(", ").number(fit.pose.rz, n, "rotation");
+  w.raw("], \"scale\": ").number(fit.pose.scale, n, "scale");
+  w.raw(", \"translation_px\": [").number(fit.pose.tx, n, "translation").raw(", ");
+  w.number(fit.pose.ty, n, "translation").raw("]}");
+}
+
 }  // namespace
 
 std::string project_to_json_text(const Project& p) {
@@ -131,26 +174,11 @@ std::string project_to_json_text(const Project& p) {
   w.raw("], \"method\": ").string(to_string(p.adapter.method)).raw(", \"search\": ").string(p.adapter.search).raw("},\n");
   w.raw(" \"format_version\": ").integer(Project::kFormatVersion).raw(",\n");
   w.raw(" \"frames\": [");
-  for (size_t i = 0; i < p.frames.size(); ++i) {
-    const ProjectFrame& f = p.frames[i];
-    const int n = f.frame;
-    w.raw(i ? ",\n  {\"error\": " : "\n  {\"error\": ");
-    if (std::isnan(f.error)) {
-      w.raw("null");  // not scored
-    } else {
-      w.number(f.error, n, "error");
-    }
-    w.raw(", \"fit\": {\"au\": ").units(f.fit.au, n);
-    w.raw(", \"rotation_deg\": [").number(f.fit.pose.rx, n, "rotation").raw(", ");
-    w.number(f.fit.pose.ry, n, "rotation").raw(", ").number(f.fit.pose.rz, n, "rotation");
-    w.raw("], \"scale\": ").number(f.fit.pose.scale, n, "scale");
-    w.raw(", \"translation_px\": [").number(f.fit.pose.tx, n, "translation").raw(", ");
-    w.number(f.fit.pose.ty, n, "translation").raw("]}");
-    w.raw(", \"frame\": ").integer(f.frame);
-    if (!std::isnan(f.lost_threshold)) w.raw(", \"lost_threshold\": ").number(f.lost_threshold, n, "lost threshold");
-    if (!std::isnan(f.review)) w.raw(", \"review\": ").number(f.review, n, "review");  // only where checked
-    w.raw(", \"source\": ").string(to_string(f.source));
-    w.raw(", \"status\": ").string(to_string(f.status)).raw("}");
+  for (size_t i = 0; i < p.frames.size(); ++i) {  // one frame a line, its fields in key order
+    w.raw(i ? ",\n  {" : "\n  {");
+    bool first = true;
+    frame_fields::for_each_in_key_order([&](const auto& field) { write_field(w, field, p.frames[i], first); });
+    w.raw("}");
   }
   w.raw(p.frames.empty() ? "],\n" : "\n ],\n");
   w.raw(" \"media\": {\"frame_count\": ").integer(p.media_frame_count).raw(", \"hash\": ").string(p.media_hash);

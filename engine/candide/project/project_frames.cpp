@@ -7,26 +7,18 @@
 
 namespace candide {
 
+// Both are FrameFields (core/frame_record.h): every field they share is copied whole, and
+// only the fit, which a record holds as b over the basis, is converted.
 FrameRecord record_from_project_frame(const ProjectFrame& pf, const ShapeBasis& basis) {
   FrameRecord r;
-  r.frame = pf.frame;
-  r.status = pf.status;
-  r.source = pf.source;
-  r.error = pf.error;
-  r.review = pf.review;
-  r.lost_threshold = pf.lost_threshold;
+  static_cast<FrameFields&>(r) = pf;
   r.b = fit_to_parameters(pf.fit, basis);
   return r;
 }
 
 ProjectFrame project_frame_from_record(const FrameRecord& r, const ShapeBasis& basis) {
   ProjectFrame pf;
-  pf.frame = r.frame;
-  pf.status = r.status;
-  pf.source = r.source;
-  pf.error = r.error;
-  pf.review = r.review;
-  pf.lost_threshold = r.lost_threshold;
+  static_cast<FrameFields&>(pf) = r;
   pf.fit = parameters_to_fit(r.b, basis);
   pf.fit.su.clear();  // project-wide (Project::sigma)
   return pf;
