@@ -27,6 +27,17 @@ target_include_directories(candide_engine SYSTEM PUBLIC $<BUILD_INTERFACE:${Open
 # call from our objects. Private: no header of ours includes dlib; an installed engine asks for
 # dlib by find_dependency (candideConfig.cmake), not by this machine's library paths.
 target_link_libraries(candide_engine PRIVATE dlib::dlib)
+# dlib's frontal HOG face detector, decompressed from dlib's header once at build time
+# (engine/tools/face_detector_source.cpp) rather than in every process (0.45 s of CPU each).
+add_executable(candide_face_detector_source tools/face_detector_source.cpp)
+target_link_libraries(candide_face_detector_source PRIVATE dlib::dlib)
+set(CANDIDE_HOG_DATA ${CMAKE_CURRENT_BINARY_DIR}/generated/hog_face_detector_data.cpp)
+add_custom_command(OUTPUT ${CANDIDE_HOG_DATA}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/generated
+  COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0 $<TARGET_FILE:candide_face_detector_source> ${CANDIDE_HOG_DATA}
+  DEPENDS candide_face_detector_source
+  COMMENT "Decompressing dlib's frontal face detector")
+target_sources(candide_engine PRIVATE ${CANDIDE_HOG_DATA})
 
 add_subdirectory(candide/render)
 

@@ -56,7 +56,7 @@ FrameChange Session::replace(int f, FrameRecord r) {
   FrameChange c{frames_[f], std::move(r)};
   c.after.frame = f;
   frames_[f] = c.after;
-  dirty = true;
+  unsaved_ = true;
   return c;
 }
 
@@ -75,7 +75,6 @@ Eigen::VectorXd Session::starting_fit(int f) const {
   return b;
 }
 
-Eigen::Matrix2Xd Session::projected_vertices(const Eigen::VectorXd& b) const { return project_parameters(b, *basis_); }
 
 Eigen::Matrix2Xd Session::vertices(int f) const {
   if (!has_fit(f)) return Eigen::Matrix2Xd(2, 0);
@@ -84,7 +83,7 @@ Eigen::Matrix2Xd Session::vertices(int f) const {
 
 void Session::set_sigma(const Eigen::VectorXd& sigma) {
   basis_->set_shape_parameters(sigma);
-  dirty = true;
+  unsaved_ = true;
 }
 
 Project Session::to_project(const std::string& destination) const {
@@ -96,8 +95,9 @@ Project Session::to_project(const std::string& destination) const {
   p.model_sha256 = sha256_of_file(model_path_);
   p.sigma = project_sigma(*basis_);
   p.adapter = project_adapter(settings_);
+  // Every frame with a fit, and every lost one without (a project keeps what a track decided).
   for (const auto& r : frames_)
-    if (r.b.size() > 0) p.frames.push_back(project_frame_from_record(r, *basis_));
+    if (r.b.size() > 0 || r.status == FrameStatus::lost) p.frames.push_back(project_frame_from_record(r, *basis_));
   // Where the person was, so reopening puts them back (ProjectView).
   p.view.present = true;
   p.view.current_frame = current;
@@ -142,14 +142,14 @@ void Session::apply_project(const Project& p, const std::string& path) {
   }
   trained_models_dir = trained_models_path(p, path);
   history = UndoHistory();
-  dirty = false;
+  unsaved_ = false;  // what the file holds; restore_autosave marks it again
 }
 
 void Session::save(const std::string& path) {
   const ProjectLock lock(path);  // refused, in one sentence, while a track is writing the project
   save_project_keeping_fuller_backup(path, to_project(path));
   project_path = path;
-  dirty = false;
+  unsaved_ = false;
 }
 
 std::string Session::autosave_path_for(const std::string& project_path) {

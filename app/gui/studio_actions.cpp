@@ -1,5 +1,6 @@
 // What the buttons and keys do: navigation, auto-fit, key frames, propagation runs, undo,
 // saving. Every change to the fits goes through an undo step here.
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -7,7 +8,6 @@
 
 #include "candide/geometry/pose_edit.h"
 #include "gui/studio_app.h"
-#include "candide/track/better_fit.h"
 #include "candide/project/project_frames.h"
 #include "candide/track/review_check.h"
 #include "candide/util/input_error.h"
@@ -52,9 +52,13 @@ void StudioApp::push_step(const std::string& label, const FrameRecord& before, c
 
 bool StudioApp::refused_during_run(const char* action) {
   if (!jobs_.job) return false;
-  // Said, not silently dropped: a key pressed as a run ends looked lost. The run's own
-  // closing line repeats it (frame()), since the run's progress overwrites this one.
-  set_status(std::string("A run is in progress: ") + action + " waits until it ends (Esc cancels the run).");
+  // Said, not silently dropped: a key pressed as a run ends looked lost. Not queued either:
+  // the run may change the very fit the action was meant for, so it is refused, in words
+  // that say so. The run's own closing line repeats it (frame()), since the run's progress
+  // overwrites this one.
+  std::string what = action;
+  what[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(what[0])));
+  set_status("A run is in progress, so " + what + " was not done: do it again when the run ends (Esc cancels the run).");
   jobs_.refused = action;
   return true;
 }
@@ -65,6 +69,9 @@ void StudioApp::auto_fit() {
   const int f = session_->current;
   JobRequest req = job_request(JobKind::detect);
   req.from = req.to = f;
+  // The start of a track fits σ; once other frames have fits under it, it is the person's and
+  // kept, so an Auto-fit never moves the other frames' meshes.
+  for (const FrameRecord& r : session_->frames()) req.keep_sigma = req.keep_sigma || (r.frame != f && r.b.size() > 0);
   jobs_.start(std::make_unique<BackgroundJob>(std::move(req)), UndoStep{"auto-fit frame " + std::to_string(f), {}});
   set_status("Looking for a face on frame " + std::to_string(f) + "…");
 }
@@ -113,6 +120,10 @@ void StudioApp::start_run(int from, int to) {
   req.from = from;
   req.to = to;
   req.start = session_->record(from);
+  // The range's earlier fits, to be scored on the run's scale when it ends (run_comparison.h).
+  for (int f = std::min(from, to); f <= std::max(from, to); ++f)
+    if (f != from && session_->has_fit(f) && session_->record(f).status != FrameStatus::key)
+      req.previous.push_back(session_->record(f));
   jobs_.start(std::make_unique<BackgroundJob>(std::move(req)),
               UndoStep{"propagate " + std::to_string(from) + "→" + std::to_string(to), {}});
   set_status("Propagating from frame " + std::to_string(from) + " toward " + std::to_string(to) + " (Esc cancels).");
@@ -153,7 +164,7 @@ void StudioApp::apply_review(const std::vector<FrameRecord>& results) {
   for (const FrameRecord& r : results) {
     if (!session_->has_fit(r.frame) || session_->record(r.frame).b != r.b) continue;
     session_->mutable_frames()[r.frame].review = r.review;
-    session_->dirty = true;
+    session_->mark_unsaved();
     char text[200];
     std::snprintf(text, sizeof text, "Frame %d: the fit is %.3f outer-eye-corner distances from the landmark detector's points%s.",
                   r.frame, r.review, flagged_for_review(r) ? ", flagged for review" : "");
@@ -207,96 +218,13 @@ void StudioApp::train_from_keys() {
   set_status("Training the texture model and AAM on " + std::to_string(keys) + " key frames…");
 }
 
-void StudioApp::poll_job() {
-  if (!jobs_.job) return;
-  const bool finished = jobs_.job->finished();  // read before taking, so no result is left behind
-  std::vector<FrameRecord> results = jobs_.job->take_results();
-  if (jobs_.job->kind() == JobKind::review) {
-    apply_review(results);
-    if (!finished) return;
-    const std::string outcome = jobs_.job->outcome();
-    if (outcome != "checked") set_status("Checking frame " + std::to_string(jobs_.job->to()) + ": " + outcome + ".");
-    jobs_.job.reset();
-    return;
-  }
-  const bool run = jobs_.job->kind() == JobKind::propagate;
-  if (run) autosave_.run_frames_unsaved += static_cast<int>(results.size());
-  for (FrameRecord& r : results) {
-    const int f = r.frame;
-    // A frame an earlier run fitted better keeps that fit (track/better_fit.h); the run goes
-    // on from its own fit, and the status line counts the frames kept.
-    if (run && !jobs_.change_of_frame.count(f) && keeps_existing_fit(session_->record(f), r)) {
-      ++jobs_.kept_earlier;
-      if (jobs_.follow) session_->current = f;
-      continue;
-    }
-    FrameChange c = session_->replace(f, std::move(r));
-    // One step per run: a frame changed twice keeps its first "before".
-    auto it = jobs_.change_of_frame.find(f);
-    if (it == jobs_.change_of_frame.end()) {
-      jobs_.change_of_frame[f] = jobs_.step.changes.size();
-      jobs_.step.changes.push_back(std::move(c));
-    } else {
-      jobs_.step.changes[it->second].after = std::move(c.after);
-    }
-    if (jobs_.follow) session_->current = f;
-  }
-  if (!finished) return maybe_autosave_during_run();
-  const std::string outcome = jobs_.job->outcome();
-  const JobKind kind = jobs_.job->kind();
-  const int adapted = static_cast<int>(jobs_.step.changes.size());
-  if (kind == JobKind::train) {
-    if (auto t = jobs_.job->take_trained()) {
-      trained_ = std::move(t);
-      set_status("Texture model " + outcome + "; adapts and propagations use it now.");
-      keep_trained_models();  // its own status line when it cannot
-    } else {
-      set_status("Training " + outcome + ".");
-    }
-    jobs_.job.reset();
-    return;
-  }
-  const int to = jobs_.job->to();
-  session_->history.push(std::move(jobs_.step));
-  jobs_.step = UndoStep{};
-  jobs_.job.reset();
-  if (kind == JobKind::detect) {
-    if (adapted) set_status("Auto-fit " + outcome + " on frame " + std::to_string(to) + " and placed the mesh there.");
-    else if (outcome == "found no face")
-      set_status("No face found on frame " + std::to_string(to) + "; place the mesh by dragging it.");
-    else set_status("Auto-fit " + outcome + ".");
-    return;
-  }
-  if (kind == JobKind::adapt) {
-    if (adapted) {
-      const FrameRecord& r = session_->record(to);
-      char text[200];
-      std::snprintf(text, sizeof text, "Adapted frame %d with %s: error (Eq. 4) %.2f, %s.", to, to_string(r.source), r.error,
-                    outcome.c_str());
-      set_status(text);
-      autosave();
-    } else {
-      set_status("Adapting frame " + std::to_string(to) + " " + outcome + ".");
-    }
-    return;
-  }
-  std::string kept;
-  if (jobs_.kept_earlier > 0)
-    kept = "; " + std::to_string(jobs_.kept_earlier) + " frame" + (jobs_.kept_earlier == 1 ? "" : "s") +
-           " kept an earlier run's better fit";
-  jobs_.kept_earlier = 0;
-  set_status("Propagation " + std::string(adapted ? "fitted " + std::to_string(adapted) + " frames" : "fitted nothing") +
-             kept + ": " + outcome + ".");
-  if (adapted) autosave();
-}
-
 void StudioApp::undo() {
   if (refused_during_run("Undo")) return;
   if (const UndoStep* s = session_->history.undo(session_->mutable_frames())) {
     if (s->sigma_before.size()) session_->set_sigma(s->sigma_before);
     for (const auto& [frame, vertex] : s->pins_added) session_->pins[frame].erase(vertex);
     for (const auto& [frame, vertex] : s->pins_removed) session_->pins[frame].insert(vertex);
-    session_->dirty = true;
+    session_->mark_unsaved();
     set_status("Undid " + s->label + ".");
   }
 }
@@ -307,22 +235,8 @@ void StudioApp::redo() {
     if (s->sigma_after.size()) session_->set_sigma(s->sigma_after);
     for (const auto& [frame, vertex] : s->pins_added) session_->pins[frame].insert(vertex);
     for (const auto& [frame, vertex] : s->pins_removed) session_->pins[frame].erase(vertex);
-    session_->dirty = true;
+    session_->mark_unsaved();
     set_status("Redid " + s->label + ".");
-  }
-}
-
-bool StudioApp::save() {
-  try {
-    autosave_.writer.wait_idle();  // a write still going must not land after this save
-    session_->save(session_->project_path);
-    std::error_code ec;
-    fs::remove(Session::autosave_path_for(session_->project_path), ec);  // superseded
-    set_status("Saved " + session_->project_path + ".");
-    return true;
-  } catch (const InputError& e) {
-    set_status(e.what());
-    return false;
   }
 }
 
@@ -342,6 +256,7 @@ void StudioApp::poll_autosave() {
   auto o = autosave_.writer.take_outcome();
   if (!o) return;
   if (!o->error.empty()) return set_status("Autosave failed: " + o->error);
+  autosave_.written.insert(o->written);  // superseded by the next save (project_tidying.h)
   if (o->written != o->requested)
     set_status("Autosaved " + std::to_string(o->frames) + " frames to " + fs::path(o->written).filename().string() + ": " +
                fs::path(o->requested).filename().string() + " holds more fitted frames and is kept as it was.");
@@ -358,7 +273,7 @@ void StudioApp::maybe_autosave_during_run() {
 
 void StudioApp::maybe_autosave() {
   // Every minute while there is unsaved work; a crash then loses at most a minute.
-  if (!session_->dirty) return;
+  if (!session_->unsaved()) return;
   if (std::chrono::steady_clock::now() - autosave_.last >= std::chrono::duration<double>(options_.autosave_seconds))
     autosave();
 }
@@ -369,7 +284,7 @@ bool StudioApp::needs_redraw() const {
 }
 
 double StudioApp::seconds_until_timer() const {
-  if (!session_->dirty) return 60.0;
+  if (!session_->unsaved()) return 60.0;
   const double since = std::chrono::duration<double>(std::chrono::steady_clock::now() - autosave_.last).count();
   const double left = options_.autosave_seconds - since;
   return std::clamp(left, 0.05, 60.0);
@@ -400,7 +315,7 @@ void StudioApp::shutdown() {
     while (!jobs_.job->finished()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
     poll_job();
   }
-  if (session_->dirty) autosave();
+  if (session_->unsaved() && !files_.discarded) autosave();
   autosave_.writer.wait_idle();
 }
 

@@ -4,7 +4,9 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
+#include "candide/io/project_file.h"
 #include "candide/model/model.h"
 #include "candide/texture/normalized_image.h"
 
@@ -53,5 +55,16 @@ void make_random_shape_sequence(const std::string& dir, int frames, int seed);
 // zero mean, unit variance): 1 when the two show the same texture at the same mesh places.
 double shape_free_correlation(const NormalizedImage& ni, const cv::Mat& a, const Eigen::Matrix2Xd& pa, const cv::Mat& b,
                               const Eigen::Matrix2Xd& pb);
+// `tracked`'s project (its media, model, settings) holding only a person's key frames: the fit
+// of frame fit_from[i] of a track becomes key frame keys[i], its source person, unscored.
+Project key_frames_project(const Project& tracked, const std::vector<int>& keys, const std::vector<int>& fit_from);
+// Frame f of a project, or null.
+const ProjectFrame* project_frame(const Project& p, int f);
+
+// Opens `project` (saved as DIR/NAME.json) in the headless GUI, runs the script's `steps` (its
+// step objects, comma-separated, between waiting for the window and saving), and returns the
+// project the GUI saved (DIR/NAME_out/project.json). A GUI that fails fails the test.
+Project project_after_gui_steps(const std::string& dir, const std::string& name, const Project& project,
+                                const std::string& steps);
 
 }  // namespace candide::test

@@ -7,7 +7,7 @@
 //           and lips they twin) or that coincide with them (2 and 35), which a reader's
 //           Delaunay triangulation would then drop;
 //   all     the 113 vertices in model order;
-//   ibug68  the 68 iBUG points in iBUG order, each a vertex or a point on a mesh edge
+//   ibug68  the 68 iBUG points in iBUG order, each a blend of up to three nearby vertices
 //           (model/ibug68_mapping.h), so menpo's face_ibug_68 labellers take them.
 // A vertex set carries the model's triangles in its own numbering (the ones that use only its
 // points), so a reader can build its triangle mesh; the iBUG set has none of its own (menpo's
@@ -27,10 +27,12 @@ enum class PointSetKind { meshed, all, ibug68 };
 PointSetKind point_set_kind_from_string(const std::string& text);
 const char* to_string(PointSetKind kind);
 
-// Point k of a set is (1 − t)·v_a + t·v_b of the projected vertices (t = 0: the vertex v_a).
+// Point k of a set is w[0]·v[0] + w[1]·v[1] + w[2]·v[2] of the projected vertices (a vertex
+// of the model: v = {i, i, i}, w = {1, 0, 0}).
 struct SetPoint {
-  int a = 0, b = 0;
-  double t = 0;
+  std::array<int, 3> v{};
+  std::array<double, 3> w{1, 0, 0};
+  bool is_vertex() const { return w[0] == 1 && w[1] == 0 && w[2] == 0; }
 };
 
 struct PointSet {
@@ -47,8 +49,9 @@ PointSet make_point_set(const Model& model, PointSetKind kind);
 // The set's image points (2×m) of a frame's projected vertices (2×n).
 Eigen::Matrix2Xd set_points(const PointSet& set, const Eigen::Matrix2Xd& vertices);
 
-// The text of `points.csv`: a header, then one row a point, "point,vertex_a,vertex_b,weight_b"
-// (0-based; the point is (1 − weight_b)·vertex_a + weight_b·vertex_b).
+// The text of `points.csv`: a header, then one row a point,
+// "point,vertex_a,weight_a,vertex_b,weight_b,vertex_c,weight_c" (0-based vertices; the point is
+// the weighted sum of the three, the weights summing to 1; a vertex is itself with weight 1).
 std::string point_set_table(const PointSet& set);
 
 // The text of `triangles.txt`: one triangle a line, three 0-based point indices separated by

@@ -214,7 +214,13 @@ bool scan_field(Scanner& s, const frame_fields::Measure& field, ProjectFrame& pf
   return true;
 }
 
-bool scan_field(Scanner& s, const frame_fields::FitField& field, ProjectFrame& pf) { return fit(s, pf.*field.member); }
+bool scan_field(Scanner& s, const frame_fields::FitField& field, ProjectFrame& pf) {
+  if (s.literal("null")) {  // whether this frame may lack it: checked once all its keys are read
+    pf.*field.present = false;
+    return true;
+  }
+  return fit(s, pf.*field.member);
+}
 
 bool frame(Scanner& s, ProjectFrame& pf) {
   if (!s.eat('{')) return false;
@@ -230,7 +236,9 @@ bool frame(Scanner& s, ProjectFrame& pf) {
       });
       if (!taken) return false;  // a key we do not know, or its value not plain
     } while (s.eat(','));
-  return s.eat('}') && (seen & frame_fields::required_mask()) == frame_fields::required_mask();
+  // A frame without a fit that is not lost: the checked reader says so.
+  return s.eat('}') && (seen & frame_fields::required_mask()) == frame_fields::required_mask() &&
+         (pf.has_fit || frame_fields::lacks_fit_allowed(pf));
 }
 
 }  // namespace

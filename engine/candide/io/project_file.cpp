@@ -286,8 +286,14 @@ void read_field(FrameReading& c, const frame_fields::Measure& field) {
 }
 
 void read_field(FrameReading& c, const frame_fields::FitField& field) {
+  const json& v = c.r.field(c.f, field.key, c.at + ".");
+  if (v.is_null()) {
+    if (!frame_fields::lacks_fit_allowed(c.pf)) c.r.fail("gives " + c.at + " no fit, but only a lost frame may have none");
+    c.pf.*field.present = false;
+    return;
+  }
   // fit_from_json's own sentence, naming the project and the frame.
-  c.pf.*field.member = fit_from_json(c.r.field(c.f, field.key, c.at + "."), c.r.where + " " + c.at);
+  c.pf.*field.member = fit_from_json(v, c.r.where + " " + c.at);
 }
 
 // One element of "frames", checked field by field into `pf`; its number's range and

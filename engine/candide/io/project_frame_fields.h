@@ -50,11 +50,17 @@ struct Measure {
 };
 
 // The fit: pose and AUs as a fit file spells them (io/fit_json.h), without su (the shape
-// units are project-wide, Project::sigma).
+// units are project-wide, Project::sigma); required, but null when the frame has none
+// (`present` false), which only a lost frame may (lacks_fit_allowed).
 struct FitField {
   const char* key;
   Fit ProjectFrame::*member;
+  bool ProjectFrame::*present;
 };
+
+// Whether a frame may be without a fit: only a lost one, which the track decided but found
+// nothing to fit. Checked once the frame's status is read.
+inline bool lacks_fit_allowed(const ProjectFrame& f) { return f.status == FrameStatus::lost; }
 
 // In the order the checked reader checks them (its message names the first problem found);
 // the writer writes them in key order (kKeyOrder), as a JSON writer sorting its keys would.
@@ -65,7 +71,7 @@ inline constexpr auto kFields = std::make_tuple(
     Measure{"error", &ProjectFrame::error, Unknown::null, Range::any, "error"},
     Measure{"review", &ProjectFrame::review, Unknown::left_out, Range::non_negative, "review distance"},
     Measure{"lost_threshold", &ProjectFrame::lost_threshold, Unknown::left_out, Range::positive, "lost threshold"},
-    FitField{"fit", &ProjectFrame::fit});
+    FitField{"fit", &ProjectFrame::fit, &ProjectFrame::has_fit});
 
 constexpr size_t kCount = std::tuple_size_v<std::remove_const_t<decltype(kFields)>>;
 static_assert(std::is_same_v<std::tuple_element_t<0, std::remove_const_t<decltype(kFields)>>, FrameNumber>,

@@ -151,9 +151,14 @@ void write_field(ProjectWriter& w, const frame_fields::Measure& field, const Pro
 }
 
 void write_field(ProjectWriter& w, const frame_fields::FitField& field, const ProjectFrame& f, bool& first) {
+  w.key(field.key, first);
+  if (!(f.*field.present)) {
+    w.raw("null");  // a lost frame the track gave no fit
+    return;
+  }
   const Fit& fit = f.*field.member;
   const int n = f.frame;
-  w.key(field.key, first).raw("{\"au\": ").units(fit.au, n);
+  w.raw("{\"au\": ").units(fit.au, n);
   w.raw(", \"rotation_deg\": [").number(fit.pose.rx, n, "rotation").raw(", ");
   w.number(fit.pose.ry, n, "rotation").raw(", ").number(fit.pose.rz, n, "rotation");
   w.raw("], \"scale\": ").number(fit.pose.scale, n, "scale");

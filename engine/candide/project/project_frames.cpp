@@ -12,13 +12,15 @@ namespace candide {
 FrameRecord record_from_project_frame(const ProjectFrame& pf, const ShapeBasis& basis) {
   FrameRecord r;
   static_cast<FrameFields&>(r) = pf;
-  r.b = fit_to_parameters(pf.fit, basis);
+  if (pf.has_fit) r.b = fit_to_parameters(pf.fit, basis);
   return r;
 }
 
 ProjectFrame project_frame_from_record(const FrameRecord& r, const ShapeBasis& basis) {
   ProjectFrame pf;
   static_cast<FrameFields&>(pf) = r;
+  pf.has_fit = r.b.size() > 0;
+  if (!pf.has_fit) return pf;  // a lost frame the track gave no fit
   pf.fit = parameters_to_fit(r.b, basis);
   pf.fit.su.clear();  // project-wide (Project::sigma)
   return pf;

@@ -13,7 +13,6 @@ TrackingSetup::TrackingSetup(TrackingModels& models, const AcceptedFrames& accep
       adapter_error(models.basis, models.image, models.texture),
       adapter(models.make_adapter(adapter_error)),
       lost(LostRule::from_accepted(scorer, accepted.gray, accepted.b)),
-      basis_(models.basis),
       start_gray_(accepted.gray.at(0)),
       start_b_(accepted.b.at(0)) {}
 
