@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <type_traits>
@@ -18,6 +19,7 @@
 #include "candide/io/project_frame_fields.h"
 #include "candide/model/shape_basis.h"
 #include "candide/project/project_frames.h"
+#include "project_frames_golden.h"
 #include "test_support.h"
 
 namespace candide {
@@ -56,11 +58,13 @@ void set_distinctive(const ff::Measure& field, ProjectFrame& f, int k, size_t pl
   f.*field.member = ff::in_range(field, v) ? v : 1.0 / 3 + k;
 }
 
+// Every other frame that may lack a fit has none (the status is set first: kFields' order).
 void set_distinctive(const ff::FitField& field, ProjectFrame& f, int k, size_t) {
-  Fit& fit = f.*field.member;
-  fit.pose = Pose{3 * std::sin(k * 0.3), -5e-7 * k, 0.1 * k, 180 + 1.0 / 3 * k, 144.5 - k, 95 + 1e-9 * k};
-  fit.au["Jaw drop"] = 0.3 * std::sin(k);
-  if (k % 2) fit.au["Lip stretcher"] = -0.125;
+  if (ff::lacks_fit_allowed(f) && k % 2) {
+    f.*field.present = false;
+    return;
+  }
+  f.*field.member = test::golden_fit(k);
 }
 
 bool same(const ff::Measure& field, const ProjectFrame& a, const ProjectFrame& b) {
@@ -72,7 +76,7 @@ bool same_fit(const Fit& x, const Fit& y) {
          x.pose.ty == y.pose.ty && x.pose.scale == y.pose.scale && x.au == y.au && x.su == y.su;
 }
 bool same(const ff::FitField& field, const ProjectFrame& a, const ProjectFrame& b) {
-  return same_fit(a.*field.member, b.*field.member);
+  return a.*field.present == b.*field.present && (!(a.*field.present) || same_fit(a.*field.member, b.*field.member));
 }
 template <class Field>
 bool same(const Field& field, const ProjectFrame& a, const ProjectFrame& b) {
@@ -95,16 +99,14 @@ bool spelled(const ff::Measure& field, const nlohmann::json& o, const ProjectFra
   return o.contains(field.key) && o.at(field.key).is_number_float() && o.at(field.key).get<double>() == v;
 }
 bool spelled(const ff::FitField& field, const nlohmann::json& o, const ProjectFrame& f) {
-  return o.contains(field.key) && !o.at(field.key).contains("su") &&
-         same_fit(fit_from_json(o.at(field.key), "the test"), f.*field.member);
+  if (!o.contains(field.key)) return false;
+  if (!(f.*field.present)) return o.at(field.key).is_null();
+  return !o.at(field.key).contains("su") && same_fit(fit_from_json(o.at(field.key), "the test"), f.*field.member);
 }
 
 Project distinctive_project() {
-  Project p;
-  p.media_path = "/data/clip.mp4";
+  Project p = test::golden_header();
   p.media_frame_count = 2 * kFrames + 1;
-  p.media_hash = "sha256-1mib:abc:123";
-  p.model_path = "/data/candide3.wfm";
   for (int k = 0; k < kFrames; ++k) {
     ProjectFrame f;
     size_t place = 0;
@@ -124,6 +126,23 @@ void expect_same_fields(const std::vector<ProjectFrame>& written, const std::vec
     });
 }
 
+// The frames of a project text as the checked reader reads them: the first frame's status
+// word with its first letter as a JSON escape ("\u006b" for "k") is the same project, but a
+// string the fast scan hands on to the checked reader.
+std::vector<ProjectFrame> read_by_the_checked_reader(std::string text) {
+  const std::string status = "\"status\": \"";
+  const size_t at = text.find(status, text.find("\"frames\""));
+  EXPECT_NE(at, std::string::npos);
+  if (at == std::string::npos) return {};
+  char escape[8];
+  std::snprintf(escape, sizeof escape, "\\u%04x", static_cast<unsigned char>(text[at + status.size()]));
+  text.replace(at + status.size(), 1, escape);
+  nlohmann::json header;
+  std::vector<ProjectFrame> scanned;
+  EXPECT_FALSE(scan_project_text(text, header, scanned)) << "the escape sends the text to the checked reader";
+  return project_from_json_text(text, "p.json").frames;
+}
+
 TEST(ProjectFrameFields, EveryFieldComesBackThroughTheWriterAndBothReaders) {
   const Project p = distinctive_project();
   const std::string text = project_to_json_text(p);
@@ -133,13 +152,7 @@ TEST(ProjectFrameFields, EveryFieldComesBackThroughTheWriterAndBothReaders) {
   ASSERT_TRUE(scan_project_text(text, header, scanned)) << "the writer's text takes the fast scan";
   expect_same_fields(p.frames, scanned, "writer → fast scan");
 
-  // "\/" is JSON's escape of "/": the same project, but a string the scan hands on.
-  std::string escaped = text;
-  const std::string path = "\"path\": \"/data/clip.mp4\"";
-  ASSERT_NE(escaped.find(path), std::string::npos);
-  escaped.replace(escaped.find(path), path.size(), "\"path\": \"\\/data/clip.mp4\"");
-  ASSERT_FALSE(scan_project_text(escaped, header, scanned)) << "the escape sends the text to the checked reader";
-  expect_same_fields(p.frames, project_from_json_text(escaped, "p.json").frames, "writer → checked reader");
+  expect_same_fields(p.frames, read_by_the_checked_reader(text), "writer → checked reader");
 
   // The text means what the description says, to a reader that is none of ours.
   const nlohmann::json j = nlohmann::json::parse(text);
@@ -163,10 +176,29 @@ TEST(ProjectFrameFields, EveryFieldComesBackThroughAFrameRecord) {
   const std::vector<ProjectFrame> written = distinctive_project().frames;
   for (size_t i = 0; i < written.size(); ++i)
     ff::for_each([&](const auto& field) {
-      if constexpr (!std::is_same_v<std::decay_t<decltype(field)>, ff::FitField>) {  // the fit goes through b
+      if constexpr (std::is_same_v<std::decay_t<decltype(field)>, ff::FitField>) {  // the fit goes through b
+        EXPECT_EQ(written[i].*field.present, back[i].*field.present) << "whether frame " << written[i].frame << " has a fit";
+      } else {
         EXPECT_TRUE(same(field, written[i], back[i])) << "'" << field.key << "' of frame " << written[i].frame;
       }
     });
+}
+
+// The bytes main's writer wrote for these projects before the fields were described once
+// (tests/unit/project_frames_golden.h), and both readers giving back what was written.
+TEST(ProjectFrameFields, TheWriterWritesTheBytesItWroteBeforeTheDescription) {
+  const std::pair<const char*, Project> cases[] = {{"every_field.json", test::golden_every_field()},
+                                                   {"unknowns.json", test::golden_unknowns()}};
+  for (const auto& [name, project] : cases) {
+    const std::string golden = test::read_text(std::string(CANDIDE_TEST_DATA) + "/project/" + name);
+    const std::string text = project_to_json_text(project);
+    EXPECT_EQ(text, golden) << name;
+    nlohmann::json header;
+    std::vector<ProjectFrame> scanned;
+    ASSERT_TRUE(scan_project_text(golden, header, scanned)) << name;
+    expect_same_fields(project.frames, scanned, name);
+    expect_same_fields(project.frames, read_by_the_checked_reader(golden), name);
+  }
 }
 
 // C++17 cannot list a struct's members, but an aggregate of n members takes at most n
