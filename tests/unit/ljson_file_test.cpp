@@ -81,7 +81,6 @@ TEST(LjsonFile, HasTheStructureMenpoReads) {
 }
 
 TEST(LjsonFile, RoundTripIsExact) {
-  const Model& model = test::real_model();
   const LjsonLandmarks written = vertex_ljson(project_parameters(known_b(), basis()));
   const std::string path = test::temp_dir("ljson_round_trip") + "/face.ljson";
   write_ljson(path, written);
