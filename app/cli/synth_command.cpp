@@ -5,7 +5,10 @@
 // the GUI use; --renderer cpu takes the CPU z-buffer renderer instead). Writes
 // DIR/frames/*.png, DIR/truth.csv and DIR/synth.json (engine/candide/synth/synthetic_sequence.h).
 // With --truth-pose the fit only textures the mesh, and frame 0's truth is placed on its own
-// (engine/candide/synth/independent_truth.h).
+// (engine/candide/synth/independent_truth.h); --truth-au-schedule changes the expression at set
+// frames (synth/au_schedule.h); --occlude and --black-frames put a box over the lower face or
+// black out spans of frames (synth/span_degradation.h, which says what the truth means there).
+// Everything is drawn from --seed and --truth-shape: the same command makes the same frames.
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -106,7 +109,7 @@ double non_negative(double v, const char* option) {
 
 struct SynthOptions {
   std::string image, fit, background, output, model, motion = "smooth", renderer = "gl", units;
-  std::string truth_pose, truth_au, rotation_range;
+  std::string truth_pose, truth_au, rotation_range, au_schedule, black_frames, occlude;
   int frames = 250;
   uint64_t seed = 1;
   unsigned shape_seed = 0;
@@ -133,8 +136,9 @@ std::vector<double> numbers(const std::string& text, size_t count, const std::st
 // placement; without --truth-pose, none (frame 0 is the photo's fit).
 std::optional<IndependentTruth> independent_truth(const SynthOptions& o) {
   if (o.truth_pose.empty()) {
-    if (!o.truth_au.empty() || o.truth_shape_given)
-      throw InputError("--truth-au and --truth-shape place an independent truth: give --truth-pose with them.");
+    if (!o.truth_au.empty() || o.truth_shape_given || !o.au_schedule.empty())
+      throw InputError("--truth-au, --truth-au-schedule and --truth-shape place an independent truth: give --truth-pose "
+                       "with them.");
     return std::nullopt;
   }
   if (o.shape_seed != 0)
@@ -179,6 +183,9 @@ SynthSettings synth_settings(const SynthOptions& o) {
   if (o.frames < 1 || o.frames > 1000000)
     throw InputError("--frames " + std::to_string(o.frames) + " is not a frame count from 1 to 1000000.");
   s.frames = o.frames;
+  if (!o.black_frames.empty()) s.spans.black = parse_frame_spans(o.black_frames, "--black-frames", o.frames);
+  if (!o.occlude.empty()) s.spans.occluded = parse_frame_spans(o.occlude, "--occlude", o.frames);
+  if (!o.au_schedule.empty()) s.au_schedule = parse_au_schedule(o.au_schedule, o.frames);
   if (o.renderer != "gl" && o.renderer != "cpu") throw InputError("--renderer '" + o.renderer + "' is not a renderer (gl, cpu).");
   s.degradation.noise_sigma = non_negative(o.noise, "--noise");
   s.degradation.blur_sigma = non_negative(o.blur, "--blur");
@@ -336,6 +343,13 @@ Runner add_synth_command(CLI::App& app) {
   cmd->add_option("--rotation-range", o->rotation_range,
                   "Half ranges PITCH,YAW,ROLL of the head's turns in degrees (default 20,30,15), about frame 0's "
                   "rotation, or about the upright pose with --truth-pose");
+  cmd->add_option("--truth-au-schedule", o->au_schedule,
+                  "With --truth-pose: a change of expression, UNIT=VALUE@A:B,… (e.g. AUV11=0.7@400:460): every free "
+                  "unit holds its frame-0 value but over its spans, where it rises to VALUE over the span's first "
+                  "quarter, holds and falls back over its last");
+  cmd->add_option("--black-frames", o->black_frames, "Spans A:B,… (frames A to B−1) that are black (a cut to black)");
+  cmd->add_option("--occlude", o->occlude,
+                  "Spans A:B,… over which a grey box covers the lower face (mouth and chin), moving with the head");
   cmd->add_option("--au", o->units, "Free animation units, comma-separated (default: the paper's six)");
   cmd->add_option("--model", o->model, "Candide-3 .wfm file (default: $CANDIDE_MODEL or assets/candide3.wfm)");
   cmd->add_option("-o,--output", o->output, "Folder to write")->required();

@@ -75,6 +75,14 @@ void render_synthetic_frame(const Eigen::VectorXd& b, const ShapeBasis& basis, c
   renderer.render(project(pose, g), vertex_depths(pose, g), background, out);
 }
 
+std::vector<Eigen::VectorXd> sequence_trajectory(const SynthSettings& settings, const ShapeBasis& basis,
+                                                 const Eigen::VectorXd& start, cv::Size image_size) {
+  const MotionRanges ranges = motion_ranges(settings.motion, start, basis, image_size, settings.rotation);
+  std::vector<Eigen::VectorXd> trajectory = make_trajectory(settings.motion, start, ranges, settings.frames, settings.seed);
+  apply_au_schedule(settings.au_schedule, basis, ranges, trajectory);
+  return trajectory;
+}
+
 SequenceTimes write_synthetic_sequence(const std::string& dir, const SynthSettings& settings, const ShapeBasis& basis,
                                        const Eigen::VectorXd& start, const cv::Mat& background, FaceRenderer& renderer,
                                        const nlohmann::json& settings_json,
@@ -82,8 +90,7 @@ SequenceTimes write_synthetic_sequence(const std::string& dir, const SynthSettin
   if (settings.frames < 1)
     throw InputError("--frames " + std::to_string(settings.frames) + " makes no sequence: give at least 1 frame.");
   const MotionRanges ranges = motion_ranges(settings.motion, start, basis, background.size(), settings.rotation);
-  const std::vector<Eigen::VectorXd> trajectory =
-      make_trajectory(settings.motion, start, ranges, settings.frames, settings.seed);
+  const std::vector<Eigen::VectorXd> trajectory = sequence_trajectory(settings, basis, start, background.size());
   const FrameTable truth = truth_table(trajectory, basis);
 
   // Written whole beside `dir` and moved into place at the end: an earlier sequence there
@@ -102,7 +109,11 @@ SequenceTimes write_synthetic_sequence(const std::string& dir, const SynthSettin
     render_synthetic_frame(trajectory[f], basis, background, renderer, frame);
     times.render_ms += since_ms(t0);
     t0 = std::chrono::steady_clock::now();
+    // In front of the camera: the occluder is lit, blurred and noised with the face; a
+    // black frame is black whatever the camera did (synth/span_degradation.h).
+    if (settings.spans.is_occluded(f)) occlude_face(project_parameters(trajectory[f], basis), frame);
     degrade_frame(settings.degradation, f, settings.seed, frame);
+    if (settings.spans.is_black(f)) frame.setTo(cv::Scalar::all(0));
     times.degrade_ms += since_ms(t0);
     t0 = std::chrono::steady_clock::now();
     const std::string path = (frames_dir / synthetic_frame_name(f)).string();
@@ -142,6 +153,8 @@ SequenceTimes write_synthetic_sequence(const std::string& dir, const SynthSettin
     if (sigma[k] != 0) su[basis.model().shape_units[k].name] = sigma[k];
   j["su"] = su;
   j["ranges"] = ranges_json(ranges, basis);
+  write_spans(settings.spans, j);
+  j["au_schedule"] = au_schedule_json(settings.au_schedule);
   j["renderer"] = renderer.description();
   j["texture"] = {{"image", settings.image},
                   {"fit", settings.fit},

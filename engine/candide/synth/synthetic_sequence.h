@@ -9,6 +9,11 @@
 //                            key, source "synth", the true b and the projected vertices of
 //                            every frame
 //   DIR/synth.json           the settings; written last, so a folder without it is unfinished
+//
+// Work for a tracker and an annotator (issue 27), each reproducible from the seeds: the fast
+// motion profile and wide --rotation-range (synth/motion_profile.h), a change of expression
+// (synth/au_schedule.h), occluded and black spans (synth/span_degradation.h: the truth stays the
+// head's on them), the camera's lighting, blur and noise (synth/frame_degradation.h).
 #include <Eigen/Core>
 #include <cstdint>
 #include <functional>
@@ -19,9 +24,11 @@
 
 #include "candide/io/frame_table.h"
 #include "candide/model/shape_basis.h"
+#include "candide/synth/au_schedule.h"
 #include "candide/synth/face_renderer.h"
 #include "candide/synth/frame_degradation.h"
 #include "candide/synth/motion_profile.h"
+#include "candide/synth/span_degradation.h"
 
 namespace candide {
 
@@ -33,6 +40,8 @@ struct SynthSettings {
   MotionKind motion = MotionKind::smooth;
   RotationRanges rotation;  // where the head turns (default: ±20°, ±30°, ±15° about frame 0)
   Degradation degradation;
+  SpanDegradation spans;  // occluded and black frames (synth/span_degradation.h)
+  AuSchedule au_schedule;  // empty: the units follow the motion profile (synth/au_schedule.h)
 };
 
 // The default background: the photo blurred with σ = 4 % of its diagonal. It keeps the
@@ -44,6 +53,11 @@ double blurred_background_sigma(cv::Size size);
 // The truth table of a trajectory: one key row per frame, source "synth", no error (NaN,
 // written empty) and the parameters; write_frame_table projects their vertices.
 FrameTable truth_table(const std::vector<Eigen::VectorXd>& trajectory, const ShapeBasis& basis);
+
+// The trajectory the sequence shows: the motion profile from `start`, its units replaced by
+// the AU schedule when there is one. InputError for a schedule that does not suit it.
+std::vector<Eigen::VectorXd> sequence_trajectory(const SynthSettings& settings, const ShapeBasis& basis,
+                                                 const Eigen::VectorXd& start, cv::Size image_size);
 
 // The frame (before degradation) for parameters b.
 void render_synthetic_frame(const Eigen::VectorXd& b, const ShapeBasis& basis, const cv::Mat& background,
