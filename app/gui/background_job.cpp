@@ -10,7 +10,7 @@
 #include "candide/geometry/fit.h"
 #include "candide/geometry/record_vertices.h"
 #include "candide/texture/gray_image.h"
-#include "candide/track/checked_track.h"
+#include "candide/track/propagation_over_fits.h"
 #include "candide/track/review_check.h"
 #include "candide/track/tracking_setup.h"
 
@@ -38,6 +38,13 @@ std::vector<FrameRecord> BackgroundJob::take_results() {
   std::lock_guard<std::mutex> lock(mutex_);
   std::vector<FrameRecord> out;
   out.swap(results_);
+  return out;
+}
+
+std::vector<int> BackgroundJob::take_kept_frames() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::vector<int> out;
+  out.swap(kept_frames_);
   return out;
 }
 
@@ -161,10 +168,10 @@ std::string BackgroundJob::review_one(const JobRequest& req, FrameSource& source
   return "checked";
 }
 
-// Propagation and "Adapt this frame", through the engine calls `candide track` makes: the
-// accepted frames gathered around the start, the models trained on them unless trained
-// models were given, one TrackingSetup, then propagate() or its one-frame form.
-std::string BackgroundJob::run_track(const JobRequest& req, FrameSource& source, TrackingModels& models) {
+// "Adapt this frame", through the engine calls `candide track` makes: the accepted frames
+// gathered around the start, the models trained on them unless trained models were given,
+// one TrackingSetup, then the one-frame form of the propagation's adaptation.
+std::string BackgroundJob::adapt_one(const JobRequest& req, FrameSource& source, TrackingModels& models) {
   cv::Mat bgr;
   if (!source.read(req.from, bgr)) throw std::runtime_error("frame " + std::to_string(req.from) + " cannot be decoded");
   const cv::Mat start_gray = to_gray(bgr);
@@ -176,46 +183,57 @@ std::string BackgroundJob::run_track(const JobRequest& req, FrameSource& source,
   train_if_untrained(models, accepted);
   if (cancel_.requested()) throw std::runtime_error("cancelled");
   TrackingSetup setup(models, accepted);
-  if (req.kind == JobKind::adapt) {
-    if (!source.read(req.to, bgr)) throw std::runtime_error("frame " + std::to_string(req.to) + " cannot be decoded");
-    std::optional<FrameRecord> rec = setup.adapt_one(req.to, to_gray(bgr), start_gray, req.start.b, &cancel_);
-    if (!rec) throw std::runtime_error("cancelled");
-    const std::string outcome = std::to_string(rec->evaluations) + " evaluations";
-    std::lock_guard<std::mutex> lock(mutex_);
-    results_.push_back(std::move(*rec));
-    done_ = 1;
-    return outcome;
-  }
-  // The records propagate() works on: the range, holding only the start and the key frames.
+  if (!source.read(req.to, bgr)) throw std::runtime_error("frame " + std::to_string(req.to) + " cannot be decoded");
+  std::optional<FrameRecord> rec = setup.adapt_one(req.to, to_gray(bgr), start_gray, req.start.b, &cancel_);
+  if (!rec) throw std::runtime_error("cancelled");
+  const std::string outcome = std::to_string(rec->evaluations) + " evaluations";
+  std::lock_guard<std::mutex> lock(mutex_);
+  results_.push_back(std::move(*rec));
+  done_ = 1;
+  return outcome;
+}
+
+// A propagation is the engine's run over the fits already there (track/propagation_over_fits.h),
+// the one `candide eval --annotate` measures: the checked track of `candide track` from the
+// start's fit, each frame then keeping the better of its earlier fit and the run's. Each
+// frame is handed to the UI as it comes: a replaced one as its record, a kept one by number.
+std::string BackgroundJob::run_propagation(const JobRequest& req, FrameSource& source) {
+  PropagationOverFits run;
+  run.model = req.model;
+  run.source = &source;
+  run.from = req.from;
+  run.to = req.to;
+  run.tracker = req.settings;
+  run.sigma = req.sigma;
+  run.trained = req.trained;
+  run.checks.review_every = kReviewEvery;
+  run.checks.stop_on_lost = req.stop_on_lost;
+  run.key_frames = req.key_frames;
+  // The records the run is weighed against: the range's as the session holds them, the start's.
   std::vector<FrameRecord> frames(std::max(req.from, req.to) + 1);
   for (int f = 0; f < static_cast<int>(frames.size()); ++f) frames[f].frame = f;
-  for (const FrameRecord& k : req.key_frames)
-    if (k.frame < static_cast<int>(frames.size())) frames[k.frame] = k;
+  for (const FrameRecord& r : req.range_frames)
+    if (r.frame >= 0 && r.frame < static_cast<int>(frames.size())) frames[r.frame] = r;
   frames[req.from] = req.start;
-  // The checked track of `candide track` (track/checked_track.h): the review check every
-  // kReviewEvery frames, the runaway bounds, and re-detection after a lost frame unless the
-  // person chose to stop there.
-  CheckedTrackSettings settings;
-  settings.review_every = kReviewEvery;
-  settings.stop_on_lost = req.stop_on_lost;
-  const CheckedTrack track = run_checked_track(
-      settings, models, setup, source, frames, req.from, req.to,
-      [&](const PropagationProgress& p) {
+  const OverFitsOutcome merged = propagate_over_fits(
+      run, frames,
+      [&](const FrameRecord& r, bool kept, const PropagationProgress& p) {
         std::lock_guard<std::mutex> lock(mutex_);
-        results_.push_back(frames[p.frame]);
+        if (kept) kept_frames_.push_back(r.frame);
+        else results_.push_back(r);
         done_ = p.done;
         if (p.frames_per_second > 0) fps_ = p.frames_per_second;
       },
       &cancel_);
-  const RecoverySummary& r = track.recovery;
+  const RecoverySummary& r = merged.track.recovery;
   std::string outcome = r.last.stop_reason;
   if (r.lost > 0 || r.redetected > 0)
     outcome += " (lost " + std::to_string(r.lost) + ", redetected " + std::to_string(r.redetected) + ")";
   // What the review check cost this run, as `candide track` reports it.
-  if (track.counts.reviewed > 0) {
+  const FrameCheckCounts& counts = merged.track.counts;
+  if (counts.reviewed > 0) {
     char text[80];
-    std::snprintf(text, sizeof text, "; review checks: %d, %.1f ms each", track.counts.reviewed,
-                  track.counts.review_ms / track.counts.reviewed);
+    std::snprintf(text, sizeof text, "; review checks: %d, %.1f ms each", counts.reviewed, counts.review_ms / counts.reviewed);
     outcome += text;
   }
   return outcome;
@@ -225,10 +243,11 @@ std::string BackgroundJob::work(JobRequest& req) {
   auto source = open_frame_source(req.media_path);
   if (req.kind == JobKind::detect) return detect_one(req, *source);
   if (req.kind == JobKind::review) return review_one(req, *source);
+  if (req.kind == JobKind::propagate) return run_propagation(req, *source);
   TrackingModels models(*req.model, req.settings);
   models.basis.set_shape_parameters(req.sigma);
   if (req.kind == JobKind::train) return run_train(req, *source, models);
-  return run_track(req, *source, models);
+  return adapt_one(req, *source, models);
 }
 
 }  // namespace candide::gui

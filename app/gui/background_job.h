@@ -49,6 +49,9 @@ struct JobRequest {
   // propagate: after a lost frame, re-detect and resume (the default, as `candide track`),
   // or end the run there.
   bool stop_on_lost = false;
+  // propagate: the session's records of frames min(from, to) … max(from, to), which the run's
+  // fits are weighed against (the better stays: track/propagation_over_fits.h).
+  std::vector<FrameRecord> range_frames;
 };
 
 class BackgroundJob {
@@ -60,8 +63,11 @@ class BackgroundJob {
 
   void cancel() { cancel_.request(); }
   bool finished() const { return finished_.load(); }
-  // Frame records finished since the last call, in the order they were made.
+  // Frame records finished since the last call, in the order they were made. Of a
+  // propagation, only the frames whose fit the run replaced: the frames where an earlier fit
+  // was better and stayed come from take_kept_frames().
   std::vector<FrameRecord> take_results();
+  std::vector<int> take_kept_frames();
 
   JobKind kind() const { return kind_; }
   // After finished() of a train job: the trained models (null when training failed).
@@ -80,7 +86,8 @@ class BackgroundJob {
   void run(JobRequest request);
   std::string work(JobRequest& req);  // the outcome; throws on failure
   std::string run_train(const JobRequest& req, FrameSource& source, TrackingModels& models);
-  std::string run_track(const JobRequest& req, FrameSource& source, TrackingModels& models);
+  std::string adapt_one(const JobRequest& req, FrameSource& source, TrackingModels& models);
+  std::string run_propagation(const JobRequest& req, FrameSource& source);
   std::string detect_one(const JobRequest& req, FrameSource& source);
   std::string review_one(const JobRequest& req, FrameSource& source);
 
@@ -92,6 +99,7 @@ class BackgroundJob {
   std::atomic<double> fps_{0};
   mutable std::mutex mutex_;
   std::vector<FrameRecord> results_;
+  std::vector<int> kept_frames_;
   std::string outcome_;
   std::shared_ptr<const TrackingModels> trained_;
   std::thread thread_;

@@ -7,9 +7,10 @@
 
 #include "candide/geometry/pose_edit.h"
 #include "gui/studio_app.h"
-#include "candide/track/better_fit.h"
 #include "candide/project/project_frames.h"
+#include "candide/track/propagation_over_fits.h"
 #include "candide/track/review_check.h"
+#include "candide/track/review_queue.h"
 #include "candide/util/input_error.h"
 
 namespace candide::gui {
@@ -95,15 +96,8 @@ void StudioApp::start_propagation(bool forward) {
   const int span = session_->range_frames;
   int to = forward ? n - 1 : 0;  // Range::end
   if (session_->range == Range::frames) to = forward ? std::min(n - 1, f + span) : std::max(0, f - span);
-  if (session_->range == Range::next_key) {
-    // Up to, not onto, the next key frame in that direction (the person's fit stays).
-    const int step = forward ? 1 : -1;
-    for (int g = f + step; g >= 0 && g < n; g += step)
-      if (session_->record(g).status == FrameStatus::key && session_->has_fit(g)) {
-        to = g - step;
-        break;
-      }
-  }
+  // Up to, not onto, the next key frame in that direction (the person's fit stays).
+  if (session_->range == Range::next_key) to = frame_before_next_key(session_->frames(), f, forward ? 1 : -1);
   if (to == f) return set_status("There are no frames to propagate to in that direction.");
   start_run(f, to);
 }
@@ -113,6 +107,9 @@ void StudioApp::start_run(int from, int to) {
   req.from = from;
   req.to = to;
   req.start = session_->record(from);
+  // The fits the run is weighed against, frame by frame (track/propagation_over_fits.h).
+  const auto& frames = session_->frames();
+  req.range_frames.assign(frames.begin() + std::min(from, to), frames.begin() + std::max(from, to) + 1);
   jobs_.start(std::make_unique<BackgroundJob>(std::move(req)),
               UndoStep{"propagate " + std::to_string(from) + "→" + std::to_string(to), {}});
   set_status("Propagating from frame " + std::to_string(from) + " toward " + std::to_string(to) + " (Esc cancels).");
@@ -162,16 +159,12 @@ void StudioApp::apply_review(const std::vector<FrameRecord>& results) {
 }
 
 void StudioApp::next_frame_to_review() {
-  const int n = session_->frame_count(), f = session_->current;
-  for (int d = 1; d <= n; ++d) {
-    const int g = (f + d) % n;
-    if (flagged_for_review(session_->record(g))) {
-      go_to(g);
-      char text[160];
-      std::snprintf(text, sizeof text, "Frame %d is flagged for review: the fit is %.3f outer-eye-corner distances from the "
-                    "landmark detector's points.", g, session_->record(g).review);
-      return set_status(text);
-    }
+  if (const std::optional<int> g = next_flagged_frame(session_->frames(), session_->current)) {
+    go_to(*g);
+    char text[160];
+    std::snprintf(text, sizeof text, "Frame %d is flagged for review: the fit is %.3f outer-eye-corner distances from the "
+                  "landmark detector's points.", *g, session_->record(*g).review);
+    return set_status(text);
   }
   char text[160];
   std::snprintf(text, sizeof text, "No frame is flagged for review (none has a review distance above %.2f).", kReviewFlag);
@@ -221,15 +214,14 @@ void StudioApp::poll_job() {
   }
   const bool run = jobs_.job->kind() == JobKind::propagate;
   if (run) autosave_.run_frames_unsaved += static_cast<int>(results.size());
+  // A frame an earlier run fitted better kept that fit (the run's merge,
+  // track/propagation_over_fits.h); the status line counts the frames kept.
+  for (int f : jobs_.job->take_kept_frames()) {
+    ++jobs_.kept_earlier;
+    if (jobs_.follow) session_->current = f;
+  }
   for (FrameRecord& r : results) {
     const int f = r.frame;
-    // A frame an earlier run fitted better keeps that fit (track/better_fit.h); the run goes
-    // on from its own fit, and the status line counts the frames kept.
-    if (run && !jobs_.change_of_frame.count(f) && keeps_existing_fit(session_->record(f), r)) {
-      ++jobs_.kept_earlier;
-      if (jobs_.follow) session_->current = f;
-      continue;
-    }
     FrameChange c = session_->replace(f, std::move(r));
     // One step per run: a frame changed twice keeps its first "before".
     auto it = jobs_.change_of_frame.find(f);
@@ -378,20 +370,6 @@ double StudioApp::seconds_until_timer() const {
 void StudioApp::tick() {
   maybe_autosave();
   poll_autosave();
-}
-
-int StudioApp::worst_frame() const {
-  // By the error relative to being lost, which compares across runs; frames scored without a
-  // lost threshold (older projects) rank by their raw error only when no frame has one.
-  int best = -1, best_raw = -1;
-  double worst = -1, worst_raw = -1;
-  for (const auto& r : session_->frames()) {
-    if (r.status == FrameStatus::key) continue;
-    const double rel = relative_error(r);
-    if (std::isfinite(rel) && rel > worst) worst = rel, best = r.frame;
-    if (std::isfinite(r.error) && r.error > worst_raw) worst_raw = r.error, best_raw = r.frame;
-  }
-  return best >= 0 ? best : best_raw;
 }
 
 void StudioApp::shutdown() {

@@ -8,6 +8,7 @@
 #include "gui/gui_style.h"
 #include "gui/widget_registry.h"
 #include "candide/io/shape_sidecar.h"
+#include "candide/track/review_queue.h"
 
 namespace candide::gui {
 
@@ -101,7 +102,7 @@ void StudioApp::draw_timeline_panel() {
   if (asked.check_frame) check_frame();
   if (asked.next_to_review) next_frame_to_review();
   if (asked.jump_to_worst) {
-    const int w = worst_frame();
+    const int w = worst_scored_frame(session_->frames());
     if (w >= 0) go_to(w);
     else set_status("No scored frame to jump to yet.");
   }

@@ -140,7 +140,6 @@ class StudioApp : public ScriptHost {
   // True (and the reason in the status line) when a run is in progress, so `action` cannot
   // start; the run's closing status names it again.
   bool refused_during_run(const char* action);
-  int worst_frame() const;
 
   std::unique_ptr<Session> session_;
   StudioOptions options_;
