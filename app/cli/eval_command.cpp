@@ -11,6 +11,7 @@
 
 #include "cli/cli_support.h"
 #include "cli/commands.h"
+#include "cli/eval_annotate.h"
 #include "candide/eval/error_plot.h"
 #include "candide/eval/evaluation_report.h"
 #include "candide/eval/sequence_evaluation.h"
@@ -46,6 +47,9 @@ Runner add_eval_command(CLI::App& app) {
     std::string search = "default", start = "truth";
     int train_frames = EvaluationSettings{}.train_frames;
     int shape_frames = kShapeFrames;
+    bool annotate = false;
+    std::string picks = "review,oracle,uniform";
+    AnnotationLimits limits;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
@@ -72,8 +76,45 @@ Runner add_eval_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--model", o->model, "Candide-3 .wfm file (default: $CANDIDE_MODEL or assets/candide3.wfm)");
   cmd->add_option("--gnuplot", o->gnuplot, "The gnuplot program that draws the figures")->capture_default_str();
+  cmd->add_flag("--annotate", o->annotate,
+               "Simulate a person correcting the track in the GUI until every frame is within --target (issue 27): "
+               "the start of track --detect with no trained model, the GUI's propagation, corrections to the truth as "
+               "key frames and the GUI's re-propagation around them; beside it, the key frames linearly interpolated");
+  cmd->add_option("--pick", o->picks,
+                  "--annotate: which frame the person corrects next, review (the tool's review queue, then its worst "
+                  "frame), oracle (the truly worst) or uniform (every --every-th frame, then halving), comma-separated")
+      ->capture_default_str();
+  cmd->add_option("--every", o->limits.every, "--annotate --pick uniform: the first pass's spacing in frames")
+      ->capture_default_str();
+  cmd->add_option("--target", o->limits.target,
+                  "--annotate: every frame's mean vertex error at most this many eye-centre distances")
+      ->capture_default_str();
+  cmd->add_option("--budget", o->limits.budget, "--annotate: corrections at most")->capture_default_str();
   cmd->add_option("-o,--output", o->output, "Report folder to write")->required();
-  return [o]() {
+  return [o, cmd]() {
+    if (o->annotate) {
+      if (cmd->count("--start") || cmd->count("--train-frames"))
+        throw InputError("--annotate starts as a user starts (track --detect, no trained model): leave out --start and "
+                         "--train-frames.");
+      AnnotateOptions a;
+      a.sequence = o->dir;
+      a.output = o->output;
+      a.model = o->model;
+      a.gnuplot = o->gnuplot;
+      a.picks = o->picks;
+      a.limits = o->limits;
+      a.shape_frames = o->shape_frames;
+      a.tracker.error = error_kind_from_string(o->error);
+      a.tracker.exhaustive = exhaustive_settings_named(o->search);
+      if (cmd->count("--methods")) {
+        const std::vector<Method> methods = parse_methods(o->methods);
+        if (methods.size() != 1) throw InputError("--annotate runs one adapter, as the GUI does: give --methods one of them.");
+        a.tracker.method = methods[0];
+      }
+      return run_annotate(a);
+    }
+    for (const char* option : {"--pick", "--every", "--target", "--budget"})
+      if (cmd->count(option)) throw InputError(std::string(option) + " belongs to --annotate: give --annotate with it.");
     EvaluationSettings settings;
     settings.methods = parse_methods(o->methods);
     settings.tracker.error = error_kind_from_string(o->error);

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "candide/eval/gnuplot_run.h"
 #include "candide/eval/sequence_evaluation.h"
 
 namespace candide {
@@ -14,11 +15,6 @@ namespace candide {
 // model name holds "brow raiser" (AUV5, the outer brow raiser, in the default six), else the
 // first free AU; -1 when no AU is free.
 int eyebrow_raiser_parameter(const Model& model, const std::vector<std::string>& au_codes);
-
-struct PlotOutcome {
-  std::vector<std::string> figures;  // file names written into the folder
-  std::string note;                  // one sentence when no figure was drawn
-};
 
 // Writes DIR/figure_data.tsv and DIR/figures.gp, runs `gnuplot` (a name looked up on PATH,
 // or a path) on them, and checks the PNGs it made: figure6.png (rx, ry, rz, the brow raiser)

@@ -15,13 +15,13 @@ std::optional<int> next_flagged_frame(const std::vector<FrameRecord>& frames, in
   return std::nullopt;
 }
 
-int worst_scored_frame(const std::vector<FrameRecord>& frames) {
+int worst_scored_frame(const std::vector<FrameRecord>& frames, const std::vector<bool>* skip) {
   // Frames scored without a lost threshold (older projects) rank by their raw error only
   // when no frame has one.
   int best = -1, best_raw = -1;
   double worst = -1, worst_raw = -1;
   for (const FrameRecord& r : frames) {
-    if (r.status == FrameStatus::key) continue;
+    if (r.status == FrameStatus::key || (skip && (*skip)[static_cast<size_t>(r.frame)])) continue;
     const double rel = relative_error(r);
     if (std::isfinite(rel) && rel > worst) worst = rel, best = r.frame;
     if (std::isfinite(r.error) && r.error > worst_raw) worst_raw = r.error, best_raw = r.frame;

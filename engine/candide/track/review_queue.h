@@ -15,7 +15,8 @@ std::optional<int> next_flagged_frame(const std::vector<FrameRecord>& frames, in
 
 // The non-key frame with the largest error relative to its run's lost threshold (1 = lost),
 // which compares across runs; when no frame has a lost threshold (an older project), the
-// largest raw Eq. 4 error. -1 when no frame is scored.
-int worst_scored_frame(const std::vector<FrameRecord>& frames);
+// largest raw Eq. 4 error. Frames f with (*skip)[f] are passed over (the frame list sorted by
+// error, read down past the frames already looked at). -1 when no frame is scored.
+int worst_scored_frame(const std::vector<FrameRecord>& frames, const std::vector<bool>* skip = nullptr);
 
 }  // namespace candide
