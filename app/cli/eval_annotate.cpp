@@ -9,7 +9,6 @@
 #include "candide/eval/annotate_report.h"
 #include "candide/eval/interpolation_baseline.h"
 #include "candide/io/wfm_reader.h"
-#include "candide/track/review_check.h"
 #include "candide/util/input_error.h"
 
 namespace candide::cli {
@@ -39,9 +38,7 @@ int run_annotate(const AnnotateOptions& o) {
 
   CandideAnnotationSettings settings;
   settings.tracker = o.tracker;
-  settings.checks.review_every = kReviewEvery;  // the GUI's propagation
   settings.shape_frames = o.shape_frames;
-  settings.work_dir = o.output;
   auto source = open_frame_source(sequence.frames_dir);
   std::cerr << "eval --annotate: " << sequence.frame_count() << " frames (" << truth.counted_frames()
             << " counted); the start (track --detect, no trained model) and the first propagation…\n";

@@ -1,5 +1,7 @@
 // What the buttons and keys do: navigation, auto-fit, key frames, propagation runs, undo,
 // saving. Every change to the fits goes through an undo step here.
+#include <optional>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -8,7 +10,6 @@
 #include "candide/geometry/pose_edit.h"
 #include "gui/studio_app.h"
 #include "candide/project/project_frames.h"
-#include "candide/track/propagation_over_fits.h"
 #include "candide/track/review_check.h"
 #include "candide/track/review_queue.h"
 #include "candide/util/input_error.h"
@@ -53,9 +54,13 @@ void StudioApp::push_step(const std::string& label, const FrameRecord& before, c
 
 bool StudioApp::refused_during_run(const char* action) {
   if (!jobs_.job) return false;
-  // Said, not silently dropped: a key pressed as a run ends looked lost. The run's own
-  // closing line repeats it (frame()), since the run's progress overwrites this one.
-  set_status(std::string("A run is in progress: ") + action + " waits until it ends (Esc cancels the run).");
+  // Said, not silently dropped: a key pressed as a run ends looked lost. Not queued either:
+  // the run may change the very fit the action was meant for, so it is refused, in words
+  // that say so. The run's own closing line repeats it (frame()), since the run's progress
+  // overwrites this one.
+  std::string what = action;
+  what[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(what[0])));
+  set_status("A run is in progress, so " + what + " was not done: do it again when the run ends (Esc cancels the run).");
   jobs_.refused = action;
   return true;
 }
@@ -66,6 +71,9 @@ void StudioApp::auto_fit() {
   const int f = session_->current;
   JobRequest req = job_request(JobKind::detect);
   req.from = req.to = f;
+  // The start of a track fits σ; once other frames have fits under it, it is the person's and
+  // kept, so an Auto-fit never moves the other frames' meshes.
+  for (const FrameRecord& r : session_->frames()) req.keep_sigma = req.keep_sigma || (r.frame != f && r.b.size() > 0);
   jobs_.start(std::make_unique<BackgroundJob>(std::move(req)), UndoStep{"auto-fit frame " + std::to_string(f), {}});
   set_status("Looking for a face on frame " + std::to_string(f) + "…");
 }
@@ -96,8 +104,15 @@ void StudioApp::start_propagation(bool forward) {
   const int span = session_->range_frames;
   int to = forward ? n - 1 : 0;  // Range::end
   if (session_->range == Range::frames) to = forward ? std::min(n - 1, f + span) : std::max(0, f - span);
-  // Up to, not onto, the next key frame in that direction (the person's fit stays).
-  if (session_->range == Range::next_key) to = frame_before_next_key(session_->frames(), f, forward ? 1 : -1);
+  if (session_->range == Range::next_key) {
+    // Up to, not onto, the next key frame in that direction (the person's fit stays).
+    const int step = forward ? 1 : -1;
+    for (int g = f + step; g >= 0 && g < n; g += step)
+      if (session_->record(g).status == FrameStatus::key && session_->has_fit(g)) {
+        to = g - step;
+        break;
+      }
+  }
   if (to == f) return set_status("There are no frames to propagate to in that direction.");
   start_run(f, to);
 }
@@ -107,9 +122,10 @@ void StudioApp::start_run(int from, int to) {
   req.from = from;
   req.to = to;
   req.start = session_->record(from);
-  // The fits the run is weighed against, frame by frame (track/propagation_over_fits.h).
-  const auto& frames = session_->frames();
-  req.range_frames.assign(frames.begin() + std::min(from, to), frames.begin() + std::max(from, to) + 1);
+  // The range's earlier fits, to be scored on the run's scale when it ends (run_comparison.h).
+  for (int f = std::min(from, to); f <= std::max(from, to); ++f)
+    if (f != from && session_->has_fit(f) && session_->record(f).status != FrameStatus::key)
+      req.previous.push_back(session_->record(f));
   jobs_.start(std::make_unique<BackgroundJob>(std::move(req)),
               UndoStep{"propagate " + std::to_string(from) + "→" + std::to_string(to), {}});
   set_status("Propagating from frame " + std::to_string(from) + " toward " + std::to_string(to) + " (Esc cancels).");
@@ -150,7 +166,7 @@ void StudioApp::apply_review(const std::vector<FrameRecord>& results) {
   for (const FrameRecord& r : results) {
     if (!session_->has_fit(r.frame) || session_->record(r.frame).b != r.b) continue;
     session_->mutable_frames()[r.frame].review = r.review;
-    session_->dirty = true;
+    session_->mark_unsaved();
     char text[200];
     std::snprintf(text, sizeof text, "Frame %d: the fit is %.3f outer-eye-corner distances from the landmark detector's points%s.",
                   r.frame, r.review, flagged_for_review(r) ? ", flagged for review" : "");
@@ -200,95 +216,13 @@ void StudioApp::train_from_keys() {
   set_status("Training the texture model and AAM on " + std::to_string(keys) + " key frames…");
 }
 
-void StudioApp::poll_job() {
-  if (!jobs_.job) return;
-  const bool finished = jobs_.job->finished();  // read before taking, so no result is left behind
-  std::vector<FrameRecord> results = jobs_.job->take_results();
-  if (jobs_.job->kind() == JobKind::review) {
-    apply_review(results);
-    if (!finished) return;
-    const std::string outcome = jobs_.job->outcome();
-    if (outcome != "checked") set_status("Checking frame " + std::to_string(jobs_.job->to()) + ": " + outcome + ".");
-    jobs_.job.reset();
-    return;
-  }
-  const bool run = jobs_.job->kind() == JobKind::propagate;
-  if (run) autosave_.run_frames_unsaved += static_cast<int>(results.size());
-  // A frame an earlier run fitted better kept that fit (the run's merge,
-  // track/propagation_over_fits.h); the status line counts the frames kept.
-  for (int f : jobs_.job->take_kept_frames()) {
-    ++jobs_.kept_earlier;
-    if (jobs_.follow) session_->current = f;
-  }
-  for (FrameRecord& r : results) {
-    const int f = r.frame;
-    FrameChange c = session_->replace(f, std::move(r));
-    // One step per run: a frame changed twice keeps its first "before".
-    auto it = jobs_.change_of_frame.find(f);
-    if (it == jobs_.change_of_frame.end()) {
-      jobs_.change_of_frame[f] = jobs_.step.changes.size();
-      jobs_.step.changes.push_back(std::move(c));
-    } else {
-      jobs_.step.changes[it->second].after = std::move(c.after);
-    }
-    if (jobs_.follow) session_->current = f;
-  }
-  if (!finished) return maybe_autosave_during_run();
-  const std::string outcome = jobs_.job->outcome();
-  const JobKind kind = jobs_.job->kind();
-  const int adapted = static_cast<int>(jobs_.step.changes.size());
-  if (kind == JobKind::train) {
-    if (auto t = jobs_.job->take_trained()) {
-      trained_ = std::move(t);
-      set_status("Texture model " + outcome + "; adapts and propagations use it now.");
-      keep_trained_models();  // its own status line when it cannot
-    } else {
-      set_status("Training " + outcome + ".");
-    }
-    jobs_.job.reset();
-    return;
-  }
-  const int to = jobs_.job->to();
-  session_->history.push(std::move(jobs_.step));
-  jobs_.step = UndoStep{};
-  jobs_.job.reset();
-  if (kind == JobKind::detect) {
-    if (adapted) set_status("Auto-fit " + outcome + " on frame " + std::to_string(to) + " and placed the mesh there.");
-    else if (outcome == "found no face")
-      set_status("No face found on frame " + std::to_string(to) + "; place the mesh by dragging it.");
-    else set_status("Auto-fit " + outcome + ".");
-    return;
-  }
-  if (kind == JobKind::adapt) {
-    if (adapted) {
-      const FrameRecord& r = session_->record(to);
-      char text[200];
-      std::snprintf(text, sizeof text, "Adapted frame %d with %s: error (Eq. 4) %.2f, %s.", to, to_string(r.source), r.error,
-                    outcome.c_str());
-      set_status(text);
-      autosave();
-    } else {
-      set_status("Adapting frame " + std::to_string(to) + " " + outcome + ".");
-    }
-    return;
-  }
-  std::string kept;
-  if (jobs_.kept_earlier > 0)
-    kept = "; " + std::to_string(jobs_.kept_earlier) + " frame" + (jobs_.kept_earlier == 1 ? "" : "s") +
-           " kept an earlier run's better fit";
-  jobs_.kept_earlier = 0;
-  set_status("Propagation " + std::string(adapted ? "fitted " + std::to_string(adapted) + " frames" : "fitted nothing") +
-             kept + ": " + outcome + ".");
-  if (adapted) autosave();
-}
-
 void StudioApp::undo() {
   if (refused_during_run("Undo")) return;
   if (const UndoStep* s = session_->history.undo(session_->mutable_frames())) {
     if (s->sigma_before.size()) session_->set_sigma(s->sigma_before);
     for (const auto& [frame, vertex] : s->pins_added) session_->pins[frame].erase(vertex);
     for (const auto& [frame, vertex] : s->pins_removed) session_->pins[frame].insert(vertex);
-    session_->dirty = true;
+    session_->mark_unsaved();
     set_status("Undid " + s->label + ".");
   }
 }
@@ -299,22 +233,8 @@ void StudioApp::redo() {
     if (s->sigma_after.size()) session_->set_sigma(s->sigma_after);
     for (const auto& [frame, vertex] : s->pins_added) session_->pins[frame].insert(vertex);
     for (const auto& [frame, vertex] : s->pins_removed) session_->pins[frame].erase(vertex);
-    session_->dirty = true;
+    session_->mark_unsaved();
     set_status("Redid " + s->label + ".");
-  }
-}
-
-bool StudioApp::save() {
-  try {
-    autosave_.writer.wait_idle();  // a write still going must not land after this save
-    session_->save(session_->project_path);
-    std::error_code ec;
-    fs::remove(Session::autosave_path_for(session_->project_path), ec);  // superseded
-    set_status("Saved " + session_->project_path + ".");
-    return true;
-  } catch (const InputError& e) {
-    set_status(e.what());
-    return false;
   }
 }
 
@@ -334,6 +254,7 @@ void StudioApp::poll_autosave() {
   auto o = autosave_.writer.take_outcome();
   if (!o) return;
   if (!o->error.empty()) return set_status("Autosave failed: " + o->error);
+  autosave_.written.insert(o->written);  // superseded by the next save (project_tidying.h)
   if (o->written != o->requested)
     set_status("Autosaved " + std::to_string(o->frames) + " frames to " + fs::path(o->written).filename().string() + ": " +
                fs::path(o->requested).filename().string() + " holds more fitted frames and is kept as it was.");
@@ -350,7 +271,7 @@ void StudioApp::maybe_autosave_during_run() {
 
 void StudioApp::maybe_autosave() {
   // Every minute while there is unsaved work; a crash then loses at most a minute.
-  if (!session_->dirty) return;
+  if (!session_->unsaved()) return;
   if (std::chrono::steady_clock::now() - autosave_.last >= std::chrono::duration<double>(options_.autosave_seconds))
     autosave();
 }
@@ -361,7 +282,7 @@ bool StudioApp::needs_redraw() const {
 }
 
 double StudioApp::seconds_until_timer() const {
-  if (!session_->dirty) return 60.0;
+  if (!session_->unsaved()) return 60.0;
   const double since = std::chrono::duration<double>(std::chrono::steady_clock::now() - autosave_.last).count();
   const double left = options_.autosave_seconds - since;
   return std::clamp(left, 0.05, 60.0);
@@ -372,13 +293,15 @@ void StudioApp::tick() {
   poll_autosave();
 }
 
+int StudioApp::worst_frame() const { return worst_scored_frame(session_->frames()); }
+
 void StudioApp::shutdown() {
   if (jobs_.job) {
     jobs_.job->cancel();
     while (!jobs_.job->finished()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
     poll_job();
   }
-  if (session_->dirty) autosave();
+  if (session_->unsaved() && !files_.discarded) autosave();
   autosave_.writer.wait_idle();
 }
 

@@ -8,7 +8,7 @@
 #include "gui/gui_style.h"
 #include "gui/widget_registry.h"
 #include "candide/io/shape_sidecar.h"
-#include "candide/track/review_queue.h"
+#include "candide/io/atomic_file.h"
 
 namespace candide::gui {
 
@@ -34,7 +34,7 @@ void StudioApp::frame() {
   widgets().begin_frame();
   poll_job();
   if (!jobs_.job && !jobs_.refused.empty()) {
-    status_ += "  (" + jobs_.refused + " was refused while the run went on; do it again now.)";
+    status_ += "  (" + jobs_.refused + " was not done while the run went on; do it again now.)";
     jobs_.refused.clear();
   }
   poll_autosave();
@@ -92,6 +92,7 @@ void StudioApp::frame() {
   if (show_help_) draw_help_overlay();
   if (autosave_.offer) draw_autosave_offer();
   else if (files_.prompt.open) draw_save_prompt();
+  else if (files_.save_as.open) draw_save_as();
   maybe_autosave();
   frame_time_.note(frame_start);
 }
@@ -102,8 +103,8 @@ void StudioApp::draw_timeline_panel() {
   if (asked.check_frame) check_frame();
   if (asked.next_to_review) next_frame_to_review();
   if (asked.jump_to_worst) {
-    const int w = worst_scored_frame(session_->frames());
-    if (w >= 0) go_to(w);
+    const int w = worst_frame();
+    if (w >= 0) go_to(w), set_status(describe_worst(w));
     else set_status("No scored frame to jump to yet.");
   }
 }
@@ -137,6 +138,11 @@ void StudioApp::save_project_as(const std::string& name) {
   const fs::path p = fs::path(name).is_absolute() ? fs::path(name) : fs::path(options_.out_dir) / name;
   session_->save(p.string());
   set_status("Saved " + p.filename().string() + ".");
+}
+
+void StudioApp::save_status(const std::string& name) {
+  const fs::path p = fs::path(name).is_absolute() ? fs::path(name) : fs::path(options_.out_dir) / name;
+  write_file_atomically(p.string(), status_ + "\n");
 }
 
 void StudioApp::export_frame_table(const std::string& name) {

@@ -2,15 +2,12 @@
 
 #include <limits>
 
-#include "candide/adapt/landmark_detector.h"
-#include "candide/eval/evaluation_start.h"
-#include "candide/geometry/fit.h"
 #include "candide/geometry/pose_edit.h"
 #include "candide/geometry/record_vertices.h"
-#include "candide/texture/gray_image.h"
 #include "candide/track/propagation_over_fits.h"
 #include "candide/track/review_check.h"
 #include "candide/track/review_queue.h"
+#include "candide/track/video_track.h"
 #include "candide/util/cpu_time.h"
 #include "candide/util/input_error.h"
 
@@ -30,22 +27,21 @@ TrackerSettings truth_units(TrackerSettings tracker, const GroundTruthSequence& 
   return tracker;
 }
 
-// One run as the GUI's Propagate makes it, from frame `from` to `to` over `frames`.
+// One run as the GUI's Propagate makes it, from frame `from`'s fit to `to` over `frames`; the
+// frames the run visited.
 long propagate(const Model& model, FrameSource& source, const CandideAnnotationSettings& settings,
                const GroundTruthSequence& sequence, const ShapeBasis& basis, std::vector<FrameRecord>& frames, int from,
                int to) {
-  PropagationOverFits run;
+  PropagationFromFit run;
   run.model = &model;
   run.source = &source;
-  run.from = from;
+  run.start = frames[static_cast<size_t>(from)];
   run.to = to;
   run.tracker = truth_units(settings.tracker, sequence);
   run.sigma = basis.shape_parameters();
-  run.checks = settings.checks;
   run.key_frames = key_frames_of(frames);
-  long visited = 0;
-  propagate_over_fits(run, frames, [&](const FrameRecord&, bool, const PropagationProgress&) { ++visited; });
-  return visited;
+  const OverFitsOutcome out = propagate_over_fits(run, frames);
+  return out.replaced + out.kept_earlier;
 }
 
 }  // namespace
@@ -54,25 +50,29 @@ FirstTrack first_track(const Model& model, const GroundTruthSequence& sequence, 
                        FrameSource& source) {
   FirstTrack out;
   const double cpu0 = process_cpu_seconds();
-  const EvaluationStart start =
-      make_evaluation_start(StartKind::detect, sequence, model, settings.work_dir, settings.shape_frames);
-  ShapeBasis basis(model, sequence.truth.au_codes);
-  basis.set_shape_parameters(start.sigma);
-  const int n = sequence.frame_count();
-  out.frames.resize(static_cast<size_t>(n));
-  for (int f = 0; f < n; ++f) out.frames[static_cast<size_t>(f)].frame = f;
-  FrameRecord& first = out.frames[0];
-  first.b = start.b;
-  first.status = FrameStatus::adapted;
-  first.source = start.detector;
-  // The start frame's review distance, as `candide track` records it.
-  cv::Mat bgr;
-  if (!source.read(0, bgr)) throw InputError(frame_read_failure(source, 0));
-  if (shape_predictor_available())
-    if (auto d = review_frame(to_gray(bgr), record_vertices(first, basis))) first.review = *d;
-  out.frames_tracked = propagate(model, source, settings, sequence, basis, out.frames, 0, n - 1);
-  out.sigma = start.sigma;
-  out.detector = start.detector;
+  // `candide track --detect` over the whole sequence: the one start call and the one track call.
+  TrackRequest q;
+  q.model = &model;
+  q.source = &source;
+  q.start = 0;
+  q.stop = sequence.frame_count() - 1;
+  q.first.choice = StartChoice::detect_landmarks;
+  q.first.shape_frames = settings.shape_frames;
+  q.tracker = truth_units(settings.tracker, sequence);
+  q.checks.review_every = kReviewEvery;
+  TrackResult track;
+  try {
+    track = track_video(q);
+  } catch (const NoFaceFound& e) {
+    throw InputError("The start (track --detect) found no face on frame " + std::to_string(e.frame) + " of '" +
+                     sequence.dir + "': " + e.why + ".");
+  }
+  out.frames = std::move(track.frames);
+  out.frames.resize(static_cast<size_t>(sequence.frame_count()));
+  for (int f = 0; f < sequence.frame_count(); ++f) out.frames[static_cast<size_t>(f)].frame = f;
+  out.frames_tracked = track.report.tracked;
+  out.sigma = track.sigma;
+  out.detector = track.start.source;
   out.cpu_seconds = process_cpu_seconds() - cpu0;
   return out;
 }

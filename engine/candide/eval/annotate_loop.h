@@ -1,10 +1,9 @@
 #pragma once
 // Our tool in the simulated annotation loop (eval/annotation_run.h), run through the engine calls
 // the GUI makes, not a copy of them:
-//   the start   as a user starts without a trained model: `candide track --detect`'s (eval's
-//               detect start, eval/evaluation_start.h: dlib's 68 points fit the pose, AUs and σ),
-//               not refined, then the whole sequence propagated from it by the GUI's propagation
-//               (track/propagation_over_fits.h: the checked track, re-detection after lost
+//   the start   as a user starts without a trained model: `candide track --detect` over the
+//               whole sequence (track/video_track.h with the detect_landmarks start: dlib's 68
+//               points fit the pose, AUs and σ; the checked track, re-detection after lost
 //               frames, the review check every 25 frames);
 //   review      the GUI's "Next frame to review" (R, track/review_queue.h) pressed until it shows
 //               a frame not looked at yet; else a lost frame without a fit (the frame list sorted
@@ -16,8 +15,8 @@
 //               (there is no other key frame yet for the GUI to re-fit: a frame within the target
 //               is left as it is, not marked key); then the GUI's two runs — forward to the frame
 //               before the next key frame, back to the frame after the previous one
-//               (frame_before_next_key) — each over the fits already there, every frame keeping
-//               the better fit.
+//               (frame_before_next_key) — each the GUI's propagation request over the fits
+//               already there, every frame keeping the better fit (track/propagation_over_fits.h).
 // Frame errors are measured with the σ the session holds, as the GUI draws every frame.
 #include <string>
 #include <vector>
@@ -33,9 +32,7 @@ namespace candide {
 
 struct CandideAnnotationSettings {
   TrackerSettings tracker;       // its free units are replaced by the truth's
-  CheckedTrackSettings checks;   // the GUI's: the review check every 25 frames, re-detection
   int shape_frames = 1;          // the start's σ from this many frames (track --shape-frames)
-  std::string work_dir;          // where the start may write (eval/evaluation_start.h)
 };
 
 // The start and the first propagation: the same for every pick, so made once.

@@ -29,7 +29,7 @@ PointSet make_point_set(const Model& model, PointSetKind kind) {
   if (kind == PointSetKind::ibug68) {
     set.name = "ibug68";
     ibug68_blend_matrix(model.vertex_count());  // refuses a model that is not Candide-3
-    for (const Ibug68Point& p : ibug68_points()) set.points.push_back({p.a, p.b, p.t});
+    for (const Ibug68Point& p : ibug68_points()) set.points.push_back({p.v, p.w});
     return set;
   }
   set.name = "candide3";
@@ -40,7 +40,7 @@ PointSet make_point_set(const Model& model, PointSetKind kind) {
   for (int v = 0; v < n; ++v)
     if (kind == PointSetKind::all || used.count(v)) {
       index[v] = static_cast<int>(set.points.size());
-      set.points.push_back({v, v, 0.0});
+      set.points.push_back({{v, v, v}, {1, 0, 0}});
     }
   for (const auto& t : model.triangles) set.triangles.push_back({index[t[0]], index[t[1]], index[t[2]]});
   return set;
@@ -51,18 +51,24 @@ Eigen::Matrix2Xd set_points(const PointSet& set, const Eigen::Matrix2Xd& vertice
   for (size_t k = 0; k < set.points.size(); ++k) {
     const SetPoint& p = set.points[k];
     // A vertex is copied, not blended, so a vertex set's files hold the vertices bit for bit.
-    out.col(k) = p.t == 0 ? vertices.col(p.a) : Eigen::Vector2d((1 - p.t) * vertices.col(p.a) + p.t * vertices.col(p.b));
+    out.col(k) = p.is_vertex() ? Eigen::Vector2d(vertices.col(p.v[0]))
+                               : Eigen::Vector2d(p.w[0] * vertices.col(p.v[0]) + p.w[1] * vertices.col(p.v[1]) +
+                                                 p.w[2] * vertices.col(p.v[2]));
   }
   return out;
 }
 
 std::string point_set_table(const PointSet& set) {
-  std::string out = "point,vertex_a,vertex_b,weight_b\n";
+  std::string out = "point,vertex_a,weight_a,vertex_b,weight_b,vertex_c,weight_c\n";
   for (size_t k = 0; k < set.points.size(); ++k) {
     const SetPoint& p = set.points[k];
-    char weight[32];
-    std::snprintf(weight, sizeof weight, "%.9g", p.t);
-    out += std::to_string(k) + "," + std::to_string(p.a) + "," + std::to_string(p.b) + "," + weight + "\n";
+    out += std::to_string(k);
+    for (int j = 0; j < 3; ++j) {
+      char weight[32];
+      std::snprintf(weight, sizeof weight, "%.9g", p.w[j]);
+      out += "," + std::to_string(p.v[j]) + "," + weight;
+    }
+    out += "\n";
   }
   return out;
 }

@@ -1,57 +1,41 @@
 #include "candide/track/propagation_over_fits.h"
 
-#include <algorithm>
-
-#include "candide/texture/gray_image.h"
-#include "candide/track/accepted_frames.h"
+#include "candide/geometry/fit.h"
 #include "candide/track/better_fit.h"
-#include "candide/track/tracking_setup.h"
-#include "candide/util/input_error.h"
 
 namespace candide {
 
-OverFitsOutcome propagate_over_fits(const PropagationOverFits& request, std::vector<FrameRecord>& frames,
-                                    const OverFitsCallback& on_frame, const CancelToken* cancel) {
-  OverFitsOutcome out;
-  FrameSource& source = *request.source;
-  TrackingModels models(*request.model, request.tracker);
-  models.basis.set_shape_parameters(request.sigma);
-  if (request.trained) {
-    models.texture = request.trained->texture;
-    models.gradient = request.trained->gradient;
-  }
-  cv::Mat bgr;
-  if (!source.read(request.from, bgr)) throw InputError(frame_read_failure(source, request.from));
-  const cv::Mat start_gray = to_gray(bgr);
-  const Eigen::VectorXd& start_b = frames[static_cast<size_t>(request.from)].b;
-  const AcceptedFrames accepted = gather_accepted_frames(source, request.from, start_gray, start_b, request.key_frames);
-  train_if_untrained(models, accepted);
-  if (cancelled(cancel)) {
-    out.cancelled = true;
-    out.track.recovery.last.cancelled = true;
-    out.track.recovery.last.stop_reason = "cancelled";
-    return out;
-  }
-  TrackingSetup setup(models, accepted);
+TrackRequest propagation_request(const PropagationFromFit& p) {
+  TrackRequest q;
+  q.model = p.model;
+  q.source = p.source;
+  q.start = p.start.frame;
+  q.stop = p.to;
+  q.sigma = p.sigma;
+  ShapeBasis basis(*p.model, p.tracker.free_units);
+  basis.set_shape_parameters(p.sigma);
+  q.first.choice = StartChoice::given_fit;
+  q.first.fit = parameters_to_fit(p.start.b, basis);
+  q.first.source = p.start.source;
+  q.first.review = false;  // the start frame's record stays the session's
+  q.key_frames = p.key_frames;
+  q.tracker = p.tracker;
+  q.models = ModelSource::from_trained(p.trained);
+  q.checks.review_every = kReviewEvery;
+  q.checks.stop_on_lost = p.stop_on_lost;
+  return q;
+}
 
-  // The run works on its own records (it goes on from its own fits); `frames` keeps the
-  // earlier fits until the merge decides. Every key frame is in the run's records, so it
-  // stops at those in its range.
-  std::vector<FrameRecord> run = frames;
-  for (const FrameRecord& k : request.key_frames)
-    if (k.frame >= 0 && k.frame < static_cast<int>(run.size())) run[static_cast<size_t>(k.frame)] = k;
-  out.track = run_checked_track(
-      request.checks, models, setup, source, run, request.from, request.to,
-      [&](const PropagationProgress& p) {
-        const FrameRecord& incoming = run[static_cast<size_t>(p.frame)];
-        FrameRecord& existing = frames[static_cast<size_t>(p.frame)];
-        const bool keep = keeps_existing_fit(existing, incoming);
-        if (keep) ++out.kept_earlier;
-        else ++out.replaced, existing = incoming;
-        if (on_frame) on_frame(existing, keep, p);
-      },
-      cancel);
-  out.cancelled = out.track.recovery.last.cancelled;
+OverFitsOutcome propagate_over_fits(const PropagationFromFit& p, std::vector<FrameRecord>& frames,
+                                    const CancelToken* cancel) {
+  OverFitsOutcome out;
+  TrackCallbacks callbacks;
+  callbacks.on_frame = [&](const FrameRecord& incoming, const ShapeBasis&, const PropagationProgress&) {
+    FrameRecord& existing = frames[static_cast<size_t>(incoming.frame)];
+    if (keeps_existing_fit(existing, incoming)) ++out.kept_earlier;
+    else ++out.replaced, existing = incoming;
+  };
+  out.report = track_video(propagation_request(p), callbacks, cancel).report;
   return out;
 }
 

@@ -1,62 +1,54 @@
 #pragma once
-// A propagation run over frames that may already hold fits, as one engine operation: the GUI's
-// Propagate (a run from the current frame over the range the person chose) and the
-// re-propagation after a correction (a run forward to the next key frame and one back to the
-// previous key frame) both call it, and so does `candide eval --annotate`'s simulated person,
-// so the loop it measures is the GUI's, not a copy of it.
-//   1. The run: the checked track of `candide track` (track/checked_track.h) from frames[from]'s
-//      fit, with the accepted frames gathered around it — that fit and the person's key frames
-//      nearest it (track/accepted_frames.h) — the template trained on them unless trained
-//      models are given, and the lost rule learnt on them (track/tracking_setup.h). It goes on
+// A propagation from a frame's fit over frames that may already hold fits: the GUI's Propagate
+// (a run from the current frame over the range the person chose) and the re-propagation after a
+// correction (a run forward to the next key frame and one back to the previous key frame).
+//   1. The run: propagation_request makes the track_video request (track/video_track.h) both the
+//      GUI's job (app/gui/background_job.cpp) and `candide eval --annotate` send — the frame's
+//      fit given as the start under the session's σ, the person's key frames, the GUI's review
+//      check every kReviewEvery frames — so the run is the GUI's, not a copy of it. It goes on
 //      from its own fits and stops at a key frame, never writing over one.
-//   2. The merge: each frame the run fits is weighed against the fit the frame held before the
-//      run (track/better_fit.h, the error relative to each run's lost threshold): the better
-//      one stays. So a forward run from one key and a backward run from the next leave every
-//      frame between them the better of the two fits.
-#include <functional>
+//   2. The merge: each frame the run fits is weighed against the fit it held before the run
+//      (track/better_fit.h, the error relative to each run's lost threshold) and the better one
+//      stays, as the GUI applies a run's frames (app/gui/job_results.cpp, with its undo step).
+//      So a forward run from one key and a backward run from the next leave every frame between
+//      them the better of the two fits.
 #include <memory>
 #include <vector>
 
 #include "candide/core/frame_record.h"
 #include "candide/model/model.h"
-#include "candide/track/checked_track.h"
-#include "candide/track/frame_source.h"
-#include "candide/track/tracking_models.h"
+#include "candide/track/video_track.h"
 #include "candide/util/cancel.h"
 
 namespace candide {
 
-struct PropagationOverFits {
+struct PropagationFromFit {
   const Model* model = nullptr;
-  FrameSource* source = nullptr;  // the media; frame `from` must be readable
-  int from = 0, to = 0;           // the run goes from `from` to `to`, both included (to < from: backward)
-  TrackerSettings tracker;
+  FrameSource* source = nullptr;  // the media; frame `start.frame` must be readable
+  FrameRecord start;              // the fit the run starts from (its frame, b, source)
+  int to = 0;                     // the run's last frame (to < start.frame: backward)
+  TrackerSettings tracker;        // the adapter and the free units
   Eigen::VectorXd sigma;          // the person's σ, one value per model shape unit
-  // Trained from accepted frames (the GUI's "Train from accepted frames"): their texture
-  // model and AAM gradient are used instead of a template learnt around `from`.
-  std::shared_ptr<const TrackingModels> trained;
-  CheckedTrackSettings checks;
-  // The person's key frames, anywhere in the media: the run stops at those in its range, and
-  // learns from those nearest `from`.
+  // The person's key frames, anywhere in the media: the run stops at those in its range and
+  // learns from those nearest the start.
   std::vector<FrameRecord> key_frames;
+  // Trained from accepted frames (the GUI's "Train"); null: the template learnt around the start.
+  std::shared_ptr<const TrackingModels> trained;
+  bool stop_on_lost = false;
 };
+
+TrackRequest propagation_request(const PropagationFromFit& p);
 
 struct OverFitsOutcome {
-  CheckedTrack track;
+  TrackReport report;
   int replaced = 0;      // frames the run's fit replaced
   int kept_earlier = 0;  // frames whose earlier fit was better and stayed
-  bool cancelled = false;
 };
 
-// Called for every frame the run gives a record, in order: the frame's record after the merge
-// and whether that is the earlier fit (kept) rather than the run's.
-using OverFitsCallback = std::function<void(const FrameRecord& merged, bool kept_earlier, const PropagationProgress&)>;
-
-// `frames` is indexed by frame number and covers 0 … max(from, to); it holds the fits there now
-// (frames[from]'s is the start) and receives the merged ones. Throws InputError when frame
-// `from` cannot be read.
-OverFitsOutcome propagate_over_fits(const PropagationOverFits& request, std::vector<FrameRecord>& frames,
-                                    const OverFitsCallback& on_frame = {}, const CancelToken* cancel = nullptr);
+// `frames` is indexed by frame number and covers 0 … max(start.frame, to); it holds the fits
+// there now and receives the merged ones. Throws InputError when the start frame cannot be read.
+OverFitsOutcome propagate_over_fits(const PropagationFromFit& p, std::vector<FrameRecord>& frames,
+                                    const CancelToken* cancel = nullptr);
 
 // Where a run from `from` going `step` (+1 forward, −1 backward) ends when it runs to the next
 // key frame: the frame before the next fitted key frame in that direction, else the first or

@@ -52,7 +52,6 @@ class TrackingSetup {
   LostRule lost;
 
  private:
-  const ShapeBasis& basis_;
   cv::Mat start_gray_;
   Eigen::VectorXd start_b_;
 };
