@@ -53,8 +53,9 @@ void expect_one_sentence_exit_1(const std::string& args, const std::string& expe
 
 TEST(EvalAnnotate, OracleReachesTheTargetInNoMoreCorrectionsThanUniform) {
   const std::string out = test::temp_dir("annotate_report");
-  const auto r = test::run_candide("eval " + black_span_sequence() + " --annotate --pick oracle,uniform --every 8 --budget " +
-                                   std::to_string(kFrames) + " -o " + out);
+  // A budget of 10 for the 21 counted frames, most of them above the target after the first
+  // track: reached only when the re-propagation carries each correction to the frames around it.
+  const auto r = test::run_candide("eval " + black_span_sequence() + " --annotate --pick oracle,uniform --every 8 --budget 10 -o " + out);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json summary = nlohmann::json::parse(test::read_text(out + "/annotate_summary.json"));
   EXPECT_EQ(summary["frames"], kFrames);
@@ -70,6 +71,7 @@ TEST(EvalAnnotate, OracleReachesTheTargetInNoMoreCorrectionsThanUniform) {
     EXPECT_GT(double(start_worst), target);
   }
   EXPECT_GT(int((*oracle)["corrections"]), 0);
+  EXPECT_GT(int((*oracle)["frames_tracked"]), 0) << "the corrections were re-propagated";
   ASSERT_TRUE((*oracle)["reached"]) << oracle->dump(1);
   ASSERT_FALSE((*oracle)["worst_d"].is_null());
   EXPECT_LE(double((*oracle)["worst_d"]), target) << "every counted frame within the target after the loop";
