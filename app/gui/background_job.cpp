@@ -9,6 +9,7 @@
 #include "candide/geometry/fit.h"
 #include "candide/geometry/record_vertices.h"
 #include "candide/texture/gray_image.h"
+#include "candide/track/propagation_over_fits.h"
 #include "candide/track/review_check.h"
 #include "candide/track/tracking_setup.h"
 #include "candide/track/video_track.h"
@@ -220,21 +221,19 @@ JobOutcome BackgroundJob::adapt_one(const JobRequest& req, FrameSource& source, 
 // accepted frames, checks, lost decisions and restarts as `candide track`. Each frame's record
 // is handed to the UI as it comes.
 JobOutcome BackgroundJob::run_propagation(const JobRequest& req, FrameSource& source) {
-  TrackRequest q;
-  q.model = req.model;
-  q.source = &source;
-  q.start = req.from;
-  q.stop = req.to;
-  q.sigma = req.sigma;
-  q.first.choice = StartChoice::given_fit;
-  q.first.fit = parameters_to_fit(req.start.b, request_basis(req));
-  q.first.source = req.start.source;
-  q.first.review = false;  // the frame's record stays the session's
-  q.key_frames = req.key_frames;
-  q.tracker = req.settings;
-  q.models = ModelSource::from_trained(req.trained);
-  q.checks.review_every = kReviewEvery;
-  q.checks.stop_on_lost = req.stop_on_lost;
+  // The request `candide eval --annotate` sends too (track/propagation_over_fits.h).
+  PropagationFromFit run;
+  run.model = req.model;
+  run.source = &source;
+  run.start = req.start;
+  run.start.frame = req.from;
+  run.to = req.to;
+  run.tracker = req.settings;
+  run.sigma = req.sigma;
+  run.key_frames = req.key_frames;
+  run.trained = req.trained;
+  run.stop_on_lost = req.stop_on_lost;
+  const TrackRequest q = propagation_request(run);
   TrackCallbacks callbacks;
   callbacks.on_frame = [&](const FrameRecord& r, const ShapeBasis&, const PropagationProgress& p) {
     std::lock_guard<std::mutex> lock(mutex_);

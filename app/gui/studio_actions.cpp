@@ -1,5 +1,6 @@
 // What the buttons and keys do: navigation, auto-fit, key frames, propagation runs, undo,
 // saving. Every change to the fits goes through an undo step here.
+#include <optional>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -10,6 +11,7 @@
 #include "gui/studio_app.h"
 #include "candide/project/project_frames.h"
 #include "candide/track/review_check.h"
+#include "candide/track/review_queue.h"
 #include "candide/util/input_error.h"
 
 namespace candide::gui {
@@ -173,16 +175,12 @@ void StudioApp::apply_review(const std::vector<FrameRecord>& results) {
 }
 
 void StudioApp::next_frame_to_review() {
-  const int n = session_->frame_count(), f = session_->current;
-  for (int d = 1; d <= n; ++d) {
-    const int g = (f + d) % n;
-    if (flagged_for_review(session_->record(g))) {
-      go_to(g);
-      char text[160];
-      std::snprintf(text, sizeof text, "Frame %d is flagged for review: the fit is %.3f outer-eye-corner distances from the "
-                    "landmark detector's points.", g, session_->record(g).review);
-      return set_status(text);
-    }
+  if (const std::optional<int> g = next_flagged_frame(session_->frames(), session_->current)) {
+    go_to(*g);
+    char text[160];
+    std::snprintf(text, sizeof text, "Frame %d is flagged for review: the fit is %.3f outer-eye-corner distances from the "
+                  "landmark detector's points.", *g, session_->record(*g).review);
+    return set_status(text);
   }
   char text[160];
   std::snprintf(text, sizeof text, "No frame is flagged for review (none has a review distance above %.2f).", kReviewFlag);
@@ -295,19 +293,7 @@ void StudioApp::tick() {
   poll_autosave();
 }
 
-int StudioApp::worst_frame() const {
-  // By the error relative to being lost, which compares across runs; frames scored without a
-  // lost threshold (older projects) rank by their raw error only when no frame has one.
-  int best = -1, best_raw = -1;
-  double worst = -1, worst_raw = -1;
-  for (const auto& r : session_->frames()) {
-    if (r.status == FrameStatus::key) continue;
-    const double rel = relative_error(r);
-    if (std::isfinite(rel) && rel > worst) worst = rel, best = r.frame;
-    if (std::isfinite(r.error) && r.error > worst_raw) worst_raw = r.error, best_raw = r.frame;
-  }
-  return best >= 0 ? best : best_raw;
-}
+int StudioApp::worst_frame() const { return worst_scored_frame(session_->frames()); }
 
 void StudioApp::shutdown() {
   if (jobs_.job) {
