@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstring>
 #include <limits>
+#include <stdexcept>
 
 #include "candide/texture/warp_run_map.h"
 
@@ -19,16 +20,25 @@ using warp_detail::run_map;
 using warp_detail::RunMap;
 
 void WarpTable::add_run(const Run& run, const int* x, const int* y) {
-  Run r = run;
-  r.padded = static_cast<int>(xy.size());
-  const int padded_count = (r.count + kPad - 1) / kPad * kPad;
-  for (int j = 0; j < padded_count; ++j) {
-    const int i = std::min(j, r.count - 1);
-    xy.push_back(x[i] | (y[i] << 16));
+  if (run.begin != pixels || run.count < 1) throw std::invalid_argument("WarpTable: runs must follow one another");
+  const int r = static_cast<int>(runs.size());
+  runs.push_back(run);
+  xy.resize(pixels);  // drop the last block's padding, to extend it
+  lane_run.resize(pixels);
+  for (int j = 0; j < run.count; ++j) {
+    const int k = pixels + j;
+    if (k % kBlock == 0) block_run.push_back(r);
+    xy.push_back(x[j] | (y[j] << 16));
+    lane_run.push_back(r - block_run[k / kBlock]);
   }
-  runs.push_back(r);
-  pixels = std::max(pixels, r.begin + r.count);
-  max_vertex = std::max({max_vertex, r.a, r.b, r.c});
+  pixels += run.count;
+  // The padding, copies of the last pixel: to a whole block, and at least 3 pixels (the SSE2
+  // kernel reads 4 from any pixel of a run).
+  while (xy.size() % kBlock != 0 || xy.size() < size_t(pixels) + 3) {
+    xy.push_back(xy[pixels - 1]);
+    lane_run.push_back(lane_run[pixels - 1]);
+  }
+  max_vertex = std::max({max_vertex, run.a, run.b, run.c});
 }
 
 const char* warp_isa_name(WarpIsa isa) {
@@ -65,9 +75,9 @@ WarpIsa best_warp_isa() {
 
 namespace {
 
-// The per-pixel definition, one sample at a time. The sums go into four accumulators, one
-// per position within a 4-pixel block of the run, combined as the vector kernels combine
-// their lanes, so they are the vector kernels' sums exactly.
+// The per-pixel definition, one sample at a time. The sums go into four accumulators, pixel
+// k into accumulator k mod 4, combined as the vector kernels combine their lanes, so they are
+// the vector kernels' sums exactly.
 template <WarpOutput kWhat>
 WarpSums scalar_kernel(const WarpTable& table, const WarpSource& src, const double* landmarks, float* out,
                        const float* reference) {
@@ -75,7 +85,7 @@ WarpSums scalar_kernel(const WarpTable& table, const WarpSource& src, const doub
   double s[4] = {0, 0, 0, 0}, q[4] = {0, 0, 0, 0}, d[4] = {0, 0, 0, 0};
   for (const WarpTable::Run& r : table.runs) {
     const RunMap m = run_map(r, landmarks);
-    const int32_t* XY = table.xy.data() + r.padded;
+    const int32_t* XY = table.xy.data() + r.begin;
     for (int j = 0; j < r.count; ++j) {
       const float x = static_cast<float>(XY[j] & 0xFFFF), y = static_cast<float>(XY[j] >> 16);
       float qx = m.ax * x + m.bx * y + m.cx;
@@ -94,10 +104,10 @@ WarpSums scalar_kernel(const WarpTable& table, const WarpSource& src, const doub
       const int k = r.begin + j;
       if (kWhat != WarpOutput::sums_and_dot) out[k] = v;
       if (kWhat != WarpOutput::samples) {
-        s[j & 3] += double(v);
-        q[j & 3] += double(v) * double(v);
+        s[k & 3] += double(v);
+        q[k & 3] += double(v) * double(v);
       }
-      if (kWhat == WarpOutput::sums_and_dot) d[j & 3] += double(v) * double(reference[k]);
+      if (kWhat == WarpOutput::sums_and_dot) d[k & 3] += double(v) * double(reference[k]);
     }
   }
   // The vector kernels' lanes: (0, 1) and (2, 3) added pairwise, then the two halves.
@@ -166,6 +176,17 @@ inline __m128 load4(const float* x, int k, int n, int count) {
   return _mm_load_ps(t);
 }
 
+// Lane a of the result is lane (a − c) mod 4 of v: a block of four consecutive pixels from
+// pixel k, c = k mod 4, turned so that pixel k′ sits in lane k′ mod 4 (its accumulator).
+inline __m128 turn4(__m128 v, int c) {
+  switch (c) {
+    case 1: return _mm_shuffle_ps(v, v, _MM_SHUFFLE(2, 1, 0, 3));
+    case 2: return _mm_shuffle_ps(v, v, _MM_SHUFFLE(1, 0, 3, 2));
+    case 3: return _mm_shuffle_ps(v, v, _MM_SHUFFLE(0, 3, 2, 1));
+    default: return v;
+  }
+}
+
 inline double total(__m128d a, __m128d b) {
   const __m128d s = _mm_add_pd(a, b);
   return _mm_cvtsd_f64(_mm_add_sd(s, _mm_unpackhi_pd(s, s)));
@@ -177,13 +198,14 @@ WarpSums sse2_kernel(const WarpTable& table, const WarpSource& src, const double
   const int n = table.pixels;
   const __m128 zero = _mm_setzero_ps();
   const __m128 Xmax = _mm_set1_ps(warp_detail::max_x(src)), Ymax = _mm_set1_ps(warp_detail::max_y(src));
-  // Σv, Σv², Σv·r in double, lanes (0, 1) in the first accumulator, (2, 3) in the second.
+  // Σv, Σv², Σv·r in double, lanes (0, 1) in the first accumulator, (2, 3) in the second,
+  // each pixel k in lane k mod 4 (a run's blocks are turned so: turn4); a masked lane adds 0.
   __m128d s0 = _mm_setzero_pd(), s1 = s0, q0 = s0, q1 = s0, d0 = s0, d1 = s0;
   for (const WarpTable::Run& r : table.runs) {
     const RunMap m = run_map(r, landmarks);
     const __m128 Ax = _mm_set1_ps(m.ax), Bx = _mm_set1_ps(m.bx), Cx = _mm_set1_ps(m.cx);
     const __m128 Ay = _mm_set1_ps(m.ay), By = _mm_set1_ps(m.by), Cy = _mm_set1_ps(m.cy);
-    const int32_t* XY = table.xy.data() + r.padded;
+    const int32_t* XY = table.xy.data() + r.begin;
     for (int j = 0; j < r.count; j += 4) {
       const int k = r.begin + j, count = std::min(4, r.count - j);
       const __m128i xy = _mm_loadu_si128(reinterpret_cast<const __m128i*>(XY + j));
@@ -197,14 +219,14 @@ WarpSums sse2_kernel(const WarpTable& table, const WarpSource& src, const double
       if (kWhat != WarpOutput::sums_and_dot) store4(out, k, n, v, count);
       if (kWhat == WarpOutput::samples) continue;
       const __m128 keep = lane_mask4(count);
-      v = _mm_and_ps(v, keep);
+      v = turn4(_mm_and_ps(v, keep), k & 3);
       const __m128d lo = _mm_cvtps_pd(v), hi = _mm_cvtps_pd(_mm_movehl_ps(v, v));
       s0 = _mm_add_pd(s0, lo);
       s1 = _mm_add_pd(s1, hi);
       q0 = _mm_add_pd(q0, _mm_mul_pd(lo, lo));
       q1 = _mm_add_pd(q1, _mm_mul_pd(hi, hi));
       if (kWhat == WarpOutput::sums_and_dot) {
-        const __m128 ref = _mm_and_ps(load4(reference, k, n, count), keep);
+        const __m128 ref = turn4(_mm_and_ps(load4(reference, k, n, count), keep), k & 3);
         d0 = _mm_add_pd(d0, _mm_mul_pd(lo, _mm_cvtps_pd(ref)));
         d1 = _mm_add_pd(d1, _mm_mul_pd(hi, _mm_cvtps_pd(_mm_movehl_ps(ref, ref))));
       }
