@@ -1,22 +1,25 @@
 // `candide eval DIR`: the paper's synthetic-sequence experiment (its Figure 6) for our
 // adapters. Trains the texture model and the AAM on the sequence's first K frames at their
-// true fits, tracks the whole sequence with each method from the true fit of frame 0, and
-// writes the per-frame errors, the summary tables and the figures into REPORT/.
-#include "candide/track/video_shape_start.h"
+// true fits, tracks the whole sequence with each method from the --start (by default the true
+// fit of frame 0) as `candide track` tracks, and writes the per-frame errors, the summary
+// tables and the figures into REPORT/.
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <set>
 #include <sstream>
 
-#include "cli/cli_support.h"
-#include "cli/commands.h"
+#include "candide/adapt/exhaustive_search_names.h"
 #include "candide/eval/error_plot.h"
 #include "candide/eval/evaluation_report.h"
 #include "candide/eval/sequence_evaluation.h"
+#include "candide/eval/start_errors.h"
 #include "candide/io/wfm_reader.h"
+#include "candide/track/video_shape_start.h"
 #include "candide/util/input_error.h"
 #include "candide/util/text.h"
+#include "cli/cli_support.h"
+#include "cli/commands.h"
 
 namespace candide::cli {
 
@@ -90,6 +93,9 @@ Runner add_eval_command(CLI::App& app) {
     std::cerr << "eval: " << n << " frames in " << o->dir << "; training on frames 0-" << o->train_frames - 1 << "\n";
     SequenceEvaluation evaluation(model, sequence, settings);
     std::cerr << "eval: " << evaluation.training().text() << "\n";
+    std::cerr << "eval: start " << o->start << ", frame 0 as made: "
+              << start_error_text(start_error(sequence, model, settings.start.b, settings.start.sigma), sequence.truth.au_codes)
+              << "\n";
     if (settings.start.kind != StartKind::truth) {
       const Eigen::VectorXd sigma_error = (evaluation.start_sigma() - sequence.sigma).cwiseAbs();
       std::fprintf(stderr, "eval: start %s: shape units off by %.4f on average (max %.4f; depth-only units included)\n",

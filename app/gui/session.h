@@ -53,8 +53,6 @@ class Session {
   // The fit an edit of frame f starts from: its own, else the nearest fitted frame's, else
   // a frontal mean face in the middle of the image.
   Eigen::VectorXd starting_fit(int f) const;
-  // The projected vertices of b under the current σ (2×n image points).
-  Eigen::Matrix2Xd projected_vertices(const Eigen::VectorXd& b) const;
   // Sets the project-wide shape units σ (one per model shape unit); every frame's vertices
   // follow, being derived from its fit.
   void set_sigma(const Eigen::VectorXd& sigma);
@@ -70,14 +68,18 @@ class Session {
   // The folder holding the texture model and AAM trained in this session (or reopened with
   // the project), absolute; empty when none. Kept beside the project by save_trained_models.
   std::string trained_models_dir;
-  bool dirty = false;                 // changed since the last save
+  // The unsaved mark: set by every change, cleared only by save() (a session opened from a
+  // file starts clean, and one replacing this session replaces its mark with it). Nothing
+  // else clears it, so no order of prompts can drop unsaved work unnoticed.
+  bool unsaved() const { return unsaved_; }
+  void mark_unsaved() { unsaved_ = true; }
   std::string notice;                 // a warning from opening (e.g. the media changed)
 
   // ---- the project file
   // The project as it is to be written at `destination` (paths beside it are named relatively).
   Project to_project(const std::string& destination) const;
   void apply_project(const Project& p, const std::string& path);  // frames, σ, settings; throws on a model mismatch
-  void save(const std::string& path);    // atomic; clears dirty
+  void save(const std::string& path);    // atomic; clears the unsaved mark
   static std::string autosave_path_for(const std::string& project_path);
 
  private:
@@ -89,6 +91,7 @@ class Session {
   std::unique_ptr<FrameCache> cache_;
   cv::Size frame_size_;
   std::vector<FrameRecord> frames_;
+  bool unsaved_ = false;
 };
 
 }  // namespace candide::gui

@@ -15,9 +15,11 @@
 
 #include "gui/autosave_state.h"
 #include "gui/drag_state.h"
+#include "gui/export_dialog.h"
 #include "gui/file_state.h"
 #include "gui/frame_list_panel.h"
 #include "gui/frame_time_stats.h"
+#include "gui/run_comparison.h"
 #include "gui/run_state.h"
 #include "gui/script_player.h"
 #include "gui/session.h"
@@ -34,6 +36,9 @@ struct StudioOptions {
   std::string out_dir;  // headless: screenshots, saved projects
   double autosave_seconds = 60;  // the autosave of unsaved work, this often
 };
+
+// The Train status line's warning for a model its key frames are too few for; empty if not.
+std::string too_few_keys_warning(const TextureModel& texture);
 
 class StudioApp : public ScriptHost {
  public:
@@ -59,7 +64,7 @@ class StudioApp : public ScriptHost {
   void shutdown();
 
   // ---- ScriptHost
-  bool job_running() const override { return jobs_.job != nullptr; }
+  bool job_running() const override { return jobs_.job != nullptr || export_.running(); }
   std::optional<ImVec2> vertex_on_screen(int vertex) const override;
   std::optional<ImVec2> vertex_in_image(int vertex) const override;
   std::optional<ImVec2> image_to_screen(double x, double y) const override;
@@ -70,6 +75,7 @@ class StudioApp : public ScriptHost {
   void save_project_as(const std::string& name) override;
   void export_frame_table(const std::string& name) override;
   std::string status_line() const override { return status_; }
+  void save_status(const std::string& name) override;
   // Screenshot names requested for the frame just drawn (the runner writes them).
   std::vector<std::string> take_screenshot_requests();
 
@@ -117,17 +123,30 @@ class StudioApp : public ScriptHost {
   void next_frame_to_review();  // the next flagged frame after the current one, wrapping round (R)
   void apply_review(const std::vector<FrameRecord>& results);  // a finished review job's distance
   void train_from_keys();    // "Train from accepted frames"
-  void export_pts();         // one .pts per fitted frame into pts_dir_
   void import_landmarks(const std::string& path);  // the current frame and σ from a .pts/.ljson (landmark_import.cpp)
   void fit_shape_from_key_frames();                // σ from every key frame at once (landmark_import.cpp)
   JobRequest job_request(JobKind kind) const;
-  void poll_job();
+  void poll_job();    // applies what the job handed back (job_results.cpp)
+  void finish_job();  // the ended job's outcome and what follows from it
+  // When a propagation ends: last_run_ from its step and the earlier fits' scores on its scale.
+  void compare_with_earlier_fits();
   void undo();
   void redo();
   // The trained models beside the project (session_models.cpp).
   void keep_trained_models();
   void reopen_trained_models();
-  bool save();  // false (and the reason in the status line) when the project could not be written
+  // Saving (save_as.cpp). save(): to the project's file, or for a project never saved the
+  // Save As prompt with its proposed place; true when it wrote. save_to(): writes there,
+  // says where, and removes what the save supersedes beside it; false (and the reason in
+  // the status line) when it could not be written.
+  bool save();
+  bool save_to(const std::string& path);
+  bool first_save() const;  // the project's file does not exist yet
+  void open_save_as();
+  void draw_save_as();
+  // Why `path` is not (yet) a place to save to: not a .json, or another file that exists
+  // (the first time; `confirmed` then remembers it, so a second Save replaces it).
+  std::optional<std::string> refuse_save_target(const std::string& path, std::string& confirmed) const;
   void autosave();  // to PROJECT.autosave.json, never over the project itself
   void maybe_autosave();
   void poll_autosave();  // reports what the writer's thread did
@@ -141,6 +160,7 @@ class StudioApp : public ScriptHost {
   // start; the run's closing status names it again.
   bool refused_during_run(const char* action);
   int worst_frame() const;
+  std::string describe_worst(int frame) const;  // which frame "Jump to worst frame" went to, and how bad
 
   std::unique_ptr<Session> session_;
   StudioOptions options_;
@@ -159,22 +179,28 @@ class StudioApp : public ScriptHost {
   void refit_other_keys(const ShapeBasis& old_basis, int except, UndoStep& step);
 
   RunState jobs_;
+  RunComparison last_run_;  // what the last propagation did to the frames fitted before it
   // Trained from accepted frames (null until then); jobs get their own copy.
   std::shared_ptr<const TrackingModels> trained_;
   TexturePanelState texture_;
 
   // files (session_files.cpp)
-  void open_path(const std::string& path);     // a media or project, replacing this session
-  void request_open(const std::string& path);  // open_path, after the save prompt when needed
+  // A media or project, opened and checked, then replacing this session (after the save
+  // prompt when there is unsaved work); a file that does not open is refused with no prompt.
+  void request_open(const std::string& path);
+  void replace_session(std::unique_ptr<Session> s, const std::string& path);
   // Makes `s` the session: its project found (for a video) or named, the autosave offered.
   void adopt_session(std::unique_ptr<Session> s, const std::string& opened);
   std::string default_project_path(const std::string& media) const;
   void restore_autosave();
   bool has_unsaved_work() const;
+  // The Unsaved changes prompt, before quitting or before replacing this session by `opened`.
+  void open_save_prompt(bool quit, const std::string& open_path, std::unique_ptr<Session> opened);
   void finish_run_for_prompt();  // cancels a run, keeping what it fitted
   void draw_save_prompt();
   void poll_file_picker();
   FileState files_;
+  ExportDialog export_;  // File → Export…
   AutosaveState autosave_;
 
   // The rows the toolbar took when last drawn: it wraps its groups of buttons in a narrow

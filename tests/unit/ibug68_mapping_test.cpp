@@ -11,8 +11,9 @@
 #include "candide/fit/shape_from_landmarks.h"
 #include "candide/geometry/fit.h"
 #include "candide/io/fit_json.h"
-#include "candide/fit/ibug68_mapping.h"
+#include "candide/model/ibug68_mapping.h"
 #include "candide/fit/landmark_fit.h"
+#include "candide/fit/landmark_start.h"
 #include "candide/io/ljson_file.h"
 #include "candide/model/mesh_edges.h"
 #include "candide/io/pts_file.h"
@@ -61,22 +62,39 @@ Eigen::VectorXd known_b(int variant) {
 
 }  // namespace
 
-TEST(Ibug68Mapping, EveryPointIsAFaceVertexOrOnAMeshEdge) {
+TEST(Ibug68Mapping, EveryPointIsAnAffineBlendOfNearbyFaceVertices) {
+  // Each point: its anchor and two vertices within two mesh rings of its anatomical vertices
+  // (so within three of the anchor: the far end of an edge it lay on is one), all on triangles,
+  // weights summing to 1 (else a blend would not follow a translation) and none so large
+  // that a unit's small move of one vertex would throw the point far.
   const Model& model = test::real_model();
   const std::vector<int> unused = model.unused_vertices();
-  const auto edges = mesh_edges(model.triangles);
-  const std::set<std::array<int, 2>> edge_set(edges.begin(), edges.end());
+  std::vector<std::set<int>> ring(model.vertex_count());
+  for (const auto& [a, b] : mesh_edges(model.triangles)) {
+    ring[a].insert(b);
+    ring[b].insert(a);
+  }
   for (int k = 0; k < kIbug68Count; ++k) {
     SCOPED_TRACE(ibug68_points()[k].what);
     const Ibug68Point& p = ibug68_points()[k];
-    for (int v : {p.a, p.b}) {
+    double sum = 0;
+    for (int j = 0; j < 3; ++j) {
+      const int v = p.v[j];
       ASSERT_GE(v, 0);
       ASSERT_LT(v, model.vertex_count());
       EXPECT_TRUE(std::find(unused.begin(), unused.end(), v) == unused.end()) << v << " belongs to no triangle";
+      EXPECT_LE(std::abs(p.w[j]), 1.5) << v;
+      sum += p.w[j];
+      if (j == 0 || v == p.v[0]) continue;
+      std::set<int> reach{p.v[0]};
+      for (int step = 0; step < 3; ++step) {
+        std::set<int> next = reach;
+        for (int r : reach) next.insert(ring[r].begin(), ring[r].end());
+        reach = next;
+      }
+      EXPECT_TRUE(reach.count(v)) << v << " is not within three rings of the anchor " << p.v[0];
     }
-    EXPECT_GE(p.t, 0.0);
-    EXPECT_LE(p.t, 1.0);
-    if (p.a != p.b) EXPECT_TRUE(edge_set.count({std::min(p.a, p.b), std::max(p.a, p.b)})) << p.a << "–" << p.b;
+    EXPECT_NEAR(sum, 1.0, 1e-5);
   }
 }
 
@@ -143,7 +161,9 @@ TEST(Ibug68Mapping, MirrorPairsAreMirrorImagesOnTheModel) {
     EXPECT_NEAR(g(0, k), -g(0, m), 1e-9);
     EXPECT_NEAR(g(1, k), g(1, m), 1e-9);
     EXPECT_NEAR(g(2, k), g(2, m), 1e-9);
-    if (m == k) EXPECT_NEAR(g(0, k), 0.0, 1e-9) << "a midline point";
+    if (m == k) {
+      EXPECT_NEAR(g(0, k), 0.0, 1e-9) << "a midline point";
+    }
   }
 }
 
@@ -156,8 +176,11 @@ TEST(Ibug68Mapping, PointsSitWhereIbugPutsThem) {
   EXPECT_GT(g(1, 37), g(1, 30));
   EXPECT_GT(g(1, 30), g(1, 51));
   EXPECT_GT(g(1, 51), g(1, 57));
-  for (int k = 0; k < kIbug68Count; ++k)
-    if (k != 8) EXPECT_GT(g(1, k), g(1, 8)) << "point " << k << " is below the chin";
+  for (int k = 0; k < kIbug68Count; ++k) {
+    if (k != 8) {
+      EXPECT_GT(g(1, k), g(1, 8)) << "point " << k << " is below the chin";
+    }
+  }
   // Eye corners: the outer one further out than the inner; the jaw widest at its top.
   EXPECT_LT(g(0, 36), g(0, 39));
   EXPECT_GT(g(0, 45), g(0, 42));
@@ -176,7 +199,7 @@ TEST(Ibug68Mapping, A68PointPtsFileGivesBackTheFit) {
     const std::string path = dir + "/face" + std::to_string(v) + ".pts";
     write_pts(path, points);
     ASSERT_EQ(read_pts(path).cols(), 68);
-    const Eigen::VectorXd b = fit_to_parameters(fit_from_landmark_file(basis(), path), basis());
+    const Eigen::VectorXd b = fit_to_parameters(start_from_landmark_files(basis(), {path}, ShapeMode::fixed).fits.at(0), basis());
     // The file holds 9 significant digits; the pose comes back to well under a hundredth.
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(b[k], truth[k], 1e-3) << "rotation " << k;
     for (int k = 3; k < 5; ++k) EXPECT_NEAR(b[k], truth[k], 1e-3) << "translation " << k;
@@ -212,7 +235,7 @@ TEST(Ibug68Mapping, A68PointLjsonFileGivesBackTheFit) {
   l.labels.push_back({"face", {}});
   for (int k = 0; k < 68; ++k) l.labels[0].mask.push_back(k);
   write_ljson(dir + "/face.ljson", l);
-  const Eigen::VectorXd b = fit_to_parameters(fit_from_landmark_file(basis(), dir + "/face.ljson"), basis());
+  const Eigen::VectorXd b = fit_to_parameters(start_from_landmark_files(basis(), {dir + "/face.ljson"}, ShapeMode::fixed).fits.at(0), basis());
   EXPECT_LT((b.head(6) - truth.head(6)).cwiseAbs().maxCoeff(), 1e-4);  // 17-digit JSON numbers
 }
 
@@ -222,7 +245,7 @@ TEST(Ibug68Mapping, OtherPointCountsAreOneSentence) {
   for (int n : {67, 69, 112, 0}) {
     const std::string path = dir + "/n" + std::to_string(n) + ".pts";
     write_pts(path, points.leftCols(std::min(n, 68)).replicate(1, 2).leftCols(n));
-    test::expect_input_error([&] { fit_from_landmark_file(basis(), path); }, path,
+    test::expect_input_error([&] { start_from_landmark_files(basis(), {path}, ShapeMode::fixed).fits.at(0); }, path,
                              "has " + std::to_string(n) + " points; expected 113 (Candide-3) or 68 (iBUG)");
   }
   EXPECT_THROW(ibug68_blend_matrix(112), InputError);
