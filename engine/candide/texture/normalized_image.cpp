@@ -72,7 +72,7 @@ NormalizedImage::NormalizedImage(const Model& model, TextureSettings settings) :
   });
   std::vector<int> xs, ys;
   for (int k = 0; k < pixel_count();) {
-    WarpTable::Run run{k, 0, 0, pixels_[k].a, pixels_[k].b, pixels_[k].c, {}};
+    WarpTable::Run run{k, 0, pixels_[k].a, pixels_[k].b, pixels_[k].c, {}};
     xs.clear();
     ys.clear();
     for (int e = k; e < pixel_count() && pixels_[e].a == run.a && pixels_[e].b == run.b && pixels_[e].c == run.c; ++e) {
