@@ -37,8 +37,6 @@ ExhaustiveSettings paper_exhaustive_settings() {
   s.fine_levels = 0;
   s.fine_cyclic = false;
   s.basis = ExplorationBasis::parameters;
-  s.score_each_centre = true;
-  s.predict_motion = false;
   return s;
 }
 
@@ -68,75 +66,43 @@ double ExhaustiveSearch::range_of(int i, const Eigen::VectorXd& b) const {
   return settings_.au_range;
 }
 
-int ExhaustiveSearch::explore(Eigen::VectorXd& b, double& e, bool& e_known, bool first_stage, double window_scale,
-                              int N, const CancelToken* cancel, AdaptResult& result) {
+int ExhaustiveSearch::explore(Eigen::VectorXd& b, double& e, bool first_stage, double window_scale, int N,
+                              const CancelToken* cancel, AdaptResult& result) {
   const ShapeBasis& basis = error_.basis();
   const int dim = static_cast<int>(b.size());
   const int first = settings_.pose_free ? 0 : kPoseParams;
   // With the pose held, only identity columns are swept: no directions to work out.
   const ExplorationBasis kind = settings_.pose_free ? settings_.basis : ExplorationBasis::parameters;
   const bool centred = N % 2 == 1;
-  const int middle = (N - 1) / 2;
   const bool cyclic = !first_stage && settings_.fine_cyclic;
   int steps = 0;
   Eigen::VectorXd trial = b, best_b = b;
   for (; steps < settings_.max_steps; ++steps) {
     if (cancelled(cancel)) { result.status = AdaptStatus::cancelled; break; }
     const Eigen::MatrixXd D = exploration_directions(kind, b, basis);
-    const Eigen::VectorXd sweep_start = b;
-    const double sweep_e = e;
     double best_e = std::numeric_limits<double>::infinity();
     bool moved = false;
     for (int i = first; i < dim; ++i) {
       if (cyclic) best_e = e;  // this parameter's best, against the current b
-      double best_t = 0;
-      // b moved by t along direction i (an AU past its range folds the mesh: it stays at the limit).
-      auto score = [&](double t) {
+      const double delta = window_scale * range_of(i, b);
+      for (int k = 0; k < N; ++k) {
+        const bool centre = centred && 2 * k == N - 1;
+        if (centre && !first_stage) continue;  // b itself: its error e is known
+        const double t = centre ? 0.0 : -0.5 * delta + delta * k / (N - 1);
         trial = b + t * D.col(i);
-        if (i >= kPoseParams) {
+        if (i >= kPoseParams) {  // an AU past its range folds the mesh: stay at the limit
           const UnitRange& r = basis.range(i - kPoseParams);
           trial[i] = std::clamp(trial[i], r.lo, r.hi);
         }
-        const double et = error_(trial);
-        if (et < best_e) { best_e = et; best_b = trial; best_t = t; }
-        return et;
-      };
-      const double delta = window_scale * range_of(i, b), spacing = delta / (N - 1);
-      double below = 0, above = 0;  // e at the centre's two neighbours
-      for (int k = 0; k < N; ++k) {
-        const bool centre = centred && k == middle;
-        // The centre is b: once its error is known it needs no scoring again (the paper's
-        // count scores it for every parameter of every step all the same).
-        if (centre && (!first_stage || (e_known && !settings_.score_each_centre))) continue;
-        const double ek = score(centre ? 0.0 : -0.5 * delta + delta * k / (N - 1));
-        if (k == middle - 1) below = ek;
-        if (k == middle + 1) above = ek;
-        if (centre) {  // every centre is b: the current error
-          if (!e_known) result.error_history.push_back(ek);  // e(b⁰)
-          e = ek;
-          e_known = true;
-        }
-      }
-      if (cyclic && settings_.parabolic_steps && centred) {
-        // The minimum of the parabola through the errors at −spacing, 0 and +spacing, within
-        // two spacings, when it is not (nearly) where the sweep already looked.
-        const double curvature = below - 2 * e + above;
-        if (curvature > 0) {
-          const double t = std::clamp(spacing * (below - above) / (2 * curvature), -2 * spacing, 2 * spacing);
-          if (std::abs(t - best_t) > 0.1 * spacing) score(t);
-        }
+        const double ek = error_(trial);
+        if (centre) e = ek;  // every centre is b: the current error
+        if (ek < best_e) { best_e = ek; best_b = trial; }
       }
       if (cyclic && best_e < e) { b = best_b; e = best_e; moved = true; }
     }
+    if (steps == 0 && first_stage && centred) result.error_history.push_back(e);  // e(b⁰)
     if (cyclic) {
-      // A level ends at a sweep that moved nothing, or that gained too little to go on for.
-      if (!moved || sweep_e - e < settings_.level_tolerance * sweep_e) { ++steps; break; }
-      if (settings_.pattern_moves) {  // continue the sweep's move once (Hooke & Jeeves)
-        trial = b + (b - sweep_start);
-        clamp_parameters(trial, basis);
-        const double ep = error_(trial);
-        if (ep < e) { b = trial; e = ep; }
-      }
+      if (!moved) { ++steps; break; }
       result.error_history.push_back(e);
       continue;
     }
@@ -158,30 +124,17 @@ AdaptResult ExhaustiveSearch::adapt(const AdaptInput& input, const CancelToken* 
   AdaptResult result;
   Eigen::VectorXd b = input.start;
   clamp_parameters(b, basis);
-  const int N = settings_.values;
-  // With N odd the window's centre is b itself, so e(b) comes out of the first step's sweep
-  // (and the paper's count is exactly dim(b)·N·T + n_refi); with N even it costs one more.
-  bool e_known = false;
-  double e = 0;
-  if (settings_.predict_motion && settings_.pose_free && last_result_.size() == b.size() && input.start == last_result_) {
-    // The next frame of a track: the search starts where the last frame's motion, continued,
-    // puts the face, when that scores better than the last fit itself.
-    Eigen::VectorXd predicted = b + settings_.prediction_gain * (last_result_ - last_start_);
-    clamp_parameters(predicted, basis);
-    const double ep = error_(predicted), eb = error_(b);
-    if (ep < eb) b = predicted;
-    e = std::min(ep, eb);
-    e_known = true;
-    result.error_history.push_back(e);
-  } else if (N % 2 == 0 || first >= dim) {
-    e = error_(b);
-    e_known = true;
-    result.error_history.push_back(e);
-  }
   const Eigen::VectorXd b0 = b;
+  const int N = settings_.values;
+  // With N odd the window's centre is b itself, so e(b) comes out of the first step's
+  // sweep and the count is exactly dim(b)·N·T + n_refi, as in the paper; with N even the
+  // current error costs one evaluation more.
+  const bool centred = N % 2 == 1 && first < dim;
+  double e = centred ? 0.0 : error_(b);
+  if (!centred) result.error_history.push_back(e);
 
   // Exploration stage.
-  last_steps_ = explore(b, e, e_known, true, 1.0, N, cancel, result);
+  last_steps_ = explore(b, e, true, 1.0, N, cancel, result);
   last_fine_steps_ = 0;
 
   // Search stage along the direction the exploration took.
@@ -212,12 +165,10 @@ AdaptResult ExhaustiveSearch::adapt(const AdaptInput& input, const CancelToken* 
   const int levels = settings_.pose_free ? settings_.fine_levels : 0;
   for (int level = 0; level < levels && result.status != AdaptStatus::cancelled; ++level) {
     spacing *= 0.5;
-    last_fine_steps_ += explore(b, e, e_known, false, spacing * (Nf - 1), Nf, cancel, result);
+    last_fine_steps_ += explore(b, e, false, spacing * (Nf - 1), Nf, cancel, result);
   }
   result.b = b;
   result.error = e;
-  last_start_ = input.start;
-  last_result_ = b;
   result.evaluations = error_.evaluations() - count0;
   result.ms = clock.ms();
   return result;

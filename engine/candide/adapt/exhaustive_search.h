@@ -52,21 +52,6 @@ struct ExhaustiveSettings {
   // What the exploration sweeps: the parameters (the paper's), or rotations compensated by
   // the translation and scale that keep the mesh in place (exploration_directions.h).
   ExplorationBasis basis = ExplorationBasis::decorrelated;
-  // Beyond the paper too, each measured on the synthetic profiles and franck.mp4 (engine/
-  // README.md, "Exhaustive search"). `score_each_centre`: score every window's centre, which
-  // is b, for every parameter of every step (the paper's count) rather than once.
-  // `predict_motion`: a track's next frame starts from the last frame's motion continued when
-  // that scores better than the last fit. At the fine levels, `parabolic_steps`: along each
-  // direction one more trial at the minimum of the parabola through the three errors the
-  // sweep has there; `pattern_moves`: after a sweep that moved b, one trial continuing that
-  // move (Hooke and Jeeves); `level_tolerance`: a level also ends after a sweep that lowered
-  // e by less than this fraction.
-  bool score_each_centre = false;
-  bool predict_motion = true;
-  bool parabolic_steps = true;
-  bool pattern_moves = true;
-  double level_tolerance = 0.01;
-  double prediction_gain = 1.0;
 };
 
 // §5.1 exactly as the paper describes it: N = 11, the parameters themselves, the two
@@ -90,15 +75,13 @@ class ExhaustiveSearch : public Adapter {
   // e and returns the steps taken (the last, which found no decrease, counted).
   // `first_stage`: the paper's stage 1 (every value scored, the centre included, so e(b⁰)
   // comes out of the first sweep; the best single change per step). Otherwise a fine level.
-  int explore(Eigen::VectorXd& b, double& e, bool& e_known, bool first_stage, double window_scale, int N,
+  int explore(Eigen::VectorXd& b, double& e, bool first_stage, double window_scale, int N,
               const CancelToken* cancel, AdaptResult& result);
 
   TextureError& error_;
   ExhaustiveSettings settings_;
   int last_steps_ = 0;
   int last_fine_steps_ = 0;
-  // The last frame's start and result, for predict_motion.
-  Eigen::VectorXd last_start_, last_result_;
 };
 
 // Sets the error function's reference for Eq. 7 from the input (shared by the adapters).
