@@ -272,7 +272,8 @@ TEST(GuiScript, TheReviewQueueFlagsFitsOffTheFaceAndVisitsThemInTurn) {
   PLAY(out, "review_queue");
   const auto current = [&](const std::string& name) { return load_project(out + "/" + name + ".json").view.current_frame; };
   const auto review = [&](const std::string& name, int frame) {
-    const ProjectFrame* f = frame_of(load_project(out + "/" + name + ".json"), frame);
+    const Project p = load_project(out + "/" + name + ".json");  // held: f points into it
+    const ProjectFrame* f = frame_of(p, frame);
     EXPECT_TRUE(f && std::isfinite(f->review)) << "frame " << frame << " has no review distance in " << name;
     return f ? f->review : NAN;
   };
