@@ -90,7 +90,6 @@ class BackgroundJob {
   double frames_per_second() const { return fps_.load(); }
   // After finished(): how it ended, and why ("reached key frame 80", an error).
   JobOutcome outcome() const;
-  bool was_cancelled() const { return cancel_.requested(); }
 
  private:
   void run(JobRequest request);

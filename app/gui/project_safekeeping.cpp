@@ -1,5 +1,6 @@
 #include "gui/project_safekeeping.h"
 
+#include <algorithm>
 #include <filesystem>
 
 #include "candide/io/atomic_file.h"
@@ -9,11 +10,16 @@ namespace candide::gui {
 
 namespace fs = std::filesystem;
 
+// Fitted frames only: a project also keeps the lost frames a track gave no fit.
+int fitted_frames_of(const Project& p) {
+  return static_cast<int>(std::count_if(p.frames.begin(), p.frames.end(), [](const ProjectFrame& f) { return f.has_fit; }));
+}
+
 int fitted_frames_in(const std::string& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) return -1;
   try {
-    return static_cast<int>(load_project(path).frames.size());
+    return fitted_frames_of(load_project(path));
   } catch (const std::exception&) {
     return -1;  // unreadable: nothing in it a save could lose
   }
@@ -32,7 +38,7 @@ void save_project_keeping_fuller_backup(const std::string& path, const Project& 
 }
 
 std::string autosave_project(const std::string& path, const Project& project, int session_began_with) {
-  const int ours = static_cast<int>(project.frames.size());
+  const int ours = fitted_frames_of(project);
   const auto fuller = [&](const std::string& p) {
     const int there = fitted_frames_in(p);
     return there > ours && there > session_began_with;

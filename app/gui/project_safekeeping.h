@@ -12,6 +12,8 @@ namespace candide::gui {
 
 // Fitted frames in the project file at `path`; -1 when it does not exist or cannot be read.
 int fitted_frames_in(const std::string& path);
+// The frames of `p` that have a fit (the lost frames a track gave none are not counted).
+int fitted_frames_of(const Project& p);
 
 // An atomic save of `project` to `path` with the .bak rule above.
 void save_project_keeping_fuller_backup(const std::string& path, const Project& project);

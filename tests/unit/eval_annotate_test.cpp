@@ -40,15 +40,6 @@ const nlohmann::json* find_run(const nlohmann::json& summary, const std::string&
   return nullptr;
 }
 
-void expect_one_sentence_exit_1(const std::string& args, const std::string& expected) {
-  SCOPED_TRACE(args);
-  const auto r = test::run_candide(args);
-  EXPECT_EQ(r.exit_code, 1) << r.err;
-  ASSERT_FALSE(r.err.empty());
-  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line: " << r.err;
-  EXPECT_NE(r.err.find(expected), std::string::npos) << r.err;
-}
-
 }  // namespace
 
 TEST(EvalAnnotate, OracleReachesTheTargetInNoMoreCorrectionsThanUniform) {
@@ -106,10 +97,10 @@ TEST(EvalAnnotate, InterpolationWithEveryFrameAKeyIsTheTruth) {
 
 TEST(EvalAnnotate, BadOptionsAreOneSentence) {
   const std::string seq = black_span_sequence(), out = test::temp_dir("annotate_bad");
-  expect_one_sentence_exit_1("eval " + seq + " --annotate --pick sideways -o " + out, "--pick wants review, oracle or uniform");
-  expect_one_sentence_exit_1("eval " + seq + " --annotate --pick oracle,oracle -o " + out, "twice");
-  expect_one_sentence_exit_1("eval " + seq + " --annotate --target 0 -o " + out, "--target must be");
-  expect_one_sentence_exit_1("eval " + seq + " --annotate --budget 0 -o " + out, "--budget must be");
-  expect_one_sentence_exit_1("eval " + seq + " --pick oracle -o " + out, "belongs to --annotate");
-  expect_one_sentence_exit_1("eval " + seq + " --annotate --start truth -o " + out, "--annotate starts as a user starts");
+  test::expect_one_sentence_exit_1("eval " + seq + " --annotate --pick sideways -o " + out, "--pick wants review, oracle or uniform");
+  test::expect_one_sentence_exit_1("eval " + seq + " --annotate --pick oracle,oracle -o " + out, "twice");
+  test::expect_one_sentence_exit_1("eval " + seq + " --annotate --target 0 -o " + out, "--target must be");
+  test::expect_one_sentence_exit_1("eval " + seq + " --annotate --budget 0 -o " + out, "--budget must be");
+  test::expect_one_sentence_exit_1("eval " + seq + " --pick oracle -o " + out, "belongs to --annotate");
+  test::expect_one_sentence_exit_1("eval " + seq + " --annotate --start truth -o " + out, "--annotate starts as a user starts");
 }

@@ -60,15 +60,6 @@ std::vector<std::vector<std::string>> read_csv(const std::string& path) {
   return rows;
 }
 
-void expect_one_sentence_exit_1(const std::string& args, const std::string& expected) {
-  SCOPED_TRACE(args);
-  const auto r = test::run_candide(args);
-  EXPECT_EQ(r.exit_code, 1) << r.err;
-  ASSERT_FALSE(r.err.empty());
-  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line: " << r.err;
-  EXPECT_NE(r.err.find(expected), std::string::npos) << r.err;
-}
-
 }  // namespace
 
 TEST(EvalCli, WritesAReportThatAgreesWithItself) {
@@ -284,17 +275,17 @@ TEST(EvalCli, WithoutGnuplotItSaysSoAndWritesTheRest) {
 TEST(EvalCli, BadInputIsOneSentenceAndExitOne) {
   const std::string seq = make_tiny_sequence("eval_cli_bad");
   const std::string out = test::temp_dir("eval_cli_bad_report");
-  expect_one_sentence_exit_1("eval /no/such/sequence -o " + out, "/no/such/sequence");
-  expect_one_sentence_exit_1("eval " + seq + " --methods aam,kalman -o " + out, "'kalman'");
-  expect_one_sentence_exit_1("eval " + seq + " --train-frames 13 -o " + out, "--train-frames 13");
-  expect_one_sentence_exit_1("eval " + seq + " --train-frames 0 -o " + out, "--train-frames 0");
+  test::expect_one_sentence_exit_1("eval /no/such/sequence -o " + out, "/no/such/sequence");
+  test::expect_one_sentence_exit_1("eval " + seq + " --methods aam,kalman -o " + out, "'kalman'");
+  test::expect_one_sentence_exit_1("eval " + seq + " --train-frames 13 -o " + out, "--train-frames 13");
+  test::expect_one_sentence_exit_1("eval " + seq + " --train-frames 0 -o " + out, "--train-frames 0");
 
   // A truth.csv cut in the middle of a row.
   const std::string cut = test::temp_dir("eval_cli_cut");
   fs::copy(seq, cut, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
   std::string truth = test::read_text(cut + "/truth.csv");
   test::write_text(cut + "/truth.csv", truth.substr(0, truth.size() * 2 / 3));
-  expect_one_sentence_exit_1("eval " + cut + " -o " + out, "truth.csv");
+  test::expect_one_sentence_exit_1("eval " + cut + " -o " + out, "truth.csv");
 
   // Vertices that are not the projection of the parameters: the truth is inconsistent.
   const std::string moved = test::temp_dir("eval_cli_moved");
@@ -302,18 +293,18 @@ TEST(EvalCli, BadInputIsOneSentenceAndExitOne) {
   FrameTable t = read_frame_table(moved + "/truth.csv");
   t.rows[5].b[3] += 3;
   write_frame_table(moved + "/truth.csv", t);
-  expect_one_sentence_exit_1("eval " + moved + " -o " + out, "frame 5");
+  test::expect_one_sentence_exit_1("eval " + moved + " -o " + out, "frame 5");
 
   // One image fewer than the truth describes.
   const std::string short_seq = test::temp_dir("eval_cli_short");
   fs::copy(seq, short_seq, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
   fs::remove(short_seq + "/frames/" + synthetic_frame_name(kFrames - 1));
-  expect_one_sentence_exit_1("eval " + short_seq + " -o " + out, "11 images");
+  test::expect_one_sentence_exit_1("eval " + short_seq + " -o " + out, "11 images");
 
   // No synth.json: an unfinished sequence.
   const std::string unfinished = test::temp_dir("eval_cli_unfinished");
   fs::copy(seq, unfinished, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
   fs::remove(unfinished + "/synth.json");
-  expect_one_sentence_exit_1("eval " + unfinished + " -o " + out, "synth.json");
+  test::expect_one_sentence_exit_1("eval " + unfinished + " -o " + out, "synth.json");
   EXPECT_FALSE(fs::exists(out + "/errors.csv")) << "nothing written for bad input";
 }

@@ -28,11 +28,6 @@ namespace fs = std::filesystem;
   }
 #define PLAY(out, name) PLAY_WITH(out, name, GuiRunOptions())
 
-const ProjectFrame* frame_of(const Project& p, int frame) {
-  for (const ProjectFrame& f : p.frames)
-    if (f.frame == frame) return &f;
-  return nullptr;
-}
 
 // The project's saved frames, as the JSON the file holds (so two saves compare exactly).
 nlohmann::json saved_frames(const std::string& path) { return nlohmann::json::parse(read_text(path)).at("frames"); }
@@ -273,7 +268,7 @@ TEST(GuiScript, TheReviewQueueFlagsFitsOffTheFaceAndVisitsThemInTurn) {
   const auto current = [&](const std::string& name) { return load_project(out + "/" + name + ".json").view.current_frame; };
   const auto review = [&](const std::string& name, int frame) {
     const Project p = load_project(out + "/" + name + ".json");  // held: f points into it
-    const ProjectFrame* f = frame_of(p, frame);
+    const ProjectFrame* f = project_frame(p, frame);
     EXPECT_TRUE(f && std::isfinite(f->review)) << "frame " << frame << " has no review distance in " << name;
     return f ? f->review : NAN;
   };

@@ -1,5 +1,7 @@
 #include "test_support.h"
 
+#include <gtest/gtest.h>
+
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -127,6 +129,15 @@ Project project_after_gui_steps(const std::string& dir, const std::string& name,
                                       "/" + name + ".json");
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   return load_project(dir + "/" + name + "_out/project.json");
+}
+
+void expect_one_sentence_exit_1(const std::string& args, const std::string& expected) {
+  SCOPED_TRACE(args);
+  const auto r = run_candide(args);
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  ASSERT_FALSE(r.err.empty());
+  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line: " << r.err;
+  EXPECT_NE(r.err.find(expected), std::string::npos) << r.err;
 }
 
 }  // namespace candide::test

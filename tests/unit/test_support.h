@@ -67,4 +67,7 @@ const ProjectFrame* project_frame(const Project& p, int f);
 Project project_after_gui_steps(const std::string& dir, const std::string& name, const Project& project,
                                 const std::string& steps);
 
+// `candide ARGS` refused as bad input should: exit 1 and one line on stderr holding `expected`.
+void expect_one_sentence_exit_1(const std::string& args, const std::string& expected);
+
 }  // namespace candide::test

@@ -46,13 +46,4 @@ ErrorSummary summarize_errors(const std::vector<double>& errors, const Annotatio
   return s;
 }
 
-int worst_counted_frame(const std::vector<double>& errors, const AnnotationTruth& truth, const std::vector<bool>& skip) {
-  int best = -1;
-  for (int f = 0; f < truth.frame_count(); ++f) {
-    if (!truth.counted[static_cast<size_t>(f)] || skip[static_cast<size_t>(f)]) continue;
-    if (best < 0 || errors[static_cast<size_t>(f)] > errors[static_cast<size_t>(best)]) best = f;
-  }
-  return best;
-}
-
 }  // namespace candide

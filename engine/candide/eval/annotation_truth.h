@@ -33,7 +33,4 @@ struct ErrorSummary {
 };
 ErrorSummary summarize_errors(const std::vector<double>& errors, const AnnotationTruth& truth, double target);
 
-// The counted frame with the largest error, not in `skip` (true: skipped); -1 when none.
-int worst_counted_frame(const std::vector<double>& errors, const AnnotationTruth& truth, const std::vector<bool>& skip);
-
 }  // namespace candide
