@@ -99,7 +99,10 @@ TEST(TrackResume, InterruptedAndResumedEqualsUninterruptedWithKeyFrames) {
       EXPECT_EQ(a.frame, b.frame);
       EXPECT_EQ(to_string(a.status), to_string(b.status));
       EXPECT_EQ(a.fit.pose.rx, b.fit.pose.rx);
+      EXPECT_EQ(a.fit.pose.ry, b.fit.pose.ry);
+      EXPECT_EQ(a.fit.pose.rz, b.fit.pose.rz);
       EXPECT_EQ(a.fit.pose.tx, b.fit.pose.tx);
+      EXPECT_EQ(a.fit.pose.ty, b.fit.pose.ty);
       EXPECT_EQ(a.fit.pose.scale, b.fit.pose.scale);
       EXPECT_EQ(a.fit.au, b.fit.au);
       EXPECT_TRUE(same_number(a.error, b.error));
