@@ -126,6 +126,11 @@ if(NOT CANDIDE_SANITIZE AND NOT CANDIDE_FUZZ)
     $<TARGET_FILE:candide> ${CANDIDE_ASSETS_DIR}/media/franck.mp4 ${CMAKE_CURRENT_BINARY_DIR}/gui/window_save)
   set_tests_properties(gui.window_save PROPERTIES TIMEOUT 300
     ENVIRONMENT "LP_NUM_THREADS=1;GALLIUM_DRIVER=llvmpipe")
+  # A job's end shows in a window nobody touches (window_job_end_test.sh: an export).
+  add_test(NAME gui.window_job_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui/window_job_end_test.sh
+    $<TARGET_FILE:candide> ${CANDIDE_ASSETS_DIR}/media/franck.mp4 ${CMAKE_CURRENT_BINARY_DIR}/gui/window_job_end)
+  set_tests_properties(gui.window_job_end PROPERTIES TIMEOUT 300
+    ENVIRONMENT "LP_NUM_THREADS=1;GALLIUM_DRIVER=llvmpipe")
 endif()
 endif()
 

@@ -3,7 +3,7 @@
 // backend, the keys through a KeyEventQueue (no tap is lost). The window draws only when
 // something changed: it sleeps in glfwWaitEvents when idle, draws a few frames after each
 // event (ImGui settles hover and popups over two or three), and at the display's rate while
-// a job runs or a picture is being decoded, never faster.
+// a job runs or a picture is being decoded, never faster, and one frame more after either ends.
 #include <glad/gl.h>
 #include <GLFW/glfw3.h>
 #include <chrono>
@@ -102,7 +102,10 @@ int run_window(std::unique_ptr<Session> session, cv::Size size, double autosave_
         app.request_quit();
         input.frames_to_draw = 3;
       }
-      if (app.needs_redraw() || !input.keys.empty()) input.frames_to_draw = std::max(input.frames_to_draw, 1);
+      // Two while busy, so that one more frame is drawn after the app stops being busy: a job
+      // ends part-way through a frame (an export is collected after the status line has been
+      // drawn), and the frame that collected it still shows it running.
+      if (app.needs_redraw() || !input.keys.empty()) input.frames_to_draw = std::max(input.frames_to_draw, 2);
       if (input.frames_to_draw > 0) {
         // No faster than the display shows frames (swap intervals are not kept under Xvfb or
         // by every driver): a faster loop during a run would only take the cores from the

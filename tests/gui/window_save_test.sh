@@ -15,18 +15,12 @@ fail() { echo "FAIL: $*" >&2; [[ -f $work/gui.log ]] && sed 's/^/  gui: /' "$wor
 for tool in Xvfb xdotool python3; do command -v "$tool" >/dev/null || fail "$tool is not installed"; done
 ln -s "$(realpath "$media")" "$work/videos/clip.mp4"
 
-exec 3< <(Xvfb -displayfd 1 -screen 0 1280x800x24 -nolisten tcp 2>"$work/xvfb.log")
-xvfb=$!
-trap 'kill "${gui:-}" 2>/dev/null || true; kill "$xvfb" 2>/dev/null || true' EXIT
-read -r -t 20 display <&3 || fail "Xvfb did not start: $(cat "$work/xvfb.log")"
-export DISPLAY=:$display
+source "$here/window_display.sh"
+start_display
 (cd "$work/started_here" && HOME=$work XDG_CONFIG_HOME=$work/config exec "$candide" gui "$work/videos/clip.mp4" \
   --size 1280x800 --frame-times "$work/times.csv" --autosave-seconds 600 >"$work/gui.log" 2>&1) &
 gui=$!
-win=$(timeout 30 xdotool search --sync --onlyvisible --name "Candide Studio" 2>/dev/null | head -1) ||
-  fail "the window did not appear"
-xdotool windowfocus --sync "$win"
-xdotool mousemove --window "$win" 600 788  # on the status line, away from every control
+find_window
 step() { kill -0 "$gui" 2>/dev/null || fail "the window quit before step '$1'"; }
 source "$here/window_settle.sh"
 settle
