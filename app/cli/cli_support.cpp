@@ -69,22 +69,6 @@ void check_fits_match_media(const FrameTable& table, const std::string& fits, in
   }
 }
 
-std::set<FrameStatus> parse_statuses(const std::string& text, const char* extra, bool* extra_given) {
-  std::set<FrameStatus> wanted;
-  bool named_extra = false;
-  std::stringstream in(text);
-  for (std::string w; std::getline(in, w, ',');) {
-    const std::string word(trim(w));
-    if (extra && word == extra) named_extra = true;
-    else if (!word.empty()) wanted.insert(frame_status_from_string(word));
-  }
-  if (extra_given) *extra_given = named_extra;
-  if (wanted.empty() && !named_extra)
-    throw InputError(std::string("--status wants a comma-separated list of key, adapted, propagated, redetected, lost, none") +
-                     (extra ? std::string(" (and ") + extra + ")" : std::string()) + ".");
-  return wanted;
-}
-
 void InitialFitOptions::add_to(CLI::App* cmd, bool detect_is_default) {
   auto* init = cmd->add_option("--init", fit_json, "Initial fit (JSON: rotation_deg, translation_px, scale, au, su)");
   auto* lm = cmd->add_option("--init-landmarks", landmarks,

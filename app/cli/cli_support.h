@@ -3,7 +3,6 @@
 #include <CLI/CLI.hpp>
 #include <Eigen/Core>
 #include <memory>
-#include <set>
 #include <string>
 
 #include "candide/geometry/fit.h"
@@ -44,12 +43,6 @@ struct InitialFitOptions {
 InputError no_face_at_start(const NoFaceFound& e);
 // Prints the start's notice and warnings to stderr, as the commands say them.
 void tell_start(const TrackStart& start);
-
-// --status A,B,… (train, export): the frame statuses a comma-separated list names, spaces
-// around each word ignored. `extra`, when given, is one more word the caller takes (export's
-// "unflagged"); *extra_given says whether it was there. Throws InputError for an unknown word
-// and for a list that names nothing.
-std::set<FrameStatus> parse_statuses(const std::string& text, const char* extra = nullptr, bool* extra_given = nullptr);
 
 // Options shared by fit and track: the model, the model folder, the exhaustive search and the
 // free units (both); the adapter and its error and the decoupled adapter's settings (track).

@@ -1,7 +1,7 @@
 // `candide train`: the texture model (PCA) and the AAM gradient from the accepted frames of
 // a per-frame table, written into a model folder for `track --model-dir`.
 #include <iostream>
-#include <set>
+#include "candide/export/frame_choice.h"
 
 #include "cli/cli_support.h"
 #include "cli/commands.h"
@@ -20,18 +20,25 @@ Runner add_train_command(CLI::App& app) {
   struct Options {
     std::string media, fits, status = "key,adapted", output, model;
     double variance = 0.95;
+    FrameChoice choice;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("train", "Train the texture model and the AAM gradient from fitted frames.");
   cmd->add_option("--media", o->media, "Video file or folder of images")->required();
   cmd->add_option("--fits", o->fits, "Per-frame CSV (from `candide track` or an export)")->required();
-  cmd->add_option("--status", o->status, "Which rows to train on (comma-separated statuses)")->capture_default_str();
+  cmd->add_option("--status", o->status,
+                  "Which rows to train on (comma-separated statuses; the word unflagged leaves out the rows the review "
+                  "check flagged)")
+      ->capture_default_str();
+  cmd->add_option("--review-flag", o->choice.review_flag, "With unflagged: the review distance above which a row is flagged")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   cmd->add_option("--variance", o->variance, "Fraction of texture variance the PCA keeps")
       ->check(CLI::Range(0.5, 1.0))->capture_default_str();
   cmd->add_option("--model", o->model, "Candide-3 .wfm file");
   cmd->add_option("-o,--output", o->output, "Model folder to write")->required();
   return [o]() {
-    const std::set<FrameStatus> wanted = parse_statuses(o->status);
+    choose_statuses(o->status, o->choice);
     const FrameTable table = read_frame_table(o->fits);
     const Model model = read_model_file(resolve_model_path(o->model));
     TrackerSettings settings;
@@ -48,7 +55,7 @@ Runner add_train_command(CLI::App& app) {
     std::vector<cv::Mat> frames;
     std::vector<Eigen::VectorXd> fits;
     for (const auto& row : table.rows) {
-      if (!wanted.count(row.status) || row.b.size() == 0) continue;
+      if (!o->choice.takes(row.status, row.frame, row.review) || row.b.size() == 0) continue;
       cv::Mat bgr;
       if (!source->read(row.frame, bgr)) {
         // An image of the folder that is damaged or of another size is named by the source.

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <sstream>
+#include <algorithm>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/objdetect.hpp>
 #include <opencv2/videoio.hpp>
@@ -75,6 +77,37 @@ TEST(TrackCli, TrainThenTrackWithTheAam) {
   EXPECT_EQ(t.rows.size(), 40u);
   EXPECT_EQ(t.rows[5].source, RecordSource::aam);
   EXPECT_EQ(read_pts(dir + "/pts/frame_000005.pts").cols(), 113);
+}
+
+// train --status takes the words export --status takes, through the same rule
+// (export/frame_choice.h): "unflagged" leaves out the rows the review check flagged. A
+// 4-frame track whose frame 2 is then marked as flagged (review 0.5, over the 0.08 flag).
+TEST(TrackCli, TrainLeavesOutTheFlaggedRows) {
+  const std::string dir = test::temp_dir("train_unflagged");
+  auto r = test::run_candide("track '" + media("franck.mp4") + "' --detect --frames 0:4 -o " + dir + "/fits.csv");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::stringstream in(test::read_text(dir + "/fits.csv")), out;
+  int review_column = -1;
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> cells;
+    std::stringstream row(line);
+    for (std::string c; std::getline(row, c, ',');) cells.push_back(c);
+    if (review_column < 0) review_column = int(std::find(cells.begin(), cells.end(), "review") - cells.begin());
+    else if (cells[0] == "2") cells[size_t(review_column)] = "0.5";
+    for (size_t i = 0; i < cells.size(); ++i) out << (i ? "," : "") << cells[i];
+    out << "\n";
+  }
+  test::write_text(dir + "/flagged.csv", out.str());
+  const std::string train = "train --media '" + media("franck.mp4") + "' --fits " + dir + "/flagged.csv -o " + dir;
+  r = test::run_candide(train + "/all --status adapted,propagated");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("trained on 4 frames"), std::string::npos) << r.out;
+  r = test::run_candide(train + "/unflagged --status adapted,propagated,unflagged");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("trained on 3 frames"), std::string::npos) << r.out;
+  r = test::run_candide(train + "/loose --status adapted,propagated,unflagged --review-flag 0.6");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("trained on 4 frames"), std::string::npos) << "0.5 is under a 0.6 flag: " << r.out;
 }
 
 TEST(TrackCli, BadInputIsOneSentenceAndNonZero) {

@@ -24,12 +24,15 @@ void choose_statuses(const std::string& text, FrameChoice& choice) {
   choice.statuses = wanted.empty() ? defaults.statuses : wanted;
 }
 
+bool FrameChoice::takes(FrameStatus status, int frame, double review) const {
+  // A frame never checked (NaN) is not flagged: NaN > review_flag is false.
+  return statuses.count(status) && frame >= begin && (end < 0 || frame < end) && !(unflagged && review > review_flag);
+}
+
 std::vector<const ProjectFrame*> chosen_frames(const Project& project, const FrameChoice& choice) {
   std::vector<const ProjectFrame*> chosen;
   for (const auto& f : project.frames)
-    if (choice.statuses.count(f.status) && f.frame >= choice.begin && (choice.end < 0 || f.frame < choice.end) &&
-        !(choice.unflagged && f.review > choice.review_flag))
-      chosen.push_back(&f);
+    if (choice.takes(f.status, f.frame, f.review)) chosen.push_back(&f);
   return chosen;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
-// Which of a project's fitted frames an export takes: by status (`--status`), leaving out the
+// Which fitted frames an export or a training takes: by status (`--status`), leaving out the
 // ones the review check flagged ("unflagged"), and within a frame range (`--frames A:B`).
-// The command line and the GUI's Export dialog choose through this one rule.
+// `candide export`, `candide train` and the GUI's Export dialog choose through this one rule.
 #include <set>
 #include <string>
 #include <vector>
@@ -18,6 +18,9 @@ struct FrameChoice {
   bool unflagged = false;     // leave out frames whose review distance exceeds review_flag
   double review_flag = 0.08;  // (track/review_check.h)
   int begin = 0, end = -1;    // frames [begin, end); end −1: to the last
+
+  // Whether a frame of this status, number and review distance (NaN: not checked) is taken.
+  bool takes(FrameStatus status, int frame, double review) const;
 };
 
 // `--status` text: comma-separated statuses, and the word "unflagged" among them; alone,
