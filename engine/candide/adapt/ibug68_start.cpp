@@ -20,6 +20,15 @@ const std::vector<double>& ibug68_fit_weights() {
   return w;
 }
 
+const std::vector<double>& ibug68_rotation_weights() {
+  static const std::vector<double> w = [] {
+    std::vector<double> v = ibug68_fit_weights();
+    for (int k = 0; k <= 16; ++k) v[k] = 0;  // the jaw contour, a silhouette
+    return v;
+  }();
+  return w;
+}
+
 double ibug68_shape_pull(double scale) {
   const double noise = kIbug68PointNoise * scale;
   return noise * noise / (kShapeUnitSpread * kShapeUnitSpread);
@@ -45,7 +54,15 @@ LandmarkFitResult fit_ibug68(const ShapeBasis& basis, const Eigen::Matrix2Xd& po
     shape.emplace();
     shape->pull = ibug68_shape_pull(first.b[5]);
   }
-  return fit_blended_landmarks(basis, blend, points, &ibug68_fit_weights(), first.b, shape, prior);
+  // The pitch and yaw from the flesh points alone (the jaw contour left out), then every point
+  // with that pitch and yaw held: the contour places the rest (roll, scale, the units, σ).
+  const LandmarkFitResult turn = fit_blended_landmarks(basis, blend, points, &ibug68_rotation_weights(), first.b, shape, prior);
+  LandmarkPrior held = prior;
+  const double noise = kIbug68PointNoise * first.b[5];
+  held.pitch_pull = held.yaw_pull = noise * noise / (kIbug68HeldRotation * kIbug68HeldRotation);
+  held.pitch_centre = turn.b[0];
+  held.yaw_centre = turn.b[1];
+  return fit_blended_landmarks(basis, blend, points, &ibug68_fit_weights(), turn.b, shape, held);
 }
 
 Fit fit_from_ibug68(const ShapeBasis& basis, const Eigen::Matrix2Xd& points, bool solve_shape) {

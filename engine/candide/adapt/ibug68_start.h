@@ -19,6 +19,14 @@ namespace candide {
 // they count least (0.5, 0.4, 0.25).
 const std::vector<double>& ibug68_fit_weights();
 
+// The same with the jaw contour at 0: the weights the start's pitch and yaw are read with. The
+// contour is where the cheek and jaw turn away from the camera, so under a turn it slides over
+// the flesh while the Candide vertices it is mapped to do not: with the contour, the pitch and
+// yaw of rendered heads turned by a known amount (synth --truth-pose, 292 frames) were read
+// 0.53 and 0.67 of the way, without it 0.62 and 0.89; the contour also moved the pitch of
+// upright video faces by 8° (candide_start_terms stages/turned, "jaw w" rows).
+const std::vector<double>& ibug68_rotation_weights();
+
 // The weight μ of the shape prior μ‖σ‖² when σ is fitted to a detector's 68 points: the
 // maximum a posteriori weight (noise/spread)², with a weight-1 point off by kIbug68PointNoise
 // model units per image axis (the residual of the start's fit on real photos, about 0.04 of
@@ -38,14 +46,20 @@ double ibug68_shape_pull(double scale);
 // kIbug68UnitSpread about the neutral face. One view cannot tell a short nose or chin from
 // a head tipped back, nor a short chin from a closed jaw: with a prior on σ only, those
 // proportions went into the pitch (upright faces read −10° to −25°) and the AUs (closed mouths
-// opened, units on their bounds). Measured on real frontal portraits (tests/bench/start_terms):
-// the pitch spread trades the upright reading against a turned one (3°: the pitch of rendered
-// heads turned by a known ±20° is read 0.25 of the way instead of 0.41: `candide_start_terms
-// turned`); no yaw prior, since the 2D points pin the yaw (its reading follows a known turn
-// with slope 1.0) and a prior only cost turned faces.
-inline constexpr double kIbug68PitchSpread = 3.0;
+// opened, units on their bounds). The pitch spread trades the upright reading against a
+// turned one, so it is the widest that reads the calibration stills of model/ibug68_mapping.cpp
+// upright (median within ±4°), chosen on those alone with the jaw contour left out
+// (`candide_start_terms stages`, "jaw w 0.00" rows): no prior −5.0°, 7° −3.4°, 5° −2.5°,
+// 3° −1.2°; the pitch of rendered heads at a known turn (`candide_start_terms turned`) is then
+// read 0.62, 0.45, 0.36, 0.21 of the way. No yaw prior, since the 2D points pin the yaw
+// without the contour (slope 0.89) and a prior only cost turned faces.
+inline constexpr double kIbug68PitchSpread = 7.0;
 inline constexpr double kIbug68UnitSpread = 0.5;
 LandmarkPrior ibug68_start_prior(double scale);
+
+// How closely the start's second fit (every point, the jaw contour too) holds the pitch and yaw
+// the first (without the contour) found, as a prior spread in degrees.
+inline constexpr double kIbug68HeldRotation = 0.1;
 
 // Fits 2×68 points: pose and AUs first, then (with `solve_shape`) σ with them, from there,
 // under the priors above. `shape`: also solve σ (see ShapeUnitSolve); the result's σ is then set

@@ -50,7 +50,7 @@ struct Problem {
     shape_into(q, g);
     const Eigen::Matrix2Xd l = landmarks(project(pose_of(q), g));
     double c = ((l - target).colwise().squaredNorm().transpose().array() * w.array()).sum();
-    c += prior.pitch_pull * q[0] * q[0] + prior.yaw_pull * q[1] * q[1];
+    c += prior.pitch_pull * std::pow(q[0] - prior.pitch_centre, 2) + prior.yaw_pull * std::pow(q[1] - prior.yaw_centre, 2);
     c += prior.unit_pull * q.segment(kPoseParams, k).squaredNorm();
     return m ? c + shape->pull * (q.tail(m) - sigma0).squaredNorm() : c;
   }
@@ -169,11 +169,11 @@ MarquardtResult minimise(const Problem& pr, const Eigen::VectorXd& b) {
       ne.H.bottomRightCorner(pr.m, pr.m).diagonal().array() += pr.shape->pull;
       ne.g.tail(pr.m) += pr.shape->pull * (q.tail(pr.m) - pr.sigma0);
     }
-    // The prior μ θ² and μα‖α‖²: μ on H's diagonal, μ times the value in the gradient.
+    // The prior μ (θ − c)² and μα‖α‖²: μ on H's diagonal, μ times the miss in the gradient.
     ne.H(0, 0) += pr.prior.pitch_pull;
     ne.H(1, 1) += pr.prior.yaw_pull;
-    ne.g[0] += pr.prior.pitch_pull * q[0];
-    ne.g[1] += pr.prior.yaw_pull * q[1];
+    ne.g[0] += pr.prior.pitch_pull * (q[0] - pr.prior.pitch_centre);
+    ne.g[1] += pr.prior.yaw_pull * (q[1] - pr.prior.yaw_centre);
     ne.H.diagonal().segment(kPoseParams, pr.k).array() += pr.prior.unit_pull;
     ne.g.segment(kPoseParams, pr.k) += pr.prior.unit_pull * q.segment(kPoseParams, pr.k);
     // A unit held at a bound that the gradient pushes further out stays put this step.

@@ -33,8 +33,9 @@ struct ShapeUnitSolve {
   double pull = 1.0;           // μ
 };
 
-// A Gaussian prior about the upright, frontal, neutral face: the cost gains μx θx² + μy θy²
-// (pitch and yaw in degrees, μ in pixels² per degree²) and μα ‖α‖² (the free animation
+// A Gaussian prior about the upright, frontal, neutral face: the cost gains μx (θx − cx)² +
+// μy (θy − cy)² (pitch and yaw in degrees, μ in pixels² per degree²; the centre c is 0, the
+// upright view, unless a fit holds a rotation found before) and μα ‖α‖² (the free animation
 // units). A single view's 2D points pin the pitch of a near-frontal face only weakly against
 // the person's proportions (a short nose reads as a head tipped back, a short chin as a
 // closed jaw), and the shape units carry a prior while these had none, so every proportion
@@ -43,6 +44,7 @@ struct LandmarkPrior {
   double pitch_pull = 0;  // μx
   double yaw_pull = 0;    // μy
   double unit_pull = 0;   // μα
+  double pitch_centre = 0, yaw_centre = 0;  // cx, cy (degrees)
 };
 
 // Minimises Σ_i w_i ‖p_i(b) − target_i‖² over b by Levenberg–Marquardt on the analytic

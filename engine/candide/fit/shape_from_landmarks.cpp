@@ -46,10 +46,11 @@ struct Joint {
     const Eigen::Matrix2Xd l = landmarks(project(pose_of(q.segment(frame_offset(f), nb)), g));
     return ((l - target[f]).colwise().squaredNorm().transpose().array() * w[f].array()).sum();
   }
-  // μx θx² + μy θy² + μα‖α‖² of frame f.
+  // μx (θx − cx)² + μy (θy − cy)² + μα‖α‖² of frame f.
   double frame_prior_cost(const Eigen::VectorXd& q, int f) const {
     const auto b = q.segment(frame_offset(f), nb);
-    return frame_prior.pitch_pull * b[0] * b[0] + frame_prior.yaw_pull * b[1] * b[1] +
+    return frame_prior.pitch_pull * std::pow(b[0] - frame_prior.pitch_centre, 2) +
+           frame_prior.yaw_pull * std::pow(b[1] - frame_prior.yaw_centre, 2) +
            frame_prior.unit_pull * b.tail(nb - kPoseParams).squaredNorm();
   }
   double data_cost(const Eigen::VectorXd& q) const {
@@ -117,7 +118,10 @@ Normal normal_equations(const Joint& jp, const Eigen::VectorXd& q, const Eigen::
     mu[1] = jp.frame_prior.yaw_pull;
     mu.tail(jp.nb - kPoseParams).setConstant(jp.frame_prior.unit_pull);
     ne.ff.back().diagonal() += mu;
-    ne.gf.back() += mu.cwiseProduct(bf);
+    Eigen::VectorXd centre = Eigen::VectorXd::Zero(jp.nb);
+    centre[0] = jp.frame_prior.pitch_centre;
+    centre[1] = jp.frame_prior.yaw_centre;
+    ne.gf.back() += mu.cwiseProduct(bf - centre);
     ne.ss.noalias() += Js.transpose() * Js;
     ne.gs.noalias() += Js.transpose() * r;
   }

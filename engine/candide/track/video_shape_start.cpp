@@ -29,11 +29,13 @@ std::vector<int> shape_sample_frames(int start, int count, double seconds, doubl
 namespace {
 
 // A frame's points as the fit over many frames takes them: each weighted as the one-frame
-// start weights it, its pose and AUs starting from its own one-frame fit under the mean shape.
+// start weighs them when it reads the pitch and yaw (the jaw contour, a silhouette that slides
+// over the face as it turns, left out: adapt/ibug68_start.h), its pose and AUs starting from
+// its own one-frame fit under the mean shape.
 LandmarkFrame landmark_frame(const ShapeBasis& mean_shape, const Eigen::Matrix2Xd& points) {
   LandmarkFrame lf;
   lf.points = points;
-  lf.weights = ibug68_fit_weights();
+  lf.weights = ibug68_rotation_weights();
   lf.start = fit_ibug68(mean_shape, points, false).b;
   return lf;
 }

@@ -27,6 +27,7 @@
 #include <Eigen/SVD>
 #include <map>
 #include <numeric>
+#include <optional>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -133,6 +134,7 @@ struct Variant {
   bool pose_only = false;
   double pitch_sd = 0, yaw_sd = 0;  // degrees; 0: no prior. μ = (noise px / sd)²
   double au_sd = 0;                 // the AUs' spread; 0: no prior
+  bool slide_jaw = false;           // the jaw contour as a silhouette: each jaw target slid along dlib's contour
 };
 
 static std::vector<double> weights_with(std::vector<std::pair<int, int>> zero_ranges) {
@@ -140,6 +142,23 @@ static std::vector<double> weights_with(std::vector<std::pair<int, int>> zero_ra
   for (auto [a, b] : zero_ranges)
     for (int k = a; k <= b; ++k) w[k] = 0;
   return w;
+}
+
+// The start's weights with the jaw contour (0–16) at weight `jaw`.
+static std::vector<double> jaw_weighted(double jaw) {
+  std::vector<double> w = ibug68_fit_weights();
+  for (int k = 0; k <= 16; ++k) w[k] = jaw;
+  return w;
+}
+
+// The jaw weight against the pitch prior: σ fitted, AU sd 0.5, each jaw weight and pitch sd.
+static void add_jaw_sweep(std::vector<Variant>& variants) {
+  for (double jaw : {0.1, 0.05, 0.0})
+    for (double sd : {0.0, 7.0, 5.0, 3.0}) {
+      char name[96];
+      std::snprintf(name, sizeof name, "σ fitted, jaw w %.2f, pitch sd %.0f, AU sd 0.5", jaw, sd);
+      variants.push_back({name, jaw_weighted(jaw), true, 1, false, sd, 0, 0.5});
+    }
 }
 
 static double median(std::vector<double> v) {
@@ -171,6 +190,27 @@ static LandmarkFitResult fit_variant(const Variant& v, const ShapeBasis& basis, 
     s.pull = ibug68_shape_pull(r.b[5]) * v.pull_scale;
     r = fit_blended_landmarks(basis, blend, p, &v.w, r.b, s, prior);
   }
+  // The silhouette: each jaw point's target is the point of dlib's contour (0–16) nearest the
+  // fit's mapped point, and the fit is solved again, until the targets settle (a point-to-curve
+  // distance by iterated closest points).
+  for (int it = 0; v.slide_jaw && it < 10; ++it) {
+    ShapeBasis shaped = basis;
+    if (r.sigma.size()) shaped.set_shape_parameters(r.sigma);
+    const Eigen::Matrix2Xd l = project_parameters(r.b, shaped) * blend.transpose();
+    Eigen::Matrix2Xd t = p;
+    for (int k = 0; k <= 16; ++k) {
+      double best = HUGE_VAL;
+      for (int a = 0; a < 16; ++a) {
+        const Eigen::Vector2d e = p.col(a + 1) - p.col(a);
+        const double u = std::clamp((l.col(k) - p.col(a)).dot(e) / e.squaredNorm(), 0.0, 1.0);
+        const Eigen::Vector2d q = p.col(a) + u * e;
+        if ((q - l.col(k)).squaredNorm() < best) { best = (q - l.col(k)).squaredNorm(); t.col(k) = q; }
+      }
+    }
+    std::optional<ShapeUnitSolve> s;
+    if (v.shape) { s.emplace(); s->pull = ibug68_shape_pull(r.b[5]) * v.pull_scale; }
+    r = fit_blended_landmarks(basis, blend, t, &v.w, r.b, s, prior);
+  }
   return r;
 }
 
@@ -200,6 +240,13 @@ static int stages(const std::string& pts_path, const char* blend_path) {
       {"σ fitted pull/10, pitch sd 1°", ibug68_fit_weights(), true, 0.1, false, 1},
       {"σ fitted pull/10, pitch sd 0.5°", ibug68_fit_weights(), true, 0.1, false, 0.5},
       {"σ=0, jaw out", weights_with({{0, 16}})},
+      {"σ fitted, jaw slid", ibug68_fit_weights(), true, 1, false, 0, 0, 0, true},
+      {"σ fitted, jaw slid, AU sd 0.5", ibug68_fit_weights(), true, 1, false, 0, 0, 0.5, true},
+      {"σ fitted, jaw slid, pitch sd 3°, AU sd 0.5", ibug68_fit_weights(), true, 1, false, 3, 0, 0.5, true},
+      {"σ fitted, jaw out", weights_with({{0, 16}}), true},
+      {"σ fitted, jaw out, AU sd 0.5", weights_with({{0, 16}}), true, 1, false, 0, 0, 0.5},
+      {"σ fitted, jaw out, pitch sd 5°, AU sd 0.5", weights_with({{0, 16}}), true, 1, false, 5, 0, 0.5},
+      {"σ fitted, jaw out, pitch sd 3°, AU sd 0.5", weights_with({{0, 16}}), true, 1, false, 3, 0, 0.5},
       {"σ=0, inner lips out", weights_with({{60, 67}})},
       {"σ=0, brows out", weights_with({{17, 26}})},
       {"σ=0, nose ridge out", weights_with({{27, 29}})},
@@ -207,6 +254,7 @@ static int stages(const std::string& pts_path, const char* blend_path) {
       {"σ=0, pose only (no AUs)", ibug68_fit_weights(), false, 1, true},
       {"σ=0, eyes+nose base+mouth corners", weights_with({{0, 29}, {37, 38}, {40, 41}, {43, 44}, {46, 47}, {49, 53}, {55, 67}})},
   };
+  add_jaw_sweep(variants);
   std::printf("| variant | median rx | median |rx| | >12° | median ry | median jaw | bound | resid/d |\n|---|---|---|---|---|---|---|---|\n");
   for (const Variant& v : variants) {
     std::vector<double> rx, arx, ry, jaw, res;
@@ -575,8 +623,16 @@ static int turned(const std::string& pts_path, const std::string& truth_path, co
   variants.push_back({"σ fitted, pitch sd 3, yaw sd 3", ibug68_fit_weights(), true, 1, false, 3, 3});
   variants.push_back({"σ = 0", ibug68_fit_weights()});
   variants.push_back({"σ = 0, jaw out", weights_with({{0, 16}})});
+  variants.push_back({"σ fitted, jaw slid", ibug68_fit_weights(), true, 1, false, 0, 0, 0, true});
+  variants.push_back({"σ fitted, jaw slid, AU sd 0.5", ibug68_fit_weights(), true, 1, false, 0, 0, 0.5, true});
+  variants.push_back({"σ fitted, jaw slid, pitch sd 3, AU sd 0.5", ibug68_fit_weights(), true, 1, false, 3, 0, 0.5, true});
+  variants.push_back({"σ fitted, jaw out", weights_with({{0, 16}}), true});
+  variants.push_back({"σ fitted, jaw out, AU sd 0.5", weights_with({{0, 16}}), true, 1, false, 0, 0, 0.5});
+  variants.push_back({"σ fitted, jaw out, pitch sd 5, AU sd 0.5", weights_with({{0, 16}}), true, 1, false, 5, 0, 0.5});
+  variants.push_back({"σ fitted, jaw out, pitch sd 3, AU sd 0.5", weights_with({{0, 16}}), true, 1, false, 3, 0, 0.5});
   variants.push_back({"σ = 0, all w 1", std::vector<double>(68, 1.0)});
   variants.push_back({"σ fitted, pull/100", ibug68_fit_weights(), true, 0.01});
+  add_jaw_sweep(variants);
   std::printf("| variant | mean |Δrx| | mean |Δrx| where |rx| > 10° | slope rx | mean |Δry| | mean |Δry| where |ry| > 15° | slope ry | frames |\n|---|---|---|---|---|---|---|---|\n");
   for (const Variant& v : variants) {
     double ex = 0, ey = 0, exb = 0, eyb = 0;
