@@ -135,6 +135,7 @@ struct Variant {
   double pitch_sd = 0, yaw_sd = 0;  // degrees; 0: no prior. μ = (noise px / sd)²
   double au_sd = 0;                 // the AUs' spread; 0: no prior
   bool slide_jaw = false;           // the jaw contour as a silhouette: each jaw target slid along dlib's contour
+  bool engine = false;              // the engine's start itself (fit_ibug68, σ fitted); the rest unused
 };
 
 static std::vector<double> weights_with(std::vector<std::pair<int, int>> zero_ranges) {
@@ -178,6 +179,7 @@ static Eigen::MatrixXd read_blend(const char* path) {
 
 static LandmarkFitResult fit_variant(const Variant& v, const ShapeBasis& basis, const Eigen::MatrixXd& blend,
                                      const Eigen::Matrix2Xd& p) {
+  if (v.engine) return fit_ibug68(basis, p, true);
   LandmarkFitResult r = fit_blended_landmarks(basis, blend, p, &v.w);
   LandmarkPrior prior;
   const double noise = kIbug68PointNoise * r.b[5];
@@ -221,6 +223,7 @@ static int stages(const std::string& pts_path, const char* blend_path) {
   ShapeBasis rigid(model, {});
   const Eigen::MatrixXd blend = read_blend(blend_path);
   std::vector<Variant> variants = {
+      {"the engine's start (fit_ibug68)", {}, true, 1, false, 0, 0, 0, false, true},
       {"σ=0", ibug68_fit_weights()},
       {"σ fitted (the start)", ibug68_fit_weights(), true},
       {"σ fitted, pull/100", ibug68_fit_weights(), true, 0.01},
@@ -616,7 +619,7 @@ static int turned(const std::string& pts_path, const std::string& truth_path, co
     while (in >> name >> a >> b >> c) truth[name] = {a, b, c};
   }
   const std::vector<Face> faces = read_points(pts_path);
-  std::vector<Variant> variants;
+  std::vector<Variant> variants = {{"the engine's start (fit_ibug68)", {}, true, 1, false, 0, 0, 0, false, true}};
   for (double sd : {0.0, 10.0, 5.0, 3.0, 2.0, 1.0})
     variants.push_back({"σ fitted, pitch sd " + std::to_string(sd), ibug68_fit_weights(), true, 1, false, sd});
   variants.push_back({"σ fitted, pitch sd 3, AU sd 0.5 (the start)", ibug68_fit_weights(), true, 1, false, 3, 0, 0.5});
