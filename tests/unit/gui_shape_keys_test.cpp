@@ -7,7 +7,8 @@
 // no range (KeyRefit.AMouthWidthChangeIsTakenBackToTheModelsFloor). The re-fit minimises
 // the largest move (fit/key_refit.h), so what is asserted is that it gets within 0.6 px,
 // against 3.6 px from the shape change alone and 1.0 px for the least-squares re-fit it
-// replaces; the script expects the status line to report the largest move (0.5… px). The
+// replaces; the script expects the status line to report the largest move (0.5… px from the start before
+// it read the rotation without the jaw contour, 0.600 px since). The
 // 0.5 px target is reported as below the model's floor (README, "The
 // annotation GUI").
 #include <gtest/gtest.h>
