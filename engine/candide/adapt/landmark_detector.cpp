@@ -12,7 +12,7 @@
 #include <sstream>
 
 #include "candide/adapt/hog_face_detector_data.h"
-#include "candide/adapt/landmark_cascade_file.h"
+#include "candide/adapt/landmark_cascade_cache.h"
 #include "candide/util/input_error.h"
 
 namespace candide {
@@ -73,7 +73,7 @@ LandmarkDetector::LandmarkDetector(const std::string& file) {
   if (!std::filesystem::is_regular_file(file, ec))
     throw InputError("The landmark detector's model '" + file + "' is missing; " + install_hint() + ".");
   std::string why;
-  std::optional<LandmarkCascade> cascade = read_landmark_cascade(file, &why);
+  std::optional<LandmarkCascade> cascade = cached_landmark_cascade(file, &why);
   if (!cascade)
     throw InputError("The landmark detector's model '" + file + "' cannot be read (" + why + "); " + install_hint() + ".");
   if (cascade->parts() != 68)
