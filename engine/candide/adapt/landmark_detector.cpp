@@ -123,24 +123,21 @@ std::optional<LandmarkDetection> LandmarkDetector::detect(const cv::Mat& frame, 
 
 namespace {
 
-// The shared detector, being read or read: started by load_landmark_detector_ahead() on its
-// own thread, or by the first shared_landmark_detector() on the caller's.
-std::shared_future<std::shared_ptr<const LandmarkDetector>> shared_detector(std::launch how) {
+// The shared detector, read by the first call on the caller's thread; its failure is kept
+// and thrown again by every later call.
+std::shared_future<std::shared_ptr<const LandmarkDetector>> shared_detector() {
   static std::mutex mutex;
   static std::shared_future<std::shared_ptr<const LandmarkDetector>> detector;
   std::lock_guard<std::mutex> lock(mutex);
   if (!detector.valid())
-    detector = std::async(how, [] { return std::make_shared<const LandmarkDetector>(shape_predictor_path()); }).share();
+    detector = std::async(std::launch::deferred, [] { return std::make_shared<const LandmarkDetector>(shape_predictor_path()); })
+                   .share();
   return detector;
 }
 
 }  // namespace
 
-void load_landmark_detector_ahead() {
-  if (shape_predictor_available()) shared_detector(std::launch::async);
-}
-
-const LandmarkDetector& shared_landmark_detector() { return *shared_detector(std::launch::deferred).get(); }
+const LandmarkDetector& shared_landmark_detector() { return *shared_detector().get(); }
 
 cv::Rect face_box_around(const Eigen::Matrix2Xd& ibug68) {
   const Eigen::Matrix2Xd inner = ibug68.rightCols(68 - 17);  // without the jaw line, 0–16

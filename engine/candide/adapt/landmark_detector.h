@@ -61,15 +61,10 @@ cv::Rect face_box_around(const Eigen::Matrix2Xd& ibug68);
 // True when the shape predictor file exists (then --detect uses landmarks by default).
 bool shape_predictor_available();
 
-// One detector shared by the whole process, read on first use (the file is 95 MB; about 45 ms
-// of CPU), or waited for when load_landmark_detector_ahead() started reading it. Throws like
-// the constructor (every call, once it failed).
+// One detector shared by the whole process, read on first use (from the cache of the model
+// in its own layout, adapt/landmark_cascade_cache.h: about 7 ms of CPU; the first read of the
+// 95 MB file itself about 0.15 s). Throws like the constructor (every call, once it failed).
 const LandmarkDetector& shared_landmark_detector();
-
-// Starts reading the shared detector on its own thread, so that a start that will need it
-// (a track's first frame: opening the video, decoding and detecting the face) does its other
-// work meanwhile. Does nothing when the model file is missing or the reading already began.
-void load_landmark_detector_ahead();
 
 // The distance between the outer eye corners (iBUG 36 and 45) of 68 points: the unit that
 // landmark errors are given in.
