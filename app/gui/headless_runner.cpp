@@ -13,6 +13,7 @@
 
 #include "gui/gui_runners.h"
 #include "gui/imgui_gl_renderer.h"
+#include "gui/script_host.h"
 #include "gui/gui_style.h"
 #include "gui/studio_app.h"
 #include "candide/io/atomic_file.h"
@@ -65,12 +66,13 @@ int run_headless(std::unique_ptr<Session> session, const std::string& script_pat
   std::string quit_early;  // why the run fails: the session quit with steps unplayed
   {
     StudioApp app(std::move(session), StudioOptions{true, out_dir, autosave_seconds});
+    StudioScriptHost host(app, out_dir);  // what the script reads of the app and asks of it
     KeyEventQueue keys;  // a script's "tap" goes through it, as a window's keys do
     bool more = true;
     // Two frames after the last step, so its effect is drawn and any last request served.
     for (int index = 0, tail = 2; more || tail-- > 0; ++index) {
       const auto t0 = std::chrono::steady_clock::now();
-      more = player.feed(io, app, keys);
+      more = player.feed(io, host, keys);
       if (!keys.empty()) keys.apply(io);
       ImGui::NewFrame();
       app.frame();
@@ -82,8 +84,8 @@ int run_headless(std::unique_ptr<Session> session, const std::string& script_pat
       glFinish();
       const bool job = app.job_running();
       rows.push_back({index, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count(),
-                      job, app.session().current, app.shown_frame(), app.mesh_frame()});
-      for (const std::string& name : app.take_screenshot_requests()) {
+                      job, app.session().current, app.view().shown_frame, app.view().mesh_frame});
+      for (const std::string& name : host.take_screenshot_requests()) {
         const std::string path = (fs::path(out_dir) / (name + ".png")).string();
         // ImGui draws the GL way up (row 0 at the bottom); the PNG wants the top row first.
         cv::Mat shot;

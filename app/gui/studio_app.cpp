@@ -7,8 +7,6 @@
 #include "gui/gui_layout.h"
 #include "gui/gui_style.h"
 #include "gui/widget_registry.h"
-#include "candide/io/shape_sidecar.h"
-#include "candide/io/atomic_file.h"
 
 namespace candide::gui {
 
@@ -107,56 +105,6 @@ void StudioApp::draw_timeline_panel() {
     if (w >= 0) go_to(w), set_status(describe_worst(w));
     else set_status("No scored frame to jump to yet.");
   }
-}
-
-std::optional<ImVec2> StudioApp::vertex_on_screen(int vertex) const {
-  const int f = session_->current;
-  if (!view_.valid || !session_->has_fit(f) || vertex < 0 || vertex >= session_->model().vertex_count())
-    return std::nullopt;
-  const Eigen::Matrix2Xd p = session_->vertices(f);
-  return view_.transform.to_screen(p(0, vertex), p(1, vertex));
-}
-
-std::optional<ImVec2> StudioApp::vertex_in_image(int vertex) const {
-  const int f = session_->current;
-  if (!session_->has_fit(f) || vertex < 0 || vertex >= session_->model().vertex_count()) return std::nullopt;
-  const Eigen::Matrix2Xd p = session_->vertices(f);
-  return ImVec2(float(p(0, vertex)), float(p(1, vertex)));
-}
-
-bool StudioApp::view_settled() const {
-  // Shown, and the decoder quiet, so what a screenshot holds does not depend on timing.
-  return view_.shown_frame == session_->current && session_->cache().idle();
-}
-
-std::optional<ImVec2> StudioApp::image_to_screen(double x, double y) const {
-  if (!view_.valid) return std::nullopt;
-  return view_.transform.to_screen(x, y);
-}
-
-void StudioApp::save_project_as(const std::string& name) {
-  const fs::path p = fs::path(name).is_absolute() ? fs::path(name) : fs::path(options_.out_dir) / name;
-  session_->save(p.string());
-  set_status("Saved " + p.filename().string() + ".");
-}
-
-void StudioApp::save_status(const std::string& name) {
-  const fs::path p = fs::path(name).is_absolute() ? fs::path(name) : fs::path(options_.out_dir) / name;
-  write_file_atomically(p.string(), status_ + "\n");
-}
-
-void StudioApp::export_frame_table(const std::string& name) {
-  const fs::path p = fs::path(name).is_absolute() ? fs::path(name) : fs::path(options_.out_dir) / name;
-  FrameTable table;
-  table.au_codes = session_->basis().unit_codes();
-  table.rows = session_->frames();
-  write_frame_table_with_shape(p.string(), table, session_->basis());
-}
-
-std::vector<std::string> StudioApp::take_screenshot_requests() {
-  std::vector<std::string> out;
-  out.swap(screenshots_);
-  return out;
 }
 
 }  // namespace candide::gui

@@ -1,7 +1,7 @@
 #pragma once
 // StudioApp: the annotation GUI, one Dear ImGui frame at a time. The same object runs in a
-// GLFW window and headless on OSMesa (driven by a ScriptPlayer): the runners only differ in
-// where input comes from and where the pixels go. Each panel is drawn by its own file:
+// GLFW window and headless on OSMesa (a ScriptPlayer driving it through the runner's
+// script_host.h): the runners only differ in where input comes from and where the pixels go. Each panel is drawn by its own file:
 // toolbar.cpp, viewport_panel.cpp, fit_panel.cpp, timeline_panel.cpp, help_overlay.cpp;
 // keys are in shortcuts.cpp, actions (auto-fit, propagate, undo, save) in studio_actions.cpp.
 // Each panel's state is its own struct (view_state.h, drag_state.h, texture_panel_state.h,
@@ -21,7 +21,6 @@
 #include "gui/frame_time_stats.h"
 #include "gui/run_comparison.h"
 #include "gui/run_state.h"
-#include "gui/script_player.h"
 #include "gui/session.h"
 #include "gui/texture_panel_state.h"
 #include "gui/timeline_panel.h"
@@ -40,11 +39,11 @@ struct StudioOptions {
 // The Train status line's warning for a model its key frames are too few for; empty if not.
 std::string too_few_keys_warning(const TextureModel& texture);
 
-class StudioApp : public ScriptHost {
+class StudioApp {
  public:
   // Needs a current GL context (it creates the scene renderer).
   StudioApp(std::unique_ptr<Session> session, StudioOptions options);
-  ~StudioApp() override;
+  ~StudioApp();
 
   // Builds the whole UI for one frame, between ImGui::NewFrame and ImGui::Render. The frame
   // view's scene is drawn when the draw data is rendered (view_scene.h), so the app must
@@ -63,26 +62,16 @@ class StudioApp : public ScriptHost {
   // Called by the runner when the window closes: autosaves unsaved work.
   void shutdown();
 
-  // ---- ScriptHost
-  bool job_running() const override { return jobs_.job != nullptr || export_.running(); }
-  std::optional<ImVec2> vertex_on_screen(int vertex) const override;
-  std::optional<ImVec2> vertex_in_image(int vertex) const override;
-  std::optional<ImVec2> image_to_screen(double x, double y) const override;
-  std::optional<ImVec2> mesh_centre_on_screen() const override;
-  void request_screenshot(const std::string& name) override { screenshots_.push_back(name); }
-  bool view_settled() const override;
-  int job_frames_done() const override { return jobs_.job ? jobs_.job->done() : -1; }
-  void save_project_as(const std::string& name) override;
-  void export_frame_table(const std::string& name) override;
-  std::string status_line() const override { return status_; }
-  void save_status(const std::string& name) override;
-  // Screenshot names requested for the frame just drawn (the runner writes them).
-  std::vector<std::string> take_screenshot_requests();
-
+  // What the runners and the headless script host (script_host.h) read and do.
+  bool job_running() const { return jobs_.job != nullptr || export_.running(); }
+  int job_frames_done() const { return jobs_.job ? jobs_.job->done() : -1; }  // -1 without a job
+  const std::string& status_line() const { return status_; }
+  void set_status(const std::string& text) { status_ = text; }
   Session& session() { return *session_; }
-  // The frame whose picture the view drew last (it lags the current frame while decoding).
-  int shown_frame() const { return view_.shown_frame; }
-  int mesh_frame() const { return view_.mesh_frame; }
+  const Session& session() const { return *session_; }
+  // Where the view put the image last frame, and which frame's picture and mesh it drew
+  // (the picture lags the current frame while decoding).
+  const ViewState& view() const { return view_; }
 
  private:
   // panels
@@ -155,7 +144,6 @@ class StudioApp : public ScriptHost {
   // An undo step for the current frame's change since `before`, and for σ's since
   // *sigma_before when given; nothing when nothing changed.
   void push_step(const std::string& label, const FrameRecord& before, const Eigen::VectorXd* sigma_before = nullptr);
-  void set_status(const std::string& text) { status_ = text; }
   // True (and the reason in the status line) when a run is in progress, so `action` cannot
   // start; the run's closing status names it again.
   bool refused_during_run(const char* action);
@@ -171,7 +159,6 @@ class StudioApp : public ScriptHost {
 
   ViewState view_;
   DragState drag_;  // one drag or slider edit is one undo step
-  MeshRing mesh_ring() const;
   void end_vertex_drag();  // the drag's undo step: its frame, its pin, σ and the other key frames' re-fits
   // After σ changed from old_basis' σ to the session's: every key frame but `except` gets the
   // pose and AUs that put its vertices back where the person approved them; the changes join
@@ -210,7 +197,6 @@ class StudioApp : public ScriptHost {
   FrameListState frame_list_;
 
   std::string status_;
-  std::vector<std::string> screenshots_;
   FrameTimeStats frame_time_;
 };
 

@@ -13,6 +13,7 @@
 #include "gui/drag_target.h"
 #include "gui/gui_style.h"
 #include "gui/studio_app.h"
+#include "gui/viewport_panel.h"
 #include "gui/view_scene.h"
 #include "gui/widget_registry.h"
 #include "candide/fit/drag_fit.h"
@@ -31,26 +32,20 @@ constexpr double kWheelScaleStep = 1.05;
 
 }  // namespace
 
-MeshRing StudioApp::mesh_ring() const {
+MeshRing mesh_ring(const ViewState& view, const Session& session) {
   MeshRing ring;
-  const int f = session_->current;
-  if (!view_.valid || view_.mesh_frame != f) return ring;  // the handles act on the mesh in view
-  const Eigen::Matrix2Xd p = session_->vertices(f);
+  const int f = session.current;
+  if (!view.valid || view.mesh_frame != f) return ring;  // the handles act on the mesh in view
+  const Eigen::Matrix2Xd p = session.vertices(f);
   const Eigen::Vector2d lo = p.rowwise().minCoeff(), hi = p.rowwise().maxCoeff();
   ring.centre_image = 0.5 * (lo + hi);
-  ring.centre = view_.transform.to_screen(ring.centre_image.x(), ring.centre_image.y());
+  ring.centre = view.transform.to_screen(ring.centre_image.x(), ring.centre_image.y());
   // Around the mesh's extent, a little out, so it never sits on the outline's vertices.
-  ring.radius = float(0.5 * (hi - lo).maxCoeff() * view_.transform.zoom * 1.15 + 14.0);
+  ring.radius = float(0.5 * (hi - lo).maxCoeff() * view.transform.zoom * 1.15 + 14.0);
   const float d = ring.radius * 0.70710678f;
   ring.handle = ImVec2(ring.centre.x + d, ring.centre.y - d);  // top right
   ring.valid = true;
   return ring;
-}
-
-std::optional<ImVec2> StudioApp::mesh_centre_on_screen() const {
-  const MeshRing ring = mesh_ring();
-  if (!ring.valid) return std::nullopt;
-  return ring.centre;
 }
 
 void StudioApp::update_shown_picture() {
@@ -143,7 +138,7 @@ void StudioApp::draw_viewport() {
       if (d < best) best = d, drag_.hovered_vertex = i;
     }
   }
-  const MeshRing ring = mesh_ring();
+  const MeshRing ring = mesh_ring(view_, *session_);
   drag_.hovered_handle = DragKind::none;
   if (hovered && (!active || activated) && drag_.hovered_vertex < 0 && ring.valid && !jobs_.job) {
     const ImVec2 m = ImGui::GetIO().MousePos;
@@ -199,7 +194,7 @@ void StudioApp::draw_viewport() {
     add_view_scene_callback(dl, scene_, *renderer_);
   }
   // The ring and the scale handle: faint until the cursor is on them (or they are in use).
-  const MeshRing shown_ring = mesh_ring();
+  const MeshRing shown_ring = mesh_ring(view_, *session_);
   if (shown_ring.valid && !jobs_.job) {
     dl->PushClipRect(origin, ImVec2(origin.x + size.width, origin.y + size.height), true);
     const bool turning = drag_.kind == DragKind::rotate || drag_.hovered_handle == DragKind::rotate;
@@ -268,7 +263,7 @@ void StudioApp::handle_view_mouse(bool active, bool activated, bool deactivated)
     } else {
       // A modifier chooses first; without one the ring and its handle turn and scale.
       drag_.kind = io.KeyShift ? DragKind::scale : io.KeyCtrl ? DragKind::rotate : drag_.hovered_handle != DragKind::none ? drag_.hovered_handle : DragKind::move;
-      const MeshRing ring = mesh_ring();
+      const MeshRing ring = mesh_ring(view_, *session_);
       drag_.centre = ring.valid ? ring.centre_image : Eigen::Vector2d(pose_of(drag_.start_b).tx, pose_of(drag_.start_b).ty);
     }
   }
