@@ -13,27 +13,39 @@
 
 namespace candide::gui {
 
-void StudioApp::end_vertex_drag() {
+void StudioApp::end_vertex_drag(int vertex) {
   const int f = session_->current;
   const FrameRecord& after = session_->record(f);
+  if (!after.b.size()) return;
   const Eigen::VectorXd& sigma = session_->basis().shape_parameters();
   const bool fit_changed = drag_.before.b.size() != after.b.size() || drag_.before.b != after.b ||
                            drag_.before.status != after.status;
   const bool sigma_changed = drag_.sigma_before != sigma;
   if (!fit_changed && !sigma_changed) return drag_.basis.reset();  // a click on a vertex: nothing to undo
-  UndoStep step{"drag vertex " + std::to_string(drag_.vertex), {}};
+  UndoStep step{"drag vertex " + std::to_string(vertex), {}};
   if (fit_changed) step.changes.push_back(FrameChange{drag_.before, after});
   if (sigma_changed) {
     step.sigma_before = drag_.sigma_before;
     step.sigma_after = sigma;
     refit_other_keys(*drag_.basis, f, step);
   }
-  if (session_->pins[f].insert(drag_.vertex).second) step.pins_added.emplace_back(f, drag_.vertex);
+  if (session_->pins[f].insert(vertex).second) step.pins_added.emplace_back(f, vertex);
   session_->history.push(std::move(step));
   if (after.status != FrameStatus::key)
     set_status("Frame " + std::to_string(f) + "'s pose is beyond ±" + std::to_string(int(kMaxKeyTiltDeg)) +
                "° of pitch or yaw (a folded mesh), so it is not kept as a key frame.");
   drag_.basis.reset();
+}
+
+void StudioApp::push_sigma_step(const std::string& label, const Eigen::VectorXd& sigma_before) {
+  UndoStep step{label, {}};
+  step.sigma_before = sigma_before;
+  step.sigma_after = session_->basis().shape_parameters();
+  if (step.sigma_before == step.sigma_after) return;
+  ShapeBasis old_basis = session_->basis();
+  old_basis.set_shape_parameters(sigma_before);
+  refit_other_keys(old_basis, session_->current, step);
+  session_->history.push(std::move(step));
 }
 
 void StudioApp::refit_other_keys(const ShapeBasis& old_basis, int except, UndoStep& step) {

@@ -1,13 +1,13 @@
-// The side panel: the current frame's record, a slider for every pose parameter, free AU
-// and shape unit (Ctrl+click types a value), the view toggles and the adapter settings. A slider edit is
-// one undo step: its "before" is taken when the slider activates, the step pushed when
-// ImGui reports IsItemDeactivatedAfterEdit.
+// The side panel (fit_panel.h): the current frame's record, a slider for every pose parameter,
+// free AU and shape unit (Ctrl+click types a value), the view toggles and the adapter
+// settings. A slider edit is one undo step: its "before" is taken when the slider activates,
+// the step asked for when ImGui reports IsItemDeactivatedAfterEdit.
 #include <algorithm>
 #include <cmath>
 
 #include "candide/geometry/projection.h"
 #include "candide/fit/drag_fit.h"
-#include "gui/studio_app.h"
+#include "gui/fit_panel.h"
 #include "gui/gui_style.h"
 #include "gui/widget_registry.h"
 #include "candide/render/overlay_style.h"
@@ -110,31 +110,20 @@ void draw_adapter_section(Session& session, bool locked, bool& follow) {
   }
 }
 
-}  // namespace
 
-void StudioApp::draw_fit_panel() {
-  const bool locked = jobs_.job != nullptr;
-  draw_frame_summary();
-  update_texture_panel(texture_, *session_, trained_.get());  // also feeds the synthesised face, with the header closed
-  if (tracked_header("Texture", ImGuiTreeNodeFlags_DefaultOpen)) draw_texture_panel(texture_, *session_, trained_.get());
+// What the sliders share in one UI frame: one starting fit for the pose and AU sliders, so
+// two edits in one frame build on each other.
+struct Sliders {
+  const Session& session;
+  DragState& drag;
+  bool locked;
+  Requests& asked;
+  Eigen::VectorXd b;
+};
 
-  // One starting fit for the pose and AU sliders, so two edits in one frame build on each other.
-  Eigen::VectorXd b = session_->starting_fit(session_->current);
-  ImGui::BeginDisabled(locked);
-  ImGui::PushItemWidth(-145);
-  draw_pose_sliders(b, locked);
-  draw_au_sliders(b, locked);
-  draw_shape_units(locked);
-  ImGui::PopItemWidth();
-  ImGui::EndDisabled();
-
-  draw_view_section(view_);
-  draw_adapter_section(*session_, locked, jobs_.follow);
-}
-
-void StudioApp::draw_frame_summary() {
-  const int f = session_->current;
-  const FrameRecord& r = session_->record(f);
+void draw_frame_summary(const Session& session, const RunComparison& last_run) {
+  const int f = session.current;
+  const FrameRecord& r = session.record(f);
   ImGui::Text("Frame %d", f);
   ImGui::SameLine(110);
   ImGui::TextColored(status_text_colour(r.status), "%s", to_string(r.status));
@@ -148,108 +137,117 @@ void StudioApp::draw_frame_summary() {
   else if (std::isfinite(r.error)) ImGui::TextDisabled("texture error (Eq. 4) %.2f, no lost threshold", r.error);
   else ImGui::TextDisabled("texture error: not scored");
   // What the last run did to this frame's earlier fit, both errors on that run's scale.
-  if (const FitChange* c = last_run_.of(*session_, f)) {
-    if (c->kept_earlier) ImGui::TextDisabled("%s kept its earlier fit", last_run_.run.c_str());
-    else ImGui::TextDisabled("%s moved its fit %.1f px", last_run_.run.c_str(), c->moved_px);
+  if (const FitChange* c = last_run.of(session, f)) {
+    if (c->kept_earlier) ImGui::TextDisabled("%s kept its earlier fit", last_run.run.c_str());
+    else ImGui::TextDisabled("%s moved its fit %.1f px", last_run.run.c_str(), c->moved_px);
     widgets().note_rect("last run change", ImGui::GetItemRectMin(), ImGui::GetItemRectMax());
     if (!c->kept_earlier && std::isfinite(c->before) && std::isfinite(c->after))
       ImGui::TextDisabled("error %.3f → %.3f of lost on its scale (%s)", c->before, c->after, c->better() ? "better" : "worse");
   }
 }
 
-void StudioApp::fit_slider(const char* label, Eigen::VectorXd& b, int index, double lo, double hi, const char* format,
-                           bool locked) {
-  const int f = session_->current;
-  double v = b[index];
-  const bool at_bound = session_->has_fit(f) && (v <= lo + 1e-6 * (hi - lo) || v >= hi - 1e-6 * (hi - lo));
+// A pose or AU slider over b[index]; an edit is one undo step.
+void fit_slider(Sliders& s, const char* label, int index, double lo, double hi, const char* format) {
+  const int f = s.session.current;
+  double v = s.b[index];
+  const bool at_bound = s.session.has_fit(f) && (v <= lo + 1e-6 * (hi - lo) || v >= hi - 1e-6 * (hi - lo));
   if (at_bound) push_bound_colour();
   const bool changed = ImGui::SliderScalar(label, ImGuiDataType_Double, &v, &lo, &hi, format);
   if (at_bound) pop_bound_colour();
   widgets().note(label);
-  if (ImGui::IsItemActivated()) drag_.slider_before = session_->record(f);
-  if (changed && !locked) {
-    b[index] = v;
-    set_fit(b);
+  if (ImGui::IsItemActivated()) s.drag.slider_before = s.session.record(f);
+  if (changed && !s.locked) {
+    s.b[index] = v;
+    s.asked.push_back(request::SetFit{s.b});
   }
-  if (ImGui::IsItemDeactivatedAfterEdit() && !locked) push_step(std::string("edit ") + label, drag_.slider_before);
+  if (ImGui::IsItemDeactivatedAfterEdit() && !s.locked)
+    s.asked.push_back(request::PushStep{std::string("edit ") + label, s.drag.slider_before});
 }
 
-void StudioApp::draw_pose_sliders(Eigen::VectorXd& b, bool locked) {
-  const cv::Size size = session_->frame_size();
+void draw_pose_sliders(Sliders& s) {
+  const cv::Size size = s.session.frame_size();
   if (tracked_header("Pose", ImGuiTreeNodeFlags_DefaultOpen)) {
-    fit_slider("rotation x", b, 0, -60, 60, "%.1f°", locked);
-    fit_slider("rotation y", b, 1, -60, 60, "%.1f°", locked);
-    fit_slider("rotation z", b, 2, -60, 60, "%.1f°", locked);
-    fit_slider("translation x", b, 3, 0, size.width, "%.1f px", locked);
-    fit_slider("translation y", b, 4, 0, size.height, "%.1f px", locked);
-    fit_slider("scale", b, 5, 0.05 * size.height, 2.0 * size.height, "%.1f px/unit", locked);
+    fit_slider(s, "rotation x", 0, -60, 60, "%.1f°");
+    fit_slider(s, "rotation y", 1, -60, 60, "%.1f°");
+    fit_slider(s, "rotation z", 2, -60, 60, "%.1f°");
+    fit_slider(s, "translation x", 3, 0, size.width, "%.1f px");
+    fit_slider(s, "translation y", 4, 0, size.height, "%.1f px");
+    fit_slider(s, "scale", 5, 0.05 * size.height, 2.0 * size.height, "%.1f px/unit");
   }
 }
 
-void StudioApp::draw_au_sliders(Eigen::VectorXd& b, bool locked) {
-  const int f = session_->current;
+void draw_au_sliders(Sliders& s) {
+  const int f = s.session.current;
   if (tracked_header("Animation units", ImGuiTreeNodeFlags_DefaultOpen)) {
-    const ShapeBasis& basis = session_->basis();
+    const ShapeBasis& basis = s.session.basis();
     for (int j = 0; j < basis.free_count(); ++j) {
-      const auto& unit = session_->model().animation_units[basis.unit_indices()[j]];
+      const auto& unit = s.session.model().animation_units[basis.unit_indices()[j]];
       // The unit's name shows; the code keeps labels unique for scripts and ImGui ids.
       const std::string label = unit.name + "##" + basis.unit_codes()[j];
-      fit_slider(label.c_str(), b, kPoseParams + j, basis.range(j).lo, basis.range(j).hi, "%.2f", locked);
+      fit_slider(s, label.c_str(), kPoseParams + j, basis.range(j).lo, basis.range(j).hi, "%.2f");
     }
-    if (tracked_button("Reset AUs") && session_->has_fit(f)) {
-      const FrameRecord before = session_->record(f);
-      b.tail(basis.free_count()).setZero();
-      set_fit(b);
-      push_step("reset AUs", before);
+    if (tracked_button("Reset AUs") && s.session.has_fit(f)) {
+      const FrameRecord before = s.session.record(f);
+      s.b.tail(basis.free_count()).setZero();
+      s.asked.push_back(request::SetFit{s.b});
+      s.asked.push_back(request::PushStep{"reset AUs", before});
     }
     ImGui::SameLine();
-    if (tracked_button("Clear pins")) session_->pins.erase(f);
+    if (tracked_button("Clear pins")) s.asked.push_back(request::ClearPins{});
   }
 }
 
-void StudioApp::push_sigma_step(const std::string& label, const Eigen::VectorXd& sigma_before) {
-  UndoStep step{label, {}};
-  step.sigma_before = sigma_before;
-  step.sigma_after = session_->basis().shape_parameters();
-  if (step.sigma_before == step.sigma_after) return;
-  ShapeBasis old_basis = session_->basis();
-  old_basis.set_shape_parameters(sigma_before);
-  refit_other_keys(old_basis, session_->current, step);
-  session_->history.push(std::move(step));
+// σ belongs to the person, not the frame: an edit here moves every frame's mesh.
+void draw_shape_units(const Sliders& s) {
+  if (!tracked_header("Shape units (whole video)")) return;
+  ImGui::Checkbox("Shape: vertex drags solve the SUs too", &s.drag.shape_unlocked);
+  widgets().note("Shape: vertex drags solve the SUs too");
+  Eigen::VectorXd sigma = s.session.basis().shape_parameters();
+  const DragFitSettings limits;  // the range vertex drags keep σ in
+  const double lo = limits.su_lo, hi = limits.su_hi;
+  for (int j = 0; j < sigma.size(); ++j) {
+    const std::string label = s.session.model().shape_units[j].name + "##su" + std::to_string(j);
+    double v = sigma[j];
+    const bool at_bound = v <= lo + 1e-6 || v >= hi - 1e-6;
+    if (at_bound) push_bound_colour();
+    const bool changed = ImGui::SliderScalar(label.c_str(), ImGuiDataType_Double, &v, &lo, &hi, "%.3f");
+    if (at_bound) pop_bound_colour();
+    widgets().note(label.c_str());
+    if (ImGui::IsItemActivated()) s.drag.sigma_before = sigma;
+    if (changed && !s.locked) {
+      sigma[j] = std::clamp(v, lo, hi);
+      s.asked.push_back(request::SetSigma{sigma});
+    }
+    if (ImGui::IsItemDeactivatedAfterEdit() && !s.locked)
+      s.asked.push_back(request::PushSigmaStep{"edit shape unit " + s.session.model().shape_units[j].name, s.drag.sigma_before});
+  }
+  const bool reset = tracked_button("Reset SUs");
+  ImGui::TextWrapped("The shape is the person's, for the whole video: a change re-fits the other key frames' pose "
+                     "and AUs so their vertices stay where they were approved.");
+  if (reset) {
+    s.asked.push_back(request::SetSigma{Eigen::VectorXd::Zero(sigma.size())});
+    s.asked.push_back(request::PushSigmaStep{"reset shape units", sigma});
+  }
 }
 
-void StudioApp::draw_shape_units(bool locked) {
-  if (tracked_header("Shape units (whole video)")) {
-    // σ belongs to the person, not the frame: an edit here moves every frame's mesh.
-    ImGui::Checkbox("Shape: vertex drags solve the SUs too", &drag_.shape_unlocked);
-    widgets().note("Shape: vertex drags solve the SUs too");
-    Eigen::VectorXd sigma = session_->basis().shape_parameters();
-    const DragFitSettings limits;  // the range vertex drags keep σ in
-    const double lo = limits.su_lo, hi = limits.su_hi;
-    for (int j = 0; j < sigma.size(); ++j) {
-      const std::string label = session_->model().shape_units[j].name + "##su" + std::to_string(j);
-      double v = sigma[j];
-      const bool at_bound = v <= lo + 1e-6 || v >= hi - 1e-6;
-      if (at_bound) push_bound_colour();
-      const bool changed = ImGui::SliderScalar(label.c_str(), ImGuiDataType_Double, &v, &lo, &hi, "%.3f");
-      if (at_bound) pop_bound_colour();
-      widgets().note(label.c_str());
-      if (ImGui::IsItemActivated()) drag_.sigma_before = sigma;
-      if (changed && !locked) {
-        sigma[j] = std::clamp(v, lo, hi);
-        session_->set_sigma(sigma);
-      }
-      if (ImGui::IsItemDeactivatedAfterEdit() && !locked)
-        push_sigma_step("edit shape unit " + session_->model().shape_units[j].name, drag_.sigma_before);
-    }
-    const bool reset = tracked_button("Reset SUs");
-    ImGui::TextWrapped("The shape is the person's, for the whole video: a change re-fits the other key frames' pose "
-                       "and AUs so their vertices stay where they were approved.");
-    if (reset) {
-      session_->set_sigma(Eigen::VectorXd::Zero(sigma.size()));
-      push_sigma_step("reset shape units", sigma);
-    }
-  }
+}  // namespace
+
+Requests draw_fit_panel(const FitPanelState& state, Session& session, const FitPanelInfo& info) {
+  Requests asked;
+  draw_frame_summary(session, info.last_run);
+  if (tracked_header("Texture", ImGuiTreeNodeFlags_DefaultOpen)) draw_texture_panel(state.texture, session, info.trained);
+  Sliders sliders{session, state.drag, info.locked, asked, session.starting_fit(session.current)};
+  ImGui::BeginDisabled(info.locked);
+  ImGui::PushItemWidth(-145);
+  draw_pose_sliders(sliders);
+  draw_au_sliders(sliders);
+  draw_shape_units(sliders);
+  ImGui::PopItemWidth();
+  ImGui::EndDisabled();
+
+  draw_view_section(state.view);
+  draw_adapter_section(session, info.locked, state.follow);
+  return asked;
 }
 
 }  // namespace candide::gui

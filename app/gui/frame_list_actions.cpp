@@ -11,15 +11,6 @@ namespace {
 std::string frames_text(int n) { return std::to_string(n) + (n == 1 ? " frame" : " frames"); }
 }  // namespace
 
-void StudioApp::draw_frame_list_panel() {
-  const FrameListActions asked = draw_frame_list(frame_list_, *session_, jobs_.job != nullptr, last_run_);
-  if (asked.jump) go_to(*asked.jump);
-  if (asked.close) frame_list_.shown = false;
-  if (asked.accept) accept_frames(frame_list_.selection());
-  if (asked.remove) delete_fits(frame_list_.selection());
-  if (asked.repropagate) repropagate(frame_list_.selection());
-}
-
 void StudioApp::accept_frames(const std::vector<int>& frames) {
   if (refused_during_run("Accepting frames")) return;
   // As K on each frame: a fit becomes a key frame unless its pose folds the mesh.

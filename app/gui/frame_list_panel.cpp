@@ -109,8 +109,8 @@ void draw_row(const FrameRecord& r, const FitChange* change) {
   }
 }
 
-void draw_actions(FrameListState& state, bool busy, FrameListActions& out) {
-  if (tracked_button("Fit panel")) out.close = true;
+void draw_actions(FrameListState& state, bool busy, Requests& out) {
+  if (tracked_button("Fit panel")) state.shown = false;
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Back to the Fit panel (Ctrl+L)");
   ImGui::SameLine();
   ImGui::Checkbox("fitted only", &state.fitted_only);
@@ -119,13 +119,13 @@ void draw_actions(FrameListState& state, bool busy, FrameListActions& out) {
   const int selected = int(std::count(state.selected.begin(), state.selected.end(), char(1)));
   ImGui::TextDisabled("%d selected", selected);
   ImGui::BeginDisabled(busy || selected == 0);
-  if (tracked_button("Accept as key")) out.accept = true;
+  if (tracked_button("Accept as key")) out.push_back(request::AcceptFrames{state.selection()});
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Mark the selected fits key frames (approved, as K does); one undo step");
   ImGui::SameLine();
-  if (tracked_button("Delete fits")) out.remove = true;
+  if (tracked_button("Delete fits")) out.push_back(request::DeleteFits{state.selection()});
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Remove the selected frames' fits; one undo step (Ctrl+Z brings them back)");
   ImGui::SameLine();
-  if (tracked_button("Re-propagate")) out.repropagate = true;
+  if (tracked_button("Re-propagate")) out.push_back(request::Repropagate{state.selection()});
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("Run the selected adapter from the first selected frame's fit to the last selected frame");
   ImGui::EndDisabled();
@@ -188,7 +188,7 @@ bool last_row_in_view() {
 
 // The rows on screen only (ImGuiListClipper), in the order shown, and the current frame's row
 // when it is to be revealed.
-void draw_rows(FrameListState& state, const Session& session, const RunComparison& last_run, FrameListActions& out) {
+void draw_rows(FrameListState& state, const Session& session, const RunComparison& last_run, Requests& out) {
   const bool shift = ImGui::GetIO().KeyShift, ctrl = ImGui::GetIO().KeyCtrl;
   const int reveal = row_to_reveal(state, session);
   ImGuiListClipper clipper;
@@ -211,7 +211,7 @@ void draw_rows(FrameListState& state, const Session& session, const RunCompariso
       if (ImGui::IsItemActivated()) state.press_shift = shift, state.press_ctrl = ctrl;
       if (clicked) {
         click_row(state, i, state.press_shift, state.press_ctrl);
-        out.jump = f;
+        out.push_back(request::GoTo{f});
         state.listed_current = f;  // the person's own click: the row is where they clicked it
       }
       // Centred when out of view; a row already in view stays put, so stepping with the arrow
@@ -282,8 +282,8 @@ std::vector<int> sorted_frames(const FrameListState& state, const Session& sessi
   return order;
 }
 
-FrameListActions draw_frame_list(FrameListState& state, const Session& session, bool busy, const RunComparison& last_run) {
-  FrameListActions out;
+Requests draw_frame_list(FrameListState& state, const Session& session, bool busy, const RunComparison& last_run) {
+  Requests out;
   if (state.selected.size() != size_t(session.frame_count())) {
     state.selected.assign(size_t(session.frame_count()), 0);
     state.anchor = -1;

@@ -11,8 +11,9 @@
 // drawn (ImGuiListClipper) and the order is sorted again only when the sort or the frames'
 // statuses, errors or review distances changed.
 #include <cstdint>
-#include <optional>
 #include <vector>
+
+#include "gui/requests.h"
 
 namespace candide::gui {
 
@@ -44,15 +45,10 @@ struct FrameListState {
   void forget() { selected.clear(), order.clear(), order_valid = false, anchor = -1, listed_current = -1; }  // another media opened
 };
 
-struct FrameListActions {
-  std::optional<int> jump;  // a row was clicked
-  bool accept = false, remove = false, repropagate = false;
-  bool close = false;  // back to the Fit panel
-};
-
 // `busy`: a job runs (the actions are off until it ends). `last_run`: what the last run did
-// to the frames fitted before it (the "moved" column).
-FrameListActions draw_frame_list(FrameListState& state, const Session& session, bool busy, const RunComparison& last_run);
+// to the frames fitted before it (the "moved" column). Returns a jump to a clicked row and
+// the actions on the selection; "Fit panel" closes the list itself (state.shown).
+Requests draw_frame_list(FrameListState& state, const Session& session, bool busy, const RunComparison& last_run);
 
 // What the order depends on: the frame count, each frame's fit presence, status, error, lost
 // threshold and review distance, the filter and the sort. O(frames), with no allocation, so

@@ -34,6 +34,7 @@ class Session {
   const std::string& model_path() const { return model_path_; }
   std::string project_path;  // where Ctrl+S writes
   FrameCache& cache() { return *cache_; }
+  const FrameCache& cache() const { return *cache_; }
   int frame_count() const { return static_cast<int>(frames_.size()); }
   cv::Size frame_size() const { return frame_size_; }
 

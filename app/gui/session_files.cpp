@@ -216,4 +216,11 @@ void StudioApp::draw_save_prompt() {
   ImGui::EndPopup();
 }
 
+void StudioApp::poll_file_picker() {
+  if (auto chosen = files_.picker.take_result(); chosen && !chosen->empty()) {
+    std::snprintf(files_.path_field, sizeof files_.path_field, "%s", chosen->c_str());
+    request_open(*chosen);
+  }
+}
+
 }  // namespace candide::gui

@@ -4,8 +4,12 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "gui/fit_panel.h"
 #include "gui/gui_layout.h"
 #include "gui/gui_style.h"
+#include "gui/menu_bar.h"
+#include "gui/toolbar.h"
+#include "gui/viewport_panel.h"
 #include "gui/widget_registry.h"
 
 namespace candide::gui {
@@ -38,54 +42,7 @@ void StudioApp::frame() {
   poll_autosave();
   poll_file_picker();
   handle_shortcuts();
-  const Layout l = layout_for(ImGui::GetIO().DisplaySize, toolbar_rows_);
-  draw_menu_bar();
-
-  const ImGuiWindowFlags fixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
-                                 ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus;
-  // The fixed panels draw no background: the framebuffer is cleared to their background
-  // colour (clear_to_window_background, opaque), so theirs would repaint every pixel it
-  // already has, and under llvmpipe a blended pass over half the window was most of a
-  // frame's cost (tests/bench/gui_view_passes.sh). Popups and the help overlay keep theirs.
-  ImGui::PushStyleColor(ImGuiCol_WindowBg, ImVec4(0, 0, 0, 0));
-  ImGui::PushStyleColor(ImGuiCol_ChildBg, ImVec4(0, 0, 0, 0));
-  place(l.toolbar);
-  ImGui::Begin("##toolbar", nullptr, fixed | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar);
-  draw_toolbar();
-  ImGui::End();
-
-  place(l.viewport);
-  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
-  ImGui::Begin("##viewport", nullptr,
-               fixed | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse |
-                   ImGuiWindowFlags_NoBackground);
-  draw_viewport();
-  ImGui::End();
-  ImGui::PopStyleVar();
-
-  place(l.side);
-  if (frame_list_.shown) {
-    ImGui::Begin("Frames", nullptr, fixed | ImGuiWindowFlags_NoScrollbar);
-    draw_frame_list_panel();
-    ImGui::End();
-    update_texture_panel(texture_, *session_, trained_.get());  // the synthesised face, without the Fit panel
-  } else {
-    ImGui::Begin("Fit", nullptr, fixed);
-    draw_fit_panel();
-    ImGui::End();
-  }
-
-  place(l.timeline);
-  ImGui::Begin("Timeline", nullptr, fixed | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
-  draw_timeline_panel();
-  ImGui::End();
-
-  place(l.status);
-  ImGui::Begin("##status", nullptr, fixed | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar);
-  draw_status_bar();
-  ImGui::End();
-  ImGui::PopStyleColor(2);
-
+  draw_panels();
   if (auto said = export_.draw(*session_)) set_status(*said);
   if (show_help_) draw_help_overlay();
   if (autosave_.offer) draw_autosave_offer();
@@ -95,16 +52,60 @@ void StudioApp::frame() {
   frame_time_.note(frame_start);
 }
 
-void StudioApp::draw_timeline_panel() {
-  const TimelineActions asked = draw_timeline(timeline_, *session_, jobs_.job.get());
-  if (asked.seek) go_to(*asked.seek);
-  if (asked.check_frame) check_frame();
-  if (asked.next_to_review) next_frame_to_review();
-  if (asked.jump_to_worst) {
-    const int w = worst_frame();
-    if (w >= 0) go_to(w), set_status(describe_worst(w));
-    else set_status("No scored frame to jump to yet.");
+void StudioApp::draw_panels() {
+  const Layout l = layout_for(ImGui::GetIO().DisplaySize, toolbar_rows_);
+  apply(draw_menu_bar(MenuBarState{files_, view_, frame_list_.shown, frame_time_.shown}, *session_,
+                      MenuBarInfo{FilePicker::available() && !options_.headless, first_save(), show_help_}));
+  const ImGuiWindowFlags fixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                                 ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus;
+  // The fixed panels draw no background: the framebuffer is cleared to their background
+  // colour (clear_to_window_background, opaque), so theirs would repaint every pixel it
+  // already has, and under llvmpipe a blended pass over half the window was most of a
+  // frame's cost (tests/bench/gui_view_passes.sh). Popups and the help overlay keep theirs.
+  // Whether a job runs is asked at each panel: a request of the one before may start one.
+  ImGui::PushStyleColor(ImGuiCol_WindowBg, ImVec4(0, 0, 0, 0));
+  ImGui::PushStyleColor(ImGuiCol_ChildBg, ImVec4(0, 0, 0, 0));
+  place(l.toolbar);
+  ImGui::Begin("##toolbar", nullptr, fixed | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar);
+  apply(draw_toolbar(toolbar_rows_, *session_, jobs_.job.get()));
+  ImGui::End();
+
+  place(l.viewport);
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
+  ImGui::Begin("##viewport", nullptr,
+               fixed | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse |
+                   ImGuiWindowFlags_NoBackground);
+  const ViewArea area = place_view(view_, *session_);
+  update_shown_picture(view_, *session_);
+  apply(view_mouse(area, view_, drag_, *session_, jobs_.job != nullptr));  // before drawing: the mesh shows the edit
+  draw_view(area, view_, drag_, *session_, ViewDrawing{scene_, *renderer_, texture_, trained_.get(), jobs_.job != nullptr});
+  ImGui::End();
+  ImGui::PopStyleVar();
+
+  place(l.side);
+  if (frame_list_.shown) {
+    ImGui::Begin("Frames", nullptr, fixed | ImGuiWindowFlags_NoScrollbar);
+    apply(draw_frame_list(frame_list_, *session_, jobs_.job != nullptr, last_run_));
+    ImGui::End();
+    update_texture_panel(texture_, *session_, trained_.get());  // the synthesised face, without the Fit panel
+  } else {
+    ImGui::Begin("Fit", nullptr, fixed);
+    update_texture_panel(texture_, *session_, trained_.get());  // also feeds the synthesised face, with the header closed
+    apply(draw_fit_panel(FitPanelState{view_, drag_, texture_, jobs_.follow}, *session_,
+                         FitPanelInfo{jobs_.job != nullptr, trained_.get(), last_run_}));
+    ImGui::End();
   }
+
+  place(l.timeline);
+  ImGui::Begin("Timeline", nullptr, fixed | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
+  apply(draw_timeline(timeline_, *session_, jobs_.job.get()));
+  ImGui::End();
+
+  place(l.status);
+  ImGui::Begin("##status", nullptr, fixed | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar);
+  draw_status_bar(status_, frame_time_, *session_, jobs_.job.get(), trained_.get());
+  ImGui::End();
+  ImGui::PopStyleColor(2);
 }
 
 }  // namespace candide::gui

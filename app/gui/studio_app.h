@@ -1,12 +1,14 @@
 #pragma once
 // StudioApp: the annotation GUI, one Dear ImGui frame at a time. The same object runs in a
 // GLFW window and headless on OSMesa (a ScriptPlayer driving it through the runner's
-// script_host.h): the runners only differ in where input comes from and where the pixels go. Each panel is drawn by its own file:
-// toolbar.cpp, viewport_panel.cpp, fit_panel.cpp, timeline_panel.cpp, help_overlay.cpp;
-// keys are in shortcuts.cpp, actions (auto-fit, propagate, undo, save) in studio_actions.cpp.
-// Each panel's state is its own struct (view_state.h, drag_state.h, texture_panel_state.h,
-// file_state.h, autosave_state.h, run_state.h, timeline_panel.h, frame_time_stats.h); the
-// panels that need only their state and the session are free functions.
+// script_host.h): the runners only differ in where input comes from and where the pixels go.
+// The panels are drawn Dear ImGui's way, each a free function of its own state and the
+// session in its own file (menu_bar.h, toolbar.h, viewport_panel.h, fit_panel.h,
+// timeline_panel.h, frame_list_panel.h), returning what the person asked for as requests
+// (requests.h), which apply() carries out in one place (apply_requests.cpp). Keys are in
+// shortcuts.cpp, actions (auto-fit, propagate, undo, save) in studio_actions.cpp. Each
+// panel's state is its own struct (view_state.h, drag_state.h, texture_panel_state.h,
+// file_state.h, autosave_state.h, run_state.h, timeline_panel.h, frame_time_stats.h).
 #include <chrono>
 #include <memory>
 #include <optional>
@@ -21,6 +23,7 @@
 #include "gui/frame_time_stats.h"
 #include "gui/run_comparison.h"
 #include "gui/run_state.h"
+#include "gui/requests.h"
 #include "gui/session.h"
 #include "gui/texture_panel_state.h"
 #include "gui/timeline_panel.h"
@@ -74,29 +77,17 @@ class StudioApp {
   const ViewState& view() const { return view_; }
 
  private:
-  // panels
-  void draw_menu_bar();
-  void draw_toolbar();
-  void draw_viewport();
-  void draw_fit_panel();  // the steps below, in order
-  void draw_frame_summary();
-  void draw_pose_sliders(Eigen::VectorXd& b, bool locked);
-  void draw_au_sliders(Eigen::VectorXd& b, bool locked);
-  void draw_shape_units(bool locked);
+  // The panels, each in its window, and what they asked for applied after each.
+  void draw_panels();
+  // What the panels asked for (requests.h), carried out in order (apply_requests.cpp).
+  void apply(const Requests& requests);
   // A change of σ since sigma_before as one undo step, with the other key frames' re-fits.
   void push_sigma_step(const std::string& label, const Eigen::VectorXd& sigma_before);
-  // A pose or AU slider over b[index]; an edit is one undo step.
-  void fit_slider(const char* label, Eigen::VectorXd& b, int index, double lo, double hi, const char* format, bool locked);
-  void draw_timeline_panel();  // timeline_panel.h's, and what the person asked of it
-  void draw_frame_list_panel();  // frame_list_panel.h's, in the side panel's place (frame_list_actions.cpp)
-  void draw_status_bar();
+  void jump_to_worst();  // "Jump to worst frame", and what it found
+  void unpin(int vertex);  // of the current frame (a right click on it), saying so
   void draw_help_overlay();
   void draw_autosave_offer();
   void handle_shortcuts();
-  // viewport parts
-  void update_shown_picture();  // the picture (and so the mesh) the view shows this frame
-  void describe_scene(ImVec2 origin, cv::Size size);  // what the view draws this frame (view_scene.h)
-  void handle_view_mouse(bool active, bool activated, bool deactivated);
   // actions
   void go_to(int frame);
   void auto_fit();
@@ -159,7 +150,9 @@ class StudioApp {
 
   ViewState view_;
   DragState drag_;  // one drag or slider edit is one undo step
-  void end_vertex_drag();  // the drag's undo step: its frame, its pin, σ and the other key frames' re-fits
+  // The drag of `vertex` ended: its undo step (its frame, its pin, σ and the other key frames'
+  // re-fits); nothing when the frame has no fit.
+  void end_vertex_drag(int vertex);
   // After σ changed from old_basis' σ to the session's: every key frame but `except` gets the
   // pose and AUs that put its vertices back where the person approved them; the changes join
   // `step`.

@@ -83,22 +83,22 @@ void draw_span_label(int first, int span, int n) {
 
 // The review tools and the worst frame, at the right end (on a line of their own when the
 // window is too narrow for the legend beside them).
-void draw_tools(bool busy, TimelineActions& out) {
+void draw_tools(bool busy, Requests& out) {
   const char* tools[] = {"Check this frame", "Next frame to review", "Jump to worst frame"};
   const float right = ImGui::GetWindowContentRegionMax().x - buttons_width({tools[0], tools[1], tools[2]});
   ImGui::SameLine();
   if (ImGui::GetCursorPosX() > right) ImGui::NewLine();
   else ImGui::SameLine(right);
   ImGui::BeginDisabled(busy);
-  if (tracked_button(tools[0])) out.check_frame = true;
+  if (tracked_button(tools[0])) out.push_back(request::CheckFrame{});
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("Run the landmark detector on this frame and compare its 68 points with the fit (C)");
   ImGui::SameLine();
-  if (tracked_button(tools[1])) out.next_to_review = true;
+  if (tracked_button(tools[1])) out.push_back(request::NextToReview{});
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("The next frame after this one whose review distance is above %.2f (R)", kReviewFlag);
   ImGui::EndDisabled();
   ImGui::SameLine();
-  if (tracked_button(tools[2])) out.jump_to_worst = true;
+  if (tracked_button(tools[2])) out.push_back(request::JumpToWorst{});
 }
 
 // Where the strip is on the screen and which frames it shows.
@@ -218,8 +218,8 @@ void draw_cursor(const Strip& s, int cur, const BackgroundJob* job) {
 }
 }  // namespace
 
-TimelineActions draw_timeline(TimelineState& state, const Session& session, const BackgroundJob* job) {
-  TimelineActions out;
+Requests draw_timeline(TimelineState& state, const Session& session, const BackgroundJob* job) {
+  Requests out;
   const int n = session.frame_count(), cur = session.current;
   int span = 0;
   keep_current_in_view(state, n, cur, span);
@@ -239,7 +239,7 @@ TimelineActions draw_timeline(TimelineState& state, const Session& session, cons
   const bool hovered = ImGui::IsItemHovered();
   if (ImGui::IsItemActive()) {
     const float t = (ImGui::GetIO().MousePos.x - origin.x) / width;
-    out.seek = first + int(std::floor(t * span));
+    out.push_back(request::GoTo{first + int(std::floor(t * span))});
   }
   if (hovered && ImGui::GetIO().MouseWheel != 0)
     state.span = std::clamp(int(span * std::pow(0.8f, ImGui::GetIO().MouseWheel)), 20, n);

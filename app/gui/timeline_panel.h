@@ -1,7 +1,7 @@
 #pragma once
 // The timeline (timeline_panel.cpp), drawn ImGui-style: a free function of its own state and
 // the session, returning what the person asked for this frame; the app carries it out.
-#include <optional>
+#include "gui/requests.h"
 
 namespace candide::gui {
 
@@ -14,12 +14,8 @@ struct TimelineState {
   int first = 0;  // the first frame shown
 };
 
-struct TimelineActions {
-  std::optional<int> seek;  // a click or drag on the strip
-  bool check_frame = false, next_to_review = false, jump_to_worst = false;
-};
-
-// `job`: the running job (its range is outlined, the review tools are off), or null.
-TimelineActions draw_timeline(TimelineState& state, const Session& session, const BackgroundJob* job);
+// `job`: the running job (its range is outlined, the review tools are off), or null. Returns
+// a seek (a click or drag on the strip) and the review tools' requests.
+Requests draw_timeline(TimelineState& state, const Session& session, const BackgroundJob* job);
 
 }  // namespace candide::gui
