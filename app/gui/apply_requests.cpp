@@ -6,10 +6,6 @@
 
 namespace candide::gui {
 
-namespace {
-template <class> constexpr bool kNotCarriedOut = false;
-}  // namespace
-
 void StudioApp::apply(const Requests& requests) {
   namespace q = request;
   for (const Request& asked : requests) {
@@ -47,7 +43,7 @@ void StudioApp::apply(const Requests& requests) {
           else if constexpr (std::is_same_v<R, q::Unpin>) unpin(r.vertex);
           else if constexpr (std::is_same_v<R, q::ClearPins>) session_->pins.erase(session_->current);
           else if constexpr (std::is_same_v<R, q::Status>) set_status(r.text);
-          else static_assert(kNotCarriedOut<R>, "a request apply() does not carry out");
+          else static_assert(!std::is_same_v<R, R>, "a request apply() does not carry out");  // when R is new
         },
         asked);
   }

@@ -42,19 +42,22 @@ int key_code(const std::string& name) {
 ImVec2 point(const nlohmann::json& j) {
   return ImVec2(j.at(0).get<float>(), j.at(1).get<float>());
 }
+
+// Whether the step takes hold of the mesh: a vertex or mesh drag, a right click on a vertex,
+// a drag from a named handle.
+bool grabs_mesh(const nlohmann::json& s) {
+  return s.contains("drag_vertex") || s.contains("drag_mesh") ||
+         (s.contains("right_click") && s.at("right_click").is_object()) ||
+         (s.contains("drag") && s.at("drag").is_object() && s.at("drag").contains("from") &&
+          s.at("drag").at("from").is_string());
+}
 }  // namespace
 
 ScriptPlayer::ScriptPlayer(const nlohmann::json& script, const std::string& where, int vertex_count) : where_(where) {
   if (!script.is_object() || !script.contains("steps") || !script.at("steps").is_array())
     throw InputError("The script '" + where + "' must be a JSON object with a \"steps\" array.");
-  static const char* known[] = {"key",         "tap",          "hurried_tap", "right_click", "click",
-                                "ctrl_click",  "shift_click",  "drag",        "drag_vertex", "drag_mesh",
-                                "type",        "move",         "scroll",      "frames",      "wait_job",
-                                "wait_done",   "screenshot",   "save",        "export",      "expect_status",
-                                "expect_shown", "expect_hidden", "expect_quit", "save_status"};
   for (const auto& s : script.at("steps")) {
-    const bool ok = s.is_object() && s.size() == 1 &&
-                    std::any_of(std::begin(known), std::end(known), [&](const char* k) { return s.contains(k); });
+    const bool ok = s.is_object() && s.size() == 1 && step_players().count(s.begin().key());
     if (!ok)
       throw InputError("The script '" + where + "' has a step " + s.dump() + " that is not one known step.");
     // Counts are checked here, not when the step is reached minutes into the run.
@@ -212,154 +215,201 @@ bool ScriptPlayer::feed_right_click(ImGuiIO& io, ImVec2 at) {
 bool ScriptPlayer::feed(ImGuiIO& io, ScriptHost& host, KeyEventQueue& keys) {
   while (step_ < steps_.size()) {
     const nlohmann::json& s = steps_[step_];
-    bool done = false;
     // A step that grabs the mesh starts once the current frame's picture (and so its mesh)
     // is in view, as a person waits for it; the view never offers one frame's mesh on
     // another's picture.
-    const bool grabs_mesh = s.contains("drag_vertex") || s.contains("drag_mesh") ||
-                            (s.contains("right_click") && s.at("right_click").is_object()) ||
-                            (s.contains("drag") && s.at("drag").is_object() && s.at("drag").contains("from") &&
-                             s.at("drag").at("from").is_string());
-    if (grabs_mesh && phase_ == 0 && !host.view_settled()) {
+    if (grabs_mesh(s) && phase_ == 0 && !host.view_settled()) {
       if (++waited_ > kMaxDecodeWaitFrames) fail("the current frame was not decoded in time");
       break;
     }
+    Played played = Played::going;
     try {
-      if (s.contains("key")) {
-        done = feed_key(io, s.at("key").get<std::string>(), nullptr);
-      } else if (s.contains("tap")) {
-        done = feed_key(io, s.at("tap").get<std::string>(), &keys);
-      } else if (s.contains("hurried_tap")) {
-        done = feed_key(io, s.at("hurried_tap").get<std::string>(), &keys, /*modifiers_up_first=*/true);
-      } else if (s.contains("click") || s.contains("ctrl_click") || s.contains("shift_click")) {
-        // feed_click counts its own phases: a click waiting for its widget stays in phase 0.
-        const bool ctrl = s.contains("ctrl_click"), shift = s.contains("shift_click");
-        if (feed_click(io, s.at(ctrl ? "ctrl_click" : shift ? "shift_click" : "click"), ctrl, shift)) next_step();
-        break;
-      } else if (s.contains("right_click")) {
-        const auto& c = s.at("right_click");
-        if (phase_ == 0) {
-          if (c.is_object()) {
-            auto at = host.vertex_on_screen(c.at("vertex").get<int>());
-            if (!at) fail("the current frame shows no mesh");
-            from_ = *at;
-          } else {
-            from_ = point(c);
-          }
-        }
-        done = feed_right_click(io, from_);
-      } else if (s.contains("type")) {
-        for (char c : s.at("type").get<std::string>()) io.AddInputCharacter(static_cast<unsigned char>(c));
-        done = true;
-      } else if (s.contains("drag_mesh")) {
-        const auto& d = s.at("drag_mesh");
-        if (phase_ == 0) {
-          auto centre = host.mesh_centre_on_screen();
-          if (!centre) fail("the current frame shows no mesh to drag");
-          const ImVec2 a = point(d.at("from")), b = point(d.at("to"));
-          from_ = ImVec2(centre->x + a.x, centre->y + a.y);
-          to_ = ImVec2(centre->x + b.x, centre->y + b.y);
-        }
-        done = feed_drag(io, from_, to_, d.value("mod", ""));
-      } else if (s.contains("wait_done")) {
-        const int n = s.at("wait_done").get<int>();
-        if (phase_ > kMaxWaitFrames) fail("the background job did not reach " + std::to_string(n) + " frames");
-        const int done_frames = host.job_frames_done();
-        if (phase_ > 0 && done_frames < 0) fail("the background job ended before " + std::to_string(n) + " frames");
-        done = done_frames >= n;
-      } else if (s.contains("drag")) {
-        const auto& d = s.at("drag");
-        if (phase_ == 0) {
-          if (d.at("from").is_string()) {
-            // From a named widget (the rotate ring, the scale handle), by an offset.
-            const std::string label = d.at("from").get<std::string>();
-            auto at = widgets().centre(label);
-            if (!at) fail("no widget labelled '" + label + "' is on screen");
-            const ImVec2 by = point(d.at("by"));
-            from_ = *at;
-            to_ = ImVec2(at->x + by.x, at->y + by.y);
-          } else {
-            from_ = point(d.at("from"));
-            to_ = point(d.at("to"));
-          }
-        }
-        done = feed_drag(io, from_, to_, d.value("mod", ""));
-      } else if (s.contains("drag_vertex")) {
-        const auto& d = s.at("drag_vertex");
-        if (phase_ == 0) {
-          const int vertex = d.at("vertex").get<int>();
-          auto from = host.vertex_on_screen(vertex);
-          std::optional<ImVec2> to;
-          if (d.contains("by")) {  // an offset in image pixels from where the vertex is
-            const ImVec2 by = point(d.at("by"));
-            if (auto at = host.vertex_in_image(vertex)) to = host.image_to_screen(at->x + by.x, at->y + by.y);
-          } else {
-            const ImVec2 target = point(d.at("to"));
-            to = host.image_to_screen(target.x, target.y);
-          }
-          if (!from || !to) fail("the current frame shows no mesh to drag");
-          from_ = *from, to_ = *to;
-        }
-        done = feed_drag(io, from_, to_, "");
-      } else if (s.contains("move")) {
-        mouse_ = point(s.at("move"));
-        done = true;
-      } else if (s.contains("scroll")) {
-        io.MouseWheel = s.at("scroll").get<float>();
-        done = true;
-      } else if (s.contains("frames")) {
-        done = phase_ >= s.at("frames").get<int>();
-      } else if (s.contains("expect_status")) {
-        const std::string want = s.at("expect_status").get<std::string>();
-        if (host.status_line().find(want) == std::string::npos)
-          fail("the status bar says \"" + host.status_line() + "\", not \"" + want + "\"");
-        done = true;
-      } else if (s.contains("expect_shown") || s.contains("expect_hidden")) {
-        // What the last frame drew in sight: the widget registry keeps only visible widgets.
-        const bool want = s.contains("expect_shown");
-        const std::string label = s.at(want ? "expect_shown" : "expect_hidden").get<std::string>();
-        if (widgets().centre(label).has_value() != want)
-          fail("the widget '" + label + "' is " + (want ? "not on screen" : "on screen"));
-        done = true;
-      } else if (s.contains("expect_quit")) {
-        // Played by the quit itself (the runner ends the loop); never done here.
-        if (phase_ > kMaxQuitWaitFrames)
-          fail("the session did not quit within " + std::to_string(kMaxQuitWaitFrames) + " frames");
-      } else if (s.contains("wait_job")) {
-        // One frame first, so a job started by the previous step has been seen to start.
-        if (phase_ > kMaxWaitFrames) fail("the background job did not end");
-        done = phase_ > 0 && !host.job_running();
-      } else if (s.contains("screenshot")) {
-        if (!host.view_settled()) {
-          if (++waited_ > kMaxDecodeWaitFrames) fail("the current frame was not decoded in time");
-          break;
-        }
-        host.request_screenshot(s.at("screenshot").get<std::string>());
-        next_step();
-        continue;  // costs no frame: taken after the frame this input goes into
-      } else if (s.contains("export")) {
-        host.export_frame_table(s.at("export").get<std::string>());
-        next_step();
-        continue;
-      } else if (s.contains("save_status")) {
-        host.save_status(s.at("save_status").get<std::string>());
-        next_step();
-        continue;
-      } else if (s.contains("save")) {
-        host.save_project_as(s.at("save").get<std::string>());
-        next_step();
-        continue;
-      }
+      const StepInput in{s.begin().key(), s.begin().value(), io, host, keys};
+      played = (this->*step_players().at(in.name))(in);
     } catch (const nlohmann::json::exception&) {
       fail("its arguments have the wrong form");
     }
+    if (played == Played::at_once) {
+      next_step();
+      continue;  // costs no frame
+    }
     // A finished step still ends this frame, so a release is seen before the next press.
-    if (done) next_step();
-    else ++phase_;
+    if (played == Played::done) next_step();
+    else if (played == Played::going) ++phase_;
     break;
   }
   io.MousePos = mouse_;
   return step_ < steps_.size();
+}
+
+const std::map<std::string, ScriptPlayer::StepPlayer>& ScriptPlayer::step_players() {
+  static const std::map<std::string, StepPlayer> players = {
+      {"key", &ScriptPlayer::play_key},           {"tap", &ScriptPlayer::play_key},
+      {"hurried_tap", &ScriptPlayer::play_key},   {"click", &ScriptPlayer::play_click},
+      {"ctrl_click", &ScriptPlayer::play_click},  {"shift_click", &ScriptPlayer::play_click},
+      {"right_click", &ScriptPlayer::play_right_click}, {"type", &ScriptPlayer::play_type},
+      {"drag", &ScriptPlayer::play_drag},         {"drag_vertex", &ScriptPlayer::play_drag_vertex},
+      {"drag_mesh", &ScriptPlayer::play_drag_mesh}, {"move", &ScriptPlayer::play_move},
+      {"scroll", &ScriptPlayer::play_scroll},     {"frames", &ScriptPlayer::play_frames},
+      {"wait_job", &ScriptPlayer::play_wait_job}, {"wait_done", &ScriptPlayer::play_wait_done},
+      {"expect_status", &ScriptPlayer::play_expect_status}, {"expect_shown", &ScriptPlayer::play_expect_widget},
+      {"expect_hidden", &ScriptPlayer::play_expect_widget}, {"expect_quit", &ScriptPlayer::play_expect_quit},
+      {"screenshot", &ScriptPlayer::play_screenshot}, {"save", &ScriptPlayer::play_save},
+      {"export", &ScriptPlayer::play_export},     {"save_status", &ScriptPlayer::play_save_status}};
+  return players;
+}
+
+ScriptPlayer::Played ScriptPlayer::play_key(const StepInput& in) {
+  const std::string spec = in.arg.get<std::string>();
+  const bool tap = in.name != "key", hurried = in.name == "hurried_tap";
+  return feed_key(in.io, spec, tap ? &in.keys : nullptr, /*modifiers_up_first=*/hurried) ? Played::done : Played::going;
+}
+
+ScriptPlayer::Played ScriptPlayer::play_click(const StepInput& in) {
+  // feed_click counts its own phases: a click waiting for its widget stays in phase 0.
+  return feed_click(in.io, in.arg, in.name == "ctrl_click", in.name == "shift_click") ? Played::done : Played::waiting;
+}
+
+ScriptPlayer::Played ScriptPlayer::play_right_click(const StepInput& in) {
+  if (phase_ == 0) {
+    if (in.arg.is_object()) {
+      auto at = in.host.vertex_on_screen(in.arg.at("vertex").get<int>());
+      if (!at) fail("the current frame shows no mesh");
+      from_ = *at;
+    } else {
+      from_ = point(in.arg);
+    }
+  }
+  return feed_right_click(in.io, from_) ? Played::done : Played::going;
+}
+
+ScriptPlayer::Played ScriptPlayer::play_type(const StepInput& in) {
+  for (char c : in.arg.get<std::string>()) in.io.AddInputCharacter(static_cast<unsigned char>(c));
+  return Played::done;
+}
+
+ScriptPlayer::Played ScriptPlayer::play_drag(const StepInput& in) {
+  const auto& d = in.arg;
+  if (phase_ == 0) {
+    if (d.at("from").is_string()) {
+      // From a named widget (the rotate ring, the scale handle), by an offset.
+      const std::string label = d.at("from").get<std::string>();
+      auto at = widgets().centre(label);
+      if (!at) fail("no widget labelled '" + label + "' is on screen");
+      const ImVec2 by = point(d.at("by"));
+      from_ = *at;
+      to_ = ImVec2(at->x + by.x, at->y + by.y);
+    } else {
+      from_ = point(d.at("from"));
+      to_ = point(d.at("to"));
+    }
+  }
+  return feed_drag(in.io, from_, to_, d.value("mod", "")) ? Played::done : Played::going;
+}
+
+ScriptPlayer::Played ScriptPlayer::play_drag_vertex(const StepInput& in) {
+  const auto& d = in.arg;
+  if (phase_ == 0) {
+    const int vertex = d.at("vertex").get<int>();
+    auto from = in.host.vertex_on_screen(vertex);
+    std::optional<ImVec2> to;
+    if (d.contains("by")) {  // an offset in image pixels from where the vertex is
+      const ImVec2 by = point(d.at("by"));
+      if (auto at = in.host.vertex_in_image(vertex)) to = in.host.image_to_screen(at->x + by.x, at->y + by.y);
+    } else {
+      const ImVec2 target = point(d.at("to"));
+      to = in.host.image_to_screen(target.x, target.y);
+    }
+    if (!from || !to) fail("the current frame shows no mesh to drag");
+    from_ = *from, to_ = *to;
+  }
+  return feed_drag(in.io, from_, to_, "") ? Played::done : Played::going;
+}
+
+ScriptPlayer::Played ScriptPlayer::play_drag_mesh(const StepInput& in) {
+  const auto& d = in.arg;
+  if (phase_ == 0) {
+    auto centre = in.host.mesh_centre_on_screen();
+    if (!centre) fail("the current frame shows no mesh to drag");
+    const ImVec2 a = point(d.at("from")), b = point(d.at("to"));
+    from_ = ImVec2(centre->x + a.x, centre->y + a.y);
+    to_ = ImVec2(centre->x + b.x, centre->y + b.y);
+  }
+  return feed_drag(in.io, from_, to_, d.value("mod", "")) ? Played::done : Played::going;
+}
+
+ScriptPlayer::Played ScriptPlayer::play_move(const StepInput& in) {
+  mouse_ = point(in.arg);
+  return Played::done;
+}
+
+ScriptPlayer::Played ScriptPlayer::play_scroll(const StepInput& in) {
+  in.io.MouseWheel = in.arg.get<float>();
+  return Played::done;
+}
+
+ScriptPlayer::Played ScriptPlayer::play_frames(const StepInput& in) {
+  return phase_ >= in.arg.get<int>() ? Played::done : Played::going;
+}
+
+ScriptPlayer::Played ScriptPlayer::play_wait_job(const StepInput& in) {
+  // One frame first, so a job started by the previous step has been seen to start.
+  if (phase_ > kMaxWaitFrames) fail("the background job did not end");
+  return phase_ > 0 && !in.host.job_running() ? Played::done : Played::going;
+}
+
+ScriptPlayer::Played ScriptPlayer::play_wait_done(const StepInput& in) {
+  const int n = in.arg.get<int>();
+  if (phase_ > kMaxWaitFrames) fail("the background job did not reach " + std::to_string(n) + " frames");
+  const int done_frames = in.host.job_frames_done();
+  if (phase_ > 0 && done_frames < 0) fail("the background job ended before " + std::to_string(n) + " frames");
+  return done_frames >= n ? Played::done : Played::going;
+}
+
+ScriptPlayer::Played ScriptPlayer::play_expect_status(const StepInput& in) {
+  const std::string want = in.arg.get<std::string>();
+  if (in.host.status_line().find(want) == std::string::npos)
+    fail("the status bar says \"" + in.host.status_line() + "\", not \"" + want + "\"");
+  return Played::done;
+}
+
+ScriptPlayer::Played ScriptPlayer::play_expect_widget(const StepInput& in) {
+  // What the last frame drew in sight: the widget registry keeps only visible widgets.
+  const bool want = in.name == "expect_shown";
+  const std::string label = in.arg.get<std::string>();
+  if (widgets().centre(label).has_value() != want)
+    fail("the widget '" + label + "' is " + (want ? "not on screen" : "on screen"));
+  return Played::done;
+}
+
+ScriptPlayer::Played ScriptPlayer::play_expect_quit(const StepInput&) {
+  // Played by the quit itself (the runner ends the loop); never done here.
+  if (phase_ > kMaxQuitWaitFrames) fail("the session did not quit within " + std::to_string(kMaxQuitWaitFrames) + " frames");
+  return Played::going;
+}
+
+ScriptPlayer::Played ScriptPlayer::play_screenshot(const StepInput& in) {
+  if (!in.host.view_settled()) {
+    if (++waited_ > kMaxDecodeWaitFrames) fail("the current frame was not decoded in time");
+    return Played::waiting;
+  }
+  in.host.request_screenshot(in.arg.get<std::string>());
+  return Played::at_once;  // taken after the frame this input goes into
+}
+
+ScriptPlayer::Played ScriptPlayer::play_save(const StepInput& in) {
+  in.host.save_project_as(in.arg.get<std::string>());
+  return Played::at_once;
+}
+
+ScriptPlayer::Played ScriptPlayer::play_export(const StepInput& in) {
+  in.host.export_frame_table(in.arg.get<std::string>());
+  return Played::at_once;
+}
+
+ScriptPlayer::Played ScriptPlayer::play_save_status(const StepInput& in) {
+  in.host.save_status(in.arg.get<std::string>());
+  return Played::at_once;
 }
 
 }  // namespace candide::gui

@@ -31,6 +31,7 @@
 // A screenshot waits (a few frames at most) until the view shows the current frame's
 // picture, since frames are decoded in the background.
 #include <imgui.h>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -73,6 +74,41 @@ class ScriptPlayer {
   std::string first_unplayed() const;
 
  private:
+  // How a step's frame went: going (one more frame of it), waiting (for a widget or the
+  // decoder: the frame does not count toward the step), done (this frame was its last), or
+  // at_once (done without taking a frame: the next step plays in this one).
+  enum class Played { going, waiting, done, at_once };
+  // One step's input this frame: its name ("click"), its argument, and where it goes.
+  struct StepInput {
+    const std::string& name;
+    const nlohmann::json& arg;
+    ImGuiIO& io;
+    ScriptHost& host;
+    KeyEventQueue& keys;
+  };
+  using StepPlayer = Played (ScriptPlayer::*)(const StepInput&);
+  // Each known step's player, by the step's name (the constructor refuses any other name).
+  static const std::map<std::string, StepPlayer>& step_players();
+  Played play_key(const StepInput& in);  // key, tap, hurried_tap
+  Played play_click(const StepInput& in);  // click, ctrl_click, shift_click
+  Played play_right_click(const StepInput& in);
+  Played play_type(const StepInput& in);
+  Played play_drag(const StepInput& in);
+  Played play_drag_vertex(const StepInput& in);
+  Played play_drag_mesh(const StepInput& in);
+  Played play_move(const StepInput& in);
+  Played play_scroll(const StepInput& in);
+  Played play_frames(const StepInput& in);
+  Played play_wait_job(const StepInput& in);
+  Played play_wait_done(const StepInput& in);
+  Played play_expect_status(const StepInput& in);
+  Played play_expect_widget(const StepInput& in);  // expect_shown, expect_hidden
+  Played play_expect_quit(const StepInput& in);
+  Played play_screenshot(const StepInput& in);
+  Played play_save(const StepInput& in);
+  Played play_export(const StepInput& in);
+  Played play_save_status(const StepInput& in);
+
   [[noreturn]] void fail(const std::string& why) const;
   void next_step();
   // modifiers_up_first: a hurried tap lets go of Ctrl/Shift/Alt before the key.
