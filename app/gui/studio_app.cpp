@@ -8,6 +8,7 @@
 #include "gui/gui_layout.h"
 #include "gui/gui_style.h"
 #include "gui/menu_bar.h"
+#include "gui/shortcuts.h"
 #include "gui/toolbar.h"
 #include "gui/viewport_panel.h"
 #include "gui/widget_registry.h"
@@ -41,7 +42,9 @@ void StudioApp::frame() {
   }
   poll_autosave();
   poll_file_picker();
-  handle_shortcuts();
+  apply(read_shortcuts(ShortcutState{export_, view_, frame_list_.shown}, *session_,
+                       ShortcutInfo{files_.prompt.open || autosave_.offer || files_.save_as.open, show_help_,
+                                    jobs_.job != nullptr}));
   draw_panels();
   if (auto said = export_.draw(*session_)) set_status(*said);
   if (show_help_) draw_help_overlay();

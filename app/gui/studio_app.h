@@ -5,8 +5,8 @@
 // The panels are drawn Dear ImGui's way, each a free function of its own state and the
 // session in its own file (menu_bar.h, toolbar.h, viewport_panel.h, fit_panel.h,
 // timeline_panel.h, frame_list_panel.h), returning what the person asked for as requests
-// (requests.h), which apply() carries out in one place (apply_requests.cpp). Keys are in
-// shortcuts.cpp, actions (auto-fit, propagate, undo, save) in studio_actions.cpp. Each
+// (requests.h), which apply() carries out in one place (apply_requests.cpp); so are the keys
+// (shortcuts.h). The actions (auto-fit, propagate, undo, save) are in studio_actions.cpp. Each
 // panel's state is its own struct (view_state.h, drag_state.h, texture_panel_state.h,
 // file_state.h, autosave_state.h, run_state.h, timeline_panel.h, frame_time_stats.h).
 #include <chrono>
@@ -87,7 +87,6 @@ class StudioApp {
   void unpin(int vertex);  // of the current frame (a right click on it), saying so
   void draw_help_overlay();
   void draw_autosave_offer();
-  void handle_shortcuts();
   // actions
   void go_to(int frame);
   void auto_fit();

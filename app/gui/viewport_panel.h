@@ -1,9 +1,9 @@
 #pragma once
 // The frame view (viewport_panel.cpp), drawn Dear ImGui's way in three steps each UI frame:
-// place_view (where the image lies in the view), view_mouse (the hit area, hover, the wheel
-// and the drags: its own state edited in place, every edit of the fits returned as requests,
-// which the app applies before) draw_view (the picture, the mesh, the ring and the caption,
-// so the mesh drawn is the one this frame's edit made).
+// place_view (where the image lies in the view); view_mouse (the hit area, hover, the wheel
+// and the drags: the view's own state edited in place, every edit of the fits returned as
+// requests); and, once the app has applied those, draw_view (the picture, the mesh, the ring
+// and the caption), so the mesh drawn is the one this frame's edit made.
 #include <opencv2/core.hpp>
 
 #include "gui/drag_state.h"
