@@ -78,22 +78,7 @@ std::optional<std::string> ExportDialog::start(const Session& session) {
   return "Exporting to " + std::string(folder_) + "…";
 }
 
-std::optional<std::string> ExportDialog::draw(const Session& session) {
-  std::optional<std::string> said;
-  if (job_ && job_->finished()) {
-    said = job_->outcome();
-    job_.reset();
-  }
-  if (!shown_) return said;
-  const ImGuiViewport* view = ImGui::GetMainViewport();
-  ImGui::SetNextWindowPos(ImVec2(view->WorkPos.x + view->WorkSize.x * 0.5f, view->WorkPos.y + view->WorkSize.y * 0.5f),
-                          ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
-  if (focus_) ImGui::SetNextWindowFocus();
-  focus_ = false;
-  bool open = true;
-  ImGui::Begin("Export training set", &open, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse |
-                                                 ImGuiWindowFlags_NoSavedSettings);
-  ImGui::BeginDisabled(job_ != nullptr);
+void ExportDialog::draw_format_choices() {
   ImGui::TextUnformatted("Format");
   ImGui::SameLine(90);
   choice("format", "csv", &format_, int(ExportFormat::csv));
@@ -119,6 +104,9 @@ std::optional<std::string> ExportDialog::draw(const Session& session) {
     jpeg_quality_ = std::clamp(jpeg_quality_, 1, 100);
   }
   ImGui::EndDisabled();
+}
+
+void ExportDialog::draw_frame_choices() {
   ImGui::TextUnformatted("Statuses");
   ImGui::SameLine(90);
   for (int k = 0; k < 6; ++k) {
@@ -145,8 +133,9 @@ std::optional<std::string> ExportDialog::draw(const Session& session) {
   ImGui::SetNextItemWidth(460);
   ImGui::InputText("##export_folder", folder_, sizeof folder_);
   widgets().note_rect("export folder", ImGui::GetItemRectMin(), ImGui::GetItemRectMax());
-  const bool go = tracked_button("Export");
-  ImGui::EndDisabled();
+}
+
+void ExportDialog::draw_progress_or_close(bool& open) {
   if (job_) {
     const int done = job_->done(), total = std::max(1, job_->total());
     const std::string text = std::to_string(done) + " / " + std::to_string(job_->total()) + " frames" +
@@ -159,6 +148,29 @@ std::optional<std::string> ExportDialog::draw(const Session& session) {
     ImGui::SameLine();
     if (tracked_button("Close")) open = false;
   }
+}
+
+std::optional<std::string> ExportDialog::draw(const Session& session) {
+  std::optional<std::string> said;
+  if (job_ && job_->finished()) {
+    said = job_->outcome();
+    job_.reset();
+  }
+  if (!shown_) return said;
+  const ImGuiViewport* view = ImGui::GetMainViewport();
+  ImGui::SetNextWindowPos(ImVec2(view->WorkPos.x + view->WorkSize.x * 0.5f, view->WorkPos.y + view->WorkSize.y * 0.5f),
+                          ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+  if (focus_) ImGui::SetNextWindowFocus();
+  focus_ = false;
+  bool open = true;
+  ImGui::Begin("Export training set", &open, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse |
+                                                 ImGuiWindowFlags_NoSavedSettings);
+  ImGui::BeginDisabled(job_ != nullptr);  // the choices stay as they are while the export runs
+  draw_format_choices();
+  draw_frame_choices();
+  const bool go = tracked_button("Export");
+  ImGui::EndDisabled();
+  draw_progress_or_close(open);
   ImGui::End();
   if (go && !job_) said = start(session);
   if (!open) {

@@ -29,6 +29,11 @@ class ExportDialog {
  private:
   std::optional<std::string> start(const Session& session);
   ExportSettings settings(const Session& session) const;
+  // The dialog's parts, top to bottom: the format and point set; the statuses, frames and
+  // folder; the progress with its Cancel (a run) or Close (`open` false when clicked).
+  void draw_format_choices();
+  void draw_frame_choices();
+  void draw_progress_or_close(bool& open);
 
   bool shown_ = false, focus_ = false;  // focus_: on the frame it opens
   int format_ = 1;  // ExportFormat: pts

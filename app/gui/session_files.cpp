@@ -138,6 +138,36 @@ void StudioApp::finish_run_for_prompt() {
   poll_job();
 }
 
+namespace {
+
+// The save prompt's sentences: the project, its fitted frames, the run, the question; for a
+// project never saved its proposed place, which the person may change; why the last Save
+// failed.
+void draw_save_prompt_text(SavePrompt& p, const Session& session, bool running, bool first) {
+  ImGui::TextUnformatted(fs::path(session.project_path).filename().string().c_str());
+  ImGui::Text("%d fitted frames, with changes not saved.", fitted_count(session));
+  // Always one line, whether or not the run is still going.
+  if (running) ImGui::TextUnformatted("A run is in progress: it will be stopped, and the frames it fitted kept.");
+  else if (p.run_when_opened) ImGui::TextUnformatted("The run has ended; the frames it fitted are kept.");
+  if (p.quit) ImGui::TextUnformatted("Save before quitting?");
+  else ImGui::Text("Save before opening %s?", fs::path(p.open_path).filename().string().c_str());
+  if (first) {
+    if (p.save_path[0] == 0) std::snprintf(p.save_path, sizeof p.save_path, "%s", session.project_path.c_str());
+    ImGui::TextUnformatted("Save to:");
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(-1);
+    ImGui::InputText("##prompt_save_path", p.save_path, sizeof p.save_path);
+    widgets().note_rect("prompt: path", ImGui::GetItemRectMin(), ImGui::GetItemRectMax());
+  }
+  if (!p.save_error.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.4f, 1.0f));
+    ImGui::TextWrapped("Not saved: %s", p.save_error.c_str());
+    ImGui::PopStyleColor();
+  }
+}
+
+}  // namespace
+
 void StudioApp::draw_save_prompt() {
   // The prompt keeps one size and place while it is open: a run that ends, or a fitted count
   // that gains a digit, must not move the buttons under a pointer on its way to one of them
@@ -147,30 +177,9 @@ void StudioApp::draw_save_prompt() {
   widgets().note_rect("save prompt", ImGui::GetWindowPos(),
                       ImVec2(ImGui::GetWindowPos().x + ImGui::GetWindowSize().x,
                              ImGui::GetWindowPos().y + ImGui::GetWindowSize().y));
-  ImGui::TextUnformatted(fs::path(session_->project_path).filename().string().c_str());
-  ImGui::Text("%d fitted frames, with changes not saved.", fitted_count(*session_));
-  // Always one line, whether or not the run is still going.
-  if (jobs_.job) ImGui::TextUnformatted("A run is in progress: it will be stopped, and the frames it fitted kept.");
-  else if (files_.prompt.run_when_opened) ImGui::TextUnformatted("The run has ended; the frames it fitted are kept.");
-  if (files_.prompt.quit) ImGui::TextUnformatted("Save before quitting?");
-  else ImGui::Text("Save before opening %s?", fs::path(files_.prompt.open_path).filename().string().c_str());
-  // A project never saved is not written without showing where: its proposed place, which
-  // the person may change.
+  // A project never saved is not written without showing where.
   const bool first = first_save();
-  if (first) {
-    SavePrompt& p = files_.prompt;
-    if (p.save_path[0] == 0) std::snprintf(p.save_path, sizeof p.save_path, "%s", session_->project_path.c_str());
-    ImGui::TextUnformatted("Save to:");
-    ImGui::SameLine();
-    ImGui::SetNextItemWidth(-1);
-    ImGui::InputText("##prompt_save_path", p.save_path, sizeof p.save_path);
-    widgets().note_rect("prompt: path", ImGui::GetItemRectMin(), ImGui::GetItemRectMax());
-  }
-  if (!files_.prompt.save_error.empty()) {
-    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.4f, 1.0f));
-    ImGui::TextWrapped("Not saved: %s", files_.prompt.save_error.c_str());
-    ImGui::PopStyleColor();
-  }
+  draw_save_prompt_text(files_.prompt, *session_, jobs_.job != nullptr, first);
   // Named "prompt: …" for scripts, apart from the toolbar's Save.
   const auto button = [](const char* label) {
     const bool clicked = ImGui::Button(label);
