@@ -1,12 +1,14 @@
 #pragma once
 // StudioApp: the annotation GUI, one Dear ImGui frame at a time. The same object runs in a
-// GLFW window and headless on OSMesa (driven by a ScriptPlayer): the runners only differ in
-// where input comes from and where the pixels go. Each panel is drawn by its own file:
-// toolbar.cpp, viewport_panel.cpp, fit_panel.cpp, timeline_panel.cpp, help_overlay.cpp;
-// keys are in shortcuts.cpp, actions (auto-fit, propagate, undo, save) in studio_actions.cpp.
-// Each panel's state is its own struct (view_state.h, drag_state.h, texture_panel_state.h,
-// file_state.h, autosave_state.h, run_state.h, timeline_panel.h, frame_time_stats.h); the
-// panels that need only their state and the session are free functions.
+// GLFW window and headless on OSMesa (a ScriptPlayer driving it through the runner's
+// script_host.h): the runners only differ in where input comes from and where the pixels go.
+// The panels are drawn Dear ImGui's way, each a free function of its own state and the
+// session in its own file (menu_bar.h, toolbar.h, viewport_panel.h, fit_panel.h,
+// timeline_panel.h, frame_list_panel.h), returning what the person asked for as requests
+// (requests.h), which apply() carries out in one place (apply_requests.cpp); so are the keys
+// (shortcuts.h). The actions (auto-fit, propagate, undo, save) are in studio_actions.cpp. Each
+// panel's state is its own struct (view_state.h, drag_state.h, texture_panel_state.h,
+// file_state.h, autosave_state.h, run_state.h, timeline_panel.h, frame_time_stats.h).
 #include <chrono>
 #include <memory>
 #include <optional>
@@ -21,7 +23,7 @@
 #include "gui/frame_time_stats.h"
 #include "gui/run_comparison.h"
 #include "gui/run_state.h"
-#include "gui/script_player.h"
+#include "gui/requests.h"
 #include "gui/session.h"
 #include "gui/texture_panel_state.h"
 #include "gui/timeline_panel.h"
@@ -40,11 +42,11 @@ struct StudioOptions {
 // The Train status line's warning for a model its key frames are too few for; empty if not.
 std::string too_few_keys_warning(const TextureModel& texture);
 
-class StudioApp : public ScriptHost {
+class StudioApp {
  public:
   // Needs a current GL context (it creates the scene renderer).
   StudioApp(std::unique_ptr<Session> session, StudioOptions options);
-  ~StudioApp() override;
+  ~StudioApp();
 
   // Builds the whole UI for one frame, between ImGui::NewFrame and ImGui::Render. The frame
   // view's scene is drawn when the draw data is rendered (view_scene.h), so the app must
@@ -63,51 +65,28 @@ class StudioApp : public ScriptHost {
   // Called by the runner when the window closes: autosaves unsaved work.
   void shutdown();
 
-  // ---- ScriptHost
-  bool job_running() const override { return jobs_.job != nullptr || export_.running(); }
-  std::optional<ImVec2> vertex_on_screen(int vertex) const override;
-  std::optional<ImVec2> vertex_in_image(int vertex) const override;
-  std::optional<ImVec2> image_to_screen(double x, double y) const override;
-  std::optional<ImVec2> mesh_centre_on_screen() const override;
-  void request_screenshot(const std::string& name) override { screenshots_.push_back(name); }
-  bool view_settled() const override;
-  int job_frames_done() const override { return jobs_.job ? jobs_.job->done() : -1; }
-  void save_project_as(const std::string& name) override;
-  void export_frame_table(const std::string& name) override;
-  std::string status_line() const override { return status_; }
-  void save_status(const std::string& name) override;
-  // Screenshot names requested for the frame just drawn (the runner writes them).
-  std::vector<std::string> take_screenshot_requests();
-
+  // What the runners and the headless script host (script_host.h) read and do.
+  bool job_running() const { return jobs_.job != nullptr || export_.running(); }
+  int job_frames_done() const { return jobs_.job ? jobs_.job->done() : -1; }  // -1 without a job
+  const std::string& status_line() const { return status_; }
+  void set_status(const std::string& text) { status_ = text; }
   Session& session() { return *session_; }
-  // The frame whose picture the view drew last (it lags the current frame while decoding).
-  int shown_frame() const { return view_.shown_frame; }
-  int mesh_frame() const { return view_.mesh_frame; }
+  const Session& session() const { return *session_; }
+  // Where the view put the image last frame, and which frame's picture and mesh it drew
+  // (the picture lags the current frame while decoding).
+  const ViewState& view() const { return view_; }
 
  private:
-  // panels
-  void draw_menu_bar();
-  void draw_toolbar();
-  void draw_viewport();
-  void draw_fit_panel();  // the steps below, in order
-  void draw_frame_summary();
-  void draw_pose_sliders(Eigen::VectorXd& b, bool locked);
-  void draw_au_sliders(Eigen::VectorXd& b, bool locked);
-  void draw_shape_units(bool locked);
+  // The panels, each in its window, and what they asked for applied after each.
+  void draw_panels();
+  // What the panels asked for (requests.h), carried out in order (apply_requests.cpp).
+  void apply(const Requests& requests);
   // A change of σ since sigma_before as one undo step, with the other key frames' re-fits.
   void push_sigma_step(const std::string& label, const Eigen::VectorXd& sigma_before);
-  // A pose or AU slider over b[index]; an edit is one undo step.
-  void fit_slider(const char* label, Eigen::VectorXd& b, int index, double lo, double hi, const char* format, bool locked);
-  void draw_timeline_panel();  // timeline_panel.h's, and what the person asked of it
-  void draw_frame_list_panel();  // frame_list_panel.h's, in the side panel's place (frame_list_actions.cpp)
-  void draw_status_bar();
+  void jump_to_worst();  // "Jump to worst frame", and what it found
+  void unpin(int vertex);  // of the current frame (a right click on it), saying so
   void draw_help_overlay();
   void draw_autosave_offer();
-  void handle_shortcuts();
-  // viewport parts
-  void update_shown_picture();  // the picture (and so the mesh) the view shows this frame
-  void describe_scene(ImVec2 origin, cv::Size size);  // what the view draws this frame (view_scene.h)
-  void handle_view_mouse(bool active, bool activated, bool deactivated);
   // actions
   void go_to(int frame);
   void auto_fit();
@@ -155,7 +134,6 @@ class StudioApp : public ScriptHost {
   // An undo step for the current frame's change since `before`, and for σ's since
   // *sigma_before when given; nothing when nothing changed.
   void push_step(const std::string& label, const FrameRecord& before, const Eigen::VectorXd* sigma_before = nullptr);
-  void set_status(const std::string& text) { status_ = text; }
   // True (and the reason in the status line) when a run is in progress, so `action` cannot
   // start; the run's closing status names it again.
   bool refused_during_run(const char* action);
@@ -171,8 +149,9 @@ class StudioApp : public ScriptHost {
 
   ViewState view_;
   DragState drag_;  // one drag or slider edit is one undo step
-  MeshRing mesh_ring() const;
-  void end_vertex_drag();  // the drag's undo step: its frame, its pin, σ and the other key frames' re-fits
+  // The drag of `vertex` ended: its undo step (its frame, its pin, σ and the other key frames'
+  // re-fits); nothing when the frame has no fit.
+  void end_vertex_drag(int vertex);
   // After σ changed from old_basis' σ to the session's: every key frame but `except` gets the
   // pose and AUs that put its vertices back where the person approved them; the changes join
   // `step`.
@@ -210,7 +189,6 @@ class StudioApp : public ScriptHost {
   FrameListState frame_list_;
 
   std::string status_;
-  std::vector<std::string> screenshots_;
   FrameTimeStats frame_time_;
 };
 
