@@ -13,6 +13,7 @@
 #include "candide/track/frame_source.h"
 #include "candide/track/propagation.h"
 #include "candide/util/input_error.h"
+#include "candide/util/text.h"
 
 namespace candide::cli {
 
@@ -69,8 +70,9 @@ Runner add_train_command(CLI::App& app) {
     if (frames.empty()) throw InputError("No row of '" + o->fits + "' has the status " + o->status + ".");
     models.train(frames, fits);
     models.save(o->output);
-    std::printf("trained on %zu frames: %d texture modes keep %.1f %% of the variance; AAM gradient %dx%d\n",
-                frames.size(), models.texture.mode_count(), 100 * models.texture.variance_kept(),
+    std::printf("trained on %s: %s, %.1f %% of the variance kept; AAM gradient %dx%d\n",
+                counted(long(frames.size()), "frame").c_str(), counted(models.texture.mode_count(), "texture mode").c_str(),
+                100 * models.texture.variance_kept(),
                 int(models.gradient.G().rows()), int(models.gradient.G().cols()));
     std::cout << "wrote " << o->output << "/{texture.bin,aam.bin,models.json}\n";
     return 0;

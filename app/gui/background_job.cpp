@@ -13,6 +13,7 @@
 #include "candide/track/review_check.h"
 #include "candide/track/tracking_setup.h"
 #include "candide/track/video_track.h"
+#include "candide/util/text.h"
 
 namespace candide::gui {
 
@@ -82,9 +83,10 @@ JobOutcome BackgroundJob::run_train(const JobRequest& req, FrameSource& source, 
   if (grays.empty()) throw std::runtime_error("no key frame could be decoded");
   models.train(grays, fits);
   stop_if_cancelled();
-  char text[128];
-  std::snprintf(text, sizeof text, "trained on %d key frames: %d texture modes, %.1f%% variance kept", int(grays.size()),
-                models.texture.mode_count(), 100.0 * models.texture.variance_kept());
+  char variance[32];
+  std::snprintf(variance, sizeof variance, "%.1f%%", 100.0 * models.texture.variance_kept());
+  const std::string text = "trained on " + counted(long(grays.size()), "key frame") + ": " +
+                           counted(models.texture.mode_count(), "texture mode") + ", " + variance + " variance kept";
   auto trained = std::make_shared<TrackingModels>(std::move(models));
   std::lock_guard<std::mutex> lock(mutex_);
   trained_ = std::move(trained);

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include "candide/util/input_error.h"
+#include "candide/util/text.h"
 
 namespace candide::gui {
 
@@ -44,7 +45,7 @@ void ExportJob::run() {
       said = "No frame has the chosen statuses in the chosen range; nothing was exported.";
     } else {
       set.commit();
-      said = "Exported " + std::to_string(n) + (n == 1 ? " frame" : " frames") + " as " + to_string(r.settings.format) +
+      said = "Exported " + counted(n, "frame") + " as " + to_string(r.settings.format) +
              " to " + r.output + " (index.csv lists them).";
     }
   } catch (const std::exception& e) {

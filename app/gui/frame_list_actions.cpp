@@ -3,12 +3,13 @@
 #include <algorithm>
 
 #include "candide/geometry/pose_edit.h"
+#include "candide/util/text.h"
 #include "gui/studio_app.h"
 
 namespace candide::gui {
 
 namespace {
-std::string frames_text(int n) { return std::to_string(n) + (n == 1 ? " frame" : " frames"); }
+std::string frames_text(int n) { return counted(n, "frame"); }
 }  // namespace
 
 void StudioApp::accept_frames(const std::vector<int>& frames) {

@@ -7,6 +7,7 @@
 
 #include "gui/studio_app.h"
 #include "candide/track/better_fit.h"
+#include "candide/util/text.h"
 
 namespace candide::gui {
 
@@ -72,7 +73,9 @@ void StudioApp::finish_job() {
   if (kind == JobKind::train) {
     if (auto t = jobs_.job->take_trained()) {
       trained_ = std::move(t);
-      set_status("Texture model " + outcome + "; adapts and propagations use it now." + too_few_keys_warning(trained_->texture));
+      // The warning first: a status line wider than the window shows its start.
+      const std::string warning = too_few_keys_warning(trained_->texture);
+      set_status(warning + (warning.empty() ? "" : " ") + "Texture model " + outcome + "; adapts and propagations use it now.");
       keep_trained_models();  // its own status line when it cannot
     } else {
       set_status("Training " + outcome + ".");
@@ -107,9 +110,9 @@ void StudioApp::finish_job() {
   }
   std::string kept;
   const int n_kept = static_cast<int>(jobs_.kept_earlier.size());
-  if (n_kept > 0) kept = "; " + std::to_string(n_kept) + " frame" + (n_kept == 1 ? "" : "s") + " kept an earlier run's better fit";
+  if (n_kept > 0) kept = "; " + counted(n_kept, "frame") + " kept an earlier run's better fit";
   jobs_.kept_earlier.clear();
-  set_status("Propagation " + std::string(adapted ? "fitted " + std::to_string(adapted) + " frames" : "fitted nothing") +
+  set_status("Propagation " + std::string(adapted ? "fitted " + counted(adapted, "frame") : "fitted nothing") +
              kept + ": " + outcome + last_run_.summary() + ".");
   if (adapted) autosave();
 }
@@ -120,10 +123,9 @@ std::string too_few_keys_warning(const TextureModel& texture) {
   // those frames and nothing between them: more key frames are what it lacks.
   const int n = texture.training_size();
   if (texture.mode_count() < n - 1) return {};
-  return " Too few key frames to be useful: " + std::to_string(texture.mode_count()) + " texture mode" +
-         (texture.mode_count() == 1 ? "" : "s") + " from " + std::to_string(n) +
-         " frames, all the model could take from them; mark more key frames, of other poses and expressions, and "
-         "train again.";
+  return "Too few key frames to be useful: " + counted(texture.mode_count(), "texture mode") + " from " +
+         counted(n, "frame") + ", all the model could take from them; mark more key frames, of other poses and expressions, "
+         "and train again.";
 }
 
 std::string StudioApp::describe_worst(int f) const {

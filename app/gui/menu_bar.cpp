@@ -30,10 +30,11 @@ bool noted_item(const char* label) {
 void draw_open_field(FileState& files, const Session& session, bool can_browse, Requests& asked) {
   ImGui::TextDisabled("Open a project (.json), video or image folder:");
   ImGui::SetNextItemWidth(can_browse ? 340 : 420);
-  ImGui::InputText("##open_path", files.path_field, sizeof files.path_field);
+  // Enter in the field opens, as the button does (a typed path ends with Enter).
+  const bool entered = ImGui::InputText("##open_path", files.path_field, sizeof files.path_field, ImGuiInputTextFlags_EnterReturnsTrue);
   widgets().note("open path");
   ImGui::SameLine();
-  if (tracked_button("Open")) {
+  if (tracked_button("Open") || entered) {
     asked.push_back(request::Open{files.path_field});
     ImGui::CloseCurrentPopup();
   }
@@ -76,11 +77,15 @@ void draw_file_menu(FileState& files, const Session& session, const MenuBarInfo&
   ImGui::Separator();
   ImGui::TextDisabled("Landmarks of this frame (.pts/.ljson, 113 vertices or 68 iBUG points):");
   ImGui::SetNextItemWidth(420);
-  ImGui::InputText("##landmarks_path", files.landmarks_path, sizeof files.landmarks_path);
+  const bool entered = ImGui::InputText("##landmarks_path", files.landmarks_path, sizeof files.landmarks_path,
+                                        ImGuiInputTextFlags_EnterReturnsTrue);
   widgets().note("landmarks path");
   const bool import_clicked = ImGui::MenuItem("Import landmarks (fits the shape units)");
   widgets().note("Import landmarks");
-  if (import_clicked) asked.push_back(request::ImportLandmarks{files.landmarks_path});
+  if (import_clicked || entered) {
+    asked.push_back(request::ImportLandmarks{files.landmarks_path});
+    if (entered) ImGui::CloseCurrentPopup();  // as a chosen menu item closes the menu
+  }
   if (noted_item("Fit shape from key frames")) asked.push_back(request::FitShapeFromKeys{});
   ImGui::Separator();
   if (noted_item("Quit")) asked.push_back(request::Quit{});

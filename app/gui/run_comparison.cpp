@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "candide/geometry/fit.h"
+#include "candide/util/text.h"
 #include "gui/session.h"
 
 namespace candide::gui {
@@ -26,9 +27,9 @@ std::string RunComparison::summary() const {
   }
   char text[300];
   std::snprintf(text, sizeof text,
-                "; of the %zu frames fitted before, %d moved (%.1f px on average, %.1f px at most, on frame %d), %d got "
+                "; of the %s fitted before, %d moved (%.1f px on average, %.1f px at most, on frame %d), %d got "
                 "better and %d worse on this run's scale, %d kept %s earlier fit",
-                frames.size(), moved, moved ? sum / moved : 0.0, most, farthest, better, worse, kept, kept == 1 ? "its" : "their");
+                counted(long(frames.size()), "frame").c_str(), moved, moved ? sum / moved : 0.0, most, farthest, better, worse, kept, kept == 1 ? "its" : "their");
   return text;
 }
 

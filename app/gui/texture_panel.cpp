@@ -10,6 +10,7 @@
 #include "gui/session.h"
 #include "gui/texture_panel_state.h"
 #include "candide/texture/gray_image.h"
+#include "candide/util/text.h"
 
 namespace candide::gui {
 
@@ -90,8 +91,8 @@ void draw_texture_panel(const TexturePanelState& panel, const Session& session, 
     ImGui::EndGroup();
   }
   if (models) {
-    ImGui::TextDisabled("Eq. 4 here %.2f  ·  %d modes, %.1f%% variance", panel.error,
-                        panel.texture_model.mode_count(), 100.0 * panel.texture_model.variance_kept());
+    ImGui::TextDisabled("Eq. 4 here %.2f  ·  %s, %.1f%% variance", panel.error,
+                        counted(panel.texture_model.mode_count(), "mode").c_str(), 100.0 * panel.texture_model.variance_kept());
   } else {
     ImGui::SameLine(0, kSpacing);
     ImGui::TextWrapped("The reconstruction and the residual need a texture model: mark good fits as key (K), then Train.");

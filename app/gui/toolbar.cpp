@@ -3,6 +3,7 @@
 
 #include "gui/gui_layout.h"
 #include "gui/widget_registry.h"
+#include "candide/util/text.h"
 
 namespace candide::gui {
 
@@ -134,7 +135,7 @@ void draw_status_bar(const std::string& status, const FrameTimeStats& frame_time
   char right[160];
   char model[80] = "texture model: template";
   if (trained)
-    std::snprintf(model, sizeof model, "texture model: %d modes, %.1f%% variance", trained->texture.mode_count(),
+    std::snprintf(model, sizeof model, "texture model: %s, %.1f%% variance", counted(trained->texture.mode_count(), "mode").c_str(),
                   100.0 * trained->texture.variance_kept());
   std::snprintf(right, sizeof right, "%s  ·  cache %d frames, %.0f MB", model, session.cache().cached_count(),
                 session.cache().bytes() / 1048576.0);

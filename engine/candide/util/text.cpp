@@ -74,4 +74,6 @@ std::string_view trim(std::string_view s) {
   return s.substr(b, e - b);
 }
 
+std::string counted(long n, const std::string& noun) { return std::to_string(n) + " " + noun + (n == 1 ? "" : "s"); }
+
 }  // namespace candide

@@ -24,4 +24,7 @@ std::string_view without_bom(std::string_view text);
 // Trim spaces, tabs and carriage returns at both ends.
 std::string_view trim(std::string_view s);
 
+// "1 frame", "0 frames", "2 frames": a count and its noun (a regular plural), as sentences say it.
+std::string counted(long n, const std::string& noun);
+
 }  // namespace candide
