@@ -8,7 +8,9 @@
 // bytes, least significant first); a float is a signed 64-bit mantissa and a signed 16-bit
 // exponent in that form, its value ldexp(mantissa, exponent). Nearly every float of the model
 // is one 6-byte pattern (a 3-byte mantissa and a 1-byte negative exponent), which is read
-// without the general decoding: 40 ms against dlib's 0.55 s for the 95 MB file.
+// without the general decoding: a fraction of dlib's 0.55 s for the 95 MB file (0.14–0.27 s
+// of CPU in a whole `track` process here, page faults of the mapped file included), and the
+// start reads even that only once: later starts map landmark_cascade_cache.h's copy.
 #include <optional>
 #include <string>
 
