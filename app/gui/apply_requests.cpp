@@ -19,6 +19,7 @@ void StudioApp::apply(const Requests& requests) {
           else if constexpr (std::is_same_v<R, q::ImportLandmarks>) import_landmarks(r.path);
           else if constexpr (std::is_same_v<R, q::FitShapeFromKeys>) fit_shape_from_key_frames();
           else if constexpr (std::is_same_v<R, q::Quit>) request_quit();
+          else if constexpr (std::is_same_v<R, q::RestoreAutosave>) restore_autosave();
           else if constexpr (std::is_same_v<R, q::Undo>) undo();
           else if constexpr (std::is_same_v<R, q::Redo>) redo();
           else if constexpr (std::is_same_v<R, q::GoTo>) go_to(r.frame);
@@ -43,6 +44,14 @@ void StudioApp::apply(const Requests& requests) {
           else if constexpr (std::is_same_v<R, q::Unpin>) unpin(r.vertex);
           else if constexpr (std::is_same_v<R, q::ClearPins>) session_->pins.erase(session_->current);
           else if constexpr (std::is_same_v<R, q::Status>) set_status(r.text);
+          else if constexpr (std::is_same_v<R, q::SetSettings>) session_->settings() = r.settings;
+          else if constexpr (std::is_same_v<R, q::SetRange>) {
+            session_->range = r.range, session_->range_frames = r.frames;
+            session_->mark_unsaved();
+          } else if constexpr (std::is_same_v<R, q::SetStopOnLost>) {
+            session_->stop_on_lost = r.stop;
+            session_->mark_unsaved();
+          }
           else static_assert(!std::is_same_v<R, R>, "a request apply() does not carry out");  // when R is new
         },
         asked);

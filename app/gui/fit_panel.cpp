@@ -41,66 +41,81 @@ void draw_view_section(ViewState& view) {
   }
 }
 
-// The propagation's range: N frames, to the next key frame, or to the end.
-void draw_range_settings(Session& session) {
+// The propagation's range: N frames, to the next key frame, or to the end; a change is asked
+// for (request::SetRange).
+void draw_range_settings(const Session& session, Requests& asked) {
   static const char* ranges[] = {"N frames", "to the next key frame", "to the end"};
   // A combo of tracked items, so a script can pick a range by its name.
   // The range is the project's (Session::range), so it is saved and reopened with it.
   using Range = Session::Range;
   const Range range_of[] = {Range::frames, Range::next_key, Range::end};
-  const int shown = static_cast<int>(session.range);
+  Range range = session.range;
+  int span = session.range_frames;
+  const int shown = static_cast<int>(range);
   const bool range_open = ImGui::BeginCombo("range", ranges[shown]);
   widgets().note("range");
   if (range_open) {
     for (int i = 0; i < 3; ++i) {
-      if (ImGui::Selectable(ranges[i], shown == i) && session.range != range_of[i]) {
-        session.range = range_of[i];
-        session.mark_unsaved();
-      }
+      if (ImGui::Selectable(ranges[i], shown == i)) range = range_of[i];
       widgets().note(ranges[i]);
     }
     ImGui::EndCombo();
   }
-  if (session.range == Range::frames) {
-    int span = session.range_frames;
+  if (range == Range::frames) {
     ImGui::InputInt("frames", &span, 10, 100);
     span = std::max(1, span);
-    if (span != session.range_frames) session.range_frames = span, session.mark_unsaved();
   }
+  if (range != session.range || span != session.range_frames) asked.push_back(request::SetRange{range, span});
+}
+
+// Whether `edited` differs from `was` in what the Adapter section edits (and clamps).
+bool adapter_edited(const TrackerSettings& edited, const TrackerSettings& was) {
+  const DecoupledSettings &d = edited.decoupled, &w = was.decoupled;
+  return edited.method != was.method || edited.error != was.error || d.features != w.features ||
+         d.ransac_iterations != w.ransac_iterations || d.threshold_px != w.threshold_px ||
+         d.texture_term != w.texture_term;
+}
+
+// The method and its settings, edited on a copy of the project's and asked for when changed.
+void draw_method_settings(const TrackerSettings& was, Requests& asked) {
+  TrackerSettings s = was;
+  // The engine's list, in its order (core/adapter_names.h).
+  const std::vector<Method>& methods = all_methods();
+  int m = 0;
+  for (size_t i = 0; i < methods.size(); ++i)
+    if (s.method == methods[i]) m = int(i);
+  if (ImGui::BeginCombo("method", to_string(methods[size_t(m)]))) {
+    for (Method each : methods)
+      if (ImGui::Selectable(to_string(each), each == s.method)) s.method = each;
+    ImGui::EndCombo();
+  }
+  int e = s.error == ErrorKind::pca ? 0 : 1;
+  static const char* errors[] = {"Eq. 4 (texture model)", "Eq. 7 (previous frame)"};
+  if (ImGui::Combo("error", &e, errors, 2)) s.error = e == 0 ? ErrorKind::pca : ErrorKind::previous;
+  if (s.method == Method::decoupled) {
+    DecoupledSettings& d = s.decoupled;
+    ImGui::InputInt("features", &d.features, 10, 50);
+    ImGui::InputInt("RANSAC iterations", &d.ransac_iterations, 50, 200);
+    ImGui::InputDouble("RANSAC threshold px", &d.threshold_px, 0.5, 1.0, "%.1f");
+    ImGui::Checkbox("texture term (Eq. 4)", &d.texture_term);
+    d.features = std::clamp(d.features, 4, 2000);
+    d.ransac_iterations = std::clamp(d.ransac_iterations, 1, 100000);
+    d.threshold_px = std::max(0.1, d.threshold_px);
+  }
+  if (adapter_edited(s, was)) asked.push_back(request::SetSettings{s});
 }
 
 // The Adapter section: the method, its settings and the propagation's range, all the
-// project's (saved with it).
-void draw_adapter_section(Session& session, bool locked, bool& follow) {
+// project's (saved with it), their changes asked for.
+void draw_adapter_section(const Session& session, bool locked, bool& follow, Requests& asked) {
   if (tracked_header("Adapter", ImGuiTreeNodeFlags_DefaultOpen)) {
     ImGui::BeginDisabled(locked);
-    // The engine's list, in its order (core/adapter_names.h).
-    const std::vector<Method>& methods = all_methods();
-    int m = 0;
-    for (size_t i = 0; i < methods.size(); ++i)
-      if (session.settings().method == methods[i]) m = int(i);
     ImGui::PushItemWidth(-145);
-    if (ImGui::BeginCombo("method", to_string(methods[size_t(m)]))) {
-      for (Method each : methods)
-        if (ImGui::Selectable(to_string(each), each == session.settings().method)) session.settings().method = each;
-      ImGui::EndCombo();
-    }
-    int e = session.settings().error == ErrorKind::pca ? 0 : 1;
-    static const char* errors[] = {"Eq. 4 (texture model)", "Eq. 7 (previous frame)"};
-    if (ImGui::Combo("error", &e, errors, 2)) session.settings().error = e == 0 ? ErrorKind::pca : ErrorKind::previous;
-    if (session.settings().method == Method::decoupled) {
-      DecoupledSettings& d = session.settings().decoupled;
-      ImGui::InputInt("features", &d.features, 10, 50);
-      ImGui::InputInt("RANSAC iterations", &d.ransac_iterations, 50, 200);
-      ImGui::InputDouble("RANSAC threshold px", &d.threshold_px, 0.5, 1.0, "%.1f");
-      ImGui::Checkbox("texture term (Eq. 4)", &d.texture_term);
-      d.features = std::clamp(d.features, 4, 2000);
-      d.ransac_iterations = std::clamp(d.ransac_iterations, 1, 100000);
-      d.threshold_px = std::max(0.1, d.threshold_px);
-    }
-    draw_range_settings(session);
+    draw_method_settings(session.settings(), asked);
+    draw_range_settings(session, asked);
     ImGui::PopItemWidth();
-    if (ImGui::Checkbox("Stop at a lost frame", &session.stop_on_lost)) session.mark_unsaved();
+    bool stop = session.stop_on_lost;
+    if (ImGui::Checkbox("Stop at a lost frame", &stop)) asked.push_back(request::SetStopOnLost{stop});
     widgets().note("Stop at a lost frame");
     if (ImGui::IsItemHovered())
       ImGui::SetTooltip("Unticked (the default, as candide track): after a lost frame the run re-detects the face on the "
@@ -109,7 +124,6 @@ void draw_adapter_section(Session& session, bool locked, bool& follow) {
     ImGui::EndDisabled();
   }
 }
-
 
 // What the sliders share in one UI frame: one starting fit for the pose and AU sliders, so
 // two edits in one frame build on each other.
@@ -232,7 +246,7 @@ void draw_shape_units(const Sliders& s) {
 
 }  // namespace
 
-Requests draw_fit_panel(const FitPanelState& state, Session& session, const FitPanelInfo& info) {
+Requests draw_fit_panel(const FitPanelState& state, const Session& session, const FitPanelInfo& info) {
   Requests asked;
   draw_frame_summary(session, info.last_run);
   if (tracked_header("Texture", ImGuiTreeNodeFlags_DefaultOpen)) draw_texture_panel(state.texture, session, info.trained);
@@ -246,7 +260,7 @@ Requests draw_fit_panel(const FitPanelState& state, Session& session, const FitP
   ImGui::EndDisabled();
 
   draw_view_section(state.view);
-  draw_adapter_section(session, info.locked, state.follow);
+  draw_adapter_section(session, info.locked, state.follow, asked);
   return asked;
 }
 

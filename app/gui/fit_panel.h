@@ -1,9 +1,9 @@
 #pragma once
 // The side panel in its Fit place (fit_panel.cpp): the current frame's record and texture,
 // the pose, AU and shape-unit sliders, the View toggles and the Adapter section. Drawn as a
-// free function: the fit edits come back as requests (requests.h); the View toggles, the
-// slider in progress and the Adapter section's settings (the project's, saved with it) are
-// edited in place.
+// free function: the fit edits and the Adapter section's settings (the project's, saved with
+// it) come back as requests (requests.h); the View toggles and the slider in progress, the
+// panel's own state, are edited in place.
 #include "gui/drag_state.h"
 #include "gui/requests.h"
 #include "gui/run_comparison.h"
@@ -26,6 +26,6 @@ struct FitPanelInfo {
   const RunComparison& last_run;  // what the last propagation did to this frame's earlier fit
 };
 
-Requests draw_fit_panel(const FitPanelState& state, Session& session, const FitPanelInfo& info);
+Requests draw_fit_panel(const FitPanelState& state, const Session& session, const FitPanelInfo& info);
 
 }  // namespace candide::gui

@@ -1,15 +1,10 @@
-// The help overlay (F1 or ?): every key, in one place, over the tool. And the offer to
-// restore an autosave found beside a project that was not saved when the last session ended.
-#include <GLFW/glfw3.h>
-#include <filesystem>
+// The help overlay (help_overlay.h): every key, in one place, over the tool.
+#include <imgui.h>
 
-#include "gui/studio_app.h"
+#include "gui/help_overlay.h"
 #include "gui/widget_registry.h"
-#include "candide/util/input_error.h"
 
 namespace candide::gui {
-
-namespace fs = std::filesystem;
 
 namespace {
 struct KeyHelp {
@@ -40,14 +35,14 @@ const KeyHelp kKeys[] = {
 };
 }  // namespace
 
-void StudioApp::draw_help_overlay() {
+void draw_help_overlay(bool& shown) {
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.5f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
   ImGui::SetNextWindowSize(ImVec2(700, 0));
   ImGui::SetNextWindowFocus();
   const ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
                                  ImGuiWindowFlags_NoSavedSettings;
-  if (!ImGui::Begin("Keys and mouse", &show_help_, flags)) return ImGui::End();
+  if (!ImGui::Begin("Keys and mouse", &shown, flags)) return ImGui::End();
   ImGui::TextDisabled("Correct a fit on any frame, then let the adapters carry it forward.");
   ImGui::Spacing();
   if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
@@ -65,31 +60,8 @@ void StudioApp::draw_help_overlay() {
   ImGui::Spacing();
   ImGui::TextDisabled("Colours: key green, adapted blue, propagated yellow, lost red, redetected violet, none grey;");
   ImGui::TextDisabled("a teal mark over the timeline: flagged for review (the landmark detector disagrees).");
-  if (tracked_button("Close")) show_help_ = false;
+  if (tracked_button("Close")) shown = false;
   ImGui::End();
-}
-
-void StudioApp::draw_autosave_offer() {
-  ImGui::OpenPopup("Recover unsaved work?");
-  const ImVec2 display = ImGui::GetIO().DisplaySize;
-  ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.5f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
-  if (!ImGui::BeginPopupModal("Recover unsaved work?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
-  const std::string autosave_path = Session::autosave_path_for(session_->project_path);
-  ImGui::Text(fs::exists(session_->project_path) ? "An autosave newer than the project was found:"
-                                                 : "An autosave of this video was found:");
-  ImGui::TextDisabled("%s (%d fitted frames)", autosave_path.c_str(), autosave_.offered_frames);
-  ImGui::Text("The last session probably ended without saving.");
-  if (tracked_button("Restore autosave")) {
-    restore_autosave();
-    autosave_.offer = false;
-    ImGui::CloseCurrentPopup();
-  }
-  ImGui::SameLine();
-  if (tracked_button("Not now") || ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false)) {  // Esc: not now
-    autosave_.offer = false;
-    ImGui::CloseCurrentPopup();
-  }
-  ImGui::EndPopup();
 }
 
 }  // namespace candide::gui

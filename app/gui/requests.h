@@ -11,6 +11,8 @@
 #include <vector>
 
 #include "candide/core/frame_record.h"
+#include "candide/track/tracking_models.h"
+#include "gui/session.h"
 
 namespace candide::gui::request {
 
@@ -22,6 +24,7 @@ struct OpenExport {};  // the Export dialog
 struct ImportLandmarks { std::string path; };
 struct FitShapeFromKeys {};
 struct Quit {};
+struct RestoreAutosave {};  // the autosave on offer, over the opened project
 // the history
 struct Undo {};
 struct Redo {};
@@ -50,6 +53,10 @@ struct EndVertexDrag { int vertex; };  // the drag's undo step and its pin
 struct Unpin { int vertex; };          // of the current frame
 struct ClearPins {};                   // of the current frame
 struct Status { std::string text; };   // a sentence for the status bar
+// the Fit panel's Adapter section: the project's settings (saved with it)
+struct SetSettings { TrackerSettings settings; };  // the adapter's method, error and its settings
+struct SetRange { Session::Range range; int frames; };  // the propagation's range
+struct SetStopOnLost { bool stop; };  // a propagation ends at a lost frame
 
 }  // namespace candide::gui::request
 
@@ -62,7 +69,8 @@ using Request = std::variant<request::Open, request::Save, request::SaveAs, requ
                              request::NextToReview, request::JumpToWorst, request::ToggleHelp,
                              request::AcceptFrames, request::DeleteFits, request::Repropagate, request::SetFit,
                              request::SetSigma, request::PushStep, request::PushSigmaStep, request::EndVertexDrag,
-                             request::Unpin, request::ClearPins, request::Status>;
+                             request::Unpin, request::ClearPins, request::Status, request::SetSettings,
+                             request::SetRange, request::SetStopOnLost, request::RestoreAutosave>;
 using Requests = std::vector<Request>;
 
 }  // namespace candide::gui

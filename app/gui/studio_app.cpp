@@ -4,9 +4,11 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "gui/autosave_offer.h"
 #include "gui/fit_panel.h"
 #include "gui/gui_layout.h"
 #include "gui/gui_style.h"
+#include "gui/help_overlay.h"
 #include "gui/menu_bar.h"
 #include "gui/shortcuts.h"
 #include "gui/toolbar.h"
@@ -47,8 +49,8 @@ void StudioApp::frame() {
                                     jobs_.job != nullptr}));
   draw_panels();
   if (auto said = export_.draw(*session_)) set_status(*said);
-  if (show_help_) draw_help_overlay();
-  if (autosave_.offer) draw_autosave_offer();
+  if (show_help_) draw_help_overlay(show_help_);
+  if (autosave_.offer) apply(draw_autosave_offer(autosave_, *session_));
   else if (files_.prompt.open) draw_save_prompt();
   else if (files_.save_as.open) draw_save_as();
   maybe_autosave();
@@ -90,10 +92,10 @@ void StudioApp::draw_panels() {
     ImGui::Begin("Frames", nullptr, fixed | ImGuiWindowFlags_NoScrollbar);
     apply(draw_frame_list(frame_list_, *session_, jobs_.job != nullptr, last_run_));
     ImGui::End();
-    update_texture_panel(texture_, *session_, trained_.get());  // the synthesised face, without the Fit panel
+    update_texture_panel(texture_, *session_, session_->cache(), trained_.get());  // the synthesised face, without the Fit panel
   } else {
     ImGui::Begin("Fit", nullptr, fixed);
-    update_texture_panel(texture_, *session_, trained_.get());  // also feeds the synthesised face, with the header closed
+    update_texture_panel(texture_, *session_, session_->cache(), trained_.get());  // also feeds the synthesised face, with the header closed
     apply(draw_fit_panel(FitPanelState{view_, drag_, texture_, jobs_.follow}, *session_,
                          FitPanelInfo{jobs_.job != nullptr, trained_.get(), last_run_}));
     ImGui::End();

@@ -85,8 +85,6 @@ class StudioApp {
   void push_sigma_step(const std::string& label, const Eigen::VectorXd& sigma_before);
   void jump_to_worst();  // "Jump to worst frame", and what it found
   void unpin(int vertex);  // of the current frame (a right click on it), saying so
-  void draw_help_overlay();
-  void draw_autosave_offer();
   // actions
   void go_to(int frame);
   void auto_fit();

@@ -33,7 +33,8 @@ cv::Mat to_grey8(const cv::Mat& values, const cv::Mat& mask, double gain) {
 }
 }  // namespace
 
-void update_texture_panel(TexturePanelState& panel, Session& session, const TrackingModels* trained) {
+void update_texture_panel(TexturePanelState& panel, const Session& session, FrameCache& frames,
+                          const TrackingModels* trained) {
   const int f = session.current;
   if (!session.has_fit(f)) return;
   const FrameRecord& rec = session.record(f);
@@ -50,8 +51,8 @@ void update_texture_panel(TexturePanelState& panel, Session& session, const Trac
     // (reconstruct() writes no shared scratch, so sharing would be safe too).
     if (models) panel.texture_model = models->texture;
     const NormalizedImage& image = models ? models->image : *panel.image;
-    const cv::Mat bgr = session.cache().peek(f);
-    if (bgr.empty() && session.cache().pending(f)) panel.frame = -1;  // not decoded yet: try next frame
+    const cv::Mat bgr = frames.peek(f);
+    if (bgr.empty() && frames.pending(f)) panel.frame = -1;  // not decoded yet: try next frame
     Eigen::VectorXf x;
     if (!bgr.empty() && image.warp(to_gray(bgr), session.vertices(f), x)) {
       const cv::Mat mask = image.to_image(Eigen::VectorXf::Ones(x.size()));

@@ -14,6 +14,7 @@
 
 namespace candide::gui {
 
+class FrameCache;
 class Session;
 
 struct TexturePanelState {
@@ -35,8 +36,11 @@ struct TexturePanelState {
   void forget() { image.reset(), frame = -1; }
 };
 
-// Recomputes the pictures when the current frame, its fit or `trained` changed.
-void update_texture_panel(TexturePanelState& panel, Session& session, const TrackingModels* trained);
+// Recomputes the pictures when the current frame, its fit or `trained` changed. The session
+// is only read; `frames` is its decoder's cache (session.cache()), which peeking at a frame
+// not decoded yet queues for decoding, as the view does.
+void update_texture_panel(TexturePanelState& panel, const Session& session, FrameCache& frames,
+                          const TrackingModels* trained);
 // The section's body (the pictures and the model's figures).
 void draw_texture_panel(const TexturePanelState& panel, const Session& session, const TrackingModels* trained);
 

@@ -67,6 +67,92 @@ double display_rate() {
   return mode && mode->refreshRate >= 20 ? mode->refreshRate : 60.0;
 }
 
+using Clock = std::chrono::steady_clock;
+
+// ms: from the start of the UI frame to the draw calls issued and finished (glFinish, so
+// llvmpipe's rasterising is counted); swap_ms: the buffer swap after it. Each row is
+// flushed as it is drawn, so a measurement may end the process any way it likes.
+std::ofstream open_frame_times(const std::string& path) {
+  std::ofstream times;
+  if (path.empty()) return times;
+  times.open(path);
+  if (!times) throw InputError("Cannot write the frame times to '" + path + "' (--frame-times).");
+  times << "ui_frame,ms,swap_ms,job_running,current_frame" << std::endl;
+  return times;
+}
+
+// Waits until the next UI frame: with frames to draw, no sooner than the display shows
+// them; idle, asleep until an event, waking only for the minute autosave. False when it woke
+// for the timer alone (ticked) and nothing needs drawing.
+bool wait_for_frame(StudioApp& app, WindowInput& input, double frame_period, Clock::time_point last_start) {
+  if (input.frames_to_draw > 0) {
+    // No faster than the display shows frames (swap intervals are not kept under Xvfb or
+    // by every driver): a faster loop during a run would only take the cores from the
+    // run and from llvmpipe. Events that come meanwhile are queued, not lost.
+    for (;;) {
+      const double left = frame_period - std::chrono::duration<double>(Clock::now() - last_start).count();
+      if (left <= 0) break;
+      glfwWaitEventsTimeout(left);
+    }
+    glfwPollEvents();
+    return true;
+  }
+  glfwWaitEventsTimeout(app.seconds_until_timer());
+  if (input.frames_to_draw == 0 && !app.needs_redraw()) {
+    app.tick();
+    return false;
+  }
+  return true;
+}
+
+// One UI frame built and drawn into the window (finished before the clock stops when
+// `finish`, so the frame times count the rasterising); returns when its draw calls are issued,
+// before the swap.
+void draw_frame(StudioApp& app, WindowInput& input, const GlfwContext& gl, ImGuiGlRenderer& renderer, bool finish) {
+  input.keys.apply(ImGui::GetIO());
+  ImGui_ImplGlfw_NewFrame();
+  ImGui::NewFrame();
+  app.frame();
+  ImGui::Render();
+  const cv::Size fb = gl.size();
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glViewport(0, 0, fb.width, fb.height);
+  clear_to_window_background();
+  renderer.render(ImGui::GetDrawData());
+  if (finish) glFinish();
+}
+
+// The window's loop until the app quits: each turn waits for the next frame and draws it.
+void run_frames(StudioApp& app, WindowInput& input, GlfwContext& gl, ImGuiGlRenderer& renderer, std::ofstream& times) {
+  int drawn = 0;
+  const double frame_period = 1.0 / display_rate();
+  auto last_start = Clock::now() - std::chrono::seconds(1);
+  while (!app.wants_quit()) {
+    if (glfwWindowShouldClose(gl.window())) {
+      // The close button asks like File → Quit does.
+      glfwSetWindowShouldClose(gl.window(), GLFW_FALSE);
+      app.request_quit();
+      input.frames_to_draw = 3;
+    }
+    // Two while busy, so that one more frame is drawn after the app stops being busy: a job
+    // ends part-way through a frame (an export is collected after the status line has been
+    // drawn), and the frame that collected it still shows it running.
+    if (app.needs_redraw() || !input.keys.empty()) input.frames_to_draw = std::max(input.frames_to_draw, 2);
+    if (!wait_for_frame(app, input, frame_period, last_start)) continue;
+    --input.frames_to_draw;
+    const auto t0 = Clock::now();
+    last_start = t0;
+    draw_frame(app, input, gl, renderer, times.is_open());
+    const auto t1 = Clock::now();
+    gl.swap_buffers();
+    if (times.is_open()) {
+      const auto ms = [](auto d) { return std::chrono::duration<double, std::milli>(d).count(); };
+      times << drawn++ << "," << ms(t1 - t0) << "," << ms(Clock::now() - t1) << "," << (app.job_running() ? 1 : 0)
+            << "," << app.session().current << std::endl;
+    }
+  }
+}
+
 }  // namespace
 
 int run_window(std::unique_ptr<Session> session, cv::Size size, double autosave_seconds,
@@ -81,71 +167,10 @@ int run_window(std::unique_ptr<Session> session, cv::Size size, double autosave_
   ImGui_ImplGlfw_InitForOpenGL(gl.window(), /*install_callbacks=*/false);
   install_callbacks(gl.window());
   auto imgui_renderer = std::make_unique<ImGuiGlRenderer>();
-  // ms: from the start of the UI frame to the draw calls issued and finished (glFinish, so
-  // llvmpipe's rasterising is counted); swap_ms: the buffer swap after it. Each row is
-  // flushed as it is drawn, so a measurement may end the process any way it likes.
-  std::ofstream times;
-  if (!frame_times_path.empty()) {
-    times.open(frame_times_path);
-    if (!times) throw InputError("Cannot write the frame times to '" + frame_times_path + "' (--frame-times).");
-    times << "ui_frame,ms,swap_ms,job_running,current_frame" << std::endl;
-  }
-  int drawn = 0;
-  const double frame_period = 1.0 / display_rate();
-  auto last_start = std::chrono::steady_clock::now() - std::chrono::seconds(1);
+  std::ofstream times = open_frame_times(frame_times_path);
   {
     StudioApp app(std::move(session), StudioOptions{false, {}, autosave_seconds});
-    while (!app.wants_quit()) {
-      if (glfwWindowShouldClose(gl.window())) {
-        // The close button asks like File → Quit does.
-        glfwSetWindowShouldClose(gl.window(), GLFW_FALSE);
-        app.request_quit();
-        input.frames_to_draw = 3;
-      }
-      // Two while busy, so that one more frame is drawn after the app stops being busy: a job
-      // ends part-way through a frame (an export is collected after the status line has been
-      // drawn), and the frame that collected it still shows it running.
-      if (app.needs_redraw() || !input.keys.empty()) input.frames_to_draw = std::max(input.frames_to_draw, 2);
-      if (input.frames_to_draw > 0) {
-        // No faster than the display shows frames (swap intervals are not kept under Xvfb or
-        // by every driver): a faster loop during a run would only take the cores from the
-        // run and from llvmpipe. Events that come meanwhile are queued, not lost.
-        for (;;) {
-          const double left = frame_period - std::chrono::duration<double>(std::chrono::steady_clock::now() - last_start).count();
-          if (left <= 0) break;
-          glfwWaitEventsTimeout(left);
-        }
-        glfwPollEvents();
-      } else {
-        // Idle: sleep until an event, waking only for the minute autosave.
-        glfwWaitEventsTimeout(app.seconds_until_timer());
-        if (input.frames_to_draw == 0 && !app.needs_redraw()) {
-          app.tick();
-          continue;
-        }
-      }
-      --input.frames_to_draw;
-      const auto t0 = std::chrono::steady_clock::now();
-      last_start = t0;
-      input.keys.apply(ImGui::GetIO());
-      ImGui_ImplGlfw_NewFrame();
-      ImGui::NewFrame();
-      app.frame();
-      ImGui::Render();
-      const cv::Size fb = gl.size();
-      glBindFramebuffer(GL_FRAMEBUFFER, 0);
-      glViewport(0, 0, fb.width, fb.height);
-      clear_to_window_background();
-      imgui_renderer->render(ImGui::GetDrawData());
-      if (!frame_times_path.empty()) glFinish();
-      const auto t1 = std::chrono::steady_clock::now();
-      gl.swap_buffers();
-      if (times.is_open()) {
-        const auto ms = [](auto d) { return std::chrono::duration<double, std::milli>(d).count(); };
-        times << drawn++ << "," << ms(t1 - t0) << "," << ms(std::chrono::steady_clock::now() - t1) << ","
-              << (app.job_running() ? 1 : 0) << "," << app.session().current << std::endl;
-      }
-    }
+    run_frames(app, input, gl, *imgui_renderer, times);
     app.shutdown();
   }
   imgui_renderer.reset();
