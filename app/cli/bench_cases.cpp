@@ -103,14 +103,13 @@ void check_bench_filter(const std::string& filter) {
   if (!any) throw InputError("--filter '" + filter + "' matches none of the benchmark cases.");
 }
 
-std::vector<BenchCase> run_bench_cases(const BenchmarkScene& s, const TimingPlan& micro, const TimingPlan& frames,
-                                       const std::string& filter) {
-  check_bench_filter(filter);
-  std::vector<BenchCase> out;
+namespace {
+
+// The warp, and the sampling alone, against the per-triangle baseline (micro timings).
+void add_warp_cases(const BenchmarkScene& s, const TimingPlan& micro, const std::string& filter, std::vector<BenchCase>& out) {
   const TrackingModels& m = s.models;
   const cv::Mat& frame = s.probe_frame();
   const Eigen::Matrix2Xd points = s.probe_points();
-
   if (selected("warp", filter)) {
     BenchCase c = make_case("warp", "one normalised texture (NormalizedImage::warp: sample and photometric normalisation)",
                 "warp_per_triangle", 0.3);
@@ -132,6 +131,12 @@ std::vector<BenchCase> run_bench_cases(const BenchmarkScene& s, const TimingPlan
     c.timing = measure([&](long) { naive.warp(frame, points, img); g_sink = img.at<float>(0, 0); }, micro);
     out.push_back(c);
   }
+}
+
+// One evaluation of Eq. 4 and of Eq. 7 over the sweep's candidates (micro timings).
+void add_evaluation_cases(const BenchmarkScene& s, const TimingPlan& micro, const std::string& filter, std::vector<BenchCase>& out) {
+  const TrackingModels& m = s.models;
+  const cv::Mat& frame = s.probe_frame();
   const std::vector<Eigen::VectorXd> candidates = sweep_candidates(s);
   for (ErrorKind kind : {ErrorKind::pca, ErrorKind::previous}) {
     const bool eq4 = kind == ErrorKind::pca;
@@ -150,7 +155,11 @@ std::vector<BenchCase> run_bench_cases(const BenchmarkScene& s, const TimingPlan
     c.counts = {{"calls", calls}, {"evaluations", e.evaluations()}};
     out.push_back(c);
   }
+}
 
+// One frame of the AAM directed search.
+void add_aam_case(const BenchmarkScene& s, const TimingPlan& frames, const std::string& filter, std::vector<BenchCase>& out) {
+  const TrackingModels& m = s.models;
   if (selected("frame_aam", filter)) {
     BenchCase c = make_case("frame_aam", "one frame of the AAM directed search (§4, Eq. 5–6, Eq. 4)", "frame_exhaustive_eq4");
     TextureError e(m.basis, m.image, m.texture);
@@ -159,8 +168,12 @@ std::vector<BenchCase> run_bench_cases(const BenchmarkScene& s, const TimingPlan
         .measure_into(c, frames);
     out.push_back(c);
   }
-  // Our default search (§5.1 plus the finer levels, exhaustive_search.h), and §5.1 as the
-  // paper wrote it with Eq. 7 and, the baseline, with Eq. 4 (the paper's 161 and 322 ms).
+}
+
+// One frame of our default search (§5.1 plus the finer levels, exhaustive_search.h), and of
+// §5.1 as the paper wrote it with Eq. 7 and, the baseline, with Eq. 4 (the paper's 161 and 322 ms).
+void add_exhaustive_cases(const BenchmarkScene& s, const TimingPlan& frames, const std::string& filter, std::vector<BenchCase>& out) {
+  const TrackingModels& m = s.models;
   struct ExhaustiveVariant {
     const char* name;
     ErrorKind kind;
@@ -195,6 +208,11 @@ std::vector<BenchCase> run_bench_cases(const BenchmarkScene& s, const TimingPlan
     c.counts["paper_settings"] = v.paper;
     out.push_back(c);
   }
+}
+
+// One frame of the decoupled adapter.
+void add_decoupled_case(const BenchmarkScene& s, const TimingPlan& frames, const std::string& filter, std::vector<BenchCase>& out) {
+  const TrackingModels& m = s.models;
   if (selected("frame_decoupled", filter)) {
     BenchCase c = make_case("frame_decoupled", "one frame of the decoupled adapter (§5.2: features, RANSAC, Eq. 4 pose check, AUs on Eq. 7)",
                 "frame_exhaustive_eq4", 100.0);
@@ -207,6 +225,19 @@ std::vector<BenchCase> run_bench_cases(const BenchmarkScene& s, const TimingPlan
         .measure_into(c, frames);
     out.push_back(c);
   }
+}
+
+}  // namespace
+
+std::vector<BenchCase> run_bench_cases(const BenchmarkScene& s, const TimingPlan& micro, const TimingPlan& frames,
+                                       const std::string& filter) {
+  check_bench_filter(filter);
+  std::vector<BenchCase> out;
+  add_warp_cases(s, micro, filter, out);
+  add_evaluation_cases(s, micro, filter, out);
+  add_aam_case(s, frames, filter, out);
+  add_exhaustive_cases(s, frames, filter, out);
+  add_decoupled_case(s, frames, filter, out);
   return out;
 }
 

@@ -132,15 +132,85 @@ void draw_fit(const FitDrawing& d, const std::map<int, FitRow>& by_frame, int f)
   }
 }
 
+// Frames `range` of the media, each scaled to `out_size` with its fit drawn over it, written
+// to `output` (complete only at the end), with a progress bar and the time per frame.
+void render_frames(FrameSource& media, const FrameRange& range, cv::Size out_size, const FitDrawing& d,
+                   const std::map<int, FitRow>& by_frame, const std::string& output) {
+  FrameWriter writer(output, media.fps(), out_size);
+  auto progress = std::make_unique<ProgressBar>("render");
+  const auto start = std::chrono::steady_clock::now();
+  cv::Mat frame, sized, picture;
+  int done = 0;
+  const int total = range.end >= 0 ? range.end - range.begin : -1;
+  for (int f = range.begin; range.end < 0 || f < range.end; ++f) {
+    if (!media.read(f, frame)) {
+      if (range.end < 0) break;  // unknown length: the end of the media
+      throw InputError(frame_read_failure(media, f));
+    }
+    if (frame.size() != out_size)
+      cv::resize(frame, sized, out_size, 0, 0, cv::INTER_AREA);
+    else
+      sized = frame;
+    d.renderer.begin_frame(out_size);
+    d.renderer.draw_frame(sized);
+    draw_fit(d, by_frame, f);
+    d.renderer.read_back(picture);
+    writer.write(picture, f);
+    ++done;
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    progress->update(done, total > 0 ? total : done, done / std::max(seconds, 1e-9));
+  }
+  writer.finish();  // the output appears only now, complete
+  progress.reset();  // ends the bar's line before the summary
+  const double ms = 1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::cout << "rendered " << done << " frames to " << output << " (" << (done ? ms / done : 0.0) << " ms per frame)\n";
+}
+
+struct RenderOptions {
+  std::string media, fits, output, frames = "0:", style = "wireframe", size, model;
+  int texture_frame = -1;
+  bool onion = false;
+};
+
+int run_render(const RenderOptions& o) {
+  auto media = open_frame_source(o.media);
+  const FrameTable table = read_frame_table(o.fits);
+  const std::string model_path = resolve_model_path(o.model);
+  const Model model = read_model_file(model_path);
+  const bool to_folder = !o.output.empty() && o.output.back() == '/';
+  check_output(o.output, {o.media, o.fits, model_path}, "-o", to_folder ? OutputKind::folder : OutputKind::file);
+  check_fits_match_media(table, o.fits, media->frame_count(), o.media);
+  const std::map<int, FitRow> by_frame = fits_by_frame(table, model, o.fits);
+  const FrameRange range = clip(parse_frame_range(o.frames), media->frame_count());
+  const cv::Size media_size = media->size();
+  const cv::Size out_size = o.size.empty() ? media_size : parse_size(o.size);
+  const double sx = double(out_size.width) / media_size.width, sy = double(out_size.height) / media_size.height;
+  const bool wire = o.style != "textured", textured = o.style != "wireframe";
+  const ShapeBasis basis(model, table.au_codes);  // for the textured style's depth
+
+  try {
+    pin_deterministic_gl_driver();  // the same frames on every run
+    OsmesaContext context;
+    SceneRenderer renderer(model);
+    TextureSource face;
+    GlTexture face_texture;
+    if (textured) {
+      face = texture_source(*media, by_frame, o.texture_frame, o.fits);
+      face_texture.upload(face.image);
+    }
+    const WireStyle style = wire_style_for(out_size);
+    const FitDrawing drawing{renderer, basis, sx, sy, wire, textured, o.onion, style, &face, &face_texture};
+    render_frames(*media, range, out_size, drawing, by_frame, o.output);
+  } catch (const RenderError& e) {
+    throw InputError(std::string("Cannot render: ") + e.what());
+  }
+  return 0;
+}
+
 }  // namespace
 
 Runner add_render_command(CLI::App& app) {
-  struct Options {
-    std::string media, fits, output, frames = "0:", style = "wireframe", size, model;
-    int texture_frame = -1;
-    bool onion = false;
-  };
-  auto o = std::make_shared<Options>();
+  auto o = std::make_shared<RenderOptions>();
   CLI::App* cmd = app.add_subcommand("render", "Draw the per-frame fits over a video or image folder, headless.");
   cmd->add_option("MEDIA", o->media, "Video file or folder of images")->required();
   cmd->add_option("--fits", o->fits, "Per-frame CSV (from candide track)")->required();
@@ -153,68 +223,7 @@ Runner add_render_command(CLI::App& app) {
   cmd->add_flag("--onion", o->onion, "Also draw the previous frame's fit, faint");
   cmd->add_option("--model", o->model, "Candide-3 .wfm file (default: $CANDIDE_MODEL or assets/candide3.wfm)");
   cmd->add_option("-o,--output", o->output, "Video to write (.mp4), or a folder ending in / for PNG frames")->required();
-  return [o]() {
-    auto media = open_frame_source(o->media);
-    const FrameTable table = read_frame_table(o->fits);
-    const std::string model_path = resolve_model_path(o->model);
-    const Model model = read_model_file(model_path);
-    const bool to_folder = !o->output.empty() && o->output.back() == '/';
-    check_output(o->output, {o->media, o->fits, model_path}, "-o", to_folder ? OutputKind::folder : OutputKind::file);
-    check_fits_match_media(table, o->fits, media->frame_count(), o->media);
-    const std::map<int, FitRow> by_frame = fits_by_frame(table, model, o->fits);
-    const FrameRange range = clip(parse_frame_range(o->frames), media->frame_count());
-    const cv::Size media_size = media->size();
-    const cv::Size out_size = o->size.empty() ? media_size : parse_size(o->size);
-    const double sx = double(out_size.width) / media_size.width, sy = double(out_size.height) / media_size.height;
-    const bool wire = o->style != "textured", textured = o->style != "wireframe";
-    const ShapeBasis basis(model, table.au_codes);  // for the textured style's depth
-
-    try {
-      pin_deterministic_gl_driver();  // the same frames on every run
-      OsmesaContext context;
-      SceneRenderer renderer(model);
-      TextureSource face;
-      GlTexture face_texture;
-      if (textured) {
-        face = texture_source(*media, by_frame, o->texture_frame, o->fits);
-        face_texture.upload(face.image);
-      }
-      FrameWriter writer(o->output, media->fps(), out_size);
-      const WireStyle style = wire_style_for(out_size);
-      const FitDrawing drawing{renderer, basis, sx, sy, wire, textured, o->onion, style, &face, &face_texture};
-      auto progress = std::make_unique<ProgressBar>("render");
-      const auto start = std::chrono::steady_clock::now();
-      cv::Mat frame, sized, picture;
-      int done = 0;
-      const int total = range.end >= 0 ? range.end - range.begin : -1;
-      for (int f = range.begin; range.end < 0 || f < range.end; ++f) {
-        if (!media->read(f, frame)) {
-          if (range.end < 0) break;  // unknown length: the end of the media
-          throw InputError(frame_read_failure(*media, f));
-        }
-        if (frame.size() != out_size)
-          cv::resize(frame, sized, out_size, 0, 0, cv::INTER_AREA);
-        else
-          sized = frame;
-        renderer.begin_frame(out_size);
-        renderer.draw_frame(sized);
-        draw_fit(drawing, by_frame, f);
-        renderer.read_back(picture);
-        writer.write(picture, f);
-        ++done;
-        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        progress->update(done, total > 0 ? total : done, done / std::max(seconds, 1e-9));
-      }
-      writer.finish();  // the output appears only now, complete
-      progress.reset();  // ends the bar's line before the summary
-      const double ms = 1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      std::cout << "rendered " << done << " frames to " << o->output << " (" << (done ? ms / done : 0.0)
-                << " ms per frame)\n";
-    } catch (const RenderError& e) {
-      throw InputError(std::string("Cannot render: ") + e.what());
-    }
-    return 0;
-  };
+  return [o]() { return run_render(*o); };
 }
 
 }  // namespace candide::cli
