@@ -44,7 +44,8 @@ settle
 step "Export"
 xdotool mousemove --window "$win" 338 520 click 1
 xdotool mousemove --window "$win" "${status_line[@]}"
-for _ in $(seq 100); do [[ -e $work/videos/clip_set/index.csv ]] && break; sleep 0.2; done
+# Up to 2 minutes: on a loaded machine (three builds beside it) this export once took 38 s.
+for _ in $(seq 600); do [[ -e $work/videos/clip_set/index.csv ]] && break; sleep 0.2; done
 [[ -e $work/videos/clip_set/index.csv ]] || fail "the export wrote no $work/videos/clip_set/index.csv (did the clicks miss the menu or the dialog?)"
 settle
 probe shot "$work/idle.ppm"
