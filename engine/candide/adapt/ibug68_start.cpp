@@ -45,6 +45,11 @@ LandmarkPrior ibug68_start_prior(double scale) {
 LandmarkFitResult fit_ibug68(const ShapeBasis& basis, const Eigen::Matrix2Xd& points, bool solve_shape) {
   static thread_local Eigen::MatrixXd blend;
   if (blend.cols() != basis.vertex_count()) blend = ibug68_blend_matrix(basis.vertex_count());
+  return fit_ibug68(basis, blend, points, solve_shape);
+}
+
+LandmarkFitResult fit_ibug68(const ShapeBasis& basis, const Eigen::MatrixXd& blend, const Eigen::Matrix2Xd& points,
+                             bool solve_shape) {
   // A first fit without the priors gives the face's scale in pixels, which their weights need;
   // the priors' fit (with σ, when asked) goes on from it.
   const LandmarkFitResult first = fit_blended_landmarks(basis, blend, points, &ibug68_fit_weights());

@@ -65,6 +65,10 @@ inline constexpr double kIbug68HeldRotation = 0.1;
 // under the priors above. `shape`: also solve σ (see ShapeUnitSolve); the result's σ is then set
 // on nothing — the caller applies result.sigma (or parameters_to_fit's su) to its basis.
 LandmarkFitResult fit_ibug68(const ShapeBasis& basis, const Eigen::Matrix2Xd& points, bool solve_shape);
+// The same through another 68×n blend than model/ibug68_mapping's (a candidate mapping measured
+// by tests/bench/start_terms).
+LandmarkFitResult fit_ibug68(const ShapeBasis& basis, const Eigen::MatrixXd& blend, const Eigen::Matrix2Xd& points,
+                             bool solve_shape);
 
 // fit_ibug68 as a Fit: its su holds the solved σ when `solve_shape`, else the basis' σ.
 Fit fit_from_ibug68(const ShapeBasis& basis, const Eigen::Matrix2Xd& points, bool solve_shape);

@@ -8,8 +8,11 @@
 //   candide_start_terms cues PTS [BLEND]          pitch from the eyes with one other group of points at a time
 //   candide_start_terms proportions PTS           the faces' proportions against the mean shape's
 //   candide_start_terms calibrate PTS OUT_BLEND   dlib's mean face as the mapping's rows (model/ibug68_mapping.cpp)
-//   candide_start_terms turned PTS TRUTH [BLEND]  the pitch and yaw read on frames of a known turn (candide synth)
-//   candide_start_terms twod PTS                  the engine's start: 2D distance, pitch, jaw drop, bounds
+//   candide_start_terms turned PTS TRUTH [BLEND]  the pitch and yaw read on frames of a known turn (candide synth);
+//                                                 VARIANT=TEXT keeps the variants whose name holds TEXT
+//   candide_start_terms depth PTS TRUTH PERSONS OUT_BLEND  each point's depth fitted so rendered frames of a
+//                                                 known turn (PERSONS' frames, comma-separated name prefixes) read it
+//   candide_start_terms twod PTS [BLEND]          the engine's start: 2D distance, pitch, jaw drop, bounds
 //   candide_start_terms frames PTS                σ from several frames, with and without the frame prior
 //   candide_start_terms show|sheet …              the images as PNG, to look at them
 // BLEND: a 68×113 text matrix (calibrate writes one); none: the engine's mapping.
@@ -179,7 +182,7 @@ static Eigen::MatrixXd read_blend(const char* path) {
 
 static LandmarkFitResult fit_variant(const Variant& v, const ShapeBasis& basis, const Eigen::MatrixXd& blend,
                                      const Eigen::Matrix2Xd& p) {
-  if (v.engine) return fit_ibug68(basis, p, true);
+  if (v.engine) return fit_ibug68(basis, blend, p, true);
   LandmarkFitResult r = fit_blended_landmarks(basis, blend, p, &v.w);
   LandmarkPrior prior;
   const double noise = kIbug68PointNoise * r.b[5];
@@ -607,17 +610,20 @@ static int cues(const std::string& pts_path, const char* blend_path) {
 // The start against a known pose: PTS of rendered frames (candide synth) and TRUTH lines
 // "name rx ry jaw". Per variant: the pitch and yaw errors, and the slope of the reading on
 // the truth (1: the turn is read whole; a prior on the rotation lowers it).
+static std::map<std::string, Eigen::Vector3d> read_truth(const std::string& truth_path) {
+  std::map<std::string, Eigen::Vector3d> truth;
+  std::ifstream in(truth_path);
+  std::string name;
+  double a, b, c;
+  while (in >> name >> a >> b >> c) truth[name] = {a, b, c};
+  return truth;
+}
+
 static int turned(const std::string& pts_path, const std::string& truth_path, const char* blend_path) {
   const Model model = read_model_file(CANDIDE_MODEL_FILE);
   ShapeBasis mean(model, default_animation_units());
   const Eigen::MatrixXd blend = read_blend(blend_path);
-  std::map<std::string, Eigen::Vector3d> truth;
-  {
-    std::ifstream in(truth_path);
-    std::string name;
-    double a, b, c;
-    while (in >> name >> a >> b >> c) truth[name] = {a, b, c};
-  }
+  const std::map<std::string, Eigen::Vector3d> truth = read_truth(truth_path);
   const std::vector<Face> faces = read_points(pts_path);
   std::vector<Variant> variants = {{"the engine's start (fit_ibug68)", {}, true, 1, false, 0, 0, 0, false, true}};
   for (double sd : {0.0, 10.0, 5.0, 3.0, 2.0, 1.0})
@@ -636,6 +642,9 @@ static int turned(const std::string& pts_path, const std::string& truth_path, co
   variants.push_back({"σ = 0, all w 1", std::vector<double>(68, 1.0)});
   variants.push_back({"σ fitted, pull/100", ibug68_fit_weights(), true, 0.01});
   add_jaw_sweep(variants);
+  if (const char* keep = std::getenv("VARIANT"))
+    variants.erase(std::remove_if(variants.begin(), variants.end(), [&](const Variant& v) { return v.name.find(keep) == std::string::npos; }),
+                   variants.end());
   std::printf("| variant | mean |Δrx| | mean |Δrx| where |rx| > 10° | slope rx | mean |Δry| | mean |Δry| where |ry| > 15° | slope ry | frames |\n|---|---|---|---|---|---|---|---|\n");
   for (const Variant& v : variants) {
     double ex = 0, ey = 0, exb = 0, eyb = 0;
@@ -663,20 +672,131 @@ static int turned(const std::string& pts_path, const std::string& truth_path, co
   return 0;
 }
 
+// Each point's depth from rendered frames of a known turn (issue 23). A calibration on frontal
+// faces fixes where a blended point lies in the image plane but not its depth, and a point at
+// the wrong depth moves the wrong amount under a turn, so the fit reads a smaller (or larger)
+// turn. On the frames of PERSONS (name prefixes), the start's fit is solved with the pitch and
+// yaw held at the truth; each flesh point's (17–67) image residual is then taken along the way
+// a depth change moves it, which gives the depth change in model units by least squares over
+// the frames (mirrored pairs averaged, the inner lips met). Each row of the blend is changed by
+// the minimum-norm weights over its vertices and their mesh neighbours that keep its rest (x, y)
+// and its weight sum and move its depth so; repeated, since the held fit moves with the blend.
+// Any depth is reachable so (a three-vertex row could only come nearer or equal), so this bounds
+// what a depth-corrected mapping can give. Measured on the 292 rendered frames (4 faces, pitch
+// within ±20°, yaw within ±30°), fitted on two faces, checked on the other two: the engine's pitch
+// slope 0.47 → 0.52 and mean error 6.9 → 6.6° held out, but the yaw slope 0.91 → 1.12 and its
+// error 3.5 → 4.4°, the video frame-0 pitch −8.3 → −10.4° (real faces read more pitched) and
+// the 2D figure 2.004 → 2.021 px: rejected. The pitch is attenuated mostly by the pitch prior
+// (slope 0.64 without it) and by σ (0.76 with σ = 0, jaw out), not by the points' depth. The
+// renders' truth is independent in pose and σ, but their texture's features lie on the Candide
+// surface of the photo's fit, so the depths learned here are partly Candide's own.
+static int depth(const std::string& pts_path, const std::string& truth_path, const std::string& persons,
+                 const std::string& out_path) {
+  const Model model = read_model_file(CANDIDE_MODEL_FILE);
+  const ShapeBasis mean(model, default_animation_units());
+  const Eigen::Matrix3Xd V = Eigen::Map<const Eigen::Matrix3Xd>(model.mean.data(), 3, 113);
+  const std::map<std::string, Eigen::Vector3d> truth = read_truth(truth_path);
+  std::vector<std::string> keep;
+  for (std::stringstream in(persons); in.good();) {
+    std::string p;
+    std::getline(in, p, ',');
+    if (!p.empty()) keep.push_back(p + "_");
+  }
+  std::vector<std::pair<Face, Eigen::Vector3d>> frames;
+  for (const Face& f : read_points(pts_path)) {
+    auto t = truth.find(f.name);
+    if (t != truth.end() && std::any_of(keep.begin(), keep.end(), [&](const std::string& k) { return f.name.rfind(k, 0) == 0; }))
+      frames.push_back({f, t->second});
+  }
+  if (frames.empty()) throw InputError("no frame of " + persons + " has a truth");
+  const auto nb = neighbours(model);
+  const std::vector<int> unused = model.unused_vertices();
+  const Eigen::VectorXd& jaw = model.animation_units[*model.find_animation_unit("AUV11")].delta;
+  auto jaw_moves = [&](int v) { return jaw.segment<3>(3 * v).norm() > 1e-9; };
+  Eigen::MatrixXd B = ibug68_blend_matrix(113);
+  const std::vector<double>& w = ibug68_fit_weights();
+  Eigen::VectorXd total = Eigen::VectorXd::Zero(68);
+  for (int it = 0; it < 6; ++it) {
+    Eigen::VectorXd num = Eigen::VectorXd::Zero(68), den = Eigen::VectorXd::Zero(68);
+    double err = 0;
+    for (const auto& [f, t] : frames) {
+      const LandmarkFitResult first = fit_blended_landmarks(mean, B, f.p, &w);
+      LandmarkPrior held = ibug68_start_prior(first.b[5]);
+      const double noise = kIbug68PointNoise * first.b[5];
+      held.pitch_pull = held.yaw_pull = noise * noise / (kIbug68HeldRotation * kIbug68HeldRotation);
+      held.pitch_centre = t[0];
+      held.yaw_centre = t[1];
+      Eigen::VectorXd start = first.b;
+      start[0] = t[0];
+      start[1] = t[1];
+      ShapeUnitSolve shape;
+      shape.pull = ibug68_shape_pull(first.b[5]);
+      const LandmarkFitResult r = fit_blended_landmarks(mean, B, f.p, &w, start, shape, held);
+      ShapeBasis person = mean;
+      person.set_shape_parameters(r.sigma);
+      const Eigen::Matrix2Xd res = f.p - project_parameters(r.b, person) * B.transpose();
+      const Eigen::Vector2d along = (project(pose_of(r.b), Eigen::Vector3d(0, 0, 1)) - project(pose_of(r.b), Eigen::Vector3d::Zero())).col(0);
+      for (int k = 17; k < 68; ++k) {
+        num[k] += along.dot(res.col(k));
+        den[k] += along.squaredNorm();
+        err += res.col(k).norm() / r.b[5];
+      }
+    }
+    Eigen::VectorXd dz = Eigen::VectorXd::Zero(68);
+    for (int k = 17; k < 68; ++k) dz[k] = 0.5 * (num[k] / den[k] + num[kMirror[k]] / den[kMirror[k]]);
+    for (auto [up, low] : {std::pair{61, 67}, {62, 66}, {63, 65}}) dz[up] = dz[low] = 0.5 * (dz[up] + dz[low]);
+    // A depth shared by every point moves the image as a translation does, so only the points'
+    // depths relative to one another are seen: their mean change is kept 0.
+    dz.segment(17, 51).array() -= dz.segment(17, 51).mean();
+    double most = 0;
+    for (int k = 17; k < 68; ++k) {
+      // The row's vertices and their neighbours, moved by the jaw as its anchor is, never the
+      // cheek vertices 27/60 (which only "Cheeks z" moves).
+      const int a = ibug68_points()[k].v[0];
+      std::vector<int> cand;
+      auto consider = [&](int j) {
+        if (std::find(unused.begin(), unused.end(), j) == unused.end() && j != 27 && j != 60 && jaw_moves(j) == jaw_moves(a) &&
+            std::find(cand.begin(), cand.end(), j) == cand.end())
+          cand.push_back(j);
+      };
+      for (int v : ibug68_points()[k].v) {
+        consider(v);
+        for (int j : nb[v]) consider(j);
+      }
+      Eigen::MatrixXd A(4, cand.size());
+      for (size_t j = 0; j < cand.size(); ++j) A.col(j) << 1, V.col(cand[j]);
+      const Eigen::VectorXd dw = A.transpose() * (A * A.transpose()).ldlt().solve(Eigen::Vector4d(0, 0, 0, dz[k]));
+      for (size_t j = 0; j < cand.size(); ++j) B(k, cand[j]) += dw[j];
+      most = std::max(most, dw.cwiseAbs().maxCoeff());
+    }
+    total += dz;
+    std::printf("iteration %d: frames %zu, mean point residual %.4f model units, mean |Δz| %.4f, largest weight change %.3f\n", it,
+                frames.size(), err / frames.size() / 51, dz.cwiseAbs().sum() / 51, most);
+  }
+  std::printf("| point | what | Δz (model units, the model's z) |\n|---|---|---|\n");
+  for (int k = 17; k < 68; ++k) std::printf("| %d | %s | %+.3f |\n", k, ibug68_points()[k].what, total[k]);
+  std::ofstream out(out_path);
+  out.precision(10);
+  for (int k = 0; k < 68; ++k)
+    for (int i = 0; i < 113; ++i) out << B(k, i) << (i + 1 < 113 ? ' ' : '\n');
+  return 0;
+}
+
 // The start as the engine runs it (fit_ibug68, σ fitted) on every face of PTS: the mean
 // distance of its 68 mapped points to dlib's, in pixels and in outer-eye-corner distances,
 // with its pitch and jaw drop: the 2D figure that must not get worse.
-static int twod(const std::string& pts_path) {
+static int twod(const std::string& pts_path, const char* blend_path) {
   const Model model = read_model_file(CANDIDE_MODEL_FILE);
   const ShapeBasis mean(model, default_animation_units());
+  const Eigen::MatrixXd blend = read_blend(blend_path);
   std::vector<double> px, rel, pitch, abs_pitch, jaw;
   int beyond = 0, bound = 0;
   for (const Face& f : read_points(pts_path)) {
-    const LandmarkFitResult r = fit_ibug68(mean, f.p, true);
+    const LandmarkFitResult r = fit_ibug68(mean, blend, f.p, true);
     ShapeBasis person = mean;
     person.set_shape_parameters(r.sigma);
-    const Eigen::VectorXd d = (ibug68_from_vertices(project_parameters(r.b, person)) - f.p).colwise().norm().transpose();
-    const Result e = evaluate(mean, ibug68_blend_matrix(113), f.p, r);
+    const Eigen::VectorXd d = (project_parameters(r.b, person) * blend.transpose() - f.p).colwise().norm().transpose();
+    const Result e = evaluate(mean, blend, f.p, r);
     px.push_back(d.mean());
     rel.push_back(d.mean() / outer_eye_corner_distance(f.p));
     pitch.push_back(r.b[0]);
@@ -732,7 +852,8 @@ static int frames(const std::string& pts_path) {
 int main(int argc, char** argv) {
   try {
     if (argc == 3 && std::string(argv[1]) == "frames") return frames(argv[2]);
-    if (argc == 3 && std::string(argv[1]) == "twod") return twod(argv[2]);
+    if ((argc == 3 || argc == 4) && std::string(argv[1]) == "twod") return twod(argv[2], argc == 4 ? argv[3] : nullptr);
+    if (argc == 6 && std::string(argv[1]) == "depth") return depth(argv[2], argv[3], argv[4], argv[5]);
     if ((argc == 4 || argc == 5) && std::string(argv[1]) == "turned") return turned(argv[2], argv[3], argc == 5 ? argv[4] : nullptr);
     if ((argc == 3 || argc == 4) && std::string(argv[1]) == "cues") return cues(argv[2], argc == 4 ? argv[3] : nullptr);
     if (argc == 3 && std::string(argv[1]) == "proportions") return proportions_table(argv[2]);
