@@ -681,8 +681,8 @@ static int turned(const std::string& pts_path, const std::string& truth_path, co
 // the frames (mirrored pairs averaged, the inner lips met). Each row of the blend is changed by
 // the minimum-norm weights over its vertices and their mesh neighbours that keep its rest (x, y)
 // and its weight sum and move its depth so; repeated, since the held fit moves with the blend.
-// Any depth is reachable so (a three-vertex row could only come nearer or equal), so this bounds
-// what a depth-corrected mapping can give. Measured on the 292 rendered frames (4 faces, pitch
+// A row may take every vertex near it, so the fitted depths are met exactly; the table's
+// three-vertex rows could only fall short of them. Measured on the 292 rendered frames (4 faces, pitch
 // within ±20°, yaw within ±30°), fitted on two faces, checked on the other two: the engine's pitch
 // slope 0.47 → 0.52 and mean error 6.9 → 6.6° held out, but the yaw slope 0.91 → 1.12 and its
 // error 3.5 → 4.4°, the video frame-0 pitch −8.3 → −10.4° (real faces read more pitched) and
