@@ -11,7 +11,8 @@
 //   candide_start_terms turned PTS TRUTH [BLEND]  the pitch and yaw read on frames of a known turn (candide synth);
 //                                                 VARIANT=TEXT keeps the variants whose name holds TEXT
 //   candide_start_terms depth PTS TRUTH PERSONS OUT_BLEND  each point's depth fitted so rendered frames of a
-//                                                 known turn (PERSONS' frames, comma-separated name prefixes) read it
+//                                                 known turn (PERSONS' frames, comma-separated name prefixes) read it;
+//                                                 OUT_BLEND from the held fit, OUT_BLEND.read matched to the read turn
 //   candide_start_terms twod PTS [BLEND]          the engine's start: 2D distance, pitch, jaw drop, bounds
 //   candide_start_terms frames PTS                σ from several frames, with and without the frame prior
 //   candide_start_terms show|sheet …              the images as PNG, to look at them
@@ -686,7 +687,9 @@ static int turned(const std::string& pts_path, const std::string& truth_path, co
 // within ±20°, yaw within ±30°), fitted on two faces, checked on the other two: the engine's pitch
 // slope 0.47 → 0.52 and mean error 6.9 → 6.6° held out, but the yaw slope 0.91 → 1.12 and its
 // error 3.5 → 4.4°, the video frame-0 pitch −8.3 → −10.4° (real faces read more pitched) and
-// the 2D figure 2.004 → 2.021 px: rejected. The pitch is attenuated mostly by the pitch prior
+// the 2D figure 2.004 → 2.021 px. Matched to the read rotations (OUT_BLEND.read): held out, the
+// pitch slope 0.53 and error 6.3°, the yaw 0.95 and 3.3° (better on the renders), but the video
+// frame-0 pitch −8.3 → −12.0° (median of three) and the 2D figure 2.034 px: rejected. The pitch is attenuated mostly by the pitch prior
 // (slope 0.64 without it) and by σ (0.76 with σ = 0, jaw out), not by the points' depth. The
 // renders' truth is independent in pose and σ, but their texture's features lie on the Candide
 // surface of the photo's fit, so the depths learned here are partly Candide's own.
@@ -713,6 +716,27 @@ static int depth(const std::string& pts_path, const std::string& truth_path, con
   const std::vector<int> unused = model.unused_vertices();
   const Eigen::VectorXd& jaw = model.animation_units[*model.find_animation_unit("AUV11")].delta;
   auto jaw_moves = [&](int v) { return jaw.segment<3>(3 * v).norm() > 1e-9; };
+  // Row k of D: the minimum-norm change of blend row k over the row's vertices and their
+  // neighbours, moved by the jaw as its anchor is, never the cheek vertices 27/60 (which only
+  // "Cheeks z" moves), that keeps its weight sum and rest (x, y) and moves its depth by 1.
+  Eigen::MatrixXd D = Eigen::MatrixXd::Zero(68, 113);
+  for (int k = 17; k < 68; ++k) {
+    const int a = ibug68_points()[k].v[0];
+    std::vector<int> cand;
+    auto consider = [&](int j) {
+      if (std::find(unused.begin(), unused.end(), j) == unused.end() && j != 27 && j != 60 && jaw_moves(j) == jaw_moves(a) &&
+          std::find(cand.begin(), cand.end(), j) == cand.end())
+        cand.push_back(j);
+    };
+    for (int v : ibug68_points()[k].v) {
+      consider(v);
+      for (int j : nb[v]) consider(j);
+    }
+    Eigen::MatrixXd A(4, cand.size());
+    for (size_t j = 0; j < cand.size(); ++j) A.col(j) << 1, V.col(cand[j]);
+    const Eigen::VectorXd dw = A.transpose() * (A * A.transpose()).ldlt().solve(Eigen::Vector4d(0, 0, 0, 1));
+    for (size_t j = 0; j < cand.size(); ++j) D(k, cand[j]) = dw[j];
+  }
   Eigen::MatrixXd B = ibug68_blend_matrix(113);
   const std::vector<double>& w = ibug68_fit_weights();
   Eigen::VectorXd total = Eigen::VectorXd::Zero(68);
@@ -748,31 +772,71 @@ static int depth(const std::string& pts_path, const std::string& truth_path, con
     // A depth shared by every point moves the image as a translation does, so only the points'
     // depths relative to one another are seen: their mean change is kept 0.
     dz.segment(17, 51).array() -= dz.segment(17, 51).mean();
-    double most = 0;
-    for (int k = 17; k < 68; ++k) {
-      // The row's vertices and their neighbours, moved by the jaw as its anchor is, never the
-      // cheek vertices 27/60 (which only "Cheeks z" moves).
-      const int a = ibug68_points()[k].v[0];
-      std::vector<int> cand;
-      auto consider = [&](int j) {
-        if (std::find(unused.begin(), unused.end(), j) == unused.end() && j != 27 && j != 60 && jaw_moves(j) == jaw_moves(a) &&
-            std::find(cand.begin(), cand.end(), j) == cand.end())
-          cand.push_back(j);
-      };
-      for (int v : ibug68_points()[k].v) {
-        consider(v);
-        for (int j : nb[v]) consider(j);
-      }
-      Eigen::MatrixXd A(4, cand.size());
-      for (size_t j = 0; j < cand.size(); ++j) A.col(j) << 1, V.col(cand[j]);
-      const Eigen::VectorXd dw = A.transpose() * (A * A.transpose()).ldlt().solve(Eigen::Vector4d(0, 0, 0, dz[k]));
-      for (size_t j = 0; j < cand.size(); ++j) B(k, cand[j]) += dw[j];
-      most = std::max(most, dw.cwiseAbs().maxCoeff());
-    }
+    B += dz.asDiagonal() * D;
     total += dz;
-    std::printf("iteration %d: frames %zu, mean point residual %.4f model units, mean |Δz| %.4f, largest weight change %.3f\n", it,
-                frames.size(), err / frames.size() / 51, dz.cwiseAbs().sum() / 51, most);
+    std::printf("iteration %d: frames %zu, mean point residual %.4f model units, mean |Δz| %.4f\n", it, frames.size(),
+                err / frames.size() / 51, dz.cwiseAbs().sum() / 51);
   }
+  // Then the depths that make the engine's start read the known rotations themselves: Gauss–Newton
+  // on the read pitch and yaw errors (degrees) over one depth per point group (mirrored pairs, the
+  // meeting inner lips), the Jacobian by finite differences, the mean depth change kept 0.
+  std::vector<int> group(68);
+  std::iota(group.begin(), group.end(), 0);
+  for (int pass = 0; pass < 3; ++pass)
+    for (int k = 17; k < 68; ++k) {
+      group[k] = group[kMirror[k]] = std::min(group[k], group[kMirror[k]]);
+      for (auto [up, low] : {std::pair{61, 67}, {62, 66}, {63, 65}}) group[up] = group[low] = std::min(group[up], group[low]);
+    }
+  std::vector<int> reps;
+  for (int k = 17; k < 68; ++k)
+    if (group[k] == k) reps.push_back(k);
+  auto errors = [&](const Eigen::MatrixXd& blend) {
+    Eigen::VectorXd e(2 * frames.size());
+    for (size_t i = 0; i < frames.size(); ++i) {
+      const LandmarkFitResult r = fit_ibug68(mean, blend, frames[i].first.p, true);
+      e[2 * i] = r.b[0] - frames[i].second[0];
+      e[2 * i + 1] = r.b[1] - frames[i].second[1];
+    }
+    return e;
+  };
+  auto moved = [&](const Eigen::VectorXd& g) {
+    Eigen::VectorXd dz = Eigen::VectorXd::Zero(68);
+    for (int k = 17; k < 68; ++k) dz[k] = g[std::find(reps.begin(), reps.end(), group[k]) - reps.begin()];
+    dz.segment(17, 51).array() -= dz.segment(17, 51).mean();
+    return dz;
+  };
+  const Eigen::MatrixXd held_blend = B;
+  Eigen::VectorXd g = Eigen::VectorXd::Zero(reps.size());
+  Eigen::VectorXd e = errors(B);
+  for (int it = 0; it < 4; ++it) {
+    const double h = 0.005;
+    Eigen::MatrixXd J(e.size(), reps.size());
+    for (size_t j = 0; j < reps.size(); ++j) {
+      Eigen::VectorXd gh = g;
+      gh[j] += h;
+      J.col(j) = (errors(held_blend + moved(gh).asDiagonal() * D) - e) / h;
+    }
+    const Eigen::MatrixXd H = J.transpose() * J;
+    bool better = false;
+    for (double damping = 0.1; damping < 1e4 && !better; damping *= 10) {
+      const Eigen::VectorXd step =
+          -(H + damping * H.diagonal().mean() * Eigen::MatrixXd::Identity(H.rows(), H.cols())).ldlt().solve(J.transpose() * e);
+      const Eigen::VectorXd e_new = errors(held_blend + moved(g + step).asDiagonal() * D);
+      std::printf("read iteration %d, damping %g: mean |error| %.2f° → %.2f°\n", it, damping, e.cwiseAbs().mean(), e_new.cwiseAbs().mean());
+      if (e_new.squaredNorm() < e.squaredNorm()) {
+        g += step;
+        e = e_new;
+        better = true;
+      }
+    }
+    if (!better) break;
+  }
+  const Eigen::MatrixXd read_blend = held_blend + moved(g).asDiagonal() * D;
+  total += moved(g);
+  std::ofstream read_out(out_path + ".read");
+  read_out.precision(10);
+  for (int k = 0; k < 68; ++k)
+    for (int i = 0; i < 113; ++i) read_out << read_blend(k, i) << (i + 1 < 113 ? ' ' : '\n');
   std::printf("| point | what | Δz (model units, the model's z) |\n|---|---|---|\n");
   for (int k = 17; k < 68; ++k) std::printf("| %d | %s | %+.3f |\n", k, ibug68_points()[k].what, total[k]);
   std::ofstream out(out_path);
