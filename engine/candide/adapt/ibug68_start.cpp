@@ -29,16 +29,21 @@ const std::vector<double>& ibug68_rotation_weights() {
   return w;
 }
 
-double ibug68_shape_pull(double scale) {
+namespace {
+// A Gaussian prior's weight against the points: their noise (in pixels, at the face's scale)
+// squared over the spread allowed, so a deviation of one spread costs what one point's noise does.
+double pull_for_spread(double scale, double spread) {
   const double noise = kIbug68PointNoise * scale;
-  return noise * noise / (kShapeUnitSpread * kShapeUnitSpread);
+  return noise * noise / (spread * spread);
 }
+}  // namespace
+
+double ibug68_shape_pull(double scale) { return pull_for_spread(scale, kShapeUnitSpread); }
 
 LandmarkPrior ibug68_start_prior(double scale) {
-  const double noise = kIbug68PointNoise * scale;
   LandmarkPrior prior;
-  prior.pitch_pull = noise * noise / (kIbug68PitchSpread * kIbug68PitchSpread);
-  prior.unit_pull = noise * noise / (kIbug68UnitSpread * kIbug68UnitSpread);
+  prior.pitch_pull = pull_for_spread(scale, kIbug68PitchSpread);
+  prior.unit_pull = pull_for_spread(scale, kIbug68UnitSpread);
   return prior;
 }
 
@@ -63,8 +68,7 @@ LandmarkFitResult fit_ibug68(const ShapeBasis& basis, const Eigen::MatrixXd& ble
   // with that pitch and yaw held: the contour places the rest (roll, scale, the units, σ).
   const LandmarkFitResult turn = fit_blended_landmarks(basis, blend, points, &ibug68_rotation_weights(), first.b, shape, prior);
   LandmarkPrior held = prior;
-  const double noise = kIbug68PointNoise * first.b[5];
-  held.pitch_pull = held.yaw_pull = noise * noise / (kIbug68HeldRotation * kIbug68HeldRotation);
+  held.pitch_pull = held.yaw_pull = pull_for_spread(first.b[5], kIbug68HeldRotation);
   held.pitch_centre = turn.b[0];
   held.yaw_centre = turn.b[1];
   return fit_blended_landmarks(basis, blend, points, &ibug68_fit_weights(), turn.b, shape, held);
