@@ -44,7 +44,7 @@ void StudioApp::apply(const Requests& requests) {
           else if constexpr (std::is_same_v<R, q::Unpin>) unpin(r.vertex);
           else if constexpr (std::is_same_v<R, q::ClearPins>) session_->pins.erase(session_->current);
           else if constexpr (std::is_same_v<R, q::Status>) set_status(r.text);
-          else if constexpr (std::is_same_v<R, q::SetSettings>) session_->settings() = r.settings;
+          else if constexpr (std::is_same_v<R, q::SetSettings>) session_->set_settings(r.settings);
           else if constexpr (std::is_same_v<R, q::SetRange>) {
             session_->range = r.range, session_->range_frames = r.frames;
             session_->mark_unsaved();

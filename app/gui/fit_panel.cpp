@@ -41,26 +41,31 @@ void draw_view_section(ViewState& view) {
   }
 }
 
-// The propagation's range: N frames, to the next key frame, or to the end; a change is asked
-// for (request::SetRange).
-void draw_range_settings(const Session& session, Requests& asked) {
-  static const char* ranges[] = {"N frames", "to the next key frame", "to the end"};
-  // A combo of tracked items, so a script can pick a range by its name.
-  // The range is the project's (Session::range), so it is saved and reopened with it.
-  using Range = Session::Range;
-  const Range range_of[] = {Range::frames, Range::next_key, Range::end};
-  Range range = session.range;
-  int span = session.range_frames;
-  const int shown = static_cast<int>(range);
-  const bool range_open = ImGui::BeginCombo("range", ranges[shown]);
-  widgets().note("range");
-  if (range_open) {
-    for (int i = 0; i < 3; ++i) {
-      if (ImGui::Selectable(ranges[i], shown == i)) range = range_of[i];
-      widgets().note(ranges[i]);
+// A combo whose box and items are tracked, so a script picks an item by its name; returns the
+// index picked (or `shown`).
+int tracked_combo(const char* label, const std::vector<const char*>& items, int shown) {
+  const bool open = ImGui::BeginCombo(label, items[size_t(shown)]);
+  widgets().note(label);
+  int picked = shown;
+  if (open) {
+    for (size_t i = 0; i < items.size(); ++i) {
+      if (ImGui::Selectable(items[i], int(i) == shown)) picked = int(i);
+      widgets().note(items[i]);
     }
     ImGui::EndCombo();
   }
+  return picked;
+}
+
+// The propagation's range: N frames, to the next key frame, or to the end; a change is asked
+// for (request::SetRange). The range is the project's (Session::range), so it is saved and
+// reopened with it.
+void draw_range_settings(const Session& session, Requests& asked) {
+  using Range = Session::Range;
+  const Range range_of[] = {Range::frames, Range::next_key, Range::end};
+  const Range range = range_of[tracked_combo("range", {"N frames", "to the next key frame", "to the end"},
+                                             static_cast<int>(session.range))];
+  int span = session.range_frames;
   if (range == Range::frames) {
     ImGui::InputInt("frames", &span, 10, 100);
     span = std::max(1, span);
@@ -81,17 +86,15 @@ void draw_method_settings(const TrackerSettings& was, Requests& asked) {
   TrackerSettings s = was;
   // The engine's list, in its order (core/adapter_names.h).
   const std::vector<Method>& methods = all_methods();
+  std::vector<const char*> names;
   int m = 0;
-  for (size_t i = 0; i < methods.size(); ++i)
+  for (size_t i = 0; i < methods.size(); ++i) {
+    names.push_back(to_string(methods[i]));
     if (s.method == methods[i]) m = int(i);
-  if (ImGui::BeginCombo("method", to_string(methods[size_t(m)]))) {
-    for (Method each : methods)
-      if (ImGui::Selectable(to_string(each), each == s.method)) s.method = each;
-    ImGui::EndCombo();
   }
-  int e = s.error == ErrorKind::pca ? 0 : 1;
-  static const char* errors[] = {"Eq. 4 (texture model)", "Eq. 7 (previous frame)"};
-  if (ImGui::Combo("error", &e, errors, 2)) s.error = e == 0 ? ErrorKind::pca : ErrorKind::previous;
+  s.method = methods[size_t(tracked_combo("method", names, m))];
+  const int e = tracked_combo("error", {"Eq. 4 (texture model)", "Eq. 7 (previous frame)"}, s.error == ErrorKind::pca ? 0 : 1);
+  s.error = e == 0 ? ErrorKind::pca : ErrorKind::previous;
   if (s.method == Method::decoupled) {
     DecoupledSettings& d = s.decoupled;
     ImGui::InputInt("features", &d.features, 10, 50);

@@ -86,6 +86,11 @@ void Session::set_sigma(const Eigen::VectorXd& sigma) {
   unsaved_ = true;
 }
 
+void Session::set_settings(const TrackerSettings& s) {
+  settings_ = s;
+  unsaved_ = true;
+}
+
 Project Session::to_project(const std::string& destination) const {
   Project p;
   p.media_path = media_path_;

@@ -29,7 +29,9 @@ class Session {
   const Model& model() const { return *model_; }
   const ShapeBasis& basis() const { return *basis_; }
   const TrackerSettings& settings() const { return settings_; }
-  TrackerSettings& settings() { return settings_; }
+  // The adapter's method, error and settings are the project's (saved with it): a change marks
+  // the session unsaved, as every other change does.
+  void set_settings(const TrackerSettings& s);
   const std::string& media_path() const { return media_path_; }
   const std::string& model_path() const { return model_path_; }
   std::string project_path;  // where Ctrl+S writes

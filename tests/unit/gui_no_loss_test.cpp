@@ -150,6 +150,26 @@ TEST(GuiNoLoss, AFileThatCannotBeOpenedIsRefusedBeforeThePromptAndTheWorkStaysUn
   EXPECT_EQ(frames_in(dir + "/out/project.json"), 51);  // the auto-fit and the 50 frames propagated
 }
 
+TEST(GuiNoLoss, AChangedMethodOrErrorIsUnsavedWorkAndIsSaved) {
+  // Found in a trial: the Adapter section's method and error are the project's (saved with it),
+  // yet changing them left the title's unsaved mark off (the range and stop-at-lost set it),
+  // so Quit closed without asking and the change was lost.
+  const std::string dir = temp_dir("gui_no_loss_method");
+  write_text(dir + "/s.json", R"js({"steps":[
+    {"frames":2}, {"expect_hidden":"unsaved mark"},
+    {"click":"Texture"}, {"frames":2}, {"click":"Pose"}, {"frames":2}, {"click":"Animation units"}, {"frames":2},
+    {"click":"method"}, {"frames":1}, {"click":"decoupled"}, {"frames":2},
+    {"expect_shown":"unsaved mark"},
+    {"click":"error"}, {"frames":1}, {"click":"Eq. 4 (texture model)"}, {"frames":2},
+    {"click":"File"}, {"click":"Quit"}, {"frames":2},
+    {"expect_shown":"prompt: Save"}, {"click":"prompt: Save"}, {"expect_quit":true}]})js");
+  const CommandResult r = play_gui_script(dir + "/s.json", dir + "/out");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Project saved = load_project(dir + "/out/project.json");
+  EXPECT_EQ(saved.adapter.method, Method::decoupled);
+  EXPECT_EQ(saved.adapter.error, "pca");
+}
+
 TEST(GuiNoLoss, AKeyTapWithinOneFrameStillSaves) {
   // Ctrl+S pressed and released between two UI frames (the script's "tap"): without the
   // key queue ImGui 1.86 never saw S down and nothing was saved.
