@@ -15,9 +15,13 @@
 //                                                 OUT_BLEND from the held fit, OUT_BLEND.read matched to the read turn
 //   candide_start_terms twod PTS [BLEND]          the engine's start: 2D distance, pitch, jaw drop, bounds
 //   candide_start_terms frames PTS                σ from several frames, with and without the frame prior
+//   candide_start_terms views PTS [TRUTH_CSV]     σ from K frames of one sequence chosen evenly or by view
+//   candide_start_terms views2d PTS STEP COUNT    the same starts' 2D distance to dlib's points
+//   candide_start_terms cost VIDEO N              each extra frame's CPU: decoding, detection, predictor, fit
 //   candide_start_terms show|sheet …              the images as PNG, to look at them
 // BLEND: a 68×113 text matrix (calibrate writes one); none: the engine's mapping.
 #include <cmath>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -913,8 +917,247 @@ static int frames(const std::string& pts_path) {
   return 0;
 }
 
+
+// A sequence's frame-0 truth from candide synth's truth.csv: rx ry rz, the jaw drop and the
+// 113 projected vertices.
+struct FrameTruth {
+  Eigen::Vector3d rotation;
+  double jaw = 0;
+  Eigen::Matrix2Xd vertices;
+};
+static std::optional<FrameTruth> read_frame0_truth(const std::string& path) {
+  std::ifstream in(path);
+  std::string head, row;
+  if (!std::getline(in, head) || !std::getline(in, row)) return std::nullopt;
+  auto split = [](const std::string& l) {
+    std::vector<std::string> v;
+    std::stringstream s(l);
+    for (std::string c; std::getline(s, c, ',');) v.push_back(c);
+    return v;
+  };
+  const std::vector<std::string> h = split(head), r = split(row);
+  std::map<std::string, double> at;
+  for (size_t i = 0; i < h.size() && i < r.size(); ++i) at[h[i]] = r[i].empty() ? NAN : std::atof(r[i].c_str());
+  FrameTruth t;
+  t.rotation = {at["rx"], at["ry"], at["rz"]};
+  t.jaw = at["AUV11"];
+  t.vertices.resize(2, 113);
+  for (int i = 0; i < 113; ++i) t.vertices.col(i) << at["x" + std::to_string(i)], at["y" + std::to_string(i)];
+  return t;
+}
+
+// The mean vertex distance over the eye-centre distance (tests/bench/detect_start_figures.py).
+static double vertex_error(const Eigen::Matrix2Xd& fit, const Eigen::Matrix2Xd& truth) {
+  auto centre = [&](std::initializer_list<int> idx) {
+    Eigen::Vector2d c = Eigen::Vector2d::Zero();
+    for (int i : idx) c += truth.col(i) / idx.size();
+    return c;
+  };
+  const double d = (centre({53, 98, 106, 56, 108, 100}) - centre({23, 105, 97, 20, 99, 107})).norm();
+  return (fit - truth).colwise().norm().mean() / d;
+}
+
+// A start from several frames of one sequence: the faces (frame numbers `index`, one-frame fits
+// `one`, under the mean shape) from which frames are chosen after the start `s`, within
+// `lookahead` frames: `K` evenly spread (track/video_shape_start's shape_sample_frames), or by
+// view, each next frame the one whose one-frame pitch and yaw lie farthest from those chosen.
+struct Sequence {
+  std::vector<Face> faces;
+  std::vector<int> index;
+  std::vector<Eigen::VectorXd> one;
+};
+static std::vector<int> chosen_frames(const Sequence& q, int s, int K, int lookahead, bool by_view) {
+  std::vector<int> cand;
+  for (size_t i = s; i < q.faces.size(); ++i)
+    if (q.index[i] - q.index[s] <= lookahead) cand.push_back(i);
+  std::vector<int> out{s};
+  while (int(out.size()) < K) {
+    int best = -1;
+    double score = -1e18;
+    for (int i : cand) {
+      if (std::find(out.begin(), out.end(), i) != out.end()) continue;
+      double sc;
+      if (by_view) {
+        sc = 1e18;
+        for (int j : out) sc = std::min(sc, std::hypot(q.one[i][0] - q.one[j][0], q.one[i][1] - q.one[j][1]));
+      } else {
+        const double want = q.index[s] + std::lround(double(out.size()) * lookahead / (K - 1));
+        sc = -std::abs(q.index[i] - want);
+      }
+      if (sc > score) { score = sc; best = i; }
+    }
+    if (best < 0) break;
+    out.push_back(best);
+  }
+  return out;
+}
+// The joint fit over `chosen` (fit_shape_to_frames as shape_from_first_frames calls it), each
+// frame under the start's prior (`prior` 0), its AU prior alone (1) or none (2); the first
+// frame's b and σ.
+static std::pair<Eigen::VectorXd, Eigen::VectorXd> joint_start(const ShapeBasis& mean, const Sequence& q,
+                                                               const std::vector<int>& chosen, int prior) {
+  std::vector<LandmarkFrame> lf;
+  double scale = 0;
+  for (int i : chosen) {
+    LandmarkFrame l;
+    l.points = q.faces[i].p;
+    l.weights = ibug68_rotation_weights();
+    l.start = q.one[i];
+    scale += q.one[i][5] / chosen.size();
+    lf.push_back(l);
+  }
+  ShapeFitSettings st;
+  st.blend = ibug68_blend_matrix(113);
+  st.prior = Eigen::VectorXd::Zero(mean.model().shape_units.size());
+  st.pull = ibug68_shape_pull(scale);
+  st.frame_prior = ibug68_start_prior(scale);
+  if (prior == 1) st.frame_prior->pitch_pull = 0;
+  if (prior == 2) st.frame_prior.reset();
+  const ShapeFitResult r = fit_shape_to_frames(mean, lf, st);
+  return {r.b.front(), r.sigma};
+}
+static Sequence read_sequence(const ShapeBasis& mean, const std::string& pts_path) {
+  Sequence q;
+  q.faces = read_points(pts_path);
+  for (const Face& f : q.faces) {
+    q.index.push_back(std::stoi(f.name.substr(f.name.rfind('@') + 1)));
+    q.one.push_back(fit_ibug68(mean, f.p, false).b);
+  }
+  if (q.faces.empty()) throw InputError("no faces in " + pts_path);
+  return q;
+}
+static int env_int(const char* name, int fallback) { return std::getenv(name) ? std::atoi(std::getenv(name)) : fallback; }
+static const char* const kPriorNames[] = {"start prior", "AU prior only", "no frame prior"};
+
+// σ from several frames of one sequence (PTS: its faces named NAME@FRAME, the first the
+// start), K (env, default 5) frames chosen within LOOKAHEAD (default 50) frames evenly or by
+// view; the start frame's pitch, yaw, jaw drop and, with the sequence's truth.csv, the errors
+// against it. The joint fit's own b0, and b0 refitted by fit_ibug68 under the joint σ.
+// Measured (tests/bench/view_choice_starts.py, K 5 within 50 frames): choosing the frames by view
+// reads frame 0 as the even spread does (videos' pitch −5.9/−5.3/−7.2° against −5.8/−5.5/−7.5°,
+// one frame −8.0/−8.3/−8.4°; independent truth worst rotation median 4.5° both, one frame 3.3°),
+// and without the pitch prior on each frame the views read the upright videos −10 to −12°: the
+// views do not say the face is upright, the prior does. The videos' heads turn by 3–7° of yaw in
+// their first 2 s and ±15° only by 20 s; choosing over 500 frames reads no better either.
+static int views(const std::string& pts_path, const char* truth_path) {
+  const Model model = read_model_file(CANDIDE_MODEL_FILE);
+  ShapeBasis mean(model, default_animation_units());
+  mean.set_shape_parameters(Eigen::VectorXd::Zero(model.shape_units.size()));
+  const Sequence q = read_sequence(mean, pts_path);
+  const std::optional<FrameTruth> truth = truth_path ? read_frame0_truth(truth_path) : std::nullopt;
+  const int lookahead = env_int("LOOKAHEAD", 50), K = env_int("K", 5);
+  double plo = 1e9, phi = -1e9, ylo = 1e9, yhi = -1e9;
+  for (size_t i = 0; i < q.faces.size(); ++i) {
+    if (q.index[i] - q.index[0] > lookahead) continue;
+    plo = std::min(plo, q.one[i][0]); phi = std::max(phi, q.one[i][0]);
+    ylo = std::min(ylo, q.one[i][1]); yhi = std::max(yhi, q.one[i][1]);
+    if (std::getenv("PER_FACE")) std::printf("    frame %d one-frame pitch %.1f yaw %.1f jaw %.2f\n", q.index[i], q.one[i][0], q.one[i][1], q.one[i][6]);
+  }
+  std::printf("%s: one-frame pitch %.1f..%.1f, yaw %.1f..%.1f over %d frames\n", pts_path.c_str(), plo, phi, ylo, yhi, lookahead);
+  auto report = [&](const std::string& name, const Eigen::VectorXd& b, const Eigen::VectorXd& sigma) {
+    std::printf("  %-34s pitch %6.1f yaw %6.1f jaw %5.2f", name.c_str(), b[0], b[1], b[6]);
+    if (truth) {
+      ShapeBasis person = mean;
+      person.set_shape_parameters(sigma);
+      std::printf("  Δrx %6.1f Δry %5.1f Δrz %5.1f  vert %.3f", b[0] - truth->rotation[0], b[1] - truth->rotation[1],
+                  b[2] - truth->rotation[2], vertex_error(project_parameters(b, person), truth->vertices));
+    }
+    std::printf("\n");
+  };
+  const LandmarkFitResult start = fit_ibug68(mean, q.faces[0].p, true);
+  report("one frame (the start)", start.b, start.sigma);
+  for (bool by_view : {false, true}) {
+    const std::vector<int> chosen = chosen_frames(q, 0, K, lookahead, by_view);
+    std::string frames;
+    for (int i : chosen) frames += " " + std::to_string(q.index[i]);
+    std::printf("  %s frames:%s\n", by_view ? "spread" : "even", frames.c_str());
+    for (int prior = 0; prior < 3; ++prior) {
+      const auto [b0, sigma] = joint_start(mean, q, chosen, prior);
+      report(std::string(kPriorNames[prior]) + ", joint b0", b0, sigma);
+      ShapeBasis person = mean;
+      person.set_shape_parameters(sigma);
+      report(std::string(kPriorNames[prior]) + ", b0 refit", fit_ibug68(person, q.faces[0].p, false).b, sigma);
+    }
+  }
+  return 0;
+}
+
+// The 2D figure of the starts made from several frames: starts at every STEP-th face of PTS
+// (COUNT of them), each the K-frame joint fit (start prior) over the LOOKAHEAD frames after it,
+// evenly or by view, against the one-frame start: the mean distance of the start frame's 68
+// mapped points to dlib's, in pixels; also with the start frame refitted by fit_ibug68 under the
+// joint σ (the jaw contour then counts, as in the one-frame start).
+static int views_twod(const std::string& pts_path, int step, int count) {
+  const Model model = read_model_file(CANDIDE_MODEL_FILE);
+  ShapeBasis mean(model, default_animation_units());
+  mean.set_shape_parameters(Eigen::VectorXd::Zero(model.shape_units.size()));
+  const Eigen::MatrixXd blend = ibug68_blend_matrix(113);
+  const Sequence q = read_sequence(mean, pts_path);
+  const int lookahead = env_int("LOOKAHEAD", 50), K = env_int("K", 5);
+  double d[5] = {0, 0, 0, 0, 0};
+  int n = 0;
+  auto distance = [&](const Eigen::VectorXd& b, const Eigen::VectorXd& sigma, const Eigen::Matrix2Xd& p) {
+    ShapeBasis person = mean;
+    person.set_shape_parameters(sigma);
+    return (project_parameters(b, person) * blend.transpose() - p).colwise().norm().mean();
+  };
+  for (int s = 0; n < count && s < int(q.faces.size()); s += step, ++n) {
+    const LandmarkFitResult one = fit_ibug68(mean, q.faces[s].p, true);
+    d[0] += distance(one.b, one.sigma, q.faces[s].p);
+    for (int by_view = 0; by_view < 2; ++by_view) {
+      const auto [b0, sigma] = joint_start(mean, q, chosen_frames(q, s, K, lookahead, by_view), 0);
+      d[1 + by_view] += distance(b0, sigma, q.faces[s].p);
+      ShapeBasis person = mean;
+      person.set_shape_parameters(sigma);
+      d[3 + by_view] += distance(fit_ibug68(person, q.faces[s].p, false).b, sigma, q.faces[s].p);
+    }
+  }
+  std::printf("%s, %d starts: 68 mapped points to dlib's, one frame %.3f px; %d frames even %.3f px, by view %.3f px; "
+              "b0 refitted under their σ: even %.3f px, by view %.3f px\n",
+              pts_path.c_str(), n, d[0] / n, K, d[1] / n, d[2] / n, d[3] / n, d[4] / n);
+  return 0;
+}
+
+// What each extra frame of a σ over several frames costs, in CPU ms per frame over the first N
+// frames of VIDEO: decoding them in order, dlib's HOG detection and the shape predictor, the
+// predictor alone in the box of the previous frame's points (face_box_around), and the one-frame
+// fit (mean shape, no σ) that gives the frame's pitch and yaw.
+static int cost(const std::string& video, int n) {
+  const Model model = read_model_file(CANDIDE_MODEL_FILE);
+  ShapeBasis mean(model, default_animation_units());
+  mean.set_shape_parameters(Eigen::VectorXd::Zero(model.shape_units.size()));
+  const LandmarkDetector& det = shared_landmark_detector();
+  auto src = open_frame_source(video);
+  auto cpu_ms = [] { return 1000.0 * std::clock() / CLOCKS_PER_SEC; };
+  std::vector<cv::Mat> frames(n);
+  double t = cpu_ms();
+  for (int f = 0; f < n; ++f) src->read(f, frames[f]);
+  const double decode = (cpu_ms() - t) / n;
+  t = cpu_ms();
+  std::vector<Eigen::Matrix2Xd> hog;
+  for (int f = 0; f < n; ++f) hog.push_back(det.detect(frames[f])->points);
+  const double detect = (cpu_ms() - t) / n;
+  t = cpu_ms();
+  Eigen::Matrix2Xd p = hog[0];
+  double moved = 0;
+  for (int f = 1; f < n; ++f) {
+    p = det.landmarks_in(frames[f], face_box_around(p));
+    moved += (p - hog[f]).colwise().norm().mean() / outer_eye_corner_distance(hog[f]) / (n - 1);
+  }
+  const double predictor = (cpu_ms() - t) / (n - 1);
+  t = cpu_ms();
+  for (int f = 0; f < n; ++f) fit_ibug68(mean, hog[f], false);
+  const double fit = (cpu_ms() - t) / n;
+  std::printf("%s, %d frames: decode %.2f ms, HOG + predictor %.2f ms, predictor in the moved box %.2f ms (points %.4f eye "
+              "distances from the HOG box's), one-frame fit %.2f ms\n", video.c_str(), n, decode, detect, predictor, moved, fit);
+  return 0;
+}
+
 int main(int argc, char** argv) {
   try {
+    if (argc == 5 && std::string(argv[1]) == "views2d") return views_twod(argv[2], std::atoi(argv[3]), std::atoi(argv[4]));
+    if (argc == 4 && std::string(argv[1]) == "cost") return cost(argv[2], std::atoi(argv[3]));
+    if ((argc == 3 || argc == 4) && std::string(argv[1]) == "views") return views(argv[2], argc == 4 ? argv[3] : nullptr);
     if (argc == 3 && std::string(argv[1]) == "frames") return frames(argv[2]);
     if ((argc == 3 || argc == 4) && std::string(argv[1]) == "twod") return twod(argv[2], argc == 4 ? argv[3] : nullptr);
     if (argc == 6 && std::string(argv[1]) == "depth") return depth(argv[2], argv[3], argv[4], argv[5]);
