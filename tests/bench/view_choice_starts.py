@@ -9,9 +9,11 @@ a pose and AUs per frame, track/video_shape_start's fit) reads it, the frames ch
 LOOKAHEAD frames evenly (what --shape-frames K does) or by view (each next frame the one whose
 one-frame pitch and yaw lie farthest from those chosen), each frame under the start's prior, its
 AU prior alone, or none. Then the 2D figure: starts every 10th frame of franck.mp4 0:400, the
-68 mapped points' mean distance to dlib's (`candide_start_terms views2d`).
+68 mapped points' mean distance to dlib's (`candide_start_terms views2d`). With --ideal NOISE the
+sequences' points are not dlib's but the mapping's blend of the true vertices with NOISE px of
+Gaussian noise: a control, points exactly where the mapping puts them (the videos stay dlib's).
 
-    python3 tests/bench/view_choice_starts.py BUILD_DIR [--work DIR] [--k K] [--lookahead L]
+    python3 tests/bench/view_choice_starts.py BUILD_DIR [--work DIR] [--k K] [--lookahead L] [--ideal NOISE]
 """
 import argparse, collections, os, re, statistics, subprocess, sys
 
@@ -51,10 +53,13 @@ def main():
     ap.add_argument("--work", default="/tmp/independent_truth")
     ap.add_argument("--k", type=int, default=5)
     ap.add_argument("--lookahead", type=int, default=50)
+    ap.add_argument("--ideal", type=float)
     a = ap.parse_args()
     candide, terms = os.path.abspath(os.path.join(a.build, "candide")), os.path.abspath(os.path.join(a.build, "tests", "candide_start_terms"))
     os.makedirs(a.work, exist_ok=True)
     env = dict(os.environ, K=str(a.k), LOOKAHEAD=str(a.lookahead))
+    if a.ideal is not None:
+        env["IDEAL"] = str(a.ideal)
     truth, video = collections.defaultdict(list), collections.defaultdict(list)
     for face in SHORT["faces"]:
         for pose in SHORT["poses"]:

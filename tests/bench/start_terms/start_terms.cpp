@@ -918,32 +918,37 @@ static int frames(const std::string& pts_path) {
 }
 
 
-// A sequence's frame-0 truth from candide synth's truth.csv: rx ry rz, the jaw drop and the
-// 113 projected vertices.
+// A sequence's truth from candide synth's truth.csv, one row a frame: rx ry rz, the jaw drop and
+// the 113 projected vertices.
 struct FrameTruth {
   Eigen::Vector3d rotation;
   double jaw = 0;
   Eigen::Matrix2Xd vertices;
 };
-static std::optional<FrameTruth> read_frame0_truth(const std::string& path) {
+static std::vector<FrameTruth> read_truth_rows(const std::string& path) {
   std::ifstream in(path);
-  std::string head, row;
-  if (!std::getline(in, head) || !std::getline(in, row)) return std::nullopt;
   auto split = [](const std::string& l) {
     std::vector<std::string> v;
     std::stringstream s(l);
     for (std::string c; std::getline(s, c, ',');) v.push_back(c);
     return v;
   };
-  const std::vector<std::string> h = split(head), r = split(row);
-  std::map<std::string, double> at;
-  for (size_t i = 0; i < h.size() && i < r.size(); ++i) at[h[i]] = r[i].empty() ? NAN : std::atof(r[i].c_str());
-  FrameTruth t;
-  t.rotation = {at["rx"], at["ry"], at["rz"]};
-  t.jaw = at["AUV11"];
-  t.vertices.resize(2, 113);
-  for (int i = 0; i < 113; ++i) t.vertices.col(i) << at["x" + std::to_string(i)], at["y" + std::to_string(i)];
-  return t;
+  std::string line;
+  std::vector<FrameTruth> out;
+  if (!std::getline(in, line)) return out;
+  const std::vector<std::string> h = split(line);
+  while (std::getline(in, line)) {
+    const std::vector<std::string> r = split(line);
+    std::map<std::string, double> at;
+    for (size_t i = 0; i < h.size() && i < r.size(); ++i) at[h[i]] = r[i].empty() ? NAN : std::atof(r[i].c_str());
+    FrameTruth t;
+    t.rotation = {at["rx"], at["ry"], at["rz"]};
+    t.jaw = at["AUV11"];
+    t.vertices.resize(2, 113);
+    for (int i = 0; i < 113; ++i) t.vertices.col(i) << at["x" + std::to_string(i)], at["y" + std::to_string(i)];
+    out.push_back(t);
+  }
+  return out;
 }
 
 // The mean vertex distance over the eye-centre distance (tests/bench/detect_start_figures.py).
@@ -1039,12 +1044,28 @@ static const char* const kPriorNames[] = {"start prior", "AU prior only", "no fr
 // and without the pitch prior on each frame the views read the upright videos −10 to −12°: the
 // views do not say the face is upright, the prior does. The videos' heads turn by 3–7° of yaw in
 // their first 2 s and ±15° only by 20 s; choosing over 500 frames reads no better either.
+// With IDEAL=1 (the mapping's blend of the true vertices, 1 px noise) the same joint fit without
+// the pitch prior reads frame 0 within 1.9° on all 12 sequences (one frame: 5.8°), so the views
+// do resolve σ against the pitch when the points sit where the mapping puts them: on dlib's
+// points the correspondence's bias, not one view's σ–pitch trade, is what is left.
 static int views(const std::string& pts_path, const char* truth_path) {
   const Model model = read_model_file(CANDIDE_MODEL_FILE);
   ShapeBasis mean(model, default_animation_units());
   mean.set_shape_parameters(Eigen::VectorXd::Zero(model.shape_units.size()));
-  const Sequence q = read_sequence(mean, pts_path);
-  const std::optional<FrameTruth> truth = truth_path ? read_frame0_truth(truth_path) : std::nullopt;
+  Sequence q = read_sequence(mean, pts_path);
+  const std::vector<FrameTruth> rows = truth_path ? read_truth_rows(truth_path) : std::vector<FrameTruth>{};
+  const std::optional<FrameTruth> truth = rows.empty() ? std::nullopt : std::optional<FrameTruth>(rows.front());
+  // IDEAL=NOISE: each face's points replaced by the mapping's blend of the true vertices, with
+  // Gaussian noise of NOISE pixels: points exactly where the mapping puts them, as a control.
+  if (const char* ideal = std::getenv("IDEAL"); ideal && !rows.empty()) {
+    cv::RNG rng(1);
+    const Eigen::MatrixXd blend = ibug68_blend_matrix(113);
+    for (size_t i = 0; i < q.faces.size(); ++i) {
+      q.faces[i].p = rows.at(q.index[i]).vertices * blend.transpose();
+      for (int k = 0; k < 68; ++k) q.faces[i].p.col(k) += Eigen::Vector2d(rng.gaussian(1), rng.gaussian(1)) * std::atof(ideal);
+      q.one[i] = fit_ibug68(mean, q.faces[i].p, false).b;
+    }
+  }
   const int lookahead = env_int("LOOKAHEAD", 50), K = env_int("K", 5);
   double plo = 1e9, phi = -1e9, ylo = 1e9, yhi = -1e9;
   for (size_t i = 0; i < q.faces.size(); ++i) {
