@@ -12,6 +12,7 @@
 #include <opencv2/videoio.hpp>
 #include <vector>
 
+#include "candide/track/frame_source_hash.h"
 #include "candide/util/input_error.h"
 
 namespace candide {
@@ -128,25 +129,6 @@ class ImageSequence final : public FrameSource {
 // on the sample 360×288 H.264 files, a seek costs about as much as decoding 20–30 frames.
 constexpr int kMaxGrabForward = 24;
 
-// FNV-1a over 8-byte words, with a shift so high bits mix down: tens of µs per frame, and
-// enough to tell two decoded frames apart.
-uint64_t frame_hash(const cv::Mat& m) {
-  uint64_t h = 1469598103934665603ull;
-  for (int r = 0; r < m.rows; ++r) {
-    const unsigned char* p = m.ptr(r);
-    const size_t bytes = m.cols * m.elemSize();
-    size_t i = 0;
-    for (; i + 8 <= bytes; i += 8) {
-      uint64_t w;
-      std::memcpy(&w, p + i, 8);
-      h = (h ^ w) * 1099511628211ull;
-      h ^= h >> 29;
-    }
-    for (; i < bytes; ++i) h = (h ^ p[i]) * 1099511628211ull;
-  }
-  return h;
-}
-
 // FFmpeg prints its own complaints ("moov atom not found") on stderr, which would break the
 // rule of one clear sentence per bad input. OpenCV reads OPENCV_FFMPEG_LOGLEVEL once, when it
 // first opens a video; -8 is AV_LOG_QUIET. A value the user set (to debug a file) is kept.
@@ -214,7 +196,7 @@ class VideoFile final : public FrameSource {
             exact_ = false;  // plausible but unverified: record nothing from here on
             return true;
           }
-          if (frame_hash(cached_) == known) {
+          if (frame_source_hash(cached_) == known) {
             exact_ = true;
             return true;
           }
@@ -250,7 +232,7 @@ class VideoFile final : public FrameSource {
     }
     if (out && exact_) {  // grabbed frames are not hashed: retrieving them costs the decode skipped
       if (static_cast<size_t>(next_) >= hashes_.size()) hashes_.resize(next_ + 1, 0);
-      hashes_[next_] = frame_hash(*out);
+      hashes_[next_] = frame_source_hash(*out);
     }
     ++next_;
     return true;
