@@ -27,6 +27,10 @@ target_include_directories(candide_engine SYSTEM PUBLIC $<BUILD_INTERFACE:${Open
 # call from our objects. Private: no header of ours includes dlib; an installed engine asks for
 # dlib by find_dependency (candideConfig.cmake), not by this machine's library paths.
 target_link_libraries(candide_engine PRIVATE dlib::dlib)
+# Videos are decoded by FFmpeg directly (track/frame_source_decoder.h): OpenCV's videoio is then
+# needed only to write videos. Plain names (Debian's libavformat-dev and friends, which
+# OpenCV's own packages pull in), so an installed engine asks for nothing more than -l.
+target_link_libraries(candide_engine PRIVATE avformat avcodec avutil swscale)
 # dlib's frontal HOG face detector, decompressed from dlib's header once at build time
 # (engine/tools/face_detector_source.cpp) rather than in every process (0.45 s of CPU each).
 add_executable(candide_face_detector_source tools/face_detector_source.cpp)

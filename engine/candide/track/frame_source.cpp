@@ -7,11 +7,10 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <mutex>
 #include <opencv2/imgcodecs.hpp>
-#include <opencv2/videoio.hpp>
 #include <vector>
 
+#include "candide/track/frame_source_decoder.h"
 #include "candide/track/frame_source_hash.h"
 #include "candide/util/input_error.h"
 
@@ -129,14 +128,6 @@ class ImageSequence final : public FrameSource {
 // on the sample 360×288 H.264 files, a seek costs about as much as decoding 20–30 frames.
 constexpr int kMaxGrabForward = 24;
 
-// FFmpeg prints its own complaints ("moov atom not found") on stderr, which would break the
-// rule of one clear sentence per bad input. OpenCV reads OPENCV_FFMPEG_LOGLEVEL once, when it
-// first opens a video; -8 is AV_LOG_QUIET. A value the user set (to debug a file) is kept.
-void quiet_ffmpeg() {
-  static std::once_flag once;
-  std::call_once(once, [] { ::setenv("OPENCV_FFMPEG_LOGLEVEL", "-8", /*overwrite=*/0); });
-}
-
 // Frames of a video file. Sequential reads decode the next frame; other reads seek. Seeking
 // in an mp4 lands on the frame the demuxer's timestamps point to, which for some files is not
 // the frame sequential decoding gives. So a seek is trusted only while it agrees: the hash of
@@ -147,14 +138,13 @@ void quiet_ffmpeg() {
 class VideoFile final : public FrameSource {
  public:
   explicit VideoFile(std::string path) : path_(std::move(path)) {
-    quiet_ffmpeg();
     const char* no_seek = std::getenv("CANDIDE_NO_VIDEO_SEEK");
     seek_trusted_ = !(no_seek && *no_seek && std::strcmp(no_seek, "0") != 0);
     if (!reopen())
       throw InputError("The file '" + path_ + "' is neither a video that can be decoded nor an image.");
-    const double count = cap_.get(cv::CAP_PROP_FRAME_COUNT);
+    const double count = decoder_.frame_count();
     frame_count_ = count >= 1 ? static_cast<int>(count) : -1;
-    fps_ = cap_.get(cv::CAP_PROP_FPS);
+    fps_ = decoder_.fps();
     cv::Mat first;
     if (!read(0, first)) throw InputError("The video '" + path_ + "' opens but its first frame cannot be decoded.");
     size_ = first.size();
@@ -178,10 +168,9 @@ class VideoFile final : public FrameSource {
 
  private:
   bool reopen() {
-    cap_.release();
     next_ = 0;
     exact_ = true;
-    return cap_.open(path_, cv::CAP_FFMPEG) && cap_.isOpened();
+    return decoder_.open(path_);
   }
 
   // Leaves frame `index` in cached_.
@@ -190,7 +179,7 @@ class VideoFile final : public FrameSource {
     if (!near_ahead && seek_trusted_) {
       const uint64_t known = static_cast<size_t>(index) < hashes_.size() ? hashes_[index] : 0;
       if (seek_to(index)) {
-        if (cap_.read(cached_) && !cached_.empty()) {
+        if (decoder_.read(&cached_)) {
           ++next_;
           if (known == 0) {
             exact_ = false;  // plausible but unverified: record nothing from here on
@@ -216,21 +205,20 @@ class VideoFile final : public FrameSource {
   }
 
   bool seek_to(int index) {
-    if (!cap_.set(cv::CAP_PROP_POS_FRAMES, index)) return false;
     next_ = index;
-    return static_cast<int>(cap_.get(cv::CAP_PROP_POS_FRAMES)) == index;
+    return decoder_.seek(index);
   }
 
   // Decodes (into *out) or just grabs the frame at next_. On an exact path it records the
   // frame's hash, and at the end it learns the true length (CAP_PROP_FRAME_COUNT is
   // estimated from the duration and can be off).
   bool advance(cv::Mat* out) {
-    const bool ok = out ? cap_.read(*out) && !out->empty() : cap_.grab();
+    const bool ok = decoder_.read(out);
     if (!ok) {
       if (exact_ && (frame_count_ < 0 || next_ < frame_count_)) frame_count_ = next_;
       return false;
     }
-    if (out && exact_) {  // grabbed frames are not hashed: retrieving them costs the decode skipped
+    if (out && exact_) {  // skipped frames are not hashed: converting them costs what skipping saves
       if (static_cast<size_t>(next_) >= hashes_.size()) hashes_.resize(next_ + 1, 0);
       hashes_[next_] = frame_source_hash(*out);
     }
@@ -239,8 +227,8 @@ class VideoFile final : public FrameSource {
   }
 
   std::string path_;
-  cv::VideoCapture cap_;
-  int next_ = 0;        // index of the frame the next cap_.read() returns
+  FrameSourceDecoder decoder_;
+  int next_ = 0;        // index of the frame the next decoder_.read() returns
   bool exact_ = true;   // next_ is known for certain (not just what a seek claimed)
   bool seek_trusted_ = true;
   int frame_count_ = -1;

@@ -1,6 +1,7 @@
 #pragma once
-// FrameSource: frames of a video file (OpenCV VideoCapture) or of a folder of images (in
-// name order), decoded one at a time, never all held in memory.
+// FrameSource: frames of a video file (FFmpeg, the pixels of OpenCV's VideoCapture:
+// track/frame_source_decoder.h) or of a folder of images (in name order), decoded one at a
+// time, never all held in memory.
 #include <memory>
 #include <opencv2/core.hpp>
 #include <string>
