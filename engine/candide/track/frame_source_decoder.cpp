@@ -24,6 +24,8 @@ void set_log_level() {
   });
 }
 
+constexpr size_t kSlackBytes = 256;
+
 }  // namespace
 
 struct FrameSourceDecoder::State {
@@ -92,7 +94,14 @@ struct FrameSourceDecoder::State {
                                    nullptr);
     if (!convert) return false;
     cv::Mat& out = rotation ? upright : bgr;
-    out.create(frame->height, frame->width, CV_8UC3);
+    // swscale's vector code writes whole blocks, up to a few dozen bytes past a row's end: the
+    // image keeps slack rows after its last (a header over the top rows, still continuous).
+    const size_t row = 3 * static_cast<size_t>(frame->width);
+    if (out.rows != frame->height || out.cols != frame->width || out.type() != CV_8UC3 || !out.isContinuous() ||
+        static_cast<size_t>(out.datalimit - out.dataend) < kSlackBytes) {
+      const int slack_rows = static_cast<int>((kSlackBytes + row - 1) / row);
+      out = cv::Mat(frame->height + slack_rows, frame->width, CV_8UC3).rowRange(0, frame->height);
+    }
     uint8_t* planes[4] = {out.data, nullptr, nullptr, nullptr};
     int strides[4] = {static_cast<int>(out.step[0]), 0, 0, 0};
     sws_scale(convert, frame->data, frame->linesize, 0, frame->height, planes, strides);
