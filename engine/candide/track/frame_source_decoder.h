@@ -1,10 +1,12 @@
 #pragma once
 // One video file decoded by FFmpeg's libavformat and libavcodec, its frames converted to 8-bit
 // BGR by libswscale as OpenCV 4.6's FFmpeg backend converts them (bicubic, then turned by the
-// stream's display matrix), so the pixels are OpenCV's to the bit — without linking OpenCV's
-// videoio, whose libraries cost more to load than the AAM track of a short video costs to run,
-// and with one decoding thread (FFmpeg's frame threads cost CPU to hand frames over; the
-// decoding already runs ahead on its own thread, track/prefetching_frame_source.h).
+// stream's display matrix), so the pixels are OpenCV's to the bit, with one decoding thread
+// (FFmpeg's frame threads cost CPU to hand frames over; the decoding already runs ahead on its
+// own thread, track/prefetching_frame_source.h). Measured on franck.mp4's 4800 frames: 1.11 s
+// of CPU against 1.78 s through OpenCV's backend. The binary still links OpenCV's videoio (to
+// write videos) and imgcodecs, whose libraries cost ~0.12 s of every process start; leaving
+// them out of the track path is the next step, not yet taken.
 #include <memory>
 #include <opencv2/core.hpp>
 #include <string>
