@@ -5,6 +5,21 @@
 
 namespace candide {
 
+namespace {
+
+// How many trees ahead a leaf is fetched: enough misses in flight to cover memory's latency
+// (a tree's sum is ~35 vector adds), few enough that the fetched leaves are still in L1/L2.
+constexpr uint32_t kFetchAhead = 8;
+
+// Asks for the cache lines of `count` floats at `p`.
+void fetch(const float* p, int count) {
+  const char* end = reinterpret_cast<const char*>(p + count);
+  for (const char* c = reinterpret_cast<const char*>(p); c < end; c += 64) __builtin_prefetch(c);
+  __builtin_prefetch(end - 1);
+}
+
+}  // namespace
+
 LandmarkCascade::LandmarkCascade(int parts, std::vector<float> initial_shape, std::vector<Level> levels,
                                  std::vector<Tree> trees, std::vector<Split> splits, int depth,
                                  std::shared_ptr<const float> leaf_values, uint64_t leaf_floats)
@@ -26,6 +41,7 @@ Eigen::Matrix2Xd LandmarkCascade::predict(const cv::Mat& grey, const cv::Rect& b
   const dlib::point_transform_affine to_image = dlib::impl::unnormalizing_tform(rect);
   const int splits_per_tree = (1 << depth_) - 1;
   std::vector<float> feature;
+  std::vector<const float*> leaf;
   for (const Level& level : levels_) {
     // The feature pixels: each anchor's place in the current shape plus its offset, turned
     // by the similarity that takes the initial shape to the current one, in the frame's pixels.
@@ -38,16 +54,27 @@ Eigen::Matrix2Xd LandmarkCascade::predict(const cv::Mat& grey, const cv::Rect& b
       const bool inside = p.x() >= 0 && p.y() >= 0 && p.x() < grey.cols && p.y() < grey.rows;
       feature[i] = inside ? float(grey.ptr<uint8_t>(int(p.y()))[p.x()]) : 0.0f;
     }
-    // Every tree of the level adds the leaf its comparisons lead to.
-    float* s = shape.begin();
-    for (uint32_t t = level.tree_begin; t < level.tree_begin + level.tree_count; ++t) {
-      const Split* split = splits_.data() + trees_[t].split_begin;
+    // Every tree of the level adds the leaf its comparisons lead to. The comparisons read
+    // only this level's feature pixels, so all trees are walked first and their leaves then
+    // summed, each fetched from memory a few trees ahead: the 2.7 MB of leaf values a
+    // prediction reads are mostly cache misses, and walking and summing tree by tree waited
+    // for each in turn. Each coordinate still gets its leaves added in the trees' order, as
+    // dlib adds them, so the sums are dlib's to the bit.
+    leaf.resize(level.tree_count);
+    for (uint32_t i = 0; i < level.tree_count; ++i) {
+      const Tree& tree = trees_[level.tree_begin + i];
+      const Split* split = splits_.data() + tree.split_begin;
       int node = 0;
-      while (node < splits_per_tree)
-        node = feature[split[node].first] - feature[split[node].second] > split[node].threshold ? 2 * node + 1
-                                                                                              : 2 * node + 2;
-      const float* leaf = leaves_.get() + trees_[t].leaf_begin + uint64_t(node - splits_per_tree) * n;
-      for (int j = 0; j < n; ++j) s[j] += leaf[j];
+      while (node < splits_per_tree) {
+        const Split& at = split[node];
+        node = 2 * node + 2 - int(feature[at.first] - feature[at.second] > at.threshold);
+      }
+      leaf[i] = leaves_.get() + tree.leaf_begin + uint64_t(node - splits_per_tree) * n;
+    }
+    Eigen::Map<Eigen::ArrayXf> sum(shape.begin(), n);
+    for (uint32_t i = 0; i < level.tree_count; ++i) {
+      if (i + kFetchAhead < level.tree_count) fetch(leaf[i + kFetchAhead], n);
+      sum += Eigen::Map<const Eigen::ArrayXf>(leaf[i], n);
     }
   }
   Eigen::Matrix2Xd points(2, parts_);
