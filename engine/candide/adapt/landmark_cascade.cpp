@@ -58,8 +58,8 @@ Eigen::Matrix2Xd LandmarkCascade::predict(const cv::Mat& grey, const cv::Rect& b
     // only this level's feature pixels, so all trees are walked first and their leaves then
     // summed, each fetched from memory a few trees ahead: the 4 MB of leaf values a
     // prediction reads (7 500 leaves of 544 bytes, out of 65 MB) are mostly cache misses, and
-    // walking and summing tree by tree waited for each in turn. Each coordinate still gets its leaves added in the trees' order, as
-    // dlib adds them, so the sums are dlib's to the bit.
+    // walking and summing tree by tree waited for each in turn. Each coordinate still gets its
+    // leaves added in the trees' order, as dlib adds them, so the sums are dlib's to the bit.
     leaf.resize(level.tree_count);
     for (uint32_t i = 0; i < level.tree_count; ++i) {
       const Tree& tree = trees_[level.tree_begin + i];
