@@ -106,10 +106,12 @@ TEST(ExhaustiveSearchCoarseToFine, NoStepAllowedMeansNoMove) {
 
 TEST(ExhaustiveSearchCoarseToFine, AnimationOnlyKeepsThePoseAndSkipsTheFineLevels) {
   // The decoupled adapter's second step: the pose is decided and α alone moves, by the
-  // paper's exploration only (dim(b) − 6 parameters, N values, T steps, n_refi).
+  // paper's exploration only (dim(b) − 6 parameters, N values, T steps, n_refi), counted
+  // as the paper counts it: every point warped, the repeats too (exhaustive_scores_test.cpp).
   Scene s;
   ExhaustiveSettings settings;
   settings.pose_free = false;
+  settings.reuse_scores = false;
   Eigen::VectorXd start = sub_grid_start(s.truth);
   for (int j = 0; j < s.basis.free_count(); ++j) start[kPoseParams + j] += 0.15;
   int T = 0;

@@ -37,6 +37,7 @@ ExhaustiveSettings paper_exhaustive_settings() {
   s.fine_levels = 0;
   s.fine_cyclic = false;
   s.basis = ExplorationBasis::parameters;
+  s.reuse_scores = false;
   return s;
 }
 
@@ -53,7 +54,7 @@ const char* exhaustive_settings_name(const ExhaustiveSettings& s) {
 }
 
 ExhaustiveSearch::ExhaustiveSearch(TextureError& error, ExhaustiveSettings settings)
-    : error_(error), settings_(settings) {
+    : error_(error), settings_(settings), scores_(error) {
   if (settings_.values < 2) throw InputError("The exhaustive search needs at least 2 values per parameter.");
   if (settings_.fine_levels > 0 && settings_.fine_values < 2)
     throw InputError("The exhaustive search's fine levels need at least 2 values per parameter.");
@@ -94,7 +95,7 @@ int ExhaustiveSearch::explore(Eigen::VectorXd& b, double& e, bool first_stage, d
           const UnitRange& r = basis.range(i - kPoseParams);
           trial[i] = std::clamp(trial[i], r.lo, r.hi);
         }
-        const double ek = error_(trial);
+        const double ek = score(trial);
         if (centre) e = ek;  // every centre is b: the current error
         if (ek < best_e) { best_e = ek; best_b = trial; }
       }
@@ -117,6 +118,7 @@ int ExhaustiveSearch::explore(Eigen::VectorXd& b, double& e, bool first_stage, d
 AdaptResult ExhaustiveSearch::adapt(const AdaptInput& input, const CancelToken* cancel) {
   const Stopwatch clock;
   prepare_error(error_, input, settings_.error);
+  scores_.clear();  // a new frame and reference
   const long count0 = error_.evaluations();
   const ShapeBasis& basis = error_.basis();
   const int dim = kPoseParams + basis.free_count();
@@ -130,7 +132,7 @@ AdaptResult ExhaustiveSearch::adapt(const AdaptInput& input, const CancelToken* 
   // sweep and the count is exactly dim(b)·N·T + n_refi, as in the paper; with N even the
   // current error costs one evaluation more.
   const bool centred = N % 2 == 1 && first < dim;
-  double e = centred ? 0.0 : error_(b);
+  double e = centred ? 0.0 : score(b);
   if (!centred) result.error_history.push_back(e);
 
   // Exploration stage.
@@ -148,7 +150,7 @@ AdaptResult ExhaustiveSearch::adapt(const AdaptInput& input, const CancelToken* 
       const double mu = double(k) / settings_.refinement_values;
       trial = bT + mu * dir;
       clamp_parameters(trial, basis);
-      const double ek = error_(trial);
+      const double ek = score(trial);
       if (ek < e) { e = ek; b = trial; }
     }
     result.error_history.push_back(e);

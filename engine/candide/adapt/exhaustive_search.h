@@ -11,6 +11,7 @@
 // (see ExhaustiveSettings); paper_exhaustive_settings() is §5.1 as written. The windows, the
 // spacings of both presets and why they differ: engine/README.md, "Exhaustive search".
 #include "candide/adapt/adapter.h"
+#include "candide/adapt/exhaustive_search_scores.h"
 #include "candide/adapt/exploration_directions.h"
 
 namespace candide {
@@ -52,6 +53,9 @@ struct ExhaustiveSettings {
   // What the exploration sweeps: the parameters (the paper's), or rotations compensated by
   // the translation and scale that keep the mesh in place (exploration_directions.h).
   ExplorationBasis basis = ExplorationBasis::decorrelated;
+  // Score each point once per frame (exhaustive_search_scores.h): the same path and result
+  // at fewer warps. Off in the paper's preset, whose evaluations are its n = dim(b)·N·T + n_refi.
+  bool reuse_scores = true;
 };
 
 // §5.1 exactly as the paper describes it: N = 11, the parameters themselves, the two
@@ -77,9 +81,12 @@ class ExhaustiveSearch : public Adapter {
   // comes out of the first sweep; the best single change per step). Otherwise a fine level.
   int explore(Eigen::VectorXd& b, double& e, bool first_stage, double window_scale, int N,
               const CancelToken* cancel, AdaptResult& result);
+  // e(b): from the frame's scores when settings_.reuse_scores, else a new evaluation.
+  double score(const Eigen::VectorXd& b) { return settings_.reuse_scores ? scores_(b) : error_(b); }
 
   TextureError& error_;
   ExhaustiveSettings settings_;
+  ScoredPoints scores_;
   int last_steps_ = 0;
   int last_fine_steps_ = 0;
 };
