@@ -119,9 +119,11 @@ TEST(BenchCli, AnEvaluationCaseCountsOneEvaluationPerCall) {
 }
 
 TEST(BenchCli, ExhaustiveCountsFollowThePapersFormula) {
-  // n = dim(b)·N·T + n_refi per frame, summed over the scene's frames; the refinement runs
-  // on the frames where the exploration moved (T > 1). Our default adds its fine levels'
-  // sweeps, each scoring Nf values of every parameter but the centre, already known.
+  // n = dim(b)·N·T + n_refi points scored per frame, summed over the scene's frames; the
+  // refinement runs on the frames where the exploration moved (T > 1). Our default adds its
+  // fine levels' sweeps, each scoring Nf values of every parameter but the centre, already
+  // known. The evaluations are the points less those scored before in the same frame
+  // (exhaustive_search_scores.h): some in our default, none in the paper's preset.
   const ExhaustiveSettings paper = paper_exhaustive_settings(), ours;
   const int dim = kPoseParams + static_cast<int>(default_animation_units().size());
   for (const char* name : {"frame_exhaustive_eq7", "frame_exhaustive_eq7_paper", "frame_exhaustive_eq4"}) {
@@ -139,8 +141,11 @@ TEST(BenchCli, ExhaustiveCountsFollowThePapersFormula) {
     const long per_fine_sweep = es.fine_levels > 0 ? dim * (es.fine_values - es.fine_values % 2) : 0;
     if (is_paper) EXPECT_EQ(fine, 0);
     else EXPECT_GE(fine, frames * es.fine_levels);  // every level sweeps at least once
-    EXPECT_EQ(c["evaluations"].get<long>(),
-              dim * es.values * steps + es.refinement_values * refined + per_fine_sweep * fine);
+    const long points = c["points"], reused = c["reused"];
+    EXPECT_EQ(points, dim * es.values * steps + es.refinement_values * refined + per_fine_sweep * fine);
+    EXPECT_EQ(c["evaluations"].get<long>(), points - reused);
+    if (is_paper) EXPECT_EQ(reused, 0);
+    else EXPECT_GT(reused, 0);
     EXPECT_DOUBLE_EQ(find_case(name)["evaluations_per_frame"].get<double>(), double(c["evaluations"]) / double(frames));
   }
 }
@@ -156,8 +161,10 @@ TEST(BenchCli, AamAndDecoupledCountsFitTheirSettings) {
 
   const DecoupledSettings decoupled;
   const json& d = find_case("frame_decoupled")["counts"];
-  // At least: the previous pose scored on Eq. 4, then one sweep of the AU search.
-  const long per_frame = 1 + long(default_animation_units().size()) * decoupled.animation.values;
+  // At least: the previous pose scored on Eq. 4, then one sweep of the AU search, whose
+  // centre b, one of each parameter's values, is scored once when the search reuses scores.
+  const long units = long(default_animation_units().size()), N = decoupled.animation.values;
+  const long per_frame = 1 + (decoupled.animation.reuse_scores ? units * (N - 1) + 1 : units * N);
   EXPECT_GE(d["evaluations"].get<long>(), d["frames"].get<long>() * per_frame);
   EXPECT_GT(d["matches"].get<long>(), 0);
   EXPECT_LE(d["inliers"].get<long>(), d["matches"].get<long>());

@@ -12,6 +12,7 @@ namespace {
 struct Run {
   AdaptResult result;
   int steps = 0;  // T of the exploration's first stage
+  long points = 0, reused = 0;
 };
 
 Run search(const test::TemplateScene& s, ExhaustiveSettings settings, const Eigen::VectorXd& start) {
@@ -24,7 +25,10 @@ Run search(const test::TemplateScene& s, ExhaustiveSettings settings, const Eige
   Run run;
   run.result = search.adapt(in);
   run.steps = search.last_steps();
+  run.points = search.last_points();
+  run.reused = search.last_reused();
   EXPECT_EQ(error.evaluations(), run.result.evaluations);
+  EXPECT_EQ(run.result.evaluations, run.points - run.reused);
   return run;
 }
 
@@ -39,6 +43,8 @@ void expect_same_path_at_fewer_warps(const test::TemplateScene& s, ExhaustiveSet
   EXPECT_EQ(once.result.error_history, every.result.error_history);
   ASSERT_EQ(once.steps, every.steps);
   ASSERT_GT(every.steps, 1);
+  EXPECT_EQ(once.points, every.points);  // the same points visited
+  EXPECT_EQ(every.reused, 0);
   // Each of the first stage's T steps sweeps its centre, b, once per swept parameter; only
   // the very first of those is a new point.
   EXPECT_LE(once.result.evaluations, every.result.evaluations - (long(swept) * every.steps - 1));

@@ -119,6 +119,7 @@ AdaptResult ExhaustiveSearch::adapt(const AdaptInput& input, const CancelToken* 
   const Stopwatch clock;
   prepare_error(error_, input, settings_.error);
   scores_.clear();  // a new frame and reference
+  last_points_ = 0;
   const long count0 = error_.evaluations();
   const ShapeBasis& basis = error_.basis();
   const int dim = kPoseParams + basis.free_count();

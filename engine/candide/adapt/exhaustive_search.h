@@ -73,6 +73,10 @@ class ExhaustiveSearch : public Adapter {
   double range_of(int i, const Eigen::VectorXd& b) const;
   int last_steps() const { return last_steps_; }            // T of the last frame
   int last_fine_steps() const { return last_fine_steps_; }  // sweeps of its fine levels
+  // The points the last frame's search scored (the paper's count of evaluations), and how
+  // many of them were scored before that frame and so cost no new evaluation.
+  long last_points() const { return last_points_; }
+  long last_reused() const { return scores_.hits(); }
 
  private:
   // One exploration with windows window_scale·Δ_i and N values per parameter; updates b and
@@ -82,13 +86,17 @@ class ExhaustiveSearch : public Adapter {
   int explore(Eigen::VectorXd& b, double& e, bool first_stage, double window_scale, int N,
               const CancelToken* cancel, AdaptResult& result);
   // e(b): from the frame's scores when settings_.reuse_scores, else a new evaluation.
-  double score(const Eigen::VectorXd& b) { return settings_.reuse_scores ? scores_(b) : error_(b); }
+  double score(const Eigen::VectorXd& b) {
+    ++last_points_;
+    return settings_.reuse_scores ? scores_(b) : error_(b);
+  }
 
   TextureError& error_;
   ExhaustiveSettings settings_;
   ScoredPoints scores_;
   int last_steps_ = 0;
   int last_fine_steps_ = 0;
+  long last_points_ = 0;
 };
 
 // Sets the error function's reference for Eq. 7 from the input (shared by the adapters).

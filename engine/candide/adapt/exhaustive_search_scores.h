@@ -24,18 +24,27 @@ class ScoredPoints {
   double operator()(const Eigen::VectorXd& b) {
     key_.assign(reinterpret_cast<const char*>(b.data()), sizeof(double) * size_t(b.size()));
     const auto seen = scores_.find(key_);
-    if (seen != scores_.end()) return seen->second;
+    if (seen != scores_.end()) {
+      ++hits_;
+      return seen->second;
+    }
     const double e = error_(b);
     scores_.emplace(key_, e);
     return e;
   }
   // A new frame (or reference): every score is stale.
-  void clear() { scores_.clear(); }
+  void clear() {
+    scores_.clear();
+    hits_ = 0;
+  }
+  // Points answered from the scores since the last clear(), without an evaluation.
+  long hits() const { return hits_; }
 
  private:
   TextureError& error_;
   std::unordered_map<std::string, double> scores_;
   std::string key_;  // scratch
+  long hits_ = 0;
 };
 
 }  // namespace candide
