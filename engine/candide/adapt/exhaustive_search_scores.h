@@ -9,8 +9,8 @@
 // error it had without a warp. The key is b's bits: a hit is the same b exactly and gives
 // the value a new evaluation would, so the search's path and result do not change.
 #include <Eigen/Core>
-#include <string>
-#include <unordered_map>
+#include <cstdint>
+#include <vector>
 
 #include "candide/texture/texture_error.h"
 
@@ -21,30 +21,22 @@ class ScoredPoints {
   explicit ScoredPoints(TextureError& error) : error_(error) {}
 
   // e(b), evaluated (and counted by the error function) only the first time b is seen.
-  double operator()(const Eigen::VectorXd& b) {
-    key_.assign(reinterpret_cast<const char*>(b.data()), sizeof(double) * size_t(b.size()));
-    const auto seen = scores_.find(key_);
-    if (seen != scores_.end()) {
-      ++hits_;
-      return seen->second;
-    }
-    const double e = error_(b);
-    scores_.emplace(key_, e);
-    return e;
-  }
+  double operator()(const Eigen::VectorXd& b);
   // A new frame (or reference): every score is stale.
-  void clear() {
-    scores_.clear();
-    hits_ = 0;
-  }
+  void clear();
   // Points answered from the scores since the last clear(), without an evaluation.
   long hits() const { return hits_; }
 
  private:
   TextureError& error_;
-  std::unordered_map<std::string, double> scores_;
-  std::string key_;  // scratch
+  // The points seen, one after the other (their doubles), and their errors; an open-addressing
+  // table of their indices (−1: empty) by the hash of b's bits, kept at most half full. A
+  // frame's few hundred points then cost no allocation once the first frames have sized them.
+  std::vector<double> points_, errors_;
+  std::vector<int32_t> slots_;
   long hits_ = 0;
+  void grow();
+  size_t slot_of(const double* b, size_t n) const;  // b's slot, or the empty one where it goes
 };
 
 }  // namespace candide
