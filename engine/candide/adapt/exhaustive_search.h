@@ -74,7 +74,7 @@ class ExhaustiveSearch : public Adapter {
   int last_steps() const { return last_steps_; }            // T of the last frame
   int last_fine_steps() const { return last_fine_steps_; }  // sweeps of its fine levels
   // The points the last frame's search scored (the paper's count of evaluations), and how
-  // many of them were scored before that frame and so cost no new evaluation.
+  // many of them had been scored earlier in that frame and so cost no new evaluation.
   long last_points() const { return last_points_; }
   long last_reused() const { return scores_.hits(); }
 
