@@ -76,6 +76,8 @@ set(CANDIDE_ASSETS_DIR "${CMAKE_SOURCE_DIR}/assets")
 set(CANDIDE_SHADERS_DIR "${CMAKE_SOURCE_DIR}/shaders")
 
 include(GNUInstallDirs)
+# The codecs module's folder (engine/codecs/), installed and in the build tree alike.
+set(CANDIDE_CODECS_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/candide)
 add_subdirectory(engine)
 add_subdirectory(app)
 

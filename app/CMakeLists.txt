@@ -33,5 +33,7 @@ if(CANDIDE_BUILD_GUI)
 endif()
 # `cmake --install` (component "app") puts the command line in bin/.
 install(TARGETS candide RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT app)
+# …with the codecs module it opens to read and write images (engine/codecs/), where it looks.
+install(TARGETS candide_codecs LIBRARY DESTINATION ${CANDIDE_CODECS_INSTALL_DIR} COMPONENT app)
 # Put the binary at the top of the build tree, where the README and tests expect it.
 set_target_properties(candide PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -17,8 +17,7 @@ target_compile_options(candide_engine PRIVATE ${CANDIDE_WARNINGS})
 # Only the OpenCV modules we use; never highgui (it drags in Qt/GTK).
 target_link_libraries(candide_engine PUBLIC
   Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
-  opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio opencv_video
-  opencv_objdetect opencv_calib3d opencv_features2d)
+  opencv_core opencv_imgproc opencv_video opencv_objdetect opencv_calib3d opencv_features2d)
 # (OpenCV's imported targets carry their include folder; this makes it a system one here, so
 # its headers' warnings stay out of ours.)
 target_include_directories(candide_engine SYSTEM PUBLIC $<BUILD_INTERFACE:${OpenCV_INCLUDE_DIRS}>)
@@ -27,8 +26,7 @@ target_include_directories(candide_engine SYSTEM PUBLIC $<BUILD_INTERFACE:${Open
 # call from our objects. Private: no header of ours includes dlib; an installed engine asks for
 # dlib by find_dependency (candideConfig.cmake), not by this machine's library paths.
 target_link_libraries(candide_engine PRIVATE dlib::dlib)
-# Videos are decoded by FFmpeg directly (track/frame_source_decoder.h): OpenCV's videoio is then
-# needed only to write videos. Plain names (Debian's libavformat-dev and friends, which
+# Videos are decoded by FFmpeg directly (track/frame_source_decoder.h). Plain names (Debian's libavformat-dev and friends, which
 # OpenCV's own packages pull in), so an installed engine asks for nothing more than -l.
 target_link_libraries(candide_engine PRIVATE avformat avcodec avutil swscale)
 # dlib's frontal HOG face detector, decompressed from dlib's header once at build time
@@ -42,6 +40,21 @@ add_custom_command(OUTPUT ${CANDIDE_HOG_DATA}
   DEPENDS candide_face_detector_source
   COMMENT "Decompressing dlib's frontal face detector")
 target_sources(candide_engine PRIVATE ${CANDIDE_HOG_DATA})
+
+# OpenCV's imgcodecs and videoio are linked by the codecs module only (codecs/), which the engine
+# opens on first use (io/codecs_module.h), looking relative to the executable: the build tree
+# keeps the install's layout, <build>/<libdir>/candide beside <build>/candide (the top) and
+# <build>/tests/* (one folder down, as <prefix>/bin is).
+set(CANDIDE_CODECS_BUILD_DIR ${CMAKE_BINARY_DIR}/${CANDIDE_CODECS_INSTALL_DIR})
+file(RELATIVE_PATH codecs_from_bin ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR}/candide)
+set(codecs_dirs ${codecs_from_bin} ${CANDIDE_CODECS_INSTALL_DIR} ../${CANDIDE_CODECS_INSTALL_DIR})
+list(REMOVE_DUPLICATES codecs_dirs)
+string(REPLACE ";" ":" codecs_dirs "${codecs_dirs}")
+add_subdirectory(codecs)
+add_dependencies(candide_engine candide_codecs)
+set_source_files_properties(candide/io/codecs_module.cpp PROPERTIES COMPILE_DEFINITIONS
+  "CANDIDE_CODECS_FILE=\"$<TARGET_FILE_NAME:candide_codecs>\";CANDIDE_CODECS_RELATIVE_DIRS=\"${codecs_dirs}\";CANDIDE_CODECS_INSTALLED_DIR=\"${CMAKE_INSTALL_FULL_LIBDIR}/candide\"")
+target_link_libraries(candide_engine PRIVATE ${CMAKE_DL_LIBS})
 
 add_subdirectory(candide/render)
 

@@ -16,10 +16,15 @@ target_compile_definitions(candide_tests PRIVATE
   CANDIDE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   CANDIDE_BINARY="$<TARGET_FILE:candide>"
   CANDIDE_BUILD_DIR="${CMAKE_BINARY_DIR}"
+  CANDIDE_CODECS_MODULE="$<TARGET_FILE:candide_codecs>"
+  CANDIDE_CODECS_INSTALLED="${CMAKE_INSTALL_FULL_LIBDIR}/candide/$<TARGET_FILE_NAME:candide_codecs>"
   CANDIDE_TEST_HOMES="${CMAKE_CURRENT_BINARY_DIR}/home"
   CANDIDE_SHADERS_DIR="${CANDIDE_SHADERS_DIR}")
 target_include_directories(candide_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(candide_tests PRIVATE candide_engine GTest::gtest GTest::gtest_main)
+# The tests make and read their pictures and videos with OpenCV directly (the engine opens its
+# codecs module only on use, engine/candide/io/codecs_module.h).
+target_link_libraries(candide_tests PRIVATE opencv_imgcodecs opencv_videoio)
 if(TARGET candide_render)
   target_link_libraries(candide_tests PRIVATE candide_render)
 endif()
@@ -66,11 +71,11 @@ endif()
 if(CANDIDE_BUILD_BENCHMARKS AND NOT CANDIDE_SANITIZE AND NOT CANDIDE_FUZZ)
   add_executable(candide_start_budget bench/start_budget/start_error_budget.cpp)
   target_compile_options(candide_start_budget PRIVATE ${CANDIDE_WARNINGS})
-  target_link_libraries(candide_start_budget PRIVATE candide_engine)
+  target_link_libraries(candide_start_budget PRIVATE candide_engine opencv_imgcodecs)  # its own pictures
   target_compile_definitions(candide_start_budget PRIVATE CANDIDE_MODEL_FILE="${CANDIDE_ASSETS_DIR}/candide3.wfm")
   add_executable(candide_start_terms bench/start_terms/start_terms.cpp)
   target_compile_options(candide_start_terms PRIVATE ${CANDIDE_WARNINGS})
-  target_link_libraries(candide_start_terms PRIVATE candide_engine)
+  target_link_libraries(candide_start_terms PRIVATE candide_engine opencv_imgcodecs)  # its own pictures
   target_compile_definitions(candide_start_terms PRIVATE CANDIDE_MODEL_FILE="${CANDIDE_ASSETS_DIR}/candide3.wfm")
   # dlib's own 68-point tracker over a video, the baseline of tests/bench/dlib_ratio.sh, built
   # from the libdlib the engine links (not the engine itself: dlib and OpenCV alone).

@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "cli/commands.h"
+#include "candide/io/codecs_module.h"
 #include "candide/io/image_file.h"
 #include "candide/io/output_guard.h"
 #include "candide/render/image_compare.h"
@@ -19,12 +20,7 @@ namespace candide::cli {
 namespace {
 cv::Mat read_picture(const std::string& path) {
   if (!std::filesystem::exists(path)) throw InputError("There is no image at '" + path + "'.");
-  cv::Mat img;
-  try {
-    img = cv::imread(path, cv::IMREAD_UNCHANGED);
-  } catch (const cv::Exception&) {
-    img.release();
-  }
+  const cv::Mat img = codecs_module().read_image(path, cv::IMREAD_UNCHANGED);
   if (img.empty()) throw InputError("'" + path + "' is not an image OpenCV can read.");
   if (img.depth() != CV_8U && img.depth() != CV_16U)
     throw InputError("'" + path + "' holds " + std::to_string(img.elemSize1() * 8) +

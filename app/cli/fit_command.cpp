@@ -3,7 +3,6 @@
 // Eq. 4 against a trained texture model; without one there is nothing to score a fit by, so
 // the initial fit is written as it is, and said so.
 #include <iostream>
-#include <opencv2/imgcodecs.hpp>
 
 #include "cli/cli_support.h"
 #include "cli/commands.h"

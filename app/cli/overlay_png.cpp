@@ -1,5 +1,4 @@
 // The fitted wireframe over an image, drawn headless by the scene renderer on OSMesa.
-#include <opencv2/imgcodecs.hpp>
 
 #include "cli/commands.h"
 #include "candide/io/image_file.h"

@@ -25,6 +25,7 @@
 #include "candide/io/output_guard.h"
 #include "candide/adapt/ibug68_start.h"
 #include "candide/geometry/fit.h"
+#include "candide/io/codecs_module.h"
 #include "candide/io/fit_json.h"
 #include "candide/io/wfm_reader.h"
 #include "candide/render/osmesa_context.h"
@@ -71,11 +72,7 @@ cv::Mat read_colour_image(const std::string& path, const char* what) {
     throw InputError(std::string("The ") + what + " '" + path + "' is a folder, not an image file.");
   if (!std::filesystem::is_regular_file(path, ec))
     throw InputError(std::string("The ") + what + " '" + path + "' does not exist.");
-  cv::Mat image;
-  try {
-    image = cv::imread(path, cv::IMREAD_COLOR);
-  } catch (const cv::Exception&) {
-  }
+  const cv::Mat image = codecs_module().read_image(path, cv::IMREAD_COLOR);
   if (image.empty()) throw InputError(std::string("Cannot read the ") + what + " '" + path + "' (missing, or not an image).");
   return image;
 }

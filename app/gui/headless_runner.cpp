@@ -9,7 +9,6 @@
 #include <imgui.h>
 #include <memory>
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 
 #include "gui/gui_runners.h"
 #include "gui/imgui_gl_renderer.h"

@@ -67,11 +67,13 @@ void expect_input_error(const std::function<void()>& read, const std::string& pa
 
 bool gui_built() { return CANDIDE_WITH_GUI; }
 
-CommandResult run_candide(const std::string& args) {
+CommandResult run_candide(const std::string& args) { return run_program(CANDIDE_BINARY, args); }
+
+CommandResult run_program(const std::string& program, const std::string& args) {
   static int counter = 0;
   const std::string dir = temp_dir("run_" + std::to_string(counter++));
   const std::string out = dir + "/out", err = dir + "/err";
-  const std::string cmd = std::string("'") + CANDIDE_BINARY + "' " + args + " >'" + out + "' 2>'" + err + "'";
+  const std::string cmd = "'" + program + "' " + args + " >'" + out + "' 2>'" + err + "'";
   int status = std::system(cmd.c_str());
   CommandResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);

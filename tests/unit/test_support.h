@@ -26,6 +26,8 @@ struct CommandResult {
 };
 // Runs `candide` with the given arguments (already shell-quoted where needed).
 CommandResult run_candide(const std::string& args);
+// The same for another executable (a copy of `candide` elsewhere, say).
+CommandResult run_program(const std::string& program, const std::string& args);
 
 void write_text(const std::string& path, const std::string& text);
 

@@ -7,6 +7,7 @@
 #include "candide/export/set_landmarks.h"
 #include "candide/geometry/fit.h"
 #include "candide/io/atomic_file.h"
+#include "candide/io/codecs_module.h"
 #include "candide/io/fit_json.h"
 #include "candide/io/output_guard.h"
 #include "candide/io/shape_sidecar.h"
@@ -50,7 +51,7 @@ void write_image(const std::string& path, const cv::Mat& image, int jpeg_quality
   std::vector<uchar> bytes;
   const bool jpeg = jpeg_quality > 0;
   const std::vector<int> params = jpeg ? std::vector<int>{cv::IMWRITE_JPEG_QUALITY, jpeg_quality} : std::vector<int>{};
-  if (!cv::imencode(jpeg ? ".jpg" : ".png", image, bytes, params)) throw InputError("Cannot encode the image '" + path + "'.");
+  if (!codecs_module().encode_image(jpeg ? ".jpg" : ".png", image, params, bytes)) throw InputError("Cannot encode the image '" + path + "'.");
   write_file_checked(path, std::string(bytes.begin(), bytes.end()));  // inside the stage: its commit syncs
 }
 

@@ -4,15 +4,13 @@
 // frame number (000042.png) — lossless, for comparing runs. Either is staged beside the
 // target (io/staged_output) and moved into place by finish() only when every frame is
 // written and the video reads back whole, so a failed render leaves the previous output.
-#include <memory>
+// The video is written by OpenCV's writer through the codecs module (io/codecs_module.h) and
+// read back by our FFmpeg decoder (track/frame_source_decoder.h).
 #include <opencv2/core.hpp>
 #include <string>
 
+#include "candide/io/codecs_table.h"
 #include "candide/io/staged_output.h"
-
-namespace cv {
-class VideoWriter;
-}
 
 namespace candide {
 
@@ -30,13 +28,13 @@ class FrameWriter {
   // reports no write errors of its own: a full disk shows as a short or unreadable file),
   // and moves the output into place. Throws InputError naming the output when it cannot.
   void finish();
-  bool writes_folder() const { return !video_; }
 
  private:
   std::string path_;
   cv::Size size_;
   StagedOutput stage_;
-  std::unique_ptr<cv::VideoWriter> video_;
+  const CodecsTable* codecs_ = nullptr;  // set with video_
+  void* video_ = nullptr;                // the module's open writer; null for a folder or once closed
   int written_ = 0;
 };
 

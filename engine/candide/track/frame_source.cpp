@@ -10,6 +10,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <vector>
 
+#include "candide/io/codecs_module.h"
 #include "candide/track/frame_source_decoder.h"
 #include "candide/track/frame_source_hash.h"
 #include "candide/util/input_error.h"
@@ -60,11 +61,7 @@ std::string image_problem(const std::string& path) {
 // The image decoded as BGR, or empty when it is damaged (OpenCV's exceptions included).
 cv::Mat decode_image(const std::string& path) {
   if (!image_problem(path).empty()) return {};
-  try {
-    return cv::imread(path, cv::IMREAD_COLOR);
-  } catch (const cv::Exception&) {
-    return {};
-  }
+  return codecs_module().read_image(path, cv::IMREAD_COLOR);
 }
 
 // Frames of a folder of images (or a single image), in byte order of their names: zero-padded

@@ -4,9 +4,8 @@
 // stream's display matrix), so the pixels are OpenCV's to the bit, with one decoding thread
 // (FFmpeg's frame threads cost CPU to hand frames over; the decoding already runs ahead on its
 // own thread, track/prefetching_frame_source.h). Measured on franck.mp4's 4800 frames: 1.11 s
-// of CPU against 1.78 s through OpenCV's backend. The binary still links OpenCV's videoio (to
-// write videos) and imgcodecs, whose libraries cost ~0.12 s of every process start; leaving
-// them out of the track path is the next step, not yet taken.
+// of CPU against 1.78 s through OpenCV's backend. OpenCV's videoio is not linked at all: videos
+// are written through the codecs module, opened only when needed (io/codecs_module.h).
 #include <memory>
 #include <opencv2/core.hpp>
 #include <string>
