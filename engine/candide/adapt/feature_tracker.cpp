@@ -77,16 +77,27 @@ TrackedFeatures FeatureTracker::track(const cv::Mat& previous, const cv::Mat& cu
   std::vector<uchar> ok1, ok2;
   std::vector<float> err;
   cv::calcOpticalFlowPyrLK(pyr0_, pyr1_, p0, p1, ok1, err, win, levels, stop);
+  // Only the points tracked forward inside the region go back (each point is tracked on
+  // its own, so dropping the others changes nothing but the work).
+  size_t m = 0;
+  for (size_t k = 0; k < p0.size(); ++k) {
+    if (!ok1[k] || !(p1[k].x >= 0 && p1[k].y >= 0 && p1[k].x <= roi.width - 1 && p1[k].y <= roi.height - 1))
+      continue;
+    p0[m] = p0[k];
+    p1[m] = p1[k];
+    ++m;
+  }
+  p0.resize(m);
+  p1.resize(m);
+  if (m == 0) return out;
   // The backward pass starts where the forward one ended, not at the answer, so that the
   // check is independent of it.
   cv::calcOpticalFlowPyrLK(pyr1_, pyr0_, p1, back, ok2, err, win, levels, stop);
 
   const double fb2 = s.forward_backward_px * s.forward_backward_px;
-  for (size_t k = 0; k < p0.size(); ++k) {
-    if (!ok1[k] || !ok2[k]) continue;
+  for (size_t k = 0; k < m; ++k) {
     const double dx = back[k].x - p0[k].x, dy = back[k].y - p0[k].y;
-    if (!(dx * dx + dy * dy < fb2)) continue;
-    if (!(p1[k].x >= 0 && p1[k].y >= 0 && p1[k].x <= roi.width - 1 && p1[k].y <= roi.height - 1)) continue;
+    if (!ok2[k] || !(dx * dx + dy * dy < fb2)) continue;
     out.previous.emplace_back(p0[k].x + roi.x, p0[k].y + roi.y);
     out.current.emplace_back(p1[k].x + roi.x, p1[k].y + roi.y);
   }
