@@ -145,7 +145,7 @@ void TrackerOptions::add_to(CLI::App* cmd) {
       ->capture_default_str();
   cmd->add_option("--features", decoupled.features, "decoupled: Shi–Tomasi corners tracked per frame")
       ->check(CLI::Range(4, 2000))->capture_default_str();
-  cmd->add_option("--ransac-iterations", decoupled.ransac_iterations, "decoupled: RANSAC samples per frame, at most (fewer once a sample of inliers alone is 99 % likely)")
+  cmd->add_option("--ransac-iterations", decoupled.ransac_iterations, "decoupled: RANSAC samples per frame")
       ->check(CLI::Range(1, 100000))->capture_default_str();
   cmd->add_option("--ransac-threshold", decoupled.threshold_px, "decoupled: RANSAC inlier distance in pixels")
       ->check(CLI::PositiveNumber)->capture_default_str();

@@ -188,38 +188,6 @@ TEST(RansacPose, MatchesTheFitOfTheTrueInliersOnAFace) {
   EXPECT_GE(r.hypotheses[0].inliers, 55);
 }
 
-// Adaptive termination: sampling stops once some sample was all inliers with 99 %
-// probability, log(0.01) / log(1 − w⁴) samples for the best inlier ratio w so far.
-TEST(RansacPose, StopsSamplingOnceAnAllInlierSampleIsLikely) {
-  const Pose truth{4, -8, 3, 320, 240, 120};
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<double> unit(0, 1);
-  Eigen::Matrix3Xd P(3, 100);
-  for (int k = 0; k < P.cols(); ++k) P.col(k) = Eigen::Vector3d(2 * unit(rng) - 1, 2.4 * unit(rng) - 1.2, 1.6 * unit(rng) - 0.8);
-  const Eigen::Matrix2Xd exact = project_points(truth, P);
-
-  // Every match an inlier (w = 1): the first usable sample suffices.
-  const RansacPoseResult clean = estimate_pose_ransac(exact, P, noisy_settings());
-  ASSERT_TRUE(clean.ok);
-  EXPECT_EQ(clean.samples, clean.degenerate + 1);
-  expect_pose_near(clean.hypotheses[0].pose, truth, 1e-4, 1e-4);
-
-  // 40 % outliers (w ≈ 0.6): about log(0.01) / log(1 − 0.6⁴) ≈ 34 samples, not all 200,
-  // and the pose still found.
-  Eigen::Matrix2Xd q = exact;
-  corrupt(q, rng, 40);
-  const RansacPoseResult r = estimate_pose_ransac(q, P, noisy_settings());
-  ASSERT_TRUE(r.ok);
-  EXPECT_GT(r.samples, 20);
-  EXPECT_LT(r.samples, 100);
-  expect_pose_near(r.hypotheses[0].pose, truth, 0.5, 0.5);
-
-  // Confidence 1 turns the bound off: the fixed count.
-  RansacSettings fixed = noisy_settings();
-  fixed.confidence = 1;
-  EXPECT_EQ(estimate_pose_ransac(q, P, fixed).samples, fixed.iterations);
-}
-
 TEST(RansacPose, IsDeterministicForASeed) {
   const Eigen::Matrix3Xd P = face_points();
   Eigen::Matrix2Xd q = project_points(kTruth, P);

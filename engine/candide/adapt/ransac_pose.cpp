@@ -4,7 +4,6 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <random>
 
 #include "candide/geometry/projection.h"
@@ -87,16 +86,6 @@ PoseHypothesis score(const Pose& pose, const Eigen::Matrix2Xd& image, const Eige
   return h;
 }
 
-// The samples after which one of them was all inliers with probability `confidence`, when
-// a fraction w of the matches are inliers: log(1 − confidence) / log(1 − w⁴).
-int samples_for_confidence(double w, double confidence) {
-  if (!(confidence < 1)) return std::numeric_limits<int>::max();
-  const double all_in = std::pow(w, 4);
-  if (!(all_in < 1)) return 1;
-  const double n = std::ceil(std::log(1 - confidence) / std::log(1 - all_in));
-  return n < std::numeric_limits<int>::max() ? static_cast<int>(n) : std::numeric_limits<int>::max();
-}
-
 std::vector<int> indices_of(const std::vector<char>& flags) {
   std::vector<int> idx;
   for (int i = 0; i < static_cast<int>(flags.size()); ++i)
@@ -164,8 +153,7 @@ RansacPoseResult estimate_pose_ransac(const Eigen::Matrix2Xd& image, const Eigen
   std::vector<PoseHypothesis> top;
   std::vector<int> sample(4);
   CameraMatrix M;
-  int needed = s.iterations, most_inliers = 0;
-  for (int it = 0; it < needed; ++it) {
+  for (int it = 0; it < s.iterations; ++it) {
     for (int j = 0; j < 4; ++j) {
       int i;
       do i = pick(rng);
@@ -179,10 +167,6 @@ RansacPoseResult estimate_pose_ransac(const Eigen::Matrix2Xd& image, const Eigen
     }
     const PoseHypothesis h = score(pose_from_camera_matrix(M), image, points, T, nullptr);
     if (h.inliers < 4) continue;
-    if (h.inliers > most_inliers) {
-      most_inliers = h.inliers;
-      needed = std::min(s.iterations, samples_for_confidence(static_cast<double>(most_inliers) / n, s.confidence));
-    }
     auto twin = std::find_if(top.begin(), top.end(), [&](const PoseHypothesis& o) { return similar(o.pose, h.pose, 1.0, 1.0); });
     if (twin != top.end()) {
       if (h.cost < twin->cost) *twin = h;

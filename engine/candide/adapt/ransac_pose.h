@@ -31,11 +31,7 @@ Pose refine_pose(const Eigen::Matrix2Xd& image, const Eigen::Matrix3Xd& points, 
                  Pose start, int iterations = 5);
 
 struct RansacSettings {
-  int iterations = 200;        // at most this many minimal samples drawn
-  // Sampling stops once, with this probability, some sample was all inliers, judged by the
-  // best inlier ratio w so far: after N ≥ log(1 − confidence) / log(1 − w⁴) samples (the
-  // standard bound of Fischler and Bolles [6]). 1 (or more): always `iterations` samples.
-  double confidence = 0.99;
+  int iterations = 200;        // minimal samples drawn
   double threshold_px = 2.0;   // an inlier reprojects closer than this
   int hypotheses = 3;          // distinct refit hypotheses kept (the texture term chooses)
   double min_conditioning = 0.05;  // see solve_affine_camera
