@@ -122,7 +122,7 @@ TEST(BenchCli, ExhaustiveCountsFollowThePapersFormula) {
   // n = dim(b)·N·T + n_refi points scored per frame, summed over the scene's frames; the
   // refinement runs on the frames where the exploration moved (T > 1). Our default adds its
   // fine levels' sweeps, each scoring Nf values of every parameter but the centre, already
-  // known. The evaluations are the points less those scored before in the same frame
+  // known, and the pattern moves tried after the sweeps that moved. The evaluations are the points less those scored before in the same frame
   // (exhaustive_search_scores.h): some in our default, none in the paper's preset.
   const ExhaustiveSettings paper = paper_exhaustive_settings(), ours;
   const int dim = kPoseParams + static_cast<int>(default_animation_units().size());
@@ -141,8 +141,10 @@ TEST(BenchCli, ExhaustiveCountsFollowThePapersFormula) {
     const long per_fine_sweep = es.fine_levels > 0 ? dim * (es.fine_values - es.fine_values % 2) : 0;
     if (is_paper) EXPECT_EQ(fine, 0);
     else EXPECT_GE(fine, frames * es.fine_levels);  // every level sweeps at least once
-    const long points = c["points"], reused = c["reused"];
-    EXPECT_EQ(points, dim * es.values * steps + es.refinement_values * refined + per_fine_sweep * fine);
+    const long points = c["points"], reused = c["reused"], pattern = c["pattern_points"];
+    if (is_paper) EXPECT_EQ(pattern, 0);
+    else EXPECT_LE(pattern, es.fine_pattern_moves * fine);  // at most that many after each sweep
+    EXPECT_EQ(points, dim * es.values * steps + es.refinement_values * refined + per_fine_sweep * fine + pattern);
     EXPECT_EQ(c["evaluations"].get<long>(), points - reused);
     if (is_paper) EXPECT_EQ(reused, 0);
     else EXPECT_GT(reused, 0);

@@ -42,6 +42,17 @@ Eigen::VectorXd sub_grid_start(const Eigen::VectorXd& truth) {
   return b;
 }
 
+// Off in every parameter: `deg` on each rotation, `px` on each translation, `zoom` on the
+// scale and ±`au` on the AUs, alternately.
+Eigen::VectorXd off_start(const Eigen::VectorXd& truth, double deg, double px, double zoom, double au) {
+  Eigen::VectorXd b = truth;
+  b[0] += deg; b[1] -= deg; b[2] += deg;
+  b[3] += px; b[4] -= px;
+  b[5] *= 1 + zoom;
+  for (int j = kPoseParams; j < b.size(); ++j) b[j] += ((j - kPoseParams) % 2 ? -au : au);
+  return b;
+}
+
 }  // namespace
 
 TEST(ExhaustiveSearchPaper, EvaluationCountIsDimTimesNTimesTPlusNRefi) {
@@ -79,11 +90,7 @@ TEST(ExhaustiveSearchCoarseToFine, ResolvesBelowThePapersGridSpacing) {
 TEST(ExhaustiveSearchCoarseToFine, EndsCloserThanThePaperFromAFarStart) {
   // 5° on every rotation, 8 px on each translation, 10 % on the scale, 0.1 on the AUs.
   Scene s;
-  Eigen::VectorXd start = s.truth;
-  start[0] += 5; start[1] -= 5; start[2] += 5;
-  start[3] += 8; start[4] -= 8;
-  start[5] *= 1.10;
-  for (int j = 0; j < s.basis.free_count(); ++j) start[kPoseParams + j] += (j % 2 ? -0.1 : 0.1);
+  const Eigen::VectorXd start = off_start(s.truth, 5, 8, 0.10, 0.1);
   const AdaptResult paper = s.adapt(paper_exhaustive_settings(), start);
   const AdaptResult fine = s.adapt(ExhaustiveSettings{}, start);
   std::printf("far start: vertices %.3f px -> paper %.3f px (%ld evaluations), default %.3f px (%ld evaluations)\n",
@@ -92,6 +99,22 @@ TEST(ExhaustiveSearchCoarseToFine, EndsCloserThanThePaperFromAFarStart) {
   EXPECT_LT(s.vertex_error(fine.b), 0.3);
   EXPECT_LT(s.vertex_error(fine.b), s.vertex_error(paper.b));
   EXPECT_LE(fine.error, paper.error);
+}
+
+TEST(ExhaustiveSearchCoarseToFine, PatternMovesReachTheFitInFewerEvaluations) {
+  // From a start off in every parameter the fine levels creep toward the minimum one spacing
+  // per sweep; repeating each sweep's move gets there with fewer points scored, as close.
+  Scene s;
+  const Eigen::VectorXd start = off_start(s.truth, 3, 5, 0.06, 0.12);
+  ExhaustiveSettings without;
+  without.fine_pattern_moves = 0;
+  const AdaptResult plain = s.adapt(without, start);
+  const AdaptResult pattern = s.adapt(ExhaustiveSettings{}, start);
+  std::printf("off start: vertices %.3f px -> %.3f px in %ld evaluations without pattern moves, %.3f px in %ld with\n",
+              s.vertex_error(start), s.vertex_error(plain.b), plain.evaluations, s.vertex_error(pattern.b),
+              pattern.evaluations);
+  EXPECT_LT(pattern.evaluations, plain.evaluations);
+  EXPECT_LT(s.vertex_error(pattern.b), 0.3);
 }
 
 TEST(ExhaustiveSearchCoarseToFine, NoStepAllowedMeansNoMove) {

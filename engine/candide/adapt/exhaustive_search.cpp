@@ -36,6 +36,7 @@ ExhaustiveSettings paper_exhaustive_settings() {
   s.values = 11;
   s.fine_levels = 0;
   s.fine_cyclic = false;
+  s.fine_pattern_moves = 0;
   s.basis = ExplorationBasis::parameters;
   s.reuse_scores = false;
   return s;
@@ -77,7 +78,7 @@ int ExhaustiveSearch::explore(Eigen::VectorXd& b, double& e, bool first_stage, d
   const bool centred = N % 2 == 1;
   const bool cyclic = !first_stage && settings_.fine_cyclic;
   int steps = 0;
-  Eigen::VectorXd trial = b, best_b = b;
+  Eigen::VectorXd trial = b, best_b = b, swept_from = b;
   for (; steps < settings_.max_steps; ++steps) {
     if (cancelled(cancel)) { result.status = AdaptStatus::cancelled; break; }
     const Eigen::MatrixXd D = exploration_directions(kind, b, basis);
@@ -104,6 +105,8 @@ int ExhaustiveSearch::explore(Eigen::VectorXd& b, double& e, bool first_stage, d
     if (steps == 0 && first_stage && centred) result.error_history.push_back(e);  // e(b⁰)
     if (cyclic) {
       if (!moved) { ++steps; break; }
+      pattern_moves(swept_from, b, e);
+      swept_from = b;
       result.error_history.push_back(e);
       continue;
     }
@@ -115,11 +118,26 @@ int ExhaustiveSearch::explore(Eigen::VectorXd& b, double& e, bool first_stage, d
   return steps;
 }
 
+void ExhaustiveSearch::pattern_moves(const Eigen::VectorXd& from, Eigen::VectorXd& b, double& e) {
+  const Eigen::VectorXd move = b - from;
+  Eigen::VectorXd trial;
+  for (int r = 0; r < settings_.fine_pattern_moves; ++r) {
+    trial = b + move;
+    clamp_parameters(trial, error_.basis());
+    ++last_pattern_points_;
+    const double et = score(trial);
+    if (!(et < e)) break;
+    b = trial;
+    e = et;
+  }
+}
+
 AdaptResult ExhaustiveSearch::adapt(const AdaptInput& input, const CancelToken* cancel) {
   const Stopwatch clock;
   prepare_error(error_, input, settings_.error);
   scores_.clear();  // a new frame and reference
   last_points_ = 0;
+  last_pattern_points_ = 0;
   const long count0 = error_.evaluations();
   const ShapeBasis& basis = error_.basis();
   const int dim = kPoseParams + basis.free_count();

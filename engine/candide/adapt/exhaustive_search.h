@@ -50,6 +50,11 @@ struct ExhaustiveSettings {
   int fine_levels = 4;
   int fine_values = 3;
   bool fine_cyclic = true;
+  // After a fine-level sweep that moved b from b_s, try b + (b − b_s) again, up to this many
+  // times while it lowers e (a pattern move, as in Hooke and Jeeves' search): where the
+  // error's valley runs across the swept directions a sweep moves each parameter by at most
+  // one spacing, and the move that succeeded is most often the one to repeat. 0: none.
+  int fine_pattern_moves = 3;
   // What the exploration sweeps: the parameters (the paper's), or rotations compensated by
   // the translation and scale that keep the mesh in place (exploration_directions.h).
   ExplorationBasis basis = ExplorationBasis::decorrelated;
@@ -73,6 +78,7 @@ class ExhaustiveSearch : public Adapter {
   double range_of(int i, const Eigen::VectorXd& b) const;
   int last_steps() const { return last_steps_; }            // T of the last frame
   int last_fine_steps() const { return last_fine_steps_; }  // sweeps of its fine levels
+  int last_pattern_points() const { return last_pattern_points_; }  // pattern moves it tried
   // The points the last frame's search scored (the paper's count of evaluations), and how
   // many of them had been scored earlier in that frame and so cost no new evaluation.
   long last_points() const { return last_points_; }
@@ -85,6 +91,9 @@ class ExhaustiveSearch : public Adapter {
   // comes out of the first sweep; the best single change per step). Otherwise a fine level.
   int explore(Eigen::VectorXd& b, double& e, bool first_stage, double window_scale, int N,
               const CancelToken* cancel, AdaptResult& result);
+  // The pattern moves after a fine sweep that took b from `from`: b + (b − from), repeated
+  // while e decreases, at most settings_.fine_pattern_moves points.
+  void pattern_moves(const Eigen::VectorXd& from, Eigen::VectorXd& b, double& e);
   // e(b): from the frame's scores when settings_.reuse_scores, else a new evaluation.
   double score(const Eigen::VectorXd& b) {
     ++last_points_;
@@ -96,6 +105,7 @@ class ExhaustiveSearch : public Adapter {
   ScoredPoints scores_;
   int last_steps_ = 0;
   int last_fine_steps_ = 0;
+  int last_pattern_points_ = 0;
   long last_points_ = 0;
 };
 
