@@ -19,6 +19,11 @@
 //   candide_start_terms views2d PTS STEP COUNT    the same starts' 2D distance to dlib's points
 //   candide_start_terms cost VIDEO N              each extra frame's CPU: decoding, detection, predictor, fit
 //   candide_start_terms show|sheet …              the images as PNG, to look at them
+//   candide_start_terms predictor_mean OUT.txt    the shape predictor's initial shape (the mean face of its
+//                                                 training set, 300-W) as a face line, 200 px to its unit box
+//   candide_start_terms degrade OUT.txt IOD BLUR Q INPUT…  dlib's points after each input is resized so its
+//                                                 outer eye corners lie IOD px apart (0: as is), blurred by a
+//                                                 Gaussian of BLUR px (0: none) and JPEG-coded at quality Q (0: not)
 // BLEND: a 68×113 text matrix (calibrate writes one); none: the engine's mapping.
 #include <cmath>
 #include <ctime>
@@ -41,6 +46,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "candide/adapt/ibug68_start.h"
+#include "candide/adapt/landmark_cascade_cache.h"
 #include "candide/adapt/landmark_detector.h"
 #include "candide/model/ibug68_mapping.h"
 #include "candide/fit/landmark_fit.h"
@@ -102,6 +108,55 @@ static int detect(const std::string& out_path, int argc, char** argv) {
       out << '\n';
     }
   }
+  return 0;
+}
+
+// The points of each input again after it is made like a small, soft, compressed video frame:
+// resized (INTER_AREA down, cubic up) so the outer eye corners found at its own size lie `iod`
+// px apart, blurred, JPEG-coded. The lines name the input; the points are the degraded image's.
+static int degrade(const std::string& out_path, double iod, double blur, int quality, int argc, char** argv) {
+  std::ofstream out(out_path);
+  for (int i = 0; i < argc; ++i) {
+    std::string in = argv[i];
+    cv::Mat m;
+    std::string name = std::filesystem::path(in).stem().string();
+    if (auto at = in.rfind('@'); at != std::string::npos) {
+      open_frame_source(in.substr(0, at))->read(std::stoi(in.substr(at + 1)), m);
+      name = std::filesystem::path(in.substr(0, at)).stem().string() + "@" + in.substr(at + 1);
+    } else {
+      m = read_image(in);
+    }
+    const auto first = shared_landmark_detector().detect(m);
+    if (!first) { std::fprintf(stderr, "%s: no face\n", name.c_str()); continue; }
+    if (iod > 0) {
+      const double s = iod / outer_eye_corner_distance(first->points);
+      cv::resize(m, m, cv::Size(), s, s, s < 1 ? cv::INTER_AREA : cv::INTER_CUBIC);
+    }
+    if (blur > 0) cv::GaussianBlur(m, m, cv::Size(), blur);
+    if (quality > 0) {
+      std::vector<uchar> buf;
+      cv::imencode(".jpg", m, buf, {cv::IMWRITE_JPEG_QUALITY, quality});
+      m = cv::imdecode(buf, cv::IMREAD_COLOR);
+    }
+    const auto d = shared_landmark_detector().detect(m);
+    if (!d) { std::fprintf(stderr, "%s degraded: no face\n", name.c_str()); continue; }
+    out << name;
+    for (int k = 0; k < 68; ++k) out << ' ' << d->points(0, k) << ' ' << d->points(1, k);
+    out << '\n';
+  }
+  return 0;
+}
+
+// The predictor's mean face: a population's reference for the proportions of a photographed
+// face, made without any of our faces or the Candide model.
+static int predictor_mean(const std::string& out_path) {
+  std::string why;
+  const auto cascade = cached_landmark_cascade(shape_predictor_path(), &why);
+  if (!cascade) throw InputError(why);
+  std::ofstream out(out_path);
+  out << "dlib_mean";
+  for (int k = 0; k < 68; ++k) out << ' ' << 200 * cascade->initial_shape()[2 * k] << ' ' << 200 * cascade->initial_shape()[2 * k + 1];
+  out << '\n';
   return 0;
 }
 
@@ -376,6 +431,13 @@ static int proportions_table(const std::string& pts_path) {
   std::printf("| face | brow | nose top | nose tip | nose base | upper lip | mouth corner | lower lip | chin | jaw0 | jaw3 | jaw5 | jaw7 | width0 | width3 | width5 | mouth w | eye w |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   print_proportions("Candide mean, frontal", proportions(ibug68_from_vertices(project_parameters(b, mean))));
+  // What a pitch alone does to them (negative: the head tipped back, the chin up).
+  for (double pitch : {-10.0, -20.0}) {
+    b[0] = pitch;
+    print_proportions(("Candide mean, pitch " + std::to_string(int(pitch)) + "°").c_str(),
+                      proportions(ibug68_from_vertices(project_parameters(b, mean))));
+  }
+  b[0] = 0;
   std::vector<Proportions> all;
   for (const Face& f : read_points(pts_path)) {
     all.push_back(proportions(f.p));
@@ -1188,6 +1250,9 @@ int main(int argc, char** argv) {
     if (argc >= 3 && std::string(argv[1]) == "sheet") return sheet(argv[2], argc - 3, argv + 3);
     if (argc >= 4 && std::string(argv[1]) == "show") return show(argv[2], argv[3], argc > 5 ? argv[4] : nullptr, argc > 5 ? argv[5] : nullptr);
     if (argc >= 3 && std::string(argv[1]) == "detect") return detect(argv[2], argc - 3, argv + 3);
+    if (argc == 3 && std::string(argv[1]) == "predictor_mean") return predictor_mean(argv[2]);
+    if (argc >= 6 && std::string(argv[1]) == "degrade")
+      return degrade(argv[2], std::atof(argv[3]), std::atof(argv[4]), std::atoi(argv[5]), argc - 6, argv + 6);
     if ((argc == 3 || argc == 4) && std::string(argv[1]) == "stages") return stages(argv[2], argc == 4 ? argv[3] : nullptr);
     if (argc == 4 && std::string(argv[1]) == "calibrate") return calibrate(argv[2], argv[3]);
   } catch (const std::exception& e) {
