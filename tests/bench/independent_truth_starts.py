@@ -15,6 +15,7 @@ then `candide eval --methods exhaustive --start S` for each start, and one table
   - the track: the mean vertex error over frames 1..n-1, its worst frame, lost frames.
 
     python3 tests/bench/independent_truth_starts.py build/candide [--full] [--frames N] [--work DIR] [--starts detect,truth]
+        [--poses="upright;-20,0"]
 
 The default is short (4 portraits, 3 poses, one sigma seed, 100 frames: a few minutes on 2
 cores); --full takes every portrait, 6 poses, 3 seeds on the upright pose and 250 frames.
@@ -83,10 +84,13 @@ def main():
     ap.add_argument("--work", default="/tmp/independent_truth")
     ap.add_argument("--starts", default=",".join(STARTS))
     ap.add_argument("--frames", type=int, help="frames per sequence (default: 100, or 250 with --full)")
+    ap.add_argument("--poses", help="truth poses, ';'-separated (default: the plan's); write --poses=... for one that starts with '-'")
     a = ap.parse_args()
     plan = dict(FULL if a.full else SHORT)
     if a.frames:
         plan["frames"] = a.frames
+    if a.poses:
+        plan["poses"] = a.poses.split(";")
     candide = os.path.abspath(a.candide)
     os.makedirs(a.work, exist_ok=True)
     print("| portrait | truth pose | σ seed | start | as made: Δrx ° | Δry ° | Δrz ° | Δjaw | worst AU | vertices (d) "
