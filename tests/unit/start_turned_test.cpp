@@ -9,12 +9,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <string>
 
-#include "candide/eval/ground_truth_sequence.h"
-#include "candide/track/frame_source.h"
-#include "candide/track/model_source.h"
-#include "candide/track/track_start.h"
-#include "candide/track/tracking_models.h"
+#include "rendered_start.h"
 #include "test_support.h"
 
 using namespace candide;
@@ -24,24 +22,12 @@ TEST(StartTurned, AHeadTurnedByAKnownYawIsReadTurned) {
   double error_sum = 0;
   int n = 0;
   for (const char* face : {"franck_02045", "cage"}) {
-    const std::string photo = std::string(CANDIDE_ASSETS_DIR) + "/media/" + face + ".jpg";
-    const std::string fit = dir + "/" + face + ".json";
-    const auto made = test::run_candide("fit " + photo + " --detect -o " + fit);
-    ASSERT_EQ(made.exit_code, 0) << made.err;
     for (const char* yaw : {"25", "-25"}) {
       SCOPED_TRACE(std::string(face) + " yaw " + yaw);
-      const std::string seq = dir + "/" + face + "_" + yaw;
-      const auto r = test::run_candide("synth --image " + photo + " --fit " + fit + " --truth-pose 0," + yaw +
-                                       " --truth-shape 1 --frames 1 --renderer cpu -o " + seq);
-      ASSERT_EQ(r.exit_code, 0) << r.err;
-      const GroundTruthSequence truth = read_ground_truth_sequence(seq, test::real_model());
-      const cv::Mat frame0 = read_image(seq + "/frames/000000.png");
-      TrackingModels models(test::real_model(), TrackerSettings{});
-      StartRequest request;
-      request.review = false;
-      const Eigen::VectorXd b = make_track_start(request, frame0, 0, models, ModelSource{}).b;
-      const double error = std::abs(b[1] - truth.truth.rows[0].b[1]);
-      std::printf("%s, true yaw %s°: read %.2f°, %.2f° off\n", face, yaw, b[1], error);
+      const test::RenderedStart r = test::start_on_rendered_head(face, std::string("0,") + yaw, dir);
+      ASSERT_EQ(r.error, "");
+      const double error = std::abs(r.read[1] - r.truth[1]);
+      std::printf("%s, true yaw %s°: read %.2f°, %.2f° off\n", face, yaw, r.read[1], error);
       EXPECT_LT(error, 9.0) << "the yaw held toward frontal";
       error_sum += error;
       ++n;

@@ -41,19 +41,27 @@ inline constexpr double kShapeUnitSpread = 0.25;
 double ibug68_shape_pull(double scale);
 
 // The start's prior on the pose and the AUs (fit/landmark_fit.h, LandmarkPrior), the same
-// maximum a posteriori weight as σ's: μ = (noise / spread)² with the point noise above, a
-// pitch spread of kIbug68PitchSpread degrees about the upright view and an AU spread of
-// kIbug68UnitSpread about the neutral face. One view cannot tell a short nose or chin from
-// a head tipped back, nor a short chin from a closed jaw: with a prior on σ only, those
-// proportions went into the pitch (upright faces read −10° to −25°) and the AUs (closed mouths
-// opened, units on their bounds). The pitch spread trades the upright reading against a
-// turned one, so it is the widest that reads the calibration stills of model/ibug68_mapping.cpp
-// upright (median within ±4°), chosen on those alone with the jaw contour left out
-// (`candide_start_terms stages`, "jaw w 0.00" rows): no prior −5.0°, 7° −3.4°, 5° −2.5°,
-// 3° −1.2°; the pitch of rendered heads at a known turn (`candide_start_terms turned`) is then
-// read 0.62, 0.45, 0.36, 0.21 of the way. No yaw prior, since the 2D points pin the yaw
-// without the contour (slope 0.89) and a prior only cost turned faces.
-inline constexpr double kIbug68PitchSpread = 7.0;
+// maximum a posteriori weight as σ's: μ = (noise / spread)² with the point noise above, a pitch
+// spread of kIbug68PitchSpread degrees about the upright view and an AU spread of
+// kIbug68UnitSpread about the neutral face. One view cannot tell a short nose or chin from a
+// head tipped back, nor a short chin from a closed jaw: without them closed mouths opened and
+// units went to their bounds. No yaw prior: the 2D points pin the yaw without the jaw contour
+// (slope 0.89).
+// The pitch spread was 7°, the widest that read the calibration stills of model/ibug68_mapping.cpp
+// upright; but 11 of those 14 stills are franck, who (as the sample videos) is truly seen from
+// below by about 10–25° (issue 23: ears low against the eye line, his points against dlib's 300-W
+// mean face, rigid fits, renders of a known pitch), so 7° was tuned to read tipped-back faces
+// upright. Re-chosen by a rule fixed before the figures: of 7, 10, 14, 20 and none, the least
+// median frame-0 worst rotation error on 16 rendered heads of known pose
+// (tests/bench/independent_truth_starts.py --frames 20 --starts detect, 4 portraits × upright,
+// 15,0, −20,0, 0,20; medians within 0.5° tie, the smaller worst wins), with held-out portraits
+// upright and the 2D distance to dlib's points no worse. Median / max: 7° 5.9 / 13.2°,
+// 10° 4.8 / 12.7°, 14° 5.2 / 12.5°, 20° 5.5 / 12.3°, none 4.85 / 12.1°. None, first by the
+// rule, opened obama4's closed mouth (jaw drop 0.108, UprightStart), so 14°: heads at a true
+// pitch of −20° read 7–10° off (12–13° under 7°); held-out portraits (obama4, Justin-Bieber2,
+// walter2, queen20, kim1) median −1.5° (−1.1° under 7°), none beyond ±12°, no unit on its bound;
+// the 68 mapped points to dlib's on franck.mp4 0:400 1.963 px (2.004 px under 7°).
+inline constexpr double kIbug68PitchSpread = 14.0;
 inline constexpr double kIbug68UnitSpread = 0.5;
 LandmarkPrior ibug68_start_prior(double scale);
 
