@@ -5,7 +5,8 @@
 // is a silhouette: as the head turns it slides over the cheek while the mesh vertices it is
 // mapped to turn with the head, so fitted with the other points it held the yaw toward frontal
 // (before the start read the rotation without it: 8.0°, 13.7°, 13.8°, 8.7° off on the four
-// frames below, mean 11.0°; after, 0.5–5.8°, mean 3.6°). The target is 2°: not met yet.
+// frames below, mean 11.0°; after, 0.5–5.8°, mean 3.6°; with the pitch spread at 14°, 0.7–7.5°,
+// mean 4.2°). The target is 2°: not met yet.
 #include <gtest/gtest.h>
 
 #include <cmath>

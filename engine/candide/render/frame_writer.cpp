@@ -16,22 +16,21 @@ bool is_folder(const std::string& path) { return !path.empty() && path.back() ==
 FrameWriter::FrameWriter(const std::string& path, double fps, cv::Size size)
     : path_(path), size_(size), stage_(path, is_folder(path) ? OutputKind::folder : OutputKind::file) {
   if (is_folder(path)) return;
-  codecs_ = &codecs_module();
-  video_ = codecs_->open_video(stage_.path(), "mp4v", fps > 0 ? fps : 25.0, size);
+  video_ = codecs_module().open_video(stage_.path(), "mp4v", fps > 0 ? fps : 25.0, size);
   if (!video_)
     throw InputError("Cannot write the video " + path +
                      " (does the name end in .mp4, .avi or .mov?); end the path with / to write PNG frames instead.");
 }
 
 FrameWriter::~FrameWriter() {
-  if (video_) codecs_->close_video(video_);
+  if (video_) codecs_module().close_video(video_);
 }
 
 void FrameWriter::write(const cv::Mat& bgr, int frame) {
   if (bgr.size() != size_) throw std::logic_error("FrameWriter got a frame of the wrong size");
   ++written_;
   if (video_) {
-    codecs_->write_video(video_, bgr);
+    codecs_module().write_video(video_, bgr);
     return;
   }
   char name[32];
@@ -41,7 +40,7 @@ void FrameWriter::write(const cv::Mat& bgr, int frame) {
 
 void FrameWriter::finish() {
   if (video_) {
-    codecs_->close_video(video_);
+    codecs_module().close_video(video_);
     video_ = nullptr;
     // The container's index (written last, by the close) must list every frame, and the
     // first must decode; reading the index costs milliseconds, not a second decode.

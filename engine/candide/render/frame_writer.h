@@ -9,7 +9,6 @@
 #include <opencv2/core.hpp>
 #include <string>
 
-#include "candide/io/codecs_table.h"
 #include "candide/io/staged_output.h"
 
 namespace candide {
@@ -33,7 +32,6 @@ class FrameWriter {
   std::string path_;
   cv::Size size_;
   StagedOutput stage_;
-  const CodecsTable* codecs_ = nullptr;  // set with video_
   void* video_ = nullptr;                // the module's open writer; null for a folder or once closed
   int written_ = 0;
 };
