@@ -45,10 +45,15 @@ double DecoupledAdapter::refine_pose_on_texture(Eigen::VectorXd& b, double e, co
   int evaluations = 0;
   Eigen::VectorXd trial = b;
   for (int level = 0; level <= settings_.refine_halvings; ++level) {
+    // Parameters tried in a row at the current b without a decrease: once all have been, the
+    // level is done, so a sweep's tail already tried at this b (after the last move of the
+    // sweep before) is not evaluated again.
+    int unchanged = 0;
     bool improved = true;
     while (improved && evaluations < settings_.refine_max_evaluations && !cancelled(cancel)) {
       improved = false;
-      for (int i = 0; i < kPoseParams; ++i) {
+      for (int i = 0; i < kPoseParams && unchanged < kPoseParams; ++i) {
+        ++unchanged;
         for (double sign : {1.0, -1.0}) {
           trial = b;
           trial[i] += sign * step[i];
@@ -58,6 +63,7 @@ double DecoupledAdapter::refine_pose_on_texture(Eigen::VectorXd& b, double e, co
             e = et;
             b = trial;
             improved = true;
+            unchanged = 0;
             break;
           }
         }
