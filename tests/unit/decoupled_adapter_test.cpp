@@ -2,6 +2,7 @@
 // tracking, and tracking a synthetic sequence rendered from a known trajectory.
 #include <gtest/gtest.h>
 
+#include <Eigen/LU>
 #include <cmath>
 
 #include "candide/adapt/decoupled_adapter.h"
@@ -119,14 +120,22 @@ void print(const char* label, const TrackStats& st) {
             << " ms a frame\n";
 }
 
+// The mesh at typical parameters, for the back-projection tests.
+struct TypicalMesh {
+  const Model& model = test::real_model();
+  ShapeBasis basis{model, default_animation_units()};
+  Eigen::VectorXd b = test::typical_parameters(basis);
+  Eigen::VectorXd g = basis.shape(b.tail(basis.free_count()));
+  MeshBackprojection mesh{model, g, pose_of(b)};
+};
+
 }  // namespace
 
 TEST(DecoupledBackprojection, AProjectedVertexReturnsThatVertex) {
-  const Model& model = test::real_model();
-  ShapeBasis basis(model, default_animation_units());
-  const Eigen::VectorXd b = test::typical_parameters(basis);
-  const Eigen::VectorXd g = basis.shape(b.tail(basis.free_count()));
-  const MeshBackprojection mesh(model, g, pose_of(b));
+  const TypicalMesh typical;
+  const Model& model = typical.model;
+  const Eigen::VectorXd &b = typical.b, &g = typical.g;
+  const MeshBackprojection& mesh = typical.mesh;
   std::vector<char> used(model.vertex_count(), 0);
   for (const auto& t : model.triangles)
     for (int i : t) used[i] = 1;
@@ -151,6 +160,56 @@ TEST(DecoupledBackprojection, AProjectedVertexReturnsThatVertex) {
   EXPECT_GT(exact, 90);
   Eigen::Vector3d P;
   EXPECT_FALSE(mesh.backproject(Eigen::Vector2d(1, 1), P)) << "a frame corner is off the face";
+}
+
+// locate looks only at the faces of the point's grid cell: it must find what a scan of every
+// front face finds — the nearest face containing the point, edges and vertices included —
+// over a fine lattice of the mesh's box, its vertices and its edges' midpoints.
+TEST(DecoupledBackprojection, LocatesTheNearestFrontFaceContainingThePoint) {
+  const TypicalMesh typical;
+  const Model& model = typical.model;
+  const Eigen::VectorXd &b = typical.b, &g = typical.g;
+  const MeshBackprojection& mesh = typical.mesh;
+  const Eigen::Matrix2Xd& q = mesh.projected();
+  const Eigen::Vector3d r2 = rotation_matrix(pose_of(b)).row(2).transpose();
+  std::vector<Eigen::Vector2d> points;
+  const double x0 = q.row(0).minCoeff() - 3, x1 = q.row(0).maxCoeff() + 3;
+  const double y0 = q.row(1).minCoeff() - 3, y1 = q.row(1).maxCoeff() + 3;
+  for (double y = y0; y <= y1; y += 0.7)
+    for (double x = x0; x <= x1; x += 0.7) points.emplace_back(x, y);
+  for (int t : mesh.front_triangles())
+    for (int k = 0; k < 3; ++k) {
+      const int i = model.triangles[t][k], j = model.triangles[t][(k + 1) % 3];
+      points.push_back(q.col(i));
+      points.push_back(0.5 * (q.col(i) + q.col(j)));
+    }
+  int inside = 0;
+  for (const Eigen::Vector2d& p : points) {
+    // The scan: every front face whose barycentric weights are all ≥ −1e-9; the nearest.
+    double best = -HUGE_VAL;
+    int best_face = -1;
+    for (int t : mesh.front_triangles()) {
+      const auto& v = model.triangles[t];
+      Eigen::Matrix2d A;
+      A << q.col(v[1]) - q.col(v[0]), q.col(v[2]) - q.col(v[0]);
+      const Eigen::Vector2d w = A.inverse() * (p - q.col(v[0]));
+      if (w.minCoeff() < -1e-9 || 1 - w.sum() < -1e-9) continue;
+      const double z = (1 - w.sum()) * r2.dot(g.segment<3>(3 * v[0])) + w[0] * r2.dot(g.segment<3>(3 * v[1])) +
+                       w[1] * r2.dot(g.segment<3>(3 * v[2]));
+      if (z > best + 1e-9) {
+        best = z;
+        best_face = t;
+      }
+    }
+    SurfacePoint sp;
+    const bool found = mesh.locate(p, sp);
+    ASSERT_EQ(found, best_face >= 0) << "point " << p.transpose();
+    if (!found) continue;
+    ++inside;
+    EXPECT_NEAR(sp.depth, best, 1e-6) << "point " << p.transpose();
+  }
+  std::cout << "located " << inside << " of " << points.size() << " points\n";
+  EXPECT_GT(inside, 1000);
 }
 
 TEST(DecoupledFeatures, TrackedPointsFollowTheKnownMotion) {

@@ -39,12 +39,23 @@ class MeshBackprojection {
     double x0, y0, x1, y1;  // bounding box, for a cheap rejection
     double det;             // twice the signed area (negative: facing the viewer)
   };
+  // A coarse grid over the faces' bounding boxes: each cell lists, in the order of faces_,
+  // the faces whose box (grown by locate's tolerance) reaches it, so that locate tests only
+  // the faces of p's cell and finds what the scan of them all would (ties included).
+  static constexpr int kCells = 8;
+  int cell_x(double x) const;
+  int cell_y(double y) const;
+  void build_grid();
+
   const Model& model_;
   Eigen::VectorXd g_;
   Eigen::Matrix2Xd projected_;
   Eigen::VectorXd depth_;
   std::vector<Face> faces_;
   std::vector<int> front_;
+  double grid_x0_ = 0, grid_y0_ = 0, grid_x1_ = 0, grid_y1_ = 0, cell_w_ = 1, cell_h_ = 1;
+  std::vector<int> cell_start_;  // kCells² + 1 offsets into cell_faces_
+  std::vector<int> cell_faces_;  // indices into faces_
 };
 
 }  // namespace candide
