@@ -8,10 +8,12 @@
 #include "cli/commands.h"
 #include "candide/util/input_error.h"
 #include "candide/util/quiet_libraries.h"
+#include "candide/util/serial_library_loops.h"
 
 int main(int argc, char** argv) {
   using namespace candide;
   quiet_libraries();  // before any library runs: their warnings would precede our one sentence
+  run_library_loops_serially();
   CLI::App app{"Candide Studio: fits the Candide-3 face model to images and video, frame by frame "
                "(Dornaika & Ahlberg, Face Model Adaptation for Tracking and AAM Training)."};
   app.set_version_flag("--version", std::string("candide ") + CANDIDE_VERSION);

@@ -6,7 +6,6 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/stat.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -21,8 +20,6 @@
 #include "test_support.h"
 #include "candide/util/input_error.h"
 
-extern char** environ;
-
 namespace candide {
 namespace {
 
@@ -30,23 +27,6 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 std::string media(const std::string& name) { return std::string(CANDIDE_ASSETS_DIR) + "/media/" + name; }
-
-// A child `candide` with its output thrown away.
-pid_t spawn_candide(const std::vector<std::string>& args) {
-  std::vector<std::string> all = {CANDIDE_BINARY};
-  all.insert(all.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& a : all) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0);
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  return rc == 0 ? pid : -1;
-}
 
 // Watches project files while a child runs: the largest frame count of any complete save
 // it could open, per file. A save is complete once its rename has happened, so whatever the
@@ -102,7 +82,7 @@ class SaveWatcher {
 // Runs the child to completion and returns its wall time in seconds (and its exit status).
 double run_to_end(const std::vector<std::string>& args, int& exit_code) {
   const auto t0 = Clock::now();
-  const pid_t pid = spawn_candide(args);
+  const pid_t pid = test::spawn_candide(args);
   int status = 0;
   waitpid(pid, &status, 0);
   exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
@@ -116,7 +96,7 @@ double run_to_end(const std::vector<std::string>& args, int& exit_code) {
 // (ASan, a loaded CI); the jitter, up to 10 ms, only spreads them around that event.
 bool run_and_kill_when(const std::vector<std::string>& args, const std::function<bool()>& event, double jitter,
                        double timeout) {
-  const pid_t pid = spawn_candide(args);
+  const pid_t pid = test::spawn_candide(args);
   EXPECT_GT(pid, 0);
   const auto give_up = Clock::now() + std::chrono::duration<double>(timeout);
   int status = 0;

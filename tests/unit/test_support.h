@@ -2,6 +2,8 @@
 // Shared helpers for the tests: where the real model and media are, running the binary.
 #include <gtest/gtest.h>
 
+#include <sys/types.h>
+
 #include <functional>
 #include <string>
 #include <vector>
@@ -28,6 +30,9 @@ struct CommandResult {
 CommandResult run_candide(const std::string& args);
 // The same for another executable (a copy of `candide` elsewhere, say).
 CommandResult run_program(const std::string& program, const std::string& args);
+// Starts `candide ARGS` (each argument one string, no shell) with its output thrown away and
+// returns its pid without waiting, -1 if it could not start: for tests that watch a run.
+pid_t spawn_candide(const std::vector<std::string>& args);
 
 void write_text(const std::string& path, const std::string& text);
 
