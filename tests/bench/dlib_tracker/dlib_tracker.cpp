@@ -13,6 +13,7 @@
 #include <dlib/image_processing/frontal_face_detector.h>
 #include <dlib/image_processing/shape_predictor.h>
 #include <dlib/opencv/cv_image.h>
+#include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 #include <string>
@@ -22,6 +23,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: candide_dlib_tracker VIDEO [PREDICTOR.dat]\n");
     return 2;
   }
+  cv::setNumThreads(1);
   const std::string model = argc == 3 ? argv[2] : "/usr/share/dlib/shape_predictor_68_face_landmarks.dat";
   dlib::frontal_face_detector detector = dlib::get_frontal_face_detector();
   dlib::shape_predictor predictor;
