@@ -200,6 +200,7 @@ void add_exhaustive_cases(const BenchmarkScene& s, const TimingPlan& frames, con
                 add(j, "refined_frames", a.last_steps() > 1 ? 1 : 0);  // the exploration moved b
                 add(j, "fine_steps", a.last_fine_steps());
                 add(j, "pattern_points", a.last_pattern_points());
+                add(j, "newton_points", a.last_newton_points());
                 add(j, "points", a.last_points());  // scored, by the paper's count
                 add(j, "reused", a.last_reused());  // of those, scored before in the frame: no evaluation
               }}

@@ -2,13 +2,21 @@
 #include "candide/adapt/exhaustive_search_names.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
+#include <vector>
+
+#include <Eigen/Cholesky>
 
 #include "candide/geometry/projection.h"
 #include "candide/util/input_error.h"
 #include "candide/util/stopwatch.h"
 
 namespace candide {
+
+namespace {
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+}  // namespace
 
 void prepare_error(TextureError& error, const AdaptInput& input, ErrorKind kind) {
   if (!input.gray || input.gray->empty() || input.gray->type() != CV_8UC1)
@@ -37,6 +45,7 @@ ExhaustiveSettings paper_exhaustive_settings() {
   s.fine_levels = 0;
   s.fine_cyclic = false;
   s.fine_pattern_moves = 0;
+  s.fine_newton_step = false;
   s.basis = ExplorationBasis::parameters;
   s.reuse_scores = false;
   return s;
@@ -77,8 +86,10 @@ int ExhaustiveSearch::explore(Eigen::VectorXd& b, double& e, bool first_stage, d
   const ExplorationBasis kind = settings_.pose_free ? settings_.basis : ExplorationBasis::parameters;
   const bool centred = N % 2 == 1;
   const bool cyclic = !first_stage && settings_.fine_cyclic;
+  const bool newton = cyclic && centred && settings_.fine_newton_step;
   int steps = 0;
   Eigen::VectorXd trial = b, best_b = b, swept_from = b;
+  Eigen::VectorXd below(dim), above(dim), spacing(dim);  // the Newton step's, per direction
   for (; steps < settings_.max_steps; ++steps) {
     if (cancelled(cancel)) { result.status = AdaptStatus::cancelled; break; }
     const Eigen::MatrixXd D = exploration_directions(kind, b, basis);
@@ -87,24 +98,34 @@ int ExhaustiveSearch::explore(Eigen::VectorXd& b, double& e, bool first_stage, d
     for (int i = first; i < dim; ++i) {
       if (cyclic) best_e = e;  // this parameter's best, against the current b
       const double delta = window_scale * range_of(i, b);
+      spacing[i] = delta / (N - 1);
       for (int k = 0; k < N; ++k) {
         const bool centre = centred && 2 * k == N - 1;
         if (centre && !first_stage) continue;  // b itself: its error e is known
         const double t = centre ? 0.0 : -0.5 * delta + delta * k / (N - 1);
         trial = b + t * D.col(i);
+        bool clamped = false;
         if (i >= kPoseParams) {  // an AU past its range folds the mesh: stay at the limit
           const UnitRange& r = basis.range(i - kPoseParams);
-          trial[i] = std::clamp(trial[i], r.lo, r.hi);
+          const double v = std::clamp(trial[i], r.lo, r.hi);
+          clamped = v != trial[i];
+          trial[i] = v;
         }
         const double ek = score(trial);
         if (centre) e = ek;  // every centre is b: the current error
         if (ek < best_e) { best_e = ek; best_b = trial; }
+        if (newton && 2 * k == N - 3) below[i] = clamped ? kNaN : ek;  // b − one spacing
+        if (newton && 2 * k == N + 1) above[i] = clamped ? kNaN : ek;  // b + one spacing
       }
       if (cyclic && best_e < e) { b = best_b; e = best_e; moved = true; }
     }
     if (steps == 0 && first_stage && centred) result.error_history.push_back(e);  // e(b⁰)
     if (cyclic) {
-      if (!moved) { ++steps; break; }
+      if (!moved) {  // every direction was scored about this b
+        if (newton) newton_step(D, below, above, spacing, first, b, e);
+        ++steps;
+        break;
+      }
       pattern_moves(swept_from, b, e);
       swept_from = b;
       result.error_history.push_back(e);
@@ -116,6 +137,61 @@ int ExhaustiveSearch::explore(Eigen::VectorXd& b, double& e, bool first_stage, d
     result.error_history.push_back(e);
   }
   return steps;
+}
+
+bool ExhaustiveSearch::measure_curvature(const Eigen::MatrixXd& D, const Eigen::VectorXd& spacing, int first,
+                                         const Eigen::VectorXd& b) {
+  // J's column i: the residual's change per unit of d_i, (r(b + h d_i) − r(b − h d_i)) / 2h.
+  // Eq. 7's residual is x − x̂_{f−1}, whose reference cancels in the difference; Eq. 4's is
+  // x − x̂ (the texture less its reconstruction).
+  const int dim = static_cast<int>(b.size());
+  const bool eq4 = error_.kind() == ErrorKind::pca;
+  jacobian_.setZero(error_.model().size(), dim);
+  for (int i = first; i < dim; ++i) {
+    const Eigen::VectorXd step = spacing[i] * D.col(i);
+    last_jacobian_warps_ += 2;
+    if (eq4) {
+      error_.residual(b + step, plus_);
+      error_.residual(b - step, minus_);
+    } else if (!error_.texture(b + step, plus_) || !error_.texture(b - step, minus_)) {
+      return false;  // flat: no texture to differentiate
+    }
+    jacobian_.col(i) = (plus_ - minus_).cast<double>() / (2 * spacing[i]);
+  }
+  curvature_.noalias() = 2 * jacobian_.transpose() * jacobian_;
+  return true;
+}
+
+void ExhaustiveSearch::newton_step(const Eigen::MatrixXd& D, const Eigen::VectorXd& below,
+                                   const Eigen::VectorXd& above, const Eigen::VectorXd& spacing, int first,
+                                   Eigen::VectorXd& b, double& e) {
+  // One curvature a frame: measured at the first level's end and kept for the finer levels
+  // (in units of the directions it does not depend on the spacing).
+  if (curvature_.size() == 0 && !measure_curvature(D, spacing, first, b)) return;
+  std::vector<int> free;  // the directions with both neighbours scored unclamped
+  for (int i = first; i < b.size(); ++i)
+    if (!std::isnan(below[i]) && !std::isnan(above[i])) free.push_back(i);
+  const int m = static_cast<int>(free.size());
+  if (m == 0) return;
+  Eigen::VectorXd gradient(m);
+  Eigen::MatrixXd H(m, m);
+  for (int a = 0; a < m; ++a) {
+    gradient[a] = (above[free[a]] - below[free[a]]) / (2 * spacing[free[a]]);
+    for (int c = 0; c < m; ++c) H(a, c) = curvature_(free[a], free[c]);
+  }
+  const Eigen::LDLT<Eigen::MatrixXd> ldlt(H);
+  if (ldlt.info() != Eigen::Success) return;
+  Eigen::VectorXd t = -ldlt.solve(gradient);
+  double reach = 0;  // the step's largest move, in spacings of its direction
+  for (int a = 0; a < m; ++a) reach = std::max(reach, std::abs(t[a]) / spacing[free[a]]);
+  if (!(reach > 0) || !std::isfinite(reach)) return;
+  if (reach > 2) t *= 2 / reach;
+  Eigen::VectorXd trial = b;
+  for (int a = 0; a < m; ++a) trial += t[a] * D.col(free[a]);
+  clamp_parameters(trial, error_.basis());
+  ++last_newton_points_;
+  const double et = score(trial);
+  if (et < e) { b = trial; e = et; }
 }
 
 void ExhaustiveSearch::pattern_moves(const Eigen::VectorXd& from, Eigen::VectorXd& b, double& e) {
@@ -138,6 +214,9 @@ AdaptResult ExhaustiveSearch::adapt(const AdaptInput& input, const CancelToken* 
   scores_.clear();  // a new frame and reference
   last_points_ = 0;
   last_pattern_points_ = 0;
+  last_newton_points_ = 0;
+  last_jacobian_warps_ = 0;
+  curvature_.resize(0, 0);  // measured again on this frame
   const long count0 = error_.evaluations();
   const ShapeBasis& basis = error_.basis();
   const int dim = kPoseParams + basis.free_count();

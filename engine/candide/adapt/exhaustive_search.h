@@ -47,7 +47,7 @@ struct ExhaustiveSettings {
   // the single best change per sweep; a level ends with a sweep that moves nothing.
   // The levels run only with the pose free (the decoupled adapter's AU step keeps the paper's
   // stages alone; see exhaustive_search.cpp for why).
-  int fine_levels = 4;
+  int fine_levels = 3;
   int fine_values = 3;
   bool fine_cyclic = true;
   // After a fine-level sweep that moved b from b_s, try b + (b − b_s) again, up to this many
@@ -55,6 +55,14 @@ struct ExhaustiveSettings {
   // error's valley runs across the swept directions a sweep moves each parameter by at most
   // one spacing, and the move that succeeded is most often the one to repeat. 0: none.
   int fine_pattern_moves = 3;
+  // A level's last sweep, which moves nothing, has scored b ± h_i·d_i along every direction:
+  // from those the gradient by central differences, and with the Gauss–Newton curvature
+  // 2JᵀJ of the error's residual (Eq. 7 and Eq. 4 are sums of squares; J the residual's
+  // change along each direction, by central differences of 2·dim(b) warps once a frame, at
+  // the first level's end) a Newton step to the quadratic model's minimum, taken at most two
+  // spacings far along any direction, scored once and kept if e drops. The cross terms of
+  // JᵀJ are what a sweep cannot see: the coupled valleys it creeps along one spacing a sweep.
+  bool fine_newton_step = true;
   // What the exploration sweeps: the parameters (the paper's), or rotations compensated by
   // the translation and scale that keep the mesh in place (exploration_directions.h).
   ExplorationBasis basis = ExplorationBasis::decorrelated;
@@ -79,6 +87,8 @@ class ExhaustiveSearch : public Adapter {
   int last_steps() const { return last_steps_; }            // T of the last frame
   int last_fine_steps() const { return last_fine_steps_; }  // sweeps of its fine levels
   int last_pattern_points() const { return last_pattern_points_; }  // pattern moves it tried
+  int last_newton_points() const { return last_newton_points_; }    // Newton steps it tried
+  int last_jacobian_warps() const { return last_jacobian_warps_; }  // warps for J (not evaluations)
   // The points the last frame's search scored (the paper's count of evaluations), and how
   // many of them had been scored earlier in that frame and so cost no new evaluation.
   long last_points() const { return last_points_; }
@@ -94,6 +104,13 @@ class ExhaustiveSearch : public Adapter {
   // The pattern moves after a fine sweep that took b from `from`: b + (b − from), repeated
   // while e decreases, at most settings_.fine_pattern_moves points.
   void pattern_moves(const Eigen::VectorXd& from, Eigen::VectorXd& b, double& e);
+  // The Newton step after a fine sweep about b that moved nothing: `below` and `above` hold
+  // e(b ∓ spacing_i·d_i) for the directions d_i (D's columns), NaN where an AU was clamped.
+  void newton_step(const Eigen::MatrixXd& D, const Eigen::VectorXd& below, const Eigen::VectorXd& above,
+                   const Eigen::VectorXd& spacing, int first, Eigen::VectorXd& b, double& e);
+  // curvature_ = 2JᵀJ at b, per unit of each direction; false if a texture was flat.
+  bool measure_curvature(const Eigen::MatrixXd& D, const Eigen::VectorXd& spacing, int first,
+                         const Eigen::VectorXd& b);
   // e(b): from the frame's scores when settings_.reuse_scores, else a new evaluation.
   double score(const Eigen::VectorXd& b) {
     ++last_points_;
@@ -106,7 +123,12 @@ class ExhaustiveSearch : public Adapter {
   int last_steps_ = 0;
   int last_fine_steps_ = 0;
   int last_pattern_points_ = 0;
+  int last_newton_points_ = 0;
+  int last_jacobian_warps_ = 0;
   long last_points_ = 0;
+  // The frame's Gauss–Newton curvature (empty until measured) and the buffers it is made from.
+  Eigen::MatrixXd curvature_, jacobian_;
+  Eigen::VectorXf plus_, minus_;
 };
 
 // Sets the error function's reference for Eq. 7 from the input (shared by the adapters).
