@@ -154,7 +154,7 @@ void TrackerOptions::add_to(CLI::App* cmd) {
 
 void add_search_option(CLI::App* cmd, std::string& search) {
   cmd->add_option("--search", search,
-                  "exhaustive: default (§5.1, then four coarse-to-fine levels) or paper (§5.1 as written)")
+                  "exhaustive: default (§5.1, then three coarse-to-fine levels) or paper (§5.1 as written)")
       ->check(CLI::IsMember({"default", "paper"}))
       ->capture_default_str();
 }

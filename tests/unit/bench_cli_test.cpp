@@ -122,7 +122,8 @@ TEST(BenchCli, ExhaustiveCountsFollowThePapersFormula) {
   // n = dim(b)·N·T + n_refi points scored per frame, summed over the scene's frames; the
   // refinement runs on the frames where the exploration moved (T > 1). Our default adds its
   // fine levels' sweeps, each scoring Nf values of every parameter but the centre, already
-  // known, and the pattern moves tried after the sweeps that moved. The evaluations are the points less those scored before in the same frame
+  // known, the pattern moves tried after the sweeps that moved and the Newton step tried at
+  // each level's end (at most one a level). The evaluations are the points less those scored before in the same frame
   // (exhaustive_search_scores.h): some in our default, none in the paper's preset.
   const ExhaustiveSettings paper = paper_exhaustive_settings(), ours;
   const int dim = kPoseParams + static_cast<int>(default_animation_units().size());
@@ -144,7 +145,11 @@ TEST(BenchCli, ExhaustiveCountsFollowThePapersFormula) {
     const long points = c["points"], reused = c["reused"], pattern = c["pattern_points"];
     if (is_paper) EXPECT_EQ(pattern, 0);
     else EXPECT_LE(pattern, es.fine_pattern_moves * fine);  // at most that many after each sweep
-    EXPECT_EQ(points, dim * es.values * steps + es.refinement_values * refined + per_fine_sweep * fine + pattern);
+    const long newton = c["newton_points"];
+    if (is_paper) EXPECT_EQ(newton, 0);
+    else EXPECT_LE(newton, es.fine_levels * frames);
+    EXPECT_EQ(points, dim * es.values * steps + es.refinement_values * refined + per_fine_sweep * fine + pattern +
+                          newton);
     EXPECT_EQ(c["evaluations"].get<long>(), points - reused);
     if (is_paper) EXPECT_EQ(reused, 0);
     else EXPECT_GT(reused, 0);

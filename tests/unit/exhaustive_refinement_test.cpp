@@ -16,7 +16,8 @@ using namespace candide;
 namespace {
 
 struct Scene : test::TemplateScene {
-  AdaptResult adapt(const ExhaustiveSettings& settings, const Eigen::VectorXd& start, int* steps = nullptr) {
+  AdaptResult adapt(const ExhaustiveSettings& settings, const Eigen::VectorXd& start, int* steps = nullptr,
+                    int* jacobian_warps = nullptr) {
     TextureError error(basis, image, texture);
     ExhaustiveSettings s = settings;
     s.error = ErrorKind::pca;
@@ -26,6 +27,7 @@ struct Scene : test::TemplateScene {
     in.start = start;
     AdaptResult r = search.adapt(in);
     if (steps) *steps = search.last_steps();
+    if (jacobian_warps) *jacobian_warps = search.last_jacobian_warps();
     EXPECT_EQ(error.evaluations(), r.evaluations);
     return r;
   }
@@ -115,6 +117,30 @@ TEST(ExhaustiveSearchCoarseToFine, PatternMovesReachTheFitInFewerEvaluations) {
               pattern.evaluations);
   EXPECT_LT(pattern.evaluations, plain.evaluations);
   EXPECT_LT(s.vertex_error(pattern.b), 0.3);
+}
+
+TEST(ExhaustiveSearchCoarseToFine, NewtonStepsReachTheFitInFewerLevelsAndEvaluations) {
+  // The fine levels creep along coupled valleys one spacing a sweep; a Gauss–Newton step at
+  // each level's end crosses them, so three levels with it end as close as the four without
+  // (the default before it), for fewer evaluations even counting the warps J costs. Without
+  // the step three levels end farther off.
+  Scene s;
+  const Eigen::VectorXd start = off_start(s.truth, 3, 5, 0.06, 0.12);
+  ExhaustiveSettings four_plain, three_plain;
+  four_plain.fine_newton_step = three_plain.fine_newton_step = false;
+  four_plain.fine_levels = 4;
+  ASSERT_EQ(ExhaustiveSettings{}.fine_levels, 3);
+  const AdaptResult four = s.adapt(four_plain, start), three = s.adapt(three_plain, start);
+  int warps = 0;
+  const AdaptResult newton = s.adapt(ExhaustiveSettings{}, start, nullptr, &warps);
+  std::printf("off start: vertices %.3f px -> four levels %.3f px (%ld evaluations), three %.3f px (%ld), "
+              "three with Newton steps %.3f px (%ld evaluations + %d warps)\n",
+              s.vertex_error(start), s.vertex_error(four.b), four.evaluations, s.vertex_error(three.b),
+              three.evaluations, s.vertex_error(newton.b), newton.evaluations, warps);
+  EXPECT_GT(warps, 0);
+  EXPECT_LT(newton.evaluations + warps, four.evaluations);
+  EXPECT_LE(s.vertex_error(newton.b), s.vertex_error(four.b));
+  EXPECT_GT(s.vertex_error(three.b), s.vertex_error(four.b));
 }
 
 TEST(ExhaustiveSearchCoarseToFine, NoStepAllowedMeansNoMove) {

@@ -26,7 +26,7 @@ struct ExhaustiveSettings {
   double scale_range_fraction = 0.10;
   // Δ for every AU, in unit values: their useful ranges span about 1.5, so 0.4 is a quarter
   // of it per step, at a spacing of 0.067 (N = 7; 0.04 at N = 11) that the fine levels
-  // take down to 0.0042.
+  // take down to 0.0083.
   double au_range = 0.4;
   // N. The paper uses 11 (its 538-evaluation example; "10 or 20" in its text). With the
   // fine levels below the first sweep only has to land within a value's spacing of the
@@ -42,7 +42,7 @@ struct ExhaustiveSettings {
   // Δ_i/(N−1)/2^ℓ) and sweeping `fine_values` of them about b (the centre, already scored,
   // is not evaluated again). The paper's single grid stops within a spacing (1.2° at N = 11)
   // of the minimum, or farther where parameters are coupled; halving the first sweep's 2°
-  // (N = 7) four times reaches 0.125°. `fine_cyclic`: at the fine levels each parameter's best value is taken
+  // (N = 7) three times reaches 0.25°, and each level's Newton step (below) goes past its grid. `fine_cyclic`: at the fine levels each parameter's best value is taken
   // as soon as it is found (one sweep moves every parameter that can improve) instead of
   // the single best change per sweep; a level ends with a sweep that moves nothing.
   // The levels run only with the pose free (the decoupled adapter's AU step keeps the paper's
