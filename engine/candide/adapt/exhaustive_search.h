@@ -42,9 +42,10 @@ struct ExhaustiveSettings {
   // Δ_i/(N−1)/2^ℓ) and sweeping `fine_values` of them about b (the centre, already scored,
   // is not evaluated again). The paper's single grid stops within a spacing (1.2° at N = 11)
   // of the minimum, or farther where parameters are coupled; halving the first sweep's 2°
-  // (N = 7) three times reaches 0.25°, and each level's Newton step (below) goes past its grid. `fine_cyclic`: at the fine levels each parameter's best value is taken
-  // as soon as it is found (one sweep moves every parameter that can improve) instead of
-  // the single best change per sweep; a level ends with a sweep that moves nothing.
+  // (N = 7) three times reaches 0.25°, and each level's Newton step (below) goes past its
+  // grid. `fine_cyclic`: at the fine levels each parameter's best value is taken as soon as
+  // it is found (one sweep moves every parameter that can improve) instead of the single
+  // best change per sweep; a level ends with a sweep that moves nothing.
   // The levels run only with the pose free (the decoupled adapter's AU step keeps the paper's
   // stages alone; see exhaustive_search.cpp for why).
   int fine_levels = 3;
