@@ -22,6 +22,7 @@ const KeyHelp kKeys[] = {
     {"Esc", "close what is on top (a prompt, a menu, this help); else cancel the run"},
     {"Ctrl+Z / Ctrl+Y", "undo / redo (one drag, one edit, one run)"},
     {"Ctrl+S", "save the project"},
+    {"Ctrl+Q", "quit (asks first when there are unsaved changes)"},
     {"L", "mesh on / off"},
     {"Ctrl+L", "the frame list: sort by error, status or review; act on a range"},
     {"F1 or ?", "this help"},

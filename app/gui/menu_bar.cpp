@@ -21,8 +21,8 @@ bool begin_noted_menu(const char* title, const std::string& note) {
 }
 
 // A menu item, noted for scripts by its label.
-bool noted_item(const char* label) {
-  const bool clicked = ImGui::MenuItem(label);
+bool noted_item(const char* label, const char* shortcut = nullptr) {
+  const bool clicked = ImGui::MenuItem(label, shortcut);
   widgets().note(label);
   return clicked;
 }
@@ -88,7 +88,7 @@ void draw_file_menu(FileState& files, const Session& session, const MenuBarInfo&
   }
   if (noted_item("Fit shape from key frames")) asked.push_back(request::FitShapeFromKeys{});
   ImGui::Separator();
-  if (noted_item("Quit")) asked.push_back(request::Quit{});
+  if (noted_item("Quit", "Ctrl+Q")) asked.push_back(request::Quit{});
 }
 
 void draw_view_menu(const MenuBarState& state) {

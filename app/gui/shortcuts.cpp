@@ -25,6 +25,7 @@ void read_escape(const ShortcutState& state, const ShortcutInfo& info, Requests&
 
 void read_ctrl_keys(const ShortcutState& state, bool shift, Requests& asked) {
   if (pressed(GLFW_KEY_S)) asked.push_back(request::Save{});
+  if (pressed(GLFW_KEY_Q)) asked.push_back(request::Quit{});  // as File → Quit: asks first if unsaved
   if (pressed(GLFW_KEY_Z)) shift ? asked.push_back(request::Redo{}) : asked.push_back(request::Undo{});
   if (pressed(GLFW_KEY_Y)) asked.push_back(request::Redo{});
   if (pressed(GLFW_KEY_B)) asked.push_back(request::Propagate{!shift});

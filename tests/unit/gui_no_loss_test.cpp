@@ -93,8 +93,9 @@ TEST(GuiNoLoss, RestoringTheAutosaveKeepsEveryFrame) {
 }
 
 TEST(GuiNoLoss, QuitWithUnsavedChangesAsks) {
-  // File → Quit after an auto-fit: the prompt appears; Cancel keeps the session running,
-  // the second Quit's Save writes the project and quits (the script's expect_quit).
+  // File → Quit after an auto-fit: the prompt appears; Cancel keeps the session running;
+  // then Ctrl+Q asks the same, and its Save writes the project and quits (the script's
+  // expect_quit).
   const std::string out = temp_dir("gui_no_loss_quit");
   const CommandResult r = run_script("quit_prompt", out);
   ASSERT_EQ(r.exit_code, 0) << r.err;
