@@ -1,5 +1,9 @@
 #include "rendered_start.h"
 
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
 #include <fstream>
 
 #include "candide/eval/ground_truth_sequence.h"
@@ -28,6 +32,22 @@ RenderedStart start_on_rendered_head(const std::string& face, const std::string&
   StartRequest request;
   request.review = false;
   return {"", truth.truth.rows[0].b, make_track_start(request, frame0, 0, models, ModelSource{}).b};
+}
+
+std::vector<double> start_rotation_errors(const std::vector<std::pair<std::string, std::string>>& heads, int axis,
+                                          const std::string& dir) {
+  std::vector<double> errors;
+  for (const auto& [face, pose] : heads) {
+    const RenderedStart r = start_on_rendered_head(face, pose, dir);
+    if (!r.error.empty()) {
+      ADD_FAILURE() << face << " at " << pose << ": " << r.error;
+      continue;
+    }
+    errors.push_back(std::abs(r.read[axis] - r.truth[axis]));
+    std::printf("%s, true pose %s: read %.2f° against %.2f°, %.2f° off\n", face.c_str(), pose.c_str(), r.read[axis],
+                r.truth[axis], errors.back());
+  }
+  return errors;
 }
 
 }  // namespace candide::test

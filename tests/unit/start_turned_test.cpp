@@ -9,9 +9,7 @@
 // mean 4.2°). The target is 2°: not met yet.
 #include <gtest/gtest.h>
 
-#include <cmath>
-#include <cstdio>
-#include <string>
+#include <numeric>
 
 #include "rendered_start.h"
 #include "test_support.h"
@@ -19,20 +17,11 @@
 using namespace candide;
 
 TEST(StartTurned, AHeadTurnedByAKnownYawIsReadTurned) {
-  const std::string dir = test::temp_dir("start_turned");
-  double error_sum = 0;
-  int n = 0;
-  for (const char* face : {"franck_02045", "cage"}) {
-    for (const char* yaw : {"25", "-25"}) {
-      SCOPED_TRACE(std::string(face) + " yaw " + yaw);
-      const test::RenderedStart r = test::start_on_rendered_head(face, std::string("0,") + yaw, dir);
-      ASSERT_EQ(r.error, "");
-      const double error = std::abs(r.read[1] - r.truth[1]);
-      std::printf("%s, true yaw %s°: read %.2f°, %.2f° off\n", face, yaw, r.read[1], error);
-      EXPECT_LT(error, 9.0) << "the yaw held toward frontal";
-      error_sum += error;
-      ++n;
-    }
-  }
-  EXPECT_LT(error_sum / n, 6.0) << "the mean yaw error of the four turned heads";
+  const std::vector<double> errors = test::start_rotation_errors(
+      {{"franck_02045", "0,25"}, {"franck_02045", "0,-25"}, {"cage", "0,25"}, {"cage", "0,-25"}}, 1,
+      test::temp_dir("start_turned"));
+  ASSERT_EQ(errors.size(), 4u);
+  for (double e : errors) EXPECT_LT(e, 9.0) << "the yaw held toward frontal";
+  EXPECT_LT(std::accumulate(errors.begin(), errors.end(), 0.0) / errors.size(), 6.0)
+      << "the mean yaw error of the four turned heads";
 }

@@ -70,7 +70,6 @@ void MeshBackprojection::build_grid() {
 }
 
 bool MeshBackprojection::locate(const Eigen::Vector2d& p, SurfacePoint& out) const {
-  constexpr double eps = kEdge;
   // Off every face's box (or not a number): off the mesh.
   if (faces_.empty() || !(p.x() >= grid_x0_ && p.x() <= grid_x1_ && p.y() >= grid_y0_ && p.y() <= grid_y1_))
     return false;
@@ -78,13 +77,13 @@ bool MeshBackprojection::locate(const Eigen::Vector2d& p, SurfacePoint& out) con
   bool found = false;
   for (int k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
     const Face& f = faces_[cell_faces_[k]];
-    if (p.x() < f.x0 - eps || p.x() > f.x1 + eps || p.y() < f.y0 - eps || p.y() > f.y1 + eps) continue;
+    if (p.x() < f.x0 - kEdge || p.x() > f.x1 + kEdge || p.y() < f.y0 - kEdge || p.y() > f.y1 + kEdge) continue;
     const auto& v = model_.triangles[f.tri];
     const Eigen::Vector2d a = projected_.col(v[0]), b = projected_.col(v[1]), c = projected_.col(v[2]);
     const double wb = ((p.x() - a.x()) * (c.y() - a.y()) - (c.x() - a.x()) * (p.y() - a.y())) / f.det;
     const double wc = ((b.x() - a.x()) * (p.y() - a.y()) - (p.x() - a.x()) * (b.y() - a.y())) / f.det;
     const double wa = 1 - wb - wc;
-    if (wa < -eps || wb < -eps || wc < -eps) continue;
+    if (wa < -kEdge || wb < -kEdge || wc < -kEdge) continue;
     const double z = wa * depth_[v[0]] + wb * depth_[v[1]] + wc * depth_[v[2]];
     if (found && z <= out.depth) continue;
     found = true;

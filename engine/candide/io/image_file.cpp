@@ -19,7 +19,8 @@ void write_image_file(const std::string& path, const cv::Mat& image, const std::
                       const std::vector<int>& params, bool durable) {
   check_image_extension(path, what);
   std::vector<unsigned char> bytes;
-  if (!codecs_module().encode_image(std::filesystem::path(path).extension().string(), image, params, bytes)) throw InputError("Cannot encode " + what + " '" + path + "'.");
+  if (!codecs_module().encode_image(std::filesystem::path(path).extension().string(), image, params, bytes))
+    throw InputError("Cannot encode " + what + " '" + path + "'.");
   const std::string content(bytes.begin(), bytes.end());
   if (durable)
     write_file_atomically(path, content);
